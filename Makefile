@@ -1,0 +1,37 @@
+# robochaos: the front door. `make figures` is the main job; `make test` the tests.
+PY      ?= python3.11
+VENV    := .venv
+BIN     := $(VENV)/bin
+STAMP   := $(VENV)/.installed
+
+.PHONY: help venv derive test test-all figures bench clean
+
+help:  ## list the targets
+	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/'
+
+$(STAMP): requirements.txt pyproject.toml
+	$(PY) -m venv $(VENV)
+	$(BIN)/pip install -q --upgrade pip==25.3
+	$(BIN)/pip install -q -r requirements.txt
+	$(BIN)/pip install -q --no-deps --no-build-isolation -e .
+	touch $@
+
+venv: $(STAMP)  ## create .venv with the pinned requirements and robochaos installed
+
+derive: $(STAMP)  ## regenerate generated/ from derive/ and templates/ (sympy)
+	$(BIN)/python -m robochaos.derive
+
+test: $(STAMP)  ## the fast test set (what CI runs)
+	$(BIN)/python -m pytest -q
+
+test-all: $(STAMP)  ## every test, the slow numerical checks included
+	$(BIN)/python -m pytest -q -m ''
+
+figures: $(STAMP)  ## the main job: the paper's figures, tables and report into out/
+	$(BIN)/robochaos figures --out out
+
+bench: $(STAMP)  ## speed against scipy and JiTCODE baselines, run in one process
+	$(BIN)/python -m robochaos.runtime.bench
+
+clean:  ## remove out/ and the kernel build cache (not .venv)
+	rm -rf out .cache

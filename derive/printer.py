@@ -1,0 +1,64 @@
+"""Print sympy expressions as Cython/C expressions over array slots.
+
+Each symbol prints as its slot (`y[0]`, `c[3]`, `t`); a symbol without a slot is an error at
+generation time, before any compiler runs. Small integer powers become products (pow() is
+slow and gcc only rewrites pow(x, 2) without -ffast-math).
+"""
+from __future__ import annotations
+
+import sympy as sp
+from sympy.printing.c import C99CodePrinter
+
+# The math functions the kernels may call; each is cimported from libc.math by the template.
+LIBM = ("sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh",
+        "exp", "log", "sqrt", "pow", "fabs")
+
+_MAX_UNROLLED_POWER = 4  # x**4 as three multiplications beats pow(); above that pow() is fine
+
+
+class KernelPrinter(C99CodePrinter):
+    """C99 printer whose symbols are slots of the kernel arrays."""
+
+    def __init__(self, slots: dict):
+        super().__init__({"full_prec": True})
+        self._slots = {sp.Symbol(str(k)) if not isinstance(k, sp.Symbol) else k: v for k, v in slots.items()}
+
+    def _print_Symbol(self, expr):
+        try:
+            return self._slots[expr]
+        except KeyError:
+            raise ValueError(f"`{expr}` is missing from the argument sequences (no kernel slot)") from None
+
+    def _print_Pow(self, expr):
+        base, exp = expr.args
+        if exp.is_Integer and 0 < abs(int(exp)) <= _MAX_UNROLLED_POWER:
+            b = self.parenthesize(base, sp.printing.precedence.PRECEDENCE["Mul"])
+            prod = "*".join([b] * abs(int(exp)))
+            if abs(int(exp)) > 1:  # parenthesised: the C printer may place it in a denominator
+                prod = f"({prod})"
+            return prod if exp > 0 else f"1.0/{prod}"
+        if exp == sp.S.Half:
+            return f"sqrt({self._print(base)})"
+        if exp == -sp.S.Half:
+            return f"1.0/sqrt({self._print(base)})"
+        return f"pow({self._print(base)}, {self._print(sp.Float(exp) if exp.is_Rational else exp)})"
+
+    def doprint(self, expr, assign_to=None):
+        for f in sorted(expr.atoms(sp.Function), key=str):
+            name = "fabs" if isinstance(f, sp.Abs) else type(f).__name__
+            if name not in LIBM:
+                raise ValueError(f"`{f}` uses `{name}`, which the kernels cannot compute "
+                                 f"(allowed: {', '.join(LIBM)})")
+        return super().doprint(expr, assign_to)
+
+    def _print_Pi(self, expr):
+        return "M_PI"
+
+    def _print_Exp1(self, expr):
+        return "M_E"
+
+    def _print_Piecewise(self, expr):
+        raise ValueError(f"`{expr}` is piecewise; the kernels need smooth closed forms")
+
+    def emptyPrinter(self, expr):
+        raise ValueError(f"`{expr}` ({type(expr).__name__}) cannot be printed as kernel code")

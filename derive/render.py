@@ -1,0 +1,83 @@
+"""Render `KernelSource` through the Jinja templates into generated/<system>/."""
+from __future__ import annotations
+
+import hashlib
+import json
+from importlib import resources
+from pathlib import Path
+
+import jinja2
+import sympy as sp
+
+from .codegen import KernelSource, const_slots
+
+KERNELS_FILE = "kernels.pxi"
+MANIFEST_FILE = "system.json"
+
+
+def templates_dir() -> Path:
+    return Path(str(resources.files("robochaos.templates")))
+
+
+def templates_hash() -> str:
+    h = hashlib.sha256()
+    for path in sorted(templates_dir().glob("*.j2")):
+        h.update(path.name.encode() + b"\0" + path.read_bytes())
+    return h.hexdigest()
+
+
+def _environment() -> jinja2.Environment:
+    return jinja2.Environment(
+        loader=jinja2.FileSystemLoader(templates_dir()),
+        undefined=jinja2.StrictUndefined,  # a misspelt name fails instead of printing nothing
+        trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True, autoescape=False,
+    )
+
+
+def render_kernels(k: KernelSource, source: str) -> str:
+    template = _environment().get_template("kernels.pxi.j2")
+    return template.render(k=k, source=source, sympy_version=sp.__version__, templates_hash=templates_hash())
+
+
+def manifest(k: KernelSource, source: str) -> dict:
+    """What the runtime needs to know about the system, without sympy."""
+    s = k.system
+    return {
+        "generated_by": "make derive (robochaos.derive); do not edit",
+        "source": source,
+        "inputs_sha256": k.input_hash,
+        "sympy": sp.__version__,
+        "name": s.name,
+        "description": s.description,
+        "time": str(s.time),
+        "states": [str(x) for x in s.states],
+        "state_labels": list(s.state_labels),
+        "parameters": [
+            {"name": p.name, "default": p.default, "description": p.description,
+             "greater_than": p.greater_than, "reason": p.reason}
+            for p in s.parameters
+        ],
+        "constants": [str(c) for c in const_slots(s)],
+        "errors": [name for name, _ in s.errors],
+        "starts": [name for name, _ in s.starts],
+        "time_rate": str(s.time_rate),
+    }
+
+
+def _write_if_changed(path: Path, text: str) -> bool:
+    if path.exists() and path.read_text() == text:
+        return False
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    tmp.write_text(text)
+    tmp.replace(path)
+    return True
+
+
+def write_system(k: KernelSource, outdir: Path, source: str) -> list[Path]:
+    """Write kernels.pxi and system.json for one system; return the files that changed."""
+    outdir.mkdir(parents=True, exist_ok=True)
+    files = {
+        outdir / KERNELS_FILE: render_kernels(k, source),
+        outdir / MANIFEST_FILE: json.dumps(manifest(k, source), indent=2) + "\n",
+    }
+    return [p for p, text in files.items() if _write_if_changed(p, text)]

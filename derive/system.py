@@ -1,0 +1,150 @@
+"""The hand-off from physics to code: a first-order system described with sympy.
+
+A `System` is everything the code generator needs and nothing more: the time symbol, the
+state symbols, the run-time parameters (with defaults and allowed ranges), named derived
+constants (the paper's P1, Kpn, ...), the right-hand side, and optional extras (tracking
+errors, named starting states, the rate that converts the model's time to seconds).
+The two robot models and a user's own system are written the same way.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+
+class SystemDefinitionError(ValueError):
+    """A system description that cannot be turned into kernels."""
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """A run-time parameter: one slot of the kernels' constant vector.
+
+    `greater_than` is an exclusive lower bound checked before any run; `reason` says why
+    (it is printed in the error message).
+    """
+
+    symbol: sp.Symbol
+    default: float
+    description: str = ""
+    greater_than: float | None = None
+    reason: str = ""
+
+    def __post_init__(self):
+        if isinstance(self.symbol, str):
+            object.__setattr__(self, "symbol", sp.Symbol(self.symbol, real=True))
+        if not isinstance(self.symbol, sp.Symbol):
+            raise SystemDefinitionError(f"parameter symbol must be a sympy Symbol, got {self.symbol!r}")
+        try:
+            default = float(self.default)
+        except (TypeError, ValueError):
+            raise SystemDefinitionError(
+                f"parameter `{self.symbol}` needs a numeric default, got {self.default!r}") from None
+        if not math.isfinite(default):
+            raise SystemDefinitionError(f"parameter `{self.symbol}` default must be finite, got {default}")
+        if self.greater_than is not None and not default > self.greater_than:
+            raise SystemDefinitionError(
+                f"parameter `{self.symbol}` default {default} violates its bound > {self.greater_than}")
+        object.__setattr__(self, "default", default)
+
+    @property
+    def name(self) -> str:
+        return str(self.symbol)
+
+
+def _as_pairs(items, what):
+    """Accept a dict or a sequence of (key, value) pairs; keep the given order."""
+    pairs = tuple(items.items()) if isinstance(items, dict) else tuple(tuple(p) for p in items)
+    for p in pairs:
+        if len(p) != 2:
+            raise SystemDefinitionError(f"each entry of `{what}` must be a (name, expression) pair, got {p!r}")
+    return pairs
+
+
+@dataclass(frozen=True)
+class System:
+    """A first-order system dy/dt = rhs(t, y; parameters), explicit in time.
+
+    - `derived`: (symbol, expression) pairs evaluated once per parameter set, in order; each may
+      use the parameters and earlier derived symbols. They keep the paper's names (P1, Kpn, ...).
+    - `errors`: (name, expression) pairs whose largest magnitude after the transient is reported
+      (the tracking error for a robot).
+    - `starts`: (name, state tuple) pairs of named starting states, in parameters.
+    - `time_rate`: d(model time)/d(seconds), in parameters (Omega for tau = Omega t).
+    """
+
+    name: str
+    time: sp.Symbol
+    states: tuple
+    parameters: tuple
+    rhs: tuple
+    derived: tuple = ()
+    errors: tuple = ()
+    starts: tuple = ()
+    time_rate: sp.Expr = sp.Integer(1)
+    description: str = ""
+    state_labels: tuple = field(default=())
+
+    def __post_init__(self):
+        set_ = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731 (frozen dataclass)
+        if not isinstance(self.name, str) or not self.name.isidentifier():
+            raise SystemDefinitionError(f"system name must be a Python identifier, got {self.name!r}")
+        set_("states", tuple(self.states))
+        set_("parameters", tuple(p if isinstance(p, Parameter) else Parameter(*p) for p in self.parameters))
+        set_("rhs", tuple(sp.sympify(e) for e in self.rhs))
+        set_("derived", tuple((s, sp.sympify(e)) for s, e in _as_pairs(self.derived, "derived")))
+        set_("errors", tuple((str(n), sp.sympify(e)) for n, e in _as_pairs(self.errors, "errors")))
+        set_("starts", tuple((str(n), tuple(sp.sympify(v) for v in s)) for n, s in _as_pairs(self.starts, "starts")))
+        set_("time_rate", sp.sympify(self.time_rate))
+        set_("state_labels", tuple(self.state_labels) or tuple(str(s) for s in self.states))
+        self._validate()
+
+    def _validate(self):
+        if not isinstance(self.time, sp.Symbol):
+            raise SystemDefinitionError(f"`time` must be a sympy Symbol, got {self.time!r}")
+        if not self.states or not all(isinstance(s, sp.Symbol) for s in self.states):
+            raise SystemDefinitionError(f"`states` must be a non-empty sequence of sympy Symbols, got {self.states!r}")
+        if len(self.rhs) != len(self.states):
+            raise SystemDefinitionError(
+                f"`rhs` has {len(self.rhs)} expressions for {len(self.states)} states; they must match")
+        if len(self.state_labels) != len(self.states):
+            raise SystemDefinitionError("`state_labels` must have one label per state")
+        names = [str(s) for s in (self.time, *self.states)] + [p.name for p in self.parameters]
+        names += [str(s) for s, _ in self.derived]
+        dup = sorted({n for n in names if names.count(n) > 1})
+        if dup:
+            raise SystemDefinitionError(f"names used twice (time, states, parameters, derived): {', '.join(dup)}")
+        if "time_rate" in names:
+            raise SystemDefinitionError("`time_rate` is a reserved name")
+        known = {p.symbol for p in self.parameters}
+        for sym, expr in self.derived:
+            if not isinstance(sym, sp.Symbol):
+                raise SystemDefinitionError(f"derived name must be a sympy Symbol, got {sym!r}")
+            self._check_symbols(expr, known, f"derived constant `{sym}`")
+            known.add(sym)
+        self._check_symbols(self.time_rate, known, "`time_rate`")
+        dynamic = known | {self.time, *self.states}
+        for state, expr in zip(self.states, self.rhs):
+            self._check_symbols(expr, dynamic, f"rhs of `{state}`")
+        for name, expr in self.errors:
+            self._check_symbols(expr, dynamic, f"error `{name}`")
+        for name, start in self.starts:
+            if len(start) != len(self.states):
+                raise SystemDefinitionError(
+                    f"start `{name}` has {len(start)} values for {len(self.states)} states")
+            for v in start:
+                self._check_symbols(v, known, f"start `{name}`")
+
+    @staticmethod
+    def _check_symbols(expr, allowed, where):
+        unknown = sorted(str(s) for s in expr.free_symbols - set(allowed))
+        if unknown:
+            raise SystemDefinitionError(
+                f"{where} uses {', '.join(unknown)}, which is not a state, the time, a parameter "
+                "or an earlier derived constant")
+        bad = [a for a in sp.preorder_traversal(expr) if isinstance(a, (sp.Derivative, sp.Integral, sp.Piecewise))]
+        bad += [a for a in sp.preorder_traversal(expr) if isinstance(a, sp.core.function.AppliedUndef)]
+        if bad:
+            raise SystemDefinitionError(f"{where} contains `{bad[0]}`, which cannot be compiled")

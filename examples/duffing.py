@@ -1,0 +1,30 @@
+"""A forced, damped Duffing oscillator x'' + 2 mu x' + w0^2 x + alpha x^3 = F cos(Omega t).
+
+Explicit in time like the robot models; the tracking "error" here is the displacement itself.
+
+    robochaos lyap --system examples/duffing.py --param F=40 --exponents 2
+"""
+import sympy as sp
+
+from robochaos.derive.system import Parameter, System
+
+t = sp.Symbol("t", real=True)
+x, v = sp.symbols("x v", real=True)
+mu, w0, alpha, F, Omega = sp.symbols("mu w0 alpha F Omega", real=True)
+
+system = System(
+    name="duffing",
+    description="forced, damped Duffing oscillator",
+    time=t,
+    states=(x, v),
+    state_labels=("x", "x'"),
+    parameters=(
+        Parameter(mu, 0.05, "damping ratio times w0"),
+        Parameter(w0, 1.0, "linear natural frequency", 0, "a frequency is positive"),
+        Parameter(alpha, 1.0, "cubic stiffness"),
+        Parameter(F, 7.5, "forcing amplitude"),
+        Parameter(Omega, 1.0, "forcing frequency", 0, "a frequency is positive"),
+    ),
+    rhs=(v, -2 * mu * v - w0**2 * x - alpha * x**3 + F * sp.cos(Omega * t)),
+    errors={"x": x},
+)

@@ -1,0 +1,167 @@
+"""The `robochaos` command line.
+
+Bad input exits with status 2 and a message naming the value and what is allowed; sympy is
+imported only for `--system` (to derive a user's file), never for the built-in models.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from pathlib import Path
+
+from .runtime.build import BuildError
+from .runtime.lyapunov import DEFAULTS
+
+
+class UsageError(ValueError):
+    pass
+
+
+def _number(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a number, got {text!r}") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"must be finite, got {text!r}")
+    return value
+
+
+def _assignment(text: str) -> tuple[str, float]:
+    name, sep, value = text.partition("=")
+    if not sep or not name:
+        raise argparse.ArgumentTypeError(f"must look like NAME=VALUE, got {text!r}")
+    return name.strip(), _number(value)
+
+
+def _add_system_options(p: argparse.ArgumentParser):
+    g = p.add_argument_group("system and parameters")
+    g.add_argument("--controller", choices=("pd", "model"), default=None,
+                   help="built-in 2R robot model: pd (eq. 8-9) or model (computed torque, eq. 11); default pd")
+    g.add_argument("--system", type=Path, help="your own system file defining `system = System(...)`")
+    g.add_argument("--Kp", type=_number, help="proportional gain (default 54)")
+    g.add_argument("--Kv", type=_number, help="derivative gain (default 1)")
+    g.add_argument("--omega", type=_number, help="frequency of the desired trajectory Omega, rad/s (default 2)")
+    g.add_argument("--e", type=_number, help="model mismatch e > -1, model-based control only (default 0)")
+    g.add_argument("--param", type=_assignment, action="append", default=[], metavar="NAME=VALUE",
+                   help="any parameter of the system, repeatable (e.g. --param m2=9)")
+
+
+def _model(args):
+    from .runtime.model import load_model, Model
+
+    if args.system and args.controller:
+        raise UsageError("give either --controller or --system, not both")
+    if args.system:
+        return Model(_derive_user_system(args.system))
+    return load_model(args.controller or "pd")
+
+
+def _derive_user_system(path: Path) -> Path:
+    """Derive a user's system file into the cache (keyed by the file's content) and return the folder."""
+    import hashlib
+
+    from .derive.codegen import derive_kernels
+    from .derive.load import load_system_file
+    from .derive.render import write_system
+    from .runtime.build import cache_dir
+
+    system = load_system_file(path)
+    kernels = derive_kernels(system)
+    out = cache_dir().parent / "systems" / kernels.input_hash[:20] / system.name
+    write_system(kernels, out, str(path))
+    return out
+
+
+def _params(args) -> dict:
+    values = dict(args.param)
+    for flag, name in (("Kp", "Kp"), ("Kv", "Kv"), ("omega", "Omega"), ("e", "e")):
+        v = getattr(args, flag)
+        if v is not None:
+            if name in values:
+                raise UsageError(f"`{name}` given twice (--{flag} and --param)")
+            values[name] = v
+    return values
+
+
+def cmd_lyap(args) -> int:
+    from .runtime.lyapunov import lyapunov_spectrum
+
+    model = _model(args)
+    settings = {k: getattr(args, k) for k in ("t_end", "transient", "rtol", "atol", "qr_interval", "blocks")}
+    res = lyapunov_spectrum(model, _params(args), args.start, exponents=args.exponents, **settings)
+    if args.json:
+        print(json.dumps(res.to_dict(), indent=2))
+    else:
+        print(format_result(res, model.manifest["time"]))
+    return 0 if res.status == "ok" else 1
+
+
+def format_result(res, time_name: str) -> str:
+    lines = [f"system {res.system}: status {res.status} ({res.message})"]
+    if res.status == "ok":
+        lines.append(f"Lyapunov exponents over {time_name} in ({res.settings['transient']:g}, "
+                     f"{res.settings['t_end']:g}], {res.settings['blocks']} blocks:")
+        lines.append(f"  {'k':>2} {'per unit ' + time_name:>16} {'stderr':>10} {'per second':>12}")
+        for k, (lam, err, lam_s) in enumerate(zip(res.exponents, res.stderr, res.exponents_per_second), 1):
+            lines.append(f"  {k:>2} {lam:>16.5f} {err:>10.5f} {lam_s:>12.5f}")
+        lines.append(f"largest exponent, first block {res.largest_first_block:.5f}, "
+                     f"last block {res.largest_last_block:.5f}")
+        lines.append(f"sum of exponents {sum(res.exponents):.5f}; mean divergence {res.divergence_mean:.5f}")
+        if res.tracking_error:
+            errs = ", ".join(f"{k} {v:.4g}" for k, v in res.tracking_error.items())
+            lines.append(f"largest tracking error after the transient (rad): {errs}")
+        lines.append("verdict: " + ("chaotic (largest exponent > 3 stderr, last block > 0)" if res.chaotic
+                                    else "not chaotic"))
+    return "\n".join(lines)
+
+
+def cmd_figures(args) -> int:
+    from .runtime.figures import main as figures_main
+
+    return figures_main(args.out, quick=args.quick)
+
+
+def parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(prog="robochaos", description="Chaos and tracking in feedback-controlled robots.")
+    sub = ap.add_subparsers(dest="command", required=True)
+    p = sub.add_parser("lyap", help="Lyapunov spectrum of the full equations at one set of parameters")
+    _add_system_options(p)
+    g = p.add_argument_group("integration")
+    g.add_argument("--t-end", type=_number, default=DEFAULTS["t_end"],
+                   help="end of the run in the model's time (tau); default %(default)s")
+    g.add_argument("--transient", type=_number, default=DEFAULTS["transient"],
+                   help="time discarded before averaging; default %(default)s")
+    g.add_argument("--rtol", type=_number, default=DEFAULTS["rtol"], help="relative tolerance; default %(default)s")
+    g.add_argument("--atol", type=_number, default=DEFAULTS["atol"], help="absolute tolerance; default %(default)s")
+    g.add_argument("--qr-interval", type=_number, default=DEFAULTS["qr_interval"],
+                   help="time between re-orthonormalisations; default %(default)s")
+    g.add_argument("--blocks", type=int, default=DEFAULTS["blocks"],
+                   help="blocks of the window for the standard error; default %(default)s")
+    g.add_argument("--exponents", type=int, default=None, help="how many exponents (default: all)")
+    g.add_argument("--start", default="rest",
+                   help="starting state: rest (all zeros), desired (on the desired trajectory), "
+                        "or comma-separated values; default %(default)s")
+    p.add_argument("--json", action="store_true", help="print the result as JSON")
+    p.set_defaults(func=cmd_lyap)
+
+    f = sub.add_parser("figures", help="the paper's figures and tables into a folder (the main job)")
+    f.add_argument("--out", type=Path, default=Path("out"), help="output folder; default %(default)s")
+    f.add_argument("--quick", action="store_true", help="coarse settings for a first look in about a minute")
+    f.set_defaults(func=cmd_figures)
+    return ap
+
+
+def main(argv=None) -> int:
+    args = parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except (ValueError, BuildError) as exc:  # ParameterError, UsageError, SystemDefinitionError included
+        print(f"robochaos: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

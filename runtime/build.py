@@ -1,0 +1,118 @@
+"""Compile a system's generated kernels with the engine into an extension module, cached.
+
+The cache key is a content hash of everything the binary depends on (the kernels, the engine,
+the compiler and its flags, the Cython and Python versions). A build happens in a private
+temporary folder inside the cache and is moved into place with os.replace, so two processes
+building at once cannot corrupt the cache; modules are loaded by path under a name that
+contains the hash, so a rebuilt module is never confused with an old one.
+"""
+from __future__ import annotations
+
+import hashlib
+import importlib.util
+import os
+import shlex
+import shutil
+import subprocess
+import sys
+import sysconfig
+import tempfile
+from pathlib import Path
+
+ENGINE = Path(__file__).with_name("engine.pxi")
+KERNELS = "kernels.pxi"
+
+# -O3 without -ffast-math: fast-math would drop the isfinite() checks that report divergence.
+# -fno-math-errno only lets gcc inline sqrt; it changes no result.
+CFLAGS = ("-O3", "-fno-math-errno", "-fPIC", "-shared", "-Wno-unused-function")
+DIRECTIVES = ("# cython: language_level=3, boundscheck=False, wraparound=False, cdivision=True, "
+              "initializedcheck=False, nonecheck=False")
+
+_loaded: dict = {}
+
+
+class BuildError(RuntimeError):
+    """A failed compile: carries the command, the compiler's output and the kept build folder."""
+
+    def __init__(self, step, command, output, folder):
+        self.command, self.output, self.folder = command, output, folder
+        super().__init__(f"{step} failed; build folder kept at {folder}\n$ {shlex.join(command)}\n{output}")
+
+
+def cache_dir() -> Path:
+    """$ROBOCHAOS_CACHE, else $XDG_CACHE_HOME/robochaos, else ~/.cache/robochaos."""
+    root = os.environ.get("ROBOCHAOS_CACHE")
+    if not root:
+        root = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "robochaos"
+    path = Path(root) / "kernels"
+    path.mkdir(parents=True, exist_ok=True)
+    return path
+
+
+def _compiler() -> list[str]:
+    return shlex.split(os.environ.get("CC", "gcc"))
+
+
+def _extra_flags() -> list[str]:
+    """Opt-in flags (for instance -march=native on a homogeneous cluster), part of the hash."""
+    return shlex.split(os.environ.get("ROBOCHAOS_CFLAGS", ""))
+
+
+def _compiler_version() -> str:
+    try:
+        out = subprocess.run([*_compiler(), "--version"], capture_output=True, text=True, check=True)
+    except (OSError, subprocess.CalledProcessError) as exc:
+        raise BuildError("finding the C compiler", [*_compiler(), "--version"], str(exc), "(none)") from None
+    return out.stdout.splitlines()[0] if out.stdout else ""
+
+
+def build_key(kernels_text: str) -> str:
+    import Cython
+
+    h = hashlib.sha256()
+    for part in (kernels_text, ENGINE.read_text(), DIRECTIVES, " ".join(CFLAGS), " ".join(_extra_flags()),
+                 " ".join(_compiler()), _compiler_version(), Cython.__version__, sys.version,
+                 sysconfig.get_config_var("EXT_SUFFIX") or ""):
+        h.update(part.encode() + b"\0")
+    return h.hexdigest()
+
+
+def _run(step, command, cwd):
+    proc = subprocess.run(command, cwd=cwd, capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise BuildError(step, command, (proc.stdout + proc.stderr).strip(), cwd)
+
+
+def build(system_dir) -> Path:
+    """The path of the compiled module for the kernels in `system_dir`, building it if needed."""
+    system_dir = Path(system_dir)
+    kernels_text = (system_dir / KERNELS).read_text()
+    key = build_key(kernels_text)
+    name = f"rc_{system_dir.name}_{key[:20]}"
+    suffix = sysconfig.get_config_var("EXT_SUFFIX") or ".so"
+    target = cache_dir() / (name + suffix)
+    if target.exists():
+        return target
+    folder = Path(tempfile.mkdtemp(prefix=f"build-{name}-", dir=cache_dir()))
+    (folder / KERNELS).write_text(kernels_text)
+    shutil.copyfile(ENGINE, folder / ENGINE.name)
+    (folder / f"{name}.pyx").write_text(f'{DIRECTIVES}\ninclude "{KERNELS}"\ninclude "{ENGINE.name}"\n')
+    _run("cythonizing", [sys.executable, "-m", "cython", "-3", f"{name}.pyx", "-o", f"{name}.c"], folder)
+    include = sysconfig.get_paths()["include"]
+    _run("compiling", [*_compiler(), *CFLAGS, *_extra_flags(), f"-I{include}", f"{name}.c",
+                       "-o", name + suffix, "-lm"], folder)
+    os.replace(folder / (name + suffix), target)  # atomic: a racing build writes the same bytes
+    shutil.rmtree(folder, ignore_errors=True)
+    return target
+
+
+def load(system_dir):
+    """Build (if needed) and import the kernels of `system_dir`, by path."""
+    path = build(system_dir)
+    if path not in _loaded:
+        name = path.name.split(".")[0]
+        spec = importlib.util.spec_from_file_location(name, path)
+        module = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(module)
+        _loaded[path] = module
+    return _loaded[path]

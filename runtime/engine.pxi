@@ -1,0 +1,442 @@
+# The numerical engine, compiled together with one system's generated kernels.pxi (which
+# defines N, NP, NC, NERR, NSTART, TIME_RATE_SLOT and the _rhs, _jacobian, _variational,
+# _divergence, _errors, _starts, _derived kernels). Everything below the Python wrappers is
+# nogil C, so sweeps can run it on all cores.
+#
+# - An adaptive Dormand-Prince 5(4) integrator (Dormand and Prince 1980; step control and
+#   starting step as in Hairer, Norsett and Wanner, Solving ODEs I, sec. II.4), FSAL, error
+#   control on every integrated component (state and tangent vectors), RMS norm.
+# - The Lyapunov spectrum by Benettin's method: tangent vectors of the variational equations,
+#   re-orthonormalised by modified Gram-Schmidt, log |R_kk| summed per block of the window.
+
+import numpy as np
+from libc.math cimport isfinite, fabs, fmax, fmin, sqrt, log, pow, INFINITY
+
+cdef enum:
+    NV = N * (N + 1)   # the state and at most N tangent vectors
+
+# status codes; runtime/status.py holds the same table with the messages
+cdef enum:
+    ST_OK = 0
+    ST_NONFINITE = 1
+    ST_UNBOUNDED = 2
+    ST_STEP_TOO_SMALL = 3
+    ST_MAX_STEPS = 4
+
+# Dormand-Prince 5(4) tableau
+cdef double C2 = 1.0/5, C3 = 3.0/10, C4 = 4.0/5, C5 = 8.0/9
+cdef double A21 = 1.0/5
+cdef double A31 = 3.0/40, A32 = 9.0/40
+cdef double A41 = 44.0/45, A42 = -56.0/15, A43 = 32.0/9
+cdef double A51 = 19372.0/6561, A52 = -25360.0/2187, A53 = 64448.0/6561, A54 = -212.0/729
+cdef double A61 = 9017.0/3168, A62 = -355.0/33, A63 = 46732.0/5247, A64 = 49.0/176, A65 = -5103.0/18656
+cdef double A71 = 35.0/384, A73 = 500.0/1113, A74 = 125.0/192, A75 = -2187.0/6784, A76 = 11.0/84
+cdef double E1 = 71.0/57600, E3 = -71.0/16695, E4 = 71.0/1920, E5 = -17253.0/339200
+cdef double E6 = 22.0/525, E7 = -1.0/40
+
+# step-size control (Hairer's DOPRI5 defaults): safety factor, and the bounds on the change
+cdef double SAFETY = 0.9, FAC_MIN = 0.2, FAC_MAX = 10.0
+cdef double EPS = 2.220446049250313e-16
+
+
+cdef struct DP:
+    int n             # integrated components: N, or N + N*m with tangent vectors
+    int m             # tangent vectors (0: state only)
+    double t, h       # time and the next step to try
+    double rtol, atol, max_norm, h_fixed
+    long max_steps, nsteps, nrejected, nfev
+    double y[NV]
+    double k1[NV]
+    double k2[NV]
+    double k3[NV]
+    double k4[NV]
+    double k5[NV]
+    double k6[NV]
+    double k7[NV]
+    double yt[NV]
+    double ynew[NV]
+
+
+cdef inline void _f(DP *s, double t, const double *Y, const double *c, double *dY) noexcept nogil:
+    if s.m == 0:
+        _rhs(t, Y, c, dY)
+    else:
+        _variational(t, Y, Y + N, s.m, c, dY, dY + N)
+    s.nfev += 1
+
+
+cdef inline double _norm(DP *s, const double *v, const double *ref) noexcept nogil:
+    """RMS norm of v scaled by atol + rtol |ref|."""
+    cdef double acc = 0.0, sc
+    cdef int i
+    for i in range(s.n):
+        sc = s.atol + s.rtol * fabs(ref[i])
+        acc += (v[i] / sc) * (v[i] / sc)
+    return sqrt(acc / s.n)
+
+
+cdef void _dp_start(DP *s, const double *c) noexcept nogil:
+    """Derivative at the start and, unless fixed, the starting step (Hairer's algorithm)."""
+    cdef double d0, d1, d2, h0, h1
+    cdef int i
+    _f(s, s.t, s.y, c, s.k1)
+    if s.h_fixed > 0:
+        s.h = s.h_fixed
+        return
+    d0 = _norm(s, s.y, s.y)
+    d1 = _norm(s, s.k1, s.y)
+    h0 = 1e-6 if (d0 < 1e-5 or d1 < 1e-5) else 0.01 * d0 / d1
+    for i in range(s.n):
+        s.yt[i] = s.y[i] + h0 * s.k1[i]
+    _f(s, s.t + h0, s.yt, c, s.k2)
+    for i in range(s.n):
+        s.k3[i] = s.k2[i] - s.k1[i]
+    d2 = _norm(s, s.k3, s.y) / h0
+    if fmax(d1, d2) <= 1e-15:
+        h1 = fmax(1e-6, h0 * 1e-3)
+    else:
+        h1 = pow(0.01 / fmax(d1, d2), 0.2)
+    s.h = fmin(100 * h0, h1)
+    if not isfinite(s.h) or s.h <= 0:
+        s.h = 1e-6
+
+
+cdef int _dp_step(DP *s, const double *c, double t_stop) noexcept nogil:
+    """Advance by one accepted step, never past t_stop; return a status code."""
+    cdef int i, n = s.n
+    cdef double h, err, fac, h_min
+    cdef bint clamped, rejected = False, nonfinite = False
+    while True:
+        if s.nsteps >= s.max_steps:
+            return ST_MAX_STEPS
+        h = s.h
+        clamped = s.t + h >= t_stop - 4 * EPS * fabs(t_stop)
+        if clamped:
+            h = t_stop - s.t
+        h_min = 16 * EPS * fmax(fabs(s.t), 1.0)
+        if h < h_min and not clamped:
+            return ST_NONFINITE if nonfinite else ST_STEP_TOO_SMALL
+        for i in range(n):
+            s.yt[i] = s.y[i] + h * A21 * s.k1[i]
+        _f(s, s.t + C2 * h, s.yt, c, s.k2)
+        for i in range(n):
+            s.yt[i] = s.y[i] + h * (A31 * s.k1[i] + A32 * s.k2[i])
+        _f(s, s.t + C3 * h, s.yt, c, s.k3)
+        for i in range(n):
+            s.yt[i] = s.y[i] + h * (A41 * s.k1[i] + A42 * s.k2[i] + A43 * s.k3[i])
+        _f(s, s.t + C4 * h, s.yt, c, s.k4)
+        for i in range(n):
+            s.yt[i] = s.y[i] + h * (A51 * s.k1[i] + A52 * s.k2[i] + A53 * s.k3[i] + A54 * s.k4[i])
+        _f(s, s.t + C5 * h, s.yt, c, s.k5)
+        for i in range(n):
+            s.yt[i] = s.y[i] + h * (A61 * s.k1[i] + A62 * s.k2[i] + A63 * s.k3[i] + A64 * s.k4[i]
+                                    + A65 * s.k5[i])
+        _f(s, s.t + h, s.yt, c, s.k6)
+        for i in range(n):
+            s.ynew[i] = s.y[i] + h * (A71 * s.k1[i] + A73 * s.k3[i] + A74 * s.k4[i] + A75 * s.k5[i]
+                                      + A76 * s.k6[i])
+        _f(s, s.t + h, s.ynew, c, s.k7)
+        s.nsteps += 1
+        for i in range(n):   # the embedded error estimate, into yt
+            s.yt[i] = h * (E1 * s.k1[i] + E3 * s.k3[i] + E4 * s.k4[i] + E5 * s.k5[i] + E6 * s.k6[i]
+                           + E7 * s.k7[i])
+        for i in range(n):
+            s.k2[i] = fmax(fabs(s.y[i]), fabs(s.ynew[i]))
+        err = _norm(s, s.yt, s.k2)
+        for i in range(n):
+            if not isfinite(s.ynew[i]) or not isfinite(s.k7[i]):
+                err = INFINITY   # reject and shrink: a too-long step may overflow
+        nonfinite = not isfinite(err)
+        if s.h_fixed > 0:
+            if nonfinite:
+                return ST_NONFINITE
+        elif err > 1.0:
+            s.nrejected += 1
+            rejected = True
+            fac = FAC_MIN if nonfinite else fmax(FAC_MIN, SAFETY * pow(err, -0.2))
+            s.h = h * fac
+            continue
+        else:
+            fac = FAC_MAX if err == 0.0 else fmin(FAC_MAX, fmax(FAC_MIN, SAFETY * pow(err, -0.2)))
+            if rejected:
+                fac = fmin(fac, 1.0)
+            s.h = fmax(s.h, h * fac) if clamped else h * fac
+        s.t = t_stop if clamped else s.t + h
+        for i in range(n):
+            s.y[i] = s.ynew[i]
+            s.k1[i] = s.k7[i]
+        for i in range(N):
+            if fabs(s.y[i]) > s.max_norm:
+                return ST_UNBOUNDED
+        return ST_OK
+
+
+cdef void _dp_init(DP *s, const double *y0, double t0, double rtol, double atol, double h_fixed,
+                   double max_norm, long max_steps) noexcept nogil:
+    cdef int i
+    s.n = N
+    s.m = 0
+    s.t = t0
+    s.rtol = rtol
+    s.atol = atol
+    s.h_fixed = h_fixed
+    s.max_norm = max_norm
+    s.max_steps = max_steps
+    s.nsteps = 0
+    s.nrejected = 0
+    s.nfev = 0
+    for i in range(N):
+        s.y[i] = y0[i]
+
+
+cdef int _integrate_to(DP *s, const double *c, double t_stop) noexcept nogil:
+    cdef int status
+    while s.t < t_stop:
+        status = _dp_step(s, c, t_stop)
+        if status != ST_OK:
+            return status
+    return ST_OK
+
+
+cdef int _gram_schmidt(double *V, int m, double *logs) noexcept nogil:
+    """Modified Gram-Schmidt on the m columns of V (N x m); add log |R_kk| to logs[k]."""
+    cdef int j, k, p
+    cdef double r, nrm
+    for k in range(m):
+        for p in range(k):
+            r = 0.0
+            for j in range(N):
+                r += V[j * m + p] * V[j * m + k]
+            for j in range(N):
+                V[j * m + k] -= r * V[j * m + p]
+        nrm = 0.0
+        for j in range(N):
+            nrm += V[j * m + k] * V[j * m + k]
+        nrm = sqrt(nrm)
+        if not (nrm > 0.0 and isfinite(nrm)):
+            return ST_NONFINITE
+        logs[k] += log(nrm)
+        for j in range(N):
+            V[j * m + k] /= nrm
+    return ST_OK
+
+
+cdef struct LyapOut:
+    int status
+    double t_stop        # where the run ended (t_end, or where it failed)
+    double div_integral  # integral of the divergence over the averaging window
+    long rec_n           # records written
+    long nsteps, nrejected, nfev
+
+
+cdef void _track(const double *c, DP *s, double *err_max) noexcept nogil:
+    cdef double err[NERR + 1]
+    cdef int i
+    _errors(s.t, s.y, c, err)
+    for i in range(NERR):
+        err_max[i] = fmax(err_max[i], fabs(err[i]))
+
+
+cdef void _lyapunov(const double *c, const double *y0, double t0, double transient, double t_end,
+                    int m, double rtol, double atol, double qr_interval, int nblocks,
+                    double max_norm, long max_steps,
+                    double *block_sums, double *err_max, double *y_end,
+                    double *rec_t, double *rec_sum, long rec_cap, LyapOut *out) noexcept nogil:
+    """Benettin's method: transient on the state alone, then the state with m tangent vectors.
+
+    block_sums[b*m + k] gets the sum of log |R_kk| over block b of the window
+    (t0 + transient, t_end]; err_max[i] the largest |error_i| over the window; rec_* the running
+    sums at every re-orthonormalisation (at most rec_cap of them).
+    """
+    cdef DP s
+    cdef int i, j, k, b, status
+    cdef double ta = t0 + transient, tb, last_qr, d_prev, d_new, t_prev
+    cdef double cum[N]
+    _dp_init(&s, y0, t0, rtol, atol, 0.0, max_norm, max_steps)
+    out.rec_n = 0
+    out.div_integral = 0.0
+    for i in range(NERR):
+        err_max[i] = 0.0
+    for k in range(m):
+        cum[k] = 0.0
+    for i in range(nblocks * m):
+        block_sums[i] = 0.0
+    status = ST_OK
+    if transient > 0:
+        _dp_start(&s, c)
+        status = _integrate_to(&s, c, ta)
+    if status == ST_OK:
+        s.m = m
+        s.n = N + N * m
+        for j in range(N):
+            for k in range(m):
+                s.y[N + j * m + k] = 1.0 if j == k else 0.0
+        if transient > 0:
+            _f(&s, s.t, s.y, c, s.k1)
+        else:
+            _dp_start(&s, c)
+        _track(c, &s, err_max)
+        d_prev = _divergence(s.t, s.y, c)
+        for b in range(nblocks):
+            tb = t_end if b == nblocks - 1 else ta + (t_end - ta) * (b + 1) / nblocks
+            last_qr = s.t
+            while s.t < tb and status == ST_OK:
+                t_prev = s.t
+                status = _dp_step(&s, c, tb)
+                if status != ST_OK:
+                    break
+                d_new = _divergence(s.t, s.y, c)
+                out.div_integral += 0.5 * (s.t - t_prev) * (d_prev + d_new)
+                d_prev = d_new
+                _track(c, &s, err_max)
+                if s.t - last_qr >= qr_interval or s.t >= tb:
+                    status = _gram_schmidt(s.y + N, m, block_sums + b * m)
+                    if status != ST_OK:
+                        break
+                    _f(&s, s.t, s.y, c, s.k1)   # the tangent part of the FSAL derivative changed
+                    last_qr = s.t
+                    if out.rec_n < rec_cap:
+                        rec_t[out.rec_n] = s.t
+                        for k in range(m):
+                            rec_sum[out.rec_n * m + k] = cum[k] + block_sums[b * m + k]
+                        out.rec_n += 1
+            if status != ST_OK:
+                break
+            for k in range(m):
+                cum[k] += block_sums[b * m + k]
+    out.status = status
+    out.t_stop = s.t
+    out.nsteps = s.nsteps
+    out.nrejected = s.nrejected
+    out.nfev = s.nfev
+    for i in range(N):
+        y_end[i] = s.y[i]
+
+
+# ---------------------------------------------------------------- Python wrappers
+
+def _vec(x, int n, name):
+    a = np.ascontiguousarray(x, dtype=np.float64)
+    if a.shape != (n,):
+        raise ValueError(f"`{name}` must have shape ({n},), got {a.shape}")
+    return a
+
+
+def info():
+    """Sizes of this system's kernels."""
+    return {"N": N, "NP": NP, "NC": NC, "NERR": NERR, "NSTART": NSTART, "TIME_RATE_SLOT": TIME_RATE_SLOT}
+
+
+def derived(p):
+    """The constant vector: the NP parameters followed by the derived constants."""
+    c = np.zeros(NC)
+    c[:NP] = _vec(p, NP, "parameters")
+    cdef double[::1] cv = c
+    _derived(&cv[0])
+    return c
+
+
+def rhs(double t, y, c):
+    cdef double[::1] yv = _vec(y, N, "y"), cv = _vec(c, NC, "c")
+    out = np.empty(N)
+    cdef double[::1] ov = out
+    _rhs(t, &yv[0], &cv[0], &ov[0])
+    return out
+
+
+def jacobian(double t, y, c):
+    cdef double[::1] yv = _vec(y, N, "y"), cv = _vec(c, NC, "c")
+    out = np.empty(N * N)
+    cdef double[::1] ov = out
+    _jacobian(t, &yv[0], &cv[0], &ov[0])
+    return out.reshape(N, N)
+
+
+def variational(double t, y, V, c):
+    """(f(t, y), J(t, y) @ V) for V of shape (N, m)."""
+    V = np.ascontiguousarray(V, dtype=np.float64)
+    if V.ndim != 2 or V.shape[0] != N or not 1 <= V.shape[1] <= N:
+        raise ValueError(f"`V` must have shape ({N}, m) with 1 <= m <= {N}, got {V.shape}")
+    cdef int m = V.shape[1]
+    cdef double[::1] yv = _vec(y, N, "y"), cv = _vec(c, NC, "c"), Vv = V.ravel()
+    dy = np.empty(N)
+    dV = np.empty(N * m)
+    cdef double[::1] dyv = dy, dVv = dV
+    _variational(t, &yv[0], &Vv[0], m, &cv[0], &dyv[0], &dVv[0])
+    return dy, dV.reshape(N, m)
+
+
+def divergence(double t, y, c):
+    cdef double[::1] yv = _vec(y, N, "y"), cv = _vec(c, NC, "c")
+    return _divergence(t, &yv[0], &cv[0])
+
+
+def errors(double t, y, c):
+    cdef double[::1] yv = _vec(y, N, "y"), cv = _vec(c, NC, "c")
+    out = np.zeros(NERR + 1)
+    cdef double[::1] ov = out
+    _errors(t, &yv[0], &cv[0], &ov[0])
+    return out[:NERR]
+
+
+def starts(c):
+    """The named starting states, shape (NSTART, N)."""
+    cdef double[::1] cv = _vec(c, NC, "c")
+    out = np.zeros(NSTART * N + 1)
+    cdef double[::1] ov = out
+    _starts(&cv[0], &ov[0])
+    return out[:NSTART * N].reshape(NSTART, N)
+
+
+def integrate(c, y0, times, double rtol, double atol, double h_fixed=0.0,
+              double max_norm=1e8, long max_steps=100_000_000):
+    """The state at each of `times` (increasing; times[0] is the start) and the run's status.
+
+    Returns (Y, status, t_stop, nsteps, nrejected, nfev); rows of Y past a failure are NaN.
+    """
+    cdef double[::1] cv = _vec(c, NC, "c"), yv = _vec(y0, N, "y0")
+    tv_ = np.ascontiguousarray(times, dtype=np.float64)
+    if tv_.ndim != 1 or tv_.size < 1 or np.any(np.diff(tv_) < 0):
+        raise ValueError("`times` must be a non-empty increasing 1-d sequence")
+    cdef double[::1] tv = tv_
+    Y = np.full((tv_.size, N), np.nan)
+    cdef double[:, ::1] Yv = Y
+    cdef DP s
+    cdef int status = ST_OK, i, j
+    with nogil:
+        _dp_init(&s, &yv[0], tv[0], rtol, atol, h_fixed, max_norm, max_steps)
+        _dp_start(&s, &cv[0])
+        for j in range(N):
+            Yv[0, j] = s.y[j]
+        for i in range(1, tv.shape[0]):
+            status = _integrate_to(&s, &cv[0], tv[i])
+            if status != ST_OK:
+                break
+            for j in range(N):
+                Yv[i, j] = s.y[j]
+    return Y, status, s.t, s.nsteps, s.nrejected, s.nfev
+
+
+def lyapunov(c, y0, double t0, double transient, double t_end, int m, double rtol, double atol,
+             double qr_interval, int nblocks, double max_norm, long max_steps, long record):
+    """Raw Benettin run; runtime/lyapunov.py turns it into exponents with errors."""
+    if not 1 <= m <= N:
+        raise ValueError(f"the number of exponents must be between 1 and {N}, got {m}")
+    cdef double[::1] cv = _vec(c, NC, "c"), yv = _vec(y0, N, "y0")
+    blocks = np.zeros(nblocks * m)
+    err_max = np.zeros(NERR + 1)
+    y_end = np.zeros(N)
+    rec_t = np.zeros(max(record, 1))
+    rec_sum = np.zeros(max(record, 1) * m)
+    cdef double[::1] bv = blocks, ev = err_max, yev = y_end, rtv = rec_t, rsv = rec_sum
+    cdef LyapOut out
+    with nogil:
+        _lyapunov(&cv[0], &yv[0], t0, transient, t_end, m, rtol, atol, qr_interval, nblocks,
+                  max_norm, max_steps, &bv[0], &ev[0], &yev[0], &rtv[0], &rsv[0], record, &out)
+    n = out.rec_n
+    return {
+        "status": out.status, "t_stop": out.t_stop, "block_sums": blocks.reshape(nblocks, m),
+        "err_max": err_max[:NERR], "div_integral": out.div_integral, "y_end": y_end,
+        "rec_t": rec_t[:n].copy(), "rec_sum": rec_sum[:n * m].reshape(n, m).copy(),
+        "nsteps": out.nsteps, "nrejected": out.nrejected, "nfev": out.nfev,
+    }

@@ -1,0 +1,16 @@
+"""Outcome codes of an integration, shared with the engine (engine.pxi, ST_*)."""
+
+OK = 0
+CODES = {
+    0: ("ok", "finished"),
+    1: ("nonfinite", "the state or its derivative became NaN or infinite"),
+    2: ("unbounded", "a state left the bound |y_i| <= max_norm (the trajectory diverges)"),
+    3: ("step_too_small", "the step size fell below the resolution of the time (stiff or singular)"),
+    4: ("max_steps", "the step budget ran out before the end time"),
+}
+
+
+def describe(code: int, t_stop: float) -> tuple[str, str]:
+    """(status name, message with the time it happened)."""
+    name, what = CODES[code]
+    return name, ("finished" if code == OK else f"{what}, at t = {t_stop:.6g}")

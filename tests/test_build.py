@@ -1,0 +1,55 @@
+"""The kernel cache: content-hash keys, atomic concurrent builds, explained failures."""
+import os
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+from conftest import ROOT
+from robochaos.runtime import build
+
+
+@pytest.fixture
+def private_cache(tmp_path, monkeypatch):
+    monkeypatch.setenv("ROBOCHAOS_CACHE", str(tmp_path / "cache"))
+    return tmp_path / "cache"
+
+
+def test_second_load_reuses_the_cached_module(pd):
+    path = build.build(pd.directory)
+    mtime = path.stat().st_mtime_ns
+    assert build.build(pd.directory) == path and path.stat().st_mtime_ns == mtime
+    assert build.load(pd.directory) is pd.kernels
+
+
+def test_key_changes_with_the_kernel_source(pd):
+    text = (pd.directory / "kernels.pxi").read_text()
+    assert build.build_key(text) != build.build_key(text + "\n# changed\n")
+
+
+def test_two_processes_building_at_once_both_succeed(private_cache, tmp_path):
+    src = tmp_path / "pd"
+    shutil.copytree(ROOT / "generated" / "pd", src)
+    code = ("import sys; from robochaos.runtime import build; m = build.load(sys.argv[1]); "
+            "print(m.info()['N'])")
+    env = {**os.environ, "ROBOCHAOS_CACHE": str(private_cache)}
+    procs = [subprocess.Popen([sys.executable, "-c", code, str(src)], env=env, stdout=subprocess.PIPE,
+                              stderr=subprocess.PIPE, text=True) for _ in range(2)]
+    outs = [p.communicate(timeout=300) for p in procs]
+    assert [p.returncode for p in procs] == [0, 0], outs
+    assert [o[0].strip() for o in outs] == ["4", "4"]
+    modules = list((private_cache / "kernels").glob("rc_pd_*"))
+    assert len(modules) == 1 and not list((private_cache / "kernels").glob("build-*"))
+
+
+def test_failed_build_reports_command_output_and_keeps_folder(private_cache, tmp_path):
+    src = tmp_path / "broken"
+    src.mkdir()
+    (src / "kernels.pxi").write_text("cdef enum:\n    N = 1\nthis is not cython\n")
+    with pytest.raises(build.BuildError) as info:
+        build.build(src)
+    err = info.value
+    assert "cython" in " ".join(err.command) and "broken" in str(err)
+    assert err.output and os.path.isdir(err.folder)
+    assert "build folder kept at" in str(err)

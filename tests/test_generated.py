@@ -1,0 +1,40 @@
+"""generated/ is what `make derive` writes, byte for byte, whatever the hash seed."""
+import os
+import subprocess
+import sys
+
+import pytest
+
+from conftest import ROOT
+
+
+def _derive_into(out, seed):
+    env = {**os.environ, "PYTHONHASHSEED": str(seed)}
+    subprocess.run([sys.executable, "-m", "robochaos.derive", "--out", str(out)], check=True, env=env,
+                   capture_output=True)
+    return {p.relative_to(out): p.read_bytes() for p in sorted(out.rglob("*")) if p.is_file()}
+
+
+@pytest.fixture(scope="module")
+def derived_twice(tmp_path_factory):
+    return [_derive_into(tmp_path_factory.mktemp(f"seed{s}"), s) for s in (0, 4242)]
+
+
+def test_rerun_is_byte_identical_under_different_hash_seeds(derived_twice):
+    first, second = derived_twice
+    assert first.keys() == second.keys() and len(first) >= 4
+    for name in first:
+        assert first[name] == second[name], f"{name} differs between PYTHONHASHSEED=0 and 4242"
+
+
+def test_committed_generated_files_are_up_to_date(derived_twice):
+    for name, data in derived_twice[0].items():
+        committed = ROOT / "generated" / name
+        assert committed.read_bytes() == data, f"generated/{name} is stale: run `make derive`"
+
+
+def test_every_generated_file_carries_a_banner(derived_twice):
+    for name, data in derived_twice[0].items():
+        head = data[:400].decode()
+        assert "GENERATED FILE - DO NOT EDIT" in head or "do not edit" in head, name
+        assert "make derive" in head, name

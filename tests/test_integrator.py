@@ -1,0 +1,62 @@
+"""The Dormand-Prince integrator against problems with known solutions.
+
+Under model-based control with no mismatch (e = 0) the computed torque cancels the robot's
+dynamics exactly, so the servo error obeys e'' + Kvn e' + Kpn e = 0: the full nonlinear robot
+then has a closed-form solution theta = theta_d - e(tau).
+"""
+import numpy as np
+import pytest
+
+
+def exact_model_based(mb, c, y0, tau):
+    """theta(tau) from the closed-form linear error dynamics (underdamped)."""
+    kpn, kvn = c[mb.manifest["constants"].index("Kpn")], c[mb.manifest["constants"].index("Kvn")]
+    af = np.array([c[mb.parameter_names.index("Af1")], c[mb.parameter_names.index("Af2")]])
+    e0, de0 = -y0[:2], af - y0[2:]                     # e = theta_d - theta at tau = 0
+    mu, w = -kvn / 2, np.sqrt(kpn - kvn**2 / 4)
+    A, B = e0, (de0 - mu * e0) / w
+    ex = np.exp(mu * tau)
+    e = ex * (A * np.cos(w * tau) + B * np.sin(w * tau))
+    de = mu * e + ex * w * (-A * np.sin(w * tau) + B * np.cos(w * tau))
+    return np.concatenate([af * np.sin(tau) - e, af * np.cos(tau) - de])
+
+
+@pytest.fixture
+def problem(mb):
+    c = mb.constants({"e": 0.0, "Kp": 46.0, "Kv": 1.0})
+    return c, np.array([0.3, -0.2, 0.5, 1.0])
+
+
+def test_fixed_step_global_error_is_fifth_order(mb, problem):
+    c, y0 = problem
+    T = 10.0
+    exact = exact_model_based(mb, c, y0, T)
+    errs = []
+    for h in (0.08, 0.04, 0.02):
+        Y, status, *_ = mb.kernels.integrate(c, y0, [0.0, T], 1.0, 1.0, h_fixed=h)
+        assert status == 0
+        errs.append(np.abs(Y[-1] - exact).max())
+    orders = np.log2(np.array(errs[:-1]) / np.array(errs[1:]))
+    assert np.all((orders > 4.6) & (orders < 5.5)), (errs, orders)
+
+
+def test_adaptive_error_follows_the_tolerance(mb, problem):
+    c, y0 = problem
+    times = np.linspace(0, 30, 31)
+    exact = np.array([exact_model_based(mb, c, y0, t) for t in times])
+    errs = []
+    for tol in (1e-6, 1e-9):
+        Y, status, t_stop, nsteps, *_ = mb.kernels.integrate(c, y0, times, tol, tol)
+        assert status == 0 and t_stop == 30.0
+        errs.append(np.abs(Y - exact).max())
+    assert errs[1] < 1e-7 and errs[1] < errs[0] / 50, errs
+
+
+def test_blow_up_is_a_status_with_its_time_not_a_crash(user_model):
+    model = user_model("blowup")
+    c = model.constants()
+    Y, status, t_stop, *_ = model.kernels.integrate(c, [1.0], [0.0, 2.0], 1e-8, 1e-8)
+    assert status == 2 and 0.99 < t_stop < 1.0          # unbounded just before t = 1
+    assert np.isnan(Y[-1]).all()
+    Y, status, t_stop, *_ = model.kernels.integrate(c, [1.0], [0.0, 2.0], 1e-8, 1e-8, max_steps=50)
+    assert status == 4 and t_stop < 1.0
