@@ -1,0 +1,236 @@
+"""The paper's Fig. 3 and Fig. 5 on the full equations, and where its claims about them hold.
+
+Fig. 3: PD at (Kp, Kv) = (54, 1) "chaotic" and (54, 4) "asymptotically stable"; Fig. 5:
+model-based control at (46, 1) and (46, 8), Omega = 2. The paper states neither the Omega of
+its Fig. 2b nor the e of its Fig. 4c, nor a starting state, so every point is computed for
+Omega in OMEGAS (PD) and e in MISMATCHES (model-based), from several starts, and the table
+says where "first point chaotic, second stable" holds and where the verdict depends on the start.
+"""
+from __future__ import annotations
+
+import csv
+import json
+import math
+import os
+import platform
+import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .. import __version__
+from .lyapunov import DEFAULTS, lyapunov_spectrum
+from .model import load_model
+
+OMEGAS = (0.2, 0.5, 1.0, 2.0, 4.0, 8.0)
+MISMATCHES = (-0.9, -0.8, -0.6, -0.3, 0.0)
+PD_POINTS = ((54.0, 1.0, "chaotic"), (54.0, 4.0, "stable"))
+MODEL_POINTS = ((46.0, 1.0, "chaotic"), (46.0, 8.0, "stable"))
+FIG_OMEGA = 2.0      # Fig. 3 and 5 are drawn at Omega = 2 (the paper's model-based Omega)
+FIG5_E = -0.9        # the strongest underestimate the paper maps; chaos is claimed for e < -0.6
+SEED = 20260417      # random starting states
+N_RANDOM = 3
+QUICK = dict(t_end=700.0, transient=100.0)
+
+
+@dataclass(frozen=True)
+class Case:
+    controller: str
+    Kp: float
+    Kv: float
+    Omega: float
+    e: float | None
+    claim: str
+    start: str
+
+    def params(self) -> dict:
+        p = {"Kp": self.Kp, "Kv": self.Kv, "Omega": self.Omega}
+        return p if self.e is None else {**p, "e": self.e}
+
+
+def random_starts(n: int, seed: int = SEED) -> dict:
+    """Angles and rates uniform within the desired trajectory's amplitudes (pi/2, pi/4)."""
+    rng = np.random.default_rng(seed)
+    amp = np.array([np.pi / 2, np.pi / 4, np.pi / 2, np.pi / 4])
+    return {f"random{i + 1}": rng.uniform(-amp, amp) for i in range(n)}
+
+
+def verdict(res) -> str:
+    """chaotic / stable (largest exponent below zero by 3 stderr) / marginal / a failure status."""
+    if res.status != "ok":
+        return res.status
+    if res.chaotic:
+        return "chaotic"
+    lam, err = res.exponents[0], res.stderr[0]
+    return "stable" if lam + 3 * err < 0 and res.largest_last_block < 0 else "marginal"
+
+
+def cases(n_random: int) -> list[Case]:
+    starts = ["rest", "desired"] + list(random_starts(n_random))
+    out = [Case("pd", kp, kv, om, None, claim, s) for om in OMEGAS for kp, kv, claim in PD_POINTS for s in starts]
+    out += [Case("model", kp, kv, FIG_OMEGA, e, claim, s) for e in MISMATCHES for kp, kv, claim in MODEL_POINTS
+            for s in starts]
+    return out
+
+
+def run_cases(todo: list[Case], settings: dict, n_random: int, record=lambda c: False):
+    """Lyapunov spectra for every case, on all cores (the kernels release the GIL)."""
+    models = {"pd": load_model("pd"), "model": load_model("model")}
+    starts = random_starts(n_random)
+    t0 = time.perf_counter()
+    done = 0
+
+    def one(case):
+        start = starts.get(case.start, case.start)
+        return lyapunov_spectrum(models[case.controller], case.params(), start, record=record(case), **settings)
+
+    results = []
+    with ThreadPoolExecutor(os.cpu_count() or 1) as pool:
+        for res in pool.map(one, todo):
+            results.append(res)
+            done += 1
+            if done % 10 == 0 or done == len(todo):
+                left = (time.perf_counter() - t0) / done * (len(todo) - done)
+                print(f"  lyapunov spectra: {done}/{len(todo)}, about {left:.0f} s left", file=sys.stderr)
+    return results
+
+
+def claims_table(todo, results):
+    """One row per (controller, gains, Omega or e): verdict by start and whether the claim holds."""
+    rows = {}
+    for case, res in zip(todo, results):
+        key = (case.controller, case.Kp, case.Kv, case.Omega, case.e, case.claim)
+        row = rows.setdefault(key, {"verdicts": {}, "lam": {}, "err": {}, "track": {}})
+        row["verdicts"][case.start] = verdict(res)
+        row["lam"][case.start] = res.exponents[0]
+        row["err"][case.start] = res.stderr[0]
+        row["track"][case.start] = max(res.tracking_error.values()) if res.status == "ok" else math.nan
+    table = []
+    for (controller, kp, kv, om, e, claim), row in rows.items():
+        found = set(row["verdicts"].values())
+        holds = "yes" if found == {claim} else ("no" if claim not in found else "depends on start")
+        table.append(dict(controller=controller, Kp=kp, Kv=kv, Omega=om, e=e, claim=claim, holds=holds,
+                          **{f"verdict_{s}": v for s, v in row["verdicts"].items()},
+                          lambda1_rest=row["lam"]["rest"], stderr_rest=row["err"]["rest"],
+                          lambda1_max=max(row["lam"].values()), lambda1_min=min(row["lam"].values()),
+                          tracking_error_rest=row["track"]["rest"]))
+    return table
+
+
+def plot_running(results_by_title: dict, path: Path, suptitle: str):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, len(results_by_title), figsize=(6 * len(results_by_title), 4.2), sharey=True)
+    for ax, (title, res) in zip(np.atleast_1d(axes), results_by_title.items()):
+        t = np.array(res.running_t)
+        run = np.array(res.running)
+        for k in range(run.shape[1]):
+            ax.plot(t, run[:, k], lw=1.2, label=f"λ{k + 1} = {res.exponents[k]:+.4f} ± {res.stderr[k]:.4f}")
+        ax.axhline(0, color="k", lw=0.6)
+        ax.set_xscale("log")
+        ax.set_xlabel("τ after the transient")
+        ax.set_title(f"{title}: {verdict(res)}")
+        ax.legend(fontsize=8, loc="lower right")
+    np.atleast_1d(axes)[0].set_ylabel("running Lyapunov exponent (per unit τ)")
+    fig.suptitle(suptitle)
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+
+
+def _fmt(v):
+    if v is None:
+        return "-"
+    if isinstance(v, float):
+        return f"{v:.4g}"
+    return str(v)
+
+
+def write_table(table, out: Path, settings: dict, starts: list[str]):
+    cols = ["controller", "Kp", "Kv", "Omega", "e", "claim", "holds"] + [f"verdict_{s}" for s in starts] + \
+        ["lambda1_rest", "stderr_rest", "lambda1_min", "lambda1_max", "tracking_error_rest"]
+    with open(out / "lyapunov_claims.csv", "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=cols)
+        w.writeheader()
+        w.writerows(table)
+    lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
+    lines += ["| " + " | ".join(_fmt(r[c]) for c in cols) + " |" for r in table]
+    return lines
+
+
+def main(out, quick=False) -> int:
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    settings = {k: DEFAULTS[k] for k in ("t_end", "transient", "rtol", "atol", "qr_interval", "blocks")}
+    if quick:
+        settings.update(QUICK)
+    n_random = 1 if quick else N_RANDOM
+    todo = cases(n_random)
+    starts = ["rest", "desired"] + list(random_starts(n_random))
+    print(f"Fig. 3 and 5: {len(todo)} spectra of the full equations", file=sys.stderr)
+    t0 = time.perf_counter()
+    is_fig = lambda c: c.start == "rest" and c.Omega == FIG_OMEGA and c.e in (None, FIG5_E)  # noqa: E731
+    results = run_cases(todo, settings, n_random, record=is_fig)
+    elapsed = time.perf_counter() - t0
+    figs = {(c.controller, c.Kv): r for c, r in zip(todo, results) if is_fig(c)}
+    plot_running({f"(a) (Kp, Kv) = (54, 1)": figs[("pd", 1.0)], f"(b) (Kp, Kv) = (54, 4)": figs[("pd", 4.0)]},
+                 out / "fig3_pd_lyapunov.png", f"Fig. 3: PD control, Ω = {FIG_OMEGA:g}, start at rest")
+    plot_running({f"(a) (Kp, Kv) = (46, 1)": figs[("model", 1.0)], f"(b) (Kp, Kv) = (46, 8)": figs[("model", 8.0)]},
+                 out / "fig5_model_lyapunov.png",
+                 f"Fig. 5: model-based control, Ω = {FIG_OMEGA:g}, e = {FIG5_E:g}, start at rest")
+    table = claims_table(todo, results)
+    md = write_table(table, out, settings, starts)
+    meta = {"robochaos": __version__, "python": platform.python_version(), "numpy": np.__version__,
+            "settings": settings, "random_start_seed": SEED, "random_starts": {k: v.tolist() for k, v in
+                                                                              random_starts(n_random).items()},
+            "quick": quick, "wall_seconds": elapsed}
+    (out / "lyapunov_claims.json").write_text(json.dumps(
+        {"meta": meta, "table": table,
+         "runs": [{"case": c.__dict__, "result": r.to_dict()} for c, r in zip(todo, results)]}, indent=1))
+    write_report(out, md, table, meta)
+    print(f"wrote {out}/fig3_pd_lyapunov.png, fig5_model_lyapunov.png, lyapunov_claims.(md|csv|json), "
+          f"report.md in {elapsed:.0f} s", file=sys.stderr)
+    return 0
+
+
+def write_report(out: Path, md_table: list[str], table, meta):
+    def count(ctrl, claim, holds):
+        return sum(1 for r in table if r["controller"] == ctrl and r["claim"] == claim and r["holds"] == holds)
+    s = meta["settings"]
+    summary = []
+    for ctrl, what, n in (("pd", "Omega", len(OMEGAS)), ("model", "e", len(MISMATCHES))):
+        for claim in ("chaotic", "stable"):
+            summary.append(f"- {ctrl}, claimed {claim}: holds at {count(ctrl, claim, 'yes')} of {n} values of {what}, "
+                           f"depends on the start at {count(ctrl, claim, 'depends on start')}, "
+                           f"fails at {count(ctrl, claim, 'no')}.")
+    text = "\n".join([
+        "# The paper's claims about its Fig. 3 and Fig. 5, on the full equations",
+        "",
+        "Generated by `make figures` (robochaos " + meta["robochaos"] + "). Each verdict is from the Lyapunov",
+        f"spectrum of the full equations over tau in ({s['transient']:g}, {s['t_end']:g}], rtol {s['rtol']:g}, "
+        f"atol {s['atol']:g}, {s['blocks']} blocks;",
+        "chaotic: largest exponent above 3 standard errors and positive in the last block; stable: below",
+        "zero by 3 standard errors and in the last block; marginal: neither. The claim holds where every",
+        "start gives the claimed verdict. Starts: at rest, on the desired trajectory, and seeded random",
+        f"states (seed {meta['random_start_seed']}). Tracking error: the largest |theta_d,i - theta_i| after the",
+        "transient, in rad, from rest. A negative exponent is not tracking: see that column.",
+        "",
+        "## Summary",
+        "",
+        *summary,
+        "",
+        "## Table",
+        "",
+        *md_table,
+        "",
+        "Figures: `fig3_pd_lyapunov.png` (Omega = 2), `fig5_model_lyapunov.png` (Omega = 2, e = -0.9).",
+        "",
+    ])
+    (out / "lyapunov_claims.md").write_text(text)
+    (out / "report.md").write_text(text.replace("# The paper's claims about its Fig. 3 and Fig. 5",
+                                                "# Report on the paper's claims\n\n## Fig. 3 and Fig. 5", 1))
