@@ -31,7 +31,7 @@ figures: $(STAMP)  ## the main job: the paper's figures, tables and report into 
 	$(BIN)/robochaos figures --out out
 
 bench: $(STAMP)  ## speed against scipy and JiTCODE baselines, run in one process
-	$(BIN)/python -m robochaos.runtime.bench
+	$(BIN)/python benchmarks/bench_lyapunov.py
 
 clean:  ## remove out/ and the kernel build cache (not .venv)
 	rm -rf out .cache

@@ -1,0 +1,49 @@
+"""`robochaos figures --quick`: the Fig. 3/5 study writes its plots and a table that agrees with its runs."""
+import csv
+import json
+
+import numpy as np
+import pytest
+
+from robochaos.cli import main
+from robochaos.runtime import figures
+
+
+@pytest.fixture(scope="module")
+def quick_out(tmp_path_factory):
+    out = tmp_path_factory.mktemp("out")
+    assert main(["figures", "--out", str(out), "--quick"]) == 0
+    return out
+
+
+def test_plots_and_tables_are_written(quick_out):
+    for name in ("fig3_pd_lyapunov.png", "fig5_model_lyapunov.png"):
+        assert (quick_out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    rows = list(csv.DictReader(open(quick_out / "lyapunov_claims.csv")))
+    assert len(rows) == 2 * len(figures.OMEGAS) + 2 * len(figures.MISMATCHES)
+    assert "Report on the paper's claims" in (quick_out / "report.md").read_text()
+
+
+def test_table_verdicts_follow_from_the_recorded_runs(quick_out):
+    data = json.loads((quick_out / "lyapunov_claims.json").read_text())
+    assert data["meta"]["settings"]["t_end"] == figures.QUICK["t_end"] and data["meta"]["numpy"]
+    by_key = {}
+    for run in data["runs"]:
+        c, r = run["case"], run["result"]
+        lam, err = r["exponents"][0], r["stderr"][0]
+        expected = ("chaotic" if lam > 3 * err and r["largest_last_block"] > 0
+                    else "stable" if lam + 3 * err < 0 and r["largest_last_block"] < 0 else "marginal")
+        by_key.setdefault((c["controller"], c["Kv"], c["Omega"], c["e"]), {})[c["start"]] = expected
+        assert sum(r["exponents"]) == pytest.approx(r["divergence_mean"], rel=5e-3, abs=1e-3)
+    for row in data["table"]:
+        verdicts = by_key[(row["controller"], row["Kv"], row["Omega"], row["e"])]
+        assert {k: row[f"verdict_{k}"] for k in verdicts} == verdicts
+        found = set(verdicts.values())
+        assert row["holds"] == ("yes" if found == {row["claim"]} else
+                                "no" if row["claim"] not in found else "depends on start")
+
+
+def test_random_starts_are_seeded():
+    a, b = figures.random_starts(3), figures.random_starts(3)
+    assert all(np.array_equal(a[k], b[k]) for k in a)
+    assert np.all(np.abs(a["random1"]) <= [np.pi / 2, np.pi / 4, np.pi / 2, np.pi / 4])
