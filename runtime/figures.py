@@ -219,6 +219,8 @@ def write_report(out: Path, md_table: list[str], table, meta):
         "start gives the claimed verdict. Starts: at rest, on the desired trajectory, and seeded random",
         f"states (seed {meta['random_start_seed']}). Tracking error: the largest |theta_d,i - theta_i| after the",
         "transient, in rad, from rest. A negative exponent is not tracking: see that column.",
+        "A marginal verdict with a clearly positive exponent but a negative last block is either a",
+        "chaotic transient that settles or intermittent chaos; a longer run (`robochaos lyap --t-end`) tells.",
         "",
         "## Summary",
         "",
