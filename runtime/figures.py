@@ -76,8 +76,8 @@ def cases(n_random: int) -> list[Case]:
     return out
 
 
-def run_cases(todo: list[Case], settings: dict, n_random: int, record=lambda c: False):
-    """Lyapunov spectra for every case, on all cores (the kernels release the GIL)."""
+def run_cases(todo: list[Case], settings: dict, n_random: int, record=lambda c: False, workers=None):
+    """Lyapunov spectra for every case, on all cores by default (the kernels release the GIL)."""
     models = {"pd": load_model("pd"), "model": load_model("model")}
     starts = random_starts(n_random)
     t0 = time.perf_counter()
@@ -88,7 +88,7 @@ def run_cases(todo: list[Case], settings: dict, n_random: int, record=lambda c: 
         return lyapunov_spectrum(models[case.controller], case.params(), start, record=record(case), **settings)
 
     results = []
-    with ThreadPoolExecutor(os.cpu_count() or 1) as pool:
+    with ThreadPoolExecutor(workers or os.cpu_count() or 1) as pool:
         for res in pool.map(one, todo):
             results.append(res)
             done += 1

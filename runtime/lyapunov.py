@@ -14,6 +14,7 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
+from .. import __version__
 from . import status as st
 from .model import Model, ParameterError
 
@@ -111,6 +112,7 @@ def lyapunov_spectrum(model: Model, params: dict | None = None, start="rest", *,
         settings={**s, "start": start if isinstance(start, str) else list(map(float, start)),
                   "y0": y0.tolist(), "parameters": dict(zip(model.parameter_names, model.parameter_vector(params).tolist())),
                   "method": "Benettin/QR on the variational equations, Dormand-Prince 5(4)",
+                  "robochaos": __version__, "kernels": model.kernels.__name__,
                   "python": platform.python_version(), "numpy": np.__version__},
         stats={k: int(raw[k]) for k in ("nsteps", "nrejected", "nfev")},
         running_t=running_t.tolist(), running=running.tolist(),

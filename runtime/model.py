@@ -72,9 +72,6 @@ class Model:
         """The kernels' constant vector: parameters, then derived constants (P1, Kpn, ...)."""
         return self.kernels.derived(self.parameter_vector(values))
 
-    def named_constants(self, values: dict | None = None) -> dict:
-        return dict(zip(self.manifest["constants"], self.constants(values).tolist()))
-
     def time_rate(self, c) -> float:
         return float(c[self.kernels.info()["TIME_RATE_SLOT"]])
 

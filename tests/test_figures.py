@@ -47,3 +47,11 @@ def test_random_starts_are_seeded():
     a, b = figures.random_starts(3), figures.random_starts(3)
     assert all(np.array_equal(a[k], b[k]) for k in a)
     assert np.all(np.abs(a["random1"]) <= [np.pi / 2, np.pi / 4, np.pi / 2, np.pi / 4])
+
+
+def test_same_numbers_whatever_the_thread_count():
+    todo = [c for c in figures.cases(1) if c.Omega == 2.0][:4]
+    settings = dict(t_end=300.0, transient=50.0)
+    one = figures.run_cases(todo, settings, 1, workers=1)
+    two = figures.run_cases(todo, settings, 1, workers=2)
+    assert [r.exponents for r in one] == [r.exponents for r in two]

@@ -12,7 +12,7 @@ has alpha2 theta2 theta1'^2 where the estimated centripetal term is alpha2 sin(t
 """
 import sympy as sp
 
-from ..system import Parameter, System
+from ..system import Parameter
 from . import robot2r as r
 
 e = sp.Symbol("e", real=True)
@@ -44,12 +44,9 @@ def torque():
     return M_hat * servo() + C_hat
 
 
-system = System(
-    name="model_based",
-    description="2R planar robot under model-based computed-torque control (Reddy and Ghosal, eq. 4-5, 10-11)",
-    time=r.tau,
-    states=r.STATES,
-    state_labels=r.STATE_LABELS,
+system = r.robot_system(
+    "model_based", "2R planar robot under model-based computed-torque control (Reddy and Ghosal, eq. 4-5, 10-11)",
+    torque(),
     parameters=r.physical_parameters() + (
         Parameter(e, 0.0, "model mismatch: every estimated parameter is (1 + e) times the true one", -1,
                   "masses cannot be negative"),
@@ -58,8 +55,4 @@ system = System(
         (r.Kpn, r.Kp / r.Omega**2),
         (r.Kvn, r.Kv / r.Omega),
     ),
-    rhs=r.first_order(torque()),
-    errors=r.tracking_errors(),
-    starts=r.starts(),
-    time_rate=r.Omega,
 )

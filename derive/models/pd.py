@@ -6,7 +6,6 @@ torque, unscaled by the inertia), so even perfect gains do not cancel the dynami
 """
 import sympy as sp
 
-from ..system import System
 from . import robot2r as r
 
 _inertia2 = r.m2 * r.r2**2 + r.I2
@@ -14,19 +13,11 @@ _th, _dth, _ddth = r.desired()
 _torque = r.Sn * _ddth + r.Kvn * (_dth - sp.Matrix([r.dtheta1, r.dtheta2])) \
     + r.Kpn * (_th - sp.Matrix([r.theta1, r.theta2]))
 
-system = System(
-    name="pd",
-    description="2R planar robot under PD control (Reddy and Ghosal, eq. 8-9)",
-    time=r.tau,
-    states=r.STATES,
-    state_labels=r.STATE_LABELS,
+system = r.robot_system(
+    "pd", "2R planar robot under PD control (Reddy and Ghosal, eq. 8-9)", _torque,
     parameters=r.physical_parameters(),
     derived=r.nondimensional_groups() + (
         (r.Kpn, r.Kp / (r.Omega**2 * _inertia2)),
         (r.Kvn, r.Kv / (r.Omega * _inertia2)),
     ),
-    rhs=r.first_order(_torque),
-    errors=r.tracking_errors(),
-    starts=r.starts(),
-    time_rate=r.Omega,
 )

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..system import Parameter
+from ..system import Parameter, System
 
 tau = sp.Symbol("tau", real=True)
 theta1, theta2, dtheta1, dtheta2 = sp.symbols("theta1 theta2 dtheta1 dtheta2", real=True)
@@ -100,3 +100,12 @@ def tracking_errors():
 def starts():
     """At rest at the origin, and on the desired trajectory (theta_d(0) = 0, theta_d'(0) = Af)."""
     return (("rest", (0, 0, 0, 0)), ("desired", (0, 0, Af1, Af2)))
+
+
+def robot_system(name, description, torque, parameters, derived):
+    """The 2R robot driven by `torque` (non-dimensional, a 2x1 matrix): four states, explicit in tau."""
+    return System(
+        name=name, description=description, time=tau, states=STATES, state_labels=STATE_LABELS,
+        parameters=parameters, derived=derived, rhs=first_order(torque), errors=tracking_errors(),
+        starts=starts(), time_rate=Omega,
+    )
