@@ -17,6 +17,7 @@ tau = sp.Symbol("tau", real=True)
 theta1, theta2, dtheta1, dtheta2 = sp.symbols("theta1 theta2 dtheta1 dtheta2", real=True)
 STATES = (theta1, theta2, dtheta1, dtheta2)
 STATE_LABELS = ("θ1", "θ2", "θ1'", "θ2'")
+ddtheta1, ddtheta2 = sp.symbols("ddtheta1 ddtheta2", real=True)
 
 m1, m2, l1, r1, r2, I1, I2 = sp.symbols("m1 m2 l1 r1 r2 I1 I2", positive=True)
 Kp, Kv = sp.symbols("Kp Kv", real=True)
@@ -90,6 +91,12 @@ def first_order(torque):
     rhs = torque - robot_coriolis()
     acc = M.adjugate() * rhs / M.det()
     return (dtheta1, dtheta2, acc[0], acc[1])
+
+
+def second_order(torque):
+    """The residuals M(theta) theta'' + C - torque (= 0), for the multiple-scales engine."""
+    res = robot_inertia() * sp.Matrix([ddtheta1, ddtheta2]) + robot_coriolis() - torque
+    return tuple(res)
 
 
 def tracking_errors():

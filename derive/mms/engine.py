@@ -1,0 +1,357 @@
+"""The method of multiple scales, order by order (paper sec. 3, eq. 12-25).
+
+q = sum_k eps^(k+1) q_k(T0, T1, ...) (eq. 12), d/dtau = D0 + eps D1 + ... (eq. 13). At order eps
+the linear conservative problem gives the natural frequencies, the mode shapes and the forced
+response (eq. 16-17); at each higher order the terms at exp(i omega_k T0), including the ones
+made near-resonant by the declared resonance conditions, are secular and are removed by the
+solvability condition (projection on the left eigenvector of mode k), which fixes D_p A_k. The
+rest gives the particular solution carried to the next order. After the last order the
+amplitude equations are reconstituted (eps = 1): A_k' = sum_p D_p A_k.
+"""
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from .expand import Term, expand_problem
+from .harmonic import SlowCalculus, Series
+from .problem import FORCING, MMSError, MMSProblem, omega
+
+
+@dataclass
+class OrderRecord:
+    """What one order of the expansion found, for the derivation document."""
+
+    order: int
+    rhs: list            # per equation: {nu: coefficient} of L q_{order-1} = rhs
+    secular: dict        # mode k -> per equation: coefficient of exp(i omega_k T0), detuning included
+    solvability: dict    # mode k -> expression = 0
+    solution: dict       # mode k -> D_{order-1} A_k
+
+
+@dataclass
+class MMSResult:
+    problem: MMSProblem
+    intermediates: list          # (symbol, expression) in evaluation order: omega, mode shapes, forced response
+    amplitudes: tuple            # A_k
+    conjugates: tuple            # Ab_k
+    detunings: list              # (X_j, Xb_j, frequency of X_j in tau)
+    amplitude_equations: tuple   # A_k' (reconstituted)
+    records: list = field(default_factory=list)
+    linear: dict = field(default_factory=dict)  # M0, K0 and the forcing vectors at order 1
+    warnings: list = field(default_factory=list)
+
+
+def _linear_part(terms, problem):
+    """M0, C0, K0 from the order-1 terms of degree one; forcing vectors by harmonic."""
+    n = len(problem.coordinates)
+    M0, C0, K0 = (sp.zeros(n, n) for _ in range(3))
+    forcing = {}
+    for i, eq in enumerate(terms):
+        for t in eq:
+            if t.order != 1:
+                continue
+            deg = sum(t.powers)
+            if deg == 0:
+                forcing.setdefault(t.m, sp.zeros(n, 1))[i] += t.coefficient
+                continue
+            j = t.powers.index(1)
+            if t.m != 0:
+                raise MMSError(f"equation {i + 1}: a time-varying linear term ({problem.states[j]} at harmonic {t.m}) "
+                               "is ordered at eps^1; parametric excitation must be ordered at a higher order")
+            (K0, C0, M0)[j // n][i, j % n] += t.coefficient
+    if C0 != sp.zeros(n, n):
+        raise MMSError(f"velocity terms {list(C0)} are ordered at eps^1: the first order must be undamped; "
+                       "order the damping at eps^2 (eq. 15)")
+    if M0.det() == 0:
+        raise MMSError("the inertia matrix at the origin is singular")
+    return M0, K0, forcing
+
+
+class _Engine:
+    def __init__(self, problem: MMSProblem):
+        self.p = problem
+        self.n = len(problem.coordinates)
+        self.K = problem.order
+        self.terms = expand_problem(problem)
+        self.M0, self.K0, self.forcing = _linear_part(self.terms, problem)
+        self.omegas = [omega(k + 1) for k in range(self.n)]
+        self.freqs = [*self.omegas, problem.forcing_frequency]
+        self.A = tuple(sp.Symbol(f"A{k + 1}") for k in range(self.n))
+        self.Ab = tuple(sp.Symbol(f"Ab{k + 1}") for k in range(self.n))
+        self.intermediates = []
+        self.conj = {}  # symbol -> conjugate symbol, both ways
+        self.rvecs = [self.relation_vector(r.relation) for r in problem.resonances]
+        self.warnings = []
+        for a, b in zip(self.A, self.Ab):
+            self.conj[a], self.conj[b] = b, a
+
+    # ---------------------------------------------------------------- helpers
+    def conjugate(self, expr):
+        return sp.sympify(expr).xreplace({**self.conj, sp.I: -sp.I})
+
+    def define(self, name, expr, **assumptions):
+        sym = sp.Symbol(name, **(assumptions or {"real": True}))
+        self.intermediates.append((sym, expr))
+        return sym
+
+    def unit(self, k):
+        return tuple(1 if i == k else 0 for i in range(self.n + 1))
+
+    def relation_vector(self, rel):
+        expr = sp.expand(rel.lhs - rel.rhs)
+        syms = [*self.omegas, FORCING]
+        vec = []
+        for s in syms:
+            c = expr.coeff(s)
+            if not c.is_Integer:
+                raise MMSError(f"resonance condition {rel}: the coefficient of {s} must be an integer, got {c}")
+            vec.append(int(c))
+        if sp.expand(expr - sum(c * s for c, s in zip(vec, syms))) != 0:
+            raise MMSError(f"resonance condition {rel} must be an integer combination of {', '.join(map(str, syms))}")
+        return tuple(vec)
+
+    # ---------------------------------------------------------------- order 1
+    def first_order(self):
+        """Natural frequencies, mode shapes (right and left) and the forced response."""
+        M0, K0, n = self.M0, self.K0, self.n
+        w = sp.Symbol("w")
+        if n == 1:
+            self.define("omega1", sp.sqrt(K0[0, 0] / M0[0, 0]), positive=True)
+            self.phi = self.psi = [sp.Matrix([1])]
+        else:
+            char = sp.Poly(sp.expand((K0 - w * M0).det()), w)
+            a, b, c = (char.coeff_monomial(w**k) for k in (2, 1, 0))
+            Lq3 = self.define("Lq3", a)
+            Lq2 = self.define("Lq2", -b)
+            Lq1 = self.define("Lq1", sp.expand(b**2 - 4 * a * c))
+            self.define("omega1", sp.sqrt((Lq2 + sp.sqrt(Lq1)) / (2 * Lq3)), positive=True)
+            self.define("omega2", sp.sqrt((Lq2 - sp.sqrt(Lq1)) / (2 * Lq3)), positive=True)
+            self.phi, self.psi = [], []
+            symmetric = sp.simplify(M0 - M0.T) == sp.zeros(2, 2) and sp.simplify(K0 - K0.T) == sp.zeros(2, 2)
+            for k, om in enumerate(self.omegas):
+                D = K0 - om**2 * M0
+                row = 0 if D[0, 1] != 0 else 1
+                c2 = self.define(f"c2{k + 1}", -D[row, 0] / D[row, 1])
+                self.phi.append(sp.Matrix([1, c2]))
+                if symmetric:
+                    self.psi.append(self.phi[-1])
+                else:
+                    col = 0 if D[1, 0] != 0 else 1
+                    self.psi.append(sp.Matrix([1, self.define(f"d2{k + 1}", -D[0, col] / D[1, col])]))
+        # forced response at each harmonic m of the order-1 forcing (L q0 = -forcing)
+        self.forced = {}
+        for m, vec in sorted(self.forcing.items()):
+            if m <= 0:
+                continue
+            self._check_not_resonant_at_first_order(m)
+            D = K0 - (m * self.p.forcing_frequency) ** 2 * M0
+            Ef = self.define("E_f" if m == 1 else f"E_f{m}", sp.expand(D.det()))
+            rhs = -vec
+            factor = None
+            if m == 1 and self.p.forcing_factor:
+                sym, csym, expr = self.p.forcing_factor
+                ratio = (rhs / expr.xreplace(dict(self.p.derived))).applyfunc(sp.simplify)
+                if any(r.has(sp.I) for r in ratio):
+                    raise MMSError(f"the order-1 forcing {list(rhs)} is not a real vector times {expr}")
+                rhs, factor = ratio, (sym, csym, expr)
+                self.conj[sym], self.conj[csym] = csym, sym
+            adj = D.adjugate()
+            sol = adj * rhs
+            suffix = "" if m == 1 else f"_{m}"
+            if factor is not None or all(not s.has(sp.I) for s in sol):
+                F = sp.Matrix([self.define(f"F{j + 1}{suffix}", sp.expand(sol[j]) / Ef) for j in range(n)])
+                Fc = F
+            else:
+                re_im = [sp.expand(s).as_real_imag() for s in sol]
+                Fr = [self.define(f"F{j + 1}{suffix}r", re / Ef) for j, (re, _) in enumerate(re_im)]
+                Fi = [self.define(f"F{j + 1}{suffix}i", im / Ef) for j, (_, im) in enumerate(re_im)]
+                F = sp.Matrix([r + sp.I * i for r, i in zip(Fr, Fi)])
+                Fc = sp.Matrix([r - sp.I * i for r, i in zip(Fr, Fi)])
+            if factor is not None:
+                F, Fc = F * factor[0], Fc * factor[1]
+            self.forced[m], self.forced[-m] = F, Fc
+
+    def _check_not_resonant_at_first_order(self, m):
+        nu = tuple(0 for _ in range(self.n)) + (m,)
+        for k in range(self.n):
+            c = self.lattice(nu, k, combine=True)
+            if c is None or not any(c):
+                continue
+            if not self.p.combine_resonances:
+                self.warnings.append(
+                    f"the resonance conditions together imply {m}*Omega_f = omega{k + 1} (primary resonance of "
+                    f"mode {k + 1}) under forcing ordered at eps^1: the first-order response is singular there. "
+                    "Kept, because this problem does not combine its resonance conditions (the paper's choice).")
+            else:
+                raise MMSError(
+                    f"the resonance conditions imply {m}*Omega_f = omega{k + 1} (primary resonance of mode {k + 1}) "
+                    "while the forcing is ordered at eps^1 (hard excitation): the first-order response "
+                    "(F, E_f -> 0) is singular. Order the forcing softer, or drop a condition "
+                    "(the paper's choice is available with combine_resonances=False)")
+
+    # ---------------------------------------------------------------- resonances
+    def setup_resonances(self):
+        self.X, self.Xb, self.detunings = [], [], []
+        sigma_defs = {}
+        for j, (r, vec) in enumerate(zip(self.p.resonances, self.rvecs)):
+            p = r.order or self.K - 1
+            X, Xb = sp.Symbol(f"X{j + 1}"), sp.Symbol(f"Xb{j + 1}")
+            self.conj[X], self.conj[Xb] = Xb, X
+            rate = r.scale * r.detuning
+            self.calc.set_rule(X, p, sp.I * rate * X)
+            self.calc.set_rule(Xb, p, -sp.I * rate * Xb)
+            if r.detuning not in sigma_defs:  # a shared detuning is defined by its first relation
+                freq = sum((c * f for c, f in zip(vec, self.freqs)), sp.Integer(0))
+                sigma_defs[r.detuning] = freq / r.scale
+                self.intermediates.append((r.detuning, freq / r.scale))
+            self.X.append(X)
+            self.Xb.append(Xb)
+            self.detunings.append((X, Xb, rate))
+
+    def lattice(self, nu, k, combine=None):
+        """c with nu = e_k + sum_j c_j r_j (c = 0: exactly secular), or None."""
+        combine = self.p.combine_resonances if combine is None else combine
+        target = tuple(a - b for a, b in zip(nu, self.unit(k)))
+        if not any(target):
+            return (0,) * len(self.rvecs)
+        J = len(self.rvecs)
+        if J == 0:
+            return None
+        rng = range(-self.K, self.K + 1)
+        for c in itertools.product(rng, repeat=J):
+            if not combine and sum(1 for x in c if x) != 1:
+                continue
+            if tuple(sum(cj * r[i] for cj, r in zip(c, self.rvecs)) for i in range(self.n + 1)) == target:
+                return c
+        return None
+
+    def detuning_factor(self, c):
+        out = sp.Integer(1)
+        for cj, X, Xb in zip(c, self.X, self.Xb):
+            out *= X**cj if cj >= 0 else Xb**(-cj)
+        return out
+
+    # ---------------------------------------------------------------- higher orders
+    def q0(self):
+        dim = self.n + 1
+        qs = []
+        for j in range(self.n):
+            terms = {}
+            for k in range(self.n):
+                terms[(1, self.unit(k))] = self.phi[k][j] * self.A[k]
+                terms[(1, tuple(-x for x in self.unit(k)))] = self.phi[k][j] * self.Ab[k]
+            for m, F in self.forced.items():
+                terms[(1, (0,) * self.n + (m,))] = F[j]
+            qs.append(Series(terms, self.K))
+        del dim
+        return qs
+
+    def evaluate(self, qs, order):
+        """The eps^order part of every equation with q = qs (lower orders only)."""
+        qs = [Series(q.terms, order) for q in qs]
+        dqs = [q.d_dtau(self.calc) for q in qs]
+        ddqs = [d.d_dtau(self.calc) for d in dqs]
+        states = [*qs, *dqs, *ddqs]
+        dim = self.n + 1
+        powers = {}
+
+        def power(i, p):
+            if (i, p) not in powers:
+                powers[(i, p)] = states[i] if p == 1 else power(i, p - 1) * states[i]
+            return powers[(i, p)]
+
+        out = []
+        for eq in self.terms:
+            total = {}
+            for t in eq:
+                if t.order > order:
+                    continue
+                # the states carry their own eps; the rest of the term's order is the coefficient's
+                s = Series.constant(t.coefficient, dim, order, t.order - sum(t.powers), (0,) * self.n + (t.m,))
+                for i, p in enumerate(t.powers):
+                    if p:
+                        s = s * power(i, p)
+                for nu, c in s.at_order(order).items():
+                    total[nu] = total.get(nu, 0) + c
+            out.append({nu: sp.expand(c) for nu, c in total.items() if sp.expand(c) != 0})
+        return out
+
+    def solve(self) -> MMSResult:
+        self.first_order()
+        self.calc = SlowCalculus(self.freqs, self.K)
+        dA = {}   # (k, p) -> unknown symbol
+        for k in range(self.n):
+            for p in range(1, self.K):
+                u, ub = sp.Symbol(f"D{p}A{k + 1}"), sp.Symbol(f"D{p}Ab{k + 1}")
+                dA[(k, p)] = (u, ub)
+                self.conj[u], self.conj[ub] = ub, u
+                self.calc.set_rule(self.A[k], p, u)
+                self.calc.set_rule(self.Ab[k], p, ub)
+        self.setup_resonances()
+        qs = self.q0()
+        solved = {}
+        records = []
+        for order in range(2, self.K + 1):
+            R = self.evaluate(qs, order)
+            R = [{nu: sp.expand(c.xreplace(solved)) for nu, c in eq.items()} for eq in R]
+            p = order - 1
+            secular = {k: [sp.Integer(0)] * self.n for k in range(self.n)}
+            rest = [dict() for _ in range(self.n)]
+            for i, eq in enumerate(R):
+                for nu, c in eq.items():
+                    hit = [(k, self.lattice(nu, k)) for k in range(self.n)]
+                    hit = [(k, cvec) for k, cvec in hit if cvec is not None]
+                    if hit:
+                        k, cvec = hit[0]
+                        secular[k][i] += c * self.detuning_factor(cvec)
+                    elif not any(self.lattice(tuple(-x for x in nu), k) is not None for k in range(self.n)):
+                        rest[i][nu] = c
+            solvability, solution = {}, {}
+            for k in range(self.n):
+                u, ub = dA[(k, p)]
+                cond = sp.expand(sum(self.psi[k][i] * secular[k][i] for i in range(self.n)))
+                a = cond.coeff(u)
+                if a == 0:
+                    raise MMSError(f"order {order}: the solvability condition of mode {k + 1} does not contain D{p}A{k + 1}")
+                sol = sp.expand(-(cond - a * u) / a)
+                if sol.has(u):
+                    raise MMSError(f"order {order}: D{p}A{k + 1} enters the solvability condition non-linearly")
+                solvability[k], solution[k] = cond, sol
+                solved[u], solved[ub] = sol, self.conjugate(sol)
+                self.calc.set_rule(self.A[k], p, sol)
+                self.calc.set_rule(self.Ab[k], p, self.conjugate(sol))
+            records.append(OrderRecord(order, [{nu: -c for nu, c in eq.items()} for eq in R],
+                                       secular, solvability, solution))
+            if order < self.K:
+                qs = self.add_particular(qs, rest, order)
+        eqs = tuple(sp.expand(sum(solved[dA[(k, p)][0]] for p in range(1, self.K))) for k in range(self.n))
+        return MMSResult(self.p, self.intermediates, self.A, self.Ab, self.detunings, eqs, records,
+                         {"M0": self.M0, "K0": self.K0, "forcing": self.forcing}, self.warnings)
+
+    def add_particular(self, qs, rest, order):
+        """q_{order-1} from the non-secular harmonics: (K0 - (nu.f)^2 M0) Q = -R."""
+        harmonics = sorted({nu for eq in rest for nu in eq})
+        new = [dict(q.terms) for q in qs]
+        for nu in harmonics:
+            w = self.calc.omega(nu)
+            D = self.K0 - w**2 * self.M0
+            det = sp.expand(D.det())
+            if det == 0:
+                raise MMSError(f"order {order}: the harmonic {nu} is resonant but not declared; add a resonance condition")
+            r = sp.Matrix([-rest[i].get(nu, 0) for i in range(self.n)])
+            Q = D.adjugate() * r / det
+            for j in range(self.n):
+                if Q[j] != 0:
+                    new[j][(order, nu)] = new[j].get((order, nu), 0) + Q[j]
+        return [Series(t, self.K) for t in new]
+
+
+def solve(problem: MMSProblem) -> MMSResult:
+    """Carry the expansion of `problem` to its order and return the amplitude equations."""
+    return _Engine(problem).solve()
+
+
+__all__ = ["solve", "MMSResult", "OrderRecord", "Term"]

@@ -1,0 +1,100 @@
+"""What the multiple-scales engine is asked to do: equations, ordering, resonances.
+
+An `MMSProblem` is an N-degree-of-freedom system written as residuals E_i(q, q', q'', tau) = 0
+(for a robot, M(q) q'' + C(q, q') - torque), plus the declared ordering of its terms in epsilon
+(eq. 15) and the resonance conditions that make terms near-secular (eq. 22).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from ..system import Parameter, SystemDefinitionError
+
+FORCING = sp.Symbol("Omega_f", positive=True)  # the forcing frequency, in resonance relations
+
+
+def omega(k: int) -> sp.Symbol:
+    """The k-th natural frequency (1-based, highest first), in resonance relations."""
+    return sp.Symbol(f"omega{k}", positive=True)
+
+
+class MMSError(SystemDefinitionError):
+    """A problem the engine cannot handle; the message names the term."""
+
+
+@dataclass(frozen=True)
+class Ordering:
+    """Powers of epsilon given to symbols (eq. 15), and where they apply.
+
+    `forcing_only`: symbols scaled only in the state-free (forcing) terms; `state_only`: only in
+    terms that contain a state. The paper orders Kvn at eps^2 in the damping term but leaves it
+    at eps^0 inside the forcing (state_only), and the forcing amplitudes at eps^1 (forcing_only).
+    """
+
+    name: str
+    powers: dict
+    forcing_only: frozenset = frozenset()
+    state_only: frozenset = frozenset()
+    description: str = ""
+
+
+@dataclass(frozen=True)
+class Resonance:
+    """relation.lhs - relation.rhs = scale * eps^order * detuning, over omega(k) and FORCING.
+
+    `order` defaults to the last order of the expansion (the one whose secular terms set the
+    slow flow); `scale` reproduces the paper's 3 eps sigma1.
+    """
+
+    relation: sp.Eq
+    detuning: sp.Symbol
+    scale: sp.Expr = sp.Integer(1)
+    order: int | None = None
+
+
+@dataclass(frozen=True)
+class MMSProblem:
+    name: str
+    description: str
+    time: sp.Symbol
+    coordinates: tuple
+    velocities: tuple
+    accelerations: tuple
+    equations: tuple
+    parameters: tuple
+    derived: tuple
+    forcing_frequency: sp.Expr
+    ordering: Ordering
+    resonances: tuple = ()
+    combine_resonances: bool = True
+    order: int = 3
+    forcing_factor: tuple = ()  # optional (symbol, conjugate symbol, expression in the forcing coefficients)
+    time_rate: sp.Expr = sp.Integer(1)
+    notes: str = field(default="")
+
+    def __post_init__(self):
+        n = len(self.coordinates)
+        if not (len(self.velocities) == len(self.accelerations) == len(self.equations) == n):
+            raise MMSError("coordinates, velocities, accelerations and equations must have the same length")
+        if n not in (1, 2):
+            raise MMSError(f"the engine solves the first order in closed form for 1 or 2 degrees of freedom, got {n}")
+        if self.order < 3:
+            raise MMSError(f"the expansion order must be at least 3 (the first order with cubic terms), got {self.order}")
+        object.__setattr__(self, "parameters", tuple(p if isinstance(p, Parameter) else Parameter(*p)
+                                                     for p in self.parameters))
+        known = {omega(k + 1) for k in range(n)} | {FORCING}
+        for r in self.resonances:
+            if not isinstance(r.relation, sp.Equality):
+                raise MMSError(f"a resonance condition must be a sympy Eq, got {r.relation!r}")
+            unknown = sorted(str(s) for s in r.relation.free_symbols - known)
+            if unknown:
+                raise MMSError(f"resonance condition {r.relation} names unknown frequency {', '.join(unknown)}; "
+                               f"allowed: {', '.join(sorted(map(str, known)))}")
+            if r.order is not None and not 1 <= r.order < self.order:
+                raise MMSError(f"resonance {r.relation}: detuning order must be in 1..{self.order - 1}, got {r.order}")
+
+    @property
+    def states(self):
+        return (*self.coordinates, *self.velocities, *self.accelerations)
