@@ -1,36 +1,108 @@
-"""`make derive`: regenerate generated/ for every built-in model, or one user system file."""
+"""`make derive`: regenerate generated/ for every built-in system, or one user system file.
+
+Built-in systems: the full equations (derive/models/pd.py, model_based.py) and the slow flows
+of the multiple-scales engine (derive/models/pd_mms.py, model_based_mms.py, variants paper and
+consistent). The symbolic work is cached by a hash of every source it depends on (derive/,
+templates/, the sympy and symengine versions): a rerun with nothing changed only copies.
+"""
 from __future__ import annotations
 
 import argparse
+import hashlib
+import os
+import shutil
 import sys
 import time
 from importlib import import_module, resources
 from pathlib import Path
 
+import symengine
+import sympy as sp
+
 from .codegen import derive_kernels
 from .load import load_system_file
-from .render import write_system
+from .render import templates_dir, write_system
 from .system import SystemDefinitionError
 
-BUILTIN_MODELS = ("pd", "model_based")  # modules of robochaos.derive.models, each defining `system`
+FULL = ("pd", "model_based")                        # modules defining `system`
+SLOW = (("pd_slowflow_paper", "pd_mms", "paper"),  # (folder, module defining slow_flow(variant), variant)
+        ("pd_slowflow_consistent", "pd_mms", "consistent"),
+        ("model_slowflow_paper", "model_based_mms", "paper"),
+        ("model_slowflow_consistent", "model_based_mms", "consistent"))
+DERIVATION_FILE = "derivation.md"
 
 
 def generated_dir() -> Path:
     return Path(str(resources.files("robochaos.generated")))
 
 
-def derive_builtin(outdir: Path) -> list[Path]:
+def sources_hash() -> str:
+    """Everything the generated files depend on: the derive/ sources, the templates, the versions."""
+    h = hashlib.sha256(f"sympy {sp.__version__} symengine {symengine.__version__}".encode())
+    here = Path(__file__).resolve().parent
+    for path in sorted([*here.rglob("*.py"), *templates_dir().glob("*.j2")]):
+        h.update(str(path.relative_to(path.parents[1])).encode() + b"\0" + path.read_bytes())
+    return h.hexdigest()
+
+
+def _cache_root() -> Path:
+    root = os.environ.get("ROBOCHAOS_CACHE") or Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "robochaos"
+    return Path(root) / "derive"
+
+
+def _derive_one(key: str, outdir: Path, build) -> list[Path]:
+    """Write outdir from the cache for `key`, or run `build(folder)` into the cache first."""
+    cached = _cache_root() / hashlib.sha256(key.encode()).hexdigest()[:32]
+    if not cached.is_dir():
+        tmp = cached.with_name(cached.name + f".tmp{os.getpid()}")
+        shutil.rmtree(tmp, ignore_errors=True)
+        build(tmp)
+        try:
+            os.replace(tmp, cached)
+        except OSError:  # another process filled the cache first: same bytes
+            shutil.rmtree(tmp, ignore_errors=True)
+    outdir.mkdir(parents=True, exist_ok=True)
     changed = []
-    for name in BUILTIN_MODELS:
-        t0 = time.perf_counter()
+    for f in sorted(cached.iterdir()):
+        target = outdir / f.name
+        if not target.exists() or target.read_bytes() != f.read_bytes():
+            shutil.copyfile(f, target)
+            changed.append(target)
+    return changed
+
+
+def _full(name):
+    def build(folder):
         system = import_module(f"robochaos.derive.models.{name}").system
-        changed += write_system(derive_kernels(system), outdir / system.name, f"derive/models/{name}.py")
-        print(f"derived {system.name} in {time.perf_counter() - t0:.1f} s", file=sys.stderr)
+        write_system(derive_kernels(system), folder, f"derive/models/{name}.py")
+    return build
+
+
+def _slow(module, variant):
+    def build(folder):
+        system, coeffs, res = import_module(f"robochaos.derive.models.{module}").slow_flow(variant)
+        kernels = derive_kernels(system)
+        source = f"derive/models/{module}.py (variant {variant})"
+        write_system(kernels, folder, source)
+        from .mms.report import derivation_markdown
+        (folder / DERIVATION_FILE).write_text(derivation_markdown(res, system, coeffs, source, kernels.input_hash))
+    return build
+
+
+def derive_builtin(outdir: Path) -> list[Path]:
+    base = sources_hash()
+    jobs = [(name, _full(name)) for name in FULL]
+    jobs += [(folder, _slow(module, variant)) for folder, module, variant in SLOW]
+    changed = []
+    for name, build in jobs:
+        t0 = time.perf_counter()
+        changed += _derive_one(f"{base}|{name}", outdir / name, build)
+        print(f"derived {name} in {time.perf_counter() - t0:.1f} s", file=sys.stderr)
     return changed
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m robochaos.derive", description=__doc__)
+    ap = argparse.ArgumentParser(prog="python -m robochaos.derive", description=__doc__.splitlines()[0])
     ap.add_argument("--system", help="a user system file (defines `system = System(...)`)")
     ap.add_argument("--out", type=Path, help="output folder (default: generated/, or generated/<name> for --system)")
     args = ap.parse_args(argv)

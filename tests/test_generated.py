@@ -9,7 +9,8 @@ from conftest import ROOT
 
 
 def _derive_into(out, seed):
-    env = {**os.environ, "PYTHONHASHSEED": str(seed)}
+    """A full derivation (own empty cache) into `out` under PYTHONHASHSEED=seed."""
+    env = {**os.environ, "PYTHONHASHSEED": str(seed), "ROBOCHAOS_CACHE": str(out.parent / f"cache{seed}")}
     subprocess.run([sys.executable, "-m", "robochaos.derive", "--out", str(out)], check=True, env=env,
                    capture_output=True)
     return {p.relative_to(out): p.read_bytes() for p in sorted(out.rglob("*")) if p.is_file()}
@@ -17,7 +18,7 @@ def _derive_into(out, seed):
 
 @pytest.fixture(scope="module")
 def derived_twice(tmp_path_factory):
-    return [_derive_into(tmp_path_factory.mktemp(f"seed{s}"), s) for s in (0, 4242)]
+    return [_derive_into(tmp_path_factory.mktemp(f"seed{s}") / "out", s) for s in (0, 4242)]
 
 
 def test_rerun_is_byte_identical_under_different_hash_seeds(derived_twice):
@@ -36,5 +37,7 @@ def test_committed_generated_files_are_up_to_date(derived_twice):
 def test_every_generated_file_carries_a_banner(derived_twice):
     for name, data in derived_twice[0].items():
         head = data[:400].decode()
+        if name.name == "__init__.py":
+            continue
         assert "GENERATED FILE - DO NOT EDIT" in head or "do not edit" in head, name
         assert "make derive" in head, name

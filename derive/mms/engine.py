@@ -16,7 +16,10 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from .expand import Term, expand_problem
-from .harmonic import SlowCalculus, Series
+import symengine as se
+
+from .harmonic import (J, SlowCalculus, Series, by_monomial, conjugate, real_imag, reduce_j, split_j,
+                       to_engine, to_sympy)
 from .problem import FORCING, MMSError, MMSProblem, omega
 
 
@@ -89,13 +92,20 @@ class _Engine:
             self.conj[a], self.conj[b] = b, a
 
     # ---------------------------------------------------------------- helpers
-    def conjugate(self, expr):
-        return sp.sympify(expr).xreplace({**self.conj, sp.I: -sp.I})
-
     def define(self, name, expr, **assumptions):
         sym = sp.Symbol(name, **(assumptions or {"real": True}))
         self.intermediates.append((sym, expr))
         return sym
+
+    @staticmethod
+    def divide(num, den):
+        """num / den (symengine) with a real denominator, so the result stays polynomial in J."""
+        re, im = split_j(den)
+        if re == 0:
+            return reduce_j(-J * num) / im
+        if im == 0:
+            return num / re
+        return se.expand(num * (re - J * im)) / se.expand(re**2 + im**2)
 
     def unit(self, k):
         return tuple(1 if i == k else 0 for i in range(self.n + 1))
@@ -151,13 +161,12 @@ class _Engine:
             Ef = self.define("E_f" if m == 1 else f"E_f{m}", sp.expand(D.det()))
             rhs = -vec
             factor = None
-            if m == 1 and self.p.forcing_factor:
-                sym, csym, expr = self.p.forcing_factor
+            if m == 1 and self.p.forcing_factor is not None:
+                expr = self.p.forcing_factor
                 ratio = (rhs / expr.xreplace(dict(self.p.derived))).applyfunc(sp.simplify)
                 if any(r.has(sp.I) for r in ratio):
                     raise MMSError(f"the order-1 forcing {list(rhs)} is not a real vector times {expr}")
-                rhs, factor = ratio, (sym, csym, expr)
-                self.conj[sym], self.conj[csym] = csym, sym
+                rhs, factor = ratio, expr  # q0 carries the factor in its real symbols (E1, E2)
             adj = D.adjugate()
             sol = adj * rhs
             suffix = "" if m == 1 else f"_{m}"
@@ -165,13 +174,13 @@ class _Engine:
                 F = sp.Matrix([self.define(f"F{j + 1}{suffix}", sp.expand(sol[j]) / Ef) for j in range(n)])
                 Fc = F
             else:
-                re_im = [sp.expand(s).as_real_imag() for s in sol]
+                re_im = [real_imag(s) for s in sol]
                 Fr = [self.define(f"F{j + 1}{suffix}r", re / Ef) for j, (re, _) in enumerate(re_im)]
                 Fi = [self.define(f"F{j + 1}{suffix}i", im / Ef) for j, (_, im) in enumerate(re_im)]
                 F = sp.Matrix([r + sp.I * i for r, i in zip(Fr, Fi)])
                 Fc = sp.Matrix([r - sp.I * i for r, i in zip(Fr, Fi)])
             if factor is not None:
-                F, Fc = F * factor[0], Fc * factor[1]
+                F, Fc = F * factor, Fc * factor.xreplace({sp.I: -sp.I})
             self.forced[m], self.forced[-m] = F, Fc
 
     def _check_not_resonant_at_first_order(self, m):
@@ -236,7 +245,6 @@ class _Engine:
 
     # ---------------------------------------------------------------- higher orders
     def q0(self):
-        dim = self.n + 1
         qs = []
         for j in range(self.n):
             terms = {}
@@ -245,12 +253,11 @@ class _Engine:
                 terms[(1, tuple(-x for x in self.unit(k)))] = self.phi[k][j] * self.Ab[k]
             for m, F in self.forced.items():
                 terms[(1, (0,) * self.n + (m,))] = F[j]
-            qs.append(Series(terms, self.K))
-        del dim
+            qs.append(Series.from_sympy(terms, self.K))
         return qs
 
-    def evaluate(self, qs, order):
-        """The eps^order part of every equation with q = qs (lower orders only)."""
+    def evaluate(self, qs, order, solved):
+        """The eps^order part of every equation with q = qs (lower orders only), solved D_p A substituted."""
         qs = [Series(q.terms, order) for q in qs]
         dqs = [q.d_dtau(self.calc) for q in qs]
         ddqs = [d.d_dtau(self.calc) for d in dqs]
@@ -275,14 +282,22 @@ class _Engine:
                     if p:
                         s = s * power(i, p)
                 for nu, c in s.at_order(order).items():
-                    total[nu] = total.get(nu, 0) + c
-            out.append({nu: sp.expand(c) for nu, c in total.items() if sp.expand(c) != 0})
+                    total[nu] = total.get(nu, se.Integer(0)) + c
+            eq_out = {}
+            for nu, c in total.items():
+                c = se.expand(c.subs(solved) if solved else c)
+                if c != 0:
+                    eq_out[nu] = c
+            out.append(eq_out)
         return out
+
+    def engine_conj(self):
+        return {to_engine(a): to_engine(b) for a, b in self.conj.items()}
 
     def solve(self) -> MMSResult:
         self.first_order()
         self.calc = SlowCalculus(self.freqs, self.K)
-        dA = {}   # (k, p) -> unknown symbol
+        dA = {}   # (k, p) -> unknown symbols (D_p A_k, D_p Ab_k)
         for k in range(self.n):
             for p in range(1, self.K):
                 u, ub = sp.Symbol(f"D{p}A{k + 1}"), sp.Symbol(f"D{p}Ab{k + 1}")
@@ -291,14 +306,14 @@ class _Engine:
                 self.calc.set_rule(self.A[k], p, u)
                 self.calc.set_rule(self.Ab[k], p, ub)
         self.setup_resonances()
+        psi = [[to_engine(v) for v in self.psi[k]] for k in range(self.n)]
         qs = self.q0()
-        solved = {}
+        solved = {}   # symengine: D_p A_k -> its solution
         records = []
         for order in range(2, self.K + 1):
-            R = self.evaluate(qs, order)
-            R = [{nu: sp.expand(c.xreplace(solved)) for nu, c in eq.items()} for eq in R]
+            R = self.evaluate(qs, order, solved)
             p = order - 1
-            secular = {k: [sp.Integer(0)] * self.n for k in range(self.n)}
+            secular = {k: [se.Integer(0)] * self.n for k in range(self.n)}
             rest = [dict() for _ in range(self.n)]
             for i, eq in enumerate(R):
                 for nu, c in eq.items():
@@ -306,46 +321,95 @@ class _Engine:
                     hit = [(k, cvec) for k, cvec in hit if cvec is not None]
                     if hit:
                         k, cvec = hit[0]
-                        secular[k][i] += c * self.detuning_factor(cvec)
+                        secular[k][i] += c * to_engine(self.detuning_factor(cvec))
                     elif not any(self.lattice(tuple(-x for x in nu), k) is not None for k in range(self.n)):
                         rest[i][nu] = c
+            swap = self.engine_conj()
             solvability, solution = {}, {}
             for k in range(self.n):
-                u, ub = dA[(k, p)]
-                cond = sp.expand(sum(self.psi[k][i] * secular[k][i] for i in range(self.n)))
+                u, ub = (to_engine(x) for x in dA[(k, p)])
+                cond = se.expand(sum((psi[k][i] * secular[k][i] for i in range(self.n)), se.Integer(0)))
                 a = cond.coeff(u)
                 if a == 0:
                     raise MMSError(f"order {order}: the solvability condition of mode {k + 1} does not contain D{p}A{k + 1}")
-                sol = sp.expand(-(cond - a * u) / a)
-                if sol.has(u):
+                others = se.expand(cond - a * u)
+                if others.has(u):
                     raise MMSError(f"order {order}: D{p}A{k + 1} enters the solvability condition non-linearly")
+                sol = self.divide(-others, a)
+                if order < self.K:  # carried into the next orders: name its coefficients (S<order>_<n>)
+                    sol = self.named_by_monomial(sol, self.namer(order), f"S{k + 1}_")
                 solvability[k], solution[k] = cond, sol
-                solved[u], solved[ub] = sol, self.conjugate(sol)
-                self.calc.set_rule(self.A[k], p, sol)
-                self.calc.set_rule(self.Ab[k], p, self.conjugate(sol))
-            records.append(OrderRecord(order, [{nu: -c for nu, c in eq.items()} for eq in R],
-                                       secular, solvability, solution))
+                solved[u], solved[ub] = sol, conjugate(sol, swap)
+                self.calc.rules[to_engine(self.A[k])][p] = sol
+                self.calc.rules[to_engine(self.Ab[k])][p] = solved[ub]
+            records.append(OrderRecord(order, R, secular, solvability, solution))
             if order < self.K:
                 qs = self.add_particular(qs, rest, order)
-        eqs = tuple(sp.expand(sum(solved[dA[(k, p)][0]] for p in range(1, self.K))) for k in range(self.n))
+        eqs = tuple(to_sympy(se.expand(sum((solved[to_engine(dA[(k, p)][0])] for p in range(1, self.K)),
+                                           se.Integer(0)))) for k in range(self.n))
         return MMSResult(self.p, self.intermediates, self.A, self.Ab, self.detunings, eqs, records,
                          {"M0": self.M0, "K0": self.K0, "forcing": self.forcing}, self.warnings)
 
+    def namer(self, order):
+        """name(prefix, re, im, scale): a new intermediate <prefix><order>_<n>r + J <...>i, as symengine."""
+        count = {}
+
+        def name(prefix, re, im, scale=1):
+            count[prefix] = count.get(prefix, 0) + 1
+            tag = f"{prefix}{order}_{count[prefix]}"
+            out = se.Integer(0)
+            if re != 0:
+                out += to_engine(self.define(tag + "r", to_sympy(re) / scale))
+            if im != 0:
+                out += J * to_engine(self.define(tag + "i", to_sympy(im) / scale))
+            return out
+        return name
+
+    def named_by_monomial(self, expr, name, prefix):
+        """expr (symengine) with each constant coefficient of its amplitude monomials named."""
+        gens = [to_engine(g) for g in (*self.A, *self.Ab, *self.X, *self.Xb)]
+        out = se.Integer(0)
+        for monom, c in sorted(by_monomial(expr, gens).items()):
+            mono = se.Integer(1)
+            for g, e in zip(gens, monom):
+                mono *= g**e
+            out += name(prefix, *split_j(c)) * mono
+        return out
+
     def add_particular(self, qs, rest, order):
-        """q_{order-1} from the non-secular harmonics: (K0 - (nu.f)^2 M0) Q = -R."""
+        """q_{order-1} from the non-secular harmonics: (K0 - (nu.f)^2 M0) Q = -R.
+
+        The constant coefficients of R (per amplitude monomial, real and imaginary parts) are
+        named R<order>_<n>, those of Q G<order>_<n>: the next order then works with symbols,
+        and the kernels evaluate each once, instead of one expanded fraction per term.
+        """
         harmonics = sorted({nu for eq in rest for nu in eq})
         new = [dict(q.terms) for q in qs]
+        gens = [to_engine(g) for g in (*self.A, *self.Ab, *self.X, *self.Xb)]
+        name = self.namer(order)
         for nu in harmonics:
             w = self.calc.omega(nu)
             D = self.K0 - w**2 * self.M0
             det = sp.expand(D.det())
             if det == 0:
                 raise MMSError(f"order {order}: the harmonic {nu} is resonant but not declared; add a resonance condition")
-            r = sp.Matrix([-rest[i].get(nu, 0) for i in range(self.n)])
-            Q = D.adjugate() * r / det
+            adj = D.adjugate().applyfunc(to_engine)
+            # -R per equation, by amplitude monomial, with named coefficients
+            r = [{m: name("R", *split_j(-c)) for m, c in sorted(by_monomial(rest[i].get(nu, se.Integer(0)), gens).items())
+                  if c != 0} for i in range(self.n)]
             for j in range(self.n):
-                if Q[j] != 0:
-                    new[j][(order, nu)] = new[j].get((order, nu), 0) + Q[j]
+                value = se.Integer(0)
+                for monom in sorted(set().union(*r)):
+                    num = reduce_j(sum((adj[j, i] * r[i].get(monom, se.Integer(0)) for i in range(self.n)), se.Integer(0)))
+                    if num == 0:
+                        continue
+                    mono = se.Integer(1)
+                    for g, e in zip(gens, monom):
+                        mono *= g**e
+                    value += name("G", *split_j(num), scale=det) * mono
+                if value != 0:
+                    key = (order, nu)
+                    new[j][key] = new[j].get(key, se.Integer(0)) + value
         return [Series(t, self.K) for t in new]
 
 

@@ -97,7 +97,7 @@ def expand_problem(problem: MMSProblem) -> list[list[Term]]:
         total = sp.expand(_scale(sp.expand(series), ordering.powers, state_syms)
                           + _scale(sp.expand(free), ordering.powers, free_syms))
         total = _exponential_form(total, problem, where)
-        poly = sp.Poly(total, eps, *states, Z, Zi)
+        poly = sp.Poly(total, eps, *states, Z, Zi, domain="EX")
         terms = []
         for monom, coeff in poly.terms():
             n, powers, a, b = monom[0], monom[1:-2], monom[-2], monom[-1]

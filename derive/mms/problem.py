@@ -70,7 +70,7 @@ class MMSProblem:
     resonances: tuple = ()
     combine_resonances: bool = True
     order: int = 3
-    forcing_factor: tuple = ()  # optional (symbol, conjugate symbol, expression in the forcing coefficients)
+    forcing_factor: sp.Expr | None = None  # a complex scalar the order-1 forcing is a real vector times
     time_rate: sp.Expr = sp.Integer(1)
     notes: str = field(default="")
 

@@ -15,12 +15,13 @@ Two variants:
 """
 import sympy as sp
 
+from ..mms.engine import solve
+from ..mms.forms import slow_flow_system
 from ..mms.problem import FORCING, MMSProblem, Ordering, Resonance, omega
 from . import pd
 from . import robot2r as r
 
 E1, E2 = sp.symbols("E1 E2", real=True)
-Ew1, Ew2 = sp.symbols("Ew1 Ew2")
 sigma1 = sp.Symbol("sigma1", real=True)
 
 
@@ -37,13 +38,13 @@ def problem(variant: str = "paper") -> MMSProblem:
                             description="eq. 15: forcing at eps, damping Kvn at eps^2, Kvn kept at eps^0 in the forcing")
         resonances = (Resonance(sp.Eq(3 * FORCING, omega(1)), sigma1, 3),
                       Resonance(sp.Eq(2 * FORCING, omega(1) - omega(2)), sigma1, 2))
-        factor = (Ew1, Ew2, sp.I * E1 + E2)
+        factor = sp.I * E1 + E2  # the paper's Ew1
         combine = False
     elif variant == "consistent":
         ordering = Ordering("consistent", {r.Af1: 1, r.Af2: 1, r.Kvn: 2},
                             description="Af at eps and Kvn at eps^2 in every term")
         resonances = (Resonance(sp.Eq(3 * FORCING, omega(1)), sigma1),)
-        factor = (Ew1, Ew2, sp.I * E1)
+        factor = sp.I * E1
         combine = True
     else:
         raise ValueError(f"unknown variant {variant!r}; allowed: paper, consistent")
@@ -56,3 +57,11 @@ def problem(variant: str = "paper") -> MMSProblem:
         forcing_frequency=sp.Integer(1), ordering=ordering, resonances=resonances,
         combine_resonances=combine, forcing_factor=factor, time_rate=r.Omega,
     )
+
+
+def slow_flow(variant: str = "paper"):
+    """(System of the Cartesian slow flow, named coefficients, MMSResult) for a variant."""
+    prob = problem(variant)
+    res = solve(prob)
+    system, coeffs = slow_flow_system(res, prob.name, prob.description, {})
+    return system, coeffs, res

@@ -1,0 +1,139 @@
+"""From complex amplitude equations to named coefficients and a real slow flow (eq. 24-28).
+
+Each amplitude equation A_k' = sum_mu c_mu mu (mu a monomial in the amplitudes, their
+conjugates and the detuning exponentials) gets its coefficients named with the paper's
+convention c_mu = -J_a + i J_b (eq. 24: A1(-J121 + i J122) ...). In the rotating frame
+A_k = (x_k + i y_k) exp(i theta_k tau), with theta chosen so that every exponential cancels, the
+slow flow is autonomous (eq. 27, 28); it is returned as a `System`, so the same templates,
+build and numerics serve it as the full equations.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from ..system import System
+from .engine import MMSResult
+from .harmonic import by_monomial, real_imag, split_j, to_engine, to_sympy
+from .problem import MMSError
+
+@dataclass(frozen=True)
+class Coefficient:
+    """One named real coefficient: J = sign * Re or Im of the coefficient of `monomial` in mode k's equation."""
+
+    name: str
+    mode: int
+    monomial: sp.Expr
+    part: str     # "re" or "im"
+    expression: sp.Expr
+
+
+def _label(monomial, res: MMSResult):
+    """A short label of a monomial: A1^2 Ab1 -> 'A1^2Ab1'."""
+    parts = []
+    for s in (*res.amplitudes, *res.conjugates, *[x for x, _, _ in res.detunings], *[xb for _, xb, _ in res.detunings]):
+        d = sp.degree(monomial, s)
+        if d:
+            parts.append(f"{s}" + (f"^{d}" if d > 1 else ""))
+    return "".join(parts) or "1"
+
+
+def _paper_index(k, monomial, res: MMSResult):
+    """The paper's second index for a monomial of mode k's equation (eq. 24-25), or None."""
+    A, Ab = res.amplitudes, res.conjugates
+    n = len(A)
+    if monomial == A[k]:
+        return "2", ("1", "2")          # A_k(-J_k21 + i J_k22)
+    if monomial == A[k] ** 2 * Ab[k]:
+        return "2", (None, "3")         # i J_k23 |A_k|^2 A_k
+    for l in range(n):
+        if l != k and monomial == A[k] * A[l] * Ab[l]:
+            return "2", (None, "4")     # i J_k24 |A_l|^2 A_k
+    slow = [x for x, _, _ in res.detunings] + [xb for _, xb, _ in res.detunings]
+    amp_free = monomial.free_symbols.isdisjoint(set(A) | set(Ab))
+    if amp_free and monomial.free_symbols <= set(slow):
+        return "", ("4r", "4")          # the direct forcing term, i J_k4 (...)
+    for l in range(n):
+        if l != k and sp.degree(monomial, A[l]) == 1 and (monomial / A[l]).free_symbols <= set(slow):
+            return "3", ("1", "2")      # A_l (-J_k31 + i J_k32) exp(...)
+    return None
+
+
+def name_coefficients(res: MMSResult, substitutions: dict) -> tuple[list[Coefficient], list]:
+    """Named real coefficients of every amplitude equation, and the equations rewritten in them."""
+    slow = [x for x, _, _ in res.detunings] + [xb for _, xb, _ in res.detunings]
+    gens = [*res.amplitudes, *res.conjugates, *slow]
+    coeffs, rewritten = [], []
+    for k, eq in enumerate(res.amplitude_equations):
+        terms = by_monomial(to_engine(eq.xreplace(substitutions)), [to_engine(g) for g in gens])
+        total = sp.Integer(0)
+        for monom, c in sorted(terms.items(), key=lambda t: str(t[0])):
+            mono = sp.Mul(*[g**e for g, e in zip(gens, monom)])
+            re, im = (to_sympy(part) for part in split_j(c))
+            paper = _paper_index(k, mono, res)
+            if paper is None:
+                label = _label(mono, res)
+                names = (f"Jr{k + 1}_{label}", f"Ji{k + 1}_{label}")
+            else:
+                mid, (a, b) = paper
+                names = (f"J{k + 1}{mid}{a}" if a else f"Jr{k + 1}_{_label(mono, res)}", f"J{k + 1}{mid}{b}")
+            value = sp.Integer(0)
+            for name, part, expr, sign in ((names[0], "re", re, -1), (names[1], "im", im, 1)):
+                if expr == 0:
+                    continue
+                sym = sp.Symbol(name, real=True)
+                coeffs.append(Coefficient(name, k + 1, mono, part, sign * expr))
+                value += (sign * sym) if part == "re" else sp.I * sym
+            total += value * mono
+        rewritten.append(total)
+    return coeffs, rewritten
+
+
+def frame_frequencies(res: MMSResult, equations) -> list:
+    """theta_k of the rotating frame that makes the amplitude equations autonomous."""
+    n = len(res.amplitudes)
+    theta = sp.symbols(f"theta1:{n + 1}")
+    slow = [x for x, _, _ in res.detunings]
+    slowb = [xb for _, xb, _ in res.detunings]
+    rates = [r for _, _, r in res.detunings]
+    gens = [*res.amplitudes, *res.conjugates, *slow, *slowb]
+    conditions = []
+    for k, eq in enumerate(equations):
+        for monom, _ in sp.Poly(eq, *gens, domain="EX").terms():
+            a, b = monom[:n], monom[n:2 * n]
+            c, d = monom[2 * n:2 * n + len(slow)], monom[2 * n + len(slow):]
+            conditions.append(sum((ai - bi) * t for ai, bi, t in zip(a, b, theta))
+                              + sum((ci - di) * r for ci, di, r in zip(c, d, rates)) - theta[k])
+    sol = sp.linsolve(conditions, theta)
+    if sol == sp.S.EmptySet:
+        raise MMSError("no rotating frame makes the slow flow autonomous: the resonance conditions are inconsistent")
+    (values,) = sol
+    free = set().union(*[v.free_symbols for v in values]) & set(theta)
+    return [sp.expand(v.xreplace({f: 0 for f in free})) for v in values]
+
+
+def slow_flow_system(res: MMSResult, name: str, description: str, substitutions: dict) -> tuple[System, list]:
+    """The Cartesian slow flow x_k + i y_k = A_k exp(-i theta_k tau) as a System, and its coefficients."""
+    p = res.problem
+    coeffs, equations = name_coefficients(res, substitutions)
+    thetas = frame_frequencies(res, equations)
+    n = len(res.amplitudes)
+    xs = sp.symbols(f"x1:{n + 1}", real=True)
+    ys = sp.symbols(f"y1:{n + 1}", real=True)
+    theta_syms = [sp.Symbol(f"theta{k + 1}", real=True) for k in range(n)]
+    W = [x + sp.I * y for x, y in zip(xs, ys)]
+    sub = {a: w for a, w in zip(res.amplitudes, W)}
+    sub |= {ab: sp.conjugate(w) for ab, w in zip(res.conjugates, W)}
+    sub |= {x: 1 for x, _, _ in res.detunings} | {xb: 1 for _, xb, _ in res.detunings}
+    rhs = []
+    for k, eq in enumerate(equations):  # (x_k + i y_k)' = exp(-i theta_k tau) A_k' - i theta_k (x_k + i y_k)
+        rhs += list(real_imag(eq.xreplace(sub) - sp.I * theta_syms[k] * W[k]))
+    states = tuple(v for pair in zip(xs, ys) for v in pair)  # (x1, y1, x2, y2): the paper's (x, y, z, w)
+    derived = tuple(p.derived) + tuple(res.intermediates) + tuple(zip(theta_syms, thetas)) \
+        + tuple((sp.Symbol(c.name, real=True), c.expression) for c in coeffs)
+    labels = ("x", "y", "z", "w") if n == 2 else tuple(map(str, states))
+    system = System(name=name, description=description, time=p.time, states=states, state_labels=labels,
+                    parameters=p.parameters, derived=derived, rhs=tuple(rhs), time_rate=p.time_rate,
+                    starts={"small": tuple(sp.Rational(1, 100) for _ in states)})
+    return system, coeffs
