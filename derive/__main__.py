@@ -20,7 +20,7 @@ import symengine
 import sympy as sp
 
 from .codegen import derive_kernels
-from .load import load_system_file
+from .load import load_problem_file, load_system_file
 from .render import templates_dir, write_system
 from .system import SystemDefinitionError
 
@@ -78,14 +78,23 @@ def _full(name):
     return build
 
 
+def write_slow_flow(system, coeffs, res, folder, source) -> list[Path]:
+    """The slow flow's kernels, manifest and derivation document."""
+    from .mms.report import derivation_markdown
+    kernels = derive_kernels(system)
+    changed = write_system(kernels, folder, source)
+    doc = folder / DERIVATION_FILE
+    text = derivation_markdown(res, system, coeffs, source, kernels.input_hash)
+    if not doc.exists() or doc.read_text() != text:
+        doc.write_text(text)
+        changed.append(doc)
+    return changed
+
+
 def _slow(module, variant):
     def build(folder):
         system, coeffs, res = import_module(f"robochaos.derive.models.{module}").slow_flow(variant)
-        kernels = derive_kernels(system)
-        source = f"derive/models/{module}.py (variant {variant})"
-        write_system(kernels, folder, source)
-        from .mms.report import derivation_markdown
-        (folder / DERIVATION_FILE).write_text(derivation_markdown(res, system, coeffs, source, kernels.input_hash))
+        write_slow_flow(system, coeffs, res, folder, f"derive/models/{module}.py (variant {variant})")
     return build
 
 
@@ -104,10 +113,18 @@ def derive_builtin(outdir: Path) -> list[Path]:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m robochaos.derive", description=__doc__.splitlines()[0])
     ap.add_argument("--system", help="a user system file (defines `system = System(...)`)")
-    ap.add_argument("--out", type=Path, help="output folder (default: generated/, or generated/<name> for --system)")
+    ap.add_argument("--slowflow", help="a user file defining `problem = MMSProblem(...)`: derive its slow flow")
+    ap.add_argument("--out", type=Path, help="output folder (default: generated/, or generated/<name> for a file)")
     args = ap.parse_args(argv)
     try:
-        if args.system:
+        if args.slowflow:
+            from .mms.engine import solve
+            from .mms.forms import slow_flow_system
+            prob = load_problem_file(args.slowflow)
+            res = solve(prob)
+            system, coeffs = slow_flow_system(res, prob.name, prob.description, {})
+            changed = write_slow_flow(system, coeffs, res, args.out or generated_dir() / prob.name, str(args.slowflow))
+        elif args.system:
             system = load_system_file(args.system)
             out = args.out or generated_dir() / system.name
             changed = write_system(derive_kernels(system), out, str(args.system))

@@ -9,6 +9,17 @@ from .system import System, SystemDefinitionError
 
 
 def load_system_file(path) -> System:
+    return _load(path, "system", System, "system = System(...)", "from robochaos.derive.system import System")
+
+
+def load_problem_file(path):
+    """A multiple-scales problem: the file must define `problem`, an `MMSProblem`."""
+    from .mms.problem import MMSProblem
+    return _load(path, "problem", MMSProblem, "problem = MMSProblem(...)",
+                 "from robochaos.derive.mms.problem import MMSProblem")
+
+
+def _load(path, attr, kind, example, how):
     path = Path(path)
     if not path.is_file():
         raise SystemDefinitionError(f"system file {str(path)!r} does not exist")
@@ -21,9 +32,8 @@ def load_system_file(path) -> System:
         raise
     except Exception as exc:
         raise SystemDefinitionError(f"system file {str(path)!r} failed to run: {type(exc).__name__}: {exc}") from exc
-    system = getattr(module, "system", None)
-    if not isinstance(system, System):
+    value = getattr(module, attr, None)
+    if not isinstance(value, kind):
         raise SystemDefinitionError(
-            f"system file {str(path)!r} must define `system = System(...)` "
-            f"(from robochaos.derive.system import System); found {type(system).__name__}")
-    return system
+            f"system file {str(path)!r} must define `{example}` ({how}); found {type(value).__name__}")
+    return value

@@ -28,3 +28,19 @@ system = System(
     rhs=(v, -2 * mu * v - w0**2 * x - alpha * x**3 + F * sp.cos(Omega * t)),
     errors={"x": x},
 )
+
+# The same oscillator for the multiple-scales engine (python -m robochaos.derive --slowflow
+# examples/duffing.py): weak damping and soft forcing near primary resonance,
+# Omega = w0 + eps^2 sigma; its slow flow is Nayfeh and Mook's (Nonlinear Oscillations, 4.1.1).
+from robochaos.derive.mms.problem import FORCING, MMSProblem, Ordering, Resonance, omega  # noqa: E402
+
+dx, ddx = sp.symbols("dx ddx", real=True)
+sigma = sp.Symbol("sigma", real=True)
+problem = MMSProblem(
+    name="duffing_slowflow", description="slow flow of the Duffing oscillator near primary resonance",
+    time=t, coordinates=(x,), velocities=(dx,), accelerations=(ddx,),
+    equations=(ddx + 2 * mu * dx + w0**2 * x + alpha * x**3 - F * sp.cos(Omega * t),),
+    parameters=system.parameters, derived=(), forcing_frequency=Omega,
+    ordering=Ordering("soft", {mu: 2, F: 3}, description="damping at eps^2, forcing at eps^3 (soft)"),
+    resonances=(Resonance(sp.Eq(FORCING, omega(1)), sigma),),
+)

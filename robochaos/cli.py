@@ -118,6 +118,66 @@ def format_result(res, time_name: str) -> str:
     return "\n".join(lines)
 
 
+def _slow_model(args):
+    from .runtime.model import load_slow_flow
+
+    if args.system:
+        raise UsageError("slow flows of your own systems: derive them with `python -m robochaos.derive --slowflow FILE`")
+    return load_slow_flow(args.controller or "pd", args.variant)
+
+
+def cmd_coefficients(args) -> int:
+    """Every named quantity of the slow flow (omega, c2k, F, E_f, sigma, theta, J...) at one parameter set."""
+    model = _slow_model(args)
+    names = model.manifest["constants"]
+    values = model.constants(_params(args))
+    if args.json:
+        print(json.dumps({"system": model.name, "values": dict(zip(names, values.tolist()))}, indent=2))
+    else:
+        print(f"slow flow {model.name} ({model.manifest['description']})")
+        for name, value in zip(names, values):
+            print(f"  {name:>22} = {value: .10g}")
+    return 0
+
+
+def cmd_slowflow(args) -> int:
+    """Integrate the slow flow from a start and print (or plot) the trajectory."""
+    import numpy as np
+
+    model = _slow_model(args)
+    c = model.constants(_params(args))
+    y0 = model.start(args.start, c)
+    if not (args.t_end > 0 and args.samples >= 2):
+        raise UsageError(f"--t-end must be positive and --samples at least 2, got {args.t_end}, {args.samples}")
+    times = np.linspace(0.0, args.t_end, args.samples)
+    Y, status, t_stop, *_ = model.kernels.integrate(c, y0, times, args.rtol, args.atol)
+    from .runtime import status as st
+    name, message = st.describe(status, t_stop)
+    if args.json:
+        print(json.dumps({"system": model.name, "status": name, "message": message, "t": times.tolist(),
+                          "states": model.state_labels, "y": Y.tolist()}, indent=1))
+    else:
+        print(f"slow flow {model.name}: status {name} ({message})")
+        print("  " + " ".join(f"{h:>12}" for h in [model.manifest["time"], *model.state_labels]))
+        for t, row in zip(times, Y):
+            print("  " + " ".join(f"{v:>12.6g}" for v in (t, *row)))
+    if args.plot:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        fig, ax = plt.subplots(figsize=(7, 4))
+        for k, label in enumerate(model.state_labels):
+            ax.plot(times, Y[:, k], label=label)
+        ax.set_xlabel(model.manifest["time"])
+        ax.set_title(f"{model.name}: {name}")
+        ax.legend()
+        fig.tight_layout()
+        fig.savefig(args.plot, dpi=120)
+        print(f"wrote {args.plot}", file=sys.stderr)
+    return 0 if status == 0 else 1
+
+
 def cmd_figures(args) -> int:
     from .runtime.figures import main as figures_main
 
@@ -146,6 +206,25 @@ def parser() -> argparse.ArgumentParser:
                         "or comma-separated values; default %(default)s")
     p.add_argument("--json", action="store_true", help="print the result as JSON")
     p.set_defaults(func=cmd_lyap)
+
+    c = sub.add_parser("coefficients", help="every named slow-flow coefficient (J121, ...) at one parameter set")
+    _add_system_options(c)
+    c.add_argument("--variant", choices=("paper", "consistent"), default="paper",
+                   help="the paper's ordering and resonances, or the consistent ones (docs/mms.md); default paper")
+    c.add_argument("--json", action="store_true", help="print as JSON")
+    c.set_defaults(func=cmd_coefficients)
+
+    s = sub.add_parser("slowflow", help="integrate the slow flow (eq. 27/28) from a start")
+    _add_system_options(s)
+    s.add_argument("--variant", choices=("paper", "consistent"), default="paper", help="default paper")
+    s.add_argument("--start", default="small", help="x,y,z,w values, rest or small (all 0.01); default small")
+    s.add_argument("--t-end", type=_number, default=200.0, help="end time (tau); default 200")
+    s.add_argument("--samples", type=int, default=21, help="output times; default 21")
+    s.add_argument("--rtol", type=_number, default=1e-8, help="default 1e-8")
+    s.add_argument("--atol", type=_number, default=1e-10, help="default 1e-10")
+    s.add_argument("--plot", type=Path, help="write a PNG of the trajectory")
+    s.add_argument("--json", action="store_true", help="print as JSON")
+    s.set_defaults(func=cmd_slowflow)
 
     f = sub.add_parser("figures", help="the paper's figures and tables into a folder (the main job)")
     f.add_argument("--out", type=Path, default=Path("out"), help="output folder; default %(default)s")

@@ -95,6 +95,18 @@ class Model:
         return y0
 
 
+SLOW_FLOW_VARIANTS = ("paper", "consistent")
+
+
+def load_slow_flow(controller: str, variant: str = "paper") -> Model:
+    """The slow flow of a built-in controller (derive/models/*_mms.py), `paper` or `consistent` variant."""
+    if controller not in ("pd", "model"):
+        raise ParameterError(f"unknown controller {controller!r}; allowed: pd, model")
+    if variant not in SLOW_FLOW_VARIANTS:
+        raise ParameterError(f"unknown variant {variant!r}; allowed: {', '.join(SLOW_FLOW_VARIANTS)}")
+    return Model(generated_dir() / f"{controller}_slowflow_{variant}")
+
+
 def load_model(name_or_dir) -> Model:
     """A built-in model (`pd`, `model`) or a folder written by `python -m robochaos.derive`."""
     if isinstance(name_or_dir, str) and name_or_dir in BUILTIN:

@@ -66,3 +66,35 @@ def test_non_number_is_refused_by_the_installed_command():
     proc = subprocess.run([sys.executable, "-m", "robochaos.cli", "lyap", "--Kp", "abc"],
                           capture_output=True, text=True)
     assert proc.returncode == 2 and "must be a number, got 'abc'" in proc.stderr
+
+
+def test_coefficients_agree_with_linear_algebra(capsys, pd):
+    """omega_k, E_f and F from `robochaos coefficients` against numpy on the full equations."""
+    import numpy as np
+
+    code, out, _ = run(capsys, "coefficients", "--controller", "pd", "--Kp", "54", "--Kv", "1", "--omega", "2",
+                       "--json")
+    v = json.loads(out)["values"]
+    assert code == 0
+    c = pd.constants({"Kp": 54.0, "Kv": 0.0, "Omega": 2.0, "Af1": 0.0, "Af2": 0.0})
+    jac = pd.kernels.jacobian(0.0, np.zeros(4), c)       # [[0, I], [-M0^-1 K0, 0]] at rest, undamped
+    A = -jac[2:, :2]                                      # M0^-1 K0
+    w2 = np.sort(np.linalg.eigvals(A).real)[::-1]
+    assert [v["omega1"], v["omega2"]] == pytest.approx(np.sqrt(w2), rel=1e-12)
+    M0 = np.array([[v["P1"] + 1 + v["P2"] + 2 * v["P2"] * v["P3"], 1 + v["P2"] * v["P3"]],
+                   [1 + v["P2"] * v["P3"], 1.0]])
+    K0 = v["Kpn"] * np.eye(2)
+    assert v["E_f"] == pytest.approx(np.linalg.det(K0 - M0), rel=1e-12)
+    F = np.linalg.solve(K0 - M0, [v["Af1"], v["Af2"]])   # forced response per unit (i E1 + E2)
+    assert [v["F1"], v["F2"]] == pytest.approx(F, rel=1e-12)
+    assert v["sigma1"] == pytest.approx((3 - v["omega1"]) / 3, rel=1e-12)   # eq. 22: 3 = omega1 + 3 sigma1
+
+
+def test_slowflow_command_integrates_and_refuses_bad_input(capsys, tmp_path):
+    code, out, _ = run(capsys, "slowflow", "--controller", "pd", "--variant", "consistent", "--samples", "3",
+                       "--t-end", "10", "--json", "--plot", str(tmp_path / "sf.png"))
+    res = json.loads(out)
+    assert code == 0 and res["status"] == "ok" and len(res["y"]) == 3 and res["y"][0] == [0.01] * 4
+    assert (tmp_path / "sf.png").read_bytes()[:4] == b"\x89PNG"
+    code, _, err = run(capsys, "slowflow", "--controller", "pd", "--start", "1,2")
+    assert code == 2 and "needs 4 finite numbers" in err

@@ -9,22 +9,32 @@ MODELS = {"pd": pd_model.system, "model": model_based.system}
 
 
 def sympy_functions(system):
-    """Lambdified constants, rhs, Jacobian, errors and starts straight from the System."""
+    """Plain sympy/numpy evaluation of a System, constant by constant (no nested substitution)."""
     params = [p.symbol for p in system.parameters]
-    subs = {}  # each derived constant as a function of the parameters alone
-    derived = []
-    for sym, expr in system.derived:
-        value = expr.subs(subs)
-        subs[sym] = value
-        derived.append(value)
-    f = sp.Matrix(system.rhs).subs(subs)
-    args = (system.time, system.states, params)
+    names = list(params)
+    steps = []
+    for sym, expr in [*system.derived, (sp.Symbol("time_rate"), system.time_rate)]:
+        steps.append(sp.lambdify(list(names), expr, "math"))
+        names.append(sym)
+    dyn = (system.time, system.states, names)
+    f = sp.Matrix(system.rhs)
+    rhs = sp.lambdify(dyn, list(f), "numpy")
+    jac = sp.lambdify(dyn, f.jacobian(system.states), "numpy")
+    err = sp.lambdify(dyn, [e for _, e in system.errors], "numpy")
+    starts = sp.lambdify([names], [list(s) for _, s in system.starts], "numpy")
+
+    def consts(p):
+        values = [float(v) for v in p]
+        for step in steps:
+            values.append(step(*values))
+        return values
+
     return dict(
-        derived=sp.lambdify([params], derived + [system.time_rate.subs(subs)], "numpy"),
-        rhs=sp.lambdify(args, list(f), "numpy"),
-        jac=sp.lambdify(args, f.jacobian(system.states), "numpy"),
-        errors=sp.lambdify(args, [e.subs(subs) for _, e in system.errors], "numpy"),
-        starts=sp.lambdify([params], [[v.subs(subs) for v in s] for _, s in system.starts], "numpy"),
+        derived=lambda p: consts(p)[len(params):],
+        rhs=lambda t, y, p: rhs(t, y, consts(p)),
+        jac=lambda t, y, p: jac(t, y, consts(p)),
+        errors=lambda t, y, p: err(t, y, consts(p)),
+        starts=lambda p: starts(consts(p)),
     )
 
 

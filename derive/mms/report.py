@@ -42,7 +42,8 @@ def derivation_markdown(res: MMSResult, system, coeffs, source: str, input_hash:
         L.append(f"- ${sp.latex(s)} \\to \\varepsilon^{{{k}}} {sp.latex(s)}${where}")
     L += ["", "## Resonance conditions", ""]
     for r, (X, _, rate) in zip(p.resonances, res.detunings):
-        L.append(f"- ${sp.latex(r.relation.lhs)} = {sp.latex(r.relation.rhs)} + \\varepsilon\\,{sp.latex(r.scale * r.detuning)}$; "
+        L.append(f"- ${sp.latex(r.relation.lhs)} = {sp.latex(r.relation.rhs)} + \\varepsilon^{{{r.order or p.order - 1}}}\\,"
+                 f"{sp.latex(r.scale * r.detuning)}$; "
                  f"${sp.latex(X)} = e^{{i {sp.latex(rate)} \\tau}}$")
     L.append(f"- combined with each other: {'yes' if p.combine_resonances else 'no (the paper’s choice)'}")
     for w in res.warnings:

@@ -1,0 +1,143 @@
+"""The multiple-scales engine against textbook results, linear algebra and bad input."""
+import numpy as np
+import pytest
+import sympy as sp
+
+from conftest import ROOT
+from robochaos.derive.load import load_problem_file
+from robochaos.derive.mms.engine import solve
+from robochaos.derive.mms.problem import FORCING, MMSError, MMSProblem, Ordering, Resonance, omega
+from robochaos.derive.system import Parameter
+
+t = sp.Symbol("t", real=True)
+
+
+def resolve(expr, intermediates):
+    """Substitute the engine's intermediate quantities (last first) until none is left."""
+    for sym, value in reversed(intermediates):
+        expr = expr.xreplace({sym: value})
+    return expr
+
+
+def test_duffing_primary_resonance_is_nayfeh_and_mook():
+    """A' = -mu A + 3 i alpha/(2 w0) A^2 Ab - i F/(4 w0) e^{i sigma t}: Nayfeh and Mook (1979), eq. 4.1.14,
+    which in polar form A = a/2 e^{i beta} is a' = -mu a + F/(2 w0) sin g,
+    a g' = sigma a - 3 alpha a^3/(8 w0) + F/(2 w0) cos g, g = sigma t - beta."""
+    prob = load_problem_file(ROOT / "examples" / "duffing.py")
+    res = solve(prob)
+    (eq,) = res.amplitude_equations
+    A, Ab = res.amplitudes[0], res.conjugates[0]
+    X = res.detunings[0][0]
+    mu, w0, alpha, F = (sp.Symbol(n, real=True) for n in ("mu", "w0", "alpha", "F"))
+    expected = -mu * A + 3 * sp.I * alpha / (2 * w0) * A**2 * Ab - sp.I * F / (4 * w0) * X
+    w0p = sp.Symbol("w0", positive=True)
+    diff = resolve(eq - expected, res.intermediates).xreplace({w0: w0p})
+    assert sp.simplify(diff) == 0
+
+
+def test_two_rotated_duffing_oscillators_decouple():
+    """x = R z with z_k'' + 2 mu_k z_k' + w_k^2 z_k + alpha_k z_k^3 = 0: in the modal amplitudes
+    A_k (first component of the mode shape 1) A_k' = -mu_k A_k + 3 i alpha_k /(2 w_k R_1k^2) A_k^2 Ab_k,
+    and no cross-coupling."""
+    x1, x2, v1, v2, a1, a2 = sp.symbols("x1 x2 v1 v2 a1 a2", real=True)
+    mu1, mu2, al1, al2 = sp.symbols("mu1 mu2 alpha1 alpha2", real=True)
+    R = sp.Matrix([[sp.Rational(3, 5), -sp.Rational(4, 5)], [sp.Rational(4, 5), sp.Rational(3, 5)]])
+    w = (2, 1)  # natural frequencies of z1, z2; omega1 is the higher
+    x, v, acc = sp.Matrix([x1, x2]), sp.Matrix([v1, v2]), sp.Matrix([a1, a2])
+    z, zd = R.T * x, R.T * v
+    modal = sp.Matrix([2 * m * zd[k] + w[k] ** 2 * z[k] + al * z[k] ** 3
+                       for k, (m, al) in enumerate(((mu1, al1), (mu2, al2)))])
+    eqs = acc + R * modal
+    prob = MMSProblem(name="rotated", description="", time=t, coordinates=(x1, x2), velocities=(v1, v2),
+                      accelerations=(a1, a2), equations=tuple(sp.expand(e) for e in eqs),
+                      parameters=tuple(Parameter(s, 0.1) for s in (mu1, mu2, al1, al2)), derived=(),
+                      forcing_frequency=sp.Integer(1), ordering=Ordering("weak damping", {mu1: 2, mu2: 2}))
+    res = solve(prob)
+    A, Ab = res.amplitudes, res.conjugates
+    for k, (m, al) in enumerate(((mu1, al1), (mu2, al2))):
+        expected = -m * A[k] + 3 * sp.I * al / (2 * w[k] * R[0, k] ** 2) * A[k] ** 2 * Ab[k]
+        assert sp.simplify(resolve(res.amplitude_equations[k], res.intermediates) - expected) == 0
+
+
+def test_damping_coefficients_match_the_eigenvalues_of_the_damped_linear_robot(pd, tmp_path):
+    """J121, J221 (no forcing, light damping) against -Re of the eigenvalues of the full PD
+    equations linearised at rest (the compiled full-equation Jacobian)."""
+    from robochaos.derive.__main__ import write_slow_flow
+    from robochaos.derive.models import pd_mms
+    from robochaos.runtime.model import Model
+
+    system, coeffs, res = pd_mms.slow_flow("consistent")
+    write_slow_flow(system, coeffs, res, tmp_path / system.name, "test")
+    slow = Model(tmp_path / system.name)
+    for kv in (0.02, 0.2):
+        values = {"Kp": 54.0, "Kv": kv, "Omega": 2.0, "Af1": 0.0, "Af2": 0.0}
+        named = dict(zip(slow.manifest["constants"], slow.constants(values)))
+        jac = pd.kernels.jacobian(0.0, np.zeros(4), pd.constants(values))
+        eig = np.linalg.eigvals(jac)
+        fast, slow_mode = sorted(eig[eig.imag > 0], key=lambda l: -l.imag)
+        assert named["J121"] == pytest.approx(-fast.real, rel=1e-3 * (kv / 0.02) ** 2)
+        assert named["J221"] == pytest.approx(-slow_mode.real, rel=1e-3 * (kv / 0.02) ** 2)
+        assert named["omega1"] == pytest.approx(fast.imag, rel=1e-2 * (kv / 0.02) ** 2)
+
+
+@pytest.mark.parametrize("change, match", [
+    (dict(equations=(sp.Symbol("ddx") + sp.Abs(sp.Symbol("x")),)), "no Taylor expansion"),
+    (dict(resonances=(Resonance(sp.Eq(FORCING, omega(2)), sp.Symbol("s")),)), "unknown frequency omega2"),
+    (dict(equations=(sp.Symbol("ddx") + sp.Symbol("x") + sp.Symbol("b"),)), "left unordered"),
+    (dict(ordering=Ordering("none", {})), "velocity terms"),
+])
+def test_unsupported_problems_are_refused_by_name(change, match):
+    x, dx, ddx = sp.symbols("x dx ddx")
+    base = dict(name="bad", description="", time=t, coordinates=(x,), velocities=(dx,), accelerations=(ddx,),
+                equations=(ddx + sp.Symbol("c") * dx + x,), parameters=(), derived=(),
+                forcing_frequency=sp.Integer(1), ordering=Ordering("o", {sp.Symbol("c"): 2}))
+    with pytest.raises(MMSError, match=match):
+        solve(MMSProblem(**{**base, **change}))
+
+
+def test_paper_resonances_cannot_hold_together_under_hard_forcing():
+    """3 Omega = omega1 and 2 Omega = omega1 - omega2 together give omega2 = Omega: the consistent
+    engine refuses them (E_f -> 0); the paper's variant keeps them with a warning."""
+    from dataclasses import replace
+    from robochaos.derive.models import pd_mms
+
+    paper = pd_mms.problem("paper")
+    with pytest.raises(MMSError, match="primary resonance of mode 2"):
+        solve(replace(paper, combine_resonances=True))
+    assert any("primary resonance of mode 2" in w for w in solve(paper).warnings)
+
+
+def _amplitudes(full, slow, eps, mu=0.5, F=1.0, sigma=0.3):
+    """Steady amplitude of x from the full Duffing equation and from its slow flow (2|A|)."""
+    values = {"w0": 1.0, "alpha": 1.0, "mu": mu * eps**2, "F": F * eps**3, "Omega": 1.0 + sigma * eps**2}
+    settle = 25.0 / (mu * eps**2)
+    c = slow.constants(values)
+    Y, status, *_ = slow.kernels.integrate(c, np.zeros(2), [0.0, settle], 1e-10, 1e-14)
+    assert status == 0
+    a_slow = 2 * np.hypot(*Y[-1])
+    c = full.constants(values)
+    period = 2 * np.pi / values["Omega"]
+    times = settle + np.linspace(0, 5 * period, 2001)
+    Y, status, *_ = full.kernels.integrate(c, np.zeros(2), np.concatenate([[0.0], times]), 1e-11, 1e-14)
+    assert status == 0
+    return np.abs(Y[1:, 0]).max(), a_slow
+
+
+def test_slow_flow_predicts_the_full_equations_with_the_expansion_error(user_model, tmp_path):
+    """Near primary resonance the slow-flow amplitude matches the full Duffing equation, with a
+    relative error that falls as eps^2 (first-order MMS, next terms O(eps^2) relative)."""
+    from robochaos.derive.__main__ import write_slow_flow
+    from robochaos.derive.mms.forms import slow_flow_system
+    from robochaos.runtime.model import Model
+
+    prob = load_problem_file(ROOT / "examples" / "duffing.py")
+    res = solve(prob)
+    system, coeffs = slow_flow_system(res, prob.name, prob.description, {})
+    write_slow_flow(system, coeffs, res, tmp_path / system.name, "test")
+    slow, full = Model(tmp_path / system.name), user_model("duffing")
+    errors = []
+    for eps in (0.4, 0.2, 0.1):
+        a_full, a_slow = _amplitudes(full, slow, eps)
+        errors.append(abs(a_full - a_slow) / a_full)
+    rates = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
+    assert errors[-1] < 0.01 and np.all(rates > 1.5), (errors, rates)
