@@ -141,3 +141,36 @@ def test_slow_flow_predicts_the_full_equations_with_the_expansion_error(user_mod
         errors.append(abs(a_full - a_slow) / a_full)
     rates = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
     assert errors[-1] < 0.01 and np.all(rates > 1.5), (errors, rates)
+
+
+def test_robot_slow_flow_predicts_the_full_pd_equations():
+    """PD robot near the superharmonic resonance 3 = omega1 (consistent variant), Af = eps Af_paper,
+    Kv = eps^2, omega1 = 3 - 0.5 eps^2: the full equations' Fourier coefficient of theta1 at 3 tau
+    is the slow flow's x1 + i y1 at its steady state (relative error 0.12, 0.019, 0.002 at eps = 0.2,
+    0.1, 0.05: faster than eps^2), and the one at tau is the forced response F1 |i E1| (within 1%)."""
+    from robochaos.runtime.model import load_model, load_slow_flow
+
+    full, slow = load_model("pd"), load_slow_flow("pd", "consistent")
+    kp_at_3 = 54 * (3 / 3.2101127221272567) ** 2       # omega1 = 3.2101 at Kp = 54, Omega = 2; omega1 ~ sqrt(Kp)
+    errors3, errors1 = [], []
+    for eps in (0.2, 0.1, 0.05):
+        values = {"Kp": kp_at_3 * (1 - 0.5 * eps**2 / 3) ** 2, "Kv": eps**2, "Omega": 2.0,
+                  "Af1": eps * np.pi / 2, "Af2": eps * np.pi / 4}
+        c = slow.constants(values)
+        named = dict(zip(slow.manifest["constants"], c))
+        settle = 30 / named["J121"]
+        Y, status, *_ = slow.kernels.integrate(c, np.zeros(4), [0.0, settle], 1e-10, 1e-13)
+        assert status == 0
+        a_slow = abs(complex(Y[-1, 0], Y[-1, 1]))
+        times = settle + np.linspace(0, 20 * np.pi, 40000, endpoint=False)   # ten forcing periods
+        Yf, status, *_ = full.kernels.integrate(full.constants(values), np.zeros(4),
+                                                np.concatenate([[0.0], times]), 1e-10, 1e-12)
+        assert status == 0
+        theta1 = Yf[1:, 0]
+        c3 = abs(np.mean(theta1 * np.exp(-3j * times)))
+        c1 = abs(np.mean(theta1 * np.exp(-1j * times)))
+        errors3.append(abs(c3 - a_slow) / c3)
+        errors1.append(abs(c1 - abs(named["F1"] * named["E1"])) / c1)
+    rates = np.log2(np.array(errors3[:-1]) / np.array(errors3[1:]))
+    assert errors3[-1] < 5e-3 and np.all(rates > 1.5), (errors3, rates)
+    assert max(errors1) < 1e-2, errors1   # the first-order forced response (eq. 17)
