@@ -174,3 +174,33 @@ def test_robot_slow_flow_predicts_the_full_pd_equations():
     rates = np.log2(np.array(errors3[:-1]) / np.array(errors3[1:]))
     assert errors3[-1] < 5e-3 and np.all(rates > 1.5), (errors3, rates)
     assert max(errors1) < 1e-2, errors1   # the first-order forced response (eq. 17)
+
+
+def test_secular_terms_vanish_under_the_engine_slow_flow_independent_sympy():
+    """A second, plain-sympy multiple-scales computation for Duffing (functions of T1, T2 and
+    sympy's own chain rule): with dA/dT1 = 0 and dA/dT2 from the engine, the eps^3 terms at
+    exp(i w0 T0) vanish. (q1 = 0 here: no eps^2 terms; q2 adds nothing secular.)"""
+    prob = load_problem_file(ROOT / "examples" / "duffing.py")
+    res = solve(prob)
+    T0, T1, T2, eps = sp.symbols("T0 T1 T2 epsilon", real=True)
+    mu, w0, alpha, F = (sp.Symbol(n, real=True) for n in ("mu", "w0", "alpha", "F"))
+    sigma = sp.Symbol("sigma", real=True)
+    A = sp.Function("A")(T1, T2)
+    Ab = sp.Function("Ab")(T1, T2)
+    x = eps * (A * sp.exp(sp.I * w0 * T0) + Ab * sp.exp(-sp.I * w0 * T0))
+
+    def d(f):
+        return sp.diff(f, T0) + eps * sp.diff(f, T1) + eps**2 * sp.diff(f, T2)
+
+    # Omega t = (w0 + eps^2 sigma) T0 = w0 T0 + sigma T2; mu and F ordered at eps^2 and eps^3
+    eq = d(d(x)) + 2 * mu * eps**2 * d(x) + w0**2 * x + alpha * x**3 - F * eps**3 * sp.cos(w0 * T0 + sigma * T2)
+    order3 = sp.expand(sp.expand(eq).coeff(eps, 3) * sp.exp(-sp.I * w0 * T0))
+    order3 = sp.expand(sp.powsimp(sp.expand(order3.rewrite(sp.exp))))
+    secular = sum(t for t in sp.Add.make_args(order3) if not t.has(T0))
+    assert secular.has(sp.Derivative(A, T2))
+    (rate,) = res.amplitude_equations
+    table = {res.amplitudes[0]: A, res.conjugates[0]: Ab, res.detunings[0][0]: sp.exp(sp.I * sigma * T2)}
+    rate = resolve(rate, res.intermediates).xreplace(table)
+    residual = secular.subs({sp.Derivative(A, T2): rate, sp.Derivative(A, T1): 0})
+    w0p = sp.Symbol("w0", positive=True)
+    assert sp.simplify(sp.expand(residual.xreplace({w0: w0p}))) == 0
