@@ -204,3 +204,24 @@ def test_secular_terms_vanish_under_the_engine_slow_flow_independent_sympy():
     residual = secular.subs({sp.Derivative(A, T2): rate, sp.Derivative(A, T1): 0})
     w0p = sp.Symbol("w0", positive=True)
     assert sp.simplify(sp.expand(residual.xreplace({w0: w0p}))) == 0
+
+
+def test_polar_form_of_duffing_is_the_textbook_one():
+    """A = a e^{ib}: a' = -mu a + F/(4 w0) sin(sigma t - b), b' = -3 alpha a^2/(2 w0) ... with
+    Nayfeh and Mook's amplitude 2a: a_NM' = -mu a_NM + F/(2 w0) sin(gamma), gamma = sigma t - b."""
+    from robochaos.derive.mms.forms import name_coefficients, polar_form
+
+    prob = load_problem_file(ROOT / "examples" / "duffing.py")
+    res = solve(prob)
+    coeffs, named = name_coefficients(res, {})
+    ((da, db),) = polar_form(res, named)
+    a, b = sp.Symbol("a1", positive=True), sp.Symbol("b1", real=True)
+    sigma, t = sp.Symbol("sigma", real=True), prob.time
+    values = {sp.Symbol(c.name, real=True): c.expression for c in coeffs}
+    mu, w0, alpha, F = (sp.Symbol(n, real=True) for n in ("mu", "w0", "alpha", "F"))
+    w0p = sp.Symbol("w0", positive=True)
+    got_a = resolve(da.xreplace(values), res.intermediates).xreplace({w0: w0p})
+    got_b = resolve(db.xreplace(values), res.intermediates).xreplace({w0: w0p})
+    sigma = sp.Symbol("Omega", real=True) - w0p   # the engine's sigma = Omega - omega1
+    assert sp.simplify(got_a - (-mu * a + F / (4 * w0p) * sp.sin(sigma * t - b))) == 0
+    assert sp.simplify(got_b - (3 * alpha * a**2 / (2 * w0p) - F / (4 * w0p * a) * sp.cos(sigma * t - b))) == 0

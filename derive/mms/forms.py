@@ -90,6 +90,30 @@ def name_coefficients(res: MMSResult, substitutions: dict) -> tuple[list[Coeffic
     return coeffs, rewritten
 
 
+def polar_form(res: MMSResult, equations) -> list:
+    """(a_k', b_k') with A_k = a_k exp(i b_k) (eq. 26), in the named coefficients."""
+    n = len(res.amplitudes)
+    a = sp.symbols(f"a1:{n + 1}", positive=True)
+    b = sp.symbols(f"b1:{n + 1}", real=True)
+    tau = res.problem.time
+    sub = {A: ak * sp.exp(sp.I * bk) for A, ak, bk in zip(res.amplitudes, a, b)}
+    sub |= {Ab: ak * sp.exp(-sp.I * bk) for Ab, ak, bk in zip(res.conjugates, a, b)}
+    sub |= {X: sp.exp(sp.I * r * tau) for X, _, r in res.detunings}
+    sub |= {Xb: sp.exp(-sp.I * r * tau) for _, Xb, r in res.detunings}
+    out = []
+    for k, eq in enumerate(equations):
+        rotated = sp.expand(sp.powsimp(sp.expand(eq.xreplace(sub) * sp.exp(-sp.I * b[k]))))
+        re = im = sp.Integer(0)
+        for term in sp.Add.make_args(rotated):   # c e^{i phi}: Re = cr cos phi - ci sin phi, ...
+            phases = [f for f in sp.Mul.make_args(term) if isinstance(f, sp.exp)]
+            phi = sp.expand(sum((f.args[0] for f in phases), sp.Integer(0)) / sp.I)
+            cr, ci = real_imag(sp.Mul(*[f for f in sp.Mul.make_args(term) if f not in phases]))
+            re += cr * sp.cos(phi) - ci * sp.sin(phi)
+            im += cr * sp.sin(phi) + ci * sp.cos(phi)
+        out.append((re, sp.expand(im / a[k])))   # a' + i a b' = exp(-i b) A'
+    return out
+
+
 def frame_frequencies(res: MMSResult, equations) -> list:
     """theta_k of the rotating frame that makes the amplitude equations autonomous."""
     n = len(res.amplitudes)

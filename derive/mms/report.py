@@ -4,6 +4,7 @@ from __future__ import annotations
 import sympy as sp
 
 from .engine import MMSResult
+from .forms import name_coefficients, polar_form
 from .harmonic import to_sympy
 
 _MAX_OPS = 300  # longer expressions are summarised (they are in system.json and the kernels)
@@ -80,6 +81,12 @@ def derivation_markdown(res: MMSResult, system, coeffs, source: str, input_hash:
             part = " + ".join([f"-{n}" for n in re] + [f"i {n}" for n in im])
             monos.append(f"({part})\\,{sp.latex(mono)}")
         L.append(f"$$A_{k + 1}' = " + " + ".join(monos).replace("+ (-", "+ (-") + "$$")
+    L += ["", "## Polar form (eq. 26)", "", "$A_k = a_k e^{i b_k}$; the phases are the paper's δ, γ up to sign "
+          "(e.g. $3\\sigma_1\\tau - b_1 = \\delta$, $2\\sigma_1\\tau + b_2 - b_1 = \\gamma$):", ""]
+    _, named_equations = name_coefficients(res, {})
+    for k, (da, db) in enumerate(polar_form(res, named_equations)):
+        L.append(f"$$a_{k + 1}' = {sp.latex(da)}$$")
+        L.append(f"$$b_{k + 1}' = {sp.latex(db)}$$")
     L += ["", "## Cartesian slow flow (eq. 27-28)", "",
           "$x_k + i y_k = A_k e^{-i\\theta_k \\tau}$ with the frame frequencies $\\theta_k$ that make it autonomous "
           "(the paper's $(x, y, z, w)$ are $(x_1, y_1, x_2, y_2)$ up to its sign conventions):", ""]
