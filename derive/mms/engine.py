@@ -345,6 +345,7 @@ class _Engine:
             records.append(OrderRecord(order, R, secular, solvability, solution))
             if order < self.K:
                 qs = self.add_particular(qs, rest, order)
+                qs = self.add_resonant_remainder(qs, secular, solved, order)
         eqs = tuple(to_sympy(se.expand(sum((solved[to_engine(dA[(k, p)][0])] for p in range(1, self.K)),
                                            se.Integer(0)))) for k in range(self.n))
         return MMSResult(self.p, self.intermediates, self.A, self.Ab, self.detunings, eqs, records,
@@ -375,6 +376,31 @@ class _Engine:
                 mono *= g**e
             out += name(prefix, *split_j(c)) * mono
         return out
+
+    def add_resonant_remainder(self, qs, secular, solved, order):
+        """The part of q_{order-1} at exp(i omega_k T0) left after the solvability condition.
+
+        (K0 - omega_k^2 M0) Q = r with psi_k . r = 0 is solvable but singular; Q is fixed by
+        Q_1 = 0 (the amplitude of mode k is carried by A_k alone). One degree of freedom has no
+        remainder.
+        """
+        if self.n == 1:
+            return qs
+        new = [dict(q.terms) for q in qs]
+        name = self.namer(order)
+        for k in range(self.n):
+            r = [se.expand(secular[k][i].subs(solved)) for i in range(self.n)]
+            if all(x == 0 for x in r):
+                continue
+            D = self.K0 - self.omegas[k] ** 2 * self.M0
+            row = 0 if sp.expand(D[0, 1]) != 0 else 1
+            value = self.named_by_monomial(r[row] / to_engine(D[row, 1]), name, f"H{k + 1}_")
+            if value != 0:
+                key = (order, self.unit(k))
+                new[1][key] = new[1].get(key, se.Integer(0)) + value
+                conj_key = (order, tuple(-x for x in self.unit(k)))
+                new[1][conj_key] = new[1].get(conj_key, se.Integer(0)) + conjugate(value, self.engine_conj())
+        return [Series(t, self.K) for t in new]
 
     def add_particular(self, qs, rest, order):
         """q_{order-1} from the non-secular harmonics: (K0 - (nu.f)^2 M0) Q = -R.
