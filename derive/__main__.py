@@ -122,7 +122,7 @@ def main(argv=None) -> int:
             from .mms.forms import slow_flow_system
             prob = load_problem_file(args.slowflow)
             res = solve(prob)
-            system, coeffs = slow_flow_system(res, prob.name, prob.description, {})
+            system, coeffs = slow_flow_system(res, prob.name, prob.description)
             changed = write_slow_flow(system, coeffs, res, args.out or generated_dir() / prob.name, str(args.slowflow))
         elif args.system:
             system = load_system_file(args.system)

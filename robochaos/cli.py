@@ -61,8 +61,6 @@ def _model(args):
 
 def _derive_user_system(path: Path) -> Path:
     """Derive a user's system file into the cache (keyed by the file's content) and return the folder."""
-    import hashlib
-
     from .derive.codegen import derive_kernels
     from .derive.load import load_system_file
     from .derive.render import write_system

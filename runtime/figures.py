@@ -151,7 +151,7 @@ def _fmt(v):
     return str(v)
 
 
-def write_table(table, out: Path, settings: dict, starts: list[str]):
+def write_table(table, out: Path, starts: list[str]):
     cols = ["controller", "Kp", "Kv", "Omega", "e", "claim", "holds"] + [f"verdict_{s}" for s in starts] + \
         ["lambda1_rest", "stderr_rest", "lambda1_min", "lambda1_max", "tracking_error_rest"]
     with open(out / "lyapunov_claims.csv", "w", newline="") as fh:
@@ -178,13 +178,13 @@ def main(out, quick=False) -> int:
     results = run_cases(todo, settings, n_random, record=is_fig)
     elapsed = time.perf_counter() - t0
     figs = {(c.controller, c.Kv): r for c, r in zip(todo, results) if is_fig(c)}
-    plot_running({f"(a) (Kp, Kv) = (54, 1)": figs[("pd", 1.0)], f"(b) (Kp, Kv) = (54, 4)": figs[("pd", 4.0)]},
+    plot_running({"(a) (Kp, Kv) = (54, 1)": figs[("pd", 1.0)], "(b) (Kp, Kv) = (54, 4)": figs[("pd", 4.0)]},
                  out / "fig3_pd_lyapunov.png", f"Fig. 3: PD control, Ω = {FIG_OMEGA:g}, start at rest")
-    plot_running({f"(a) (Kp, Kv) = (46, 1)": figs[("model", 1.0)], f"(b) (Kp, Kv) = (46, 8)": figs[("model", 8.0)]},
+    plot_running({"(a) (Kp, Kv) = (46, 1)": figs[("model", 1.0)], "(b) (Kp, Kv) = (46, 8)": figs[("model", 8.0)]},
                  out / "fig5_model_lyapunov.png",
                  f"Fig. 5: model-based control, Ω = {FIG_OMEGA:g}, e = {FIG5_E:g}, start at rest")
     table = claims_table(todo, results)
-    md = write_table(table, out, settings, starts)
+    md = write_table(table, out, starts)
     meta = {"robochaos": __version__, "python": platform.python_version(), "numpy": np.__version__,
             "settings": settings, "random_start_seed": SEED, "random_starts": {k: v.tolist() for k, v in
                                                                               random_starts(n_random).items()},

@@ -132,7 +132,7 @@ def test_slow_flow_predicts_the_full_equations_with_the_expansion_error(user_mod
 
     prob = load_problem_file(ROOT / "examples" / "duffing.py")
     res = solve(prob)
-    system, coeffs = slow_flow_system(res, prob.name, prob.description, {})
+    system, coeffs = slow_flow_system(res, prob.name, prob.description)
     write_slow_flow(system, coeffs, res, tmp_path / system.name, "test")
     slow, full = Model(tmp_path / system.name), user_model("duffing")
     errors = []
@@ -213,7 +213,7 @@ def test_polar_form_of_duffing_is_the_textbook_one():
 
     prob = load_problem_file(ROOT / "examples" / "duffing.py")
     res = solve(prob)
-    coeffs, named = name_coefficients(res, {})
+    coeffs, named = name_coefficients(res)
     ((da, db),) = polar_form(res, named)
     a, b = sp.Symbol("a1", positive=True), sp.Symbol("b1", real=True)
     sigma, t = sp.Symbol("sigma", real=True), prob.time

@@ -60,13 +60,13 @@ def _paper_index(k, monomial, res: MMSResult):
     return None
 
 
-def name_coefficients(res: MMSResult, substitutions: dict) -> tuple[list[Coefficient], list]:
+def name_coefficients(res: MMSResult) -> tuple[list[Coefficient], list]:
     """Named real coefficients of every amplitude equation, and the equations rewritten in them."""
     slow = [x for x, _, _ in res.detunings] + [xb for _, xb, _ in res.detunings]
     gens = [*res.amplitudes, *res.conjugates, *slow]
     coeffs, rewritten = [], []
     for k, eq in enumerate(res.amplitude_equations):
-        terms = by_monomial(to_engine(eq.xreplace(substitutions)), [to_engine(g) for g in gens])
+        terms = by_monomial(to_engine(eq), [to_engine(g) for g in gens])
         total = sp.Integer(0)
         for monom, c in sorted(terms.items(), key=lambda t: str(t[0])):
             mono = sp.Mul(*[g**e for g, e in zip(gens, monom)])
@@ -137,10 +137,10 @@ def frame_frequencies(res: MMSResult, equations) -> list:
     return [sp.expand(v.xreplace({f: 0 for f in free})) for v in values]
 
 
-def slow_flow_system(res: MMSResult, name: str, description: str, substitutions: dict) -> tuple[System, list]:
+def slow_flow_system(res: MMSResult, name: str, description: str) -> tuple[System, list]:
     """The Cartesian slow flow x_k + i y_k = A_k exp(-i theta_k tau) as a System, and its coefficients."""
     p = res.problem
-    coeffs, equations = name_coefficients(res, substitutions)
+    coeffs, equations = name_coefficients(res)
     thetas = frame_frequencies(res, equations)
     n = len(res.amplitudes)
     xs = sp.symbols(f"x1:{n + 1}", real=True)

@@ -83,7 +83,7 @@ def derivation_markdown(res: MMSResult, system, coeffs, source: str, input_hash:
         L.append(f"$$A_{k + 1}' = " + " + ".join(monos).replace("+ (-", "+ (-") + "$$")
     L += ["", "## Polar form (eq. 26)", "", "$A_k = a_k e^{i b_k}$; the phases are the paper's δ, γ up to sign "
           "(e.g. $3\\sigma_1\\tau - b_1 = \\delta$, $2\\sigma_1\\tau + b_2 - b_1 = \\gamma$):", ""]
-    _, named_equations = name_coefficients(res, {})
+    _, named_equations = name_coefficients(res)
     for k, (da, db) in enumerate(polar_form(res, named_equations)):
         L.append(f"$$a_{k + 1}' = {sp.latex(da)}$$")
         L.append(f"$$b_{k + 1}' = {sp.latex(db)}$$")

@@ -52,5 +52,5 @@ def problem(name, description, torque, parameters, derived, E1_value, variant) -
 def slow_flow(prob: MMSProblem):
     """(System of the Cartesian slow flow, named coefficients, MMSResult)."""
     res = solve(prob)
-    system, coeffs = slow_flow_system(res, prob.name, prob.description, {})
+    system, coeffs = slow_flow_system(res, prob.name, prob.description)
     return system, coeffs, res
