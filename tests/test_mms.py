@@ -225,3 +225,18 @@ def test_polar_form_of_duffing_is_the_textbook_one():
     sigma = sp.Symbol("Omega", real=True) - w0p   # the engine's sigma = Omega - omega1
     assert sp.simplify(got_a - (-mu * a + F / (4 * w0p) * sp.sin(sigma * t - b))) == 0
     assert sp.simplify(got_b - (3 * alpha * a**2 / (2 * w0p) - F / (4 * w0p * a) * sp.cos(sigma * t - b))) == 0
+
+
+def test_fifth_order_gives_the_second_order_duffing_backbone():
+    """Free Duffing to eps^5: A' = i 3 alpha/(2 w0) |A|^2 A - i 15 alpha^2/(16 w0^3) |A|^4 A, i.e. with
+    A = (a/2) e^{i beta} the backbone w = w0 + 3 alpha a^2/(8 w0) - 15 alpha^2 a^4/(256 w0^3)
+    (the Lindstedt-Poincare result; Nayfeh, Introduction to Perturbation Techniques, 1981, ch. 4)."""
+    x, dx, ddx = sp.symbols("x dx ddx", real=True)
+    w0, alpha = sp.Symbol("w0", positive=True), sp.Symbol("alpha", real=True)
+    prob = MMSProblem(name="free", description="", time=t, coordinates=(x,), velocities=(dx,), accelerations=(ddx,),
+                      equations=(ddx + w0**2 * x + alpha * x**3,), parameters=(), derived=(),
+                      forcing_frequency=sp.Integer(1), ordering=Ordering("free", {}), order=5)
+    res = solve(prob)
+    A, Ab = res.amplitudes[0], res.conjugates[0]
+    expected = sp.I * (3 * alpha / (2 * w0) * A**2 * Ab - 15 * alpha**2 / (16 * w0**3) * A**3 * Ab**2)
+    assert sp.simplify(resolve(res.amplitude_equations[0], res.intermediates) - expected) == 0
