@@ -35,28 +35,68 @@ def test_duffing_primary_resonance_is_nayfeh_and_mook():
     assert sp.simplify(diff) == 0
 
 
-def test_two_rotated_duffing_oscillators_decouple():
-    """x = R z with z_k'' + 2 mu_k z_k' + w_k^2 z_k + alpha_k z_k^3 = 0: in the modal amplitudes
-    A_k (first component of the mode shape 1) A_k' = -mu_k A_k + 3 i alpha_k /(2 w_k R_1k^2) A_k^2 Ab_k,
-    and no cross-coupling."""
+ROTATION = sp.Matrix([[sp.Rational(3, 5), -sp.Rational(4, 5)], [sp.Rational(4, 5), sp.Rational(3, 5)]])
+W = (2, 1)  # natural frequencies of z1, z2; omega1 is the higher
+
+
+def rotated_duffings():
+    """x = R z with z_k'' + 2 mu_k z_k' + w_k^2 z_k + alpha_k z_k^3 = 0, as an MMSProblem in x."""
     x1, x2, v1, v2, a1, a2 = sp.symbols("x1 x2 v1 v2 a1 a2", real=True)
     mu1, mu2, al1, al2 = sp.symbols("mu1 mu2 alpha1 alpha2", real=True)
-    R = sp.Matrix([[sp.Rational(3, 5), -sp.Rational(4, 5)], [sp.Rational(4, 5), sp.Rational(3, 5)]])
-    w = (2, 1)  # natural frequencies of z1, z2; omega1 is the higher
     x, v, acc = sp.Matrix([x1, x2]), sp.Matrix([v1, v2]), sp.Matrix([a1, a2])
-    z, zd = R.T * x, R.T * v
-    modal = sp.Matrix([2 * m * zd[k] + w[k] ** 2 * z[k] + al * z[k] ** 3
+    z, zd = ROTATION.T * x, ROTATION.T * v
+    modal = sp.Matrix([2 * m * zd[k] + W[k] ** 2 * z[k] + al * z[k] ** 3
                        for k, (m, al) in enumerate(((mu1, al1), (mu2, al2)))])
-    eqs = acc + R * modal
+    eqs = acc + ROTATION * modal
     prob = MMSProblem(name="rotated", description="", time=t, coordinates=(x1, x2), velocities=(v1, v2),
                       accelerations=(a1, a2), equations=tuple(sp.expand(e) for e in eqs),
                       parameters=tuple(Parameter(s, 0.1) for s in (mu1, mu2, al1, al2)), derived=(),
                       forcing_frequency=sp.Integer(1), ordering=Ordering("weak damping", {mu1: 2, mu2: 2}))
+    return prob, (mu1, mu2), (al1, al2)
+
+
+def test_two_rotated_duffing_oscillators_decouple():
+    """In the modal amplitudes A_k (first component of the mode shape 1)
+    A_k' = -mu_k A_k + 3 i alpha_k /(2 w_k R_1k^2) A_k^2 Ab_k, and no cross-coupling."""
+    prob, mus, alphas = rotated_duffings()
     res = solve(prob)
     A, Ab = res.amplitudes, res.conjugates
-    for k, (m, al) in enumerate(((mu1, al1), (mu2, al2))):
-        expected = -m * A[k] + 3 * sp.I * al / (2 * w[k] * R[0, k] ** 2) * A[k] ** 2 * Ab[k]
+    for k, (m, al) in enumerate(zip(mus, alphas)):
+        expected = -m * A[k] + 3 * sp.I * al / (2 * W[k] * ROTATION[0, k] ** 2) * A[k] ** 2 * Ab[k]
         assert sp.simplify(resolve(res.amplitude_equations[k], res.intermediates) - expected) == 0
+
+
+def test_secular_terms_vanish_for_two_degrees_of_freedom_independent_sympy():
+    """Plain sympy on the rotated oscillators, mode shapes from the rotation itself (not the
+    engine's c2k): the eps^3 terms at exp(i w_k T0) projected on mode k vanish under the engine's
+    dA_k/dT2, for both modes."""
+    prob, _, _ = rotated_duffings()
+    res = solve(prob)
+    T0, T1, T2, eps = sp.symbols("T0 T1 T2 epsilon", real=True)
+    As = [sp.Function(f"A{k + 1}")(T1, T2) for k in range(2)]
+    Abs = [sp.Function(f"Ab{k + 1}")(T1, T2) for k in range(2)]
+    phis = [ROTATION[:, k] / ROTATION[0, k] for k in range(2)]
+    q0 = sum((phis[k] * (As[k] * sp.exp(sp.I * W[k] * T0) + Abs[k] * sp.exp(-sp.I * W[k] * T0))
+              for k in range(2)), sp.zeros(2, 1))
+
+    def d(f):
+        return f.diff(T0) + eps * f.diff(T1) + eps**2 * f.diff(T2)
+
+    x = eps * q0
+    subs = dict(zip(prob.coordinates, x)) | dict(zip(prob.velocities, d(x))) | dict(zip(prob.accelerations, d(d(x))))
+    mu_scale = {m: eps**2 * m for m in prob.ordering.powers}
+    table = {a: f for a, f in zip(res.amplitudes, As)} | {a: f for a, f in zip(res.conjugates, Abs)}
+    rates = {sp.Derivative(As[k], T2): resolve(res.amplitude_equations[k], res.intermediates).xreplace(table)
+             for k in range(2)}
+    rates |= {sp.Derivative(a, T1): 0 for a in As}
+    for k in range(2):
+        secular = sp.Integer(0)
+        for i, eq in enumerate(prob.equations):
+            order3 = sp.expand(eq.xreplace(mu_scale).xreplace(subs)).coeff(eps, 3)
+            shifted = sp.expand(sp.powsimp(sp.expand(order3 * sp.exp(-sp.I * W[k] * T0))))
+            secular += phis[k][i] * sum(term for term in sp.Add.make_args(shifted) if not term.has(T0))
+        assert secular.has(sp.Derivative(As[k], T2))
+        assert sp.simplify(sp.expand(secular.subs(rates))) == 0
 
 
 def test_damping_coefficients_match_the_eigenvalues_of_the_damped_linear_robot(pd, tmp_path):
