@@ -36,18 +36,19 @@ def test_duffing_primary_resonance_is_nayfeh_and_mook():
 
 
 ROTATION = sp.Matrix([[sp.Rational(3, 5), -sp.Rational(4, 5)], [sp.Rational(4, 5), sp.Rational(3, 5)]])
+SKEW = sp.Matrix([[1, 2], [1, -1]])  # not orthogonal: K0 = T diag(w^2) T^-1 is not symmetric
 W = (2, 1)  # natural frequencies of z1, z2; omega1 is the higher
 
 
-def rotated_duffings():
-    """x = R z with z_k'' + 2 mu_k z_k' + w_k^2 z_k + alpha_k z_k^3 = 0, as an MMSProblem in x."""
+def rotated_duffings(T=ROTATION):
+    """x = T z with z_k'' + 2 mu_k z_k' + w_k^2 z_k + alpha_k z_k^3 = 0, as an MMSProblem in x."""
     x1, x2, v1, v2, a1, a2 = sp.symbols("x1 x2 v1 v2 a1 a2", real=True)
     mu1, mu2, al1, al2 = sp.symbols("mu1 mu2 alpha1 alpha2", real=True)
     x, v, acc = sp.Matrix([x1, x2]), sp.Matrix([v1, v2]), sp.Matrix([a1, a2])
-    z, zd = ROTATION.T * x, ROTATION.T * v
+    z, zd = T.inv() * x, T.inv() * v
     modal = sp.Matrix([2 * m * zd[k] + W[k] ** 2 * z[k] + al * z[k] ** 3
                        for k, (m, al) in enumerate(((mu1, al1), (mu2, al2)))])
-    eqs = acc + ROTATION * modal
+    eqs = acc + T * modal
     prob = MMSProblem(name="rotated", description="", time=t, coordinates=(x1, x2), velocities=(v1, v2),
                       accelerations=(a1, a2), equations=tuple(sp.expand(e) for e in eqs),
                       parameters=tuple(Parameter(s, 0.1) for s in (mu1, mu2, al1, al2)), derived=(),
@@ -55,14 +56,17 @@ def rotated_duffings():
     return prob, (mu1, mu2), (al1, al2)
 
 
-def test_two_rotated_duffing_oscillators_decouple():
+@pytest.mark.parametrize("T", [ROTATION, SKEW], ids=["orthogonal", "skew"])
+def test_two_mixed_duffing_oscillators_decouple(T):
     """In the modal amplitudes A_k (first component of the mode shape 1)
-    A_k' = -mu_k A_k + 3 i alpha_k /(2 w_k R_1k^2) A_k^2 Ab_k, and no cross-coupling."""
-    prob, mus, alphas = rotated_duffings()
+    A_k' = -mu_k A_k + 3 i alpha_k /(2 w_k T_1k^2) A_k^2 Ab_k, and no cross-coupling. The skew mixing
+    makes K0 non-symmetric, so the projection needs the left eigenvectors (rows of T^-1)."""
+    prob, mus, alphas = rotated_duffings(T)
     res = solve(prob)
     A, Ab = res.amplitudes, res.conjugates
+    assert any(str(s).startswith("d2") for s, _ in res.intermediates) == (T == SKEW)
     for k, (m, al) in enumerate(zip(mus, alphas)):
-        expected = -m * A[k] + 3 * sp.I * al / (2 * W[k] * ROTATION[0, k] ** 2) * A[k] ** 2 * Ab[k]
+        expected = -m * A[k] + 3 * sp.I * al / (2 * W[k] * T[0, k] ** 2) * A[k] ** 2 * Ab[k]
         assert sp.simplify(resolve(res.amplitude_equations[k], res.intermediates) - expected) == 0
 
 
