@@ -18,8 +18,8 @@ import sympy as sp
 from .expand import Term, expand_problem
 import symengine as se
 
-from .harmonic import (J, SlowCalculus, Series, by_monomial, conjugate, real_imag, reduce_j, split_j,
-                       to_engine, to_sympy)
+from .harmonic import (J, SlowCalculus, Series, by_monomial, conjugate, real_imag, reduce_j, reset_symbols,
+                       split_j, to_engine, to_sympy)
 from .problem import FORCING, MMSError, MMSProblem, omega
 
 
@@ -75,6 +75,7 @@ def _linear_part(terms, problem):
 
 class _Engine:
     def __init__(self, problem: MMSProblem):
+        reset_symbols()
         self.p = problem
         self.n = len(problem.coordinates)
         self.K = problem.order

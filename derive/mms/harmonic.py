@@ -23,6 +23,11 @@ J = se.Symbol("imaginary_unit")  # i, as a symbol: symengine cannot substitute I
 _J_POWERS = 7  # products of three factors linear in J, times D0's J, stay below J^7
 
 
+def reset_symbols():
+    """Start a new problem: its symbols may reuse names of an earlier problem's (other assumptions)."""
+    _symbols.clear()
+
+
 def to_engine(expr):
     """sympy -> symengine, with i as the symbol J."""
     expr = sp.sympify(expr)
