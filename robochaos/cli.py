@@ -176,6 +176,28 @@ def cmd_slowflow(args) -> int:
     return 0 if status == 0 else 1
 
 
+def cmd_fixedpoints(args) -> int:
+    """Fixed points of the slow flow with their Routh-Hurwitz verdict (eq. 29-35)."""
+    from .runtime.stability import fixed_points
+
+    model = _slow_model(args)
+    fps = fixed_points(model, _params(args), starts=args.starts, rtol=args.rh_rtol)
+    if args.json:
+        print(json.dumps({"system": model.name, "count": len(fps), "fixed_points": [
+            {"state": f.state, "residual": f.residual, "eigenvalues": [[e.real, e.imag] for e in f.eigenvalues],
+             "a": f.routh_hurwitz.a, "h1": f.routh_hurwitz.h1, "h2": f.routh_hurwitz.h2, "h3": f.routh_hurwitz.h3,
+             "verdict": f.routh_hurwitz.verdict} for f in fps]}, indent=1))
+        return 0
+    print(f"slow flow {model.name}: {len(fps)} fixed points from {args.starts} seeded Newton starts")
+    for f in fps:
+        rh = f.routh_hurwitz
+        print(f"  ({', '.join(f'{v:.6g}' for v in f.state)})  residual {f.residual:.1e}")
+        print(f"    a4..a0 = {', '.join(f'{v:.6g}' for v in rh.a)}; h1 {rh.h1:.4g}, h2 {rh.h2:.4g}, h3 {rh.h3:.4g}"
+              f" -> {rh.verdict} (zero below {rh.rtol:g} relative)")
+        print(f"    eigenvalues: {', '.join(f'{e.real:.4g}{e.imag:+.4g}i' for e in f.eigenvalues)}")
+    return 0
+
+
 def cmd_figures(args) -> int:
     from .runtime.figures import main as figures_main
 
@@ -223,6 +245,16 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--plot", type=Path, help="write a PNG of the trajectory")
     s.add_argument("--json", action="store_true", help="print as JSON")
     s.set_defaults(func=cmd_slowflow)
+
+    fp = sub.add_parser("fixedpoints", help="fixed points of the slow flow and their Routh-Hurwitz verdict")
+    _add_system_options(fp)
+    fp.add_argument("--variant", choices=("paper", "consistent"), default="paper", help="default paper")
+    fp.add_argument("--starts", type=int, default=400, help="seeded Newton starts; default 400")
+    fp.add_argument("--rh-rtol", type=_number, default=1e-9,
+                    help="a Hurwitz quantity below this times its terms' size counts as zero (indeterminate); "
+                         "default 1e-9")
+    fp.add_argument("--json", action="store_true", help="print as JSON")
+    fp.set_defaults(func=cmd_fixedpoints)
 
     f = sub.add_parser("figures", help="the paper's figures and tables into a folder (the main job)")
     f.add_argument("--out", type=Path, default=Path("out"), help="output folder; default %(default)s")

@@ -98,3 +98,16 @@ def test_slowflow_command_integrates_and_refuses_bad_input(capsys, tmp_path):
     assert (tmp_path / "sf.png").read_bytes()[:4] == b"\x89PNG"
     code, _, err = run(capsys, "slowflow", "--controller", "pd", "--start", "1,2")
     assert code == 2 and "needs 4 finite numbers" in err
+
+
+def test_fixedpoints_command_reports_verdicts(capsys):
+    code, out, _ = run(capsys, "fixedpoints", "--controller", "pd", "--Kp", "54", "--Kv", "4", "--omega", "2",
+                       "--json")
+    res = json.loads(out)
+    assert code == 0 and res["count"] == len(res["fixed_points"]) >= 1
+    for fp in res["fixed_points"]:
+        assert fp["a"][0] == pytest.approx(1.0)
+        stable = max(re for re, _ in fp["eigenvalues"]) < 0
+        assert (fp["verdict"] == "asymptotically stable") == stable
+    code, _, err = run(capsys, "fixedpoints", "--rh-rtol", "-1")
+    assert code == 2 and "tolerance must be >= 0" in err

@@ -1,0 +1,49 @@
+"""Fixed points and the Routh-Hurwitz verdict (eq. 29-35) against eigenvalues and re-evaluation."""
+import numpy as np
+import pytest
+
+from robochaos.runtime.model import load_slow_flow
+from robochaos.runtime.stability import fixed_points, routh_hurwitz
+
+
+def test_routh_hurwitz_agrees_with_the_eigenvalues(rng):
+    """Hurwitz's theorem: all minors positive iff every eigenvalue has a negative real part."""
+    agree = 0
+    for _ in range(300):
+        J = rng.normal(size=(4, 4)) - rng.uniform(-1, 3) * np.eye(4)
+        re = np.linalg.eigvals(J).real.max()
+        if abs(re) < 1e-6:
+            continue
+        verdict = routh_hurwitz(J).verdict
+        assert verdict == ("asymptotically stable" if re < 0 else "unstable"), (J, re, verdict)
+        agree += 1
+    assert agree > 250
+
+
+def test_marginal_cases_are_indeterminate():
+    """A purely imaginary pair makes h3 = Delta_3 = 0; a zero eigenvalue makes a0 = 0 (eq. 35)."""
+    oscillatory = np.block([[np.array([[0.0, 2.0], [-2.0, 0.0]]), np.zeros((2, 2))],
+                            [np.zeros((2, 2)), np.array([[-1.0, 0.5], [-0.5, -1.0]])]])
+    aperiodic = np.diag([0.0, -1.0, -2.0, -3.0])
+    for J in (oscillatory, aperiodic):
+        assert routh_hurwitz(J).verdict == "indeterminate"
+    assert routh_hurwitz(oscillatory + 1e-3 * np.diag([-1, -1, 0, 0])).verdict == "asymptotically stable"
+    with pytest.raises(ValueError, match="4x4"):
+        routh_hurwitz(np.eye(3))
+
+
+@pytest.mark.parametrize("variant", ["paper", "consistent"])
+def test_fixed_points_are_zeros_found_again_from_other_starts(variant):
+    model = load_slow_flow("pd", variant)
+    params = {"Kp": 54.0, "Kv": 1.0, "Omega": 2.0}
+    first = fixed_points(model, params, seed=1)
+    second = fixed_points(model, params, seed=2, starts=600)
+    assert len(first) >= 1 and len(first) == len(second)
+    c = model.constants(params)
+    for a, b in zip(first, second):
+        np.testing.assert_allclose(a.state, b.state, atol=1e-8)
+        assert np.abs(model.kernels.rhs(0.0, np.array(a.state), c)).max() < 1e-8
+        stable = max(e.real for e in a.eigenvalues) < 0
+        assert (a.routh_hurwitz.verdict == "asymptotically stable") == stable
+    with pytest.raises(ValueError, match="`starts` must be a positive integer"):
+        fixed_points(model, params, starts=0)
