@@ -13,12 +13,13 @@ import os
 import shutil
 import sys
 import time
-from importlib import import_module, resources
+from importlib import import_module
 from pathlib import Path
 
 import symengine
 import sympy as sp
 
+from ..paths import cache_root, generated_dir
 from .codegen import derive_kernels
 from .load import load_problem_file, load_system_file
 from .render import templates_dir, write_system
@@ -32,10 +33,6 @@ SLOW = (("pd_slowflow_paper", "pd_mms", "paper"),  # (folder, module defining sl
 DERIVATION_FILE = "derivation.md"
 
 
-def generated_dir() -> Path:
-    return Path(str(resources.files("robochaos.generated")))
-
-
 def sources_hash() -> str:
     """Everything the generated files depend on: the derive/ sources, the templates, the versions."""
     h = hashlib.sha256(f"sympy {sp.__version__} symengine {symengine.__version__}".encode())
@@ -45,14 +42,9 @@ def sources_hash() -> str:
     return h.hexdigest()
 
 
-def _cache_root() -> Path:
-    root = os.environ.get("ROBOCHAOS_CACHE") or Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "robochaos"
-    return Path(root) / "derive"
-
-
 def _derive_one(key: str, outdir: Path, build) -> list[Path]:
     """Write outdir from the cache for `key`, or run `build(folder)` into the cache first."""
-    cached = _cache_root() / hashlib.sha256(key.encode()).hexdigest()[:32]
+    cached = cache_root() / "derive" / hashlib.sha256(key.encode()).hexdigest()[:32]
     if not cached.is_dir():
         tmp = cached.with_name(cached.name + f".tmp{os.getpid()}")
         shutil.rmtree(tmp, ignore_errors=True)

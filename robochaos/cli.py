@@ -64,11 +64,11 @@ def _derive_user_system(path: Path) -> Path:
     from .derive.codegen import derive_kernels
     from .derive.load import load_system_file
     from .derive.render import write_system
-    from .runtime.build import cache_dir
+    from .paths import cache_root
 
     system = load_system_file(path)
     kernels = derive_kernels(system)
-    out = cache_dir().parent / "systems" / kernels.input_hash[:20] / system.name
+    out = cache_root() / "systems" / kernels.input_hash[:20] / system.name
     write_system(kernels, out, str(path))
     return out
 

@@ -19,6 +19,8 @@ import sysconfig
 import tempfile
 from pathlib import Path
 
+from ..paths import cache_root
+
 ENGINE = Path(__file__).with_name("engine.pxi")
 KERNELS = "kernels.pxi"
 
@@ -40,11 +42,8 @@ class BuildError(RuntimeError):
 
 
 def cache_dir() -> Path:
-    """$ROBOCHAOS_CACHE, else $XDG_CACHE_HOME/robochaos, else ~/.cache/robochaos."""
-    root = os.environ.get("ROBOCHAOS_CACHE")
-    if not root:
-        root = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "robochaos"
-    path = Path(root) / "kernels"
+    """The compiled-kernel cache, <cache root>/kernels (robochaos.paths)."""
+    path = cache_root() / "kernels"
     path.mkdir(parents=True, exist_ok=True)
     return path
 

@@ -7,11 +7,11 @@ from __future__ import annotations
 
 import json
 import math
-from importlib import resources
 from pathlib import Path
 
 import numpy as np
 
+from ..paths import generated_dir
 from . import build
 
 BUILTIN = {"pd": "pd", "model": "model_based", "model_based": "model_based"}  # CLI names to folders
@@ -19,10 +19,6 @@ BUILTIN = {"pd": "pd", "model": "model_based", "model_based": "model_based"}  # 
 
 class ParameterError(ValueError):
     """A parameter, start or setting that is not allowed."""
-
-
-def generated_dir() -> Path:
-    return Path(str(resources.files("robochaos.generated")))
 
 
 class Model:

@@ -2,6 +2,7 @@
 import numpy as np
 import pytest
 
+from robochaos.derive.codegen import derive_kernels
 from robochaos.derive.models import model_based_mms, pd_mms
 from robochaos.runtime.model import load_slow_flow
 from test_kernels import sympy_functions
@@ -14,7 +15,8 @@ def test_slow_flow_kernels_match_sympy(controller, variant, module, rng):
     system, _, _ = module.slow_flow(variant)
     ref = sympy_functions(system)
     model = load_slow_flow(controller, variant)
-    assert model.manifest["inputs_sha256"]  # built from the committed generated/ folder
+    # the committed generated/ folder is this derivation (same inputs hash)
+    assert model.manifest["inputs_sha256"] == derive_kernels(system).input_hash
     for _ in range(5):
         values = {"Kp": rng.uniform(20, 90), "Kv": rng.uniform(0.5, 8), "Omega": rng.uniform(1, 4)}
         if controller == "model":  # at e = 0 the two natural frequencies coincide (docs/mms.md)

@@ -263,7 +263,6 @@ class _Engine:
         dqs = [q.d_dtau(self.calc) for q in qs]
         ddqs = [d.d_dtau(self.calc) for d in dqs]
         states = [*qs, *dqs, *ddqs]
-        dim = self.n + 1
         powers = {}
 
         def power(i, p):
@@ -278,7 +277,7 @@ class _Engine:
                 if t.order > order:
                     continue
                 # the states carry their own eps; the rest of the term's order is the coefficient's
-                s = Series.constant(t.coefficient, dim, order, t.order - sum(t.powers), (0,) * self.n + (t.m,))
+                s = Series.constant(t.coefficient, order, t.order - sum(t.powers), (0,) * self.n + (t.m,))
                 for i, p in enumerate(t.powers):
                     if p:
                         s = s * power(i, p)

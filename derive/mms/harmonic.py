@@ -133,15 +133,9 @@ class Series:
         return cls({k: to_engine(v) for k, v in terms.items()}, order)
 
     @classmethod
-    def constant(cls, value, dim, order, n=0, nu=None):
-        nu = tuple(nu) if nu is not None else (0,) * dim
-        return cls({(n, nu): to_engine(value)}, order)
-
-    def __add__(self, other):
-        out = defaultdict(lambda: se.Integer(0), self.terms)
-        for k, v in other.terms.items():
-            out[k] += v
-        return Series(dict(out), self.order)
+    def constant(cls, value, order, n, nu):
+        """value * eps^n * exp(i nu.f T0)."""
+        return cls({(n, tuple(nu)): to_engine(value)}, order)
 
     def __mul__(self, other):
         out = defaultdict(lambda: se.Integer(0))
