@@ -198,6 +198,35 @@ def cmd_fixedpoints(args) -> int:
     return 0
 
 
+def cmd_map(args) -> int:
+    """A chaos map over a grid of gains (and Omega, e): slow flow, full equations or both."""
+    from .runtime import sweep
+
+    if args.controller == "pd" and args.e is not None:
+        raise UsageError("--e is the model mismatch of model-based control (--controller model); PD has none")
+    grid = sweep.Grid(args.controller, sweep.parse_axis(args.omega, "omega"),
+                      sweep.parse_axis(args.e or "0", "e"), sweep.parse_axis(args.kp, "kp"),
+                      sweep.parse_axis(args.kv, "kv"))
+    settings = {k: getattr(args, k) for k in sweep.MAP_DEFAULTS}
+    job = sweep.Sweep(grid, args.method, args.variant, settings, args.rh_rtol)
+    out = args.out or Path("out") / f"map_{args.controller}.nc"
+    if args.fresh:
+        sweep.journal_path(out).unlink(missing_ok=True)
+    try:
+        result = sweep.run(job, out, workers=args.threads, progress=not args.quiet)
+    except KeyboardInterrupt:
+        print(f"\nrobochaos: interrupted; finished points are kept in {sweep.journal_path(out)}: "
+              f"run the same command again to resume", file=sys.stderr)
+        return 130
+    data = result["data"]
+    for prefix, what in (("sf", "slow flow"), ("full", "full equations")):
+        if f"{prefix}_class" in data:
+            counts = {name: int((data[f"{prefix}_class"] == k).sum()) for k, name in enumerate(sweep.CLASSES)}
+            print(f"{what}: " + ", ".join(f"{n} {v}" for n, v in counts.items() if v))
+    print(f"wrote {out}, {out.with_suffix('.csv')}, {out.with_suffix('.meta.json')}")
+    return 0
+
+
 def cmd_figures(args) -> int:
     from .runtime.figures import main as figures_main
 
@@ -255,6 +284,29 @@ def parser() -> argparse.ArgumentParser:
                          "default 1e-9")
     fp.add_argument("--json", action="store_true", help="print as JSON")
     fp.set_defaults(func=cmd_fixedpoints)
+
+    mp = sub.add_parser("map", help="chaos map over (Kp, Kv) and Omega or e: slow flow, full equations or both")
+    mp.add_argument("--controller", choices=("pd", "model"), default="pd", help="default pd")
+    mp.add_argument("--omega", default="2", help="Omega: a value, a list a,b,c or a range start:stop:count; default 2")
+    mp.add_argument("--e", default=None, help="model mismatch (model only), same forms as --omega; default 0")
+    mp.add_argument("--kp", default="0:100:51", help="Kp axis, start:stop:count or a list; default %(default)s")
+    mp.add_argument("--kv", default="0:20:21", help="Kv axis; default %(default)s")
+    mp.add_argument("--method", choices=("slowflow", "full", "both"), default="both",
+                    help="slowflow: fixed points, Routh-Hurwitz, then slow-flow Lyapunov (the paper's method); "
+                         "full: the largest Lyapunov exponent of the full equations; default both")
+    mp.add_argument("--variant", choices=("paper", "consistent"), default="paper", help="slow flow variant; default paper")
+    mp.add_argument("--out", type=Path, help="NetCDF output (.nc); a .csv and .meta.json go beside it; "
+                                             "default out/map_<controller>.nc")
+    mp.add_argument("--threads", type=int, default=None, help="worker threads; default all cores")
+    mp.add_argument("--fresh", action="store_true", help="discard finished points of an earlier run of this output")
+    mp.add_argument("--quiet", action="store_true", help="no progress line")
+    g = mp.add_argument_group("integration (both methods)")
+    from .runtime.sweep import MAP_DEFAULTS
+    for key, conv in (("t_end", _number), ("transient", _number), ("rtol", _number), ("atol", _number),
+                      ("qr_interval", _number), ("blocks", int), ("max_steps", int)):
+        g.add_argument("--" + key.replace("_", "-"), type=conv, default=MAP_DEFAULTS[key], help="default %(default)s")
+    g.add_argument("--rh-rtol", type=_number, default=1e-9, help="Routh-Hurwitz zero tolerance; default 1e-9")
+    mp.set_defaults(func=cmd_map)
 
     f = sub.add_parser("figures", help="the paper's figures and tables into a folder (the main job)")
     f.add_argument("--out", type=Path, default=Path("out"), help="output folder; default %(default)s")

@@ -50,6 +50,16 @@ class LyapunovResult:
         lam, err = self.exponents[0], self.stderr[0]
         return self.status == "ok" and lam > 3 * err and self.largest_last_block > 0
 
+    @property
+    def verdict(self) -> str:
+        """chaotic / stable (largest exponent below zero by 3 stderr, last block too) / marginal / the status."""
+        if self.status != "ok":
+            return self.status
+        if self.chaotic:
+            return "chaotic"
+        lam, err = self.exponents[0], self.stderr[0]
+        return "stable" if lam + 3 * err < 0 and self.largest_last_block < 0 else "marginal"
+
     def to_dict(self, running=False) -> dict:
         d = asdict(self)
         if not running:
@@ -59,7 +69,8 @@ class LyapunovResult:
         return d
 
 
-def _check_settings(s: dict, n: int):
+def check_settings(s: dict, n: int):
+    """Raise ParameterError naming the first setting that is not allowed."""
     def need(ok, msg):
         if not ok:
             raise ParameterError(msg)
@@ -81,7 +92,7 @@ def lyapunov_spectrum(model: Model, params: dict | None = None, start="rest", *,
     if unknown:
         raise ParameterError(f"unknown setting {', '.join(unknown)}; allowed: {', '.join(DEFAULTS)}")
     s = {**DEFAULTS, **settings, "exponents": model.n if exponents is None else exponents}
-    _check_settings(s, model.n)
+    check_settings(s, model.n)
     c = model.constants(params)
     y0 = model.start(start, c)
     m, nblocks = int(s["exponents"]), int(s["blocks"])

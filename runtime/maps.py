@@ -1,0 +1,244 @@
+"""The paper's chaos maps, Fig. 2 (PD at six Omega) and Fig. 4 (model-based control at Omega = 2
+for four e), by the slow flow in the paper's marker scheme, beside the full equations' largest
+exponent and tracking error on the same grid; the agreement between the two methods, and the
+paper's section-5 observations checked against each.
+"""
+from __future__ import annotations
+
+import csv
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from . import sweep as sw
+
+FIG2_OMEGAS = (0.2, 0.5, 1.0, 2.0, 4.0, 8.0)
+FIG4_OMEGA = 2.0
+FIG4_ES = (-0.9, -0.8, -0.6, -0.3)
+# (Kp axis, Kv axis, settings) per resolution; the paper's ranges, Kp 0-100 and Kv 0-20
+RESOLUTIONS = {
+    "default": ("0:100:51", "0:20:21", {}),
+    "quick": ("0:100:11", "0:20:6", dict(t_end=700.0, transient=100.0)),
+}
+LOW_KV = 5.0              # "low Kv" in the paper's observation: the lowest quarter of its 0-20 range
+MID_KP = (10.0, 90.0)     # "mid-range Kp": away from both ends of 0-100
+NEAR_SINGULAR = 0.05      # |omega_k - 1| below this: near the paper variant's singular first order (omega_k = Omega)
+STABLE = (sw.CLASSES.index("stable_routh_hurwitz"), sw.CLASSES.index("stable_lyapunov"))
+CHAOTIC = sw.CLASSES.index("chaotic")
+
+
+def figure_sweeps(resolution: str) -> dict:
+    """The two sweeps behind Fig. 2 and Fig. 4 (both methods, the paper's slow-flow variant)."""
+    kp, kv, settings = RESOLUTIONS[resolution]
+    kp, kv = sw.parse_axis(kp, "kp"), sw.parse_axis(kv, "kv")
+    return {
+        "fig2": sw.Sweep(sw.Grid("pd", FIG2_OMEGAS, (0.0,), kp, kv), "both", "paper", settings),
+        "fig4": sw.Sweep(sw.Grid("model", (FIG4_OMEGA,), FIG4_ES, kp, kv), "both", "paper", settings),
+    }
+
+
+def panels(sweep: sw.Sweep, data: dict) -> list[tuple[str, dict]]:
+    """(title, {field: 2-d (Kp, Kv) array}) for each Omega (PD) or e (model-based) of a sweep."""
+    out = []
+    g = sweep.grid
+    for a, om in enumerate(g.Omega):
+        for b, e in enumerate(g.e):
+            title = f"Ω = {om:g}" if g.controller == "pd" else f"e = {e:g}"
+            out.append((title, {k: v[a, b] for k, v in data.items() if isinstance(v, np.ndarray)}))
+    return out
+
+
+def agreement(panel: dict) -> dict:
+    """How many points each method calls chaotic and stable, and where they disagree."""
+    s, f = panel["sf_class"], panel["full_class"]
+    s_ch, f_ch = s == CHAOTIC, f == CHAOTIC
+    s_st, f_st = np.isin(s, STABLE), f == sw.CLASSES.index("stable_lyapunov")
+    return {"points": int(s.size),
+            "slowflow_chaotic": int(s_ch.sum()), "slowflow_stable": int(s_st.sum()),
+            "slowflow_stable_rh": int((s == STABLE[0]).sum()), "slowflow_other": int((~s_ch & ~s_st).sum()),
+            "full_chaotic": int(f_ch.sum()), "full_stable": int(f_st.sum()), "full_other": int((~f_ch & ~f_st).sum()),
+            "both_chaotic": int((s_ch & f_ch).sum()), "both_stable": int((s_st & f_st).sum()),
+            "chaos_missed_by_slowflow": int((s_st & f_ch).sum()),
+            "chaos_only_in_slowflow": int((s_ch & f_st).sum()),
+            "slowflow_chaotic_near_singular": int((s_ch & _near_singular(panel)).sum())}
+
+
+def _near_singular(panel: dict) -> np.ndarray:
+    """Points where a natural frequency is within NEAR_SINGULAR of the forcing's (1 in tau)."""
+    near = np.zeros(panel["sf_class"].shape, dtype=bool)
+    for k in ("sf_omega1", "sf_omega2"):
+        if k in panel:
+            near |= np.abs(panel[k] - 1.0) < NEAR_SINGULAR
+    return near
+
+
+def _chaotic_gains(kp, kv, cls):
+    """Kp and Kv of the chaotic points with both gains positive (the paper's premise; Kv = 0 is undamped)."""
+    KP, KV = np.meshgrid(kp, kv, indexing="ij")
+    mask = (cls == CHAOTIC) & (KP > 0) & (KV > 0)
+    return KP[mask], KV[mask]
+
+
+def observations(fig2: sw.Sweep, d2: dict, fig4: sw.Sweep, d4: dict) -> list[dict]:
+    """The paper's section-5 observations, each checked on each method with the evidence."""
+    kp, kv = np.array(fig2.grid.Kp), np.array(fig2.grid.Kv)
+    rows = []
+    for method, key in (("slow flow", "sf_class"), ("full equations", "full_class")):
+        by_om = {om: _chaotic_gains(kp, kv, d2[key][a, 0]) for a, om in enumerate(fig2.grid.Omega)}
+        low = [om for om in by_om if om <= 2.0]
+        n_low = {om: by_om[om][0].size for om in low}
+        in_box = {om: int(((by_om[om][1] <= LOW_KV) & (by_om[om][0] >= MID_KP[0]) & (by_om[om][0] <= MID_KP[1])).sum())
+                  for om in low}
+        ok = any(n_low.values()) and all(in_box[om] >= 0.9 * n_low[om] for om in low)
+        rows.append(dict(observation=f"PD: chaos for low Kv (<= {LOW_KV:g}) and mid-range Kp "
+                                     f"({MID_KP[0]:g}-{MID_KP[1]:g}) at low Ω (<= 2)",
+                         method=method, reproduced="yes" if ok else "no",
+                         evidence="; ".join(f"Ω={om:g}: {n_low[om]} chaotic, {in_box[om]} in the box" for om in low)))
+        high = [om for om in by_om if om >= 8.0]
+        n_high = {om: by_om[om][0].size for om in high}
+        rows.append(dict(observation="PD: no chaos at any gains for Ω >= 8", method=method,
+                         reproduced="yes" if not any(n_high.values()) else "no",
+                         evidence="; ".join(f"Ω={om:g}: {n} chaotic" for om, n in n_high.items())))
+        means = [(om, float(by_om[om][0].mean())) for om in sorted(by_om) if by_om[om][0].size]
+        shifts = len(means) >= 2 and all(a[1] <= b[1] for a, b in zip(means, means[1:]))
+        rows.append(dict(observation="PD: the chaotic region moves to lower Kp as Ω falls (near the origin at Ω = 0.2)",
+                         method=method, reproduced="yes" if shifts else "no",
+                         evidence="; ".join(f"Ω={om:g}: mean Kp {m:.0f}" for om, m in means) or "no chaotic points"))
+        by_e = {e: _chaotic_gains(fig4.grid.Kp, fig4.grid.Kv, d4[key][0, b])[0].size for b, e in enumerate(fig4.grid.e)}
+        ok = all(n > 0 for e, n in by_e.items() if e < -0.6) and all(n == 0 for e, n in by_e.items() if e >= -0.6)
+        rows.append(dict(observation="model-based, Ω = 2: chaos only for e < -0.6", method=method,
+                         reproduced="yes" if ok else "no",
+                         evidence="; ".join(f"e={e:g}: {n} chaotic" for e, n in by_e.items())))
+    return rows
+
+
+def plot(sweep: sw.Sweep, data: dict, path: Path, title: str):
+    """Row 1: the slow-flow map in the paper's markers; row 2: the full equations' largest exponent;
+    row 3: the tracking error on the attractor (full equations, from rest)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import LogNorm, TwoSlopeNorm
+
+    kp, kv = np.array(sweep.grid.Kp), np.array(sweep.grid.Kv)
+    KP, KV = np.meshgrid(kp, kv, indexing="ij")
+    ps = panels(sweep, data)
+    fig = plt.figure(figsize=(3.0 * len(ps) + 1.6, 8.6), layout="constrained")
+    gs = fig.add_gridspec(3, len(ps) + 1, width_ratios=[1.0] * len(ps) + [0.22])
+    axes = np.array([[fig.add_subplot(gs[r, c]) for c in range(len(ps))] for r in range(3)])
+    for ax in axes.ravel():
+        ax.sharex(axes[0, 0])
+        ax.sharey(axes[0, 0])
+    lam_all = np.concatenate([p["full_lambda1"].ravel() for _, p in ps])
+    lim = max(np.nanmax(np.abs(lam_all)) if np.isfinite(lam_all).any() else 1.0, 1e-3)
+    track_all = np.concatenate([np.fmax(*[p[k] for k in p if k.startswith("full_track_")]).ravel() for _, p in ps])
+    tpos = track_all[np.isfinite(track_all) & (track_all > 0)]
+    tnorm = LogNorm(max(tpos.min(), 1e-6), tpos.max()) if tpos.size else None
+    styles = [("stable_routh_hurwitz", dict(marker=".", s=4, c="0.35", label="stable (Routh-Hurwitz)")),
+              ("stable_lyapunov", dict(marker="o", s=14, facecolors="none", edgecolors="tab:blue", lw=0.7,
+                                       label="stable (Lyapunov)")),
+              ("chaotic", dict(marker="o", s=16, c="k", label="chaotic")),
+              ("marginal", dict(marker="x", s=14, c="tab:orange", lw=0.8, label="marginal")),
+              ("failed", dict(marker="+", s=14, c="tab:red", lw=0.8, label="failed"))]
+    for col, (ptitle, p) in enumerate(ps):
+        ax = axes[0, col]
+        for name, style in styles:
+            m = p["sf_class"] == sw.CLASSES.index(name)
+            if m.any():
+                ax.scatter(KP[m], KV[m], **style)
+        ax.set_title(f"{ptitle}: slow flow")
+        ax = axes[1, col]
+        im = ax.pcolormesh(kp, kv, p["full_lambda1"].T, cmap="RdBu_r", norm=TwoSlopeNorm(0.0, -lim, lim), shading="nearest")
+        m = p["full_class"] == CHAOTIC
+        ax.scatter(KP[m], KV[m], marker="o", s=5, c="k")
+        ax.set_title(f"{ptitle}: full, λ1")
+        ax = axes[2, col]
+        track = np.fmax(*[p[k] for k in p if k.startswith("full_track_")])
+        im2 = ax.pcolormesh(kp, kv, track.T, cmap="viridis", norm=tnorm, shading="nearest")
+        ax.set_title(f"{ptitle}: tracking error")
+        ax.set_xlabel("Kp")
+    for row in range(3):
+        axes[row, 0].set_ylabel("Kv")
+        for ax in axes[row, 1:]:
+            ax.tick_params(labelleft=False)
+    h, labels = axes[0, 0].get_legend_handles_labels()
+    for ax in axes[0, 1:]:
+        for hh, ll in zip(*ax.get_legend_handles_labels()):
+            if ll not in labels:
+                h.append(hh)
+                labels.append(ll)
+    lax = fig.add_subplot(gs[0, -1])
+    lax.axis("off")
+    lax.legend(h, labels, loc="center left", fontsize=8, title="slow flow", title_fontsize=8)
+    fig.colorbar(im, cax=fig.add_subplot(gs[1, -1]), label="largest exponent (per unit τ)")
+    fig.colorbar(im2, cax=fig.add_subplot(gs[2, -1]), label="max |θd - θ| after transient (rad)")
+    fig.suptitle(title)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def _md(rows: list[dict], cols: list[str]) -> list[str]:
+    return ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)] + \
+        ["| " + " | ".join(str(r[c]) for c in cols) + " |" for r in rows]
+
+
+def main(out: Path, quick: bool = False, workers: int | None = None) -> list[str]:
+    """Run (or resume) both sweeps, draw Fig. 2 and Fig. 4, write the tables; return the report's lines."""
+    out = Path(out)
+    folder = out / ("maps_quick" if quick else "maps")
+    results = {}
+    for name, sweep in figure_sweeps("quick" if quick else "default").items():
+        print(f"{name}: {sweep.grid.size} points, slow flow and full equations", file=sys.stderr)
+        results[name] = sw.run(sweep, folder / f"{name}_{sweep.grid.controller}.nc", workers=workers,
+                               replace_stale=True)
+    sweeps = figure_sweeps("quick" if quick else "default")
+    d2, d4 = results["fig2"]["data"], results["fig4"]["data"]
+    plot(sweeps["fig2"], d2, out / "fig2_pd_maps.png", "Fig. 2: chaos maps for PD control")
+    plot(sweeps["fig4"], d4, out / "fig4_model_maps.png", f"Fig. 4: chaos maps for model-based control, Ω = {FIG4_OMEGA:g}")
+    table = []
+    for fig, key in (("Fig. 2 (PD)", "fig2"), ("Fig. 4 (model-based)", "fig4")):
+        for ptitle, p in panels(sweeps[key], results[key]["data"]):
+            table.append({"figure": fig, "panel": ptitle, **agreement(p)})
+    cols = list(table[0])
+    with open(out / "maps_agreement.csv", "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=cols)
+        w.writeheader()
+        w.writerows(table)
+    obs = observations(sweeps["fig2"], d2, sweeps["fig4"], d4)
+    with open(out / "paper_observations.csv", "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(obs[0]))
+        w.writeheader()
+        w.writerows(obs)
+    meta = results["fig2"]["meta"]
+    s = meta["settings"]
+    kp, kv = sweeps["fig2"].grid.Kp, sweeps["fig2"].grid.Kv
+    return [
+        "## The chaos maps (Fig. 2 and Fig. 4)",
+        "",
+        f"Grid: Kp {kp[0]:g}-{kp[-1]:g} ({len(kp)} values), Kv {kv[0]:g}-{kv[-1]:g} ({len(kv)} values). "
+        f"Both methods at every point, tau in ({s['transient']:g}, {s['t_end']:g}], rtol {s['rtol']:g}, "
+        f"atol {s['atol']:g}. Slow flow: the paper's variant; the Routh-Hurwitz verdict at the fixed point of "
+        "smallest amplitude, and where that is not asymptotically stable, the slow flow's largest Lyapunov "
+        "exponent from the `small` start (chaotic: above 3 standard errors and positive in the last block; "
+        "stable: below zero by 3 standard errors and in the last block; otherwise marginal). Full equations: "
+        "the same test on the largest exponent of eq. 8 / eq. 11 from rest. Files: `fig2_pd_maps.png`, "
+        f"`fig4_model_maps.png`, `{folder.name}/*.nc` (xarray: `xr.open_dataset(path, engine='scipy')`), "
+        f"`{folder.name}/*.csv`, `maps_agreement.csv`, `paper_observations.csv`.",
+        "",
+        "### The paper's observations (section 5)",
+        "",
+        *_md(obs, ["observation", "method", "reproduced", "evidence"]),
+        "",
+        "### Agreement between the slow flow and the full equations",
+        "",
+        "`chaos_missed_by_slowflow`: the slow flow calls the point stable, the full equations chaotic; "
+        "`chaos_only_in_slowflow`: the reverse; `slowflow_chaotic_near_singular`: slow-flow chaotic points "
+        f"where a natural frequency is within {NEAR_SINGULAR:g} of the forcing frequency, where the paper "
+        "variant's first-order response (F1, F2 ~ 1/E_f) is singular and its slow flow not to be trusted.",
+        "",
+        *_md(table, ["figure", "panel", "points", "slowflow_chaotic", "full_chaotic", "both_chaotic",
+                     "slowflow_stable", "full_stable", "both_stable", "chaos_missed_by_slowflow",
+                     "chaos_only_in_slowflow", "slowflow_chaotic_near_singular", "slowflow_other", "full_other"]),
+        "",
+    ]

@@ -1,0 +1,53 @@
+"""The map tables: agreement counts and the paper's observations, on hand-made class arrays."""
+import numpy as np
+
+from robochaos.runtime import maps
+from robochaos.runtime import sweep as sw
+
+RH, LY, CH, MA, FA = range(5)
+
+
+def test_agreement_counts_each_kind_of_disagreement():
+    slow = np.array([[RH, LY, CH], [CH, MA, FA]])
+    full = np.array([[CH, LY, CH], [LY, LY, CH]])
+    omega2 = np.array([[0.5, 0.5, 1.01], [0.97, 0.5, 1.0]])
+    a = maps.agreement({"sf_class": slow, "full_class": full, "sf_omega2": omega2})
+    assert a["points"] == 6
+    assert (a["slowflow_chaotic"], a["full_chaotic"], a["both_chaotic"]) == (2, 3, 1)
+    assert (a["slowflow_stable"], a["slowflow_stable_rh"], a["full_stable"], a["both_stable"]) == (2, 1, 3, 1)
+    assert a["chaos_missed_by_slowflow"] == 1 and a["chaos_only_in_slowflow"] == 1
+    assert a["slowflow_other"] == 2 and a["full_other"] == 0
+    assert a["slowflow_chaotic_near_singular"] == 2   # (0, 2) at 1.01 and (1, 0) at 0.97
+
+
+def _sweep(controller, omegas, es, kp, kv):
+    class Fake:   # only the grid is read
+        grid = sw.Grid(controller, omegas, es, kp, kv)
+    return Fake()
+
+
+def test_observations_follow_the_stated_boxes():
+    kp, kv = (10.0, 50.0, 100.0), (1.0, 10.0)
+    f2 = _sweep("pd", maps.FIG2_OMEGAS, (0.0,), kp, kv)
+    f4 = _sweep("model", (2.0,), maps.FIG4_ES, kp, kv)
+    d2 = np.full((6, 1, 3, 2), RH)
+    for a, om in enumerate(maps.FIG2_OMEGAS):
+        if om <= 2.0:
+            d2[a, 0, 1, 0] = CH           # Kp 50, Kv 1: inside the box
+    d2[0, 0, 0, 1] = CH                   # Omega 0.2: also (Kp, Kv) = (10, 10), so the mean Kp falls with Omega
+    d4 = np.full((1, 4, 3, 2), RH)
+    d4[0, 0, 1, 0] = d4[0, 1, 1, 0] = CH  # e = -0.9, -0.8
+    obs = maps.observations(f2, {"sf_class": d2, "full_class": d2}, f4, {"sf_class": d4, "full_class": d4})
+    def got(words, method="slow flow"):
+        return [o["reproduced"] for o in obs if words in o["observation"] and o["method"] == method]
+    assert got("chaos for low Kv") == ["no"]    # Omega 0.2 has a chaotic point at Kv 10, outside the box
+    assert got("no chaos at any gains", "full equations") == ["yes"]
+    assert got("moves to lower Kp") == ["yes"]
+    assert got("chaos only for e < -0.6") == ["yes"]
+    d4[0, 3, 2, 1] = CH                   # chaos at e = -0.3 breaks the last observation
+    d2[5, 0, 0, 0] = CH                   # and at Omega = 8 the second
+    d2[0, 0, 0, 0] = CH                   # Kp and Kv positive only: a chaotic point at Kv = 0 is not counted
+    d2[0, 0, 0, :] = [CH, CH]
+    obs = maps.observations(f2, {"sf_class": d2, "full_class": d2}, f4, {"sf_class": d4, "full_class": d4})
+    assert [o["reproduced"] for o in obs if "e < -0.6" in o["observation"]] == ["no", "no"]
+    assert [o["reproduced"] for o in obs if "Ω >= 8" in o["observation"]] == ["no", "no"]

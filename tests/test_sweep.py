@@ -1,0 +1,189 @@
+"""Chaos-map sweeps: grids, per-point verdicts checked against eigenvalues and direct runs, thread
+count independence, resume after Ctrl-C and kill -9, and the files a researcher opens."""
+import csv
+import json
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+from robochaos.cli import main
+from robochaos.runtime import sweep as sw
+from robochaos.runtime.lyapunov import lyapunov_spectrum
+from robochaos.runtime.stability import fixed_points
+
+SHORT = dict(t_end=260.0, transient=60.0)
+
+
+def small_sweep(method="both", kp=(0.0, 30.0, 54.0), kv=(0.5, 1.0, 6.0), omega=(2.0,)):
+    return sw.Sweep(sw.Grid("pd", omega, (0.0,), kp, kv), method, "paper", SHORT)
+
+
+@pytest.fixture(scope="module")
+def ran(tmp_path_factory):
+    job = small_sweep()
+    out = tmp_path_factory.mktemp("map") / "pd.nc"
+    return job, out, sw.run(job, out, workers=2, progress=False)
+
+
+@pytest.mark.parametrize("text, values", [("0:100:5", (0, 25, 50, 75, 100)), ("2", (2,)), ("0.2,0.5,1", (0.2, 0.5, 1)),
+                                          ("3:3:1", (3,))])
+def test_axes_parse(text, values):
+    assert sw.parse_axis(text, "kp") == pytest.approx(values)
+
+
+@pytest.mark.parametrize("text, message", [
+    ("0:100", "start:stop:count"), ("0:100:-3", "at least 1, got -3"), ("10:0:5", "start 10 is greater than stop 0"),
+    ("0:100:2.5", "whole number, got '2.5'"), ("a,b", "not a number"), ("1,1", "repeat"), ("0:1:1", "start == stop"),
+    ("nan", "finite")])
+def test_malformed_axes_are_refused_by_name(text, message):
+    with pytest.raises(sw.SweepError, match=message) as info:
+        sw.parse_axis(text, "Kp")
+    assert "--kp" in str(info.value)
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    (dict(Omega=(0.0,)), "Omega must be > 0"), (dict(controller="model", e=(-1.0,)), "e must be > -1"),
+    (dict(e=(0.3,)), "PD has none"), (dict(Kv=(-1.0,)), "Kv must be >= 0"), (dict(controller="pid"), "unknown controller")])
+def test_grids_out_of_range_are_refused(kwargs, message):
+    base = dict(controller="pd", Omega=(2.0,), e=(0.0,), Kp=(54.0,), Kv=(1.0,))
+    with pytest.raises(sw.SweepError, match=message):
+        sw.Grid(**{**base, **kwargs})
+
+
+def test_each_verdict_follows_from_an_independent_check(ran):
+    """RH-stable points: the recorded fixed point is a zero whose eigenvalues all have negative real
+    parts; Lyapunov points: the exponent equals a direct run and the class follows its threshold."""
+    job, _, res = ran
+    d = res["data"]
+    c_stable = sw.CLASSES.index("stable_routh_hurwitz")
+    checked = set()
+    for i in range(job.grid.size):
+        idx = np.unravel_index(i, job.grid.shape)
+        p = job.grid.params(i)
+        cls = d["sf_class"][idx]
+        if cls == c_stable:
+            y = np.array([d[f"sf_fp_{n}"][idx] for n in job.slow.state_labels])
+            c = job.slow.constants(p)
+            assert np.abs(job.slow.kernels.rhs(0.0, y, c)).max() < 1e-8
+            assert np.linalg.eigvals(job.slow.kernels.jacobian(0.0, y, c)).real.max() < 0
+            assert d["sf_n_stable"][idx] >= 1 and np.isnan(d["sf_lambda1"][idx])
+            checked.add("rh")
+        elif d["sf_status"][idx] == 0:
+            direct = lyapunov_spectrum(job.slow, p, "small", exponents=1, **{**sw.MAP_DEFAULTS, **SHORT})
+            assert d["sf_lambda1"][idx] == direct.exponents[0]
+            assert sw.CLASSES[cls] == {"stable": "stable_lyapunov"}.get(direct.verdict, direct.verdict)
+            fps = fixed_points(job.slow, p, starts=sw.FP_STARTS, seed=sw.FP_SEED)
+            assert not fps or fps[0].routh_hurwitz.verdict != "asymptotically stable"
+            checked.add("lyapunov")
+        full = lyapunov_spectrum(job.full, p, "rest", exponents=1, **{**sw.MAP_DEFAULTS, **SHORT})
+        assert d["full_lambda1"][idx] == full.exponents[0]
+        assert d["full_track_theta1"][idx] == full.tracking_error["theta1"]
+    assert checked == {"rh", "lyapunov"}
+
+
+def test_a_bad_point_is_a_status_with_a_reason_not_a_stop(ran):
+    """Kp = 0 gives a zero natural frequency: the slow flow fails there, every other point is computed."""
+    job, _, res = ran
+    d = res["data"]
+    kp0 = np.array(job.grid.Kp) == 0.0
+    assert (d["sf_status"][0, 0][kp0] == sw.STATUSES.index("failed")).all()
+    assert "natural frequency" in d["sf_reasons"][d["sf_reason"][0, 0][kp0][0, 0]]
+    assert (d["sf_status"][0, 0][~kp0] == 0).all() and (d["full_status"][0, 0] == 0).all()
+
+
+def test_same_numbers_whatever_the_thread_count(ran, tmp_path):
+    job, _, res = ran
+    one = sw.run(small_sweep(), tmp_path / "one.nc", workers=1, progress=False)["data"]
+    for k, v in res["data"].items():
+        if isinstance(v, np.ndarray):
+            assert np.array_equal(v, one[k], equal_nan=True), k
+
+
+def test_files_open_in_xarray_and_agree_with_the_csv(ran):
+    xr = pytest.importorskip("xarray")
+    job, out, res = ran
+    with xr.open_dataset(out, engine="scipy") as ds:
+        assert ds.sizes == dict(zip(sw.AXES, job.grid.shape))
+        assert list(ds.Kp.values) == list(job.grid.Kp)
+        assert json.loads(ds.attrs["settings"])["t_end"] == SHORT["t_end"]
+        assert json.loads(ds.attrs["versions"])["numpy"] == np.__version__
+        assert ds.sf_class.attrs["flag_meanings"].split() == list(sw.CLASSES)
+        lam = ds.full_lambda1.sel(Omega=2.0, e=0.0, Kp=54.0, Kv=1.0).item()
+    rows = list(csv.DictReader(open(out.with_suffix(".csv"))))
+    assert len(rows) == job.grid.size
+    row = next(r for r in rows if float(r["Kp"]) == 54.0 and float(r["Kv"]) == 1.0)
+    assert float(row["full_lambda1"]) == lam
+    assert row["sf_class"] in sw.CLASSES and row["full_status"] == "ok"
+    meta = json.loads(out.with_suffix(".meta.json").read_text())
+    assert meta["key"] == job.key and meta["versions"]["robochaos"]
+
+
+def test_a_different_grid_is_not_mixed_into_an_old_journal(ran):
+    _, out, _ = ran
+    with pytest.raises(sw.SweepError, match="different sweep .*grid"):
+        sw.run(small_sweep(kp=(30.0, 54.0)), out, progress=False)
+
+
+def _journal_points(path):
+    try:
+        return max(0, len(path.read_text().splitlines()) - 1)
+    except FileNotFoundError:
+        return 0
+
+
+def _cli_map(out, threads=1):
+    cmd = [sys.executable, "-m", "robochaos.cli", "map", "--method", "full", "--kp", "20:80:4", "--kv", "0.5:2:4",
+           "--t-end", "1200", "--transient", "100", "--threads", str(threads), "--out", str(out)]
+    return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+
+def _interrupt_when(proc, journal, points, sig):
+    deadline = time.time() + 120
+    while _journal_points(journal) < points and proc.poll() is None and time.time() < deadline:
+        time.sleep(0.02)
+    proc.send_signal(sig)
+    return proc.communicate(timeout=60)
+
+
+def test_interrupted_sweeps_resume_and_lose_nothing(tmp_path):
+    """Ctrl-C exits 130 with the finished points kept; kill -9 mid-write loses at most a torn line;
+    the resumed map equals an uninterrupted one."""
+    out = tmp_path / "m.nc"
+    journal = sw.journal_path(out)
+    proc = _cli_map(out)
+    _, err = _interrupt_when(proc, journal, 3, signal.SIGINT)
+    assert proc.returncode == 130 and "run the same command again to resume" in err
+    after_int = _journal_points(journal)
+    assert after_int >= 3 and not out.exists()
+    proc = _cli_map(out)
+    _interrupt_when(proc, journal, after_int + 3, signal.SIGKILL)
+    assert proc.returncode == -signal.SIGKILL
+    with open(journal, "a") as fh:
+        fh.write('{"i": 15, "full_cl')   # what a kill in the middle of a write leaves
+    before = _journal_points(journal) - 1
+    proc = _cli_map(out, threads=2)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 0, err
+    assert f"resuming, {before} of 16 points" in err
+    meta = json.loads(out.with_suffix(".meta.json").read_text())
+    assert meta["computed_this_run"] == 16 - before
+    ref = tmp_path / "ref.nc"
+    assert main(["map", "--method", "full", "--kp", "20:80:4", "--kv", "0.5:2:4", "--t-end", "1200",
+                 "--transient", "100", "--quiet", "--out", str(ref)]) == 0
+    a, b = out.with_suffix(".csv").read_text(), ref.with_suffix(".csv").read_text()
+    assert a == b
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--kp", "0:100"], "start:stop:count"), (["--kv", "0:20:-1"], "at least 1"), (["--omega", "0"], "Omega must be > 0"),
+    (["--controller", "model", "--e", "-2"], "e must be > -1"), (["--e", "-0.5"], "PD has none"),
+    (["--rtol", "-1"], "rtol"), (["--out", "/proc/nope/m.nc"], "cannot write"), (["--out", "m.txt"], "ending in .nc")])
+def test_map_refuses_bad_input_before_any_work(argv, message, capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    assert main(["map", "--quiet", *argv]) == 2
+    assert message in capsys.readouterr().err
+    assert not list(tmp_path.iterdir())
