@@ -32,6 +32,7 @@ figures: $(STAMP)  ## the main job: the paper's figures, tables and report into 
 
 bench: $(STAMP)  ## speed against scipy and JiTCODE baselines, run in one process
 	$(BIN)/python benchmarks/bench_lyapunov.py
+	$(BIN)/python benchmarks/bench_maps.py
 
 clean:  ## remove out/ and the kernel and derivation caches (ROBOCHAOS_CACHE, default ~/.cache/robochaos)
 	rm -rf out "$${ROBOCHAOS_CACHE:-$${XDG_CACHE_HOME:-$$HOME/.cache}/robochaos}"

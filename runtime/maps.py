@@ -107,9 +107,16 @@ def observations(fig2: sw.Sweep, d2: dict, fig4: sw.Sweep, d4: dict) -> list[dic
                          evidence="; ".join(f"Ω={om:g}: mean Kp {m:.0f}" for om, m in means) or "no chaotic points"))
         by_e = {e: _chaotic_gains(fig4.grid.Kp, fig4.grid.Kv, d4[key][0, b])[0].size for b, e in enumerate(fig4.grid.e)}
         ok = all(n > 0 for e, n in by_e.items() if e < -0.6) and all(n == 0 for e, n in by_e.items() if e >= -0.6)
+        near = {}
+        if key == "sf_class" and "sf_omega2" in d4:
+            KP, KV = np.meshgrid(fig4.grid.Kp, fig4.grid.Kv, indexing="ij")
+            for b, e in enumerate(fig4.grid.e):
+                panel = {k: d4[k][0, b] for k in ("sf_class", "sf_omega1", "sf_omega2") if k in d4}
+                near[e] = int(((panel["sf_class"] == CHAOTIC) & _near_singular(panel) & (KP > 0) & (KV > 0)).sum())
         rows.append(dict(observation="model-based, Ω = 2: chaos only for e < -0.6", method=method,
                          reproduced="yes" if ok else "no",
-                         evidence="; ".join(f"e={e:g}: {n} chaotic" for e, n in by_e.items())))
+                         evidence="; ".join(f"e={e:g}: {n} chaotic" + (f" ({near[e]} near ω_k = Ω)" if e in near else "")
+                                            for e, n in by_e.items())))
     return rows
 
 
