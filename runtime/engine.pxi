@@ -313,6 +313,90 @@ cdef void _lyapunov(const double *c, const double *y0, double t0, double transie
         y_end[i] = s.y[i]
 
 
+cdef int _lu_solve(double *A, double *b) noexcept nogil:
+    """Solve A x = b (N x N, row-major) by Gaussian elimination with partial pivoting; x into b."""
+    cdef int i, j, k, p
+    cdef double big, tmp, f
+    for k in range(N):
+        p = k
+        big = fabs(A[k * N + k])
+        for i in range(k + 1, N):
+            if fabs(A[i * N + k]) > big:
+                big = fabs(A[i * N + k])
+                p = i
+        if not (big > 0.0 and isfinite(big)):
+            return 1
+        if p != k:
+            for j in range(N):
+                tmp = A[k * N + j]
+                A[k * N + j] = A[p * N + j]
+                A[p * N + j] = tmp
+            tmp = b[k]
+            b[k] = b[p]
+            b[p] = tmp
+        for i in range(k + 1, N):
+            f = A[i * N + k] / A[k * N + k]
+            for j in range(k, N):
+                A[i * N + j] -= f * A[k * N + j]
+            b[i] -= f * b[k]
+    for i in range(N - 1, -1, -1):
+        for j in range(i + 1, N):
+            b[i] -= A[i * N + j] * b[j]
+        b[i] /= A[i * N + i]
+    return 0
+
+
+cdef double _maxabs(const double *v) noexcept nogil:
+    cdef double r = 0.0
+    cdef int i
+    for i in range(N):
+        if not isfinite(v[i]):
+            return INFINITY
+        r = fmax(r, fabs(v[i]))
+    return r
+
+
+cdef bint _newton(const double *c, double *y, double tol, int max_iter, double *residual) noexcept nogil:
+    """Damped Newton on rhs(0, y) = 0 from y (overwritten); halves the step until |f| falls."""
+    cdef double f[N]
+    cdef double fn[N]
+    cdef double yn[N]
+    cdef double step[N]
+    cdef double J[N * N]
+    cdef double r, rn, lam
+    cdef int it, i
+    _rhs(0.0, y, c, f)
+    r = _maxabs(f)
+    for it in range(max_iter):
+        if not isfinite(r):
+            break
+        if r < tol:
+            break
+        _jacobian(0.0, y, c, J)
+        for i in range(N):
+            step[i] = -f[i]
+        if _lu_solve(J, step):
+            break
+        lam = 1.0
+        rn = INFINITY
+        while lam > 1e-4:
+            for i in range(N):
+                yn[i] = y[i] + lam * step[i]
+            _rhs(0.0, yn, c, fn)
+            rn = _maxabs(fn)
+            if rn < r:
+                break
+            lam /= 2
+        if not rn < r:
+            break
+        r = rn
+        for i in range(N):
+            y[i] = yn[i]
+            f[i] = fn[i]
+    residual[0] = r
+    return r < tol
+
+
 # ---------------------------------------------------------------- Python wrappers
 
 def _vec(x, int n, name):
@@ -440,3 +524,22 @@ def lyapunov(c, y0, double t0, double transient, double t_end, int m, double rto
         "rec_t": rec_t[:n].copy(), "rec_sum": rec_sum[:n * m].reshape(n, m).copy(),
         "nsteps": out.nsteps, "nrejected": out.nrejected, "nfev": out.nfev,
     }
+
+
+def newton(c, starts, double tol, int max_iter=60):
+    """Damped Newton on rhs(0, y) = 0 from each row of `starts` (autonomous systems, such as slow
+    flows): (states, residuals, converged)."""
+    cdef double[::1] cv = _vec(c, NC, "c")
+    Y = np.array(starts, dtype=np.float64, order="C", ndmin=2, copy=True)
+    if Y.ndim != 2 or Y.shape[1] != N:
+        raise ValueError(f"`starts` must have shape (k, {N}), got {Y.shape}")
+    res = np.full(Y.shape[0], np.nan)
+    ok = np.zeros(Y.shape[0], dtype=np.uint8)
+    cdef double[:, ::1] Yv = Y
+    cdef double[::1] rv = res
+    cdef unsigned char[::1] okv = ok
+    cdef Py_ssize_t k
+    with nogil:
+        for k in range(Yv.shape[0]):
+            okv[k] = _newton(&cv[0], &Yv[k, 0], tol, max_iter, &rv[k])
+    return Y, res, ok.astype(bool)

@@ -1,7 +1,7 @@
 """Fixed points of an autonomous slow flow and their Routh-Hurwitz verdict (paper eq. 29-35).
 
-Fixed points: damped Newton iterations on the compiled rhs and Jacobian from seeded random
-starts (radii log-uniform, so both small and large amplitudes are tried), deduplicated, each
+Fixed points: damped Newton iterations, compiled and without the GIL (engine.pxi `newton`), from
+seeded random starts (radii log-uniform, so both small and large amplitudes are tried), deduplicated, each
 reported with its residual. Stability: the characteristic polynomial det(J - lambda I) =
 a4 lambda^4 + ... + a0 (eq. 30-31), the Hurwitz determinants and h1, h2, h3 (eq. 33-35).
 """
@@ -61,33 +61,6 @@ def routh_hurwitz(J, rtol: float = RH_RTOL) -> RouthHurwitz:
     return RouthHurwitz((a4, a3, a2, a1, a0), float(min(a4, a3, a2, a1, a0)), float(h2), float(h3), verdict, rtol)
 
 
-def _newton(kernels, c, y, tol, max_iter=60):
-    """Damped Newton on f(y) = 0; returns (y, residual) or None when it does not converge."""
-    f = kernels.rhs(0.0, y, c)
-    r = np.abs(f).max()
-    for _ in range(max_iter):
-        if not np.isfinite(r):
-            return None
-        if r < tol:
-            return y, r
-        try:
-            step = np.linalg.solve(kernels.jacobian(0.0, y, c), -f)
-        except np.linalg.LinAlgError:
-            return None
-        lam = 1.0
-        while lam > 1e-4:
-            y_new = y + lam * step
-            f_new = kernels.rhs(0.0, y_new, c)
-            r_new = np.abs(f_new).max()
-            if r_new < r:
-                break
-            lam /= 2
-        else:
-            return None
-        y, f, r = y_new, f_new, r_new
-    return (y, r) if r < tol else None
-
-
 def fixed_points(model, params: dict | None = None, *, starts: int = N_STARTS, seed: int = SEED,
                  radius: float = 10.0, rtol: float = RH_RTOL) -> list[FixedPoint]:
     """Every fixed point found from `starts` seeded Newton runs, with its Routh-Hurwitz verdict."""
@@ -100,14 +73,12 @@ def fixed_points(model, params: dict | None = None, *, starts: int = N_STARTS, s
     c = model.constants(params)
     rng = np.random.default_rng(seed)
     n = model.n
+    directions = rng.normal(size=(starts, n))
+    radii = radius * 10 ** rng.uniform(-4, 0, size=starts)
+    y0 = directions / np.linalg.norm(directions, axis=1, keepdims=True) * radii[:, None]
+    Y, residuals, ok = model.kernels.newton(c, y0, NEWTON_TOL * max(1.0, np.abs(c).max()))
     found = []
-    for _ in range(starts):
-        direction = rng.normal(size=n)
-        y0 = direction / np.linalg.norm(direction) * radius * 10 ** rng.uniform(-4, 0)
-        hit = _newton(model.kernels, c, y0, NEWTON_TOL * max(1.0, np.abs(c).max()))
-        if hit is None:
-            continue
-        y, res = hit
+    for y, res in zip(Y[ok], residuals[ok]):
         if all(np.abs(y - f[0]).max() > 1e-7 * (1 + np.abs(y).max()) for f in found):
             found.append((y, res))
     out = []

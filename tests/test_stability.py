@@ -47,3 +47,19 @@ def test_fixed_points_are_zeros_found_again_from_other_starts(variant):
         assert (a.routh_hurwitz.verdict == "asymptotically stable") == stable
     with pytest.raises(ValueError, match="`starts` must be a positive integer"):
         fixed_points(model, params, starts=0)
+
+
+def test_compiled_newton_finds_the_closed_form_fixed_points_of_lorenz(user_model, rng):
+    """Lorenz: the origin and (+-sqrt(beta (rho - 1)), +-sqrt(beta (rho - 1)), rho - 1)."""
+    lorenz = user_model("lorenz")
+    c = lorenz.constants({})
+    p = dict(zip(lorenz.parameter_names, c))
+    q = np.sqrt(p["beta"] * (p["rho"] - 1))
+    exact = np.array([[0, 0, 0], [q, q, p["rho"] - 1], [-q, -q, p["rho"] - 1]])
+    Y, res, ok = lorenz.kernels.newton(c, rng.normal(scale=10, size=(60, 3)), 1e-10)
+    assert ok.sum() > 40 and (res[ok] < 1e-10).all()
+    dist = np.abs(Y[ok][:, None, :] - exact[None]).max(axis=2).min(axis=1)
+    assert dist.max() < 1e-9
+    assert {int(np.argmin(np.abs(y - exact).max(axis=1))) for y in Y[ok]} == {0, 1, 2}
+    with pytest.raises(ValueError, match=r"shape \(k, 3\)"):
+        lorenz.kernels.newton(c, np.zeros((2, 4)), 1e-10)
