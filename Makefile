@@ -4,7 +4,7 @@ VENV    := .venv
 BIN     := $(VENV)/bin
 STAMP   := $(VENV)/.installed
 
-.PHONY: help venv derive test test-all figures bench clean
+.PHONY: help venv derive test test-all figures audit bench clean
 
 help:  ## list the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/'
@@ -29,6 +29,9 @@ test-all: $(STAMP)  ## every test, the slow numerical checks included
 
 figures: $(STAMP)  ## the main job: the paper's figures, tables and report into out/
 	$(BIN)/robochaos figures --out out
+
+audit: $(STAMP)  ## the appendix audit: out/audit.md and out/audit.json (also part of `make figures`)
+	$(BIN)/robochaos audit --out out
 
 bench: $(STAMP)  ## speed against scipy and JiTCODE baselines, run in one process
 	$(BIN)/python benchmarks/bench_lyapunov.py

@@ -228,9 +228,20 @@ def cmd_map(args) -> int:
 
 
 def cmd_figures(args) -> int:
-    from .runtime.figures import main as figures_main
+    from .report import main_job
 
-    return figures_main(args.out, quick=args.quick)
+    return main_job(args.out, quick=args.quick)
+
+
+def cmd_audit(args) -> int:
+    """The appendix audit (sympy and the kernels): out/audit.md and out/audit.json."""
+    from .audit.report import build, summary_lines
+    from .audit.compare import Verdict
+
+    data = build(args.out)
+    print("\n".join(summary_lines([Verdict(**v) for v in data["verdicts"]])))
+    print(f"wrote {args.out}/audit.md and {args.out}/audit.json", file=sys.stderr)
+    return 0
 
 
 def parser() -> argparse.ArgumentParser:
@@ -307,6 +318,10 @@ def parser() -> argparse.ArgumentParser:
         g.add_argument("--" + key.replace("_", "-"), type=conv, default=MAP_DEFAULTS[key], help="default %(default)s")
     g.add_argument("--rh-rtol", type=_number, default=1e-9, help="Routh-Hurwitz zero tolerance; default 1e-9")
     mp.set_defaults(func=cmd_map)
+
+    a = sub.add_parser("audit", help="audit the paper's appendix formulas against the derivation (out/audit.md)")
+    a.add_argument("--out", type=Path, default=Path("out"), help="output folder; default %(default)s")
+    a.set_defaults(func=cmd_audit)
 
     f = sub.add_parser("figures", help="the paper's figures and tables into a folder (the main job)")
     f.add_argument("--out", type=Path, default=Path("out"), help="output folder; default %(default)s")

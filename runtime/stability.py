@@ -64,13 +64,19 @@ def routh_hurwitz(J, rtol: float = RH_RTOL) -> RouthHurwitz:
 def fixed_points(model, params: dict | None = None, *, starts: int = N_STARTS, seed: int = SEED,
                  radius: float = 10.0, rtol: float = RH_RTOL) -> list[FixedPoint]:
     """Every fixed point found from `starts` seeded Newton runs, with its Routh-Hurwitz verdict."""
+    return fixed_points_of(model, model.constants(params), starts=starts, seed=seed, radius=radius, rtol=rtol)
+
+
+def fixed_points_of(model, c, *, starts: int = N_STARTS, seed: int = SEED, radius: float = 10.0,
+                    rtol: float = RH_RTOL) -> list[FixedPoint]:
+    """As fixed_points, for a given constant vector (the audit substitutes printed coefficients)."""
     if not (isinstance(starts, int) and starts >= 1):
         raise ValueError(f"`starts` must be a positive integer, got {starts!r}")
     if not radius > 0:
         raise ValueError(f"`radius` must be positive, got {radius}")
     if not rtol >= 0:
         raise ValueError(f"the Routh-Hurwitz tolerance must be >= 0, got {rtol}")
-    c = model.constants(params)
+    c = np.asarray(c, dtype=float)
     rng = np.random.default_rng(seed)
     n = model.n
     directions = rng.normal(size=(starts, n))

@@ -6,6 +6,7 @@ theta1'^2. With e = 0 the computed torque cancels the dynamics (theta'' = Gamma_
 """
 import sympy as sp
 
+from robochaos.derive.appendix import equations as printed
 from robochaos.derive.models import model_based as mbm
 from robochaos.derive.models import robot2r as r
 
@@ -19,12 +20,7 @@ def ours_lhs_minus_rhs(torque):
 
 
 def test_eq8_inertia_and_coriolis_as_printed():
-    printed = sp.Matrix([
-        (P1 + 1 + P2 + 2 * P2 * P3 * sp.cos(th2)) * ddq[0] + (1 + P2 * P3 * sp.cos(th2)) * ddq[1]
-        - P2 * P3 * sp.sin(th2) * (2 * d1 + d2) * d2,
-        (1 + P2 * P3 * sp.cos(th2)) * ddq[0] + ddq[1] + P2 * P3 * sp.sin(th2) * d1**2,
-    ])
-    assert sp.simplify(r.robot_inertia() * ddq + r.robot_coriolis() - printed) == sp.zeros(2, 1)
+    assert sp.simplify(r.robot_inertia() * ddq + r.robot_coriolis() - printed.eq8_lhs()) == sp.zeros(2, 1)
 
 
 def test_model_equations_solve_eq8():
@@ -37,17 +33,8 @@ def test_model_equations_solve_eq8():
     assert pd.system.rhs[:2] == (d1, d2)
 
 
-def printed_eq11_rhs():
-    a1, a2, a3, kpn, kvn = mbm.alpha1, mbm.alpha2, mbm.alpha3, r.Kpn, r.Kvn
-    th, dth, ddth = r.desired()
-    u = lambda i: ddth[i] + kpn * (th[i] - (th1, th2)[i]) + kvn * (dth[i] - (d1, d2)[i])  # noqa: E731
-    row1 = a1 * u(0) + a3 * u(1) + a2 * (sp.cos(th2) * (2 * u(0) + u(1)) - sp.sin(th2) * (2 * d1 + d2) * d2)
-    row2 = a2 * (sp.cos(th2) * u(0) + th2 * d1**2) + a3 * (u(0) + u(1))  # as printed: theta2, not sin
-    return sp.Matrix([row1, row2])
-
-
 def test_eq11_differs_only_in_the_centripetal_term():
-    diff = sp.simplify(mbm.torque() - printed_eq11_rhs())
+    diff = sp.simplify(mbm.torque() - printed.eq11_torque())
     assert diff[0] == 0
     assert sp.simplify(diff[1] - mbm.alpha2 * (sp.sin(th2) - th2) * d1**2) == 0
 

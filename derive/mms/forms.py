@@ -45,11 +45,9 @@ def _paper_index(k, monomial, res: MMSResult):
     n = len(A)
     if monomial == A[k]:
         return "2", ("1", "2")          # A_k(-J_k21 + i J_k22)
-    if monomial == A[k] ** 2 * Ab[k]:
-        return "2", (None, "3")         # i J_k23 |A_k|^2 A_k
-    for l in range(n):
-        if l != k and monomial == A[k] * A[l] * Ab[l]:
-            return "2", (None, "4")     # i J_k24 |A_l|^2 A_k
+    for l in range(n):   # i J_k2(3+l) |A_(l+1)|^2 A_k: J123 |A1|^2, J124 |A2|^2 in A1' and J223 |A1|^2, J224 |A2|^2 in A2'
+        if monomial == A[k] * A[l] * Ab[l]:
+            return "2", (None, str(3 + l))
     slow = [x for x, _, _ in res.detunings] + [xb for _, xb, _ in res.detunings]
     amp_free = monomial.free_symbols.isdisjoint(set(A) | set(Ab))
     if amp_free and monomial.free_symbols <= set(slow):

@@ -1,7 +1,7 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
 # system: model_slowflow_consistent - slow flow of the computed-torque 2R robot (consistent variant)
 # source: derive/models/model_based_mms.py (variant consistent)
-# inputs sha256: c52ce773d490a5a8d4e7e725d344cbd8dceb5446c5009500cc78c39bb92e5f6e
+# inputs sha256: a90c48053355904598727a756895cd8cf7abd8cc16835e01003d1f58063d25be
 # sympy 1.14.0, templates sha256: 81e26e678d8a8b8a84b02f2d272238fcdfea87b8205a377511d37888edce7753
 #
 # Kernels over slots: t the time, y[0..N-1] the states (x1, y1, x2, y2),
@@ -122,9 +122,9 @@ cdef inline void _variational(double t, const double *y, const double *V, int m,
     cdef double w5 = c[40]*w4
     cdef double w6 = (y[1]*y[1])
     cdef double w7 = c[41]*w6
-    cdef double w8 = c[44]*w2
-    cdef double w9 = c[45]*w0
-    cdef double w10 = c[45]*w6
+    cdef double w8 = c[45]*w0
+    cdef double w9 = c[45]*w6
+    cdef double w10 = c[44]*w2
     cdef double w11 = c[44]*w4
     cdef double w12 = 2*y[1]
     cdef double w13 = c[41]*w12*y[0]
@@ -134,7 +134,7 @@ cdef inline void _variational(double t, const double *y, const double *V, int m,
     cdef double w17 = c[40]*w16
     cdef double w18 = c[45]*y[3]
     cdef double w19 = 2*c[44]*y[2]*y[3]
-    cdef double w20 = c[43] - c[36] + w10 + w9
+    cdef double w20 = c[43] - c[36] + w8 + w9
     cdef double w21 = c[45]*y[2]
     cdef double J_0_0 = -c[38] - w13
     cdef double J_0_1 = -w1 - w14 - 3*w7
@@ -147,15 +147,15 @@ cdef inline void _variational(double t, const double *y, const double *V, int m,
     cdef double J_2_0 = -w16*w18
     cdef double J_2_1 = -w12*w18
     cdef double J_2_2 = -c[42] - w19
-    cdef double J_2_3 = -3*w11 - w20 - w8
+    cdef double J_2_3 = -w10 - 3*w11 - w20
     cdef double J_3_0 = w16*w21
     cdef double J_3_1 = w12*w21
-    cdef double J_3_2 = w11 + w20 + 3*w8
+    cdef double J_3_2 = 3*w10 + w11 + w20
     cdef double J_3_3 = -c[42] + w19
     dy[0] = -c[38]*y[0] - c[39]*y[1] - c[41]*(y[1]*y[1]*y[1]) - c[37] + c[35]*y[1] - w1*y[1] - w3*y[1] - w5*y[1]
     dy[1] = -c[38]*y[1] + c[39]*y[0] + c[41]*(y[0]*y[0]*y[0]) - c[35]*y[0] + w3*y[0] + w5*y[0] + w7*y[0]
     dy[2] = -c[42]*y[2] - c[43]*y[3] - c[44]*(y[3]*y[3]*y[3]) + c[36]*y[3] - w10*y[3] - w8*y[3] - w9*y[3]
-    dy[3] = -c[42]*y[3] + c[43]*y[2] + c[44]*(y[2]*y[2]*y[2]) - c[36]*y[2] + w10*y[2] + w11*y[2] + w9*y[2]
+    dy[3] = -c[42]*y[3] + c[43]*y[2] + c[44]*(y[2]*y[2]*y[2]) - c[36]*y[2] + w11*y[2] + w8*y[2] + w9*y[2]
 
     for k in range(m):
         dV[0*m + k] = J_0_0*V[0*m + k] + J_0_1*V[1*m + k] + J_0_2*V[2*m + k] + J_0_3*V[3*m + k]

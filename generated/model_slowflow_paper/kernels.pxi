@@ -1,7 +1,7 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
 # system: model_slowflow_paper - slow flow of the computed-torque 2R robot (paper variant)
 # source: derive/models/model_based_mms.py (variant paper)
-# inputs sha256: 14aebaa0f893bf1dee1f95988f5aeeb33ed9e5b3bd168939dba47462f3dc6245
+# inputs sha256: 15a936309f77f76e22bae10b2cbbe4bf3b516d0308998afe6949adf8e0e4ab3a
 # sympy 1.14.0, templates sha256: 81e26e678d8a8b8a84b02f2d272238fcdfea87b8205a377511d37888edce7753
 #
 # Kernels over slots: t the time, y[0..N-1] the states (x1, y1, x2, y2),
@@ -260,7 +260,7 @@ cdef inline void _rhs(double t, const double *y, const double *c, double *dy) no
     cdef double w28 = c[209]*y[0]
     dy[0] = -c[188]*y[0] - c[189]*y[1] - c[199]*w0 - c[199]*w8 - c[183]*y[2] - c[184]*y[3] - c[181] - c[195]*w10 - c[195]*w11 - c[191]*y[1] - c[198]*w11 + c[198]*w2*y[3] - c[197]*w7 - c[187]*w1 - c[187]*w12 - c[192]*w2 - c[192]*w3 - c[190]*y[0] - c[196]*w2 + c[196]*w3 - c[185]*w4 - c[185]*w5 + c[179]*y[1] - w13*w7 - w4*w9 - w5*w9
     dy[1] = -c[188]*y[1] + c[189]*y[0] + c[199]*w14 + c[199]*w16 - c[183]*y[3] + c[184]*y[2] + c[182] + c[193]*w2 + c[193]*w3 + c[191]*y[0] + c[198]*w20*w6 + c[197]*w2 - c[197]*w3 + c[186]*w4 + c[186]*w5 + c[187]*w15 + c[187]*w19 - c[190]*y[1] - c[196]*w7 - c[179]*y[0] + w13*w2 - w13*w3 + w17*w4 + w17*w5 + w18*w2 + w18*w3
-    dy[2] = -c[202]*y[2] - c[203]*y[3] - c[208]*w1 - c[208]*w12 - c[215]*w10 - c[215]*w11 - c[210]*y[0] - c[211]*y[1] - c[200] - c[214]*w24 - c[214]*w4*y[1] - c[213]*w21 - c[213]*w22 - c[216]*w0 - c[216]*w8 - c[207]*w21 + c[207]*y[2]*y[1] - c[205]*y[3] - c[209]*w24 + c[209]*w4*y[1] - c[212]*w23 + c[212]*y[1]*y[3] - c[206]*w20 - c[206]*w23 - c[204]*y[2] + c[180]*y[3] - w21*w25*y[2]
+    dy[2] = -c[202]*y[2] - c[203]*y[3] - c[215]*w10 - c[215]*w11 - c[208]*w1 - c[208]*w12 - c[210]*y[0] - c[211]*y[1] - c[200] - c[214]*w24 - c[214]*w4*y[1] - c[213]*w21 - c[213]*w22 - c[216]*w0 - c[216]*w8 - c[207]*w21 + c[207]*y[2]*y[1] - c[205]*y[3] - c[209]*w24 + c[209]*w4*y[1] - c[212]*w23 + c[212]*y[1]*y[3] - c[206]*w20 - c[206]*w23 - c[204]*y[2] + c[180]*y[3] - w21*w25*y[2]
     dy[3] = -c[202]*y[3] + c[203]*y[2] + c[208]*w15 + c[208]*w19 - c[210]*y[1] + c[211]*y[0] + c[201] - c[213]*w20 + c[213]*w23 + c[216]*w14 + c[216]*w16 + c[207]*w20 + c[207]*w23 + c[205]*y[2] - c[212]*w21 - c[212]*w22 - c[206]*w21 + c[206]*w22 - c[204]*y[3] - c[180]*y[2] + w2*w26 + w22*w25*y[3] + w26*w3 + w27*w4 + w27*w5 + w28*w4 - w28*w5
 
 
@@ -358,9 +358,9 @@ cdef inline void _variational(double t, const double *y, const double *V, int m,
     cdef double w28 = c[212]*y[2]
     cdef double w29 = c[206]*y[2]
     cdef double w30 = c[206]*y[3]
-    cdef double w31 = c[208]*w4
-    cdef double w32 = c[215]*w2
-    cdef double w33 = c[215]*w3
+    cdef double w31 = c[215]*w2
+    cdef double w32 = c[215]*w3
+    cdef double w33 = c[208]*w4
     cdef double w34 = c[214]*w4
     cdef double w35 = c[214]*w5
     cdef double w36 = c[216]*w2
@@ -389,7 +389,7 @@ cdef inline void _variational(double t, const double *y, const double *V, int m,
     cdef double w59 = c[211] + w26 + w34 + w35 - w41
     cdef double w60 = c[208]*w53
     cdef double w61 = c[202] + c[213]*y[1] - c[207]*y[1] - 2*c[209]*y[2]*y[1] + c[212]*y[0] + c[206]*y[0] + c[204] + w39
-    cdef double w62 = c[203] + c[213]*y[0] + c[207]*y[0] + c[205] + c[209]*w56 - c[212]*y[1] + c[206]*y[1] - c[180] + w32 + w33 + w47
+    cdef double w62 = c[203] + c[213]*y[0] + c[207]*y[0] + c[205] + c[209]*w56 - c[212]*y[1] + c[206]*y[1] - c[180] + w31 + w32 + w47
     cdef double J_0_0 = -c[195]*w38 - c[192]*w15 - w48 - w49
     cdef double J_0_1 = -c[195]*w46 - c[192]*w45 - 3*w21 - w50 - w8
     cdef double J_0_2 = -c[194]*w52 - c[183] - w51*y[2] - w54
@@ -401,15 +401,15 @@ cdef inline void _variational(double t, const double *y, const double *V, int m,
     cdef double J_2_0 = -c[215]*w38 - c[210] - w25 - w28 - w58
     cdef double J_2_1 = -c[215]*w46 + c[207]*y[2] + c[209]*w4 - w30 - w36 - w37 - 3*w43 - w59
     cdef double J_2_2 = -c[214]*w52 - w60 - w61
-    cdef double J_2_3 = -c[214]*w46 - w31 - 3*w42 - w62
+    cdef double J_2_3 = -c[214]*w46 - w33 - 3*w42 - w62
     cdef double J_3_0 = c[215]*w56 - w30 + 3*w36 - w37 + w40 + w43 + w44 + w59
     cdef double J_3_1 = c[215]*w52 - c[210] - w25 - w28 + w58
-    cdef double J_3_2 = c[214]*w56 + 3*w31 + w42 + w62
+    cdef double J_3_2 = c[214]*w56 + 3*w33 + w42 + w62
     cdef double J_3_3 = 2*c[214]*y[0]*y[3] + w60 - w61
     dy[0] = -c[188]*y[0] - c[189]*y[1] - c[199]*w0 - c[183]*y[2] - c[184]*y[3] - c[181] - c[191]*y[1] + c[198]*w2*y[3] - c[187]*w1 - c[192]*w2 - c[192]*w3 - c[190]*y[0] - c[196]*w2 + c[196]*w3 - c[185]*w4 - c[185]*w5 + c[179]*y[1] - w10*y[1] - w11*y[3] - w12*y[3] - w13*y[3] - w14*y[3] - w16*w17 - w7*y[0] - w8*y[1] - w9*y[1]
     dy[1] = -c[188]*y[1] + c[189]*y[0] + c[199]*w18 - c[183]*y[3] + c[184]*y[2] + c[182] + c[193]*w2 + c[193]*w3 + c[191]*y[0] + c[197]*w2 - c[197]*w3 + c[186]*w4 + c[186]*w5 + c[187]*w19 - c[190]*y[1] - c[179]*y[0] + w10*y[0] + w11*y[2] + w12*y[2] - w13*y[2] - w20*y[1] + w21*y[0] + w22*y[2] + w23*y[2] + w24*y[3] + w9*y[0]
     dy[2] = -c[202]*y[2] - c[203]*y[3] - c[208]*w1 - c[210]*y[0] - c[211]*y[1] - c[200] - c[216]*w0 + c[207]*y[2]*y[1] - c[205]*y[3] + c[209]*w4*y[1] + c[212]*y[1]*y[3] - c[204]*y[2] + c[180]*y[3] - w25*y[0] - w26*y[1] - w27*y[0] - w28*y[0] - w29*y[0] - w30*y[1] - w31*y[3] - w32*y[3] - w33*y[3] - w34*y[1] - w35*y[1] - w36*y[1] - w37*y[1] - w39*y[2]
-    dy[3] = -c[202]*y[3] + c[203]*y[2] + c[208]*w19 - c[210]*y[1] + c[211]*y[0] + c[201] + c[216]*w18 + c[205]*y[2] - c[204]*y[3] - c[180]*y[2] - w25*y[1] + w26*y[0] + w27*y[1] - w28*y[1] + w29*y[1] - w30*y[0] + w32*y[2] + w33*y[2] + w34*y[0] + w35*y[0] - w37*y[0] + w40*y[0] - w41*y[0] + w42*y[2] + w43*y[0] + w44*y[0] + w47*y[2]
+    dy[3] = -c[202]*y[3] + c[203]*y[2] + c[208]*w19 - c[210]*y[1] + c[211]*y[0] + c[201] + c[216]*w18 + c[205]*y[2] - c[204]*y[3] - c[180]*y[2] - w25*y[1] + w26*y[0] + w27*y[1] - w28*y[1] + w29*y[1] - w30*y[0] + w31*y[2] + w32*y[2] + w34*y[0] + w35*y[0] - w37*y[0] + w40*y[0] - w41*y[0] + w42*y[2] + w43*y[0] + w44*y[0] + w47*y[2]
 
     for k in range(m):
         dV[0*m + k] = J_0_0*V[0*m + k] + J_0_1*V[1*m + k] + J_0_2*V[2*m + k] + J_0_3*V[3*m + k]

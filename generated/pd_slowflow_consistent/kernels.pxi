@@ -1,7 +1,7 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
 # system: pd_slowflow_consistent - slow flow of the PD-controlled 2R robot (consistent variant)
 # source: derive/models/pd_mms.py (variant consistent)
-# inputs sha256: bba29c698dcdaf0997c82cc396558da129557c23236453ad22d020f91986f388
+# inputs sha256: 0d5185868606568bcfee5de5b47d23bbefc85956eeb69f213d95d9c6d61c2691
 # sympy 1.14.0, templates sha256: 81e26e678d8a8b8a84b02f2d272238fcdfea87b8205a377511d37888edce7753
 #
 # Kernels over slots: t the time, y[0..N-1] the states (x1, y1, x2, y2),
@@ -119,9 +119,9 @@ cdef inline void _variational(double t, const double *y, const double *V, int m,
     cdef double w5 = c[36]*w4
     cdef double w6 = (y[1]*y[1])
     cdef double w7 = c[37]*w6
-    cdef double w8 = c[40]*w2
-    cdef double w9 = c[41]*w0
-    cdef double w10 = c[41]*w6
+    cdef double w8 = c[41]*w0
+    cdef double w9 = c[41]*w6
+    cdef double w10 = c[40]*w2
     cdef double w11 = c[40]*w4
     cdef double w12 = 2*y[1]
     cdef double w13 = c[37]*w12*y[0]
@@ -131,7 +131,7 @@ cdef inline void _variational(double t, const double *y, const double *V, int m,
     cdef double w17 = c[36]*w16
     cdef double w18 = c[41]*y[3]
     cdef double w19 = 2*c[40]*y[2]*y[3]
-    cdef double w20 = c[39] - c[32] + w10 + w9
+    cdef double w20 = c[39] - c[32] + w8 + w9
     cdef double w21 = c[41]*y[2]
     cdef double J_0_0 = -c[34] - w13
     cdef double J_0_1 = -w1 - w14 - 3*w7
@@ -144,15 +144,15 @@ cdef inline void _variational(double t, const double *y, const double *V, int m,
     cdef double J_2_0 = -w16*w18
     cdef double J_2_1 = -w12*w18
     cdef double J_2_2 = -c[38] - w19
-    cdef double J_2_3 = -3*w11 - w20 - w8
+    cdef double J_2_3 = -w10 - 3*w11 - w20
     cdef double J_3_0 = w16*w21
     cdef double J_3_1 = w12*w21
-    cdef double J_3_2 = w11 + w20 + 3*w8
+    cdef double J_3_2 = 3*w10 + w11 + w20
     cdef double J_3_3 = -c[38] + w19
     dy[0] = -c[34]*y[0] - c[35]*y[1] - c[37]*(y[1]*y[1]*y[1]) - c[33] + c[31]*y[1] - w1*y[1] - w3*y[1] - w5*y[1]
     dy[1] = -c[34]*y[1] + c[35]*y[0] + c[37]*(y[0]*y[0]*y[0]) - c[31]*y[0] + w3*y[0] + w5*y[0] + w7*y[0]
     dy[2] = -c[38]*y[2] - c[39]*y[3] - c[40]*(y[3]*y[3]*y[3]) + c[32]*y[3] - w10*y[3] - w8*y[3] - w9*y[3]
-    dy[3] = -c[38]*y[3] + c[39]*y[2] + c[40]*(y[2]*y[2]*y[2]) - c[32]*y[2] + w10*y[2] + w11*y[2] + w9*y[2]
+    dy[3] = -c[38]*y[3] + c[39]*y[2] + c[40]*(y[2]*y[2]*y[2]) - c[32]*y[2] + w11*y[2] + w8*y[2] + w9*y[2]
 
     for k in range(m):
         dV[0*m + k] = J_0_0*V[0*m + k] + J_0_1*V[1*m + k] + J_0_2*V[2*m + k] + J_0_3*V[3*m + k]

@@ -1,7 +1,7 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
 # system: pd_slowflow_paper - slow flow of the PD-controlled 2R robot (paper variant)
 # source: derive/models/pd_mms.py (variant paper)
-# inputs sha256: cd94dd2011268e6034cab4c067a66c54e576cb68be1eec1c41cc60f050a3ff3b
+# inputs sha256: faabebd7a44918a7a5cb92cface4d382537f99128a371f480ff079dadc018aca
 # sympy 1.14.0, templates sha256: 81e26e678d8a8b8a84b02f2d272238fcdfea87b8205a377511d37888edce7753
 #
 # Kernels over slots: t the time, y[0..N-1] the states (x1, y1, x2, y2),
@@ -124,9 +124,9 @@ cdef inline void _variational(double t, const double *y, const double *V, int m,
     cdef double w5 = c[39]*w4
     cdef double w6 = (y[1]*y[1])
     cdef double w7 = c[40]*w6
-    cdef double w8 = c[43]*w2
-    cdef double w9 = c[46]*w0
-    cdef double w10 = c[46]*w6
+    cdef double w8 = c[46]*w0
+    cdef double w9 = c[46]*w6
+    cdef double w10 = c[43]*w2
     cdef double w11 = c[43]*w4
     cdef double w12 = 2*y[1]
     cdef double w13 = c[40]*w12*y[0]
@@ -136,7 +136,7 @@ cdef inline void _variational(double t, const double *y, const double *V, int m,
     cdef double w17 = c[39]*w16
     cdef double w18 = c[46]*y[3]
     cdef double w19 = 2*c[43]*y[2]*y[3]
-    cdef double w20 = c[42] - c[32] + w10 + w9
+    cdef double w20 = c[42] - c[32] + w8 + w9
     cdef double w21 = c[46]*y[2]
     cdef double J_0_0 = -c[37] - w13
     cdef double J_0_1 = -w1 - w14 - 3*w7
@@ -149,15 +149,15 @@ cdef inline void _variational(double t, const double *y, const double *V, int m,
     cdef double J_2_0 = -c[44] - w16*w18
     cdef double J_2_1 = -c[45] - w12*w18
     cdef double J_2_2 = -c[41] - w19
-    cdef double J_2_3 = -3*w11 - w20 - w8
+    cdef double J_2_3 = -w10 - 3*w11 - w20
     cdef double J_3_0 = c[45] + w16*w21
     cdef double J_3_1 = -c[44] + w12*w21
-    cdef double J_3_2 = w11 + w20 + 3*w8
+    cdef double J_3_2 = 3*w10 + w11 + w20
     cdef double J_3_3 = -c[41] + w19
     dy[0] = -c[37]*y[0] - c[38]*y[1] - c[40]*(y[1]*y[1]*y[1]) - c[35]*y[2] - c[36]*y[3] - c[33] + c[31]*y[1] - w1*y[1] - w3*y[1] - w5*y[1]
     dy[1] = -c[37]*y[1] + c[38]*y[0] + c[40]*(y[0]*y[0]*y[0]) - c[35]*y[3] + c[36]*y[2] + c[34] - c[31]*y[0] + w3*y[0] + w5*y[0] + w7*y[0]
     dy[2] = -c[41]*y[2] - c[42]*y[3] - c[43]*(y[3]*y[3]*y[3]) - c[44]*y[0] - c[45]*y[1] + c[32]*y[3] - w10*y[3] - w8*y[3] - w9*y[3]
-    dy[3] = -c[41]*y[3] + c[42]*y[2] + c[43]*(y[2]*y[2]*y[2]) - c[44]*y[1] + c[45]*y[0] - c[32]*y[2] + w10*y[2] + w11*y[2] + w9*y[2]
+    dy[3] = -c[41]*y[3] + c[42]*y[2] + c[43]*(y[2]*y[2]*y[2]) - c[44]*y[1] + c[45]*y[0] - c[32]*y[2] + w11*y[2] + w8*y[2] + w9*y[2]
 
     for k in range(m):
         dV[0*m + k] = J_0_0*V[0*m + k] + J_0_1*V[1*m + k] + J_0_2*V[2*m + k] + J_0_3*V[3*m + k]

@@ -1,0 +1,117 @@
+"""Printed against derived, formula by formula, with one verdict each.
+
+Each printed formula is evaluated "isolated": every input it names is taken from the derivation
+(omega, c2k, F, E_f and the R, S, L terms alike), so a verdict is about that formula alone and a
+typo upstream does not spread. The printed recipe end to end (every input from the printed
+formulas) is evaluated too: that is what a reader following the appendix would compute.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+import sympy as sp
+
+TOL = 1e-8              # relative agreement that counts as equal (the evaluation is to ~1e-15)
+SEED = 20261213
+N_RANDOM = 12
+TABLE1_GAINS = ((54.0, 1.0, 2.0), (54.0, 4.0, 2.0), (46.0, 1.0, 2.0), (20.0, 5.0, 1.0))
+AUTO_EDITS = {"a sign": lambda e: -e, "a reciprocal": lambda e: 1 / e, "a missing factor 2": lambda e: 2 * e,
+              "a spurious factor 2": lambda e: e / 2}
+
+
+@dataclass
+class Verdict:
+    name: str
+    where: str
+    text: str
+    verdict: str                 # matches / matches under a stated reading / differs / used but never defined / cannot be compared
+    reading: str = ""
+    edit: str = ""
+    corrected: str = ""
+    max_rel_error: float = math.nan        # of the literal reading, isolated
+    max_rel_error_best: float = math.nan   # of the reading or edit the verdict names
+    table1: dict = field(default_factory=dict)   # point -> (printed, derived)
+    symbolic: str = ""
+    note: str = ""
+    compare: str = ""
+
+
+def points(defaults: dict, seed: int = SEED, n_random: int = N_RANDOM) -> list[tuple[str, dict]]:
+    """Table 1 at the paper's test gains, and seeded random points in the physical range."""
+    out = [(f"Table 1, (Kp, Kv, Omega) = ({kp:g}, {kv:g}, {om:g})", {**defaults, "Kp": kp, "Kv": kv, "Omega": om})
+           for kp, kv, om in TABLE1_GAINS]
+    rng = np.random.default_rng(seed)
+    physical = ("m1", "m2", "l1", "r1", "r2", "I1", "I2")
+    for i in range(n_random):
+        p = {k: defaults[k] * rng.uniform(0.5, 2.0) for k in physical}
+        p.update(Kp=rng.uniform(5, 100), Kv=rng.uniform(0.1, 20), Omega=rng.uniform(0.2, 8),
+                 Af1=rng.uniform(0.2, 1.6), Af2=rng.uniform(0.2, 1.6))
+        out.append((f"random {i + 1}", p))
+    return out
+
+
+def _value(expr, env: dict):
+    v = complex(sp.N(expr.xreplace({s: env[s.name] for s in expr.free_symbols}), 30))
+    return v
+
+
+def _rel(a, b):
+    return abs(a - b) / max(abs(b), 1e-300)
+
+
+def printed_recipe(formulas, derived: dict) -> dict:
+    """Every printed quantity from the printed formulas alone (literal readings), base parameters from `derived`."""
+    pending = {f.name: f for f in formulas}
+    env = {k: v for k, v in derived.items() if k not in pending}
+    while pending:
+        ready = [f for f in pending.values() if all(s.name in env for s in f.literal.free_symbols)]
+        if not ready:
+            raise ValueError(f"printed formulas depend on unknown terms: {sorted(pending)}")
+        for f in ready:
+            env[f.name] = _value(f.literal, env)
+            del pending[f.name]
+    return {k: env[k] for k in (f.name for f in formulas)}
+
+
+def _target(f, derived):
+    if f.compare:
+        expr = sp.sympify(f.compare, locals={n: sp.Symbol(n, real=True) for n in derived})
+        return _value(expr, derived)
+    return complex(derived[f.name])
+
+
+def judge(f, per_point: list[tuple[str, dict, dict]], symbolic: str = "") -> Verdict:
+    """The verdict on one printed formula at every point: (label, derived values, isolated inputs)."""
+    targets = [_target(f, d) for _, d, _ in per_point]
+    candidates = [(label, expr, "") for label, expr in f.readings.items()]
+    candidates += [(next(iter(f.readings)), expr, label) for label, expr in f.edits.items()]
+    candidates += [(next(iter(f.readings)), fn(f.literal), label) for label, fn in AUTO_EDITS.items()]
+    errors = []
+    for label, expr, edit in candidates:
+        errs = [_rel(_value(expr, env), t) for (_, _, env), t in zip(per_point, targets)]
+        errors.append((max(errs), label, expr, edit))
+    literal_err = errors[0][0]
+    v = Verdict(f.name, f.where, f.text, "", max_rel_error=literal_err, note=f.note, compare=f.compare,
+                symbolic=symbolic)
+    for (point, _, env), t in zip(per_point[:len(TABLE1_GAINS)], targets):
+        v.table1[point] = (_value(f.literal, env), t)
+    matching = [e for e in errors if e[0] < TOL]
+    if not matching:
+        v.verdict = "differs"
+        v.edit = "no single edit found"
+        v.max_rel_error_best = min(e[0] for e in errors)
+        return v
+    err, label, expr, edit = matching[0]
+    v.max_rel_error_best = err
+    if not edit:
+        literal = label == next(iter(f.readings))
+        plain = literal and len(f.readings) == 1 and not f.compare   # an ambiguous text is a reading
+        v.verdict = "matches" if plain else "matches under a stated reading"
+        v.reading = label if len(f.readings) > 1 or not literal else ""
+        if f.compare:
+            v.reading = (v.reading + "; " if v.reading else "") + f"compared with {f.compare}"
+        return v
+    v.verdict, v.edit, v.corrected = "differs", edit, sp.sstr(expr)
+    return v

@@ -1,0 +1,62 @@
+"""What the printed recipe changes: the slow-flow coefficients at the paper's test gains computed
+both ways, and the fixed points and Routh-Hurwitz verdicts of the slow flow built from each."""
+from __future__ import annotations
+
+import numpy as np
+
+from robochaos.runtime.model import load_slow_flow
+from robochaos.runtime.stability import fixed_points_of
+
+DIRECT = ("J121", "J122", "J123", "J124", "J221", "J222", "J223", "J224")
+# the paper's J13, J14, J23 (eq. 27) as the derivation's complex pairs (eq. 24-25)
+PAIRS = {"J13": (("J131", "J132"), 2, 1), "J14": (("J14r", "J14"), 3, 1), "J23": (("J231", "J232"), 2, -1)}
+
+
+def to_pairs(values: dict, E1: float, E2: float) -> dict:
+    """The paper's J13, J14, J23 as the derivation's (-Re, Im) pairs: c = i J (i s E1 + E2)^p."""
+    out = {}
+    for name, ((re, im), power, s) in PAIRS.items():
+        c = 1j * values[name] * (1j * s * E1 + E2) ** power
+        out[re], out[im] = -c.real, c.imag
+    return out
+
+
+def coefficient_table(pts, n_gains: int) -> list[dict]:
+    """Per test point and coefficient: the derivation, the printed recipe and their relative difference."""
+    rows = []
+    for label, d, recipe, _ in pts[:n_gains]:
+        derived_pairs = to_pairs({k: _paper_value(k, d) for k in PAIRS}, d["E1"], d["E2"])
+        for name in (*DIRECT, *PAIRS):
+            dv = d[name] if name in DIRECT else _paper_value(name, d)
+            pv = complex(recipe[name]).real
+            rows.append({"point": label, "coefficient": name, "derived": dv, "printed recipe": pv,
+                         "relative difference": abs(pv - dv) / max(abs(dv), 1e-300)})
+        del derived_pairs
+    return rows
+
+
+def _paper_value(name, d):
+    (re, im), power, s = PAIRS[name]
+    c = complex(-d[re], d[im])
+    return (c / (1j * (1j * s * d["E1"] + d["E2"]) ** power)).real
+
+
+def stability_table(pts, n_gains: int) -> list[dict]:
+    """Fixed points and the verdict at the smallest one, from the derived and the printed coefficients."""
+    sf = load_slow_flow("pd", "paper")
+    names = sf.manifest["constants"]
+    rows = []
+    for label, d, recipe, _ in pts[:n_gains]:
+        params = {k: d[k] for k in sf.parameter_names}
+        c = sf.constants(params)
+        printed = dict(zip(names, c))
+        printed.update({k: complex(recipe[k]).real for k in DIRECT})
+        printed.update(to_pairs({k: complex(recipe[k]).real for k in PAIRS}, d["E1"], d["E2"]))
+        c_printed = np.array([printed[n] for n in names])
+        for source, vec in (("derived", c), ("printed recipe", c_printed)):
+            fps = fixed_points_of(sf, vec)
+            rows.append({"point": label, "coefficients": source, "fixed points": len(fps),
+                         "stable": sum(f.routh_hurwitz.verdict == "asymptotically stable" for f in fps),
+                         "verdict at the smallest": fps[0].routh_hurwitz.verdict if fps else "no fixed point",
+                         "largest real part there": max(e.real for e in fps[0].eigenvalues) if fps else float("nan")})
+    return rows

@@ -1,0 +1,124 @@
+"""Collect the verdicts: every printed PD formula at every audit point, isolated and as a recipe."""
+from __future__ import annotations
+
+import symengine as se
+import sympy as sp
+
+from robochaos.derive.appendix import pd as printed_pd
+from robochaos.runtime.model import load_model
+
+from . import compare, derived
+
+
+def audit_points():
+    """(label, derived values, printed-recipe values, isolated environment) per audit point."""
+    _, chain = derived.derivation("paper")
+    full = load_model("pd")
+    defaults = dict(zip(full.parameter_names, full.parameter_vector({}).tolist()))
+    # inputs printed with another normalisation than the derivation's (the Lq of omega) come from the printed side
+    used = {s.name for f in printed_pd.FORMULAS for e in f.readings.values() for s in e.free_symbols}
+    renormalised = {f.name for f in printed_pd.FORMULAS if f.compare and f.name in used}
+    out = []
+    for label, params in compare.points(defaults):
+        d = derived.evaluate(chain, params)
+        recipe = compare.printed_recipe(printed_pd.FORMULAS, d)
+        isolated = {**d, **{k: recipe[k] for k in renormalised}}
+        out.append((label, d, recipe, isolated))
+    return out
+
+
+def symbolic_first_order() -> dict:
+    """name -> 'equal' / 'not equal' / 'not decided' for the first-order terms, in the base symbols."""
+    res, chain = derived.derivation("paper")
+    defs = dict(res.intermediates)
+    by_name = {s.name: s for s in defs}
+    out = {}
+    for f in printed_pd.FIRST_ORDER:
+        target = sp.sympify(f.compare or f.name, locals={n: sp.Symbol(n, real=True) for n in by_name})
+        target = target.xreplace({sp.Symbol(n, real=True): s for n, s in by_name.items()})
+        for _ in range(4):
+            target = target.xreplace(defs)
+        expr = f.literal.xreplace({sp.Symbol(n, real=True): s for n, s in by_name.items()})
+        for _ in range(4):
+            expr = expr.xreplace(defs)
+        diff = sp.simplify(sp.expand(expr - target))
+        out[f.name] = "equal" if diff == 0 else ("not equal" if diff.is_number else "not decided")
+    return out
+
+
+def verdicts(pts=None) -> list:
+    pts = pts or audit_points()
+    per_point = [(label, d, iso) for label, d, _, iso in pts]
+    sym = symbolic_first_order()
+    out = [compare.judge(f, per_point, sym.get(f.name, "")) for f in printed_pd.FORMULAS]
+    for name, where in printed_pd.UNDEFINED.items():
+        out.append(compare.Verdict(name, where, "", "used but never defined",
+                                   table1={label: (None, d.get(name)) for label, d, _, _ in pts[:len(compare.TABLE1_GAINS)]},
+                                   note="the derivation defines it: " + _meaning(name)))
+    return out
+
+
+def _meaning(name):
+    return {"J131": "-Re of the A2 exp(2 i sigma1 T1) coefficient in A1'", "J132": "its Im",
+            "J231": "-Re of the A1 exp(-2 i sigma1 T1) coefficient in A2'", "J232": "its Im",
+            "J151": "eq. 26's forcing terms: the appendix's J14 (i E1 + E2)^3 in polar form",
+            "J152": "as J151"}[name]
+
+
+def slow_flow_check(pts) -> list[dict]:
+    """Eq. 27 as printed, with the derivation's coefficients, against the derived slow flow's rhs in the
+    paper's frame x + i y = a1 e^{i delta} (the conjugate of the engine's x1 + i y1, docs/mms.md)."""
+    import numpy as np
+
+    from robochaos.runtime.model import load_slow_flow
+
+    from . import consequences
+
+    sf = load_slow_flow("pd", "paper")
+    xs = (printed_pd.x, printed_pd.y, printed_pd.z, printed_pd.w)
+    flip = np.array([1.0, -1.0, 1.0, -1.0])
+    rng = np.random.default_rng(compare.SEED)
+    out = []
+    for label, d, _, _ in pts:
+        vals = {**d, **{k: consequences._paper_value(k, d) for k in consequences.PAIRS}}
+        f = sp.lambdify(xs, [e.xreplace({s: vals[s.name] for s in e.free_symbols - set(xs)}) for e in printed_pd.SLOW_FLOW])
+        c = sf.constants({k: d[k] for k in sf.parameter_names})
+        err = 0.0
+        for _ in range(20):
+            s = rng.normal(size=4) * 3
+            ours = sf.kernels.rhs(0.0, s * flip, c) * flip
+            err = max(err, float(np.abs(np.array(f(*s)) - ours).max() / np.abs(ours).max()))
+        out.append({"point": label, "max_rel_error": err, "frame": "x = x1, y = -y1, z = x2, w = -y2",
+                    "verdict": "matches under a stated reading" if err < compare.TOL else "differs"})
+    return out
+
+
+def equation_verdicts() -> list:
+    """Eq. 8 and 11 against the models built from the physics; eq. 19-20 (D1 A_k = 0) against the engine."""
+    from robochaos.derive.appendix import equations as eqs
+    from robochaos.derive.models import model_based, model_based_mms
+    from robochaos.derive.models import robot2r as r
+
+    out = []
+    diff8 = sp.simplify(r.robot_inertia() * eqs.ddq + r.robot_coriolis() - eqs.eq8_lhs())
+    out.append(compare.Verdict("eq. 8", "eq. 8", eqs.EQ8_TEXT, "matches" if diff8 == sp.zeros(2, 1) else "differs",
+                               symbolic="equal" if diff8 == sp.zeros(2, 1) else "not equal",
+                               note="inertia and Coriolis terms of the PD equations"))
+    diff11 = sp.simplify(model_based.torque() - eqs.eq11_torque())
+    typo = model_based.alpha2 * (sp.sin(eqs.th2) - eqs.th2) * eqs.d1**2
+    only_typo = diff11[0] == 0 and sp.simplify(diff11[1] - typo) == 0
+    out.append(compare.Verdict("eq. 11", "eq. 11", eqs.EQ11_TEXT, "differs" if diff11 != sp.zeros(2, 1) else "matches",
+                               edit="a dropped sin: alpha2 theta2 theta1'^2 for alpha2 sin(theta2) theta1'^2" if only_typo
+                               else "", symbolic="the only difference" if only_typo else "",
+                               note="the estimated centripetal torque of row 2"))
+    from robochaos.derive.mms.engine import solve
+
+    for name, res in (("PD", derived.derivation("paper")[0]), ("model-based", solve(model_based_mms.problem("paper")))):
+        zero = all(se.expand(res.records[0].solution[k]) == 0 for k in range(2))   # order 2: D1 A_k
+        out.append(compare.Verdict(f"eq. 20 ({name})", "eq. 19-20", r"\partial A_1/\partial T_1 = 0, \partial A_2/\partial T_1 = 0",
+                                   "matches" if zero else "differs",
+                                   edit="" if zero else "under the paper's ordering D1 A_k is not zero: "
+                                   "the (cos theta2 - 1) theta_d'' terms of computed torque enter at eps^2",
+                                   note="the engine's order-2 solvability conditions, paper variant"))
+    return out
+

@@ -1,0 +1,81 @@
+"""The appendix audit: every verdict asserted, so a change to the engine or the transcription that flips
+one fails; the second opinion from the full equations; what the typos change."""
+import json
+
+import pytest
+
+from robochaos.audit import report
+from robochaos.derive.appendix import pd as printed_pd
+
+DIFFERS = {
+    "c21": "a reciprocal", "c22": "a reciprocal", "R24": "a sign",
+    "R11": "a misplaced bracket", "S11": "a misplaced bracket",
+    "eq. 11": "a dropped sin", "eq. 20 (model-based)": "D1 A_k is not zero",
+}
+READINGS = {
+    "Lq1": "Lq1/Kpn**2", "Lq2": "Lq2/Kpn", "omega1": "1/(2 Lq3)", "omega2": "1/(2 Lq3)",
+    "L21": "S1j in the first term", "L23": "S1j in the first term",
+    "J13": "(-J131 + I*J132)", "J14": "(-J14r + I*J14)", "J23": "(-J231 + I*J232)",
+}
+UNDEFINED = set(printed_pd.UNDEFINED)
+
+
+@pytest.fixture(scope="module")
+def audit(tmp_path_factory):
+    out = tmp_path_factory.mktemp("audit")
+    data = report.build(out)
+    return out, data, {v["name"]: v for v in data["verdicts"]}
+
+
+def test_every_printed_formula_has_its_verdict(audit):
+    _, data, by_name = audit
+    names = {f.name for f in printed_pd.FORMULAS} | UNDEFINED | {"eq. 8", "eq. 11", "eq. 20 (PD)", "eq. 20 (model-based)"}
+    assert set(by_name) == names
+    for name, v in by_name.items():
+        if name in DIFFERS:
+            assert v["verdict"] == "differs" and DIFFERS[name] in v["edit"], (name, v)
+        elif name in READINGS:
+            assert v["verdict"] == "matches under a stated reading" and READINGS[name] in v["reading"], (name, v)
+        elif name in UNDEFINED:
+            assert v["verdict"] == "used but never defined", (name, v)
+        else:
+            assert v["verdict"] == "matches", (name, v)
+
+
+def test_a_difference_is_real_and_its_edit_exact(audit):
+    """Differing formulas are far off as printed and agree to rounding once the named edit is applied."""
+    _, _, by_name = audit
+    for name in ("c21", "c22", "R11", "S11", "R24"):
+        v = by_name[name]
+        assert v["max_rel_error"] > 0.1 and v["max_rel_error_best"] < 1e-12, (name, v)
+    assert by_name["L21"]["max_rel_error"] > 0.1 and by_name["L21"]["max_rel_error_best"] < 1e-12
+    assert by_name["F1"]["symbolic"] == "equal" and by_name["E_f"]["symbolic"] == "equal"
+
+
+def test_the_full_equations_side_with_the_derivation(audit):
+    """Damping rates and the amplitude-dependent frequency, measured without the symbolic engine."""
+    _, data, _ = audit
+    for row in data["second_opinion"]["damping"]:
+        assert row["measured"] == pytest.approx(row["derived"], rel=1e-6)
+        assert abs(row["printed recipe"] - row["measured"]) > 0.2 * row["measured"]
+    f = data["second_opinion"]["frequency"]
+    assert f["measured"] == pytest.approx(f["derived"], rel=2e-3)
+    assert abs(f["printed recipe"] - f["measured"]) > abs(f["measured"])
+
+
+def test_eq27_holds_in_the_papers_frame_and_the_typos_change_the_verdict(audit):
+    _, data, _ = audit
+    assert all(r["verdict"] == "matches under a stated reading" and r["max_rel_error"] < 1e-10
+               for r in data["slow_flow_eq27"])
+    stab = {(r["point"], r["coefficients"]): r for r in data["consequences"]["stability"]}
+    p = "Table 1, (Kp, Kv, Omega) = (54, 1, 2)"
+    assert stab[(p, "derived")]["verdict at the smallest"] == "unstable"
+    assert stab[(p, "printed recipe")]["verdict at the smallest"] == "asymptotically stable"
+
+
+def test_the_report_files(audit):
+    out, data, _ = audit
+    md = (out / "audit.md").read_text()
+    assert "## Summary" in md and "| c21 |" in md and "a reciprocal" in md
+    again = json.loads((out / "audit.json").read_text())
+    assert len(again["verdicts"]) == len(data["verdicts"]) and again["meta"]["seed"]
