@@ -213,7 +213,7 @@ def cmd_map(args) -> int:
     if args.fresh:
         sweep.journal_path(out).unlink(missing_ok=True)
     try:
-        result = sweep.run(job, out, workers=args.threads, progress=not args.quiet)
+        result = sweep.run(job, out, workers=args.threads, progress=not args.quiet, scheduler=args.scheduler)
     except KeyboardInterrupt:
         print(f"\nrobochaos: interrupted; finished points are kept in {sweep.journal_path(out)}: "
               f"run the same command again to resume", file=sys.stderr)
@@ -309,6 +309,9 @@ def parser() -> argparse.ArgumentParser:
     mp.add_argument("--out", type=Path, help="NetCDF output (.nc); a .csv and .meta.json go beside it; "
                                              "default out/map_<controller>.nc")
     mp.add_argument("--threads", type=int, default=None, help="worker threads; default all cores")
+    mp.add_argument("--scheduler", default=None,
+                    help="run on Dask: tcp://HOST:PORT (a running scheduler) or local:N (N worker processes here); "
+                         "docs/distributed.md")
     mp.add_argument("--fresh", action="store_true", help="discard finished points of an earlier run of this output")
     mp.add_argument("--quiet", action="store_true", help="no progress line")
     g = mp.add_argument_group("integration (both methods)")

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import csv
 import hashlib
+import itertools
 import json
 import math
 import os
@@ -243,6 +244,13 @@ class Sweep:
                 "settings": self.settings, "rh_rtol": self.rh_rtol, "fp_starts": FP_STARTS, "fp_seed": FP_SEED,
                 "kernels": kernels}
 
+    @classmethod
+    def from_description(cls, d: dict) -> "Sweep":
+        """The sweep that describe() described (on a Dask worker: its kernels from its own cache)."""
+        g = d["grid"]
+        grid = Grid(g["controller"], *(tuple(g[a]) for a in AXES))
+        return cls(grid, d["method"], d["variant"], dict(d["settings"]), d["rh_rtol"])
+
     @property
     def key(self) -> str:
         return hashlib.sha256(json.dumps(self.describe(), sort_keys=True).encode()).hexdigest()
@@ -341,14 +349,39 @@ def _duration(seconds: float) -> str:
     return f"{seconds:.0f} s" if seconds < 120 else f"{seconds / 60:.1f} min"
 
 
-def run(sweep: Sweep, out, *, workers: int | None = None, progress: bool = True, replace_stale=False) -> dict:
-    """Compute every point not already in the journal, then write out (.nc), .csv and .meta.json."""
+def local_records(sweep: Sweep, todo: list[int], workers: int):
+    """Finished records, as they finish, from a thread pool (the kernels release the GIL)."""
+    pool = ThreadPoolExecutor(workers)
+    try:
+        queue = iter(todo)
+        pending = {pool.submit(sweep.point, i) for i in itertools.islice(queue, 2 * workers)}
+        while pending:   # 2 points per thread in flight, so an interrupt loses few
+            finished, pending = wait(pending, return_when=FIRST_COMPLETED)
+            for fut in finished:
+                yield fut.result()
+                nxt = next(queue, None)
+                if nxt is not None:
+                    pending.add(pool.submit(sweep.point, nxt))
+    finally:
+        pool.shutdown(wait=True, cancel_futures=True)
+
+
+def run(sweep: Sweep, out, *, workers: int | None = None, progress: bool = True, replace_stale=False,
+        scheduler: str | None = None) -> dict:
+    """Compute every point not already in the journal, then write out (.nc), .csv and .meta.json.
+
+    `scheduler` (tcp://HOST:PORT or local:N) sends the points to Dask (runtime/distributed.py);
+    without it they run on `workers` threads here.
+    """
     out = Path(out)
     if out.suffix != ".nc":
         raise SweepError(f"the output must be a NetCDF file ending in .nc, got {out}")
     workers = workers or os.cpu_count() or 1
     if not (isinstance(workers, int) and workers >= 1):
         raise SweepError(f"the number of threads must be a positive integer, got {workers!r}")
+    if scheduler is not None:
+        from . import distributed
+        distributed.check_address(scheduler)
     done, fh = _open_journal(sweep, out, replace_stale)
     todo = [i for i in range(sweep.grid.size) if i not in done]
     label = f"map {sweep.grid.controller} ({sweep.method})"
@@ -357,31 +390,22 @@ def run(sweep: Sweep, out, *, workers: int | None = None, progress: bool = True,
               file=sys.stderr)
     bar = Progress(sweep.grid.size, len(done), label, progress and bool(todo))
     t0 = time.perf_counter()
-    pool = ThreadPoolExecutor(workers)
     try:
-        pending = set()
-        queue = iter(todo)
-        for i in queue:   # keep 2 points per thread in flight, so an interrupt loses few
-            pending.add(pool.submit(sweep.point, i))
-            if len(pending) >= 2 * workers:
-                break
-        while pending:
-            finished, pending = wait(pending, return_when=FIRST_COMPLETED)
-            for fut in finished:
-                rec = fut.result()
-                fh.write(json.dumps(rec) + "\n")
-                fh.flush()
-                done[rec["i"]] = rec
-                bar.step()
-                nxt = next(queue, None)
-                if nxt is not None:
-                    pending.add(pool.submit(sweep.point, nxt))
+        if scheduler is None:
+            records, backend = local_records(sweep, todo, workers), {"backend": "threads", "threads": workers}
+        else:
+            records, backend = distributed.records(sweep, todo, scheduler, progress), {"backend": "dask",
+                                                                                       "scheduler": scheduler}
+        for rec in records:
+            fh.write(json.dumps(rec) + "\n")
+            fh.flush()
+            done[rec["i"]] = rec
+            bar.step()
     finally:
-        pool.shutdown(wait=True, cancel_futures=True)
         fh.close()
     elapsed = time.perf_counter() - t0
     data = assemble(sweep, done)
-    meta = {**sweep.describe(), "key": sweep.key, "threads": workers, "points": sweep.grid.size,
+    meta = {**sweep.describe(), "key": sweep.key, **backend, "points": sweep.grid.size,
             "computed_this_run": len(todo), "wall_seconds_this_run": elapsed, "versions": versions(),
             "classes": list(CLASSES), "statuses": list(STATUSES)}
     write_netcdf(out, sweep, data, meta)

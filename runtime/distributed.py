@@ -1,0 +1,93 @@
+"""The Dask backend of the sweeps (`robochaos map --scheduler tcp://HOST:PORT` or `local:N`).
+
+Points go out in tiles sized so that each task runs for about TILE_SECONDS (Dask's per-task
+overhead is about a millisecond); every tile carries the sweep's description, and each worker
+rebuilds the sweep and loads, or compiles, the kernels from its own cache. The client journals
+records as tiles finish, so an interrupted sweep resumes as the local backend does; a tile whose
+worker dies is run again elsewhere by the scheduler (and `retries` covers a failing task). Dask is
+imported only here, and only when a scheduler is given.
+"""
+from __future__ import annotations
+
+import math
+import re
+import sys
+import time
+
+from .sweep import Sweep, SweepError
+
+TILE_SECONDS = 2.0
+MAX_TILE = 4096
+TILES_PER_WORKER = 4     # at least this many tiles per worker, for balance
+RETRIES = 3
+_SWEEPS: dict = {}       # per worker process: sweep key -> Sweep (kernels loaded once)
+
+
+def check_address(scheduler: str):
+    """tcp://HOST:PORT (or tls://, ws://) or local:N; refused before any work starts."""
+    if re.fullmatch(r"local:\d+", scheduler):
+        if int(scheduler.split(":")[1]) < 1:
+            raise SweepError(f"--scheduler {scheduler!r}: local:N needs N >= 1 worker processes")
+        return
+    if not re.fullmatch(r"(tcp|tls|ws|wss|inproc)://[^\s:/]+(:\d+)?", scheduler):
+        raise SweepError(f"--scheduler {scheduler!r}: give a Dask scheduler address tcp://HOST:PORT or local:N")
+
+
+def run_tile(description: dict, key: str, indices: list[int]) -> list[dict]:
+    """On a worker: the records of a tile of points."""
+    sweep = _SWEEPS.get(key)
+    if sweep is None:
+        sweep = Sweep.from_description(description)
+        if sweep.key != key:
+            raise RuntimeError(f"this worker's robochaos computes a different sweep (key {sweep.key[:12]}, "
+                               f"client {key[:12]}): install the same version and generated kernels")
+        _SWEEPS[key] = sweep
+    return [sweep.point(i) for i in indices]
+
+
+def _client(scheduler: str):
+    from distributed import Client, LocalCluster
+
+    if scheduler.startswith("local:"):
+        n = int(scheduler.split(":")[1])
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None)
+        return Client(cluster), cluster
+    return Client(scheduler, timeout="30s"), None
+
+
+def tiles(todo: list[int], seconds_per_point: float, workers: int) -> list[list[int]]:
+    """Contiguous tiles of about TILE_SECONDS each, at least TILES_PER_WORKER per worker when there is enough work."""
+    size = max(1, min(MAX_TILE, math.ceil(TILE_SECONDS / max(seconds_per_point, 1e-6))))
+    size = max(1, min(size, math.ceil(len(todo) / (TILES_PER_WORKER * max(workers, 1)))))
+    return [todo[k:k + size] for k in range(0, len(todo), size)]
+
+
+def records(sweep: Sweep, todo: list[int], scheduler: str, progress: bool = True):
+    """Finished records as tiles finish. The first point is timed here to size the tiles."""
+    if not todo:
+        return
+    from distributed import as_completed
+
+    t0 = time.perf_counter()
+    first = sweep.point(todo[0])
+    per_point = time.perf_counter() - t0
+    yield first
+    rest = todo[1:]
+    if not rest:
+        return
+    client, cluster = _client(scheduler)
+    try:
+        n_workers = max(1, len(client.scheduler_info()["workers"]))
+        parts = tiles(rest, per_point, n_workers)
+        if progress:
+            print(f"dask {scheduler}: {n_workers} workers, {len(parts)} tiles of up to {len(parts[0])} points "
+                  f"(about {per_point * len(parts[0]):.1f} s each)", file=sys.stderr)
+        description = sweep.describe()
+        futures = [client.submit(run_tile, description, sweep.key, part, pure=False, retries=RETRIES)
+                   for part in parts]
+        for fut in as_completed(futures):
+            yield from fut.result()
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()

@@ -1,0 +1,85 @@
+"""The Dask backend: a real LocalCluster with two worker processes gives the local backend's numbers,
+and a worker killed mid-sweep loses no point."""
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+
+import pytest
+
+from robochaos.cli import main
+from robochaos.runtime import distributed as dist
+from robochaos.runtime import sweep as sw
+
+pytest.importorskip("distributed")
+
+SETTINGS = dict(t_end=2200.0, transient=200.0)
+
+
+def job(kp=(20.0, 35.0, 50.0, 65.0, 80.0, 95.0), kv=(0.5, 1.0, 1.5, 2.0)):
+    return sw.Sweep(sw.Grid("pd", (2.0,), (0.0,), kp, kv), "both", "paper", SETTINGS)
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    out = tmp_path_factory.mktemp("ref") / "ref.nc"
+    sw.run(job(), out, workers=2, progress=False)
+    return out.with_suffix(".csv").read_text()
+
+
+def test_local_cluster_gives_the_local_numbers(tmp_path, reference):
+    out = tmp_path / "dask.nc"
+    res = sw.run(job(), out, progress=False, scheduler="local:2")
+    assert res["meta"]["backend"] == "dask"
+    assert out.with_suffix(".csv").read_text() == reference
+
+
+def test_a_worker_killed_mid_sweep_loses_no_point(tmp_path, reference):
+    from distributed import Client, LocalCluster
+
+    out = tmp_path / "killed.nc"
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
+            Client(cluster) as client:
+        pids = client.run(os.getpid)
+        result = {}
+        runner = threading.Thread(target=lambda: result.update(sw.run(job(), out, progress=False,
+                                                                      scheduler=cluster.scheduler_address)))
+        runner.start()
+        journal = sw.journal_path(out)
+        deadline = time.time() + 120
+        while (not journal.exists() or len(journal.read_text().splitlines()) < 5) and time.time() < deadline:
+            time.sleep(0.01)
+        at_kill = len(journal.read_text().splitlines()) - 1
+        os.kill(sorted(pids.values())[0], signal.SIGKILL)
+        runner.join(timeout=300)
+    assert 4 <= at_kill < job().grid.size - 4          # the kill came mid-sweep
+    assert not runner.is_alive() and result["meta"]["computed_this_run"] == job().grid.size
+    assert out.with_suffix(".csv").read_text() == reference
+
+
+def test_tiles_run_for_seconds_and_balance_the_workers():
+    todo = list(range(1000))
+    parts = dist.tiles(todo, 0.01, 2)
+    assert [i for p in parts for i in p] == todo
+    assert len(parts[0]) == 125                     # 8 tiles: at least 4 per worker
+    assert len(dist.tiles(todo, 0.0001, 1)[0]) == 250
+    assert len(dist.tiles(list(range(100_000)), 0.01, 2)[0]) == 200   # ~TILE_SECONDS each
+
+
+@pytest.mark.parametrize("address", ["localhost:8786", "local:0", "tcp://", "local:two"])
+def test_bad_scheduler_addresses_are_refused(address, capsys, tmp_path):
+    assert main(["map", "--quiet", "--kp", "54", "--kv", "1", "--scheduler", address,
+                 "--out", str(tmp_path / "m.nc")]) == 2
+    assert "--scheduler" in capsys.readouterr().err
+    assert not list(tmp_path.iterdir())
+
+
+def test_without_a_scheduler_nothing_of_dask_is_imported(tmp_path):
+    code = ("import sys; from robochaos.cli import main; "
+            f"main(['map', '--quiet', '--method', 'full', '--kp', '54', '--kv', '1', '--t-end', '300', "
+            f"'--transient', '50', '--out', r'{tmp_path / 'm.nc'}']); "
+            "print(sorted(m for m in sys.modules if m.split('.')[0] in ('dask', 'distributed')))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip().splitlines()[-1] == "[]"
