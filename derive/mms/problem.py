@@ -73,6 +73,9 @@ class MMSProblem:
     forcing_factor: sp.Expr | None = None  # a complex scalar the order-1 forcing is a real vector times
     time_rate: sp.Expr = sp.Integer(1)
     notes: str = field(default="")
+    # letters naming each mode's per-row secular coefficients as the paper does (PD: R, S;
+    # computed torque: Q, R), with the projections L and weights D; empty: not named
+    row_letters: tuple = ()
 
     def __post_init__(self):
         n = len(self.coordinates)

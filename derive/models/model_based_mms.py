@@ -12,7 +12,8 @@ from . import robot_mms
 def problem(variant: str = "paper"):
     """E1 = (1 - Kpn)/2 (appendix, terms in eq. 28)."""
     return robot_mms.problem("model", "slow flow of the computed-torque 2R robot", model_based.torque(),
-                             model_based.system.parameters, model_based.system.derived, (1 - r.Kpn) / 2, variant)
+                             model_based.system.parameters, model_based.system.derived, (1 - r.Kpn) / 2, variant,
+                             ("Q", "R"))
 
 
 def slow_flow(variant: str = "paper"):

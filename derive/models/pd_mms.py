@@ -15,7 +15,7 @@ def _torque():
 def problem(variant: str = "paper"):
     """E1 = (Sn - Kpn)/2 (eq. 15)."""
     return robot_mms.problem("pd", "slow flow of the PD-controlled 2R robot", _torque(), pd.system.parameters,
-                             pd.system.derived, (r.Sn - r.Kpn) / 2, variant)
+                             pd.system.derived, (r.Sn - r.Kpn) / 2, variant, ("R", "S"))
 
 
 def slow_flow(variant: str = "paper"):

@@ -23,8 +23,9 @@ E1, E2 = sp.symbols("E1 E2", real=True)  # the forcing is Af (i E1 + E2) e^{i ta
 sigma1 = sp.Symbol("sigma1", real=True)
 
 
-def problem(name, description, torque, parameters, derived, E1_value, variant) -> MMSProblem:
-    """The robot's MMS problem for `variant`; E1_value defines E1 (E2 = Kvn/2 for both controllers)."""
+def problem(name, description, torque, parameters, derived, E1_value, variant, row_letters=()) -> MMSProblem:
+    """The robot's MMS problem for `variant`; E1_value defines E1 (E2 = Kvn/2 for both controllers);
+    row_letters name the appendix's per-row terms (PD: R, S; computed torque: Q, R)."""
     if variant == "paper":
         ordering = Ordering("paper", {r.Af1: 1, r.Af2: 1, r.Kvn: 2}, forcing_only=frozenset({r.Af1, r.Af2}),
                             state_only=frozenset({r.Kvn}),
@@ -46,6 +47,7 @@ def problem(name, description, torque, parameters, derived, E1_value, variant) -
         parameters=parameters, derived=derived + ((E1, E1_value), (E2, r.Kvn / 2)),
         forcing_frequency=sp.Integer(1), ordering=ordering, resonances=resonances,
         combine_resonances=combine, forcing_factor=factor, time_rate=r.Omega,
+        row_letters=row_letters if variant == "paper" else (),
     )
 
 
