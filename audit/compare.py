@@ -38,8 +38,9 @@ class Verdict:
     compare: str = ""
 
 
-def points(defaults: dict, seed: int = SEED, n_random: int = N_RANDOM) -> list[tuple[str, dict]]:
-    """Table 1 at the paper's test gains, and seeded random points in the physical range."""
+def points(defaults: dict, controller: str = "pd", seed: int = SEED, n_random: int = N_RANDOM) -> list[tuple[str, dict]]:
+    """Table 1 at the paper's test gains, and seeded random points in the physical range (and e in
+    -0.9..-0.1 for computed torque, away from the double frequency at e = 0)."""
     out = [(f"Table 1, (Kp, Kv, Omega) = ({kp:g}, {kv:g}, {om:g})", {**defaults, "Kp": kp, "Kv": kv, "Omega": om})
            for kp, kv, om in TABLE1_GAINS]
     rng = np.random.default_rng(seed)
@@ -48,6 +49,8 @@ def points(defaults: dict, seed: int = SEED, n_random: int = N_RANDOM) -> list[t
         p = {k: defaults[k] * rng.uniform(0.5, 2.0) for k in physical}
         p.update(Kp=rng.uniform(5, 100), Kv=rng.uniform(0.1, 20), Omega=rng.uniform(0.2, 8),
                  Af1=rng.uniform(0.2, 1.6), Af2=rng.uniform(0.2, 1.6))
+        if controller == "model":
+            p["e"] = rng.uniform(-0.9, -0.1)
         out.append((f"random {i + 1}", p))
     return out
 
@@ -75,7 +78,8 @@ def printed_recipe(formulas, derived: dict) -> dict:
     return {k: env[k] for k in (f.name for f in formulas)}
 
 
-def _target(f, derived):
+def target(f, derived):
+    """The derivation's counterpart of printed formula f (its `compare` expression, or the same name)."""
     if f.compare:
         expr = sp.sympify(f.compare, locals={n: sp.Symbol(n, real=True) for n in derived})
         return _value(expr, derived)
@@ -84,7 +88,7 @@ def _target(f, derived):
 
 def judge(f, per_point: list[tuple[str, dict, dict]], symbolic: str = "") -> Verdict:
     """The verdict on one printed formula at every point: (label, derived values, isolated inputs)."""
-    targets = [_target(f, d) for _, d, _ in per_point]
+    targets = [target(f, d) for _, d, _ in per_point]
     candidates = [(label, expr, "") for label, expr in f.readings.items()]
     candidates += [(next(iter(f.readings)), expr, label) for label, expr in f.edits.items()]
     candidates += [(next(iter(f.readings)), fn(f.literal), label) for label, fn in AUTO_EDITS.items()]

@@ -10,26 +10,46 @@ from __future__ import annotations
 import re
 from functools import lru_cache
 
-import sympy as sp
 
-from robochaos.derive.models import pd_mms
+from robochaos.derive.models import model_based_mms, pd_mms
+from robochaos.runtime.model import load_slow_flow
+
+MMS = {"pd": pd_mms, "model": model_based_mms}
 
 
-@lru_cache(maxsize=2)
-def derivation(variant: str = "paper"):
+@lru_cache(maxsize=4)
+def derivation(variant: str = "paper", controller: str = "pd"):
     """(MMSResult, [(symbol, expression)] of every derived quantity in evaluation order)."""
-    system, _, res = pd_mms.slow_flow(variant)
+    system, _, res = MMS[controller].slow_flow(variant)
     return res, list(system.derived)
 
 
-def evaluate(chain, params: dict) -> dict:
-    """Every quantity of the chain at `params` (the model's physical parameters), as Python numbers."""
-    by_name = dict(params)
-    for s, expr in chain:
-        expr = sp.sympify(expr)
-        v = complex(expr.xreplace({f: sp.sympify(by_name[f.name]) for f in expr.free_symbols}).evalf(30))
-        by_name[s.name] = v.real if abs(v.imag) <= 1e-13 * max(1.0, abs(v)) else v
-    return by_name
+def paper_split(d: dict) -> dict:
+    """Computed torque: the cross-mode and forcing row coefficients split as eq. 28 splits them.
+
+    Eq. 28's Ja1, Ja2 mean an A2 coefficient i J13 Ew^2 + J15 Ew in A1' (Ew = i E1 + E2), and Ja3,
+    Ja4 a forcing coefficient i J14 Ew^3 + J16 Ew^2; per row, b/Ew^2 = Q13 - i Q15/Ew and
+    b/Ew^3 = Q14 - i Q16/Ew. Mode 2's A1 term carries conj(Ew) (it is at e^{-2 i sigma1 T1}):
+    b/conj(Ew)^2 = R13 - i R15/conj(Ew). The engine's Q13 + i Q13i is b/Ew^2.
+    """
+    e1, e2 = d["E1"], d["E2"]
+    ee = e1**2 + e2**2
+    out = {}
+    for row in (1, 2):
+        for letter, k, j, sign in (("Q", 3, 5, 1), ("Q", 4, 6, 1), ("R", 3, 5, -1)):
+            re, im = d.get(f"{letter}{row}{k}", 0.0), d.get(f"{letter}{row}{k}i", 0.0)
+            part = -im * ee / e2
+            out[f"{letter}{row}{j}"] = part
+            out[f"{letter}{row}{k}"] = re + sign * part * e1 / ee
+    return out
+
+
+def evaluate(controller: str, params: dict) -> dict:
+    """Every derived quantity at `params`, by name: the generated slow-flow kernels of the paper
+    variant evaluate the derivation's expressions (checked against sympy in tests/test_slowflow_kernels.py)."""
+    model = load_slow_flow(controller, "paper")
+    values = dict(zip(model.manifest["constants"], model.constants({k: params[k] for k in model.parameter_names})))
+    return {**params, **{k: float(v) for k, v in values.items()}}
 
 
 _PART = {"1": "the D2 A_k coefficient / (i omega_k)", "21": "Im of the A_k coefficient", "22": "Re of the A_k coefficient",

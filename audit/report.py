@@ -35,6 +35,7 @@ def build(out: Path) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     pts = run.audit_points()
     verdicts = run.equation_verdicts() + run.verdicts(pts)
+    model_verdicts = run.verdicts(controller="model")
     res, _ = derived.derivation("paper")
     res_defs = {s.name: e for s, e in res.intermediates}
     n = len(compare.TABLE1_GAINS)
@@ -43,8 +44,7 @@ def build(out: Path) -> dict:
     label, d, recipe, _ = pts[0]
     params = {k: d[k] for k in ("m1", "m2", "l1", "r1", "r2", "I1", "I2", "Af1", "Af2", "Kp", "Kv", "Omega")}
     light = {**params, "Kv": 0.1}
-    _, chain = derived.derivation("paper")
-    d_light = derived.evaluate(chain, {**light, "Af1": 0.0, "Af2": 0.0})
+    d_light = derived.evaluate("pd", {**light, "Af1": 0.0, "Af2": 0.0})
     from robochaos.derive.appendix import pd as printed_pd
     recipe_light = compare.printed_recipe(printed_pd.FORMULAS, d_light)
     damp = second_opinion.damping(light, d_light, recipe_light)
@@ -56,12 +56,13 @@ def build(out: Path) -> dict:
                  "points": [p[0] for p in pts], "variant": "paper",
                  "isolated": "each printed formula evaluated with every input taken from the derivation"},
         "verdicts": [asdict(v) for v in verdicts],
+        "verdicts_model": [asdict(v) for v in model_verdicts],
         "slow_flow_eq27": eq27,
         "consequences": {"coefficients": coeffs, "stability": stab},
         "second_opinion": {"damping": damp, "frequency": freq, "point": label},
     }
     (out / "audit.json").write_text(json.dumps(data, indent=1, default=_json_default) + "\n")
-    (out / "audit.md").write_text(markdown(data, verdicts, res_defs))
+    (out / "audit.md").write_text(markdown(data, verdicts, res_defs, model_verdicts))
     return data
 
 
@@ -79,21 +80,40 @@ def _cell(text):
 
 def summary_lines(verdicts) -> list[str]:
     wrong = [v for v in verdicts if v.verdict == "differs"]
+    unjudged = [v for v in verdicts if v.verdict == "cannot be compared"]
     reading = [v for v in verdicts if v.verdict == "matches under a stated reading"]
     undefined = [v for v in verdicts if v.verdict == "used but never defined"]
     ok = [v for v in verdicts if v.verdict == "matches"]
     lines = [f"- {len(ok)} printed formulas match the derivation, {len(reading)} match under a stated reading, "
-             f"{len(wrong)} differ, {len(undefined)} names are used but never defined."]
+             f"{len(wrong)} differ, {len(undefined)} names are used but never defined"
+             + (f", {len(unjudged)} cannot be compared." if unjudged else ".")]
     for v in wrong:
         lines.append(f"- **{v.name}** ({v.where}) differs: {v.edit}" + (f"; corrected: `{v.corrected}`" if v.corrected else ""))
     for v in reading:
         lines.append(f"- {v.name} matches under a reading: {v.reading}")
     if undefined:
         lines.append("- used but never defined: " + ", ".join(f"{v.name} ({v.where})" for v in undefined))
+    if unjudged:
+        lines.append("- cannot be compared: " + ", ".join(v.name for v in unjudged) + ": " + unjudged[0].note)
     return lines
 
 
-def markdown(data, verdicts, res_defs) -> str:
+def _rows(verdicts, res_defs) -> list[str]:
+    lines = ["| formula | where | printed | derived | verdict | reading or edit | max rel. difference (literal; named) | "
+             "at (54, 1, 2): printed, derived |", "|---|---|---|---|---|---|---|---|"]
+    first = next(iter(verdicts[-1].table1)) if verdicts[-1].table1 else None
+    for v in verdicts:
+        pv, dv = v.table1.get(first, (None, None)) if first else (None, None)
+        extra = "; ".join(x for x in (v.reading, v.edit, v.corrected and f"corrected `{v.corrected}`", v.note,
+                                      v.symbolic and f"symbolic: {v.symbolic}") if x)
+        err = "-" if math.isnan(v.max_rel_error) else f"{v.max_rel_error:.2g}; {v.max_rel_error_best:.2g}"
+        lines.append(f"| {v.name} | {v.where} | {_cell('$' + v.text + '$') if v.text else '-'} | "
+                     f"{_cell(_derived_text(v.name.split(' (')[0], res_defs))} | {v.verdict} | {_cell(extra)} | {err} | "
+                     f"{_num(pv)}, {_num(dv)} |")
+    return lines
+
+
+def markdown(data, verdicts, res_defs, model_verdicts) -> str:
     m = data["meta"]
     lines = [
         "# Audit of the appendix (PD control, eq. 17 and eq. 24-27)",
@@ -149,20 +169,20 @@ def markdown(data, verdicts, res_defs) -> str:
         *[f"- {r['point']}: {r['verdict']}; largest relative difference {r['max_rel_error']:.2g} ({r['frame']})"
           for r in data["slow_flow_eq27"]],
         "",
-        "## Every formula",
+        "## Every formula (PD, and eq. 8, 11, 20)",
         "",
-        "| formula | where | printed | derived | verdict | reading or edit | max rel. difference (literal; named) | "
-        "at (54, 1, 2): printed, derived |",
-        "|---|---|---|---|---|---|---|---|",
+        *_rows(verdicts, res_defs),
+        "",
+        "## Model-based control (terms in eq. 28)",
+        "",
+        "Transcribed in `derive/appendix/model.py`; the derived side is the engine's computed-torque paper "
+        "variant at e in -0.9..-0.1 (e = -0.9 at the Table 1 points; e = 0 has a double natural frequency). "
+        "The paper's split of the cross-mode and forcing terms into J13/J15 and J14/J16 parts (eq. 28's Ja) is "
+        "applied to the derivation's coefficients (audit/derived.py `paper_split`).",
+        "",
+        *summary_lines(model_verdicts),
+        "",
+        *_rows(model_verdicts, {}),
+        "",
     ]
-    first = next(iter(verdicts[0].table1)) if verdicts[0].table1 else None
-    for v in verdicts:
-        pv, dv = v.table1.get(first, (None, None)) if first else (None, None)
-        extra = "; ".join(x for x in (v.reading, v.edit, v.corrected and f"corrected `{v.corrected}`", v.note,
-                                      v.symbolic and f"symbolic: {v.symbolic}") if x)
-        err = "-" if math.isnan(v.max_rel_error) else f"{v.max_rel_error:.2g}; {v.max_rel_error_best:.2g}"
-        lines.append(f"| {v.name} | {v.where} | {_cell('$' + v.text + '$') if v.text else '-'} | "
-                     f"{_cell(_derived_text(v.name, res_defs))} | {v.verdict} | {_cell(extra)} | {err} | "
-                     f"{_num(pv)}, {_num(dv)} |")
-    lines.append("")
     return "\n".join(lines)

@@ -4,57 +4,83 @@ from __future__ import annotations
 import symengine as se
 import sympy as sp
 
+import re
+
+from robochaos.derive.appendix import model as printed_model
+from robochaos.derive.appendix.printed import sym
 from robochaos.derive.appendix import pd as printed_pd
 from robochaos.runtime.model import load_model
 
 from . import compare, derived
 
+PRINTED = {"pd": printed_pd, "model": printed_model}
+MODEL_E = -0.9     # computed torque is audited at the paper's Fig. 4c mismatch (e = 0: a double frequency)
 
-def audit_points():
+
+def audit_points(controller: str = "pd"):
     """(label, derived values, printed-recipe values, isolated environment) per audit point."""
-    _, chain = derived.derivation("paper")
-    full = load_model("pd")
-    defaults = dict(zip(full.parameter_names, full.parameter_vector({}).tolist()))
+    printed = PRINTED[controller]
+    full = load_model(controller)
+    defaults = dict(zip(full.parameter_names, full.parameter_vector({"e": MODEL_E} if controller == "model" else {})))
     # inputs printed with another normalisation than the derivation's (the Lq of omega) come from the printed side
-    used = {s.name for f in printed_pd.FORMULAS for e in f.readings.values() for s in e.free_symbols}
-    renormalised = {f.name for f in printed_pd.FORMULAS if f.compare and f.name in used}
+    used = {s.name for f in printed.FORMULAS for e in f.readings.values() for s in e.free_symbols}
+    renormalised = [f for f in printed.FORMULAS if f.compare and f.name in used]
     out = []
-    for label, params in compare.points(defaults):
-        d = derived.evaluate(chain, params)
-        recipe = compare.printed_recipe(printed_pd.FORMULAS, d)
-        isolated = {**d, **{k: recipe[k] for k in renormalised}}
+    for label, params in compare.points(defaults, controller):
+        d = derived.evaluate(controller, params)
+        if controller == "model":
+            d.update(derived.paper_split(d))
+        recipe = compare.printed_recipe(printed.FORMULAS, d)
+        isolated = {**d, **{f.name: compare.target(f, d) for f in renormalised}}   # the derivation's, in the paper's normalisation
         out.append((label, d, recipe, isolated))
     return out
 
 
-def symbolic_first_order() -> dict:
+def symbolic_first_order(controller: str = "pd") -> dict:
     """name -> 'equal' / 'not equal' / 'not decided' for the first-order terms, in the base symbols."""
-    res, chain = derived.derivation("paper")
+    res, chain = derived.derivation("paper", controller)
     defs = dict(res.intermediates)
     by_name = {s.name: s for s in defs}
     out = {}
-    for f in printed_pd.FIRST_ORDER:
-        target = sp.sympify(f.compare or f.name, locals={n: sp.Symbol(n, real=True) for n in by_name})
+    for f in PRINTED[controller].FIRST_ORDER:
+        if f.name not in by_name and not f.compare:
+            continue
+        names = set(re.findall(r"[A-Za-z_][A-Za-z0-9_]*", f.compare or f.name)) - {"I"}
+        target = sp.sympify(f.compare or f.name, locals={n: sym(n) for n in names})
         target = target.xreplace({sp.Symbol(n, real=True): s for n, s in by_name.items()})
         for _ in range(4):
             target = target.xreplace(defs)
         expr = f.literal.xreplace({sp.Symbol(n, real=True): s for n, s in by_name.items()})
         for _ in range(4):
             expr = expr.xreplace(defs)
-        diff = sp.simplify(sp.expand(expr - target))
-        out[f.name] = "equal" if diff == 0 else ("not equal" if diff.is_number else "not decided")
+        diff = sp.expand(expr - target)
+        radicals = any(not a.exp.is_Integer for a in diff.atoms(sp.Pow))
+        if diff != 0 and not radicals:
+            diff = sp.cancel(sp.together(diff))   # a rational function: zero iff identically equal
+            out[f.name] = "equal" if diff == 0 else "not equal"
+        else:
+            out[f.name] = "equal" if diff == 0 else "not decided (radicals)"
     return out
 
 
-def verdicts(pts=None) -> list:
-    pts = pts or audit_points()
+def verdicts(pts=None, controller: str = "pd") -> list:
+    printed = PRINTED[controller]
+    pts = pts or audit_points(controller)
     per_point = [(label, d, iso) for label, d, _, iso in pts]
-    sym = symbolic_first_order()
-    out = [compare.judge(f, per_point, sym.get(f.name, "")) for f in printed_pd.FORMULAS]
-    for name, where in printed_pd.UNDEFINED.items():
+    sym = symbolic_first_order(controller)
+    out = [compare.judge(f, per_point, sym.get(f.name, "")) for f in printed.FORMULAS]
+    for name, where in printed.UNDEFINED.items():
         out.append(compare.Verdict(name, where, "", "used but never defined",
                                    table1={label: (None, d.get(name)) for label, d, _, _ in pts[:len(compare.TABLE1_GAINS)]},
                                    note="the derivation defines it: " + _meaning(name)))
+    if controller == "model":
+        for v in out:
+            if v.name in printed.BEYOND_THE_RECIPE and v.verdict == "differs":
+                v.verdict, v.edit = "cannot be compared", ""
+                v.note = ("under the paper's ordering D1 A_k != 0 for computed torque (eq. 20), so the derivation's "
+                          "order-eps^3 row term also holds the order-2 contributions the paper's recipe leaves out; "
+                          "the numbers are reported, not judged")
+            v.name = f"{v.name} (model)"
     return out
 
 
@@ -62,7 +88,8 @@ def _meaning(name):
     return {"J131": "-Re of the A2 exp(2 i sigma1 T1) coefficient in A1'", "J132": "its Im",
             "J231": "-Re of the A1 exp(-2 i sigma1 T1) coefficient in A2'", "J232": "its Im",
             "J151": "eq. 26's forcing terms: the appendix's J14 (i E1 + E2)^3 in polar form",
-            "J152": "as J151"}[name]
+            "J152": "as J151", "Q23": "row 2 of the A2 term's J13 part (L13 needs it)",
+            "R23": "row 2 of the A1 term's J23 part (L23 needs it)"}[name]
 
 
 def slow_flow_check(pts) -> list[dict]:

@@ -239,7 +239,8 @@ def cmd_audit(args) -> int:
     from .audit.compare import Verdict
 
     data = build(args.out)
-    print("\n".join(summary_lines([Verdict(**v) for v in data["verdicts"]])))
+    print("PD and the equations:\n" + "\n".join(summary_lines([Verdict(**v) for v in data["verdicts"]])))
+    print("model-based control:\n" + "\n".join(summary_lines([Verdict(**v) for v in data["verdicts_model"]])))
     print(f"wrote {args.out}/audit.md and {args.out}/audit.json", file=sys.stderr)
     return 0
 

@@ -26,11 +26,17 @@ def main_job(out, quick: bool = False) -> int:
         "the paper is marked reproduced or not, with the numbers behind it.",
         "",
         *sections,
-        "## The appendix audit (PD control)",
+        "## The appendix audit",
         "",
         "Details, with every formula, the evidence and what the typos change: `audit.md`, `audit.json`.",
         "",
+        "### PD control and the equations of motion",
+        "",
         *summary_lines([Verdict(**v) for v in audit["verdicts"]]),
+        "",
+        "### Model-based control (terms in eq. 28)",
+        "",
+        *summary_lines([Verdict(**v) for v in audit["verdicts_model"]]),
         "",
     ]))
     print(f"wrote {out}/report.md", file=sys.stderr)

@@ -5,6 +5,7 @@ import json
 import pytest
 
 from robochaos.audit import report
+from robochaos.derive.appendix import model as printed_model
 from robochaos.derive.appendix import pd as printed_pd
 
 DIFFERS = {
@@ -18,6 +19,11 @@ READINGS = {
     "J13": "(-J131 + I*J132)", "J14": "(-J14r + I*J14)", "J23": "(-J231 + I*J232)",
 }
 UNDEFINED = set(printed_pd.UNDEFINED)
+
+
+MODEL_DIFFERS = {"Lq2": "a missing -", "Lq3": "a spurious term 2 P1 alpha3^2", "omega1": "a missing factor 2",
+                 "omega2": "a missing factor 2"}
+MODEL_READINGS = {"Lq1": "Lq2/Kpn"}
 
 
 @pytest.fixture(scope="module")
@@ -38,6 +44,24 @@ def test_every_printed_formula_has_its_verdict(audit):
             assert v["verdict"] == "matches under a stated reading" and READINGS[name] in v["reading"], (name, v)
         elif name in UNDEFINED:
             assert v["verdict"] == "used but never defined", (name, v)
+        else:
+            assert v["verdict"] == "matches", (name, v)
+
+
+def test_every_model_based_formula_has_its_verdict(audit):
+    _, data, _ = audit
+    by_name = {v["name"].removesuffix(" (model)"): v for v in data["verdicts_model"]}
+    assert set(by_name) == {f.name for f in printed_model.FORMULAS} | set(printed_model.UNDEFINED)
+    for name, v in by_name.items():
+        if name in MODEL_DIFFERS:
+            assert v["verdict"] == "differs" and MODEL_DIFFERS[name] in v["edit"], (name, v)
+            assert v["max_rel_error_best"] < 1e-12
+        elif name in MODEL_READINGS:
+            assert v["verdict"] == "matches under a stated reading" and MODEL_READINGS[name] in v["reading"]
+        elif name in printed_model.UNDEFINED:
+            assert v["verdict"] == "used but never defined"
+        elif name in printed_model.BEYOND_THE_RECIPE:
+            assert v["verdict"] == "cannot be compared" and "D1 A_k" in v["note"], (name, v)
         else:
             assert v["verdict"] == "matches", (name, v)
 
