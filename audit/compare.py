@@ -102,6 +102,9 @@ def judge(f, per_point: list[tuple[str, dict, dict]], symbolic: str = "") -> Ver
     for (point, _, env), t in zip(per_point[:len(TABLE1_GAINS)], targets):
         v.table1[point] = (_value(f.literal, env), t)
     matching = [e for e in errors if e[0] < TOL]
+    if all(abs(t) < 1e-300 for t in targets) and not matching:
+        v.verdict, v.edit, v.max_rel_error_best = "differs", "the derivation has no such term (zero at every point)", math.inf
+        return v
     if not matching:
         v.verdict = "differs"
         v.edit = "no single edit found"

@@ -10,6 +10,8 @@ from __future__ import annotations
 import re
 from functools import lru_cache
 
+import sympy as sp
+
 
 from robochaos.derive.models import model_based_mms, pd_mms
 from robochaos.runtime.model import load_slow_flow
@@ -42,6 +44,14 @@ def paper_split(d: dict) -> dict:
             out[f"{letter}{row}{j}"] = part
             out[f"{letter}{row}{k}"] = re + sign * part * e1 / ee
     return out
+
+
+@lru_cache(maxsize=2)
+def symbolic_terms(controller: str) -> dict:
+    """name -> the derivation's expression of each appendix row term (R, S, Q, L, D), for corrections."""
+    from robochaos.derive.mms.forms import row_terms
+
+    return {s.name: sp.factor(sp.expand(e)) for s, e in row_terms(derivation("paper", controller)[0])}
 
 
 def evaluate(controller: str, params: dict) -> dict:

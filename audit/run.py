@@ -73,13 +73,16 @@ def verdicts(pts=None, controller: str = "pd") -> list:
         out.append(compare.Verdict(name, where, "", "used but never defined",
                                    table1={label: (None, d.get(name)) for label, d, _, _ in pts[:len(compare.TABLE1_GAINS)]},
                                    note="the derivation defines it: " + _meaning(name)))
+    corrected = derived.symbolic_terms(controller)
+    for v in out:
+        if v.verdict == "differs" and not v.corrected and v.name in corrected:
+            v.corrected = sp.sstr(corrected[v.name])
     if controller == "model":
         for v in out:
-            if v.name in printed.BEYOND_THE_RECIPE and v.verdict == "differs":
-                v.verdict, v.edit = "cannot be compared", ""
-                v.note = ("under the paper's ordering D1 A_k != 0 for computed torque (eq. 20), so the derivation's "
-                          "order-eps^3 row term also holds the order-2 contributions the paper's recipe leaves out; "
-                          "the numbers are reported, not judged")
+            if v.name in ("R15", "R25") and v.verdict == "differs":
+                v.note = ("perhaps a sign convention of J25 rather than a typo: eq. 28's z', w' print mode 2's cross "
+                          "term with mode 1's factors, which cannot hold as printed (the A1 term is at "
+                          "exp(-2 i sigma1 T1), its factors are the conjugates); R13 matches in that conjugate form")
             v.name = f"{v.name} (model)"
     return out
 
@@ -144,8 +147,7 @@ def equation_verdicts() -> list:
         zero = all(se.expand(res.records[0].solution[k]) == 0 for k in range(2))   # order 2: D1 A_k
         out.append(compare.Verdict(f"eq. 20 ({name})", "eq. 19-20", r"\partial A_1/\partial T_1 = 0, \partial A_2/\partial T_1 = 0",
                                    "matches" if zero else "differs",
-                                   edit="" if zero else "under the paper's ordering D1 A_k is not zero: "
-                                   "the (cos theta2 - 1) theta_d'' terms of computed torque enter at eps^2",
+                                   edit="" if zero else "D1 A_k is not zero under this ordering",
                                    note="the engine's order-2 solvability conditions, paper variant"))
     return out
 

@@ -11,7 +11,7 @@ from robochaos.derive.appendix import pd as printed_pd
 DIFFERS = {
     "c21": "a reciprocal", "c22": "a reciprocal", "R24": "a sign",
     "R11": "a misplaced bracket", "S11": "a misplaced bracket",
-    "eq. 11": "a dropped sin", "eq. 20 (model-based)": "D1 A_k is not zero",
+    "eq. 11": "a dropped sin",
 }
 READINGS = {
     "Lq1": "Lq1/Kpn**2", "Lq2": "Lq2/Kpn", "omega1": "1/(2 Lq3)", "omega2": "1/(2 Lq3)",
@@ -22,8 +22,10 @@ UNDEFINED = set(printed_pd.UNDEFINED)
 
 
 MODEL_DIFFERS = {"Lq2": "a missing -", "Lq3": "a spurious term 2 P1 alpha3^2", "omega1": "a missing factor 2",
-                 "omega2": "a missing factor 2"}
-MODEL_READINGS = {"Lq1": "Lq2/Kpn"}
+                 "omega2": "a missing factor 2", "Q224": "the sign of the last term", "R223": "the sign of the last term",
+                 "Q24": "the P2P3 terms", "R15": "a sign", "R25": "a sign",
+                 "Q222": "no single edit found", "R222": "no single edit found"}
+MODEL_READINGS = {"Lq1": "Lq2/Kpn", "Q122": "(E^2/2) on both terms"}
 
 
 @pytest.fixture(scope="module")
@@ -55,13 +57,12 @@ def test_every_model_based_formula_has_its_verdict(audit):
     for name, v in by_name.items():
         if name in MODEL_DIFFERS:
             assert v["verdict"] == "differs" and MODEL_DIFFERS[name] in v["edit"], (name, v)
-            assert v["max_rel_error_best"] < 1e-12
+            found = v["edit"] != "no single edit found"
+            assert (v["max_rel_error_best"] < 1e-12) == found and v["corrected"], (name, v)
         elif name in MODEL_READINGS:
             assert v["verdict"] == "matches under a stated reading" and MODEL_READINGS[name] in v["reading"]
         elif name in printed_model.UNDEFINED:
             assert v["verdict"] == "used but never defined"
-        elif name in printed_model.BEYOND_THE_RECIPE:
-            assert v["verdict"] == "cannot be compared" and "D1 A_k" in v["note"], (name, v)
         else:
             assert v["verdict"] == "matches", (name, v)
 

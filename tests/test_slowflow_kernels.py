@@ -30,11 +30,11 @@ def test_slow_flow_kernels_match_sympy(controller, variant, module, rng):
                                    rtol=1e-9, atol=1e-10)
 
 
-def test_the_appendix_intermediates_recombine_into_the_coefficients(rng):
-    """The paper's recipe J_k2j = L_k2j / (omega_k L_k1), with the engine's row terms R, S, gives back
-    the coefficients the engine named from the projected equations (PD; for computed torque the
-    recipe misses the order-2 part D1 A_k, which the paper's eq. 20 sets to zero: NOTES.md)."""
-    controller, params = "pd", {"Kp": 54.0, "Kv": 1.0, "Omega": 2.0}
+@pytest.mark.parametrize("controller, params", [("pd", {"Kp": 54.0, "Kv": 1.0, "Omega": 2.0}),
+                                                ("model", {"Kp": 46.0, "Kv": 1.0, "Omega": 2.0, "e": -0.9})])
+def test_the_appendix_intermediates_recombine_into_the_coefficients(controller, params, rng):
+    """The paper's recipe J_k2j = L_k2j / (omega_k L_k1), with the engine's row terms (R, S / Q, R),
+    gives back the coefficients the engine named from the projected equations."""
     model = load_slow_flow(controller, "paper")
     for _ in range(3):
         p = {**params, "Kp": params["Kp"] * rng.uniform(0.8, 1.2), "Kv": params["Kv"] * rng.uniform(0.5, 2)}
@@ -43,5 +43,5 @@ def test_the_appendix_intermediates_recombine_into_the_coefficients(rng):
             for j in (1, 2, 3, 4):
                 assert v[f"J{k}2{j}"] == pytest.approx(v[f"L{k}2{j}"] / (v[f"omega{k}"] * v[f"L{k}1"]), rel=1e-9)
         Ew = 1j * v["E1"] + v["E2"]
-        c14 = 1j * v["L14"] / (v["omega1"] * v["L11"]) * Ew**3
+        c14 = 1j * complex(v["L14"], v.get("L14i", 0.0)) / (v["omega1"] * v["L11"]) * Ew**3
         assert complex(-v["J14r"], v["J14"]) == pytest.approx(c14, rel=1e-9)

@@ -123,7 +123,9 @@ ROWS = [
     Printed("Q224", A28, r"Q_{224} = K_{pn} \alpha_2 C_{22} (C_{22} + 2C_{21}) - P_2 P_3 (C_{22}^2 \omega_1^2 + 2C_{21} C_{22} \omega_2^2) "
                          r"- 2(\alpha_2 - P_2 P_3) C_{21} \omega_2^2",
             {"as printed": Kpn * a2 * c22 * (c22 + 2 * c21) - P23 * (c22**2 * w1**2 + 2 * c21 * c22 * w2**2)
-             - 2 * (a2 - P23) * c21 * w2**2}),
+             - 2 * (a2 - P23) * c21 * w2**2},
+            edits={"the sign of the last term: + 2(alpha2 - P2P3) C21 omega2^2":
+                   Kpn * a2 * c22 * (c22 + 2 * c21) - P23 * (c22**2 * w1**2 + 2 * c21 * c22 * w2**2) + 2 * (a2 - P23) * c21 * w2**2}),
     Printed("R123", A28, r"R_{123} = -P_2P_3C_{21}^2\omega_2^2(2 + C_{22}) - 2\alpha_2C_{21}C_{22}\omega_1^2(2 + C_{21}) + K_{pn}\alpha_2"
                          r"\left(\frac{2C_{21}^2(2 + C_{22}) + 4C_{21}C_{22}(2 + C_{21})}{2} \right)",
             {"as printed": -P23 * c21**2 * w2**2 * (2 + c22) - 2 * a2 * c21 * c22 * w1**2 * (2 + c21)
@@ -131,7 +133,9 @@ ROWS = [
     Printed("R223", A28, r"R_{223} = K_{pn} \alpha_2 C_{21} (C_{21} + 2C_{22}) - P_2 P_3 (C_{21}^2 \omega_2^2 + 2C_{21} C_{22} \omega_1^2) "
                          r"- 2(\alpha_2 - P_2 P_3) C_{22} \omega_1^2",
             {"as printed": Kpn * a2 * c21 * (c21 + 2 * c22) - P23 * (c21**2 * w2**2 + 2 * c21 * c22 * w1**2)
-             - 2 * (a2 - P23) * c22 * w1**2}),
+             - 2 * (a2 - P23) * c22 * w1**2},
+            edits={"the sign of the last term: + 2(alpha2 - P2P3) C22 omega1^2":
+                   Kpn * a2 * c21 * (c21 + 2 * c22) - P23 * (c21**2 * w2**2 + 2 * c21 * c22 * w1**2) + 2 * (a2 - P23) * c22 * w1**2}),
     Printed("Q13", A28, r"Q_{13} = -P_2P_3(\frac{F_2^2\omega_2^2(2 + C_{22})}{2} + C_{22}F_2(2F_1 + F_2)) + K_{pn}\alpha_2F_2(\ldots) "
                         r"- (P_2P_3 - \alpha_2)(F_2^2\omega_2(2 + C_{22}) + (\omega_2 + 1)C_{22}F_2(2F_1 + F_2))",
             {"as printed": -P23 * (F2**2 * w2**2 * (2 + c22) / 2 + c22 * F2 * (2 * F1 + F2))
@@ -145,7 +149,9 @@ ROWS = [
     Printed("Q14", A28, r"Q_{14} = F_2^2(2F_1 + F_2) \left(\frac{\alpha_2(2 + K_{pn}) - 3P_2P_3}{2} \right)",
             {"as printed": F2**2 * (2 * F1 + F2) * ((a2 * (2 + Kpn) - 3 * P23) / 2)}),
     Printed("Q24", A28, r"Q_{24} = \frac{F_1 F_2}{2} (F_1 (P_2 P_3 - 2\alpha_2) + F_2 K_{pn} \alpha_2)",
-            {"as printed": F1 * F2 / 2 * (F1 * (P23 - 2 * a2) + F2 * Kpn * a2)}),
+            {"as printed": F1 * F2 / 2 * (F1 * (P23 - 2 * a2) + F2 * Kpn * a2)},
+            edits={"the P2P3 terms: (F1 F2/2)(2 F1 (P2P3 - alpha2) + F2 (Kpn alpha2 - P2P3))":
+                   F1 * F2 / 2 * (2 * F1 * (P23 - a2) + F2 * (Kpn * a2 - P23))}),
     Printed("Q15", A28, r"Q_{15} = \alpha_2(2A_{f_1} + A_{f_2})E_1C_{22}F_2", {"as printed": a2 * (2 * Af1 + Af2) * E1 * c22 * F2},
             note="printed twice, the same both times"),
     Printed("Q25", A28, r"Q_{25} = \alpha_2A_{f_1}E_1C_{22}F_2", {"as printed": a2 * Af1 * E1 * c22 * F2}),
@@ -159,8 +165,3 @@ FORMULAS = FIRST_ORDER + ROWS
 
 # Names the recipe uses that the appendix never defines (eq. 28's terms need them).
 UNDEFINED = {"Q23": "L13 = Q13 D11 + Q23 D12", "R23": "L23 = R13 D21 + R23 D22"}
-
-# Row terms whose derived counterpart, under the paper's own ordering, also holds the order-2
-# contributions (D1 A_k != 0 for computed torque, eq. 20) that the paper's recipe leaves out.
-BEYOND_THE_RECIPE = {"Q122", "R122", "Q222", "R222", "Q123", "Q223", "R124", "R224", "Q124", "Q224", "R123", "R223",
-                     "Q13", "R13", "Q14", "Q24", "Q15", "Q25", "Q16", "Q26", "R15", "R25"}

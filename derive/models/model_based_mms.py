@@ -1,8 +1,8 @@
 """The computed-torque 2R robot for the multiple-scales engine (eq. 28); variants in robot_mms.
 
-Under the paper's ordering the parametric terms (cos(theta2) - 1) theta_d'' of the computed
-torque are of order eps^2 and secular there: D1 A_k is not zero for model-based control
-(eq. 20 does not carry over), which the engine finds and carries into the third order.
+With the forcing amplitudes ordered at eps wherever they appear (the paper variant, robot_mms),
+the parametric terms (cos(theta2) - 1) theta_d'' of the computed torque are of order eps^3, D1 A_k
+is zero (eq. 20 holds) and they give the appendix's J15, J16 terms.
 """
 from . import model_based
 from . import robot2r as r

@@ -2,8 +2,10 @@
 
 Two variants (docs/mms.md):
 
-- `paper`: the paper's choices (eq. 15, 22): forcing amplitudes at eps in the state-free terms
-  only, Kvn at eps^2 in the state terms only (E2 = Kvn/2 stays in the forcing), and both
+- `paper`: the paper's choices (eq. 15, 22): the forcing amplitudes Af at eps wherever they appear
+  (for computed torque also in the parametric (cos theta2 - 1) theta_d'' terms: the reading under
+  which the paper's eq. 20 holds and its appendix's J15, J16 terms appear, docs/audit.md), Kvn at
+  eps^2 in the state terms only (E2 = Kvn/2 stays in the forcing), and both
   resonance conditions 3 Omega = omega1 + 3 eps sigma1 and Omega = (omega1 - omega2)/2 + eps sigma1
   with one shared detuning, not combined. Together they imply omega2 = Omega - eps sigma1, a
   primary resonance of mode 2 under hard forcing, where the first-order response is singular;
@@ -27,9 +29,9 @@ def problem(name, description, torque, parameters, derived, E1_value, variant, r
     """The robot's MMS problem for `variant`; E1_value defines E1 (E2 = Kvn/2 for both controllers);
     row_letters name the appendix's per-row terms (PD: R, S; computed torque: Q, R)."""
     if variant == "paper":
-        ordering = Ordering("paper", {r.Af1: 1, r.Af2: 1, r.Kvn: 2}, forcing_only=frozenset({r.Af1, r.Af2}),
-                            state_only=frozenset({r.Kvn}),
-                            description="eq. 15: forcing at eps, damping Kvn at eps^2, Kvn kept at eps^0 in the forcing")
+        ordering = Ordering("paper", {r.Af1: 1, r.Af2: 1, r.Kvn: 2}, state_only=frozenset({r.Kvn}),
+                            description="eq. 15: forcing amplitudes Af at eps wherever they appear, damping Kvn at "
+                                        "eps^2, Kvn kept at eps^0 in the forcing")
         resonances = (Resonance(sp.Eq(3 * FORCING, omega(1)), sigma1, 3),
                       Resonance(sp.Eq(2 * FORCING, omega(1) - omega(2)), sigma1, 2))
         factor, combine = sp.I * E1 + E2, False
