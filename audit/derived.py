@@ -27,12 +27,13 @@ def derivation(variant: str = "paper", controller: str = "pd"):
 
 
 def paper_split(d: dict) -> dict:
-    """Computed torque: the cross-mode and forcing row coefficients split as eq. 28 splits them.
+    """Computed torque: the cross-mode and forcing terms split as eq. 28 splits them.
 
     Eq. 28's Ja1, Ja2 mean an A2 coefficient i J13 Ew^2 + J15 Ew in A1' (Ew = i E1 + E2), and Ja3,
     Ja4 a forcing coefficient i J14 Ew^3 + J16 Ew^2; per row, b/Ew^2 = Q13 - i Q15/Ew and
     b/Ew^3 = Q14 - i Q16/Ew. Mode 2's A1 term carries conj(Ew) (it is at e^{-2 i sigma1 T1}):
-    b/conj(Ew)^2 = R13 - i R15/conj(Ew). The engine's Q13 + i Q13i is b/Ew^2.
+    b/conj(Ew)^2 = R13 - i R15/conj(Ew). The engine's Q13 + i Q13i is b/Ew^2. Returns the split
+    rows, their projections L and the J they give (J13s, J15s, ...: the paper's J13, J15, ...).
     """
     e1, e2 = d["E1"], d["E2"]
     ee = e1**2 + e2**2
@@ -43,6 +44,11 @@ def paper_split(d: dict) -> dict:
             part = -im * ee / e2
             out[f"{letter}{row}{j}"] = part
             out[f"{letter}{row}{k}"] = re + sign * part * e1 / ee
+    for mode, letter, idxs in ((1, "Q", (3, 4, 5, 6)), (2, "R", (3, 5))):
+        w, c2, d1 = d[f"omega{mode}"], d[f"c2{mode}"], d[f"D{mode}1"]
+        for k in idxs:
+            out[f"L{mode}{k}"] = d1 * (out[f"{letter}1{k}"] + c2 * out[f"{letter}2{k}"])
+            out[f"J{mode}{k}s"] = out[f"L{mode}{k}"] / (w * d[f"L{mode}1"])
     return out
 
 

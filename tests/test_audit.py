@@ -24,8 +24,11 @@ UNDEFINED = set(printed_pd.UNDEFINED)
 MODEL_DIFFERS = {"Lq2": "a missing -", "Lq3": "a spurious term 2 P1 alpha3^2", "omega1": "a missing factor 2",
                  "omega2": "a missing factor 2", "Q224": "the sign of the last term", "R223": "the sign of the last term",
                  "Q24": "the P2P3 terms", "R15": "a sign", "R25": "a sign",
-                 "Q222": "no single edit found", "R222": "no single edit found"}
-MODEL_READINGS = {"Lq1": "Lq2/Kpn", "Q122": "(E^2/2) on both terms"}
+                 "Q222": "no single edit found", "R222": "no single edit found",
+                 "Ja5": "the sign of the E1 term", "Ja6": "the sign of the E1 term"}
+MODEL_READINGS = {"Lq1": "Lq2/Kpn", "Q122": "(E^2/2) on both terms",
+                  **{f"J{k}": f"J{k}s" for k in (13, 14, 15, 16, 23, 25)},
+                  "Ja1": "J131", "Ja2": "J132", "Ja3": "J14r", "Ja4": "J14"}
 
 
 @pytest.fixture(scope="module")

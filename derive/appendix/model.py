@@ -161,7 +161,44 @@ ROWS = [
     Printed("R25", A28, r"R_{25} = \alpha_2A_{f_1}E_1C_{21}F_2", {"as printed": a2 * Af1 * E1 * c21 * F2}),
 ]
 
-FORMULAS = FIRST_ORDER + ROWS
+def _L(k, idx, rows):
+    """L_{k idx} of the appendix: mode 1 projects Q on (D11, D12), mode 2 R on (D21, D22)."""
+    letter, d1, d2 = ("Q", D11, D12) if k == 1 else ("R", D21, D22)
+    return sym(f"{letter}1{idx}") * d1 + sym(f"{letter}2{idx}") * d2
+
+
+_L_TEXT = {1: r"L_{1k} = Q_{1k}D_{11} + Q_{2k}D_{12}, L_{12k} = Q_{12k}D_{11} + Q_{22k}D_{12}",
+           2: r"L_{2k} = R_{1k}D_{21} + R_{2k}D_{22}, L_{22k} = R_{12k}D_{21} + R_{22k}D_{22}"}
+PROJECTIONS = [Printed(f"L{k}{idx}", A28, _L_TEXT[k], {"as printed": _L(k, idx, None)})
+               for k, idxs in ((1, ("1", "21", "22", "23", "24", "3", "4", "5", "6")), (2, ("1", "21", "22", "23", "24", "3", "5")))
+               for idx in idxs]
+L11, L21 = sym("L11 L21")
+_J_TEXT = {1: r"J_{12k} = \frac{L_{12k}}{\omega_1 L_{11}}, J_{1k} = \frac{L_{1k}}{\omega_1 L_{11}}",
+           2: r"J_{22k} = \frac{L_{22k}}{\omega_2 L_{21}}, J_{2k} = \frac{L_{2k}}{\omega_2 L_{21}}"}
+COEFFICIENTS = [Printed(f"J{k}{idx}", A28, _J_TEXT[k], {"as printed": sym(f"L{k}{idx}") / ((w1 if k == 1 else w2) * (L11 if k == 1 else L21))},
+                        compare=f"J{k}{idx}s" if len(idx) == 1 else "")
+                for k, idxs in ((1, ("21", "22", "23", "24", "3", "4", "5", "6")), (2, ("21", "22", "23", "24", "3", "5")))
+                for idx in idxs]
+J13, J14, J15, J16, J23, J25 = sym("J13 J14 J15 J16 J23 J25")
+# eq. 28 in the engine's frame (the conjugate of the paper's x + i y, as for eq. 27): x' has -Ja1 z + Ja2 w,
+# so the A2 coefficient is -Ja1 + i Ja2 = -J131 + i J132; the forcing -Ja3 + i Ja4 = -J14r + i J14; z' has
+# -Ja5 x + Ja6 y: the A1 coefficient of A2' is -Ja5 + i Ja6 = -J231 + i J232.
+JA = [
+    Printed("Ja1", "eq. 28", r"J_{a1} = 2J_{13}E_1E_2 - J_{15}E_2", {"as printed": 2 * J13 * E1 * E2 - J15 * E2}, compare="J131"),
+    Printed("Ja2", "eq. 28", r"J_{a2} = J_{13}(E_2^2 - E_1^2) + J_{15}E_1", {"as printed": J13 * (E2**2 - E1**2) + J15 * E1}, compare="J132"),
+    Printed("Ja3", "eq. 28", r"J_{a3} = J_{14}E_1(3E_2^2 - E_1^2) - J_{16}(E_2^2 - E_1^2)",
+            {"as printed": J14 * E1 * (3 * E2**2 - E1**2) - J16 * (E2**2 - E1**2)}, compare="J14r"),
+    Printed("Ja4", "eq. 28", r"J_{a4} = J_{14}E_2(E_2^2 - 3E_1^2) + 2J_{16}E_1E_2",
+            {"as printed": J14 * E2 * (E2**2 - 3 * E1**2) + 2 * J16 * E1 * E2}, compare="J14"),
+    Printed("Ja5", "eq. 28", r"J_{a5} = 2J_{23}E_1E_2 - J_{25}E_2", {"as printed": 2 * J23 * E1 * E2 - J25 * E2}, compare="J231",
+            edits={"the sign of the E1 term (mode 2's A1 term carries conj(i E1 + E2)): -2 J23 E1 E2 - J25 E2":
+                   -2 * J23 * E1 * E2 - J25 * E2}),
+    Printed("Ja6", "eq. 28", r"J_{a6} = J_{23}(E_2^2 - E_1^2) + J_{25}E_1", {"as printed": J23 * (E2**2 - E1**2) + J25 * E1}, compare="J232",
+            edits={"the sign of the E1 term (mode 2's A1 term carries conj(i E1 + E2)): J23 (E2^2 - E1^2) - J25 E1":
+                   J23 * (E2**2 - E1**2) - J25 * E1}),
+]
+
+FORMULAS = FIRST_ORDER + ROWS + PROJECTIONS + COEFFICIENTS + JA
 
 # Names the recipe uses that the appendix never defines (eq. 28's terms need them).
 UNDEFINED = {"Q23": "L13 = Q13 D11 + Q23 D12", "R23": "L23 = R13 D21 + R23 D22"}
