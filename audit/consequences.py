@@ -25,17 +25,16 @@ def coefficient_table(pts, n_gains: int) -> list[dict]:
     """Per test point and coefficient: the derivation, the printed recipe and their relative difference."""
     rows = []
     for label, d, recipe, _ in pts[:n_gains]:
-        derived_pairs = to_pairs({k: _paper_value(k, d) for k in PAIRS}, d["E1"], d["E2"])
         for name in (*DIRECT, *PAIRS):
-            dv = d[name] if name in DIRECT else _paper_value(name, d)
+            dv = d[name] if name in DIRECT else paper_value(name, d)
             pv = complex(recipe[name]).real
             rows.append({"point": label, "coefficient": name, "derived": dv, "printed recipe": pv,
                          "relative difference": abs(pv - dv) / max(abs(dv), 1e-300)})
-        del derived_pairs
     return rows
 
 
-def _paper_value(name, d):
+def paper_value(name, d):
+    """The paper's J13, J14 or J23 (eq. 27) from the derivation's complex pair."""
     (re, im), power, s = PAIRS[name]
     c = complex(-d[re], d[im])
     return (c / (1j * (1j * s * d["E1"] + d["E2"]) ** power)).real

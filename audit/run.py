@@ -1,14 +1,15 @@
-"""Collect the verdicts: every printed PD formula at every audit point, isolated and as a recipe."""
+"""Collect the verdicts: every printed formula (PD, computed torque, eq. 8, 11, 20, 27) at every audit
+point, isolated and as a recipe."""
 from __future__ import annotations
+
+import re
 
 import symengine as se
 import sympy as sp
 
-import re
-
 from robochaos.derive.appendix import model as printed_model
-from robochaos.derive.appendix.printed import sym
 from robochaos.derive.appendix import pd as printed_pd
+from robochaos.derive.appendix.printed import sym
 from robochaos.runtime.model import load_model
 
 from . import compare, derived
@@ -38,7 +39,7 @@ def audit_points(controller: str = "pd"):
 
 def symbolic_first_order(controller: str = "pd") -> dict:
     """name -> 'equal' / 'not equal' / 'not decided' for the first-order terms, in the base symbols."""
-    res, chain = derived.derivation("paper", controller)
+    res, _ = derived.derivation("paper", controller)
     defs = dict(res.intermediates)
     by_name = {s.name: s for s in defs}
     out = {}
@@ -67,8 +68,8 @@ def verdicts(pts=None, controller: str = "pd") -> list:
     printed = PRINTED[controller]
     pts = pts or audit_points(controller)
     per_point = [(label, d, iso) for label, d, _, iso in pts]
-    sym = symbolic_first_order(controller)
-    out = [compare.judge(f, per_point, sym.get(f.name, "")) for f in printed.FORMULAS]
+    symbolic = symbolic_first_order(controller)
+    out = [compare.judge(f, per_point, symbolic.get(f.name, "")) for f in printed.FORMULAS]
     for name, where in printed.UNDEFINED.items():
         out.append(compare.Verdict(name, where, "", "used but never defined",
                                    table1={label: (None, d.get(name)) for label, d, _, _ in pts[:len(compare.TABLE1_GAINS)]},
@@ -110,7 +111,7 @@ def slow_flow_check(pts) -> list[dict]:
     rng = np.random.default_rng(compare.SEED)
     out = []
     for label, d, _, _ in pts:
-        vals = {**d, **{k: consequences._paper_value(k, d) for k in consequences.PAIRS}}
+        vals = {**d, **{k: consequences.paper_value(k, d) for k in consequences.PAIRS}}
         f = sp.lambdify(xs, [e.xreplace({s: vals[s.name] for s in e.free_symbols - set(xs)}) for e in printed_pd.SLOW_FLOW])
         c = sf.constants({k: d[k] for k in sf.parameter_names})
         err = 0.0
