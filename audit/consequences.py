@@ -21,12 +21,36 @@ def to_pairs(values: dict, E1: float, E2: float) -> dict:
     return out
 
 
-def coefficient_table(pts, n_gains: int) -> list[dict]:
+# eq. 28's Ja are the engine's pairs for computed torque (docs/audit.md)
+JA = {"Ja1": "J131", "Ja2": "J132", "Ja3": "J14r", "Ja4": "J14", "Ja5": "J231", "Ja6": "J232"}
+
+
+def _printed_names(controller):
+    return (*DIRECT, *(PAIRS if controller == "pd" else JA))
+
+
+def _derived_value(controller, name, d):
+    if name in DIRECT:
+        return d[name]
+    return paper_value(name, d) if controller == "pd" else d[JA[name]]
+
+
+def printed_constants(controller, d, recipe) -> dict:
+    """The slow flow's coefficient constants as the printed recipe gives them, by the engine's names."""
+    out = {k: complex(recipe[k]).real for k in DIRECT}
+    if controller == "pd":
+        out.update(to_pairs({k: complex(recipe[k]).real for k in PAIRS}, d["E1"], d["E2"]))
+    else:
+        out.update({engine: complex(recipe[ja]).real for ja, engine in JA.items()})
+    return out
+
+
+def coefficient_table(pts, n_gains: int, controller: str = "pd") -> list[dict]:
     """Per test point and coefficient: the derivation, the printed recipe and their relative difference."""
     rows = []
     for label, d, recipe, _ in pts[:n_gains]:
-        for name in (*DIRECT, *PAIRS):
-            dv = d[name] if name in DIRECT else paper_value(name, d)
+        for name in _printed_names(controller):
+            dv = _derived_value(controller, name, d)
             pv = complex(recipe[name]).real
             rows.append({"point": label, "coefficient": name, "derived": dv, "printed recipe": pv,
                          "relative difference": abs(pv - dv) / max(abs(dv), 1e-300)})
@@ -40,17 +64,14 @@ def paper_value(name, d):
     return (c / (1j * (1j * s * d["E1"] + d["E2"]) ** power)).real
 
 
-def stability_table(pts, n_gains: int) -> list[dict]:
+def stability_table(pts, n_gains: int, controller: str = "pd") -> list[dict]:
     """Fixed points and the verdict at the smallest one, from the derived and the printed coefficients."""
-    sf = load_slow_flow("pd", "paper")
+    sf = load_slow_flow(controller, "paper")
     names = sf.manifest["constants"]
     rows = []
     for label, d, recipe, _ in pts[:n_gains]:
-        params = {k: d[k] for k in sf.parameter_names}
-        c = sf.constants(params)
-        printed = dict(zip(names, c))
-        printed.update({k: complex(recipe[k]).real for k in DIRECT})
-        printed.update(to_pairs({k: complex(recipe[k]).real for k in PAIRS}, d["E1"], d["E2"]))
+        c = sf.constants({k: d[k] for k in sf.parameter_names})
+        printed = {**dict(zip(names, c)), **printed_constants(controller, d, recipe)}
         c_printed = np.array([printed[n] for n in names])
         for source, vec in (("derived", c), ("printed recipe", c_printed)):
             fps = fixed_points_of(sf, vec)

@@ -35,7 +35,8 @@ def build(out: Path) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     pts = run.audit_points()
     verdicts = run.equation_verdicts() + run.verdicts(pts)
-    model_verdicts = run.verdicts(controller="model")
+    model_pts = run.audit_points("model")
+    model_verdicts = run.verdicts(model_pts, controller="model")
     res, _ = derived.derivation("paper")
     res_defs = {s.name: e for s, e in res.intermediates}
     n = len(compare.TABLE1_GAINS)
@@ -59,6 +60,10 @@ def build(out: Path) -> dict:
         "verdicts_model": [asdict(v) for v in model_verdicts],
         "slow_flow_eq27": eq27,
         "consequences": {"coefficients": coeffs, "stability": stab},
+        "consequences_model": {"coefficients": consequences.coefficient_table(model_pts, n, "model"),
+                               "stability": consequences.stability_table(model_pts, n, "model"),
+                               "omega_recipe": {p[0]: [p[2]["omega1"], p[2]["omega2"]] for p in model_pts[:n]},
+                               "omega_derived": {p[0]: [p[1]["omega1"], p[1]["omega2"]] for p in model_pts[:n]}},
         "second_opinion": {"damping": damp, "frequency": freq, "point": label},
     }
     (out / "audit.json").write_text(json.dumps(data, indent=1, default=_json_default) + "\n")
@@ -95,6 +100,25 @@ def summary_lines(verdicts) -> list[str]:
         lines.append("- used but never defined: " + ", ".join(f"{v.name} ({v.where})" for v in undefined))
     if unjudged:
         lines.append("- cannot be compared: " + ", ".join(v.name for v in unjudged) + ": " + unjudged[0].note)
+    return lines
+
+
+def _model_consequences(c) -> list[str]:
+    point = next(iter(c["omega_recipe"]))
+    (w1p, w2p), (w1, w2) = c["omega_recipe"][point], c["omega_derived"][point]
+    complex_w = abs(complex(w1p).imag) > 1e-12
+    lines = ["### What the typos change (computed torque)", "",
+             f"At {point}, e = -0.9, the printed recipe gives omega1, omega2 = {_num(w1p)}, {_num(w2p)} "
+             f"(derived {w1:.6g}, {w2:.6g})" + (": its discriminant Lq2 is negative, the natural frequencies are "
+                                                "complex and so are the coefficients built on them (real parts below)."
+                                                if complex_w else "."), "",
+             "| point | coefficient | derived | printed recipe | relative difference |", "|---|---|---|---|---|"]
+    lines += [f"| {r['point']} | {r['coefficient']} | {r['derived']:.6g} | {r['printed recipe']:.6g} | "
+              f"{r['relative difference']:.3g} |" for r in c["coefficients"] if r["point"] == point]
+    lines += ["", "| point | coefficients | fixed points | stable | verdict at the smallest | largest real part there |",
+              "|---|---|---|---|---|---|"]
+    lines += [f"| {r['point']} | {r['coefficients']} | {r['fixed points']} | {r['stable']} | {r['verdict at the smallest']} "
+              f"| {r['largest real part there']:.4g} |" for r in c["stability"]]
     return lines
 
 
@@ -181,6 +205,8 @@ def markdown(data, verdicts, res_defs, model_verdicts) -> str:
         "applied to the derivation's coefficients (audit/derived.py `paper_split`).",
         "",
         *summary_lines(model_verdicts),
+        "",
+        *_model_consequences(data["consequences_model"]),
         "",
         *_rows(model_verdicts, {}),
         "",

@@ -107,3 +107,16 @@ def test_the_report_files(audit):
     assert "## Summary" in md and "| c21 |" in md and "a reciprocal" in md
     again = json.loads((out / "audit.json").read_text())
     assert len(again["verdicts"]) == len(data["verdicts"]) and again["meta"]["seed"]
+
+
+def test_the_computed_torque_recipe_cannot_even_give_real_frequencies(audit):
+    """Eq. 28's printed discriminant is negative at Table 1 (e = -0.9): complex natural frequencies,
+    and the Routh-Hurwitz verdict at (54, 1, 2) flips from stable (derived) to unstable (recipe)."""
+    _, data, _ = audit
+    c = data["consequences_model"]
+    for point, (w1, w2) in c["omega_recipe"].items():
+        assert abs(complex(w1).imag) > 0.1 and complex(w2) == pytest.approx(complex(w1).conjugate())
+        assert all(isinstance(v, float) and v > 0 for v in c["omega_derived"][point])
+    stab = {(r["point"], r["coefficients"]): r["verdict at the smallest"] for r in c["stability"]}
+    p = "Table 1, (Kp, Kv, Omega) = (54, 1, 2)"
+    assert (stab[(p, "derived")], stab[(p, "printed recipe")]) == ("asymptotically stable", "unstable")
