@@ -42,14 +42,7 @@ def build(out: Path) -> dict:
     n = len(compare.TABLE1_GAINS)
     coeffs = consequences.coefficient_table(pts, n)
     stab = consequences.stability_table(pts, n)
-    label, d, recipe, _ = pts[0]
-    params = {k: d[k] for k in ("m1", "m2", "l1", "r1", "r2", "I1", "I2", "Af1", "Af2", "Kp", "Kv", "Omega")}
-    light = {**params, "Kv": 0.1}
-    d_light = derived.evaluate("pd", {**light, "Af1": 0.0, "Af2": 0.0})
-    from robochaos.derive.appendix import pd as printed_pd
-    recipe_light = compare.printed_recipe(printed_pd.FORMULAS, d_light)
-    damp = second_opinion.damping(light, d_light, recipe_light)
-    freq = second_opinion.frequency_shift(params, d, recipe)
+    opinions = {c: second_opinions(c, p[0]) for c, p in (("pd", pts), ("model", model_pts))}
     eq27 = run.slow_flow_check(pts[:n])
     data = {
         "meta": {"robochaos": __version__, "python": platform.python_version(), "sympy": sp.__version__,
@@ -64,11 +57,30 @@ def build(out: Path) -> dict:
                                "stability": consequences.stability_table(model_pts, n, "model"),
                                "omega_recipe": {p[0]: [p[2]["omega1"], p[2]["omega2"]] for p in model_pts[:n]},
                                "omega_derived": {p[0]: [p[1]["omega1"], p[1]["omega2"]] for p in model_pts[:n]}},
-        "second_opinion": {"damping": damp, "frequency": freq, "point": label},
+        "second_opinion": opinions["pd"],
+        "second_opinion_model": opinions["model"],
     }
     (out / "audit.json").write_text(json.dumps(data, indent=1, default=_json_default) + "\n")
     (out / "audit.md").write_text(markdown(data, verdicts, res_defs, model_verdicts))
     return data
+
+
+def second_opinions(controller: str, point) -> dict:
+    """Damping (at Kv = 0.1, Af = 0) and the frequency shift J123, measured at the first Table 1 point."""
+    from robochaos.derive.appendix import model as printed_model
+    from robochaos.derive.appendix import pd as printed_pd
+    from robochaos.runtime.model import load_model
+
+    label, d, recipe, _ = point
+    params = {k: d[k] for k in load_model(controller).parameter_names}
+    light = {**params, "Kv": 0.1, "Af1": 0.0, "Af2": 0.0}
+    d_light = derived.evaluate(controller, light)
+    if controller == "model":
+        d_light.update(derived.paper_split(d_light))
+    formulas = (printed_pd if controller == "pd" else printed_model).FORMULAS
+    recipe_light = compare.printed_recipe(formulas, d_light)
+    return {"damping": second_opinion.damping(light, d_light, recipe_light, controller),
+            "frequency": second_opinion.frequency_shift(params, d, recipe, controller), "point": label}
 
 
 def _json_default(o):
@@ -101,6 +113,17 @@ def summary_lines(verdicts) -> list[str]:
     if unjudged:
         lines.append("- cannot be compared: " + ", ".join(v.name for v in unjudged) + ": " + unjudged[0].note)
     return lines
+
+
+def _opinion_rows(o) -> list[str]:
+    rows = ["| coefficient | measured | derived | printed recipe | what is measured |", "|---|---|---|---|---|"]
+    rows += [f"| {r['coefficient']} | {r['measured']:.6g} | {r['derived']:.6g} | {complex(r['printed recipe']).real:.6g} | "
+             f"-Re of mode {1 if r['coefficient'] == 'J121' else 2}'s eigenvalue, linearised, Af = 0, Kv = 0.1 |"
+             for r in o["damping"]]
+    f = o["frequency"]
+    rows.append(f"| J123 | {f['measured']:.6g} | {f['derived']:.6g} | {complex(f['printed recipe']).real:.6g} | frequency "
+                f"shift of free vibration on mode 1, fitted over a1 = {', '.join(map(str, f['amplitudes a1']))} |")
+    return rows
 
 
 def _model_consequences(c) -> list[str]:
@@ -179,14 +202,7 @@ def markdown(data, verdicts, res_defs, model_verdicts) -> str:
         f"Measured on the compiled full equations (eq. 8) at {data['second_opinion']['point']}, without the "
         "symbolic engine (audit/second_opinion.py).",
         "",
-        "| coefficient | measured | derived | printed recipe | what is measured |",
-        "|---|---|---|---|---|",
-        *[f"| {r['coefficient']} | {r['measured']:.6g} | {r['derived']:.6g} | {r['printed recipe']:.6g} | "
-          f"-Re of mode {1 if r['coefficient'] == 'J121' else 2}'s eigenvalue, linearised, Af = 0, Kv = 0.1 |"
-          for r in data["second_opinion"]["damping"]],
-        (lambda f: f"| J123 | {f['measured']:.6g} | {f['derived']:.6g} | {f['printed recipe']:.6g} | frequency shift "
-                   f"of free vibration on mode 1, fitted over a1 = {', '.join(map(str, f['amplitudes a1']))} |")(
-            data["second_opinion"]["frequency"]),
+        *_opinion_rows(data["second_opinion"]),
         "",
         "## Eq. 27",
         "",
@@ -207,6 +223,11 @@ def markdown(data, verdicts, res_defs, model_verdicts) -> str:
         *summary_lines(model_verdicts),
         "",
         *_model_consequences(data["consequences_model"]),
+        "",
+        f"A second opinion from the full computed-torque equations (eq. 11) at {data['second_opinion_model']['point']}, "
+        "e = -0.9:",
+        "",
+        *_opinion_rows(data["second_opinion_model"]),
         "",
         *_rows(model_verdicts, {}),
         "",

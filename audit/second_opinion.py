@@ -1,5 +1,6 @@
 """Checks of the coefficients that decide stability that do not use the symbolic engine: measured
-on the full equations (eq. 8, compiled kernels), then set beside the derivation and the printed recipe.
+on the full equations (eq. 8 or 11, compiled kernels), then set beside the derivation and the
+printed recipe.
 
 - Damping: J121 and J221 are the decay rates of the two modes, -Re of the eigenvalues of the
   linearised, unforced (Af = 0) equations at rest; light damping (Kv = 0.1) keeps the O(Kv^2)
@@ -26,8 +27,8 @@ def _mode_rates(model, params):
     return [-l.real for l in up], [l.imag for l in up]
 
 
-def damping(params: dict, derived: dict, recipe: dict) -> list[dict]:
-    rates, freqs = _mode_rates(load_model("pd"), params)
+def damping(params: dict, derived: dict, recipe: dict, controller: str = "pd") -> list[dict]:
+    rates, freqs = _mode_rates(load_model(controller), params)
     rows = []
     for k, name in ((0, "J121"), (1, "J221")):
         rows.append({"coefficient": name, "measured": rates[k], "measured frequency": freqs[k],
@@ -48,9 +49,9 @@ def _frequency(model, c, y0, omega):
     return 2 * np.pi / slope
 
 
-def frequency_shift(params: dict, derived: dict, recipe: dict) -> dict:
+def frequency_shift(params: dict, derived: dict, recipe: dict, controller: str = "pd") -> dict:
     """J123 measured on the full equations (Kv = 0, Af = 0) against the derivation and the recipe."""
-    model = load_model("pd")
+    model = load_model(controller)
     c = model.constants({**params, "Kv": 0.0, "Af1": 0.0, "Af2": 0.0})
     w1, c21 = derived["omega1"], derived["c21"]
     shifts = []

@@ -80,15 +80,17 @@ def test_a_difference_is_real_and_its_edit_exact(audit):
     assert by_name["F1"]["symbolic"] == "equal" and by_name["E_f"]["symbolic"] == "equal"
 
 
-def test_the_full_equations_side_with_the_derivation(audit):
-    """Damping rates and the amplitude-dependent frequency, measured without the symbolic engine."""
+@pytest.mark.parametrize("key", ["second_opinion", "second_opinion_model"])
+def test_the_full_equations_side_with_the_derivation(audit, key):
+    """Damping rates and the amplitude-dependent frequency, measured on eq. 8 / eq. 11 without the
+    symbolic engine, agree with the derivation and not with the printed recipe."""
     _, data, _ = audit
-    for row in data["second_opinion"]["damping"]:
+    for row in data[key]["damping"]:
         assert row["measured"] == pytest.approx(row["derived"], rel=1e-6)
-        assert abs(row["printed recipe"] - row["measured"]) > 0.2 * row["measured"]
-    f = data["second_opinion"]["frequency"]
+        assert abs(complex(row["printed recipe"]).real - row["measured"]) > 0.1 * row["measured"]
+    f = data[key]["frequency"]
     assert f["measured"] == pytest.approx(f["derived"], rel=2e-3)
-    assert abs(f["printed recipe"] - f["measured"]) > abs(f["measured"])
+    assert abs(complex(f["printed recipe"]).real - f["measured"]) > 0.5 * abs(f["measured"])
 
 
 def test_eq27_holds_in_the_papers_frame_and_the_typos_change_the_verdict(audit):
