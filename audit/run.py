@@ -131,6 +131,14 @@ def equation_verdicts() -> list:
     from robochaos.derive.models import robot2r as r
 
     out = []
+    groups = dict(r.nondimensional_groups())
+    ours1 = ((r.robot_inertia() * eqs.ddq + r.robot_coriolis()).xreplace(groups) * (r.m2 * r.r2**2 + r.I2)).expand()
+    diff1 = sp.simplify(ours1 - eqs.eq1_lhs())
+    dropped = diff1[1] == 0 and sp.simplify(diff1[0] - r.I2 * eqs.ddq[0]) == 0
+    out.append(compare.Verdict("eq. 1", "eq. 1", eqs.EQ1_TEXT, "matches" if diff1 == sp.zeros(2, 1) else "differs",
+                               edit="a dropped I2 in the (1, 1) inertia entry (eq. 8 has it)" if dropped else "",
+                               symbolic="the only difference" if dropped else "",
+                               note="the equations of motion from the physics, times m2 r2^2 + I2"))
     diff8 = sp.simplify(r.robot_inertia() * eqs.ddq + r.robot_coriolis() - eqs.eq8_lhs())
     out.append(compare.Verdict("eq. 8", "eq. 8", eqs.EQ8_TEXT, "matches" if diff8 == sp.zeros(2, 1) else "differs",
                                symbolic="equal" if diff8 == sp.zeros(2, 1) else "not equal",

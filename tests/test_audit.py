@@ -11,7 +11,7 @@ from robochaos.derive.appendix import pd as printed_pd
 DIFFERS = {
     "c21": "a reciprocal", "c22": "a reciprocal", "R24": "a sign",
     "R11": "a misplaced bracket", "S11": "a misplaced bracket",
-    "eq. 11": "a dropped sin",
+    "eq. 11": "a dropped sin", "eq. 1": "a dropped I2",
 }
 READINGS = {
     "Lq1": "Lq1/Kpn**2", "Lq2": "Lq2/Kpn", "omega1": "1/(2 Lq3)", "omega2": "1/(2 Lq3)",
@@ -40,7 +40,7 @@ def audit(tmp_path_factory):
 
 def test_every_printed_formula_has_its_verdict(audit):
     _, data, by_name = audit
-    names = {f.name for f in printed_pd.FORMULAS} | UNDEFINED | {"eq. 8", "eq. 11", "eq. 20 (PD)", "eq. 20 (model-based)"}
+    names = {f.name for f in printed_pd.FORMULAS} | UNDEFINED | {"eq. 1", "eq. 8", "eq. 11", "eq. 20 (PD)", "eq. 20 (model-based)"}
     assert set(by_name) == names
     for name, v in by_name.items():
         if name in DIFFERS:
