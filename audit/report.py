@@ -44,6 +44,7 @@ def build(out: Path) -> dict:
     stab = consequences.stability_table(pts, n)
     opinions = {c: second_opinions(c, p[0]) for c, p in (("pd", pts), ("model", model_pts))}
     eq27 = run.slow_flow_check(pts[:n])
+    eq26 = run.polar_check(pts[:n])
     data = {
         "meta": {"robochaos": __version__, "python": platform.python_version(), "sympy": sp.__version__,
                  "numpy": np.__version__, "tolerance": compare.TOL, "seed": compare.SEED,
@@ -52,6 +53,7 @@ def build(out: Path) -> dict:
         "verdicts": [asdict(v) for v in verdicts],
         "verdicts_model": [asdict(v) for v in model_verdicts],
         "slow_flow_eq27": eq27,
+        "polar_eq26": eq26,
         "consequences": {"coefficients": coeffs, "stability": stab},
         "consequences_model": {"coefficients": consequences.coefficient_table(model_pts, n, "model"),
                                "stability": consequences.stability_table(model_pts, n, "model"),
@@ -204,9 +206,11 @@ def markdown(data, verdicts, res_defs, model_verdicts) -> str:
         "",
         *_opinion_rows(data["second_opinion"]),
         "",
-        "## Eq. 27",
+        "## Eq. 26 and eq. 27",
         "",
-        *[f"- {r['point']}: {r['verdict']}; largest relative difference {r['max_rel_error']:.2g} ({r['frame']})"
+        *[f"- eq. 26, {r['point']}: {r['verdict']} ({r['reading']}); largest relative difference "
+          f"{r['max_rel_error']:.2g}" for r in data["polar_eq26"]],
+        *[f"- eq. 27, {r['point']}: {r['verdict']}; largest relative difference {r['max_rel_error']:.2g} ({r['frame']})"
           for r in data["slow_flow_eq27"]],
         "",
         "## Every formula (PD, and eq. 8, 11, 20)",

@@ -160,3 +160,40 @@ def equation_verdicts() -> list:
                                    note="the engine's order-2 solvability conditions, paper variant"))
     return out
 
+
+
+def polar_check(pts) -> list[dict]:
+    """Eq. 26 as printed, with J151, J152 read as the derivation's J14r, J14, against the engine's own
+    amplitude equations (derive/mms/forms.py name_coefficients) in A_n = a_n e^{i b_n}."""
+    import numpy as np
+
+    from robochaos.derive.mms.forms import name_coefficients
+
+    res, _ = derived.derivation("paper", "pd")
+    _, equations = name_coefficients(res)
+    gens = [*res.amplitudes, *res.conjugates, *[x for x, _, _ in res.detunings], *[xb for _, xb, _ in res.detunings]]
+    rng = np.random.default_rng(compare.SEED)
+    P = printed_pd
+    out = []
+    for label, d, _, _ in pts:
+        vals = {**d, "J151": d["J14r"], "J152": d["J14"]}
+        names = {s for e in equations for s in e.free_symbols} - set(gens)
+        eqs = [sp.lambdify(gens, e.xreplace({s: vals[s.name] for s in names})) for e in equations]
+        polar = [sp.lambdify((P.a1, P.b1, P.a2, P.b2, P.gamma, P.delta),
+                             e.xreplace({s: vals[s.name] for s in e.free_symbols if s.name in vals})) for e in P.POLAR]
+        err = 0.0
+        for _ in range(20):
+            A, B, T = rng.uniform(0.1, 2, 2), rng.uniform(-np.pi, np.pi, 2), rng.uniform(0, 50)
+            Z = A * np.exp(1j * B)
+            X1, X2 = np.exp(3j * d["sigma1"] * T), np.exp(2j * d["sigma1"] * T)
+            args = (Z[0], Z[1], Z[0].conjugate(), Z[1].conjugate(), X1, X2, X1.conjugate(), X2.conjugate())
+            ours = []
+            for k in range(2):
+                w = eqs[k](*args) * np.exp(-1j * B[k])
+                ours += [w.real, w.imag / A[k]]
+            delta, gamma = 3 * d["sigma1"] * T - B[0], 2 * d["sigma1"] * T + B[1] - B[0]
+            printed = np.array([f(A[0], B[0], A[1], B[1], gamma, delta) for f in polar])
+            err = max(err, float(np.abs(printed - np.array(ours)).max() / np.abs(ours).max()))
+        out.append({"point": label, "max_rel_error": err, "reading": "J151, J152 = the derivation's J14r, J14",
+                    "verdict": "matches under a stated reading" if err < compare.TOL else "differs"})
+    return out

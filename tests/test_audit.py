@@ -95,8 +95,9 @@ def test_the_full_equations_side_with_the_derivation(audit, key):
 
 def test_eq27_holds_in_the_papers_frame_and_the_typos_change_the_verdict(audit):
     _, data, _ = audit
-    assert all(r["verdict"] == "matches under a stated reading" and r["max_rel_error"] < 1e-10
-               for r in data["slow_flow_eq27"])
+    for key in ("slow_flow_eq27", "polar_eq26"):
+        assert all(r["verdict"] == "matches under a stated reading" and r["max_rel_error"] < 1e-10
+                   for r in data[key]), key
     stab = {(r["point"], r["coefficients"]): r for r in data["consequences"]["stability"]}
     p = "Table 1, (Kp, Kv, Omega) = (54, 1, 2)"
     assert stab[(p, "derived")]["verdict at the smallest"] == "unstable"

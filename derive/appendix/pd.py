@@ -173,3 +173,18 @@ SLOW_FLOW = (
     -J221 * z - (sigma1 - J222) * w + w * (J223 * _r1 + J224 * _r2) + J23 * (2 * E1 * E2 * x + (E2**2 - E1**2) * y),
     -J221 * w + (sigma1 - J222) * z - z * (J223 * _r1 + J224 * _r2) + J23 * (2 * E1 * E2 * y - (E2**2 - E1**2) * x),
 )
+
+a1, b1, a2, b2, gamma, delta = sym("a1 b1 a2 b2 gamma delta")
+J131, J132, J151, J152, J231, J232 = sym("J131 J132 J151 J152 J231 J232")
+# eq. 26 as printed: A_n = a_n e^{i b_n}, delta = 3 sigma1 T1 - b1, gamma = 2 sigma1 T1 + b2 - b1
+POLAR_TEXT = r"""a_1' = -J_{121}a_1 + a_2(-J_{131}\cos\gamma - J_{132}\sin\gamma) - J_{151}\cos\delta - J_{152}\sin\delta
+b_1' = J_{122} + J_{123}a_1^2 + J_{124}a_2^2 + \frac{a_2(-J_{131}\sin\gamma + J_{132}\cos\gamma)}{a_1} + \frac{-J_{151}\sin\delta + J_{152}\cos\delta}{a_1}
+a_2' = -J_{221}a_2 + a_1(-J_{231}\cos\gamma + J_{232}\sin\gamma)
+b_2' = J_{222} + J_{223}a_1^2 + J_{224}a_2^2 + \frac{a_1(J_{231}\sin\gamma + J_{232}\cos\gamma)}{a_2}"""
+POLAR = (
+    -J121 * a1 + a2 * (-J131 * sp.cos(gamma) - J132 * sp.sin(gamma)) - J151 * sp.cos(delta) - J152 * sp.sin(delta),
+    J122 + J123 * a1**2 + J124 * a2**2 + a2 * (-J131 * sp.sin(gamma) + J132 * sp.cos(gamma)) / a1
+    + (-J151 * sp.sin(delta) + J152 * sp.cos(delta)) / a1,
+    -J221 * a2 + a1 * (-J231 * sp.cos(gamma) + J232 * sp.sin(gamma)),
+    J222 + J223 * a1**2 + J224 * a2**2 + a1 * (J231 * sp.sin(gamma) + J232 * sp.cos(gamma)) / a2,
+)
