@@ -177,16 +177,22 @@ def cmd_slowflow(args) -> int:
 
 
 def cmd_fixedpoints(args) -> int:
-    """Fixed points of the slow flow with their Routh-Hurwitz verdict (eq. 29-35)."""
+    """Fixed points of the slow flow with their Routh-Hurwitz verdict (eq. 29-35), and the map's decision."""
+    from .runtime import sweep
     from .runtime.stability import fixed_points
 
     model = _slow_model(args)
-    fps = fixed_points(model, _params(args), starts=args.starts, rtol=args.rh_rtol)
+    params = _params(args)
+    fps = fixed_points(model, params, starts=args.starts, rtol=args.rh_rtol)
+    decision = sweep.slowflow_point(model, params, sweep.MAP_DEFAULTS, args.rh_rtol)
+    verdict = sweep.CLASSES[decision["sf_class"]]
     if args.json:
         print(json.dumps({"system": model.name, "count": len(fps), "fixed_points": [
             {"state": f.state, "residual": f.residual, "eigenvalues": [[e.real, e.imag] for e in f.eigenvalues],
              "a": f.routh_hurwitz.a, "h1": f.routh_hurwitz.h1, "h2": f.routh_hurwitz.h2, "h3": f.routh_hurwitz.h3,
-             "verdict": f.routh_hurwitz.verdict} for f in fps]}, indent=1))
+             "verdict": f.routh_hurwitz.verdict} for f in fps],
+            "map_verdict": verdict, "slowflow_lambda1": decision.get("sf_lambda1"),
+            "slowflow_stderr": decision.get("sf_stderr")}, indent=1))
         return 0
     print(f"slow flow {model.name}: {len(fps)} fixed points from {args.starts} seeded Newton starts")
     for f in fps:
@@ -195,6 +201,11 @@ def cmd_fixedpoints(args) -> int:
         print(f"    a4..a0 = {', '.join(f'{v:.6g}' for v in rh.a)}; h1 {rh.h1:.4g}, h2 {rh.h2:.4g}, h3 {rh.h3:.4g}"
               f" -> {rh.verdict} (zero below {rh.rtol:g} relative)")
         print(f"    eigenvalues: {', '.join(f'{e.real:.4g}{e.imag:+.4g}i' for e in f.eigenvalues)}")
+    lam = decision.get("sf_lambda1", math.nan)
+    how = ("Routh-Hurwitz at the smallest fixed point" if verdict == "stable_routh_hurwitz" else
+           f"the slow flow's largest Lyapunov exponent {lam:.4g} +- {decision.get('sf_stderr', math.nan):.2g} "
+           "from the `small` start (the smallest fixed point is not asymptotically stable)")
+    print(f"map verdict (docs/maps.md): {verdict}, by {how}")
     return 0
 
 

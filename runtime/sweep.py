@@ -181,7 +181,9 @@ def _lyapunov_into(rec: dict, prefix: str, model, params, start, settings):
     return res
 
 
-def _slowflow_point(slow, params, settings, rh_rtol) -> dict:
+def slowflow_point(slow, params, settings, rh_rtol) -> dict:
+    """The paper's decision at one point: Routh-Hurwitz at the smallest fixed point, else the slow
+    flow's largest Lyapunov exponent (a record of sf_* fields)."""
     c = slow.constants(params)
     rec = {f"sf_{n}": v for n, v in zip(slow.manifest["constants"], c) if n in ("omega1", "omega2")}
     if not np.all(np.isfinite(c)):
@@ -259,7 +261,7 @@ class Sweep:
         """Everything computed at flat point i; never raises (a failure is a status with a reason)."""
         params = self.grid.params(i)
         rec = {"i": i, **_blank(self.fields)}
-        for prefix, model, job in (("sf", self.slow, lambda: _slowflow_point(self.slow, params, self.settings, self.rh_rtol)),
+        for prefix, model, job in (("sf", self.slow, lambda: slowflow_point(self.slow, params, self.settings, self.rh_rtol)),
                                    ("full", self.full, lambda: _full_point(self.full, params, self.settings))):
             if model is None:
                 continue

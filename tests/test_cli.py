@@ -111,3 +111,14 @@ def test_fixedpoints_command_reports_verdicts(capsys):
         assert (fp["verdict"] == "asymptotically stable") == stable
     code, _, err = run(capsys, "fixedpoints", "--rh-rtol", "-1")
     assert code == 2 and "tolerance must be >= 0" in err
+
+
+def test_fixedpoints_command_gives_the_maps_decision(capsys):
+    """At (54, 1), Omega = 2 the smallest fixed point is unstable, so the slow flow's exponent decides."""
+    code, out, _ = run(capsys, "fixedpoints", "--controller", "pd", "--Kp", "54", "--Kv", "1", "--omega", "2",
+                       "--json")
+    res = json.loads(out)
+    smallest = res["fixed_points"][0]
+    assert code == 0 and max(re for re, _ in smallest["eigenvalues"]) > 0
+    lam, err = res["slowflow_lambda1"], res["slowflow_stderr"]
+    assert lam + 3 * err < 0 and res["map_verdict"] == "stable_lyapunov"
