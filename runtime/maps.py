@@ -28,13 +28,15 @@ STABLE = (sw.CLASSES.index("stable_routh_hurwitz"), sw.CLASSES.index("stable_lya
 CHAOTIC = sw.CLASSES.index("chaotic")
 
 
-def figure_sweeps(resolution: str) -> dict:
-    """The two sweeps behind Fig. 2 and Fig. 4 (both methods, the paper's slow-flow variant)."""
+def figure_sweeps(resolution: str, variant: str = "paper") -> dict:
+    """The two sweeps behind Fig. 2 and Fig. 4: both methods with the paper's slow flow, or the
+    consistent variant's slow flow alone (beyond the paper: does a consistent expansion do better?)."""
     kp, kv, settings = RESOLUTIONS[resolution]
     kp, kv = sw.parse_axis(kp, "kp"), sw.parse_axis(kv, "kv")
+    method = "both" if variant == "paper" else "slowflow"
     return {
-        "fig2": sw.Sweep(sw.Grid("pd", FIG2_OMEGAS, (0.0,), kp, kv), "both", "paper", settings),
-        "fig4": sw.Sweep(sw.Grid("model", (FIG4_OMEGA,), FIG4_ES, kp, kv), "both", "paper", settings),
+        "fig2": sw.Sweep(sw.Grid("pd", FIG2_OMEGAS, (0.0,), kp, kv), method, variant, settings),
+        "fig4": sw.Sweep(sw.Grid("model", (FIG4_OMEGA,), FIG4_ES, kp, kv), method, variant, settings),
     }
 
 
@@ -80,11 +82,12 @@ def _chaotic_gains(kp, kv, cls):
     return KP[mask], KV[mask]
 
 
-def observations(fig2: sw.Sweep, d2: dict, fig4: sw.Sweep, d4: dict) -> list[dict]:
-    """The paper's section-5 observations, each checked on each method with the evidence."""
+def observations(fig2: sw.Sweep, fig4: sw.Sweep, sources: list[tuple]) -> list[dict]:
+    """The paper's section-5 observations, each checked on each source (method, Fig. 2 data, Fig. 4
+    data, class field) with the evidence."""
     kp, kv = np.array(fig2.grid.Kp), np.array(fig2.grid.Kv)
     rows = []
-    for method, key in (("slow flow", "sf_class"), ("full equations", "full_class")):
+    for method, d2, d4, key in sources:
         by_om = {om: _chaotic_gains(kp, kv, d2[key][a, 0]) for a, om in enumerate(fig2.grid.Omega)}
         low = [om for om in by_om if om <= 2.0]
         n_low = {om: by_om[om][0].size for om in low}
@@ -194,25 +197,33 @@ def main(out: Path, quick: bool = False, workers: int | None = None) -> list[str
     """Run (or resume) both sweeps, draw Fig. 2 and Fig. 4, write the tables; return the report's lines."""
     out = Path(out)
     folder = out / ("maps_quick" if quick else "maps")
+    resolution = "quick" if quick else "default"
     results = {}
-    for name, sweep in figure_sweeps("quick" if quick else "default").items():
-        print(f"{name}: {sweep.grid.size} points, slow flow and full equations", file=sys.stderr)
-        results[name] = sw.run(sweep, folder / f"{name}_{sweep.grid.controller}.nc", workers=workers,
-                               replace_stale=True)
-    sweeps = figure_sweeps("quick" if quick else "default")
+    for variant in ("paper", "consistent"):
+        for name, sweep in figure_sweeps(resolution, variant).items():
+            print(f"{name}: {sweep.grid.size} points, {sweep.method}, {variant} slow flow", file=sys.stderr)
+            tag = "" if variant == "paper" else "_consistent"
+            results[name + tag] = sw.run(sweep, folder / f"{name}_{sweep.grid.controller}{tag}.nc", workers=workers,
+                                         replace_stale=True)
+    sweeps = figure_sweeps(resolution)
     d2, d4 = results["fig2"]["data"], results["fig4"]["data"]
+    c2, c4 = results["fig2_consistent"]["data"], results["fig4_consistent"]["data"]
     plot(sweeps["fig2"], d2, out / "fig2_pd_maps.png", "Fig. 2: chaos maps for PD control")
     plot(sweeps["fig4"], d4, out / "fig4_model_maps.png", f"Fig. 4: chaos maps for model-based control, Ω = {FIG4_OMEGA:g}")
     table = []
     for fig, key in (("Fig. 2 (PD)", "fig2"), ("Fig. 4 (model-based)", "fig4")):
-        for ptitle, p in panels(sweeps[key], results[key]["data"]):
-            table.append({"figure": fig, "panel": ptitle, **agreement(p)})
+        consistent = {k: v for k, v in results[key + "_consistent"]["data"].items() if k.startswith("sf_")}
+        for variant, data in (("paper", results[key]["data"]), ("consistent", {**results[key]["data"], **consistent})):
+            for ptitle, p in panels(sweeps[key], data):
+                table.append({"figure": fig, "panel": ptitle, "slow flow": variant, **agreement(p)})
     cols = list(table[0])
     with open(out / "maps_agreement.csv", "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=cols)
         w.writeheader()
         w.writerows(table)
-    obs = observations(sweeps["fig2"], d2, sweeps["fig4"], d4)
+    obs = observations(sweeps["fig2"], sweeps["fig4"], [("slow flow (paper variant)", d2, d4, "sf_class"),
+                                                        ("full equations", d2, d4, "full_class"),
+                                                        ("slow flow (consistent variant)", c2, c4, "sf_class")])
     with open(out / "paper_observations.csv", "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(obs[0]))
         w.writeheader()
@@ -225,7 +236,8 @@ def main(out: Path, quick: bool = False, workers: int | None = None) -> list[str
         "",
         f"Grid: Kp {kp[0]:g}-{kp[-1]:g} ({len(kp)} values), Kv {kv[0]:g}-{kv[-1]:g} ({len(kv)} values). "
         f"Both methods at every point, tau in ({s['transient']:g}, {s['t_end']:g}], rtol {s['rtol']:g}, "
-        f"atol {s['atol']:g}. Slow flow: the paper's variant; the Routh-Hurwitz verdict at the fixed point of "
+        f"atol {s['atol']:g}. Slow flow: the paper's variant (and, beyond the paper, the consistent variant of "
+        "docs/mms.md, slow flow only); the Routh-Hurwitz verdict at the fixed point of "
         "smallest amplitude, and where that is not asymptotically stable, the slow flow's largest Lyapunov "
         "exponent from the `small` start (chaotic: above 3 standard errors and positive in the last block; "
         "stable: below zero by 3 standard errors and in the last block; otherwise marginal). Full equations: "
@@ -244,7 +256,7 @@ def main(out: Path, quick: bool = False, workers: int | None = None) -> list[str
         f"where a natural frequency is within {NEAR_SINGULAR:g} of the forcing frequency, where the paper "
         "variant's first-order response (F1, F2 ~ 1/E_f) is singular and its slow flow not to be trusted.",
         "",
-        *_md(table, ["figure", "panel", "points", "slowflow_chaotic", "full_chaotic", "both_chaotic",
+        *_md(table, ["figure", "panel", "slow flow", "points", "slowflow_chaotic", "full_chaotic", "both_chaotic",
                      "slowflow_stable", "full_stable", "both_stable", "chaos_missed_by_slowflow",
                      "chaos_only_in_slowflow", "slowflow_chaotic_near_singular", "slowflow_other", "full_other"]),
         "",

@@ -32,10 +32,10 @@ def test_maps_are_drawn_and_their_tables_follow_from_the_map_files(quick_out):
     for name in ("fig2_pd_maps.png", "fig4_model_maps.png"):
         assert (quick_out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     rows = list(csv.DictReader(open(quick_out / "maps_agreement.csv")))
-    assert len(rows) == len(maps.FIG2_OMEGAS) + len(maps.FIG4_ES)
+    assert len(rows) == 2 * (len(maps.FIG2_OMEGAS) + len(maps.FIG4_ES))   # paper and consistent slow flows
     with xr.open_dataset(quick_out / "maps_quick" / "fig2_pd.nc", engine="scipy") as ds:
         assert list(ds.Omega.values) == list(maps.FIG2_OMEGAS)
-        for row, om in zip(rows, maps.FIG2_OMEGAS):
+        for row, om in zip([r for r in rows if r["slow flow"] == "paper"], maps.FIG2_OMEGAS):
             sf = ds.sf_class.sel(Omega=om, e=0.0).values
             full = ds.full_class.sel(Omega=om, e=0.0).values
             assert int(row["slowflow_chaotic"]) == int((sf == 2).sum())
@@ -43,7 +43,7 @@ def test_maps_are_drawn_and_their_tables_follow_from_the_map_files(quick_out):
             assert int(row["both_chaotic"]) == int(((sf == 2) & (full == 2)).sum())
             assert int(row["points"]) == sf.size
     obs = list(csv.DictReader(open(quick_out / "paper_observations.csv")))
-    assert {o["method"] for o in obs} == {"slow flow", "full equations"}
+    assert {o["method"] for o in obs} == {"slow flow (paper variant)", "full equations", "slow flow (consistent variant)"}
     assert all(o["reproduced"] in ("yes", "no") and o["evidence"] for o in obs)
     report = (quick_out / "report.md").read_text()
     assert "The paper's observations" in report and "Fig. 3 and Fig. 5" in report

@@ -37,7 +37,9 @@ def test_observations_follow_the_stated_boxes():
     d2[0, 0, 0, 1] = CH                   # Omega 0.2: also (Kp, Kv) = (10, 10), so the mean Kp falls with Omega
     d4 = np.full((1, 4, 3, 2), RH)
     d4[0, 0, 1, 0] = d4[0, 1, 1, 0] = CH  # e = -0.9, -0.8
-    obs = maps.observations(f2, {"sf_class": d2, "full_class": d2}, f4, {"sf_class": d4, "full_class": d4})
+    obs = maps.observations(f2, f4, [("slow flow", {"sf_class": d2}, {"sf_class": d4}, "sf_class"),
+                                     ("full equations", {"full_class": d2}, {"full_class": d4}, "full_class")])
+
     def got(words, method="slow flow"):
         return [o["reproduced"] for o in obs if words in o["observation"] and o["method"] == method]
     assert got("chaos for low Kv") == ["no"]    # Omega 0.2 has a chaotic point at Kv 10, outside the box
@@ -48,6 +50,7 @@ def test_observations_follow_the_stated_boxes():
     d2[5, 0, 0, 0] = CH                   # and at Omega = 8 the second
     d2[0, 0, 0, 0] = CH                   # Kp and Kv positive only: a chaotic point at Kv = 0 is not counted
     d2[0, 0, 0, :] = [CH, CH]
-    obs = maps.observations(f2, {"sf_class": d2, "full_class": d2}, f4, {"sf_class": d4, "full_class": d4})
+    obs = maps.observations(f2, f4, [("slow flow", {"sf_class": d2}, {"sf_class": d4}, "sf_class"),
+                                     ("full equations", {"full_class": d2}, {"full_class": d4}, "full_class")])
     assert [o["reproduced"] for o in obs if "e < -0.6" in o["observation"]] == ["no", "no"]
     assert [o["reproduced"] for o in obs if "Ω >= 8" in o["observation"]] == ["no", "no"]
