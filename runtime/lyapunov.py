@@ -81,6 +81,8 @@ def check_settings(s: dict, n: int):
     need(s["rtol"] > 0 and s["atol"] > 0, f"`rtol` and `atol` must be positive, got {s['rtol']}, {s['atol']}")
     need(s["qr_interval"] > 0, f"`qr_interval` must be positive, got {s['qr_interval']}")
     need(int(s["blocks"]) == s["blocks"] and s["blocks"] >= 2, f"`blocks` must be an integer >= 2, got {s['blocks']}")
+    need(int(s["max_steps"]) == s["max_steps"] and s["max_steps"] >= 1,
+         f"`max_steps` must be a positive integer, got {s['max_steps']}")
     need(int(s["exponents"]) == s["exponents"] and 1 <= s["exponents"] <= n,
          f"`exponents` must be an integer from 1 to {n}, got {s['exponents']}")
 

@@ -181,7 +181,8 @@ def test_interrupted_sweeps_resume_and_lose_nothing(tmp_path):
 @pytest.mark.parametrize("argv, message", [
     (["--kp", "0:100"], "start:stop:count"), (["--kv", "0:20:-1"], "at least 1"), (["--omega", "0"], "Omega must be > 0"),
     (["--controller", "model", "--e", "-2"], "e must be > -1"), (["--e", "-0.5"], "PD has none"),
-    (["--rtol", "-1"], "rtol"), (["--out", "/proc/nope/m.nc"], "cannot write"), (["--out", "m.txt"], "ending in .nc")])
+    (["--rtol", "-1"], "rtol"), (["--max-steps", "0"], "`max_steps` must be a positive integer"),
+    (["--out", "/proc/nope/m.nc"], "cannot write"), (["--out", "m.txt"], "ending in .nc")])
 def test_map_refuses_bad_input_before_any_work(argv, message, capsys, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     assert main(["map", "--quiet", *argv]) == 2
