@@ -62,10 +62,14 @@ def symbolic_terms(controller: str) -> dict:
 
 def evaluate(controller: str, params: dict) -> dict:
     """Every derived quantity at `params`, by name: the generated slow-flow kernels of the paper
-    variant evaluate the derivation's expressions (checked against sympy in tests/test_slowflow_kernels.py)."""
+    variant evaluate the derivation's expressions (checked against sympy in tests/test_slowflow_kernels.py);
+    for computed torque with eq. 28's split (paper_split) applied."""
     model = load_slow_flow(controller, "paper")
     values = dict(zip(model.manifest["constants"], model.constants({k: params[k] for k in model.parameter_names})))
-    return {**params, **{k: float(v) for k, v in values.items()}}
+    out = {**params, **{k: float(v) for k, v in values.items()}}
+    if controller == "model":   # eq. 28's names need the paper's split of the cross and forcing terms
+        out.update(paper_split(out))
+    return out
 
 
 _PART = {"1": "the D2 A_k coefficient / (i omega_k)", "21": "Im of the A_k coefficient", "22": "Re of the A_k coefficient",

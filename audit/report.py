@@ -69,18 +69,13 @@ def build(out: Path) -> dict:
 
 def second_opinions(controller: str, point) -> dict:
     """Damping (at Kv = 0.1, Af = 0) and the frequency shift J123, measured at the first Table 1 point."""
-    from robochaos.derive.appendix import model as printed_model
-    from robochaos.derive.appendix import pd as printed_pd
     from robochaos.runtime.model import load_model
 
     label, d, recipe, _ = point
     params = {k: d[k] for k in load_model(controller).parameter_names}
     light = {**params, "Kv": 0.1, "Af1": 0.0, "Af2": 0.0}
     d_light = derived.evaluate(controller, light)
-    if controller == "model":
-        d_light.update(derived.paper_split(d_light))
-    formulas = (printed_pd if controller == "pd" else printed_model).FORMULAS
-    recipe_light = compare.printed_recipe(formulas, d_light)
+    recipe_light = compare.printed_recipe(run.PRINTED[controller].FORMULAS, d_light)
     return {"damping": second_opinion.damping(light, d_light, recipe_light, controller),
             "frequency": second_opinion.frequency_shift(params, d, recipe, controller), "point": label}
 
@@ -136,23 +131,31 @@ def _opinion_rows(o) -> list[str]:
     return rows
 
 
+def _coefficient_rows(rows, point) -> list[str]:
+    """The slow-flow coefficients at one test point, derived against the printed recipe."""
+    return ["| point | coefficient | derived | printed recipe | relative difference |", "|---|---|---|---|---|"] + \
+        [f"| {r['point']} | {r['coefficient']} | {r['derived']:.6g} | {complex(r['printed recipe']).real:.6g} | "
+         f"{r['relative difference']:.3g} |" for r in rows if r["point"] == point]
+
+
+def _stability_rows(rows) -> list[str]:
+    """Fixed points and the Routh-Hurwitz verdict at the smallest, from each set of coefficients."""
+    return ["| point | coefficients | fixed points | stable | verdict at the smallest | largest real part there |",
+            "|---|---|---|---|---|---|"] + \
+        [f"| {r['point']} | {r['coefficients']} | {r['fixed points']} | {r['stable']} | {r['verdict at the smallest']} "
+         f"| {r['largest real part there']:.4g} |" for r in rows]
+
+
 def _model_consequences(c) -> list[str]:
     point = next(iter(c["omega_recipe"]))
     (w1p, w2p), (w1, w2) = c["omega_recipe"][point], c["omega_derived"][point]
     complex_w = abs(complex(w1p).imag) > 1e-12
-    lines = ["### What the typos change (computed torque)", "",
-             f"At {point}, e = -0.9, the printed recipe gives omega1, omega2 = {_num(w1p)}, {_num(w2p)} "
-             f"(derived {w1:.6g}, {w2:.6g})" + (": its discriminant Lq2 is negative, the natural frequencies are "
-                                                "complex and so are the coefficients built on them (real parts below)."
-                                                if complex_w else "."), "",
-             "| point | coefficient | derived | printed recipe | relative difference |", "|---|---|---|---|---|"]
-    lines += [f"| {r['point']} | {r['coefficient']} | {r['derived']:.6g} | {r['printed recipe']:.6g} | "
-              f"{r['relative difference']:.3g} |" for r in c["coefficients"] if r["point"] == point]
-    lines += ["", "| point | coefficients | fixed points | stable | verdict at the smallest | largest real part there |",
-              "|---|---|---|---|---|---|"]
-    lines += [f"| {r['point']} | {r['coefficients']} | {r['fixed points']} | {r['stable']} | {r['verdict at the smallest']} "
-              f"| {r['largest real part there']:.4g} |" for r in c["stability"]]
-    return lines
+    return ["### What the typos change (computed torque)", "",
+            f"At {point}, e = -0.9, the printed recipe gives omega1, omega2 = {_num(w1p)}, {_num(w2p)} "
+            f"(derived {w1:.6g}, {w2:.6g})" + (": its discriminant Lq2 is negative, the natural frequencies are "
+                                               "complex and so are the coefficients built on them (real parts below)."
+                                               if complex_w else "."), "",
+            *_coefficient_rows(c["coefficients"], point), "", *_stability_rows(c["stability"])]
 
 
 def _rows(verdicts, res_defs) -> list[str]:
@@ -193,19 +196,12 @@ def markdown(data, verdicts, res_defs, model_verdicts) -> str:
         "A reader who follows the printed recipe end to end (every input from the printed formulas) gets these "
         "slow-flow coefficients; the derivation's are beside them.",
         "",
-        "| point | coefficient | derived | printed recipe | relative difference |",
-        "|---|---|---|---|---|",
-        *[f"| {r['point']} | {r['coefficient']} | {r['derived']:.6g} | {r['printed recipe']:.6g} | "
-          f"{r['relative difference']:.3g} |" for r in data["consequences"]["coefficients"]
-          if r["point"] == data["consequences"]["coefficients"][0]["point"]],
+        *_coefficient_rows(data["consequences"]["coefficients"], data["consequences"]["coefficients"][0]["point"]),
         "",
         "The slow flow (eq. 27) with each set of coefficients: fixed points, how many are asymptotically stable, "
         "and the Routh-Hurwitz verdict at the smallest one (the map's criterion, docs/maps.md).",
         "",
-        "| point | coefficients | fixed points | stable | verdict at the smallest | largest real part there |",
-        "|---|---|---|---|---|---|",
-        *[f"| {r['point']} | {r['coefficients']} | {r['fixed points']} | {r['stable']} | {r['verdict at the smallest']} "
-          f"| {r['largest real part there']:.4g} |" for r in data["consequences"]["stability"]],
+        *_stability_rows(data["consequences"]["stability"]),
         "",
         "## A second opinion from the full equations",
         "",

@@ -29,8 +29,6 @@ def audit_points(controller: str = "pd"):
     out = []
     for label, params in compare.points(defaults, controller):
         d = derived.evaluate(controller, params)
-        if controller == "model":
-            d.update(derived.paper_split(d))
         recipe = compare.printed_recipe(printed.FORMULAS, d)
         isolated = {**d, **{f.name: compare.target(f, d) for f in renormalised}}   # the derivation's, in the paper's normalisation
         out.append((label, d, recipe, isolated))
@@ -127,7 +125,7 @@ def slow_flow_check(pts) -> list[dict]:
 def equation_verdicts() -> list:
     """Eq. 8 and 11 against the models built from the physics; eq. 19-20 (D1 A_k = 0) against the engine."""
     from robochaos.derive.appendix import equations as eqs
-    from robochaos.derive.models import model_based, model_based_mms
+    from robochaos.derive.models import model_based
     from robochaos.derive.models import robot2r as r
 
     out = []
@@ -150,9 +148,8 @@ def equation_verdicts() -> list:
                                edit="a dropped sin: alpha2 theta2 theta1'^2 for alpha2 sin(theta2) theta1'^2" if only_typo
                                else "", symbolic="the only difference" if only_typo else "",
                                note="the estimated centripetal torque of row 2"))
-    from robochaos.derive.mms.engine import solve
-
-    for name, res in (("PD", derived.derivation("paper")[0]), ("model-based", solve(model_based_mms.problem("paper")))):
+    for name, controller in (("PD", "pd"), ("model-based", "model")):
+        res = derived.derivation("paper", controller)[0]
         zero = all(se.expand(res.records[0].solution[k]) == 0 for k in range(2))   # order 2: D1 A_k
         out.append(compare.Verdict(f"eq. 20 ({name})", "eq. 19-20", r"\partial A_1/\partial T_1 = 0, \partial A_2/\partial T_1 = 0",
                                    "matches" if zero else "differs",

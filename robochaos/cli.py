@@ -184,7 +184,7 @@ def cmd_fixedpoints(args) -> int:
     model = _slow_model(args)
     params = _params(args)
     fps = fixed_points(model, params, starts=args.starts, rtol=args.rh_rtol)
-    decision = sweep.slowflow_point(model, params, sweep.MAP_DEFAULTS, args.rh_rtol)
+    decision = sweep.slowflow_point(model, params, sweep.MAP_DEFAULTS, args.rh_rtol, fps)
     verdict = sweep.CLASSES[decision["sf_class"]]
     if args.json:
         print(json.dumps({"system": model.name, "count": len(fps), "fixed_points": [

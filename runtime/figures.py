@@ -25,6 +25,7 @@ from .. import __version__
 from . import maps
 from .lyapunov import DEFAULTS, lyapunov_spectrum
 from .model import load_model
+from .sweep import Progress
 
 OMEGAS = (0.2, 0.5, 1.0, 2.0, 4.0, 8.0)
 MISMATCHES = (-0.9, -0.8, -0.6, -0.3, 0.0)
@@ -71,8 +72,7 @@ def run_cases(todo: list[Case], settings: dict, n_random: int, record=lambda c: 
     """Lyapunov spectra for every case, on all cores by default (the kernels release the GIL)."""
     models = {"pd": load_model("pd"), "model": load_model("model")}
     starts = random_starts(n_random)
-    t0 = time.perf_counter()
-    done = 0
+    bar = Progress(len(todo), 0, "lyapunov spectra")
 
     def one(case):
         start = starts.get(case.start, case.start)
@@ -82,10 +82,7 @@ def run_cases(todo: list[Case], settings: dict, n_random: int, record=lambda c: 
     with ThreadPoolExecutor(workers or os.cpu_count() or 1) as pool:
         for res in pool.map(one, todo):
             results.append(res)
-            done += 1
-            if done % 10 == 0 or done == len(todo):
-                left = (time.perf_counter() - t0) / done * (len(todo) - done)
-                print(f"  lyapunov spectra: {done}/{len(todo)}, about {left:.0f} s left", file=sys.stderr)
+            bar.step()
     return results
 
 

@@ -75,10 +75,16 @@ def _near_singular(panel: dict) -> np.ndarray:
     return near
 
 
-def _chaotic_gains(kp, kv, cls):
-    """Kp and Kv of the chaotic points with both gains positive (the paper's premise; Kv = 0 is undamped)."""
+def _positive_chaotic(kp, kv, cls):
+    """Chaotic points with both gains positive (the paper's premise; Kv = 0 is undamped)."""
     KP, KV = np.meshgrid(kp, kv, indexing="ij")
-    mask = (cls == CHAOTIC) & (KP > 0) & (KV > 0)
+    return (cls == CHAOTIC) & (KP > 0) & (KV > 0)
+
+
+def _chaotic_gains(kp, kv, cls):
+    """Kp and Kv of the chaotic points with both gains positive."""
+    KP, KV = np.meshgrid(kp, kv, indexing="ij")
+    mask = _positive_chaotic(kp, kv, cls)
     return KP[mask], KV[mask]
 
 
@@ -108,14 +114,14 @@ def observations(fig2: sw.Sweep, fig4: sw.Sweep, sources: list[tuple]) -> list[d
         rows.append(dict(observation="PD: the chaotic region moves to lower Kp as Ω falls (near the origin at Ω = 0.2)",
                          method=method, reproduced="yes" if shifts else "no",
                          evidence="; ".join(f"Ω={om:g}: mean Kp {m:.0f}" for om, m in means) or "no chaotic points"))
-        by_e = {e: _chaotic_gains(fig4.grid.Kp, fig4.grid.Kv, d4[key][0, b])[0].size for b, e in enumerate(fig4.grid.e)}
+        by_e = {e: int(_positive_chaotic(fig4.grid.Kp, fig4.grid.Kv, d4[key][0, b]).sum()) for b, e in enumerate(fig4.grid.e)}
         ok = all(n > 0 for e, n in by_e.items() if e < -0.6) and all(n == 0 for e, n in by_e.items() if e >= -0.6)
         near = {}
         if key == "sf_class" and "sf_omega2" in d4:
-            KP, KV = np.meshgrid(fig4.grid.Kp, fig4.grid.Kv, indexing="ij")
             for b, e in enumerate(fig4.grid.e):
                 panel = {k: d4[k][0, b] for k in ("sf_class", "sf_omega1", "sf_omega2") if k in d4}
-                near[e] = int(((panel["sf_class"] == CHAOTIC) & _near_singular(panel) & (KP > 0) & (KV > 0)).sum())
+                mask = _positive_chaotic(fig4.grid.Kp, fig4.grid.Kv, panel["sf_class"])
+                near[e] = int((mask & _near_singular(panel)).sum())
         rows.append(dict(observation="model-based, Ω = 2: chaos only for e < -0.6", method=method,
                          reproduced="yes" if ok else "no",
                          evidence="; ".join(f"e={e:g}: {n} chaotic" + (f" ({near[e]} near ω_k = Ω)" if e in near else "")

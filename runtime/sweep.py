@@ -181,16 +181,18 @@ def _lyapunov_into(rec: dict, prefix: str, model, params, start, settings):
     return res
 
 
-def slowflow_point(slow, params, settings, rh_rtol) -> dict:
+def slowflow_point(slow, params, settings, rh_rtol, fps=None) -> dict:
     """The paper's decision at one point: Routh-Hurwitz at the smallest fixed point, else the slow
-    flow's largest Lyapunov exponent (a record of sf_* fields)."""
+    flow's largest Lyapunov exponent (a record of sf_* fields). `fps`: fixed points already found
+    (default: FP_STARTS seeded Newton starts)."""
     c = slow.constants(params)
     rec = {f"sf_{n}": v for n, v in zip(slow.manifest["constants"], c) if n in ("omega1", "omega2")}
     if not np.all(np.isfinite(c)):
         bad = [n for n, v in zip(slow.manifest["constants"], c) if not math.isfinite(v)]
         return _failed(rec, "sf", f"slow-flow coefficients not finite ({', '.join(bad[:3])}"
                                   f"{', ...' if len(bad) > 3 else ''}): a zero or double natural frequency")
-    fps = fixed_points(slow, params, starts=FP_STARTS, seed=FP_SEED, rtol=rh_rtol)
+    if fps is None:
+        fps = fixed_points(slow, params, starts=FP_STARTS, seed=FP_SEED, rtol=rh_rtol)
     rec["sf_n_fixed"] = len(fps)
     rec["sf_n_stable"] = sum(f.routh_hurwitz.verdict == "asymptotically stable" for f in fps)
     if fps:
