@@ -90,6 +90,23 @@ def _slow(module, variant):
     return build
 
 
+def derive_slow_flow_file(path, outdir: Path) -> list[Path]:
+    """A user's `problem = MMSProblem(...)` file: its slow flow into outdir (cached by the file's
+    bytes and the derive sources, like the built-in ones)."""
+    def build(folder):
+        from .mms.engine import solve
+        from .mms.forms import slow_flow_system
+        prob = load_problem_file(path)
+        res = solve(prob)
+        system, coeffs = slow_flow_system(res, prob.name, prob.description)
+        write_slow_flow(system, coeffs, res, folder, str(path))
+
+    digest = hashlib.sha256(Path(path).read_bytes()).hexdigest() if Path(path).is_file() else "missing"
+    if digest == "missing":
+        load_problem_file(path)   # raises, naming the file
+    return _derive_one(f"{sources_hash()}|file|{digest}", outdir, build)
+
+
 def derive_builtin(outdir: Path) -> list[Path]:
     base = sources_hash()
     jobs = [(name, _full(name)) for name in FULL]
@@ -110,12 +127,8 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     try:
         if args.slowflow:
-            from .mms.engine import solve
-            from .mms.forms import slow_flow_system
-            prob = load_problem_file(args.slowflow)
-            res = solve(prob)
-            system, coeffs = slow_flow_system(res, prob.name, prob.description)
-            changed = write_slow_flow(system, coeffs, res, args.out or generated_dir() / prob.name, str(args.slowflow))
+            out = args.out or generated_dir() / load_problem_file(args.slowflow).name
+            changed = derive_slow_flow_file(args.slowflow, out)
         elif args.system:
             system = load_system_file(args.system)
             out = args.out or generated_dir() / system.name

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from .printer import KernelPrinter
+from .realroot import RealRoot
 from .system import System
 
 
@@ -37,6 +38,7 @@ class KernelSource:
     divergence: Block
     errors: Block
     starts: Block
+    real_roots: bool  # the derived constants call RealRoot: the kernels carry its root finder
 
 
 def input_hash(system: System) -> str:
@@ -106,4 +108,5 @@ def derive_kernels(system: System) -> KernelSource:
         system=system, input_hash=input_hash(system), n_params=n_params, n_consts=len(slots),
         derived=derived, rhs=rhs, jacobian=jacobian, variational=variational, var_rows=tuple(rows),
         divergence=divergence, errors=errors, starts=starts,
+        real_roots=any(e.has(RealRoot) for e in derived_exprs),
     )

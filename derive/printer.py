@@ -6,8 +6,12 @@ slow and gcc only rewrites pow(x, 2) without -ffast-math).
 """
 from __future__ import annotations
 
+import re
+
 import sympy as sp
 from sympy.printing.c import C99CodePrinter
+
+from .realroot import MAX_DEGREE, RealRoot
 
 # The math functions the kernels may call; each is cimported from libc.math by the template.
 LIBM = ("sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh",
@@ -46,10 +50,21 @@ class KernelPrinter(C99CodePrinter):
     def doprint(self, expr, assign_to=None):
         for f in sorted(expr.atoms(sp.Function), key=str):
             name = "fabs" if isinstance(f, sp.Abs) else type(f).__name__
-            if name not in LIBM:
+            if name not in LIBM and not isinstance(f, RealRoot):
                 raise ValueError(f"`{f}` uses `{name}`, which the kernels cannot compute "
                                  f"(allowed: {', '.join(LIBM)})")
         return super().doprint(expr, assign_to)
+
+    def _print_RealRoot(self, expr):
+        """_real_root(&c[first], degree, k) over consecutive constant slots (templates/roots.pxi.j2)."""
+        k, *coefficients = expr.args
+        slots = [self._slots.get(c) if isinstance(c, sp.Symbol) else None for c in coefficients]
+        index = [int(m.group(1)) if s and (m := re.fullmatch(r"c\[(\d+)\]", s)) else None for s in slots]
+        if None in index or index != list(range(index[0], index[0] + len(index))):
+            raise ValueError(f"`{expr}`: the coefficients of a RealRoot must be consecutive derived constants")
+        if len(index) - 1 > MAX_DEGREE:
+            raise ValueError(f"`{expr}` has degree {len(index) - 1}; the kernels find roots up to degree {MAX_DEGREE}")
+        return f"_real_root(&c[{index[0]}], {len(index) - 1}, {int(k)})"
 
     def _print_Pi(self, expr):
         return "M_PI"

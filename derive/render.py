@@ -10,6 +10,7 @@ import jinja2
 import sympy as sp
 
 from .codegen import KernelSource, const_slots
+from .realroot import MAX_DEGREE
 
 KERNELS_FILE = "kernels.pxi"
 MANIFEST_FILE = "system.json"
@@ -36,7 +37,8 @@ def _environment() -> jinja2.Environment:
 
 def render_kernels(k: KernelSource, source: str) -> str:
     template = _environment().get_template("kernels.pxi.j2")
-    return template.render(k=k, source=source, sympy_version=sp.__version__, templates_hash=templates_hash())
+    return template.render(k=k, source=source, sympy_version=sp.__version__, templates_hash=templates_hash(),
+                           max_degree=MAX_DEGREE)
 
 
 def manifest(k: KernelSource, source: str) -> dict:

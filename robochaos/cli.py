@@ -36,11 +36,13 @@ def _assignment(text: str) -> tuple[str, float]:
     return name.strip(), _number(value)
 
 
-def _add_system_options(p: argparse.ArgumentParser):
+def _add_system_options(p: argparse.ArgumentParser, slow=False):
     g = p.add_argument_group("system and parameters")
     g.add_argument("--controller", choices=("pd", "model"), default=None,
                    help="built-in 2R robot model: pd (eq. 8-9) or model (computed torque, eq. 11); default pd")
-    g.add_argument("--system", type=Path, help="your own system file defining `system = System(...)`")
+    g.add_argument("--system", type=Path,
+                   help="your own file defining `problem = MMSProblem(...)`: its slow flow (--variant does not "
+                        "apply)" if slow else "your own system file defining `system = System(...)`")
     g.add_argument("--Kp", type=_number, help="proportional gain (default 54)")
     g.add_argument("--Kv", type=_number, help="derivative gain (default 1)")
     g.add_argument("--omega", type=_number, help="frequency of the desired trajectory Omega, rad/s (default 2)")
@@ -117,11 +119,26 @@ def format_result(res, time_name: str) -> str:
 
 
 def _slow_model(args):
-    from .runtime.model import load_slow_flow
+    from .runtime.model import Model, load_slow_flow
 
+    if args.system and args.controller:
+        raise UsageError("give either --controller or --system, not both")
     if args.system:
-        raise UsageError("slow flows of your own systems: derive them with `python -m robochaos.derive --slowflow FILE`")
+        return Model(_derive_user_slow_flow(args.system))
     return load_slow_flow(args.controller or "pd", args.variant)
+
+
+def _derive_user_slow_flow(path: Path) -> Path:
+    """Derive the slow flow of a user's file (`problem = MMSProblem(...)`) into the cache, keyed by
+    the file's content, and return the folder."""
+    import hashlib
+    from .derive.__main__ import derive_slow_flow_file
+    from .paths import cache_root
+
+    digest = hashlib.sha256(path.read_bytes()).hexdigest()[:20] if path.is_file() else "missing"
+    out = cache_root() / "slowflows" / digest
+    derive_slow_flow_file(path, out)
+    return out
 
 
 def cmd_coefficients(args) -> int:
@@ -189,7 +206,7 @@ def cmd_fixedpoints(args) -> int:
     if args.json:
         print(json.dumps({"system": model.name, "count": len(fps), "fixed_points": [
             {"state": f.state, "residual": f.residual, "eigenvalues": [[e.real, e.imag] for e in f.eigenvalues],
-             "a": f.routh_hurwitz.a, "h1": f.routh_hurwitz.h1, "h2": f.routh_hurwitz.h2, "h3": f.routh_hurwitz.h3,
+             "a": f.routh_hurwitz.a, "h1": f.routh_hurwitz.h1, "hurwitz": f.routh_hurwitz.hurwitz,
              "verdict": f.routh_hurwitz.verdict} for f in fps],
             "map_verdict": verdict, "slowflow_lambda1": decision.get("sf_lambda1"),
             "slowflow_stderr": decision.get("sf_stderr")}, indent=1))
@@ -198,13 +215,14 @@ def cmd_fixedpoints(args) -> int:
     for f in fps:
         rh = f.routh_hurwitz
         print(f"  ({', '.join(f'{v:.6g}' for v in f.state)})  residual {f.residual:.1e}")
-        print(f"    a4..a0 = {', '.join(f'{v:.6g}' for v in rh.a)}; h1 {rh.h1:.4g}, h2 {rh.h2:.4g}, h3 {rh.h3:.4g}"
-              f" -> {rh.verdict} (zero below {rh.rtol:g} relative)")
+        hurwitz = ", ".join(f"h{k + 2} {h:.4g}" for k, h in enumerate(rh.hurwitz))
+        print(f"    a{len(rh.a) - 1}..a0 = {', '.join(f'{v:.6g}' for v in rh.a)}; h1 {rh.h1:.4g}"
+              f"{', ' + hurwitz if hurwitz else ''} -> {rh.verdict} (zero below {rh.rtol:g} relative)")
         print(f"    eigenvalues: {', '.join(f'{e.real:.4g}{e.imag:+.4g}i' for e in f.eigenvalues)}")
     lam = decision.get("sf_lambda1", math.nan)
     how = ("Routh-Hurwitz at the smallest fixed point" if verdict == "stable_routh_hurwitz" else
            f"the slow flow's largest Lyapunov exponent {lam:.4g} +- {decision.get('sf_stderr', math.nan):.2g} "
-           "from the `small` start (the smallest fixed point is not asymptotically stable)")
+           "from the `small` start (Routh-Hurwitz does not find the smallest fixed point asymptotically stable)")
     print(f"map verdict (docs/maps.md): {verdict}, by {how}")
     return 0
 
@@ -280,16 +298,16 @@ def parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_lyap)
 
     c = sub.add_parser("coefficients", help="every named slow-flow coefficient (J121, ...) at one parameter set")
-    _add_system_options(c)
+    _add_system_options(c, slow=True)
     c.add_argument("--variant", choices=("paper", "consistent"), default="paper",
                    help="the paper's ordering and resonances, or the consistent ones (docs/mms.md); default paper")
     c.add_argument("--json", action="store_true", help="print as JSON")
     c.set_defaults(func=cmd_coefficients)
 
     s = sub.add_parser("slowflow", help="integrate the slow flow (eq. 27/28) from a start")
-    _add_system_options(s)
+    _add_system_options(s, slow=True)
     s.add_argument("--variant", choices=("paper", "consistent"), default="paper", help="default paper")
-    s.add_argument("--start", default="small", help="x,y,z,w values, rest or small (all 0.01); default small")
+    s.add_argument("--start", default="small", help="values of the states (x,y,z,w for the robot), rest or small (all 0.01); default small")
     s.add_argument("--t-end", type=_number, default=200.0, help="end time (tau); default 200")
     s.add_argument("--samples", type=int, default=21, help="output times; default 21")
     s.add_argument("--rtol", type=_number, default=1e-8, help="default 1e-8")
@@ -299,7 +317,7 @@ def parser() -> argparse.ArgumentParser:
     s.set_defaults(func=cmd_slowflow)
 
     fp = sub.add_parser("fixedpoints", help="fixed points of the slow flow and their Routh-Hurwitz verdict")
-    _add_system_options(fp)
+    _add_system_options(fp, slow=True)
     fp.add_argument("--variant", choices=("paper", "consistent"), default="paper", help="default paper")
     fp.add_argument("--starts", type=int, default=400, help="seeded Newton starts; default 400")
     fp.add_argument("--rh-rtol", type=_number, default=1e-9,

@@ -2,8 +2,10 @@
 
 Fixed points: damped Newton iterations, compiled and without the GIL (engine.pxi `newton`), from
 seeded random starts (radii log-uniform, so both small and large amplitudes are tried), deduplicated, each
-reported with its residual. Stability: the characteristic polynomial det(J - lambda I) =
-a4 lambda^4 + ... + a0 (eq. 30-31), the Hurwitz determinants and h1, h2, h3 (eq. 33-35).
+reported with its residual. Stability: the characteristic polynomial det(lambda I - J) =
+a4 lambda^4 + ... + a0 (eq. 30-31), the Hurwitz determinants and h1, h2, h3 (eq. 33-35); for a
+slow flow of another size n (one mode, three modes) the same test with a_n .. a_0 and the Hurwitz
+determinants Delta_2 .. Delta_(n-1) (h2, h3 are Delta_2, Delta_3 for n = 4).
 """
 from __future__ import annotations
 
@@ -17,17 +19,25 @@ import numpy as np
 RH_RTOL = 1e-9
 NEWTON_TOL = 1e-12    # residual (max-norm of the rhs) accepted as a fixed point
 N_STARTS = 400
+MAX_RH = 12           # Routh-Hurwitz by term expansion: slow flows of up to six modes
 SEED = 20261213
 
 
 @dataclass(frozen=True)
 class RouthHurwitz:
-    a: tuple           # (a4, a3, a2, a1, a0)
+    a: tuple           # (a_n, ..., a_0): (a4, a3, a2, a1, a0) for the robot
     h1: float          # min_i a_i
-    h2: float          # a2 a3 - a4 a1
-    h3: float          # a1 a2 a3 - a4 a1^2 - a3^2 a0
+    hurwitz: tuple     # Delta_2 .. Delta_(n-1): for n = 4 (h2, h3) = (a2 a3 - a4 a1, a1 a2 a3 - a4 a1^2 - a3^2 a0)
     verdict: str       # asymptotically stable / unstable / indeterminate
     rtol: float
+
+    @property
+    def h2(self) -> float:
+        return self.hurwitz[0] if len(self.hurwitz) > 0 else float("nan")
+
+    @property
+    def h3(self) -> float:
+        return self.hurwitz[1] if len(self.hurwitz) > 1 else float("nan")
 
 
 @dataclass(frozen=True)
@@ -38,27 +48,54 @@ class FixedPoint:
     routh_hurwitz: RouthHurwitz
 
 
+def _expand(M) -> tuple[float, float]:
+    """det M and the sum of the magnitudes of its terms (Laplace along rows, zero entries pruned):
+    the size a rounding-level determinant is judged against."""
+    n = len(M)
+
+    def walk(i, used, term, sign):
+        if i == n:
+            return sign * term, abs(term)
+        det = size = 0.0
+        for j in range(n):
+            if not used >> j & 1 and M[i][j] != 0.0:
+                flips = bin(used >> j).count("1")   # columns used so far to the right of j
+                d, s = walk(i + 1, used | 1 << j, term * M[i][j], -sign if flips % 2 else sign)
+                det, size = det + d, size + s
+        return det, size
+
+    return walk(0, 0, 1.0, 1)
+
+
 def routh_hurwitz(J, rtol: float = RH_RTOL) -> RouthHurwitz:
-    """Routh-Hurwitz test of a 4x4 Jacobian (eq. 30-35), with a relative tolerance for zero."""
+    """Routh-Hurwitz test of an n x n Jacobian (eq. 30-35 for n = 4), with a relative tolerance
+    for zero: every a_i > 0 and every Hurwitz determinant Delta_2 .. Delta_(n-1) > 0."""
     J = np.asarray(J, dtype=float)
-    if J.shape != (4, 4):
-        raise ValueError(f"the Routh-Hurwitz test of eq. 32-35 is for 4x4 Jacobians, got shape {J.shape}")
+    if J.ndim != 2 or J.shape[0] != J.shape[1] or not 1 <= J.shape[0] <= MAX_RH:
+        raise ValueError(f"the Routh-Hurwitz test needs a square Jacobian of size 1..{MAX_RH}, got shape {J.shape}")
     if not rtol >= 0:
         raise ValueError(f"the tolerance must be >= 0, got {rtol}")
-    a4, a3, a2, a1, a0 = np.poly(J)            # det(lambda I - J) = det(J - lambda I) for n = 4
-    h2, h2_size = a2 * a3 - a4 * a1, abs(a2 * a3) + abs(a4 * a1)
-    h3 = a1 * a2 * a3 - a4 * a1**2 - a3**2 * a0
-    h3_size = abs(a1 * a2 * a3) + abs(a4 * a1**2) + abs(a3**2 * a0)
-    scale = max(abs(a4), abs(a3), abs(a2), abs(a1), abs(a0))
-    signs = [np.sign(v) if abs(v) > rtol * size else 0.0
-             for v, size in ((a3, scale), (a2, scale), (a1, scale), (a0, scale), (h2, h2_size), (h3, h3_size))]
+    n = J.shape[0]
+    a = np.poly(J)             # a_n (= 1), ..., a_0 of det(lambda I - J)
+    scale = np.abs(a).max()
+
+    def c(m):                  # the paper's a_(n-m): c_0 = a_n, c_1 = a_(n-1), ...
+        return a[m] if 0 <= m <= n else 0.0
+
+    values = [(v, scale) for v in a[1:]]
+    hurwitz = []
+    for k in range(2, n):      # leading k x k minor of the Hurwitz matrix H_ij = c_(2j - i)
+        det, size = _expand([[c(2 * j - i) for j in range(1, k + 1)] for i in range(1, k + 1)])
+        hurwitz.append(det)
+        values.append((det, size))
+    signs = [np.sign(v) if abs(v) > rtol * size else 0.0 for v, size in values]
     if min(signs) < 0:
         verdict = "unstable"
     elif min(signs) == 0:
         verdict = "indeterminate"
     else:
         verdict = "asymptotically stable"
-    return RouthHurwitz((a4, a3, a2, a1, a0), float(min(a4, a3, a2, a1, a0)), float(h2), float(h3), verdict, rtol)
+    return RouthHurwitz(tuple(float(v) for v in a), float(a.min()), tuple(float(h) for h in hurwitz), verdict, rtol)
 
 
 def fixed_points(model, params: dict | None = None, *, starts: int = N_STARTS, seed: int = SEED,
@@ -93,5 +130,5 @@ def fixed_points_of(model, c, *, starts: int = N_STARTS, seed: int = SEED, radiu
         eig = np.linalg.eigvals(J)
         eig = eig[np.lexsort((eig.imag, -eig.real))]
         out.append(FixedPoint(tuple(y.tolist()), float(res), tuple(complex(e) for e in eig),
-                              routh_hurwitz(J, rtol) if n == 4 else None))
+                              routh_hurwitz(J, rtol)))
     return out

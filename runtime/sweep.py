@@ -200,7 +200,7 @@ def slowflow_point(slow, params, settings, rh_rtol, fps=None) -> dict:
         rh = f.routh_hurwitz
         rec.update({f"sf_fp_{n}": v for n, v in zip(slow.state_labels, f.state)})
         rec["sf_fp_residual"] = f.residual
-        rec.update({f"sf_a{k}": v for k, v in zip(range(4, -1, -1), rh.a)})
+        rec.update({f"sf_a{k}": v for k, v in zip(range(len(rh.a) - 1, -1, -1), rh.a)})
         rec.update(sf_h1=rh.h1, sf_h2=rh.h2, sf_h3=rh.h3)
         if rh.verdict == "asymptotically stable":
             rec.update(sf_class=CLASSES.index("stable_routh_hurwitz"), sf_status=0, sf_reason="")

@@ -122,3 +122,32 @@ def test_fixedpoints_command_gives_the_maps_decision(capsys):
     assert code == 0 and max(re for re, _ in smallest["eigenvalues"]) > 0
     lam, err = res["slowflow_lambda1"], res["slowflow_stderr"]
     assert lam + 3 * err < 0 and res["map_verdict"] == "stable_lyapunov"
+
+
+def test_user_slow_flow_of_three_degrees_of_freedom(capsys):
+    """`--system FILE` on the slow-flow commands derives the file's `problem` (cached): the chain's
+    frequencies against numpy's eigenvalues, and its one fixed point's verdict against its eigenvalues."""
+    import numpy as np
+
+    chain = str(ROOT / "examples" / "chain3.py")
+    code, out, _ = run(capsys, "coefficients", "--system", chain, "--param", "k=2", "--json")
+    v = json.loads(out)["values"]
+    K = 2 * np.array([[2.0, -1, 0], [-1, 2, -1], [0, -1, 2]])
+    assert code == 0 and [v[f"omega{k}"] for k in (1, 2, 3)] == pytest.approx(
+        np.sqrt(np.sort(np.linalg.eigvalsh(K))[::-1]), rel=1e-12)
+    code, out, _ = run(capsys, "fixedpoints", "--system", chain, "--param", "F=0.05", "--starts", "50", "--json")
+    res = json.loads(out)
+    assert code == 0 and res["count"] >= 1
+    for fp in res["fixed_points"]:
+        assert len(fp["a"]) == 7 and len(fp["hurwitz"]) == 4 and len(fp["state"]) == 6
+        assert (max(re for re, _ in fp["eigenvalues"]) < 0) == (res["map_verdict"].startswith("stable"))
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--system", str(ROOT / "examples" / "lorenz.py")], "must define `problem = MMSProblem(...)`"),
+    (["--system", str(SYSTEMS / "missing.py")], "does not exist"),
+    (["--system", str(ROOT / "examples" / "chain3.py"), "--controller", "pd"], "not both"),
+])
+def test_bad_user_slow_flows_are_refused(capsys, args, message):
+    code, out, err = run(capsys, "coefficients", *args)
+    assert code == 2 and out == "" and message in err

@@ -6,18 +6,29 @@ from robochaos.runtime.model import load_slow_flow
 from robochaos.runtime.stability import fixed_points, routh_hurwitz
 
 
-def test_routh_hurwitz_agrees_with_the_eigenvalues(rng):
-    """Hurwitz's theorem: all minors positive iff every eigenvalue has a negative real part."""
+@pytest.mark.parametrize("n", [4, 1, 2, 3, 6, 8])
+def test_routh_hurwitz_agrees_with_the_eigenvalues(n, rng):
+    """Hurwitz's theorem: all minors positive iff every eigenvalue has a negative real part (eq. 35
+    for the robot's n = 4; slow flows of one to four modes)."""
     agree = 0
-    for _ in range(300):
-        J = rng.normal(size=(4, 4)) - rng.uniform(-1, 3) * np.eye(4)
+    for _ in range(300 if n <= 4 else 60):
+        J = rng.normal(size=(n, n)) - rng.uniform(-1, 3) * np.eye(n)
         re = np.linalg.eigvals(J).real.max()
         if abs(re) < 1e-6:
             continue
         verdict = routh_hurwitz(J).verdict
         assert verdict == ("asymptotically stable" if re < 0 else "unstable"), (J, re, verdict)
         agree += 1
-    assert agree > 250
+    assert agree > (250 if n <= 4 else 50)
+
+
+def test_the_paper_hurwitz_quantities_for_four_states(rng):
+    """For n = 4, Delta_2 and Delta_3 are eq. 35's h2 = a2 a3 - a4 a1, h3 = a1 a2 a3 - a4 a1^2 - a3^2 a0."""
+    J = rng.normal(size=(4, 4))
+    a4, a3, a2, a1, a0 = np.poly(J)
+    rh = routh_hurwitz(J)
+    assert rh.h2 == pytest.approx(a2 * a3 - a4 * a1, rel=1e-12)
+    assert rh.h3 == pytest.approx(a1 * a2 * a3 - a4 * a1**2 - a3**2 * a0, rel=1e-12)
 
 
 def test_marginal_cases_are_indeterminate():
@@ -28,8 +39,8 @@ def test_marginal_cases_are_indeterminate():
     for J in (oscillatory, aperiodic):
         assert routh_hurwitz(J).verdict == "indeterminate"
     assert routh_hurwitz(oscillatory + 1e-3 * np.diag([-1, -1, 0, 0])).verdict == "asymptotically stable"
-    with pytest.raises(ValueError, match="4x4"):
-        routh_hurwitz(np.eye(3))
+    with pytest.raises(ValueError, match=r"square Jacobian of size 1..12, got shape \(3, 4\)"):
+        routh_hurwitz(np.ones((3, 4)))
 
 
 @pytest.mark.parametrize("variant", ["paper", "consistent"])

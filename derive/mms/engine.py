@@ -13,11 +13,12 @@ from __future__ import annotations
 import itertools
 from dataclasses import dataclass, field
 
+import numpy as np
+import symengine as se
 import sympy as sp
 
+from ..realroot import RealRoot
 from .expand import Term, expand_problem
-import symengine as se
-
 from .harmonic import (J, SlowCalculus, Series, by_monomial, conjugate, real_imag, reduce_j, reset_symbols,
                        split_j, to_engine, to_sympy)
 from .problem import FORCING, MMSError, MMSProblem, omega
@@ -73,6 +74,16 @@ def _linear_part(terms, problem):
     return M0, K0, forcing
 
 
+PROBES = 3  # numeric points at which a row choice is checked
+
+
+def _regular(matrix) -> bool:
+    """A numeric square matrix far from singular: |det| against Hadamard's bound."""
+    m = np.array(matrix.tolist(), dtype=float)
+    bound = np.prod(np.linalg.norm(m, axis=1))
+    return bool(bound > 0 and abs(np.linalg.det(m)) > 1e-8 * bound)
+
+
 class _Engine:
     def __init__(self, problem: MMSProblem):
         reset_symbols()
@@ -89,6 +100,7 @@ class _Engine:
         self.conj = {}  # symbol -> conjugate symbol, both ways
         self.rvecs = [self.relation_vector(r.relation) for r in problem.resonances]
         self.warnings = []
+        self._rows = {}  # kept_rows by matrix
         for a, b in zip(self.A, self.Ab):
             self.conj[a], self.conj[b] = b, a
 
@@ -124,6 +136,67 @@ class _Engine:
             raise MMSError(f"resonance condition {rel} must be an integer combination of {', '.join(map(str, syms))}")
         return tuple(vec)
 
+    def probe_points(self):
+        """Seeded numeric points near the parameters' defaults (each moved by up to 25%, and off
+        zero) with the derived quantities and the natural frequencies: where a choice of rows is
+        checked at the roots omega_k (no closed form for N > 2). Points where a frequency is not
+        real are left out."""
+        rng = np.random.default_rng(0)
+        points = []
+        for _ in range(PROBES):
+            point = {}
+            for par in self.p.parameters:
+                d = par.default * rng.uniform(0.8, 1.25) + rng.uniform(0.05, 0.2)
+                d = max(d, par.greater_than + 0.1) if par.greater_than is not None else d
+                point[par.symbol] = sp.Float(d)
+            for sym, expr in (*self.p.derived, *self.intermediates):
+                point[sym] = sp.sympify(expr).xreplace(point).evalf()
+            if all(v.is_finite and v.is_real for v in point.values()):
+                points.append(point)
+        return points
+
+    def kept_rows(self, D, k):
+        """Rows of the singular D = K0 - omega_k^2 M0 to keep: all but one, such that columns 2..n
+        of the kept rows are invertible at the root (checked at the probe points, symbolically alone
+        where there are none; the last row is dropped if that works). None works only if the mode
+        leaves the first coordinate at rest."""
+        n = D.shape[0]
+        key = sp.srepr(D)
+        if key not in self._rows:
+            for drop in reversed(range(n)):
+                rows = [i for i in range(n) if i != drop]
+                minor = D.extract(rows, list(range(1, n)))
+                if sp.expand(minor.det()) == 0:
+                    continue
+                if all(_regular(minor.xreplace(pt).evalf()) for pt in self.probes):
+                    self._rows[key] = rows
+                    break
+            else:
+                raise MMSError(f"mode {k + 1} (K0 - omega{k + 1}^2 M0 = {D.tolist()}) has a zero first component "
+                               f"({self.p.coordinates[0]} or its left-eigenvector weight), so the normalised shape "
+                               f"(1, c2{k + 1}, ...) does not exist; order the coordinates so that every mode moves "
+                               "the first one")
+        return self._rows[key]
+
+    def solve_kept(self, D, k, rhs, convert=lambda x: x):
+        """Components 2..n of Q with Q_1 = 0 and the kept rows of D Q = rhs (Cramer's rule), as
+        (numerators, denominator); `convert` maps the sympy cofactors to the type of rhs."""
+        rows = self.kept_rows(D, k)
+        minor = D.extract(rows, list(range(1, self.n)))
+        if self.n == 2:
+            return [rhs[rows[0]]], minor[0, 0]
+        adj = minor.adjugate().applyfunc(sp.expand)
+        num = [sum((convert(adj[j, i]) * rhs[r] for i, r in enumerate(rows)), convert(sp.Integer(0)))
+               for j in range(self.n - 1)]
+        return [x.expand() for x in num], sp.expand(minor.det())
+
+    def null_vector(self, D, letter, k):
+        """(1, <letter>2k, ..., <letter>nk) with D v = 0 (eq. 16's c21, c22), from all rows but one."""
+        if self.n == 1:
+            return sp.Matrix([1])
+        num, den = self.solve_kept(D, k, list(-D[:, 0]))
+        return sp.Matrix([1, *[self.define(f"{letter}{j + 2}{k + 1}", x / den) for j, x in enumerate(num)]])
+
     # ---------------------------------------------------------------- order 1
     def first_order(self):
         """Natural frequencies, mode shapes (right and left) and the forced response."""
@@ -131,8 +204,7 @@ class _Engine:
         w = sp.Symbol("w")
         if n == 1:
             self.define("omega1", sp.sqrt(K0[0, 0] / M0[0, 0]), positive=True)
-            self.phi = self.psi = [sp.Matrix([1])]
-        else:
+        elif n == 2:   # closed form, named as in the appendix
             char = sp.Poly(sp.expand((K0 - w * M0).det()), w)
             a, b, c = (char.coeff_monomial(w**k) for k in (2, 1, 0))
             Lq3 = self.define("Lq3", a)
@@ -140,18 +212,18 @@ class _Engine:
             Lq1 = self.define("Lq1", sp.expand(b**2 - 4 * a * c))
             self.define("omega1", sp.sqrt((Lq2 + sp.sqrt(Lq1)) / (2 * Lq3)), positive=True)
             self.define("omega2", sp.sqrt((Lq2 - sp.sqrt(Lq1)) / (2 * Lq3)), positive=True)
-            self.phi, self.psi = [], []
-            symmetric = sp.simplify(M0 - M0.T) == sp.zeros(2, 2) and sp.simplify(K0 - K0.T) == sp.zeros(2, 2)
-            for k, om in enumerate(self.omegas):
-                D = K0 - om**2 * M0
-                row = 0 if D[0, 1] != 0 else 1
-                c2 = self.define(f"c2{k + 1}", -D[row, 0] / D[row, 1])
-                self.phi.append(sp.Matrix([1, c2]))
-                if symmetric:
-                    self.psi.append(self.phi[-1])
-                else:
-                    col = 0 if D[1, 0] != 0 else 1
-                    self.psi.append(sp.Matrix([1, self.define(f"d2{k + 1}", -D[0, col] / D[1, col])]))
+        else:          # no usable closed form: omega_k^2 is the k-th largest root, found by the kernels
+            char = sp.Poly(sp.expand((K0 - w * M0).det()), w)
+            chi = [self.define(f"Lc{j}", char.coeff_monomial(w**j)) for j in range(n + 1)]
+            for k in range(n):
+                self.define(f"omega{k + 1}", sp.sqrt(RealRoot(k + 1, *chi)), positive=True)
+        self.probes = self.probe_points()
+        self.phi, self.psi = [], []
+        symmetric = sp.simplify(M0 - M0.T) == sp.zeros(n, n) and sp.simplify(K0 - K0.T) == sp.zeros(n, n)
+        for k, om in enumerate(self.omegas):
+            D = K0 - om**2 * M0
+            self.phi.append(self.null_vector(D, "c", k))
+            self.psi.append(self.phi[-1] if symmetric else self.null_vector(D.T, "d", k))
         # forced response at each harmonic m of the order-1 forcing (L q0 = -forcing)
         self.forced = {}
         for m, vec in sorted(self.forcing.items()):
@@ -207,7 +279,7 @@ class _Engine:
         self.X, self.Xb, self.detunings = [], [], []
         sigma_defs = {}
         for j, (r, vec) in enumerate(zip(self.p.resonances, self.rvecs)):
-            p = r.order or self.K - 1
+            p = r.order
             X, Xb = sp.Symbol(f"X{j + 1}"), sp.Symbol(f"Xb{j + 1}")
             self.conj[X], self.conj[Xb] = Xb, X
             rate = r.scale * r.detuning
@@ -388,18 +460,20 @@ class _Engine:
             return qs
         new = [dict(q.terms) for q in qs]
         name = self.namer(order)
+        swap = self.engine_conj()
         for k in range(self.n):
             r = [se.expand(secular[k][i].subs(solved)) for i in range(self.n)]
             if all(x == 0 for x in r):
                 continue
             D = self.K0 - self.omegas[k] ** 2 * self.M0
-            row = 0 if sp.expand(D[0, 1]) != 0 else 1
-            value = self.named_by_monomial(r[row] / to_engine(D[row, 1]), name, f"H{k + 1}_")
-            if value != 0:
-                key = (order, self.unit(k))
-                new[1][key] = new[1].get(key, se.Integer(0)) + value
-                conj_key = (order, tuple(-x for x in self.unit(k)))
-                new[1][conj_key] = new[1].get(conj_key, se.Integer(0)) + conjugate(value, self.engine_conj())
+            num, den = self.solve_kept(D, k, r, to_engine)
+            for j, x in enumerate(num, start=1):
+                value = self.named_by_monomial(se.expand(x) / to_engine(den), name, f"H{k + 1}_")
+                if value == 0:
+                    continue
+                for key, v in (((order, self.unit(k)), value),
+                               ((order, tuple(-u for u in self.unit(k))), conjugate(value, swap))):
+                    new[j][key] = new[j].get(key, se.Integer(0)) + v
         return [Series(t, self.K) for t in new]
 
     def add_particular(self, qs, rest, order):

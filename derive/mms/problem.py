@@ -1,7 +1,8 @@
 """What the multiple-scales engine is asked to do: equations, ordering, resonances.
 
 An `MMSProblem` is an N-degree-of-freedom system written as residuals E_i(q, q', q'', tau) = 0
-(for a robot, M(q) q'' + C(q, q') - torque), plus the declared ordering of its terms in epsilon
+(for a robot, M(q) q'' + C(q, q') - torque; any N >= 1, natural frequencies in closed form for
+N <= 2 and as roots of the characteristic polynomial above), plus the declared ordering of its terms in epsilon
 (eq. 15) and the resonance conditions that make terms near-secular (eq. 22).
 """
 from __future__ import annotations
@@ -44,14 +45,17 @@ class Ordering:
 class Resonance:
     """relation.lhs - relation.rhs = scale * eps^order * detuning, over omega(k) and FORCING.
 
-    `order` defaults to the last order of the expansion (the one whose secular terms set the
-    slow flow); `scale` reproduces the paper's 3 eps sigma1.
+    `order` defaults to 2, the order of the first secular terms of a cubic system (weak damping
+    and soft forcing at eps^2, eps^3): the detuning enters there and, in an expansion carried
+    further, its cross terms with damping and amplitude enter the higher orders. (Tying it to the
+    last order instead would, at order 5, put the detuning at eps^4 and drop those cross terms.)
+    `scale` reproduces the paper's 3 eps sigma1.
     """
 
     relation: sp.Eq
     detuning: sp.Symbol
     scale: sp.Expr = sp.Integer(1)
-    order: int | None = None
+    order: int = 2
 
 
 @dataclass(frozen=True)
@@ -81,8 +85,8 @@ class MMSProblem:
         n = len(self.coordinates)
         if not (len(self.velocities) == len(self.accelerations) == len(self.equations) == n):
             raise MMSError("coordinates, velocities, accelerations and equations must have the same length")
-        if n not in (1, 2):
-            raise MMSError(f"the engine solves the first order in closed form for 1 or 2 degrees of freedom, got {n}")
+        if n < 1:
+            raise MMSError("a problem needs at least one degree of freedom")
         if self.order < 3:
             raise MMSError(f"the expansion order must be at least 3 (the first order with cubic terms), got {self.order}")
         object.__setattr__(self, "parameters", tuple(p if isinstance(p, Parameter) else Parameter(*p)
@@ -95,7 +99,7 @@ class MMSProblem:
             if unknown:
                 raise MMSError(f"resonance condition {r.relation} names unknown frequency {', '.join(unknown)}; "
                                f"allowed: {', '.join(sorted(map(str, known)))}")
-            if r.order is not None and not 1 <= r.order < self.order:
+            if not (isinstance(r.order, int) and 1 <= r.order < self.order):
                 raise MMSError(f"resonance {r.relation}: detuning order must be in 1..{self.order - 1}, got {r.order}")
 
     @property

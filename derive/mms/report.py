@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import sympy as sp
 
+from ..realroot import RealRoot
 from .engine import MMSResult
 from .forms import name_coefficients, polar_form
 from .harmonic import to_sympy
@@ -43,7 +44,7 @@ def derivation_markdown(res: MMSResult, system, coeffs, source: str, input_hash:
         L.append(f"- ${sp.latex(s)} \\to \\varepsilon^{{{k}}} {sp.latex(s)}${where}")
     L += ["", "## Resonance conditions", ""]
     for r, (X, _, rate) in zip(p.resonances, res.detunings):
-        L.append(f"- ${sp.latex(r.relation.lhs)} = {sp.latex(r.relation.rhs)} + \\varepsilon^{{{r.order or p.order - 1}}}\\,"
+        L.append(f"- ${sp.latex(r.relation.lhs)} = {sp.latex(r.relation.rhs)} + \\varepsilon^{{{r.order}}}\\,"
                  f"{sp.latex(r.scale * r.detuning)}$; "
                  f"${sp.latex(X)} = e^{{i {sp.latex(rate)} \\tau}}$")
     L.append(f"- combined with each other: {'yes' if p.combine_resonances else 'no (the paper’s choice)'}")
@@ -57,6 +58,9 @@ def derivation_markdown(res: MMSResult, system, coeffs, source: str, input_hash:
     L += ["", "Intermediate quantities (evaluated in this order by the generated kernels):", ""]
     for s, e in res.intermediates:
         L.append(f"- ${sp.latex(s)} = {_tex(e)}$")
+    if any(sp.sympify(e).has(RealRoot) for _, e in res.intermediates):
+        L += ["", "$\\lambda_k[p(\\lambda)]$ is the k-th largest root of $p$, $\\det(K_0 - \\lambda M_0)$: "
+              "more than two degrees of freedom have no usable closed form, so the kernels find it numerically."]
     for rec in res.records:
         L += ["", f"## Order $\\varepsilon^{{{rec.order}}}$", "",
               f"$M_0 D_0^2 q_{{{rec.order - 1}}} + K_0 q_{{{rec.order - 1}}} = R_{{{rec.order}}}$. "

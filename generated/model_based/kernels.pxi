@@ -2,7 +2,7 @@
 # system: model_based - 2R planar robot under model-based computed-torque control (Reddy and Ghosal, eq. 4-5, 10-11)
 # source: derive/models/model_based.py
 # inputs sha256: e8408a334bfec4b30ed7a41430b003f645026f1c9096cd03e31067bee868bc95
-# sympy 1.14.0, templates sha256: 81e26e678d8a8b8a84b02f2d272238fcdfea87b8205a377511d37888edce7753
+# sympy 1.14.0, templates sha256: d2c4ceafb3caca7d0ed76ba545826f5cfc80c588ce03d6aed252ced10362f1d1
 #
 # Kernels over slots: t the time, y[0..N-1] the states (theta1, theta2, dtheta1, dtheta2),
 # c[0..NC-1] the constants: NP parameters (m1, m2, l1, r1, r2, I1, I2, Af1, Af2, Kp, Kv, Omega, e),

@@ -2,7 +2,7 @@
 # system: model_slowflow_paper - slow flow of the computed-torque 2R robot (paper variant)
 # source: derive/models/model_based_mms.py (variant paper)
 # inputs sha256: 51d3a21095f7332a3beb99a4b39c35c99389cac39ba5be98de0ec0f33e2dcf8b
-# sympy 1.14.0, templates sha256: 81e26e678d8a8b8a84b02f2d272238fcdfea87b8205a377511d37888edce7753
+# sympy 1.14.0, templates sha256: d2c4ceafb3caca7d0ed76ba545826f5cfc80c588ce03d6aed252ced10362f1d1
 #
 # Kernels over slots: t the time, y[0..N-1] the states (x1, y1, x2, y2),
 # c[0..NC-1] the constants: NP parameters (m1, m2, l1, r1, r2, I1, I2, Af1, Af2, Kp, Kv, Omega, e),

@@ -2,7 +2,7 @@
 # system: pd - 2R planar robot under PD control (Reddy and Ghosal, eq. 8-9)
 # source: derive/models/pd.py
 # inputs sha256: 95fabed0d60d49b25f6a4130af425274c13fbd20071f3317034334cb5e4196d2
-# sympy 1.14.0, templates sha256: 81e26e678d8a8b8a84b02f2d272238fcdfea87b8205a377511d37888edce7753
+# sympy 1.14.0, templates sha256: d2c4ceafb3caca7d0ed76ba545826f5cfc80c588ce03d6aed252ced10362f1d1
 #
 # Kernels over slots: t the time, y[0..N-1] the states (theta1, theta2, dtheta1, dtheta2),
 # c[0..NC-1] the constants: NP parameters (m1, m2, l1, r1, r2, I1, I2, Af1, Af2, Kp, Kv, Omega),

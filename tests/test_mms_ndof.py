@@ -1,0 +1,251 @@
+"""The engine beyond two degrees of freedom: natural frequencies as roots found by the kernels.
+
+Three checks that share nothing with the engine's algebra: three Duffing oscillators mixed by a
+non-orthogonal matrix (the modal coefficients are known), the three-mass chain of
+examples/chain3.py against its modal closed form (the frequencies and shapes of a fixed-fixed
+chain, the modal masses), and the chain's compiled slow flow against a direct integration of its
+full equations as eps shrinks.
+"""
+import math
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from conftest import ROOT, write_system_dir
+from robochaos.derive.load import load_problem_file
+from robochaos.derive.mms.engine import solve
+from robochaos.derive.mms.forms import slow_flow_system
+from robochaos.derive.mms.problem import MMSError, MMSProblem, Ordering
+from robochaos.derive.realroot import RealRoot, real_root
+from robochaos.derive.system import Parameter, System
+from robochaos.runtime.model import Model
+
+t = sp.Symbol("t", real=True)
+MIX = sp.Matrix([[1, 2, 1], [1, -1, 1], [0, 1, 2]])  # x = MIX z; not orthogonal: K0 is not symmetric
+W = (3, 2, 1)
+
+
+def resolve(expr, intermediates):
+    for sym, value in reversed(intermediates):
+        expr = expr.xreplace({sym: value})
+    return expr
+
+
+def mixed_duffings(T):
+    x, v, a = (sp.symbols(f"{s}1:4", real=True) for s in ("x", "v", "a"))
+    mus, als = sp.symbols("mu1:4", real=True), sp.symbols("alpha1:4", real=True)
+    z, zd = T.inv() * sp.Matrix(x), T.inv() * sp.Matrix(v)
+    modal = sp.Matrix([2 * mus[k] * zd[k] + W[k] ** 2 * z[k] + als[k] * z[k] ** 3 for k in range(3)])
+    eqs = sp.Matrix(a) + T * modal
+    return MMSProblem(name="mixed3", description="", time=t, coordinates=x, velocities=v, accelerations=a,
+                      equations=tuple(sp.expand(e) for e in eqs),
+                      parameters=tuple(Parameter(s, 0.1) for s in (*mus, *als)), derived=(),
+                      forcing_frequency=sp.Integer(1), ordering=Ordering("weak damping", {m: 2 for m in mus})), mus, als
+
+
+def test_three_mixed_duffing_oscillators_decouple():
+    """A_k' = -mu_k A_k + 3 i alpha_k/(2 w_k T_1k^2) A_k^2 Ab_k for each mode and nothing else, with the
+    frequencies left as roots of the characteristic polynomial (no closed form used by the engine)."""
+    prob, mus, als = mixed_duffings(MIX)
+    res = solve(prob)
+    names = {str(s) for s, _ in res.intermediates}
+    assert {"Lc0", "Lc3", "d21"} <= names and "Lq1" not in names   # roots, and left eigenvectors
+    A, Ab = res.amplitudes, res.conjugates
+    for k in range(3):
+        expected = -mus[k] * A[k] + 3 * sp.I * als[k] / (2 * W[k] * MIX[0, k] ** 2) * A[k] ** 2 * Ab[k]
+        got = sp.expand(resolve(res.amplitude_equations[k], res.intermediates))
+        assert sp.simplify(got - expected) == 0, (k, got)
+
+
+def test_two_mixed_duffing_oscillators_to_fifth_order_give_each_backbone():
+    """Free and undamped to eps^5: in the mixed coordinates each mode keeps the second-order
+    Duffing backbone A' = i 3 alpha/(2 w c^2) |A|^2 A - i 15 alpha^2/(16 w^3 c^4) |A|^4 A (c = T_1k,
+    the mode-shape normalisation), with no cross-coupling at either order (exact)."""
+    T, w = sp.Matrix([[1, 2], [1, -1]]), (2, 1)
+    x, v, a = (sp.symbols(f"{s}1:3", real=True) for s in ("x", "v", "a"))
+    als = sp.symbols("alpha1:3", real=True)
+    z = T.inv() * sp.Matrix(x)
+    eqs = sp.Matrix(a) + T * sp.Matrix([w[k] ** 2 * z[k] + als[k] * z[k] ** 3 for k in range(2)])
+    prob = MMSProblem(name="free2", description="", time=t, coordinates=x, velocities=v, accelerations=a,
+                      equations=tuple(sp.expand(e) for e in eqs), parameters=tuple(Parameter(s, 0.1) for s in als),
+                      derived=(), forcing_frequency=sp.Integer(1), ordering=Ordering("free", {}), order=5)
+    res = solve(prob)
+    A, Ab = res.amplitudes, res.conjugates
+    for k in range(2):
+        c = T[0, k]
+        expected = sp.I * (3 * als[k] / (2 * w[k] * c**2) * A[k] ** 2 * Ab[k]
+                           - 15 * als[k] ** 2 / (16 * w[k] ** 3 * c**4) * A[k] ** 3 * Ab[k] ** 2)
+        assert sp.simplify(resolve(res.amplitude_equations[k], res.intermediates) - expected) == 0
+
+
+def test_a_mode_that_leaves_the_first_coordinate_at_rest_is_refused_by_name():
+    prob, _, _ = mixed_duffings(sp.Matrix([[1, 2, 0], [1, -1, 1], [0, 1, 2]]))
+    with pytest.raises(MMSError, match=r"mode 3 .* zero first component \(x1"):
+        solve(prob)
+
+
+def _compiled_slow_flow(prob, folder):
+    from robochaos.derive.__main__ import write_slow_flow
+
+    res = solve(prob)
+    system, coeffs = slow_flow_system(res, prob.name, prob.description)
+    write_slow_flow(system, coeffs, res, folder / system.name, "tests/test_mms_ndof.py")
+    return res, system, Model(folder / system.name)
+
+
+@pytest.fixture(scope="module")
+def chain(tmp_path_factory):
+    """(problem, result, slow flow System, compiled slow flow) of examples/chain3.py."""
+    prob = load_problem_file(ROOT / "examples" / "chain3.py")
+    return prob, *_compiled_slow_flow(prob, tmp_path_factory.mktemp("chain3"))
+
+
+def chain_closed_form(k, alpha, c, F):
+    """Modes of the fixed-fixed chain: omega^2 = (2 + s sqrt 2) k, shapes (1, -s sqrt 2, 1) and
+    (1, 0, -1); modal masses 4, 2, 4. With the dashpot on m3 and the cubic spring on m1 (shape
+    components 1): damping c phi_3^2/(2 m), own cubic 3 alpha/(2 omega m), cross 6 alpha/(2 omega m),
+    forcing on m1 -F/(4 omega m) (J24, mode 2 only)."""
+    w = [math.sqrt((2 + math.sqrt(2)) * k), math.sqrt(2 * k), math.sqrt((2 - math.sqrt(2)) * k)]
+    m = [4.0, 2.0, 4.0]
+    out = {f"omega{i + 1}": w[i] for i in range(3)}
+    out |= {"c21": -math.sqrt(2), "c31": 1.0, "c22": 0.0, "c32": -1.0, "c23": math.sqrt(2), "c33": 1.0}
+    for i in range(3):
+        out[f"J{i + 1}21"] = c / (2 * m[i])
+        for j in range(3):
+            out[f"J{i + 1}2{3 + j}"] = (3 if i == j else 6) * alpha / (2 * w[i] * m[i])
+    out["J24"] = -F / (4 * w[1] * m[1])
+    out["sigma"] = None   # checked against Omega - omega2 below
+    return out
+
+
+def test_chain_coefficients_are_the_modal_closed_form(chain, rng):
+    """The compiled `_derived` kernel (omega_k from its root finder) against the chain's closed form."""
+    _, _, _, model = chain
+    for _ in range(4):
+        values = {"k": rng.uniform(0.2, 5), "alpha": rng.uniform(-2, 2), "c": rng.uniform(0.01, 1),
+                  "F": rng.uniform(0.1, 2), "Omega": rng.uniform(0.5, 3)}
+        named = dict(zip(model.manifest["constants"], model.constants(values)))
+        for name, value in chain_closed_form(values["k"], values["alpha"], values["c"], values["F"]).items():
+            if value is None:
+                value = values["Omega"] - math.sqrt(2 * values["k"])
+            assert named[name] == pytest.approx(value, rel=1e-12, abs=1e-12), name
+
+
+def test_chain_kernels_match_sympy(chain, rng):
+    """Every constant, the rhs and the Jacobian of the compiled slow flow against plain sympy/numpy
+    (RealRoot evaluated by numpy.roots through lambdify)."""
+    from test_kernels import sympy_functions
+
+    _, _, system, model = chain
+    ref = sympy_functions(system)
+    for _ in range(3):
+        values = {"k": rng.uniform(0.2, 5), "alpha": rng.uniform(-2, 2), "c": rng.uniform(0.01, 1),
+                  "F": rng.uniform(0.1, 2), "Omega": rng.uniform(0.5, 3)}
+        p = model.parameter_vector(values)
+        c = model.kernels.derived(p)
+        np.testing.assert_allclose(c[len(p):], ref["derived"](p), rtol=1e-9, atol=1e-12)
+        y = rng.uniform(-0.5, 0.5, 6)
+        np.testing.assert_allclose(model.kernels.rhs(0.0, y, c), ref["rhs"](0.0, y, p), rtol=1e-9, atol=1e-12)
+        np.testing.assert_allclose(model.kernels.jacobian(0.0, y, c), np.array(ref["jac"](0.0, y, p), float),
+                                   rtol=1e-9, atol=1e-12)
+
+
+def test_chain_damping_rates_are_the_eigenvalues_of_the_damped_chain(chain):
+    """J_k21 against -Re of the eigenvalues of the linear chain with its dashpot, by numpy: the
+    difference is O(c^2) (it falls by 4 as c halves)."""
+    _, _, _, model = chain
+    K = np.array([[2.0, -1, 0], [-1, 2, -1], [0, -1, 2]])
+    errors = []
+    for c in (0.08, 0.04, 0.02):
+        named = dict(zip(model.manifest["constants"], model.constants({"k": 1.0, "c": c})))
+        C = np.diag([0.0, 0.0, c])
+        lam = np.linalg.eigvals(np.block([[np.zeros((3, 3)), np.eye(3)], [-K, -C]]))
+        lam = sorted(lam[lam.imag > 0], key=lambda z: -z.imag)
+        errors.append(max(abs(named[f"J{i + 1}21"] + lam[i].real) for i in range(3)))
+        for i in range(3):
+            assert named[f"omega{i + 1}"] == pytest.approx(lam[i].imag, rel=c)
+    rates = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
+    assert errors[-1] < 1e-4 and np.all(rates > 1.5), (errors, rates)
+
+
+def _chain_fourier(full, slows, eps, c=2.0, F=1.0, sigma=0.3):
+    """|Fourier coefficient| of x1 at Omega over ten periods of the full chain's steady state, and
+    |A2| at each slow flow's steady state (x1's content at omega2 is A2 alone: c12 = 1 and the
+    resonant remainder is normalised with a zero first component)."""
+    values = {"k": 1.0, "alpha": 1.0, "c": c * eps**2, "F": F * eps**3, "Omega": math.sqrt(2) + sigma * eps**2}
+    settle = 30.0 / (c * eps**2 / 4)
+    amplitudes = []
+    for slow in slows:
+        Y, status, *_ = slow.kernels.integrate(slow.constants(values), np.zeros(6), [0.0, settle], 1e-12, 1e-16)
+        assert status == 0
+        amplitudes.append(np.hypot(Y[-1, 2], Y[-1, 3]))
+    period = 2 * np.pi / values["Omega"]
+    times = settle + np.linspace(0, 10 * period, 4000, endpoint=False)
+    Y, status, *_ = full.kernels.integrate(full.constants(values), np.zeros(6),
+                                           np.concatenate([[0.0], times]), 1e-12, 1e-16)
+    assert status == 0
+    return abs(np.mean(Y[1:, 0] * np.exp(-1j * values["Omega"] * times))), amplitudes
+
+
+def test_chain_slow_flow_predicts_the_full_equations(chain, user_model, tmp_path):
+    """Near the middle mode's primary resonance the slow flow's amplitude matches the full chain's
+    with a relative error falling as eps^2 at order 3 (3.2e-2, 7.9e-3, 1.9e-3 at eps = 0.4, 0.2,
+    0.1) and as eps^4 with the expansion carried to order 5 (1.1e-3, 2.0e-4, 1.3e-5): the order-5
+    terms, the resonant remainders of three coupled modes included, are right."""
+    from dataclasses import replace
+
+    prob, _, _, slow3 = chain
+    _, _, slow5 = _compiled_slow_flow(replace(prob, name="chain3_slowflow_o5", order=5), tmp_path)
+    full = user_model("chain3")
+    errors = []
+    for eps in (0.4, 0.2, 0.1):
+        a_full, amplitudes = _chain_fourier(full, (slow3, slow5), eps)
+        errors.append([abs(a - a_full) / a_full for a in amplitudes])
+    errors = np.array(errors)
+    rates = np.log2(errors[:-1] / errors[1:])
+    assert errors[-1, 0] < 3e-3 and np.all(rates[:, 0] > 1.8), (errors, rates)
+    assert errors[-1, 1] < 3e-5 and rates[-1, 1] > 3.5, (errors, rates)
+
+
+@pytest.fixture(scope="module")
+def roots_model(tmp_path_factory):
+    """A system whose derived constants are the five roots of its parameters' quintic."""
+    cs = sp.symbols("p0:6", real=True)
+    y = sp.Symbol("y", real=True)
+    system = System(name="quintic_roots", time=t, states=(y,), rhs=(sp.Integer(0),),
+                    parameters=tuple(Parameter(s, 1.0) for s in cs),
+                    derived=tuple((sp.Symbol(f"r{k}", real=True), RealRoot(k, *cs)) for k in range(1, 6)))
+    return Model(write_system_dir(system, tmp_path_factory.mktemp("roots")))
+
+
+@pytest.mark.parametrize("roots", [
+    (3.0, 1.0, -0.5, -2.0, -7.0),         # well separated, both signs
+    (1e3, 10.0, 1.0, 0.1, 1e-3),           # six decades
+    (2.0, 2.0, 1.0, 1.0 + 1e-6, -1.0),    # a double root and a close pair
+    (5.0, 5.0, 5.0, 0.0, -4.0),           # a triple root and a zero root
+])
+def test_the_kernels_root_finder_against_the_roots(roots_model, roots):
+    """The kernels' Laguerre root finder on polynomials built from known roots (times -2.5)."""
+    coefficients = (-2.5 * np.polynomial.polynomial.polyfromroots(roots))
+    got = roots_model.constants(dict(zip([f"p{j}" for j in range(6)], coefficients)))[6:11]
+    multiple = len(set(np.round(roots, 3))) < len(roots)
+    tol = 1e-4 if multiple else 1e-12   # a root of multiplicity m is only defined to eps^(1/m)
+    np.testing.assert_allclose(got, sorted(roots, reverse=True), rtol=tol, atol=tol)
+    assert [real_root(k, *coefficients) for k in range(1, 6)] == pytest.approx(got, rel=tol, abs=tol)
+
+
+def test_the_root_finder_gives_nan_unless_every_root_is_real(roots_model):
+    """(x^2 + 1)(x - 1)(x - 2)(x - 3): two roots are complex, so no k is answered; nor a zero leading
+    coefficient."""
+    coefficients = np.polynomial.polynomial.polymul([1, 0, 1], np.polynomial.polynomial.polyfromroots([1, 2, 3]))
+    for c in (coefficients, [1.0, 2, 3, 4, 5, 0]):
+        got = roots_model.constants(dict(zip([f"p{j}" for j in range(6)], c)))[6:11]
+        assert np.all(np.isnan(got))
+        assert all(math.isnan(real_root(k, *c)) for k in range(1, 6))
+
+
+def test_real_root_is_exact_for_rational_coefficients():
+    assert RealRoot(2, -6, 11, -6, 1) == 2 and RealRoot(1, 2, 0, -1) == sp.sqrt(2)
+    with pytest.raises(ValueError, match="k must be an integer in 1..3"):
+        RealRoot(4, -6, 11, -6, 1)
