@@ -21,7 +21,7 @@ import sympy as sp
 
 from ..paths import cache_root, generated_dir
 from .codegen import derive_kernels
-from .load import load_problem_file, load_system_file
+from .load import load_problem_file, load_system_file, require_file
 from .render import templates_dir, write_system
 from .system import SystemDefinitionError
 
@@ -101,9 +101,7 @@ def derive_slow_flow_file(path, outdir: Path) -> list[Path]:
         system, coeffs = slow_flow_system(res, prob.name, prob.description)
         write_slow_flow(system, coeffs, res, folder, str(path))
 
-    digest = hashlib.sha256(Path(path).read_bytes()).hexdigest() if Path(path).is_file() else "missing"
-    if digest == "missing":
-        load_problem_file(path)   # raises, naming the file
+    digest = hashlib.sha256(require_file(path).read_bytes()).hexdigest()
     return _derive_one(f"{sources_hash()}|file|{digest}", outdir, build)
 
 

@@ -19,10 +19,16 @@ def load_problem_file(path):
                  "from robochaos.derive.mms.problem import MMSProblem")
 
 
-def _load(path, attr, kind, example, how):
+def require_file(path) -> Path:
+    """`path` as a Path, or a SystemDefinitionError naming it if there is no such file."""
     path = Path(path)
     if not path.is_file():
         raise SystemDefinitionError(f"system file {str(path)!r} does not exist")
+    return path
+
+
+def _load(path, attr, kind, example, how):
+    path = require_file(path)
     name = "robochaos_user_system_" + hashlib.sha256(path.read_bytes()).hexdigest()[:16]
     spec = importlib.util.spec_from_file_location(name, path)
     module = importlib.util.module_from_spec(spec)

@@ -133,10 +133,10 @@ def _derive_user_slow_flow(path: Path) -> Path:
     the file's content, and return the folder."""
     import hashlib
     from .derive.__main__ import derive_slow_flow_file
+    from .derive.load import require_file
     from .paths import cache_root
 
-    digest = hashlib.sha256(path.read_bytes()).hexdigest()[:20] if path.is_file() else "missing"
-    out = cache_root() / "slowflows" / digest
+    out = cache_root() / "slowflows" / hashlib.sha256(require_file(path).read_bytes()).hexdigest()[:20]
     derive_slow_flow_file(path, out)
     return out
 

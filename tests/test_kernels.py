@@ -38,6 +38,18 @@ def sympy_functions(system):
     )
 
 
+def assert_matches_sympy(model, ref, values, rng, atol=1e-12):
+    """The compiled derived constants at `values`, and the rhs and Jacobian at a random state,
+    against `sympy_functions` (10^-9 relative)."""
+    p = model.parameter_vector(values)
+    c = model.kernels.derived(p)
+    np.testing.assert_allclose(c[len(p):], ref["derived"](p), rtol=1e-9, atol=1e-12)
+    y = rng.uniform(-0.5, 0.5, model.n)
+    np.testing.assert_allclose(model.kernels.rhs(0.0, y, c), ref["rhs"](0.0, y, p), rtol=1e-9, atol=atol)
+    np.testing.assert_allclose(model.kernels.jacobian(0.0, y, c), np.array(ref["jac"](0.0, y, p), float),
+                               rtol=1e-9, atol=atol)
+
+
 def random_point(model, rng):
     p = model.parameter_vector()
     p = p * rng.uniform(0.7, 1.3, p.size)

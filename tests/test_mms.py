@@ -187,6 +187,21 @@ def test_slow_flow_predicts_the_full_equations_with_the_expansion_error(user_mod
     assert errors[-1] < 0.01 and np.all(rates > 1.5), (errors, rates)
 
 
+def superharmonic_response(full, slow, values, settle):
+    """|x1 + i y1| of the slow flow at `settle`, and the full equations' |Fourier coefficients| of
+    theta1 at 3 and at 1 (times the forcing frequency, 1 in the robots' time) over the ten forcing
+    periods after it, both started at rest."""
+    Y, status, *_ = slow.kernels.integrate(slow.constants(values), np.zeros(slow.n), [0.0, settle], 1e-11, 1e-14)
+    assert status == 0
+    times = settle + np.linspace(0, 20 * np.pi, 20000, endpoint=False)
+    Yf, status, *_ = full.kernels.integrate(full.constants(values), np.zeros(full.n),
+                                            np.concatenate([[0.0], times]), 1e-11, 1e-13)
+    assert status == 0
+    theta1 = Yf[1:, 0]
+    return (abs(complex(Y[-1, 0], Y[-1, 1])), abs(np.mean(theta1 * np.exp(-3j * times))),
+            abs(np.mean(theta1 * np.exp(-1j * times))))
+
+
 def test_robot_slow_flow_predicts_the_full_pd_equations():
     """PD robot near the superharmonic resonance 3 = omega1 (consistent variant), Af = eps Af_paper,
     Kv = eps^2, omega1 = 3 - 0.5 eps^2: the full equations' Fourier coefficient of theta1 at 3 tau
@@ -200,19 +215,8 @@ def test_robot_slow_flow_predicts_the_full_pd_equations():
     for eps in (0.2, 0.1, 0.05):
         values = {"Kp": kp_at_3 * (1 - 0.5 * eps**2 / 3) ** 2, "Kv": eps**2, "Omega": 2.0,
                   "Af1": eps * np.pi / 2, "Af2": eps * np.pi / 4}
-        c = slow.constants(values)
-        named = dict(zip(slow.manifest["constants"], c))
-        settle = 30 / named["J121"]
-        Y, status, *_ = slow.kernels.integrate(c, np.zeros(4), [0.0, settle], 1e-10, 1e-13)
-        assert status == 0
-        a_slow = abs(complex(Y[-1, 0], Y[-1, 1]))
-        times = settle + np.linspace(0, 20 * np.pi, 40000, endpoint=False)   # ten forcing periods
-        Yf, status, *_ = full.kernels.integrate(full.constants(values), np.zeros(4),
-                                                np.concatenate([[0.0], times]), 1e-10, 1e-12)
-        assert status == 0
-        theta1 = Yf[1:, 0]
-        c3 = abs(np.mean(theta1 * np.exp(-3j * times)))
-        c1 = abs(np.mean(theta1 * np.exp(-1j * times)))
+        named = dict(zip(slow.manifest["constants"], slow.constants(values)))
+        a_slow, c3, c1 = superharmonic_response(full, slow, values, 30 / named["J121"])
         errors3.append(abs(c3 - a_slow) / c3)
         errors1.append(abs(c1 - abs(named["F1"] * named["E1"])) / c1)
     rates = np.log2(np.array(errors3[:-1]) / np.array(errors3[1:]))

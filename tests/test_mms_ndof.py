@@ -135,20 +135,14 @@ def test_chain_coefficients_are_the_modal_closed_form(chain, rng):
 def test_chain_kernels_match_sympy(chain, rng):
     """Every constant, the rhs and the Jacobian of the compiled slow flow against plain sympy/numpy
     (RealRoot evaluated by numpy.roots through lambdify)."""
-    from test_kernels import sympy_functions
+    from test_kernels import assert_matches_sympy, sympy_functions
 
     _, _, system, model = chain
     ref = sympy_functions(system)
     for _ in range(3):
         values = {"k": rng.uniform(0.2, 5), "alpha": rng.uniform(-2, 2), "c": rng.uniform(0.01, 1),
                   "F": rng.uniform(0.1, 2), "Omega": rng.uniform(0.5, 3)}
-        p = model.parameter_vector(values)
-        c = model.kernels.derived(p)
-        np.testing.assert_allclose(c[len(p):], ref["derived"](p), rtol=1e-9, atol=1e-12)
-        y = rng.uniform(-0.5, 0.5, 6)
-        np.testing.assert_allclose(model.kernels.rhs(0.0, y, c), ref["rhs"](0.0, y, p), rtol=1e-9, atol=1e-12)
-        np.testing.assert_allclose(model.kernels.jacobian(0.0, y, c), np.array(ref["jac"](0.0, y, p), float),
-                                   rtol=1e-9, atol=1e-12)
+        assert_matches_sympy(model, ref, values, rng)
 
 
 def test_chain_damping_rates_are_the_eigenvalues_of_the_damped_chain(chain):
@@ -249,3 +243,15 @@ def test_real_root_is_exact_for_rational_coefficients():
     assert RealRoot(2, -6, 11, -6, 1) == 2 and RealRoot(1, 2, 0, -1) == sp.sqrt(2)
     with pytest.raises(ValueError, match="k must be an integer in 1..3"):
         RealRoot(4, -6, 11, -6, 1)
+
+
+def test_a_real_root_over_scattered_constants_is_refused_at_generation(tmp_path):
+    """The kernels read a RealRoot's coefficients as one array: they must be consecutive slots."""
+    from robochaos.derive.codegen import derive_kernels
+
+    a, b, c, y = sp.symbols("a b c y", real=True)
+    system = System(name="scattered", time=t, states=(y,), rhs=(-y,),
+                    parameters=tuple(Parameter(s, 1.0) for s in (a, b, c)),
+                    derived=((sp.Symbol("r", real=True), RealRoot(1, a, c, b)),))
+    with pytest.raises(ValueError, match="must be consecutive derived constants"):
+        derive_kernels(system)

@@ -8,6 +8,7 @@ import sympy as sp
 
 from conftest import ROOT
 from robochaos.derive.load import load_problem_file
+from test_mms import superharmonic_response
 from test_mms_ndof import _compiled_slow_flow
 
 pytestmark = pytest.mark.slow
@@ -70,19 +71,10 @@ def test_slow_flow_follows_the_full_robot_near_the_superharmonic_resonance(robot
     for eps in (0.2, 0.1, 0.05):
         values = {"Kp": 54.0 * ((3 - 0.5 * eps**2) / w1) ** 2, "Kv": eps**2, "Omega": 1.0,
                   "Af1": 0.5 * eps, "Af2": 0.3 * eps, "Af3": 0.2 * eps}
-        cs = slow.constants(values)
-        named = dict(zip(slow.manifest["constants"], cs))
+        named = dict(zip(slow.manifest["constants"], slow.constants(values)))
         settle = 30 / min(named[f"J{k}21"] for k in (1, 2, 3))   # every free mode decayed
-        Y, status, *_ = slow.kernels.integrate(cs, np.zeros(6), [0.0, settle], 1e-11, 1e-14)
-        assert status == 0
-        times = settle + np.linspace(0, 20 * np.pi, 20000, endpoint=False)
-        Yf, status, *_ = full.kernels.integrate(full.constants(values), np.zeros(6),
-                                                np.concatenate([[0.0], times]), 1e-11, 1e-13)
-        assert status == 0
-        theta1 = Yf[1:, 0]
-        c3 = abs(np.mean(theta1 * np.exp(-3j * times)))
-        c1 = abs(np.mean(theta1 * np.exp(-1j * times)))
-        errors3.append(abs(c3 - abs(complex(Y[-1, 0], Y[-1, 1]))) / c3)
+        a_slow, c3, c1 = superharmonic_response(full, slow, values, settle)
+        errors3.append(abs(c3 - a_slow) / c3)
         errors1.append(abs(c1 - abs(complex(named["F1r"], named["F1i"]))) / c1)
     assert errors3[-1] < 0.03 and errors3[0] > errors3[1] > errors3[2], errors3
     assert max(errors1) < 1e-4, errors1
