@@ -1,5 +1,4 @@
 """The generated slow-flow kernels against plain sympy evaluation of the derived System."""
-import numpy as np
 import pytest
 
 from robochaos.derive.codegen import derive_kernels
