@@ -255,3 +255,17 @@ def test_a_real_root_over_scattered_constants_is_refused_at_generation(tmp_path)
                     derived=((sp.Symbol("r", real=True), RealRoot(1, a, c, b)),))
     with pytest.raises(ValueError, match="must be consecutive derived constants"):
         derive_kernels(system)
+
+
+def test_a_double_natural_frequency_is_refused_as_such():
+    """Three masses with the same frequency on a ring of equal springs (omega^2 = 3k twice): the modes
+    of the double root are not separable, and the message says so instead of blaming a coordinate."""
+    x, v, a = (sp.symbols(f"{s}1:4", real=True) for s in ("x", "v", "a"))
+    k, mu = sp.symbols("k mu", real=True)
+    ring = [2 * x[i] - x[(i + 1) % 3] - x[(i - 1) % 3] for i in range(3)]
+    prob = MMSProblem(name="ring", description="", time=t, coordinates=x, velocities=v, accelerations=a,
+                      equations=tuple(a[i] + k * (x[i] + ring[i]) + 2 * mu * v[i] + x[i] ** 3 for i in range(3)),
+                      parameters=(Parameter(k, 1.0), Parameter(mu, 0.1)), derived=(),
+                      forcing_frequency=sp.Integer(1), ordering=Ordering("weak damping", {mu: 2}))
+    with pytest.raises(MMSError, match=r"omega1 is a multiple root .* 1:1 internal resonance"):
+        solve(prob)

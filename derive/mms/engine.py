@@ -84,6 +84,13 @@ def _regular(matrix) -> bool:
     return bool(bound > 0 and abs(np.linalg.det(m)) > 1e-8 * bound)
 
 
+def _rank(matrix) -> int:
+    """Numerical rank of a numeric matrix: singular values above 1e-5 of the largest (a double root
+    is only found to about sqrt(eps_mach), which leaves D = K0 - omega^2 M0 that far from rank-deficient)."""
+    sv = np.linalg.svd(np.array(matrix.tolist(), dtype=float), compute_uv=False)
+    return int(np.sum(sv > 1e-5 * max(sv.max(), 1e-300)))
+
+
 class _Engine:
     def __init__(self, problem: MMSProblem):
         reset_symbols()
@@ -172,6 +179,12 @@ class _Engine:
                     self._rows[key] = rows
                     break
             else:
+                if self.probes and all(_rank(D.xreplace(pt).evalf()) < n - 1 for pt in self.probes):
+                    raise MMSError(f"omega{k + 1} is a multiple root of det(K0 - omega^2 M0) = 0 (K0 - omega{k + 1}^2 "
+                                   f"M0 = {D.tolist()} has rank below {n - 1} at every probe point): its modes are not "
+                                   "separable. The engine needs distinct natural frequencies; near a double one the "
+                                   "modes are in 1:1 internal resonance (declare it, Eq(omega(k), omega(l)), on a "
+                                   "system whose frequencies differ)")
                 raise MMSError(f"mode {k + 1} (K0 - omega{k + 1}^2 M0 = {D.tolist()}) has a zero first component "
                                f"({self.p.coordinates[0]} or its left-eigenvector weight), so the normalised shape "
                                f"(1, c2{k + 1}, ...) does not exist; order the coordinates so that every mode moves "
