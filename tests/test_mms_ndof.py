@@ -16,7 +16,7 @@ from conftest import ROOT, write_system_dir
 from robochaos.derive.load import load_problem_file
 from robochaos.derive.mms.engine import solve
 from robochaos.derive.mms.forms import slow_flow_system
-from robochaos.derive.mms.problem import MMSError, MMSProblem, Ordering
+from robochaos.derive.mms.problem import MMSError, MMSProblem, Ordering, Resonance, omega
 from robochaos.derive.realroot import RealRoot, real_root
 from robochaos.derive.system import Parameter, System
 from robochaos.runtime.model import Model
@@ -79,10 +79,18 @@ def test_two_mixed_duffing_oscillators_to_fifth_order_give_each_backbone():
         assert sp.simplify(resolve(res.amplitude_equations[k], res.intermediates) - expected) == 0
 
 
-def test_a_mode_that_leaves_the_first_coordinate_at_rest_is_refused_by_name():
-    prob, _, _ = mixed_duffings(sp.Matrix([[1, 2, 0], [1, -1, 1], [0, 1, 2]]))
-    with pytest.raises(MMSError, match=r"mode 3 .* zero first component \(x1"):
-        solve(prob)
+def test_a_mode_that_leaves_the_first_coordinate_at_rest_is_normalised_on_the_next():
+    """Mixing whose third mode is (0, 1, 2): it cannot be (1, c23, c33); it is (c13, 1, c33) with
+    c13 = 0, and its cubic coefficient is 3 i alpha_3/(2 w_3 T_23^2)."""
+    T = sp.Matrix([[1, 2, 0], [1, -1, 1], [0, 1, 2]])
+    prob, mus, als = mixed_duffings(T)
+    res = solve(prob)
+    values = dict(res.intermediates)
+    assert "c33" in map(str, values) and "c23" not in map(str, values)
+    assert sp.simplify(resolve(sp.Symbol("c13", real=True), res.intermediates)) == 0
+    A, Ab = res.amplitudes, res.conjugates
+    expected = -mus[2] * A[2] + 3 * sp.I * als[2] / (2 * W[2] * T[1, 2] ** 2) * A[2] ** 2 * Ab[2]
+    assert sp.simplify(sp.expand(resolve(res.amplitude_equations[2], res.intermediates)) - expected) == 0
 
 
 def _compiled_slow_flow(prob, folder):
@@ -269,3 +277,34 @@ def test_a_double_natural_frequency_is_refused_as_such():
                       forcing_frequency=sp.Integer(1), ordering=Ordering("weak damping", {mu: 2}))
     with pytest.raises(MMSError, match=r"omega1 is a multiple root .* 1:1 internal resonance"):
         solve(prob)
+
+
+def test_one_to_one_internal_resonance_gives_the_textbook_amplitude_equations():
+    """x1'' + 2 mu x1' + w1^2 x1 + alpha x1^3 + beta x1 x2^2 = 0 and its mirror, w1 = w2 + eps^2 sigma
+    declared (Eq(omega1, omega2)): A1' = -mu A1 + i/(2 w1) (3 alpha |A1|^2 A1 + 2 beta |A2|^2 A1
+    + beta A2^2 Ab1 e^{-2 i sigma t}) and the mirror (hand-derived: the harmonic 2 w2 - w1 is secular
+    for mode 1). Mode 2, (0, 1), is normalised on x2; each harmonic counts for every mode it hits."""
+    x, v, a = (sp.symbols(f"{s}1:3", real=True) for s in ("x", "v", "a"))
+    w1, w2, alpha, beta, mu = sp.symbols("w1 w2 alpha beta mu", positive=True)
+    sigma = sp.Symbol("sigma", real=True)
+    eqs = (a[0] + 2 * mu * v[0] + w1**2 * x[0] + alpha * x[0] ** 3 + beta * x[0] * x[1] ** 2,
+           a[1] + 2 * mu * v[1] + w2**2 * x[1] + alpha * x[1] ** 3 + beta * x[1] * x[0] ** 2)
+    prob = MMSProblem(name="one_to_one", description="", time=t, coordinates=x, velocities=v, accelerations=a,
+                      equations=eqs, parameters=tuple(Parameter(s, d) for s, d in
+                                                      ((w1, 1.05), (w2, 1.0), (alpha, 1.0), (beta, 0.5), (mu, 0.1))),
+                      derived=(), forcing_frequency=sp.Integer(1), ordering=Ordering("weak damping", {mu: 2}),
+                      resonances=(Resonance(sp.Eq(omega(1), omega(2)), sigma),))
+    res = solve(prob)
+    A, Ab = res.amplitudes, res.conjugates
+    X, Xb, _ = res.detunings[0]     # X = e^{i sigma t}, sigma = omega1 - omega2
+    w = {w1: sp.Symbol("W1", positive=True), w2: sp.Symbol("W2", positive=True)}
+    frequencies = {sp.Symbol("omega1", positive=True): w[w1], sp.Symbol("omega2", positive=True): w[w2]}
+    for k, (om, pair) in enumerate(((w1, Xb**2), (w2, X**2))):
+        l = 1 - k
+        expected = -mu * A[k] + sp.I / (2 * w[om]) * (3 * alpha * A[k] ** 2 * Ab[k] + 2 * beta * A[l] * Ab[l] * A[k]
+                                                       + beta * A[l] ** 2 * Ab[k] * pair)
+        got = res.amplitude_equations[k]
+        for sym, value in reversed(res.intermediates):   # mode shapes resolved; omega_k kept as w_k (w1 > w2)
+            if str(sym) not in ("omega1", "omega2"):
+                got = got.xreplace({sym: value})
+        assert sp.simplify(got.xreplace(frequencies) - expected) == 0, k

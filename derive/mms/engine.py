@@ -84,13 +84,6 @@ def _regular(matrix) -> bool:
     return bool(bound > 0 and abs(np.linalg.det(m)) > 1e-8 * bound)
 
 
-def _rank(matrix) -> int:
-    """Numerical rank of a numeric matrix: singular values above 1e-5 of the largest (a double root
-    is only found to about sqrt(eps_mach), which leaves D = K0 - omega^2 M0 that far from rank-deficient)."""
-    sv = np.linalg.svd(np.array(matrix.tolist(), dtype=float), compute_uv=False)
-    return int(np.sum(sv > 1e-5 * max(sv.max(), 1e-300)))
-
-
 class _Engine:
     def __init__(self, problem: MMSProblem):
         reset_symbols()
@@ -107,7 +100,7 @@ class _Engine:
         self.conj = {}  # symbol -> conjugate symbol, both ways
         self.rvecs = [self.relation_vector(r.relation) for r in problem.resonances]
         self.warnings = []
-        self._rows = {}  # kept_rows by matrix
+        self._pivots = {}  # pivot by matrix
         for a, b in zip(self.A, self.Ab):
             self.conj[a], self.conj[b] = b, a
 
@@ -144,16 +137,17 @@ class _Engine:
         return tuple(vec)
 
     def probe_points(self):
-        """Seeded numeric points near the parameters' defaults (each moved by up to 25%, and off
-        zero) with the derived quantities and the natural frequencies: where a choice of rows is
-        checked at the roots omega_k (no closed form for N > 2). Points where a frequency is not
-        real are left out."""
+        """Seeded numeric points near the parameters' defaults (each moved by up to 2%, a zero one
+        off zero) with the derived quantities and the natural frequencies: where a choice of rows
+        is checked at the roots omega_k (no closed form for N > 2). Close to the defaults, so that
+        nearly equal frequencies keep their order; points where a frequency is not real are left
+        out."""
         rng = np.random.default_rng(0)
         points = []
         for _ in range(PROBES):
             point = {}
             for par in self.p.parameters:
-                d = par.default * rng.uniform(0.8, 1.25) + rng.uniform(0.05, 0.2)
+                d = par.default * rng.uniform(0.98, 1.02) if par.default else rng.uniform(0.05, 0.2)
                 d = max(d, par.greater_than + 0.1) if par.greater_than is not None else d
                 point[par.symbol] = sp.Float(d)
             for sym, expr in (*self.p.derived, *self.intermediates):
@@ -162,53 +156,54 @@ class _Engine:
                 points.append(point)
         return points
 
-    def kept_rows(self, D, k):
-        """Rows of the singular D = K0 - omega_k^2 M0 to keep: all but one, such that columns 2..n
-        of the kept rows are invertible at the root (checked at the probe points, symbolically alone
-        where there are none; the last row is dropped if that works). None works only if the mode
-        leaves the first coordinate at rest."""
+    def pivot(self, D, k):
+        """(p, rows): the coordinate p a mode is normalised on (its component 1) and the rows of the
+        singular D = K0 - omega_k^2 M0 kept to solve for the others: all rows but one, with the
+        kept rows' columns other than p invertible at the root. Checked at the probe points
+        (symbolically alone where there are none), since a choice can be singular at omega_k for
+        every parameter value. Preferred: p = 1, the paper's (1, c2k), and the last row dropped; a
+        mode that leaves the first coordinate at rest is normalised on the next one it moves."""
         n = D.shape[0]
         key = sp.srepr(D)
-        if key not in self._rows:
-            for drop in reversed(range(n)):
+        if key not in self._pivots:
+            for p, drop in itertools.product(range(n), reversed(range(n))):
                 rows = [i for i in range(n) if i != drop]
-                minor = D.extract(rows, list(range(1, n)))
-                if sp.expand(minor.det()) == 0:
-                    continue
-                if all(_regular(minor.xreplace(pt).evalf()) for pt in self.probes):
-                    self._rows[key] = rows
+                minor = D.extract(rows, [j for j in range(n) if j != p])
+                if sp.expand(minor.det()) != 0 and all(_regular(minor.xreplace(pt).evalf()) for pt in self.probes):
+                    self._pivots[key] = (p, rows)
                     break
             else:
-                if self.probes and all(_rank(D.xreplace(pt).evalf()) < n - 1 for pt in self.probes):
-                    raise MMSError(f"omega{k + 1} is a multiple root of det(K0 - omega^2 M0) = 0 (K0 - omega{k + 1}^2 "
-                                   f"M0 = {D.tolist()} has rank below {n - 1} at every probe point): its modes are not "
-                                   "separable. The engine needs distinct natural frequencies; near a double one the "
-                                   "modes are in 1:1 internal resonance (declare it, Eq(omega(k), omega(l)), on a "
-                                   "system whose frequencies differ)")
-                raise MMSError(f"mode {k + 1} (K0 - omega{k + 1}^2 M0 = {D.tolist()}) has a zero first component "
-                               f"({self.p.coordinates[0]} or its left-eigenvector weight), so the normalised shape "
-                               f"(1, c2{k + 1}, ...) does not exist; order the coordinates so that every mode moves "
-                               "the first one")
-        return self._rows[key]
+                raise MMSError(f"omega{k + 1} is a multiple root of det(K0 - omega^2 M0) = 0 (K0 - omega{k + 1}^2 "
+                               f"M0 = {D.tolist()} has rank below {n - 1} at the root): its modes are not "
+                               "separable. The engine needs distinct natural frequencies; near a double one the "
+                               "modes are in 1:1 internal resonance (declare it, Eq(omega(k), omega(l)), on a "
+                               "system whose frequencies differ)")
+        return self._pivots[key]
 
     def solve_kept(self, D, k, rhs, convert=lambda x: x):
-        """Components 2..n of Q with Q_1 = 0 and the kept rows of D Q = rhs (Cramer's rule), as
-        (numerators, denominator); `convert` maps the sympy cofactors to the type of rhs."""
-        rows = self.kept_rows(D, k)
-        minor = D.extract(rows, list(range(1, self.n)))
+        """Q with Q_p = 0 and the kept rows of D Q = rhs (Cramer's rule), as (the other coordinates,
+        their numerators, the denominator); `convert` maps the sympy cofactors to the type of rhs."""
+        p, rows = self.pivot(D, k)
+        cols = [j for j in range(self.n) if j != p]
+        minor = D.extract(rows, cols)
         if self.n == 2:
-            return [rhs[rows[0]]], minor[0, 0]
+            return cols, [rhs[rows[0]]], minor[0, 0]
         adj = minor.adjugate().applyfunc(sp.expand)
         num = [sum((convert(adj[j, i]) * rhs[r] for i, r in enumerate(rows)), convert(sp.Integer(0)))
                for j in range(self.n - 1)]
-        return [x.expand() for x in num], sp.expand(minor.det())
+        return cols, [x.expand() for x in num], sp.expand(minor.det())
 
     def null_vector(self, D, letter, k):
-        """(1, <letter>2k, ..., <letter>nk) with D v = 0 (eq. 16's c21, c22), from all rows but one."""
+        """The mode shape with D v = 0 and component 1 on its pivot coordinate (eq. 16's (1, c21),
+        (1, c22)); the other components named <letter><coordinate><mode>."""
         if self.n == 1:
             return sp.Matrix([1])
-        num, den = self.solve_kept(D, k, list(-D[:, 0]))
-        return sp.Matrix([1, *[self.define(f"{letter}{j + 2}{k + 1}", x / den) for j, x in enumerate(num)]])
+        p, _ = self.pivot(D, k)
+        cols, num, den = self.solve_kept(D, k, list(-D[:, p]))
+        v = [sp.Integer(1)] * self.n
+        for j, x in zip(cols, num):
+            v[j] = self.define(f"{letter}{j + 1}{k + 1}", x / den)
+        return sp.Matrix(v)
 
     # ---------------------------------------------------------------- order 1
     def first_order(self):
@@ -400,20 +395,26 @@ class _Engine:
             p = order - 1
             secular = {k: [se.Integer(0)] * self.n for k in range(self.n)}
             rest = [dict() for _ in range(self.n)]
+            shared = set()
             for i, eq in enumerate(R):
                 for nu, c in eq.items():
                     hit = [(k, self.lattice(nu, k)) for k in range(self.n)]
                     hit = [(k, cvec) for k, cvec in hit if cvec is not None]
-                    if hit:
-                        k, cvec = hit[0]
+                    for k, cvec in hit:   # in an internal resonance a harmonic is secular for several modes
                         secular[k][i] += c * to_engine(self.detuning_factor(cvec))
-                    elif not any(self.lattice(tuple(-x for x in nu), k) is not None for k in range(self.n)):
+                    if len(hit) > 1:
+                        shared.add(nu)
+                    if not hit and not any(self.lattice(tuple(-x for x in nu), k) is not None for k in range(self.n)):
                         rest[i][nu] = c
             swap = self.engine_conj()
             solvability, solution = {}, {}
             for k in range(self.n):
                 u, ub = (to_engine(x) for x in dA[(k, p)])
                 cond = se.expand(sum((psi[k][i] * secular[k][i] for i in range(self.n)), se.Integer(0)))
+                # another mode's D_p A_l enters as 2 i omega_l M0 phi_l, and psi_k M0 phi_l = 0 for distinct
+                # frequencies (biorthogonality); exact, but not visible in the named mode shapes
+                others_now = {to_engine(x): 0 for l in range(self.n) if l != k for x in dA[(l, p)]}
+                cond = se.expand(cond.subs(others_now)) if others_now else cond
                 a = cond.coeff(u)
                 if a == 0:
                     raise MMSError(f"order {order}: the solvability condition of mode {k + 1} does not contain D{p}A{k + 1}")
@@ -430,7 +431,7 @@ class _Engine:
             records.append(OrderRecord(order, R, secular, solvability, solution))
             if order < self.K:
                 qs = self.add_particular(qs, rest, order)
-                qs = self.add_resonant_remainder(qs, secular, solved, order)
+                qs = self.add_resonant_remainder(qs, secular, solved, order, shared)
         eqs = tuple(to_sympy(se.expand(sum((solved[to_engine(dA[(k, p)][0])] for p in range(1, self.K)),
                                            se.Integer(0)))) for k in range(self.n))
         return MMSResult(self.p, self.intermediates, self.A, self.Ab, self.detunings, eqs, records,
@@ -462,12 +463,14 @@ class _Engine:
             out += name(prefix, *split_j(c)) * mono
         return out
 
-    def add_resonant_remainder(self, qs, secular, solved, order):
+    def add_resonant_remainder(self, qs, secular, solved, order, shared=()):
         """The part of q_{order-1} at exp(i omega_k T0) left after the solvability condition.
 
         (K0 - omega_k^2 M0) Q = r with psi_k . r = 0 is solvable but singular; Q is fixed by
-        Q_1 = 0 (the amplitude of mode k is carried by A_k alone). One degree of freedom has no
-        remainder.
+        Q_p = 0 on the mode's pivot coordinate (Q_1 = 0 for the robot: the amplitude of mode k is
+        carried by A_k alone). One degree of freedom has no remainder. A harmonic secular for
+        several modes (an internal resonance) would be counted once per mode: refused if its
+        remainder is not zero.
         """
         if self.n == 1:
             return qs
@@ -478,9 +481,13 @@ class _Engine:
             r = [se.expand(secular[k][i].subs(solved)) for i in range(self.n)]
             if all(x == 0 for x in r):
                 continue
+            if shared:
+                raise MMSError(f"order {order}: the harmonics {sorted(shared)} are secular for several modes (an "
+                               f"internal resonance) and leave a remainder for mode {k + 1}; carrying it to the next "
+                               f"order is not supported: stop the expansion at order {order + 1 if order == 2 else order}")
             D = self.K0 - self.omegas[k] ** 2 * self.M0
-            num, den = self.solve_kept(D, k, r, to_engine)
-            for j, x in enumerate(num, start=1):
+            cols, num, den = self.solve_kept(D, k, r, to_engine)
+            for j, x in zip(cols, num):
                 value = self.named_by_monomial(se.expand(x) / to_engine(den), name, f"H{k + 1}_")
                 if value == 0:
                     continue
