@@ -483,8 +483,8 @@ class _Engine:
                 continue
             if shared:
                 raise MMSError(f"order {order}: the harmonics {sorted(shared)} are secular for several modes (an "
-                               f"internal resonance) and leave a remainder for mode {k + 1}; carrying it to the next "
-                               f"order is not supported: stop the expansion at order {order + 1 if order == 2 else order}")
+                               f"internal resonance) and leave a remainder for mode {k + 1}; carrying it to order "
+                               f"{order + 1} is not derived yet")
             D = self.K0 - self.omegas[k] ** 2 * self.M0
             cols, num, den = self.solve_kept(D, k, r, to_engine)
             for j, x in zip(cols, num):
