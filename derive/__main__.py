@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import hashlib
+import json
 import os
 import shutil
 import sys
@@ -22,7 +23,7 @@ import sympy as sp
 from ..paths import cache_root, generated_dir
 from .codegen import derive_kernels
 from .load import load_problem_file, load_system_file, require_file
-from .render import templates_dir, write_system
+from .render import MANIFEST_FILE, templates_dir, write_system
 from .system import SystemDefinitionError
 
 FULL = ("pd", "model_based")                        # modules defining `system`
@@ -42,8 +43,8 @@ def sources_hash() -> str:
     return h.hexdigest()
 
 
-def _derive_one(key: str, outdir: Path, build) -> list[Path]:
-    """Write outdir from the cache for `key`, or run `build(folder)` into the cache first."""
+def _cached(key: str, build) -> Path:
+    """The cache folder for `key`, filled by `build(folder)` first if it is not there."""
     cached = cache_root() / "derive" / hashlib.sha256(key.encode()).hexdigest()[:32]
     if not cached.is_dir():
         tmp = cached.with_name(cached.name + f".tmp{os.getpid()}")
@@ -53,6 +54,11 @@ def _derive_one(key: str, outdir: Path, build) -> list[Path]:
             os.replace(tmp, cached)
         except OSError:  # another process filled the cache first: same bytes
             shutil.rmtree(tmp, ignore_errors=True)
+    return cached
+
+
+def _copy_into(cached: Path, outdir: Path) -> list[Path]:
+    """Copy a cache folder into outdir; the files that changed."""
     outdir.mkdir(parents=True, exist_ok=True)
     changed = []
     for f in sorted(cached.iterdir()):
@@ -90,9 +96,13 @@ def _slow(module, variant):
     return build
 
 
-def derive_slow_flow_file(path, outdir: Path) -> list[Path]:
-    """A user's `problem = MMSProblem(...)` file: its slow flow into outdir (cached by the file's
-    bytes and the derive sources, like the built-in ones)."""
+def _system_file(path):
+    def build(folder):
+        write_system(derive_kernels(load_system_file(path)), folder, str(path))
+    return build
+
+
+def _slow_flow_file(path):
     def build(folder):
         from .mms.engine import solve
         from .mms.forms import slow_flow_system
@@ -100,9 +110,18 @@ def derive_slow_flow_file(path, outdir: Path) -> list[Path]:
         res = solve(prob)
         system, coeffs = slow_flow_system(res, prob.name, prob.description)
         write_slow_flow(system, coeffs, res, folder, str(path))
+    return build
 
+
+USER_FILES = {"system": _system_file, "slowflow": _slow_flow_file}
+
+
+def derived_file(path, kind: str) -> Path:
+    """The derived folder of a user's file, `system` (its `system`) or `slowflow` (the slow flow of
+    its `problem`), cached by the file's bytes and the derive sources like the built-in systems
+    (a module the file imports is not part of the key)."""
     digest = hashlib.sha256(require_file(path).read_bytes()).hexdigest()
-    return _derive_one(f"{sources_hash()}|file|{digest}", outdir, build)
+    return _cached(f"{sources_hash()}|{kind}|{digest}", USER_FILES[kind](path))
 
 
 def derive_builtin(outdir: Path) -> list[Path]:
@@ -112,7 +131,7 @@ def derive_builtin(outdir: Path) -> list[Path]:
     changed = []
     for name, build in jobs:
         t0 = time.perf_counter()
-        changed += _derive_one(f"{base}|{name}", outdir / name, build)
+        changed += _copy_into(_cached(f"{base}|{name}", build), outdir / name)
         print(f"derived {name} in {time.perf_counter() - t0:.1f} s", file=sys.stderr)
     return changed
 
@@ -124,13 +143,11 @@ def main(argv=None) -> int:
     ap.add_argument("--out", type=Path, help="output folder (default: generated/, or generated/<name> for a file)")
     args = ap.parse_args(argv)
     try:
-        if args.slowflow:
-            out = args.out or generated_dir() / load_problem_file(args.slowflow).name
-            changed = derive_slow_flow_file(args.slowflow, out)
-        elif args.system:
-            system = load_system_file(args.system)
-            out = args.out or generated_dir() / system.name
-            changed = write_system(derive_kernels(system), out, str(args.system))
+        if args.slowflow or args.system:
+            kind, path = ("slowflow", args.slowflow) if args.slowflow else ("system", args.system)
+            folder = derived_file(path, kind)
+            name = json.loads((folder / MANIFEST_FILE).read_text())["name"]
+            changed = _copy_into(folder, args.out or generated_dir() / name)
         else:
             changed = derive_builtin(args.out or generated_dir())
     except (SystemDefinitionError, ValueError) as exc:

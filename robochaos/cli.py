@@ -57,22 +57,9 @@ def _model(args):
     if args.system and args.controller:
         raise UsageError("give either --controller or --system, not both")
     if args.system:
-        return Model(_derive_user_system(args.system))
+        from .derive.__main__ import derived_file
+        return Model(derived_file(args.system, "system"))
     return load_model(args.controller or "pd")
-
-
-def _derive_user_system(path: Path) -> Path:
-    """Derive a user's system file into the cache (keyed by the file's content) and return the folder."""
-    from .derive.codegen import derive_kernels
-    from .derive.load import load_system_file
-    from .derive.render import write_system
-    from .paths import cache_root
-
-    system = load_system_file(path)
-    kernels = derive_kernels(system)
-    out = cache_root() / "systems" / kernels.input_hash[:20] / system.name
-    write_system(kernels, out, str(path))
-    return out
 
 
 def _params(args) -> dict:
@@ -124,21 +111,9 @@ def _slow_model(args):
     if args.system and args.controller:
         raise UsageError("give either --controller or --system, not both")
     if args.system:
-        return Model(_derive_user_slow_flow(args.system))
+        from .derive.__main__ import derived_file
+        return Model(derived_file(args.system, "slowflow"))
     return load_slow_flow(args.controller or "pd", args.variant)
-
-
-def _derive_user_slow_flow(path: Path) -> Path:
-    """Derive the slow flow of a user's file (`problem = MMSProblem(...)`) into the cache, keyed by
-    the file's content, and return the folder."""
-    import hashlib
-    from .derive.__main__ import derive_slow_flow_file
-    from .derive.load import require_file
-    from .paths import cache_root
-
-    out = cache_root() / "slowflows" / hashlib.sha256(require_file(path).read_bytes()).hexdigest()[:20]
-    derive_slow_flow_file(path, out)
-    return out
 
 
 def cmd_coefficients(args) -> int:

@@ -109,7 +109,7 @@ def chain(tmp_path_factory):
     return prob, *_compiled_slow_flow(prob, tmp_path_factory.mktemp("chain3"))
 
 
-def chain_closed_form(k, alpha, c, F):
+def chain_closed_form(k, alpha, c, F, Omega):
     """Modes of the fixed-fixed chain: omega^2 = (2 + s sqrt 2) k, shapes (1, -s sqrt 2, 1) and
     (1, 0, -1); modal masses 4, 2, 4. With the dashpot on m3 and the cubic spring on m1 (shape
     components 1): damping c phi_3^2/(2 m), own cubic 3 alpha/(2 omega m), cross 6 alpha/(2 omega m),
@@ -123,7 +123,7 @@ def chain_closed_form(k, alpha, c, F):
         for j in range(3):
             out[f"J{i + 1}2{3 + j}"] = (3 if i == j else 6) * alpha / (2 * w[i] * m[i])
     out["J24"] = -F / (4 * w[1] * m[1])
-    out["sigma"] = None   # checked against Omega - omega2 below
+    out["sigma"] = Omega - w[1]   # the declared Omega = omega2 + sigma
     return out
 
 
@@ -134,9 +134,7 @@ def test_chain_coefficients_are_the_modal_closed_form(chain, rng):
         values = {"k": rng.uniform(0.2, 5), "alpha": rng.uniform(-2, 2), "c": rng.uniform(0.01, 1),
                   "F": rng.uniform(0.1, 2), "Omega": rng.uniform(0.5, 3)}
         named = dict(zip(model.manifest["constants"], model.constants(values)))
-        for name, value in chain_closed_form(values["k"], values["alpha"], values["c"], values["F"]).items():
-            if value is None:
-                value = values["Omega"] - math.sqrt(2 * values["k"])
+        for name, value in chain_closed_form(**values).items():
             assert named[name] == pytest.approx(value, rel=1e-12, abs=1e-12), name
 
 

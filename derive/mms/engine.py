@@ -186,7 +186,7 @@ class _Engine:
         p, rows = self.pivot(D, k)
         cols = [j for j in range(self.n) if j != p]
         minor = D.extract(rows, cols)
-        if self.n == 2:
+        if self.n == 2:   # a 1 x 1 minor: no cofactor, so the 2R expressions keep the paper's -D_i0 / D_i1 form
             return cols, [rhs[rows[0]]], minor[0, 0]
         adj = minor.adjugate().applyfunc(sp.expand)
         num = [sum((convert(adj[j, i]) * rhs[r] for i, r in enumerate(rows)), convert(sp.Integer(0)))
