@@ -1,8 +1,10 @@
 # robochaos: the front door. `make figures` is the main job; `make test` the tests.
+# PY picks the interpreter (`make test PY=python3.12`): any Python >= 3.11 for which the pins in
+# requirements.txt install; the venv is rebuilt when PY changes.
 PY      ?= python3.11
-VENV    := .venv
+VENV    ?= .venv
 BIN     := $(VENV)/bin
-STAMP   := $(VENV)/.installed
+STAMP   := $(VENV)/.installed-$(subst /,_,$(PY))
 
 .PHONY: help venv derive test test-all figures audit bench clean
 
@@ -10,7 +12,8 @@ help:  ## list the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/'
 
 $(STAMP): requirements.txt pyproject.toml
-	$(PY) -m venv $(VENV)
+	rm -f $(VENV)/.installed*
+	$(PY) -m venv --clear $(VENV)
 	$(BIN)/pip install -q --upgrade pip==25.3
 	$(BIN)/pip install -q -r requirements.txt
 	$(BIN)/pip install -q --no-deps --no-build-isolation -e .

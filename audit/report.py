@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import sympy as sp
 
-from robochaos import __version__
+from robochaos.base.provenance import __version__
 
 from . import compare, consequences, derived, run, second_opinion
 

@@ -44,9 +44,10 @@ class KernelSource:
 def input_hash(system: System) -> str:
     """A content hash of everything the generated code depends on in the system description."""
     parts = [system.name, sp.srepr(system.time), sp.srepr(system.states), sp.srepr(system.time_rate)]
-    parts += [f"{p.name}|{p.default!r}|{p.greater_than!r}|{p.description}|{p.reason}" for p in system.parameters]
+    parts += [f"{p.name}|{p.default!r}|{p.greater_than!r}|{p.description}|{p.reason}|{p.units}"
+              for p in system.parameters]
     parts += [sp.srepr(system.derived), sp.srepr(system.rhs), sp.srepr(system.errors), sp.srepr(system.starts)]
-    parts += [system.description, repr(system.state_labels), sp.__version__]
+    parts += [system.description, repr(system.state_labels), repr(system.units), sp.__version__]
     return hashlib.sha256("\n".join(parts).encode()).hexdigest()
 
 

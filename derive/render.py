@@ -56,13 +56,14 @@ def manifest(k: KernelSource, source: str) -> dict:
         "state_labels": list(s.state_labels),
         "parameters": [
             {"name": p.name, "default": p.default, "description": p.description,
-             "greater_than": p.greater_than, "reason": p.reason}
+             "greater_than": p.greater_than, "reason": p.reason, "units": p.units}
             for p in s.parameters
         ],
         "constants": [str(c) for c in const_slots(s)],
         "errors": [name for name, _ in s.errors],
         "starts": [name for name, _ in s.starts],
         "time_rate": str(s.time_rate),
+        "units": dict(s.units),
     }
 
 

@@ -23,7 +23,8 @@ class Parameter:
     """A run-time parameter: one slot of the kernels' constant vector.
 
     `greater_than` is an exclusive lower bound checked before any run; `reason` says why
-    (it is printed in the error message).
+    (it is printed in the error message). `units` (UDUNITS spelling, "1" for a pure number) go
+    into the maps' NetCDF files.
     """
 
     symbol: sp.Symbol
@@ -31,6 +32,7 @@ class Parameter:
     description: str = ""
     greater_than: float | None = None
     reason: str = ""
+    units: str = ""
 
     def __post_init__(self):
         if isinstance(self.symbol, str):
@@ -73,6 +75,8 @@ class System:
       (the tracking error for a robot).
     - `starts`: (name, state tuple) pairs of named starting states, in parameters.
     - `time_rate`: d(model time)/d(seconds), in parameters (Omega for tau = Omega t).
+    - `units`: name -> units of the time, states and errors (parameters carry their own), for the
+      files a map writes; a name left out is written without physical units.
     """
 
     name: str
@@ -86,6 +90,7 @@ class System:
     time_rate: sp.Expr = sp.Integer(1)
     description: str = ""
     state_labels: tuple = field(default=())
+    units: tuple = ()
 
     def __post_init__(self):
         set_ = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731 (frozen dataclass)
@@ -99,6 +104,7 @@ class System:
         set_("starts", tuple((str(n), tuple(sp.sympify(v) for v in s)) for n, s in _as_pairs(self.starts, "starts")))
         set_("time_rate", sp.sympify(self.time_rate))
         set_("state_labels", tuple(self.state_labels) or tuple(str(s) for s in self.states))
+        set_("units", tuple((str(n), str(u)) for n, u in _as_pairs(self.units, "units")))
         self._validate()
 
     def _validate(self):
@@ -130,6 +136,11 @@ class System:
             self._check_symbols(expr, dynamic, f"rhs of `{state}`")
         for name, expr in self.errors:
             self._check_symbols(expr, dynamic, f"error `{name}`")
+        unitless = sorted({n for n, _ in self.units} - {str(self.time), *map(str, self.states),
+                                                          *(n for n, _ in self.errors)})
+        if unitless:
+            raise SystemDefinitionError(f"`units` names {', '.join(unitless)}, which is not the time, a state "
+                                        "or an error (parameters carry their own units)")
         for name, start in self.starts:
             if len(start) != len(self.states):
                 raise SystemDefinitionError(

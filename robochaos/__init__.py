@@ -1,5 +1,32 @@
 """robochaos: where feedback-controlled robots stop tracking and turn chaotic.
 
-derive/ (sympy) -> templates/ (Jinja) -> generated/ (committed kernels) -> runtime/ (numerics).
+derive/ (sympy) -> templates/ (Jinja) -> generated/ (committed kernels) -> runtime/ (numerics),
+and this package's Python API on top (robochaos/api.py, docs/api.md):
+
+    import robochaos
+    res = robochaos.lyapunov("pd", {"Kp": 54, "Kv": 1})
+    ds = robochaos.chaos_map("examples/lorenz.py", {"rho": "20:30:6"})
+
+`System`, `Parameter` and `MMSProblem` (to describe a system in a session) import sympy, on first use.
 """
-__version__ = "0.1.0"
+from .api import (CLASSES, LYAPUNOV_DEFAULTS, MAP_DEFAULTS, STATUSES, FixedPoint, LyapunovResult, Model, Progress,
+                  Trajectory, builtin_systems, chaos_map, coefficients, fixed_points, grid, load, load_slow_flow,
+                  lyapunov, sweep, trajectory)
+from .base.provenance import __version__
+
+_SYMBOLIC = {"System": "robochaos.derive.system", "Parameter": "robochaos.derive.system",
+             "MMSProblem": "robochaos.derive.mms.problem", "Ordering": "robochaos.derive.mms.problem",
+             "Resonance": "robochaos.derive.mms.problem"}
+
+
+def __getattr__(name):
+    """The symbolic classes, imported (with sympy) only when asked for."""
+    if name in _SYMBOLIC:
+        from importlib import import_module
+        return getattr(import_module(_SYMBOLIC[name]), name)
+    raise AttributeError(f"module 'robochaos' has no attribute {name!r}")
+
+
+__all__ = ["__version__", "builtin_systems", "load", "load_slow_flow", "lyapunov", "trajectory", "coefficients",
+           "fixed_points", "grid", "sweep", "chaos_map", "Model", "LyapunovResult", "FixedPoint", "Trajectory",
+           "Progress", "MAP_DEFAULTS", "LYAPUNOV_DEFAULTS", "CLASSES", "STATUSES", *_SYMBOLIC]

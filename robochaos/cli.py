@@ -8,9 +8,11 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import re
 import sys
 from pathlib import Path
 
+from .base.provenance import __version__
 from .runtime.build import BuildError
 from .runtime.lyapunov import DEFAULTS
 
@@ -36,35 +38,48 @@ def _assignment(text: str) -> tuple[str, float]:
     return name.strip(), _number(value)
 
 
-def _add_system_options(p: argparse.ArgumentParser, slow=False):
+SPELLINGS = (("omega", "Omega"), ("e", "e"), ("kp", "Kp"), ("kv", "Kv"))   # the robots' options, map axis order
+PAPER_GRID = (("Kp", "0:100:51"), ("Kv", "0:20:21"))   # the paper's maps (Fig. 2, 4), a built-in robot's default
+
+
+def _add_system_options(p: argparse.ArgumentParser, slow=False, axes=False):
+    """--controller/--system, the robots' parameter spellings and --param; on `map` the spellings are axes."""
+    from .runtime import registry
+
     g = p.add_argument_group("system and parameters")
-    g.add_argument("--controller", choices=("pd", "model"), default=None,
-                   help="built-in 2R robot model: pd (eq. 8-9) or model (computed torque, eq. 11); default pd")
+    g.add_argument("--controller", choices=registry.names(), default=None,
+                   help="a built-in system (generated/index.json): pd (eq. 8-9) or model (computed torque, eq. 11); "
+                        "default pd")
     g.add_argument("--system", type=Path,
-                   help="your own file defining `problem = MMSProblem(...)`: its slow flow (--variant does not "
-                        "apply)" if slow else "your own system file defining `system = System(...)`")
-    g.add_argument("--Kp", type=_number, help="proportional gain (default 54)")
-    g.add_argument("--Kv", type=_number, help="derivative gain (default 1)")
-    g.add_argument("--omega", type=_number, help="frequency of the desired trajectory Omega, rad/s (default 2)")
-    g.add_argument("--e", type=_number, help="model mismatch e > -1, model-based control only (default 0)")
+                   help="your own system file, a Python file that is run to define `system = System(...)`"
+                        + (" and `problem = MMSProblem(...)` (its slow flow)" if slow or axes else "")
+                        + " (docs/systems.md); only run files you trust")
+    form = "a value, a list a,b,c or a range start:stop:count (an axis of the map)" if axes else "a value"
+    kind = str if axes else _number
+    g.add_argument("--Kp", "--kp", dest="kp", type=kind, help=f"proportional gain Kp: {form}")
+    g.add_argument("--Kv", "--kv", dest="kv", type=kind, help=f"derivative gain Kv: {form}")
+    g.add_argument("--omega", "--Omega", dest="omega", type=kind,
+                   help=f"frequency of the desired trajectory Omega, rad/s: {form}")
+    g.add_argument("--e", dest="e", type=kind, help=f"model mismatch e > -1, model-based control only: {form}")
     g.add_argument("--param", type=_assignment, action="append", default=[], metavar="NAME=VALUE",
-                   help="any parameter of the system, repeatable (e.g. --param m2=9)")
+                   help="any parameter of the system, fixed, repeatable (e.g. --param m2=9)")
+    if axes:
+        g.add_argument("--axis", action="append", default=[], metavar="NAME=VALUES",
+                       help="an axis over any parameter, repeatable, 1 to 4 in all, outermost first: NAME=start:stop:count "
+                            "or NAME=a,b,c (e.g. --axis rho=20:30:11); negative values work (--axis e=-0.9:-0.1:9)")
 
 
 def _model(args):
-    from .runtime.model import load_model, Model
+    from . import api
 
     if args.system and args.controller:
         raise UsageError("give either --controller or --system, not both")
-    if args.system:
-        from .derive.__main__ import derived_file
-        return Model(derived_file(args.system, "system"))
-    return load_model(args.controller or "pd")
+    return api.load(args.system or args.controller or "pd")
 
 
 def _params(args) -> dict:
     values = dict(args.param)
-    for flag, name in (("Kp", "Kp"), ("Kv", "Kv"), ("omega", "Omega"), ("e", "e")):
+    for flag, name in SPELLINGS:
         v = getattr(args, flag)
         if v is not None:
             if name in values:
@@ -106,14 +121,15 @@ def format_result(res, time_name: str) -> str:
 
 
 def _slow_model(args):
-    from .runtime.model import Model, load_slow_flow
+    from . import api
 
     if args.system and args.controller:
         raise UsageError("give either --controller or --system, not both")
     if args.system:
-        from .derive.__main__ import derived_file
-        return Model(derived_file(args.system, "slowflow"))
-    return load_slow_flow(args.controller or "pd", args.variant)
+        if args.variant is not None:
+            raise UsageError("--variant is for the built-in systems; a system file has one slow flow (its `problem`)")
+        return api.load_slow_flow(args.system)
+    return api.load_slow_flow(args.controller or "pd", args.variant)
 
 
 def cmd_coefficients(args) -> int:
@@ -134,18 +150,16 @@ def cmd_slowflow(args) -> int:
     """Integrate the slow flow from a start and print (or plot) the trajectory."""
     import numpy as np
 
+    from . import api
+
     model = _slow_model(args)
-    c = model.constants(_params(args))
-    y0 = model.start(args.start, c)
     if not (args.t_end > 0 and args.samples >= 2):
         raise UsageError(f"--t-end must be positive and --samples at least 2, got {args.t_end}, {args.samples}")
     times = np.linspace(0.0, args.t_end, args.samples)
-    Y, status, t_stop, *_ = model.kernels.integrate(c, y0, times, args.rtol, args.atol)
-    from .runtime import status as st
-    name, message = st.describe(status, t_stop)
+    traj = api.trajectory(model, times, _params(args), args.start, rtol=args.rtol, atol=args.atol)
+    Y, name, message, status = traj.y, traj.status, traj.message, traj.status != "ok"
     if args.json:
-        print(json.dumps({"system": model.name, "status": name, "message": message, "t": times.tolist(),
-                          "states": model.state_labels, "y": Y.tolist()}, indent=1))
+        print(json.dumps(traj.to_dict(), indent=1))
     else:
         print(f"slow flow {model.name}: status {name} ({message})")
         print("  " + " ".join(f"{h:>12}" for h in [model.manifest["time"], *model.state_labels]))
@@ -165,19 +179,20 @@ def cmd_slowflow(args) -> int:
         fig.tight_layout()
         fig.savefig(args.plot, dpi=120)
         print(f"wrote {args.plot}", file=sys.stderr)
-    return 0 if status == 0 else 1
+    return 1 if status else 0
 
 
 def cmd_fixedpoints(args) -> int:
     """Fixed points of the slow flow with their Routh-Hurwitz verdict (eq. 29-35), and the map's decision."""
-    from .runtime import sweep
-    from .runtime.stability import fixed_points
+    from . import api
+    from .runtime import point
+    from .runtime.sweep import MAP_DEFAULTS
 
     model = _slow_model(args)
     params = _params(args)
-    fps = fixed_points(model, params, starts=args.starts, rtol=args.rh_rtol)
-    decision = sweep.slowflow_point(model, params, sweep.MAP_DEFAULTS, args.rh_rtol, fps)
-    verdict = sweep.CLASSES[decision["sf_class"]]
+    fps = api.fixed_points(model, params, starts=args.starts, rh_rtol=args.rh_rtol)
+    decision = point.slowflow_point(model, params, MAP_DEFAULTS, args.rh_rtol, fps)
+    verdict = point.CLASSES[decision["sf_class"]]
     if args.json:
         print(json.dumps({"system": model.name, "count": len(fps), "fixed_points": [
             {"state": f.state, "residual": f.residual, "eigenvalues": [[e.real, e.imag] for e in f.eigenvalues],
@@ -197,42 +212,66 @@ def cmd_fixedpoints(args) -> int:
     lam = decision.get("sf_lambda1", math.nan)
     how = ("Routh-Hurwitz at the smallest fixed point" if verdict == "stable_routh_hurwitz" else
            f"the slow flow's largest Lyapunov exponent {lam:.4g} +- {decision.get('sf_stderr', math.nan):.2g} "
-           "from the `small` start (Routh-Hurwitz does not find the smallest fixed point asymptotically stable)")
+           f"from the `{point.slow_start(model)}` start (Routh-Hurwitz does not find the smallest fixed point asymptotically stable)")
     print(f"map verdict (docs/maps.md): {verdict}, by {how}")
     return 0
 
 
-def cmd_map(args) -> int:
-    """A chaos map over a grid of gains (and Omega, e): slow flow, full equations or both."""
-    from .runtime import sweep
+def _map_axes(args, builtin: bool) -> list[tuple[str, str]]:
+    """(name, values text): the robots' spellings in the paper's order, then every --axis in order."""
+    from .runtime.grid import parse_assignment
 
-    if args.controller == "pd" and args.e is not None:
-        raise UsageError("--e is the model mismatch of model-based control (--controller model); PD has none")
-    grid = sweep.Grid(args.controller, sweep.parse_axis(args.omega, "omega"),
-                      sweep.parse_axis(args.e or "0", "e"), sweep.parse_axis(args.kp, "kp"),
-                      sweep.parse_axis(args.kv, "kv"))
-    settings = {k: getattr(args, k) for k in sweep.MAP_DEFAULTS}
-    job = sweep.Sweep(grid, args.method, args.variant, settings, args.rh_rtol)
-    out = args.out or Path("out") / f"map_{args.controller}.nc"
+    axes = [(name, getattr(args, flag)) for flag, name in SPELLINGS if getattr(args, flag) is not None]
+    axes += [parse_assignment(a) for a in args.axis]
+    if not axes:
+        if not builtin:
+            raise UsageError("give the map's axes: --axis NAME=start:stop:count (1 to 4 parameters of the system)")
+        axes = list(PAPER_GRID)
+    return axes
+
+
+def cmd_map(args) -> int:
+    """A chaos map over 1 to 4 parameters of any system: slow flow, full equations or both."""
+    from . import api
+    from .runtime import journal, point
+    from .runtime.backends import Threads
+    from .runtime.sweep import MAP_DEFAULTS, run
+
+    if args.system and args.controller:
+        raise UsageError("give either --controller or --system, not both")
+    system = args.system or args.controller or "pd"
+    builtin = args.system is None
+    if not builtin and args.variant is not None:
+        raise UsageError("--variant is for the built-in systems; a system file has one slow flow (its `problem`)")
+    method = args.method or ("both" if builtin else "full")
+    settings = {k: getattr(args, k) for k in MAP_DEFAULTS}
+    job = api.sweep(system, dict(_map_axes(args, builtin)), dict(args.param), method=method, variant=args.variant,
+                    start=args.start, rh_rtol=args.rh_rtol, **settings)
+    if args.scheduler is not None:
+        from .runtime.distributed import Dask
+        backend = Dask(args.scheduler)
+    else:
+        backend = Threads(args.threads)
+    out = args.out or Path("out") / f"map_{job.system_name}.nc"
     if args.fresh:
-        sweep.journal_path(out).unlink(missing_ok=True)
+        journal.journal_path(out).unlink(missing_ok=True)
     try:
-        result = sweep.run(job, out, workers=args.threads, progress=not args.quiet, scheduler=args.scheduler)
+        ds = run(job, out, backend=backend, progress=not args.quiet, command=" ".join(["robochaos", *args.argv]))
     except KeyboardInterrupt:
-        print(f"\nrobochaos: interrupted; finished points are kept in {sweep.journal_path(out)}: "
+        print(f"\nrobochaos: interrupted; finished points are kept in {journal.journal_path(out)}: "
               f"run the same command again to resume", file=sys.stderr)
         return 130
-    data = result["data"]
     for prefix, what in (("sf", "slow flow"), ("full", "full equations")):
-        if f"{prefix}_class" in data:
-            counts = {name: int((data[f"{prefix}_class"] == k).sum()) for k, name in enumerate(sweep.CLASSES)}
+        if f"{prefix}_class" in ds:
+            cls = ds[f"{prefix}_class"].values
+            counts = {name: int((cls == k).sum()) for k, name in enumerate(point.CLASSES)}
             print(f"{what}: " + ", ".join(f"{n} {v}" for n, v in counts.items() if v))
     print(f"wrote {out}, {out.with_suffix('.csv')}, {out.with_suffix('.meta.json')}")
     return 0
 
 
 def cmd_figures(args) -> int:
-    from .report import main_job
+    from .study.report import main_job
 
     return main_job(args.out, quick=args.quick)
 
@@ -249,8 +288,15 @@ def cmd_audit(args) -> int:
     return 0
 
 
+def _add_variant(p):
+    p.add_argument("--variant", choices=("paper", "consistent"), default=None,
+                   help="a built-in robot's slow flow: the paper's ordering and resonances, or the consistent ones "
+                        "(docs/mms.md); default paper")
+
+
 def parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="robochaos", description="Chaos and tracking in feedback-controlled robots.")
+    ap.add_argument("--version", action="version", version=f"robochaos {__version__}")
     sub = ap.add_subparsers(dest="command", required=True)
     p = sub.add_parser("lyap", help="Lyapunov spectrum of the full equations at one set of parameters")
     _add_system_options(p)
@@ -274,14 +320,13 @@ def parser() -> argparse.ArgumentParser:
 
     c = sub.add_parser("coefficients", help="every named slow-flow coefficient (J121, ...) at one parameter set")
     _add_system_options(c, slow=True)
-    c.add_argument("--variant", choices=("paper", "consistent"), default="paper",
-                   help="the paper's ordering and resonances, or the consistent ones (docs/mms.md); default paper")
+    _add_variant(c)
     c.add_argument("--json", action="store_true", help="print as JSON")
     c.set_defaults(func=cmd_coefficients)
 
     s = sub.add_parser("slowflow", help="integrate the slow flow (eq. 27/28) from a start")
     _add_system_options(s, slow=True)
-    s.add_argument("--variant", choices=("paper", "consistent"), default="paper", help="default paper")
+    _add_variant(s)
     s.add_argument("--start", default="small", help="values of the states (x,y,z,w for the robot), rest or small (all 0.01); default small")
     s.add_argument("--t-end", type=_number, default=200.0, help="end time (tau); default 200")
     s.add_argument("--samples", type=int, default=21, help="output times; default 21")
@@ -293,7 +338,7 @@ def parser() -> argparse.ArgumentParser:
 
     fp = sub.add_parser("fixedpoints", help="fixed points of the slow flow and their Routh-Hurwitz verdict")
     _add_system_options(fp, slow=True)
-    fp.add_argument("--variant", choices=("paper", "consistent"), default="paper", help="default paper")
+    _add_variant(fp)
     fp.add_argument("--starts", type=int, default=400, help="seeded Newton starts; default 400")
     fp.add_argument("--rh-rtol", type=_number, default=1e-9,
                     help="a Hurwitz quantity below this times its terms' size counts as zero (indeterminate); "
@@ -301,18 +346,18 @@ def parser() -> argparse.ArgumentParser:
     fp.add_argument("--json", action="store_true", help="print as JSON")
     fp.set_defaults(func=cmd_fixedpoints)
 
-    mp = sub.add_parser("map", help="chaos map over (Kp, Kv) and Omega or e: slow flow, full equations or both")
-    mp.add_argument("--controller", choices=("pd", "model"), default="pd", help="default pd")
-    mp.add_argument("--omega", default="2", help="Omega: a value, a list a,b,c or a range start:stop:count; default 2")
-    mp.add_argument("--e", default=None, help="model mismatch (model only), same forms as --omega; default 0")
-    mp.add_argument("--kp", default="0:100:51", help="Kp axis, start:stop:count or a list; default %(default)s")
-    mp.add_argument("--kv", default="0:20:21", help="Kv axis; default %(default)s")
-    mp.add_argument("--method", choices=("slowflow", "full", "both"), default="both",
+    mp = sub.add_parser("map", help="chaos map over 1 to 4 parameters of any system: slow flow, full equations or both")
+    _add_system_options(mp, axes=True)
+    mp.add_argument("--start", default="rest",
+                    help="the full equations' start, as for lyap: rest, a start the system names, or comma-separated "
+                         "values; default %(default)s (the slow flow starts from its `small` state)")
+    mp.add_argument("--method", choices=("slowflow", "full", "both"), default=None,
                     help="slowflow: fixed points, Routh-Hurwitz, then slow-flow Lyapunov (the paper's method); "
-                         "full: the largest Lyapunov exponent of the full equations; default both")
-    mp.add_argument("--variant", choices=("paper", "consistent"), default="paper", help="slow flow variant; default paper")
+                         "full: the largest Lyapunov exponent of the full equations; "
+                         "default both for a built-in robot, full for a system file")
+    _add_variant(mp)
     mp.add_argument("--out", type=Path, help="NetCDF output (.nc); a .csv and .meta.json go beside it; "
-                                             "default out/map_<controller>.nc")
+                                             "default out/map_<system>.nc")
     mp.add_argument("--threads", type=int, default=None, help="worker threads; default all cores")
     mp.add_argument("--scheduler", default=None,
                     help="run on Dask: tcp://HOST:PORT (a running scheduler) or local:N (N worker processes here); "
@@ -338,8 +383,24 @@ def parser() -> argparse.ArgumentParser:
     return ap
 
 
+_NEGATIVE = re.compile(r"-\.?\d")
+
+
+def _join_negative_values(argv: list[str]) -> list[str]:
+    """`--e -0.9:-0.1:9` as `--e=-0.9:-0.1:9`: argparse takes a value that starts with '-' for an option."""
+    out = []
+    for arg in argv:
+        if out and _NEGATIVE.match(arg) and out[-1].startswith("--") and "=" not in out[-1]:
+            out[-1] = f"{out[-1]}={arg}"
+        else:
+            out.append(arg)
+    return out
+
+
 def main(argv=None) -> int:
+    argv = _join_negative_values(list(sys.argv[1:] if argv is None else argv))
     args = parser().parse_args(argv)
+    args.argv = argv
     try:
         return args.func(args)
     except (ValueError, BuildError) as exc:  # ParameterError, UsageError, SystemDefinitionError included

@@ -1,7 +1,10 @@
 """Compile a system's generated kernels with the engine into an extension module, cached.
 
-The cache key is a content hash of everything the binary depends on (the kernels, the engine,
-the compiler and its flags, the Cython and Python versions). A build happens in a private
+The compiler and the link step are the interpreter's own build configuration (sysconfig's CC,
+CCSHARED and LDSHARED, as setuptools uses them; $CC and $LDSHARED override them the same way),
+so another C compiler or Python build works. The cache key is a content hash of everything the
+binary depends on (the kernels, the engine, the compiler and its flags, the Cython and Python
+versions). A build happens in a private
 temporary folder inside the cache and is moved into place with os.replace, so two processes
 building at once cannot corrupt the cache; modules are loaded by path under a name that
 contains the hash, so a rebuilt module is never confused with an old one.
@@ -10,6 +13,7 @@ from __future__ import annotations
 
 import hashlib
 import importlib.util
+import json
 import os
 import shlex
 import shutil
@@ -19,14 +23,14 @@ import sysconfig
 import tempfile
 from pathlib import Path
 
-from ..paths import cache_root
+from ..base.paths import cache_root
 
 ENGINE = Path(__file__).with_name("engine.pxi")
 KERNELS = "kernels.pxi"
 
 # -O3 without -ffast-math: fast-math would drop the isfinite() checks that report divergence.
 # -fno-math-errno only lets gcc inline sqrt; it changes no result.
-CFLAGS = ("-O3", "-fno-math-errno", "-fPIC", "-shared", "-Wno-unused-function")
+CFLAGS = ("-O3", "-fno-math-errno", "-Wno-unused-function")
 DIRECTIVES = ("# cython: language_level=3, boundscheck=False, wraparound=False, cdivision=True, "
               "initializedcheck=False, nonecheck=False")
 
@@ -48,8 +52,29 @@ def cache_dir() -> Path:
     return path
 
 
+def _config(name: str) -> str:
+    return sysconfig.get_config_var(name) or ""
+
+
 def _compiler() -> list[str]:
-    return shlex.split(os.environ.get("CC", "gcc"))
+    """The C compiler: $CC, else the one this Python was built with."""
+    return shlex.split(os.environ.get("CC") or _config("CC") or "cc")
+
+
+def _linker() -> list[str]:
+    """The shared-object link command: $LDSHARED, else Python's, with its compiler replaced by $CC
+    where $CC is set (as setuptools does)."""
+    if os.environ.get("LDSHARED"):
+        return shlex.split(os.environ["LDSHARED"])
+    ldshared = shlex.split(_config("LDSHARED") or "cc -shared")
+    configured = shlex.split(_config("CC"))
+    if os.environ.get("CC") and ldshared[:len(configured)] == configured:
+        ldshared = _compiler() + ldshared[len(configured):]
+    return ldshared
+
+
+def _pic() -> list[str]:
+    return shlex.split(_config("CCSHARED"))
 
 
 def _extra_flags() -> list[str]:
@@ -70,7 +95,8 @@ def build_key(kernels_text: str) -> str:
 
     h = hashlib.sha256()
     for part in (kernels_text, ENGINE.read_text(), DIRECTIVES, " ".join(CFLAGS), " ".join(_extra_flags()),
-                 " ".join(_compiler()), _compiler_version(), Cython.__version__, sys.version,
+                 " ".join(_compiler()), " ".join(_pic()), " ".join(_linker()), _compiler_version(),
+                 Cython.__version__, sys.version,
                  sysconfig.get_config_var("EXT_SUFFIX") or ""):
         h.update(part.encode() + b"\0")
     return h.hexdigest()
@@ -92,14 +118,18 @@ def build(system_dir) -> Path:
     target = cache_dir() / (name + suffix)
     if target.exists():
         return target
+    manifest = system_dir / "system.json"
+    label = json.loads(manifest.read_text())["name"] if manifest.is_file() else system_dir.name
+    print(f"robochaos: compiling the kernels of {label} (once; cached in {cache_dir()})", file=sys.stderr, flush=True)
     folder = Path(tempfile.mkdtemp(prefix=f"build-{name}-", dir=cache_dir()))
     (folder / KERNELS).write_text(kernels_text)
     shutil.copyfile(ENGINE, folder / ENGINE.name)
     (folder / f"{name}.pyx").write_text(f'{DIRECTIVES}\ninclude "{KERNELS}"\ninclude "{ENGINE.name}"\n')
     _run("cythonizing", [sys.executable, "-m", "cython", "-3", f"{name}.pyx", "-o", f"{name}.c"], folder)
     include = sysconfig.get_paths()["include"]
-    _run("compiling", [*_compiler(), *CFLAGS, *_extra_flags(), f"-I{include}", f"{name}.c",
-                       "-o", name + suffix, "-lm"], folder)
+    _run("compiling", [*_compiler(), *_pic(), *CFLAGS, *_extra_flags(), f"-I{include}", "-c", f"{name}.c",
+                       "-o", f"{name}.o"], folder)
+    _run("linking", [*_linker(), f"{name}.o", "-o", name + suffix, "-lm"], folder)
     os.replace(folder / (name + suffix), target)  # atomic: a racing build writes the same bytes
     shutil.rmtree(folder, ignore_errors=True)
     return target

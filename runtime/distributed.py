@@ -1,11 +1,13 @@
 """The Dask backend of the sweeps (`robochaos map --scheduler tcp://HOST:PORT` or `local:N`).
 
 Points go out in tiles sized so that each task runs for about TILE_SECONDS (Dask's per-task
-overhead is about a millisecond); every tile carries the sweep's description, and each worker
-rebuilds the sweep and loads, or compiles, the kernels from its own cache. The client journals
+overhead is about a millisecond); every tile carries the sweep's description (with a user
+system's generated files), and each worker rebuilds the sweep and loads, or compiles, the
+kernels from its own cache. The client journals
 records as tiles finish, so an interrupted sweep resumes as the local backend does; a tile whose
 worker dies is run again elsewhere by the scheduler (and `retries` covers a failing task). Dask is
-imported only here, and only when a scheduler is given.
+imported only here, and only when a scheduler is given. `Dask` has the interface of the
+backends in runtime/backends.py.
 """
 from __future__ import annotations
 
@@ -14,7 +16,8 @@ import re
 import sys
 import time
 
-from .sweep import Sweep, SweepError
+from .backends import BackendError
+from .sweep import Sweep
 
 TILE_SECONDS = 2.0
 MAX_TILE = 4096
@@ -27,10 +30,24 @@ def check_address(scheduler: str):
     """tcp://HOST:PORT (or tls://, ws://) or local:N; refused before any work starts."""
     if re.fullmatch(r"local:\d+", scheduler):
         if int(scheduler.split(":")[1]) < 1:
-            raise SweepError(f"--scheduler {scheduler!r}: local:N needs N >= 1 worker processes")
+            raise BackendError(f"--scheduler {scheduler!r}: local:N needs N >= 1 worker processes")
         return
     if not re.fullmatch(r"(tcp|tls|ws|wss|inproc)://[^\s:/]+(:\d+)?", scheduler):
-        raise SweepError(f"--scheduler {scheduler!r}: give a Dask scheduler address tcp://HOST:PORT or local:N")
+        raise BackendError(f"--scheduler {scheduler!r}: give a Dask scheduler address tcp://HOST:PORT or local:N")
+
+
+class Dask:
+    """Points on a Dask cluster: `tcp://HOST:PORT` (a running scheduler) or `local:N` (N processes here)."""
+
+    def __init__(self, scheduler: str):
+        check_address(scheduler)
+        self.scheduler = scheduler
+
+    def describe(self) -> dict:
+        return {"backend": "dask", "scheduler": self.scheduler}
+
+    def records(self, sweep: Sweep, todo: list[int], progress: bool = True):
+        return records(sweep, todo, self.scheduler, progress)
 
 
 def run_tile(description: dict, key: str, indices: list[int]) -> list[dict]:
@@ -82,7 +99,7 @@ def records(sweep: Sweep, todo: list[int], scheduler: str, progress: bool = True
         if progress:
             print(f"dask {scheduler}: {n_workers} workers, {len(parts)} tiles of up to {len(parts[0])} points "
                   f"(about {per_point * len(parts[0]):.1f} s each)", file=sys.stderr)
-        description = sweep.describe()
+        description = sweep.describe(portable=True)
         futures = [client.submit(run_tile, description, sweep.key, part, pure=False, retries=RETRIES)
                    for part in parts]
         for fut in as_completed(futures):

@@ -14,7 +14,7 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from .. import __version__
+from ..base.provenance import __version__
 from . import status as st
 from .model import Model, ParameterError
 

@@ -1,20 +1,24 @@
-"""A compiled system: its manifest (names, defaults, bounds) and its kernel module.
+"""A compiled system: its manifest (names, defaults, bounds, units) and its kernel module.
 
 Parameters are validated here, at the boundary, with messages that name the value and what is
 allowed; the kernels never see a bad one.
 """
 from __future__ import annotations
 
+import hashlib
 import json
 import math
+import os
+import shutil
+import tempfile
 from pathlib import Path
 
 import numpy as np
 
-from ..paths import generated_dir
-from . import build
+from ..base.paths import cache_root
+from . import build, registry
 
-BUILTIN = {"pd": "pd", "model": "model_based", "model_based": "model_based"}  # CLI names to folders
+MANIFEST = "system.json"
 
 
 class ParameterError(ValueError):
@@ -22,11 +26,18 @@ class ParameterError(ValueError):
 
 
 class Model:
-    def __init__(self, directory):
+    """A generated system folder (kernels.pxi, system.json), compiled and loaded.
+
+    `builtin` is (registry name, slow-flow variant or None) for a built-in system, None for a
+    user's, so that a Dask worker can load the same system from its own install (`spec`, `from_spec`).
+    """
+
+    def __init__(self, directory, builtin: tuple | None = None):
         self.directory = Path(directory)
-        manifest = self.directory / "system.json"
+        self.builtin = builtin
+        manifest = self.directory / MANIFEST
         if not manifest.is_file():
-            raise ParameterError(f"{self.directory} holds no generated system (system.json missing)")
+            raise ParameterError(f"{self.directory} holds no generated system ({MANIFEST} missing)")
         self.manifest = json.loads(manifest.read_text())
         self.name = self.manifest["name"]
         self.states = self.manifest["states"]
@@ -35,19 +46,69 @@ class Model:
         self.parameter_names = [p["name"] for p in self.params]
         self.error_names = self.manifest["errors"]
         self.start_names = ["rest"] + [s for s in self.manifest["starts"] if s != "rest"]
+        self.units = self.manifest.get("units", {})
         self.kernels = build.load(self.directory)
 
     @property
     def n(self) -> int:
         return len(self.states)
 
+    @property
+    def digest(self) -> str:
+        """A content hash of the generated files: what is computed (not how it was compiled)."""
+        h = hashlib.sha256()
+        for f in (build.KERNELS, MANIFEST):
+            h.update((self.directory / f).read_bytes() + b"\0")
+        return h.hexdigest()
+
+    def parameter(self, name: str) -> dict:
+        """The manifest entry of parameter `name`."""
+        if name not in self.parameter_names:
+            raise ParameterError(f"unknown parameter {name!r} for system `{self.name}`; "
+                                 f"allowed: {', '.join(self.parameter_names)}")
+        return self.params[self.parameter_names.index(name)]
+
+    def spec(self, portable: bool = False) -> dict:
+        """How to load this system elsewhere: a built-in's name, or (portable) its generated files."""
+        if self.builtin is not None:
+            return {"builtin": list(self.builtin), "digest": self.digest}
+        spec = {"name": self.name, "digest": self.digest}
+        if portable:
+            spec["files"] = {f: (self.directory / f).read_text() for f in (build.KERNELS, MANIFEST)}
+        return spec
+
+    @classmethod
+    def from_spec(cls, spec: dict) -> "Model":
+        """The system that `spec()` described; its generated files are checked against the digest."""
+        if "builtin" in spec:
+            name, variant = spec["builtin"]
+            model = load_model(name) if variant is None else load_slow_flow(name, variant)
+        else:
+            folder = cache_root() / "systems" / spec["digest"][:32]
+            if not (folder / MANIFEST).is_file():
+                tmp = Path(tempfile.mkdtemp(prefix=folder.name + ".", dir=_mkdir(folder.parent)))
+                for f, text in spec["files"].items():
+                    (tmp / f).write_text(text)
+                try:
+                    os.replace(tmp, folder)
+                except OSError:   # another process wrote the same files first
+                    shutil.rmtree(tmp, ignore_errors=True)
+            model = cls(folder)
+        if model.digest != spec["digest"]:
+            raise ParameterError(f"system `{model.name}` here differs from the one described "
+                                 f"(digest {model.digest[:12]}, expected {spec['digest'][:12]}): "
+                                 "install the same robochaos and generated kernels")
+        return model
+
     def parameter_vector(self, values: dict | None = None) -> np.ndarray:
         """Defaults overridden by `values` (name -> number), checked against the bounds."""
         values = dict(values or {})
         unknown = sorted(set(values) - set(self.parameter_names))
         if unknown:
-            raise ParameterError(f"unknown parameter {', '.join(map(repr, unknown))} for system `{self.name}`; "
-                                 f"allowed: {', '.join(self.parameter_names)}")
+            derived = [n for n in unknown if n in self.manifest["constants"]]
+            what = (f"{', '.join(map(repr, derived))} is a derived constant (computed from the parameters)"
+                    if derived else f"unknown parameter {', '.join(map(repr, unknown))}")
+            raise ParameterError(f"{what} for system `{self.name}`; allowed: {', '.join(self.parameter_names)}")
         vec = []
         for p in self.params:
             v = values.get(p["name"], p["default"])
@@ -91,23 +152,27 @@ class Model:
         return y0
 
 
-SLOW_FLOW_VARIANTS = ("paper", "consistent")
-
-
-def load_slow_flow(controller: str, variant: str = "paper") -> Model:
-    """The slow flow of a built-in controller (derive/models/*_mms.py), `paper` or `consistent` variant."""
-    if controller not in ("pd", "model"):
-        raise ParameterError(f"unknown controller {controller!r}; allowed: pd, model")
-    if variant not in SLOW_FLOW_VARIANTS:
-        raise ParameterError(f"unknown variant {variant!r}; allowed: {', '.join(SLOW_FLOW_VARIANTS)}")
-    return Model(generated_dir() / f"{controller}_slowflow_{variant}")
-
-
 def load_model(name_or_dir) -> Model:
-    """A built-in model (`pd`, `model`) or a folder written by `python -m robochaos.derive`."""
-    if isinstance(name_or_dir, str) and name_or_dir in BUILTIN:
-        return Model(generated_dir() / BUILTIN[name_or_dir])
+    """A built-in system by registry name or alias (`pd`, `model`), or a generated folder."""
+    if isinstance(name_or_dir, str) and name_or_dir in registry.names():
+        return Model(registry.folder(name_or_dir), (registry.entry(name_or_dir)["name"], None))
     path = Path(name_or_dir)
     if not path.is_dir():
-        raise ParameterError(f"unknown controller {str(name_or_dir)!r}; allowed: pd, model")
+        raise ParameterError(f"unknown system {str(name_or_dir)!r}: not a built-in ({', '.join(registry.names())}) "
+                             "nor a generated folder")
     return Model(path)
+
+
+def load_slow_flow(name: str, variant: str | None = None) -> Model:
+    """The slow flow of a built-in system (derive/models/*_mms.py); `variant` None is its default."""
+    try:
+        folder = registry.slow_flow_folder(name, variant)
+        key = (registry.entry(name)["name"], variant or registry.entry(name)["default_slow_flow"])
+    except registry.UnknownSystemError as exc:
+        raise ParameterError(str(exc)) from None
+    return Model(folder, key)
+
+
+def _mkdir(path: Path) -> Path:
+    path.mkdir(parents=True, exist_ok=True)
+    return path

@@ -1,5 +1,6 @@
 """The Dask backend: a real LocalCluster with two worker processes gives the local backend's numbers,
 and a worker killed mid-sweep loses no point."""
+import json
 import os
 import signal
 import subprocess
@@ -7,11 +8,17 @@ import sys
 import threading
 import time
 
+from pathlib import Path
+
+import numpy as np
 import pytest
 
+import robochaos
 from robochaos.cli import main
 from robochaos.runtime import distributed as dist
 from robochaos.runtime import sweep as sw
+from robochaos.runtime.backends import Threads
+from robochaos.runtime.journal import journal_path
 
 pytest.importorskip("distributed")
 
@@ -19,21 +26,33 @@ SETTINGS = dict(t_end=2200.0, transient=200.0)
 
 
 def job(kp=(20.0, 35.0, 50.0, 65.0, 80.0, 95.0), kv=(0.5, 1.0, 1.5, 2.0)):
-    return sw.Sweep(sw.Grid("pd", (2.0,), (0.0,), kp, kv), "both", "paper", SETTINGS)
+    return robochaos.sweep("pd", {"Omega": (2.0,), "Kp": kp, "Kv": kv}, method="both", variant="paper", **SETTINGS)
 
 
 @pytest.fixture(scope="module")
 def reference(tmp_path_factory):
     out = tmp_path_factory.mktemp("ref") / "ref.nc"
-    sw.run(job(), out, workers=2, progress=False)
+    sw.run(job(), out, backend=Threads(2), progress=False)
     return out.with_suffix(".csv").read_text()
 
 
 def test_local_cluster_gives_the_local_numbers(tmp_path, reference):
     out = tmp_path / "dask.nc"
-    res = sw.run(job(), out, progress=False, scheduler="local:2")
-    assert res["meta"]["backend"] == "dask"
+    sw.run(job(), out, progress=False, backend=dist.Dask("local:2"))
+    assert json.loads(out.with_suffix(".meta.json").read_text())["backend"] == "dask"
     assert out.with_suffix(".csv").read_text() == reference
+
+
+def test_a_user_system_runs_on_workers_that_never_derived_it(tmp_path, monkeypatch):
+    """The tiles carry the system's generated files: workers with an empty cache give the threads' numbers."""
+    lorenz = Path(__file__).resolve().parents[1] / "examples" / "lorenz.py"
+    sweep = robochaos.sweep(str(lorenz), {"rho": (20.0, 24.0, 28.0)}, start="off_origin", t_end=200.0,
+                            transient=20.0)
+    here = sw.run(sweep, backend=Threads(1), progress=False)
+    monkeypatch.setenv("ROBOCHAOS_CACHE", str(tmp_path / "worker_cache"))   # inherited by the worker processes
+    there = sw.run(sweep, backend=dist.Dask("local:1"), progress=False)
+    assert np.array_equal(here.full_lambda1.values, there.full_lambda1.values)
+    assert list((tmp_path / "worker_cache" / "systems").iterdir())
 
 
 def test_a_worker_killed_mid_sweep_loses_no_point(tmp_path, reference):
@@ -44,10 +63,11 @@ def test_a_worker_killed_mid_sweep_loses_no_point(tmp_path, reference):
             Client(cluster) as client:
         pids = client.run(os.getpid)
         result = {}
-        runner = threading.Thread(target=lambda: result.update(sw.run(job(), out, progress=False,
-                                                                      scheduler=cluster.scheduler_address)))
+        backend = dist.Dask(cluster.scheduler_address)
+        runner = threading.Thread(target=lambda: result.update(
+            json.loads(json.dumps(sw.run(job(), out, progress=False, backend=backend).attrs, default=str))))
         runner.start()
-        journal = sw.journal_path(out)
+        journal = journal_path(out)
         deadline = time.time() + 120
         while (not journal.exists() or len(journal.read_text().splitlines()) < 5) and time.time() < deadline:
             time.sleep(0.01)
@@ -55,7 +75,8 @@ def test_a_worker_killed_mid_sweep_loses_no_point(tmp_path, reference):
         os.kill(sorted(pids.values())[0], signal.SIGKILL)
         runner.join(timeout=300)
     assert 4 <= at_kill < job().grid.size - 4          # the kill came mid-sweep
-    assert not runner.is_alive() and result["meta"]["computed_this_run"] == job().grid.size
+    meta = json.loads(out.with_suffix(".meta.json").read_text())
+    assert not runner.is_alive() and result and meta["computed_this_run"] == job().grid.size
     assert out.with_suffix(".csv").read_text() == reference
 
 
@@ -76,10 +97,12 @@ def test_bad_scheduler_addresses_are_refused(address, capsys, tmp_path):
     assert not list(tmp_path.iterdir())
 
 
-def test_without_a_scheduler_nothing_of_dask_is_imported(tmp_path):
+def test_without_a_scheduler_the_dask_backend_is_not_loaded(tmp_path):
+    """(xarray itself imports dask where it is installed; robochaos starts no client and loads no backend.)"""
     code = ("import sys; from robochaos.cli import main; "
             f"main(['map', '--quiet', '--method', 'full', '--kp', '54', '--kv', '1', '--t-end', '300', "
             f"'--transient', '50', '--out', r'{tmp_path / 'm.nc'}']); "
-            "print(sorted(m for m in sys.modules if m.split('.')[0] in ('dask', 'distributed')))")
+            "import gc, distributed; print('robochaos.runtime.distributed' in sys.modules, "
+            "any(isinstance(o, distributed.Client) for o in gc.get_objects()))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
-    assert out.strip().splitlines()[-1] == "[]"
+    assert out.strip().splitlines()[-1] == "False False"

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from robochaos.cli import main
-from robochaos.runtime import figures
+from robochaos.study import lyapunov_claims as figures
 
 
 @pytest.fixture(scope="module")
@@ -27,7 +27,7 @@ def test_plots_and_tables_are_written(quick_out):
 def test_maps_are_drawn_and_their_tables_follow_from_the_map_files(quick_out):
     """The agreement table and the observations are recomputed from the NetCDF files the job wrote."""
     xr = pytest.importorskip("xarray")
-    from robochaos.runtime import maps
+    from robochaos.study import maps
 
     for name in ("fig2_pd_maps.png", "fig4_model_maps.png"):
         assert (quick_out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
@@ -36,8 +36,8 @@ def test_maps_are_drawn_and_their_tables_follow_from_the_map_files(quick_out):
     with xr.open_dataset(quick_out / "maps_quick" / "fig2_pd.nc", engine="scipy") as ds:
         assert list(ds.Omega.values) == list(maps.FIG2_OMEGAS)
         for row, om in zip([r for r in rows if r["slow flow"] == "paper"], maps.FIG2_OMEGAS):
-            sf = ds.sf_class.sel(Omega=om, e=0.0).values
-            full = ds.full_class.sel(Omega=om, e=0.0).values
+            sf = ds.sf_class.sel(Omega=om).values
+            full = ds.full_class.sel(Omega=om).values
             assert int(row["slowflow_chaotic"]) == int((sf == 2).sum())
             assert int(row["full_chaotic"]) == int((full == 2).sum())
             assert int(row["both_chaotic"]) == int(((sf == 2) & (full == 2)).sum())

@@ -1,8 +1,8 @@
 """The map tables: agreement counts and the paper's observations, on hand-made class arrays."""
 import numpy as np
+import xarray as xr
 
-from robochaos.runtime import maps
-from robochaos.runtime import sweep as sw
+from robochaos.study import maps
 
 RH, LY, CH, MA, FA = range(5)
 
@@ -20,25 +20,36 @@ def test_agreement_counts_each_kind_of_disagreement():
     assert a["slowflow_chaotic_near_singular"] == 2   # (0, 2) at 1.01 and (1, 0) at 0.97
 
 
-def _sweep(controller, omegas, es, kp, kv):
-    class Fake:   # only the grid is read
-        grid = sw.Grid(controller, omegas, es, kp, kv)
-    return Fake()
+KP, KV = (10.0, 50.0, 100.0), (1.0, 10.0)
+
+
+def _maps(d2, d4):
+    """Fig. 2 and Fig. 4 Datasets holding the same classes as sf_class and full_class."""
+    f2 = xr.Dataset({k: (("Omega", "Kp", "Kv"), d2) for k in ("sf_class", "full_class")},
+                    coords={"Omega": list(maps.FIG2_OMEGAS), "Kp": list(KP), "Kv": list(KV)})
+    f4 = xr.Dataset({k: (("e", "Kp", "Kv"), d4) for k in ("sf_class", "full_class")},
+                    coords={"e": list(maps.FIG4_ES), "Kp": list(KP), "Kv": list(KV)})
+    return maps.observations([("slow flow", f2, f4, "sf_class"), ("full equations", f2, f4, "full_class")])
+
+
+def test_panels_split_a_map_by_its_outer_axis():
+    d = np.arange(6 * 3 * 2).reshape(6, 3, 2)
+    ds = xr.Dataset({"sf_class": (("Omega", "Kp", "Kv"), d)},
+                    coords={"Omega": list(maps.FIG2_OMEGAS), "Kp": list(KP), "Kv": list(KV)})
+    ps = maps.panels(ds)
+    assert [t for t, _ in ps] == [f"Ω = {om:g}" for om in maps.FIG2_OMEGAS]
+    assert all(np.array_equal(p["sf_class"], d[k]) for k, (_, p) in enumerate(ps))
 
 
 def test_observations_follow_the_stated_boxes():
-    kp, kv = (10.0, 50.0, 100.0), (1.0, 10.0)
-    f2 = _sweep("pd", maps.FIG2_OMEGAS, (0.0,), kp, kv)
-    f4 = _sweep("model", (2.0,), maps.FIG4_ES, kp, kv)
-    d2 = np.full((6, 1, 3, 2), RH)
+    d2 = np.full((6, 3, 2), RH)
     for a, om in enumerate(maps.FIG2_OMEGAS):
         if om <= 2.0:
-            d2[a, 0, 1, 0] = CH           # Kp 50, Kv 1: inside the box
-    d2[0, 0, 0, 1] = CH                   # Omega 0.2: also (Kp, Kv) = (10, 10), so the mean Kp falls with Omega
-    d4 = np.full((1, 4, 3, 2), RH)
-    d4[0, 0, 1, 0] = d4[0, 1, 1, 0] = CH  # e = -0.9, -0.8
-    obs = maps.observations(f2, f4, [("slow flow", {"sf_class": d2}, {"sf_class": d4}, "sf_class"),
-                                     ("full equations", {"full_class": d2}, {"full_class": d4}, "full_class")])
+            d2[a, 1, 0] = CH              # Kp 50, Kv 1: inside the box
+    d2[0, 0, 1] = CH                      # Omega 0.2: also (Kp, Kv) = (10, 10), so the mean Kp falls with Omega
+    d4 = np.full((4, 3, 2), RH)
+    d4[0, 1, 0] = d4[1, 1, 0] = CH        # e = -0.9, -0.8
+    obs = _maps(d2, d4)
 
     def got(words, method="slow flow"):
         return [o["reproduced"] for o in obs if words in o["observation"] and o["method"] == method]
@@ -46,11 +57,9 @@ def test_observations_follow_the_stated_boxes():
     assert got("no chaos at any gains", "full equations") == ["yes"]
     assert got("moves to lower Kp") == ["yes"]
     assert got("chaos only for e < -0.6") == ["yes"]
-    d4[0, 3, 2, 1] = CH                   # chaos at e = -0.3 breaks the last observation
-    d2[5, 0, 0, 0] = CH                   # and at Omega = 8 the second
-    d2[0, 0, 0, 0] = CH                   # Kp and Kv positive only: a chaotic point at Kv = 0 is not counted
-    d2[0, 0, 0, :] = [CH, CH]
-    obs = maps.observations(f2, f4, [("slow flow", {"sf_class": d2}, {"sf_class": d4}, "sf_class"),
-                                     ("full equations", {"full_class": d2}, {"full_class": d4}, "full_class")])
+    d4[3, 2, 1] = CH                      # chaos at e = -0.3 breaks the last observation
+    d2[5, 0, 0] = CH                      # and at Omega = 8 the second
+    d2[0, 0, :] = [CH, CH]
+    obs = _maps(d2, d4)
     assert [o["reproduced"] for o in obs if "e < -0.6" in o["observation"]] == ["no", "no"]
     assert [o["reproduced"] for o in obs if "Ω >= 8" in o["observation"]] == ["no", "no"]

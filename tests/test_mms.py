@@ -106,7 +106,7 @@ def test_secular_terms_vanish_for_two_degrees_of_freedom_independent_sympy():
 def test_damping_coefficients_match_the_eigenvalues_of_the_damped_linear_robot(pd, tmp_path):
     """J121, J221 (no forcing, light damping) against -Re of the eigenvalues of the full PD
     equations linearised at rest (the compiled full-equation Jacobian)."""
-    from robochaos.derive.__main__ import write_slow_flow
+    from robochaos.derive.pipeline import write_slow_flow
     from robochaos.derive.models import pd_mms
     from robochaos.runtime.model import Model
 
@@ -170,7 +170,7 @@ def _amplitudes(full, slow, eps, mu=0.5, F=1.0, sigma=0.3):
 def test_slow_flow_predicts_the_full_equations_with_the_expansion_error(user_model, tmp_path):
     """Near primary resonance the slow-flow amplitude matches the full Duffing equation, with a
     relative error that falls as eps^2 (first-order MMS, next terms O(eps^2) relative)."""
-    from robochaos.derive.__main__ import write_slow_flow
+    from robochaos.derive.pipeline import write_slow_flow
     from robochaos.derive.mms.forms import slow_flow_system
     from robochaos.runtime.model import Model
 

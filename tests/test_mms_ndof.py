@@ -94,7 +94,7 @@ def test_a_mode_that_leaves_the_first_coordinate_at_rest_is_normalised_on_the_ne
 
 
 def _compiled_slow_flow(prob, folder):
-    from robochaos.derive.__main__ import write_slow_flow
+    from robochaos.derive.pipeline import write_slow_flow
 
     res = solve(prob)
     system, coeffs = slow_flow_system(res, prob.name, prob.description)

@@ -6,12 +6,18 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
 
+import robochaos
 from robochaos.cli import main
+from robochaos.runtime import point
 from robochaos.runtime import sweep as sw
+from robochaos.runtime.backends import Threads
+from robochaos.runtime.grid import MAX_POINTS, Grid, GridError, parse_axis
+from robochaos.runtime.journal import JournalError, journal_path
 from robochaos.runtime.lyapunov import lyapunov_spectrum
 from robochaos.runtime.stability import fixed_points
 
@@ -19,47 +25,57 @@ SHORT = dict(t_end=260.0, transient=60.0)
 
 
 def small_sweep(method="both", kp=(0.0, 30.0, 54.0), kv=(0.5, 1.0, 6.0), omega=(2.0,)):
-    return sw.Sweep(sw.Grid("pd", omega, (0.0,), kp, kv), method, "paper", SHORT)
+    return robochaos.sweep("pd", {"Omega": omega, "Kp": kp, "Kv": kv}, method=method, variant="paper", **SHORT)
 
 
 @pytest.fixture(scope="module")
 def ran(tmp_path_factory):
     job = small_sweep()
     out = tmp_path_factory.mktemp("map") / "pd.nc"
-    return job, out, sw.run(job, out, workers=2, progress=False)
+    return job, out, sw.run(job, out, backend=Threads(2), progress=False)
 
 
 @pytest.mark.parametrize("text, values", [("0:100:5", (0, 25, 50, 75, 100)), ("2", (2,)), ("0.2,0.5,1", (0.2, 0.5, 1)),
-                                          ("3:3:1", (3,))])
+                                          ("3:3:1", (3,)), ("-0.9:-0.1:5", (-0.9, -0.7, -0.5, -0.3, -0.1)),
+                                          ("-0.9,-0.3", (-0.9, -0.3))])
 def test_axes_parse(text, values):
-    assert sw.parse_axis(text, "kp") == pytest.approx(values)
+    assert parse_axis(text, "Kp") == pytest.approx(values)
 
 
 @pytest.mark.parametrize("text, message", [
     ("0:100", "start:stop:count"), ("0:100:-3", "at least 1, got -3"), ("10:0:5", "start 10 is greater than stop 0"),
     ("0:100:2.5", "whole number, got '2.5'"), ("a,b", "not a number"), ("1,1", "repeat"), ("0:1:1", "start == stop"),
-    ("nan", "finite")])
+    ("nan", "finite"), (f"0:1:{MAX_POINTS + 1}", "more than a map may have")])
 def test_malformed_axes_are_refused_by_name(text, message):
-    with pytest.raises(sw.SweepError, match=message) as info:
-        sw.parse_axis(text, "Kp")
-    assert "--kp" in str(info.value)
+    with pytest.raises(GridError, match=message) as info:
+        parse_axis(text, "Kp")
+    assert "axis Kp" in str(info.value)
 
 
-@pytest.mark.parametrize("kwargs, message", [
-    (dict(Omega=(0.0,)), "Omega must be > 0"), (dict(controller="model", e=(-1.0,)), "e must be > -1"),
-    (dict(e=(0.3,)), "PD has none"), (dict(Kv=(-1.0,)), "Kv must be >= 0"), (dict(controller="pid"), "unknown controller")])
-def test_grids_out_of_range_are_refused(kwargs, message):
-    base = dict(controller="pd", Omega=(2.0,), e=(0.0,), Kp=(54.0,), Kv=(1.0,))
-    with pytest.raises(sw.SweepError, match=message):
-        sw.Grid(**{**base, **kwargs})
+@pytest.mark.parametrize("axes, params, message", [
+    ({"Omega": (0.0,)}, {}, "Omega: 0 is outside its bound, Omega > 0"),
+    ({"m1": (1.0, -2.0)}, {}, "m1: -2 is outside its bound, m1 > 0 (a mass, length or inertia must be positive)"),
+    ({"e": (0.3,)}, {}, "e is not a parameter of `pd`"),
+    ({"Kpn": (1.0, 2.0)}, {}, "Kpn is a derived constant of `pd`"),
+    ({"Kp": (1.0,)}, {"mass": 3.0}, "fixed value mass is not a parameter"),
+    ({"Kp": (1.0,)}, {"Omega": -1.0}, "fixed value Omega: -1 is outside its bound"),
+    ({"Kp": (1.0,)}, {"Kp": 2.0}, "both an axis and a fixed value"),
+    ({n: (1.0,) for n in ("Kp", "Kv", "Omega", "Af1", "Af2")}, {}, "1 to 4 axes, got 5"),
+    ({}, {}, "1 to 4 axes, got 0"),
+    ({"Kp": tuple(range(1000)), "Kv": tuple(range(1000))}, {}, "1,000,000 points"),
+])
+def test_grids_the_system_cannot_take_are_refused(axes, params, message):
+    with pytest.raises(GridError) as info:
+        robochaos.sweep("pd", axes, params, method="full")
+    assert message in str(info.value)
 
 
 def test_each_verdict_follows_from_an_independent_check(ran):
     """RH-stable points: the recorded fixed point is a zero whose eigenvalues all have negative real
     parts; Lyapunov points: the exponent equals a direct run and the class follows its threshold."""
-    job, _, res = ran
-    d = res["data"]
-    c_stable = sw.CLASSES.index("stable_routh_hurwitz")
+    job, _, ds = ran
+    d = {k: ds[k].values for k in ds.data_vars}
+    c_stable = point.CLASSES.index("stable_routh_hurwitz")
     checked = set()
     for i in range(job.grid.size):
         idx = np.unravel_index(i, job.grid.shape)
@@ -75,8 +91,8 @@ def test_each_verdict_follows_from_an_independent_check(ran):
         elif d["sf_status"][idx] == 0:
             direct = lyapunov_spectrum(job.slow, p, "small", exponents=1, **{**sw.MAP_DEFAULTS, **SHORT})
             assert d["sf_lambda1"][idx] == direct.exponents[0]
-            assert sw.CLASSES[cls] == {"stable": "stable_lyapunov"}.get(direct.verdict, direct.verdict)
-            fps = fixed_points(job.slow, p, starts=sw.FP_STARTS, seed=sw.FP_SEED)
+            assert point.CLASSES[cls] == {"stable": "stable_lyapunov"}.get(direct.verdict, direct.verdict)
+            fps = fixed_points(job.slow, p, starts=point.FP_STARTS, seed=point.FP_SEED)
             assert not fps or fps[0].routh_hurwitz.verdict != "asymptotically stable"
             checked.add("lyapunov")
         full = lyapunov_spectrum(job.full, p, "rest", exponents=1, **{**sw.MAP_DEFAULTS, **SHORT})
@@ -87,44 +103,46 @@ def test_each_verdict_follows_from_an_independent_check(ran):
 
 def test_a_bad_point_is_a_status_with_a_reason_not_a_stop(ran):
     """Kp = 0 gives a zero natural frequency: the slow flow fails there, every other point is computed."""
-    job, _, res = ran
-    d = res["data"]
-    kp0 = np.array(job.grid.Kp) == 0.0
-    assert (d["sf_status"][0, 0][kp0] == sw.STATUSES.index("failed")).all()
-    assert "natural frequency" in d["sf_reasons"][d["sf_reason"][0, 0][kp0][0, 0]]
-    assert (d["sf_status"][0, 0][~kp0] == 0).all() and (d["full_status"][0, 0] == 0).all()
+    job, _, ds = ran
+    sf = ds.sf_status.sel(Omega=2.0)
+    kp0 = ds.Kp.values == 0.0
+    assert (sf.values[kp0] == point.STATUSES.index("failed")).all()
+    reasons = json.loads(ds.sf_reason.attrs["reasons"])
+    assert "natural frequency" in reasons[ds.sf_reason.sel(Omega=2.0, Kp=0.0).values[0]]
+    assert (sf.values[~kp0] == 0).all() and (ds.full_status.values == 0).all()
 
 
 def test_same_numbers_whatever_the_thread_count(ran, tmp_path):
-    job, _, res = ran
-    one = sw.run(small_sweep(), tmp_path / "one.nc", workers=1, progress=False)["data"]
-    for k, v in res["data"].items():
-        if isinstance(v, np.ndarray):
-            assert np.array_equal(v, one[k], equal_nan=True), k
+    job, _, ds = ran
+    one = sw.run(small_sweep(), tmp_path / "one.nc", backend=Threads(1), progress=False)
+    for k in ds.data_vars:
+        assert np.array_equal(ds[k].values, one[k].values, equal_nan=True), k
 
 
-def test_files_open_in_xarray_and_agree_with_the_csv(ran):
+def test_files_open_in_xarray_and_agree_with_the_csv_and_the_returned_dataset(ran):
     xr = pytest.importorskip("xarray")
-    job, out, res = ran
+    job, out, returned = ran
     with xr.open_dataset(out, engine="scipy") as ds:
-        assert ds.sizes == dict(zip(sw.AXES, job.grid.shape))
-        assert list(ds.Kp.values) == list(job.grid.Kp)
+        assert dict(ds.sizes) == dict(zip(job.grid.names, job.grid.shape)) == {"Omega": 1, "Kp": 3, "Kv": 3}
+        assert list(ds.Kp.values) == list(job.grid.values("Kp"))
         assert json.loads(ds.attrs["settings"])["t_end"] == SHORT["t_end"]
         assert json.loads(ds.attrs["versions"])["numpy"] == np.__version__
-        assert ds.sf_class.attrs["flag_meanings"].split() == list(sw.CLASSES)
-        lam = ds.full_lambda1.sel(Omega=2.0, e=0.0, Kp=54.0, Kv=1.0).item()
+        assert ds.sf_class.attrs["flag_meanings"].split() == list(point.CLASSES)
+        lam = ds.full_lambda1.sel(Omega=2.0, Kp=54.0, Kv=1.0).item()
+        for k in returned.data_vars:
+            assert np.array_equal(ds[k].values, returned[k].values, equal_nan=True), k
     rows = list(csv.DictReader(open(out.with_suffix(".csv"))))
     assert len(rows) == job.grid.size
     row = next(r for r in rows if float(r["Kp"]) == 54.0 and float(r["Kv"]) == 1.0)
     assert float(row["full_lambda1"]) == lam
-    assert row["sf_class"] in sw.CLASSES and row["full_status"] == "ok"
+    assert row["sf_class"] in point.CLASSES and row["full_status"] == "ok"
     meta = json.loads(out.with_suffix(".meta.json").read_text())
     assert meta["key"] == job.key and meta["versions"]["robochaos"]
 
 
 def test_a_different_grid_is_not_mixed_into_an_old_journal(ran):
     _, out, _ = ran
-    with pytest.raises(sw.SweepError, match="different sweep .*grid"):
+    with pytest.raises(JournalError, match="different sweep .*grid"):
         sw.run(small_sweep(kp=(30.0, 54.0)), out, progress=False)
 
 
@@ -153,7 +171,7 @@ def test_interrupted_sweeps_resume_and_lose_nothing(tmp_path):
     """Ctrl-C exits 130 with the finished points kept; kill -9 mid-write loses at most a torn line;
     the resumed map equals an uninterrupted one."""
     out = tmp_path / "m.nc"
-    journal = sw.journal_path(out)
+    journal = journal_path(out)
     proc = _cli_map(out)
     _, err = _interrupt_when(proc, journal, 3, signal.SIGINT)
     assert proc.returncode == 130 and "run the same command again to resume" in err
@@ -179,12 +197,24 @@ def test_interrupted_sweeps_resume_and_lose_nothing(tmp_path):
 
 
 @pytest.mark.parametrize("argv, message", [
-    (["--kp", "0:100"], "start:stop:count"), (["--kv", "0:20:-1"], "at least 1"), (["--omega", "0"], "Omega must be > 0"),
-    (["--controller", "model", "--e", "-2"], "e must be > -1"), (["--e", "-0.5"], "PD has none"),
+    (["--kp", "0:100"], "start:stop:count"), (["--kv", "0:20:-1"], "at least 1"),
+    (["--omega", "0"], "Omega: 0 is outside its bound, Omega > 0"),
+    (["--controller", "model", "--e", "-2"], "e: -2 is outside its bound, e > -1 (masses cannot be negative)"),
+    (["--controller", "model", "--e", "-1.5:-0.5:3"], "e: -1.5 is outside its bound"),
+    (["--e", "-0.5"], "e is not a parameter of `pd`"), (["--axis", "Kpn=1:2:3"], "derived constant"),
+    (["--axis", "Kp"], "NAME=VALUES"), (["--param", "Kp=3"], "both an axis and a fixed value"),
+    (["--kp", "0:100:1000", "--kv", "0:1:1000"], "more than a map may have"),
+    (["--system", "examples/lorenz.py"], "give the map's axes"),
+    (["--system", "examples/lorenz.py", "--axis", "rho=1,2", "--method", "slowflow"],
+     "must define `problem = MMSProblem(...)`"),
+    (["--system", "examples/lorenz.py", "--axis", "rho=1,2", "--variant", "paper"], "--variant is for the built-in"),
+    (["--system", "examples/lorenz.py", "--axis", "rho=1,2", "--start", "sideways"], "start must be one of"),
     (["--rtol", "-1"], "rtol"), (["--max-steps", "0"], "`max_steps` must be a positive integer"),
     (["--out", "/proc/nope/m.nc"], "cannot write"), (["--out", "m.txt"], "ending in .nc")])
 def test_map_refuses_bad_input_before_any_work(argv, message, capsys, tmp_path, monkeypatch):
+    root = Path(__file__).resolve().parents[1]
     monkeypatch.chdir(tmp_path)
+    argv = [str(root / a) if a.startswith("examples/") else a for a in argv]
     assert main(["map", "--quiet", *argv]) == 2
     assert message in capsys.readouterr().err
     assert not list(tmp_path.iterdir())

@@ -47,9 +47,9 @@ def torque():
 system = r.robot_system(
     "model_based", "2R planar robot under model-based computed-torque control (Reddy and Ghosal, eq. 4-5, 10-11)",
     torque(),
-    parameters=r.physical_parameters() + (
+    parameters=r.physical_parameters(r.COMPUTED_TORQUE_GAIN_UNITS) + (
         Parameter(e, 0.0, "model mismatch: every estimated parameter is (1 + e) times the true one", -1,
-                  "masses cannot be negative"),
+                  "masses cannot be negative", "1"),
     ),
     derived=r.nondimensional_groups() + alphas() + (
         (r.Kpn, r.Kp / r.Omega**2),

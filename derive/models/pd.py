@@ -15,7 +15,7 @@ _torque = r.Sn * _ddth + r.Kvn * (_dth - sp.Matrix([r.dtheta1, r.dtheta2])) \
 
 system = r.robot_system(
     "pd", "2R planar robot under PD control (Reddy and Ghosal, eq. 8-9)", _torque,
-    parameters=r.physical_parameters(),
+    parameters=r.physical_parameters(r.PD_GAIN_UNITS),
     derived=r.nondimensional_groups() + (
         (r.Kpn, r.Kp / (r.Omega**2 * _inertia2)),
         (r.Kvn, r.Kv / (r.Omega * _inertia2)),

@@ -26,24 +26,31 @@ Af1, Af2 = sp.symbols("Af1 Af2", real=True)
 P1, P2, P3, Sn, Kpn, Kvn = sp.symbols("P1 P2 P3 Sn Kpn Kvn", real=True)
 
 _positive = "a mass, length or inertia must be positive"
+# (Kp, Kv) units: PD's gains give a torque (eq. 2); computed torque's give an acceleration command
+# (eq. 4), which the estimated inertia turns into a torque, so Kpn = Kp / Omega^2 is a pure number.
+PD_GAIN_UNITS = ("N m/rad", "N m s/rad")
+COMPUTED_TORQUE_GAIN_UNITS = ("s-2", "s-1")
 
 
-def physical_parameters():
-    """Table 1 of the paper (SI units), the desired-trajectory amplitudes and the gains."""
+def physical_parameters(gain_units):
+    """Table 1 of the paper (SI units), the desired-trajectory amplitudes and the gains, whose units
+    (Kp, Kv) depend on the controller: a torque per angle for PD, an acceleration command per angle
+    for computed torque."""
+    kp_units, kv_units = gain_units
     return (
-        Parameter(m1, 20.15, "mass of link 1 (kg)", 0, _positive),
-        Parameter(m2, 8.25, "mass of link 2 (kg)", 0, _positive),
-        Parameter(l1, 0.5, "length of link 1 (m)", 0, _positive),
-        Parameter(r1, 0.18, "joint 1 to centre of mass of link 1 (m)", 0, _positive),
-        Parameter(r2, 0.26, "joint 2 to centre of mass of link 2 (m)", 0, _positive),
-        Parameter(I1, 6.3, "inertia of link 1 about its centre of mass (kg m^2)", 0, _positive),
-        Parameter(I2, 1.64, "inertia of link 2 about its centre of mass (kg m^2)", 0, _positive),
-        Parameter(Af1, sp.pi / 2, "amplitude of the desired joint-1 trajectory (rad)"),
-        Parameter(Af2, sp.pi / 4, "amplitude of the desired joint-2 trajectory (rad)"),
-        Parameter(Kp, 54.0, "proportional gain"),
-        Parameter(Kv, 1.0, "derivative gain"),
+        Parameter(m1, 20.15, "mass of link 1 (kg)", 0, _positive, "kg"),
+        Parameter(m2, 8.25, "mass of link 2 (kg)", 0, _positive, "kg"),
+        Parameter(l1, 0.5, "length of link 1 (m)", 0, _positive, "m"),
+        Parameter(r1, 0.18, "joint 1 to centre of mass of link 1 (m)", 0, _positive, "m"),
+        Parameter(r2, 0.26, "joint 2 to centre of mass of link 2 (m)", 0, _positive, "m"),
+        Parameter(I1, 6.3, "inertia of link 1 about its centre of mass (kg m^2)", 0, _positive, "kg m2"),
+        Parameter(I2, 1.64, "inertia of link 2 about its centre of mass (kg m^2)", 0, _positive, "kg m2"),
+        Parameter(Af1, sp.pi / 2, "amplitude of the desired joint-1 trajectory (rad)", units="rad"),
+        Parameter(Af2, sp.pi / 4, "amplitude of the desired joint-2 trajectory (rad)", units="rad"),
+        Parameter(Kp, 54.0, "proportional gain", units=kp_units),
+        Parameter(Kv, 1.0, "derivative gain", units=kv_units),
         Parameter(Omega, 2.0, "frequency of the desired trajectory (rad/s)", 0,
-                  "the time scale tau = Omega t needs a positive frequency"),
+                  "the time scale tau = Omega t needs a positive frequency", "rad/s"),
     )
 
 
@@ -115,4 +122,5 @@ def robot_system(name, description, torque, parameters, derived):
         name=name, description=description, time=tau, states=STATES, state_labels=STATE_LABELS,
         parameters=parameters, derived=derived, rhs=first_order(torque), errors=tracking_errors(),
         starts=starts(), time_rate=Omega,
+        units={"tau": "1", **{str(x): "rad" for x in STATES}, **{n: "rad" for n, _ in tracking_errors()}},
     )

@@ -1,7 +1,7 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
 # system: model_based - 2R planar robot under model-based computed-torque control (Reddy and Ghosal, eq. 4-5, 10-11)
 # source: derive/models/model_based.py
-# inputs sha256: e8408a334bfec4b30ed7a41430b003f645026f1c9096cd03e31067bee868bc95
+# inputs sha256: c36dbc35f2386a229de3d7a8374d35bee9330d4e545c8086a72ed06fcb3f6d5c
 # sympy 1.14.0, templates sha256: d2c4ceafb3caca7d0ed76ba545826f5cfc80c588ce03d6aed252ced10362f1d1
 #
 # Kernels over slots: t the time, y[0..N-1] the states (theta1, theta2, dtheta1, dtheta2),

@@ -1,7 +1,7 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
 # system: model_slowflow_consistent - slow flow of the computed-torque 2R robot (consistent variant)
 # source: derive/models/model_based_mms.py (variant consistent)
-# inputs sha256: a90c48053355904598727a756895cd8cf7abd8cc16835e01003d1f58063d25be
+# inputs sha256: fba1233ad9294a5b1b3881075bcd792c8eb31681d229b12360e26d933458eae4
 # sympy 1.14.0, templates sha256: d2c4ceafb3caca7d0ed76ba545826f5cfc80c588ce03d6aed252ced10362f1d1
 #
 # Kernels over slots: t the time, y[0..N-1] the states (x1, y1, x2, y2),

@@ -1,7 +1,7 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
 # system: model_slowflow_paper - slow flow of the computed-torque 2R robot (paper variant)
 # source: derive/models/model_based_mms.py (variant paper)
-# inputs sha256: 51d3a21095f7332a3beb99a4b39c35c99389cac39ba5be98de0ec0f33e2dcf8b
+# inputs sha256: 69247b2d295fcdf5c739509c677e20f54c530641bd25e17c61afad5ae608e837
 # sympy 1.14.0, templates sha256: d2c4ceafb3caca7d0ed76ba545826f5cfc80c588ce03d6aed252ced10362f1d1
 #
 # Kernels over slots: t the time, y[0..N-1] the states (x1, y1, x2, y2),

@@ -1,7 +1,7 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
 # system: pd - 2R planar robot under PD control (Reddy and Ghosal, eq. 8-9)
 # source: derive/models/pd.py
-# inputs sha256: 95fabed0d60d49b25f6a4130af425274c13fbd20071f3317034334cb5e4196d2
+# inputs sha256: b176f9c739beddc24f7cc5568245564f188773d5f7b700b114258b84408a449c
 # sympy 1.14.0, templates sha256: d2c4ceafb3caca7d0ed76ba545826f5cfc80c588ce03d6aed252ced10362f1d1
 #
 # Kernels over slots: t the time, y[0..N-1] the states (theta1, theta2, dtheta1, dtheta2),

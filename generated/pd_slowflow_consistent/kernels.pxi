@@ -1,7 +1,7 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
 # system: pd_slowflow_consistent - slow flow of the PD-controlled 2R robot (consistent variant)
 # source: derive/models/pd_mms.py (variant consistent)
-# inputs sha256: 0d5185868606568bcfee5de5b47d23bbefc85956eeb69f213d95d9c6d61c2691
+# inputs sha256: c89486b66a99481514c3653d34bf65c10ff144d75c99c0628e1dac41bf91c3d5
 # sympy 1.14.0, templates sha256: d2c4ceafb3caca7d0ed76ba545826f5cfc80c588ce03d6aed252ced10362f1d1
 #
 # Kernels over slots: t the time, y[0..N-1] the states (x1, y1, x2, y2),

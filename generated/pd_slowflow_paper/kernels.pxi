@@ -1,7 +1,7 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
 # system: pd_slowflow_paper - slow flow of the PD-controlled 2R robot (paper variant)
 # source: derive/models/pd_mms.py (variant paper)
-# inputs sha256: 39e8701b5d1b4c91a9cdb76c96f8d2f0ef2d032ec08189f588f9026992f2371e
+# inputs sha256: 8528cf2286f84417f511b5b8a657a2b696b2081bc56078c7dde76858f70f414e
 # sympy 1.14.0, templates sha256: d2c4ceafb3caca7d0ed76ba545826f5cfc80c588ce03d6aed252ced10362f1d1
 #
 # Kernels over slots: t the time, y[0..N-1] the states (x1, y1, x2, y2),

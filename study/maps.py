@@ -6,13 +6,16 @@ paper's section-5 observations checked against each.
 from __future__ import annotations
 
 import csv
+import itertools
+import json
 import sys
 from pathlib import Path
 
 import numpy as np
 
-from . import sweep as sw
+import robochaos
 
+CLASSES = robochaos.CLASSES
 FIG2_OMEGAS = (0.2, 0.5, 1.0, 2.0, 4.0, 8.0)
 FIG4_OMEGA = 2.0
 FIG4_ES = (-0.9, -0.8, -0.6, -0.3)
@@ -24,30 +27,33 @@ RESOLUTIONS = {
 LOW_KV = 5.0              # "low Kv" in the paper's observation: the lowest quarter of its 0-20 range
 MID_KP = (10.0, 90.0)     # "mid-range Kp": away from both ends of 0-100
 NEAR_SINGULAR = 0.05      # |omega_k - 1| below this: near the paper variant's singular first order (omega_k = Omega)
-STABLE = (sw.CLASSES.index("stable_routh_hurwitz"), sw.CLASSES.index("stable_lyapunov"))
-CHAOTIC = sw.CLASSES.index("chaotic")
+STABLE = (CLASSES.index("stable_routh_hurwitz"), CLASSES.index("stable_lyapunov"))
+CHAOTIC = CLASSES.index("chaotic")
+PANEL_TITLES = {"Omega": "Ω", "e": "e"}
 
 
-def figure_sweeps(resolution: str, variant: str = "paper") -> dict:
-    """The two sweeps behind Fig. 2 and Fig. 4: both methods with the paper's slow flow, or the
-    consistent variant's slow flow alone (beyond the paper: does a consistent expansion do better?)."""
+def figure_maps(resolution: str, variant: str = "paper") -> dict:
+    """The two maps behind Fig. 2 and Fig. 4, as chaos_map arguments: both methods with the paper's
+    slow flow, or the consistent variant's slow flow alone (beyond the paper: does a consistent
+    expansion do better?)."""
     kp, kv, settings = RESOLUTIONS[resolution]
-    kp, kv = sw.parse_axis(kp, "kp"), sw.parse_axis(kv, "kv")
     method = "both" if variant == "paper" else "slowflow"
+    common = dict(method=method, variant=variant, **settings)
     return {
-        "fig2": sw.Sweep(sw.Grid("pd", FIG2_OMEGAS, (0.0,), kp, kv), method, variant, settings),
-        "fig4": sw.Sweep(sw.Grid("model", (FIG4_OMEGA,), FIG4_ES, kp, kv), method, variant, settings),
+        "fig2": dict(system="pd", axes={"Omega": FIG2_OMEGAS, "Kp": kp, "Kv": kv}, **common),
+        "fig4": dict(system="model", axes={"e": FIG4_ES, "Kp": kp, "Kv": kv}, params={"Omega": FIG4_OMEGA}, **common),
     }
 
 
-def panels(sweep: sw.Sweep, data: dict) -> list[tuple[str, dict]]:
-    """(title, {field: 2-d (Kp, Kv) array}) for each Omega (PD) or e (model-based) of a sweep."""
+def panels(ds) -> list[tuple[str, dict]]:
+    """(title, {variable: 2-d (Kp, Kv) array}) for each value of the outer axes (Omega for PD, e for
+    model-based control) of a map Dataset."""
+    outer = [d for d in ds.sizes if d not in ("Kp", "Kv")]
     out = []
-    g = sweep.grid
-    for a, om in enumerate(g.Omega):
-        for b, e in enumerate(g.e):
-            title = f"Ω = {om:g}" if g.controller == "pd" else f"e = {e:g}"
-            out.append((title, {k: v[a, b] for k, v in data.items() if isinstance(v, np.ndarray)}))
+    for values in itertools.product(*(ds[d].values.tolist() for d in outer)):
+        sel = ds.sel(dict(zip(outer, values)))
+        title = ", ".join(f"{PANEL_TITLES.get(d, d)} = {v:g}" for d, v in zip(outer, values))
+        out.append((title, {k: sel[k].transpose("Kp", "Kv").values for k in sel.data_vars}))
     return out
 
 
@@ -55,7 +61,7 @@ def agreement(panel: dict) -> dict:
     """How many points each method calls chaotic and stable, and where they disagree."""
     s, f = panel["sf_class"], panel["full_class"]
     s_ch, f_ch = s == CHAOTIC, f == CHAOTIC
-    s_st, f_st = np.isin(s, STABLE), f == sw.CLASSES.index("stable_lyapunov")
+    s_st, f_st = np.isin(s, STABLE), f == CLASSES.index("stable_lyapunov")
     return {"points": int(s.size),
             "slowflow_chaotic": int(s_ch.sum()), "slowflow_stable": int(s_st.sum()),
             "slowflow_stable_rh": int((s == STABLE[0]).sum()), "slowflow_other": int((~s_ch & ~s_st).sum()),
@@ -88,13 +94,18 @@ def _chaotic_gains(kp, kv, cls):
     return KP[mask], KV[mask]
 
 
-def observations(fig2: sw.Sweep, fig4: sw.Sweep, sources: list[tuple]) -> list[dict]:
-    """The paper's section-5 observations, each checked on each source (method, Fig. 2 data, Fig. 4
-    data, class field) with the evidence."""
-    kp, kv = np.array(fig2.grid.Kp), np.array(fig2.grid.Kv)
+def _plane(ds, key, **sel):
+    """The (Kp, Kv) array of `key` at one value of the outer axis."""
+    return ds[key].sel(sel).transpose("Kp", "Kv").values
+
+
+def observations(sources: list[tuple]) -> list[dict]:
+    """The paper's section-5 observations, each checked on each source (method, Fig. 2 Dataset,
+    Fig. 4 Dataset, class variable) with the evidence."""
     rows = []
     for method, d2, d4, key in sources:
-        by_om = {om: _chaotic_gains(kp, kv, d2[key][a, 0]) for a, om in enumerate(fig2.grid.Omega)}
+        kp, kv = d2.Kp.values, d2.Kv.values
+        by_om = {om: _chaotic_gains(kp, kv, _plane(d2, key, Omega=om)) for om in d2.Omega.values.tolist()}
         low = [om for om in by_om if om <= 2.0]
         n_low = {om: by_om[om][0].size for om in low}
         in_box = {om: int(((by_om[om][1] <= LOW_KV) & (by_om[om][0] >= MID_KP[0]) & (by_om[om][0] <= MID_KP[1])).sum())
@@ -114,13 +125,15 @@ def observations(fig2: sw.Sweep, fig4: sw.Sweep, sources: list[tuple]) -> list[d
         rows.append(dict(observation="PD: the chaotic region moves to lower Kp as Ω falls (near the origin at Ω = 0.2)",
                          method=method, reproduced="yes" if shifts else "no",
                          evidence="; ".join(f"Ω={om:g}: mean Kp {m:.0f}" for om, m in means) or "no chaotic points"))
-        by_e = {e: int(_positive_chaotic(fig4.grid.Kp, fig4.grid.Kv, d4[key][0, b]).sum()) for b, e in enumerate(fig4.grid.e)}
+        es = d4.e.values.tolist()
+        kp4, kv4 = d4.Kp.values, d4.Kv.values
+        by_e = {e: int(_positive_chaotic(kp4, kv4, _plane(d4, key, e=e)).sum()) for e in es}
         ok = all(n > 0 for e, n in by_e.items() if e < -0.6) and all(n == 0 for e, n in by_e.items() if e >= -0.6)
         near = {}
         if key == "sf_class" and "sf_omega2" in d4:
-            for b, e in enumerate(fig4.grid.e):
-                panel = {k: d4[k][0, b] for k in ("sf_class", "sf_omega1", "sf_omega2") if k in d4}
-                mask = _positive_chaotic(fig4.grid.Kp, fig4.grid.Kv, panel["sf_class"])
+            for e in es:
+                panel = {k: _plane(d4, k, e=e) for k in ("sf_class", "sf_omega1", "sf_omega2") if k in d4}
+                mask = _positive_chaotic(kp4, kv4, panel["sf_class"])
                 near[e] = int((mask & _near_singular(panel)).sum())
         rows.append(dict(observation="model-based, Ω = 2: chaos only for e < -0.6", method=method,
                          reproduced="yes" if ok else "no",
@@ -129,7 +142,7 @@ def observations(fig2: sw.Sweep, fig4: sw.Sweep, sources: list[tuple]) -> list[d
     return rows
 
 
-def plot(sweep: sw.Sweep, data: dict, path: Path, title: str):
+def plot(ds, path: Path, title: str):
     """Row 1: the slow-flow map in the paper's markers; row 2: the full equations' largest exponent;
     row 3: the tracking error on the attractor (full equations, from rest)."""
     import matplotlib
@@ -137,9 +150,9 @@ def plot(sweep: sw.Sweep, data: dict, path: Path, title: str):
     import matplotlib.pyplot as plt
     from matplotlib.colors import LogNorm, TwoSlopeNorm
 
-    kp, kv = np.array(sweep.grid.Kp), np.array(sweep.grid.Kv)
+    kp, kv = ds.Kp.values, ds.Kv.values
     KP, KV = np.meshgrid(kp, kv, indexing="ij")
-    ps = panels(sweep, data)
+    ps = panels(ds)
     fig = plt.figure(figsize=(3.0 * len(ps) + 1.6, 8.6), layout="constrained")
     gs = fig.add_gridspec(3, len(ps) + 1, width_ratios=[1.0] * len(ps) + [0.22])
     axes = np.array([[fig.add_subplot(gs[r, c]) for c in range(len(ps))] for r in range(3)])
@@ -160,7 +173,7 @@ def plot(sweep: sw.Sweep, data: dict, path: Path, title: str):
     for col, (ptitle, p) in enumerate(ps):
         ax = axes[0, col]
         for name, style in styles:
-            m = p["sf_class"] == sw.CLASSES.index(name)
+            m = p["sf_class"] == CLASSES.index(name)
             if m.any():
                 ax.scatter(KP[m], KV[m], **style)
         ax.set_title(f"{ptitle}: slow flow")
@@ -199,44 +212,45 @@ def _md(rows: list[dict], cols: list[str]) -> list[str]:
         ["| " + " | ".join(str(r[c]) for c in cols) + " |" for r in rows]
 
 
-def main(out: Path, quick: bool = False, workers: int | None = None) -> list[str]:
-    """Run (or resume) both sweeps, draw Fig. 2 and Fig. 4, write the tables; return the report's lines."""
+def main(out: Path, quick: bool = False, threads: int | None = None) -> list[str]:
+    """Run (or resume) both maps, draw Fig. 2 and Fig. 4, write the tables; return the report's lines."""
     out = Path(out)
     folder = out / ("maps_quick" if quick else "maps")
     resolution = "quick" if quick else "default"
     results = {}
     for variant in ("paper", "consistent"):
-        for name, sweep in figure_sweeps(resolution, variant).items():
-            print(f"{name}: {sweep.grid.size} points, {sweep.method}, {variant} slow flow", file=sys.stderr)
+        for name, spec in figure_maps(resolution, variant).items():
+            spec = dict(spec)
+            system = spec.pop("system")
             tag = "" if variant == "paper" else "_consistent"
-            results[name + tag] = sw.run(sweep, folder / f"{name}_{sweep.grid.controller}{tag}.nc", workers=workers,
-                                         replace_stale=True)
-    sweeps = figure_sweeps(resolution)
-    d2, d4 = results["fig2"]["data"], results["fig4"]["data"]
-    c2, c4 = results["fig2_consistent"]["data"], results["fig4_consistent"]["data"]
-    plot(sweeps["fig2"], d2, out / "fig2_pd_maps.png", "Fig. 2: chaos maps for PD control")
-    plot(sweeps["fig4"], d4, out / "fig4_model_maps.png", f"Fig. 4: chaos maps for model-based control, Ω = {FIG4_OMEGA:g}")
+            print(f"{name}: {system}, {spec['method']}, {variant} slow flow", file=sys.stderr)
+            results[name + tag] = robochaos.chaos_map(system, out=folder / f"{name}_{system}{tag}.nc", threads=threads,
+                                                      progress=True, replace_stale=True, **spec)
+    d2, d4 = results["fig2"], results["fig4"]
+    c2, c4 = results["fig2_consistent"], results["fig4_consistent"]
+    plot(d2, out / "fig2_pd_maps.png", "Fig. 2: chaos maps for PD control")
+    plot(d4, out / "fig4_model_maps.png", f"Fig. 4: chaos maps for model-based control, Ω = {FIG4_OMEGA:g}")
     table = []
     for fig, key in (("Fig. 2 (PD)", "fig2"), ("Fig. 4 (model-based)", "fig4")):
-        consistent = {k: v for k, v in results[key + "_consistent"]["data"].items() if k.startswith("sf_")}
-        for variant, data in (("paper", results[key]["data"]), ("consistent", {**results[key]["data"], **consistent})):
-            for ptitle, p in panels(sweeps[key], data):
+        paper = results[key]
+        consistent = results[key + "_consistent"]
+        mixed = paper.assign({k: consistent[k] for k in consistent.data_vars if k.startswith("sf_")})
+        for variant, ds in (("paper", paper), ("consistent", mixed)):
+            for ptitle, p in panels(ds):
                 table.append({"figure": fig, "panel": ptitle, "slow flow": variant, **agreement(p)})
     cols = list(table[0])
     with open(out / "maps_agreement.csv", "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=cols)
         w.writeheader()
         w.writerows(table)
-    obs = observations(sweeps["fig2"], sweeps["fig4"], [("slow flow (paper variant)", d2, d4, "sf_class"),
-                                                        ("full equations", d2, d4, "full_class"),
-                                                        ("slow flow (consistent variant)", c2, c4, "sf_class")])
+    obs = observations([("slow flow (paper variant)", d2, d4, "sf_class"), ("full equations", d2, d4, "full_class"),
+                        ("slow flow (consistent variant)", c2, c4, "sf_class")])
     with open(out / "paper_observations.csv", "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(obs[0]))
         w.writeheader()
         w.writerows(obs)
-    meta = results["fig2"]["meta"]
-    s = meta["settings"]
-    kp, kv = sweeps["fig2"].grid.Kp, sweeps["fig2"].grid.Kv
+    s = json.loads(d2.attrs["settings"])
+    kp, kv = d2.Kp.values, d2.Kv.values
     return [
         "## The chaos maps (Fig. 2 and Fig. 4)",
         "",

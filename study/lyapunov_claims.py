@@ -21,11 +21,11 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import __version__
+import robochaos
+
 from . import maps
-from .lyapunov import DEFAULTS, lyapunov_spectrum
-from .model import load_model
-from .sweep import Progress
+
+DEFAULTS = robochaos.LYAPUNOV_DEFAULTS
 
 OMEGAS = (0.2, 0.5, 1.0, 2.0, 4.0, 8.0)
 MISMATCHES = (-0.9, -0.8, -0.6, -0.3, 0.0)
@@ -70,13 +70,13 @@ def cases(n_random: int) -> list[Case]:
 
 def run_cases(todo: list[Case], settings: dict, n_random: int, record=lambda c: False, workers=None):
     """Lyapunov spectra for every case, on all cores by default (the kernels release the GIL)."""
-    models = {"pd": load_model("pd"), "model": load_model("model")}
+    models = {"pd": robochaos.load("pd"), "model": robochaos.load("model")}
     starts = random_starts(n_random)
-    bar = Progress(len(todo), 0, "lyapunov spectra")
+    bar = robochaos.Progress(len(todo), 0, "lyapunov spectra")
 
     def one(case):
         start = starts.get(case.start, case.start)
-        return lyapunov_spectrum(models[case.controller], case.params(), start, record=record(case), **settings)
+        return robochaos.lyapunov(models[case.controller], case.params(), start, record=record(case), **settings)
 
     results = []
     with ThreadPoolExecutor(workers or os.cpu_count() or 1) as pool:
@@ -174,7 +174,7 @@ def main(out, quick=False) -> list[str]:
                  f"Fig. 5: model-based control, Ω = {FIG_OMEGA:g}, e = {FIG5_E:g}, start at rest")
     table = claims_table(todo, results)
     md = write_table(table, out, starts)
-    meta = {"robochaos": __version__, "python": platform.python_version(), "numpy": np.__version__,
+    meta = {"robochaos": robochaos.__version__, "python": platform.python_version(), "numpy": np.__version__,
             "settings": settings, "random_start_seed": SEED, "random_starts": {k: v.tolist() for k, v in
                                                                               random_starts(n_random).items()},
             "quick": quick, "wall_seconds": elapsed}

@@ -5,6 +5,8 @@ import os
 from importlib import resources
 from pathlib import Path
 
+INDEX_FILE = "index.json"   # the registry of built-in systems, written by `make derive`
+
 
 def cache_root() -> Path:
     """$ROBOCHAOS_CACHE, else $XDG_CACHE_HOME/robochaos, else ~/.cache/robochaos (make clean removes it)."""

@@ -1,0 +1,256 @@
+"""The Python API: load a system, then compute with it. `import robochaos` exports these.
+
+A system is a built-in name (`"pd"`, `"model"`: `robochaos.builtin_systems()`), a path to a
+system file (a Python file defining `system = System(...)` and, for slow flows,
+`problem = MMSProblem(...)`), a `System` or `MMSProblem` object built in the session, a generated
+folder, or an already loaded `Model`. Files and objects are derived with sympy once and cached
+by content; the built-in systems need no sympy at all. docs/api.md is a worked session.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from .runtime import registry
+from .runtime.backends import Threads
+from .runtime.grid import Grid, parse_axis
+from .runtime.lyapunov import DEFAULTS as LYAPUNOV_DEFAULTS
+from .runtime.lyapunov import LyapunovResult, lyapunov_spectrum
+from .runtime.model import Model, ParameterError, load_model
+from .runtime.model import load_slow_flow as _builtin_slow_flow
+from .runtime.point import CLASSES, STATUSES
+from .runtime.progress import Progress
+from .runtime.stability import N_STARTS, RH_RTOL, SEED, FixedPoint
+from .runtime.stability import fixed_points as _fixed_points
+from .runtime.sweep import MAP_DEFAULTS, Sweep, run
+from .runtime.trajectory import Trajectory
+from .runtime.trajectory import trajectory as _trajectory
+
+
+def builtin_systems() -> list[str]:
+    """The names and aliases of the built-in systems (from generated/index.json)."""
+    return registry.names()
+
+
+def _is_file(system) -> bool:
+    return isinstance(system, (str, Path)) and Path(system).suffix == ".py"
+
+
+def load(system) -> Model:
+    """The compiled full equations of `system`.
+
+    Parameters
+    ----------
+    system : str, path, System or Model
+        A built-in name, a system file (`.py`, defining `system`), a `System` object, a generated
+        folder, or a Model (returned as it is).
+
+    Returns
+    -------
+    Model
+        Its manifest (`parameter_names`, `states`, `units`, ...) and compiled kernels.
+
+    Examples
+    --------
+    >>> import robochaos
+    >>> robochaos.load("pd").parameter_names[-3:]
+    ['Kp', 'Kv', 'Omega']
+    """
+    if isinstance(system, Model):
+        return system
+    if isinstance(system, str) and system in registry.names():
+        return load_model(system)
+    if _is_file(system):
+        from .derive.pipeline import derived_file
+        return Model(derived_file(system, "system"))
+    if isinstance(system, (str, Path)):
+        return load_model(str(system))
+    from .derive.pipeline import derived_system
+    return Model(derived_system(system))
+
+
+def load_slow_flow(system, variant: str | None = None) -> Model:
+    """The compiled slow flow (multiple scales) of `system`.
+
+    Parameters
+    ----------
+    system : str, path, MMSProblem or Model
+        A built-in name (its slow flow `variant`), a file defining `problem = MMSProblem(...)`, an
+        `MMSProblem` object, a generated slow-flow folder, or a Model.
+    variant : str, optional
+        A built-in's variant (`paper` or `consistent` for the robots; default: the registry's).
+
+    Returns
+    -------
+    Model
+        The slow flow: states (x1, y1, ...: the amplitudes' Cartesian parts), its coefficients as
+        derived constants.
+    """
+    if variant is not None and not (isinstance(system, str) and system in registry.names()):
+        raise ParameterError(f"`variant` is for the built-in systems ({', '.join(registry.names())}); "
+                             f"a file or object has one slow flow, got variant {variant!r}")
+    if isinstance(system, Model):
+        return system
+    if isinstance(system, str) and system in registry.names():
+        return _builtin_slow_flow(system, variant)
+    if _is_file(system):
+        from .derive.pipeline import derived_file
+        return Model(derived_file(system, "slowflow"))
+    if isinstance(system, (str, Path)):
+        return load_model(str(system))
+    from .derive.pipeline import derived_problem
+    return Model(derived_problem(system))
+
+
+def lyapunov(system, params: dict | None = None, start="rest", *, exponents: int | None = None,
+             record: bool = False, **settings) -> LyapunovResult:
+    """The Lyapunov spectrum of the full equations (Benettin's method on the variational equations).
+
+    Parameters
+    ----------
+    system : anything `load` takes
+    params : dict, optional
+        Parameter values by name; the others keep their defaults.
+    start : str or sequence of float
+        `rest` (all zeros), a start the system names (`desired` for the robots), or n numbers.
+    exponents : int, optional
+        How many exponents (default: all n).
+    record : bool
+        Keep the running exponents after every re-orthonormalisation (`running_t`, `running`), for plots.
+    **settings
+        t_end, transient, rtol, atol, qr_interval, blocks, max_norm, max_steps
+        (runtime.lyapunov.DEFAULTS; times in the model's time, tau = Omega t for the robots).
+
+    Returns
+    -------
+    LyapunovResult
+        `exponents` (per unit of the model's time, largest first, length `exponents`), `stderr`,
+        `exponents_per_second`, `verdict`, `status` and `message`, `tracking_error`, ...
+    """
+    return lyapunov_spectrum(load(system), params, start, exponents=exponents, record=record, **settings)
+
+
+def trajectory(system, times, params: dict | None = None, start="rest", **settings) -> Trajectory:
+    """The states sampled at `times` by the compiled integrator.
+
+    Parameters
+    ----------
+    system : anything `load` takes, or a slow flow from `load_slow_flow`
+    times : array_like, shape (k,)
+        Increasing times in the model's time; the run starts at times[0].
+    params, start : as for `lyapunov`
+    **settings
+        rtol (default 1e-8), atol (1e-10), max_norm, max_steps.
+
+    Returns
+    -------
+    Trajectory
+        `t` (k,), `y` (k, n), `status`, `message`; rows past a failure are NaN.
+    """
+    return _trajectory(load(system), times, params, start, **settings)
+
+
+def coefficients(system, params: dict | None = None, variant: str | None = None) -> dict:
+    """Every named constant of a slow flow (omega_k, c_jk, F, sigma, J121, ...) at `params`.
+
+    Returns
+    -------
+    dict
+        name -> value, in the order of the kernels' constant vector (parameters first).
+    """
+    model = load_slow_flow(system, variant)
+    return dict(zip(model.manifest["constants"], model.constants(params).tolist()))
+
+
+def fixed_points(system, params: dict | None = None, variant: str | None = None, *, starts: int = N_STARTS,
+                 seed: int = SEED, rh_rtol: float = RH_RTOL) -> list[FixedPoint]:
+    """The slow flow's fixed points from `starts` seeded Newton runs, smallest amplitude first, each
+    with its residual, eigenvalues and Routh-Hurwitz verdict (paper eq. 29-35, any size).
+
+    Returns
+    -------
+    list of FixedPoint
+        `state` (n,), `residual`, `eigenvalues`, `routh_hurwitz` (`a`, `h1`, `hurwitz`, `verdict`).
+    """
+    return _fixed_points(load_slow_flow(system, variant), params, starts=starts, seed=seed, rtol=rh_rtol)
+
+
+def grid(axes, params: dict | None = None) -> Grid:
+    """A map's grid: `axes` name -> values (a sequence, or text `start:stop:count` / `a,b,c`), in order
+    (the last varies fastest), and fixed parameter values `params`."""
+    if not hasattr(axes, "items"):
+        raise ParameterError(f"`axes` must be a mapping name -> values, got {type(axes).__name__}")
+    return Grid(tuple((str(n), parse_axis(v, str(n)) if isinstance(v, str) else tuple(np.atleast_1d(v).tolist()))
+                      for n, v in axes.items()), tuple((params or {}).items()))
+
+
+def sweep(system, axes, params: dict | None = None, *, method: str = "full", variant: str | None = None,
+          slow_flow=None, start="rest", rh_rtol: float = RH_RTOL, **settings) -> Sweep:
+    """The sweep `chaos_map` runs (for `describe()`, `key`, or running it on a backend of your own)."""
+    full = load(system) if method in ("full", "both") else None
+    slow = None
+    if method in ("slowflow", "both"):
+        slow = load_slow_flow(slow_flow if slow_flow is not None else system,
+                              variant if slow_flow is None else None)
+    return Sweep(grid(axes, params), method, full=full, slow=slow, settings=settings, rh_rtol=rh_rtol, start=start)
+
+
+def chaos_map(system, axes, params: dict | None = None, *, method: str = "full", variant: str | None = None,
+              slow_flow=None, start="rest", rh_rtol: float = RH_RTOL, out=None, threads: int | None = None,
+              scheduler: str | None = None, progress: bool = False, replace_stale: bool = False, **settings):
+    """A chaos map: every point of a grid over the system's own parameters, as an `xarray.Dataset`.
+
+    Parameters
+    ----------
+    system : anything `load` takes
+    axes : mapping name -> values
+        1 to 4 parameters of the system; values a sequence or text `start:stop:count` / `a,b,c`.
+    params : dict, optional
+        Fixed values of other parameters.
+    method : {"full", "slowflow", "both"}
+        full: the largest Lyapunov exponent of the full equations from `start`; slowflow: the
+        paper's rule (fixed points, Routh-Hurwitz, then the slow flow's exponent); both.
+    variant, slow_flow
+        The slow flow: a built-in's `variant`, or anything `load_slow_flow` takes (default: the
+        system's own, the `problem` of a system file).
+    out : path, optional
+        A .nc file: points are journaled beside it (an interrupted map resumes), and the NetCDF,
+        CSV and .meta.json files are written.
+    threads, scheduler
+        All cores by default; `scheduler` (tcp://HOST:PORT or local:N) runs on Dask.
+    progress : bool
+        A progress line on stderr.
+    replace_stale : bool
+        A journal at `out` from a different sweep is kept as *.journal.stale and the map starts
+        afresh (for a job that owns its folder); by default it is refused.
+    **settings
+        t_end, transient, rtol, atol, qr_interval, blocks, max_steps (runtime.sweep.MAP_DEFAULTS).
+
+    Returns
+    -------
+    xarray.Dataset
+        Dimensions: the axes, in order. Variables: full_class, full_lambda1 (per unit of the
+        model's time), ..., sf_class, sf_fp_*, sf_a*, sf_h*, ...; `attrs` hold the settings,
+        versions and kernels. The same content as the NetCDF file.
+
+    Examples
+    --------
+    >>> ds = robochaos.chaos_map("examples/lorenz.py", {"rho": [20, 28]}, t_end=300, transient=50)
+    >>> ds.full_lambda1.dims
+    ('rho',)
+    """
+    job = sweep(system, axes, params, method=method, variant=variant, slow_flow=slow_flow, start=start,
+                rh_rtol=rh_rtol, **settings)
+    if scheduler is not None:
+        from .runtime.distributed import Dask
+        backend = Dask(scheduler)
+    else:
+        backend = Threads(threads)
+    return run(job, out, backend=backend, progress=progress, replace_stale=replace_stale,
+               command="robochaos.chaos_map")
+
+
+__all__ = ["builtin_systems", "load", "load_slow_flow", "lyapunov", "trajectory", "coefficients", "fixed_points",
+           "grid", "sweep", "chaos_map", "Model", "LyapunovResult", "FixedPoint", "Trajectory", "Progress",
+           "MAP_DEFAULTS", "LYAPUNOV_DEFAULTS", "CLASSES", "STATUSES"]

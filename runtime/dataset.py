@@ -1,0 +1,123 @@
+"""A sweep's results as an `xarray.Dataset` following CF, and the files written from it.
+
+Every coordinate and variable has `units` and `long_name`; classes and statuses are CF flag
+variables; the failure reasons an index into a list kept in the variable's `reasons` attribute;
+fixed parameter values are scalar coordinates; `history` records the robochaos version, the git
+commit, the kernels' digests and the command. NetCDF-3 (64-bit offset) through xarray's scipy
+engine; xarray opens it with `xr.open_dataset(path, engine="scipy")`.
+"""
+from __future__ import annotations
+
+import csv
+import json
+import os
+from datetime import datetime, timezone
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from .point import CLASSES, STATUSES
+
+
+def assemble(sweep, done: dict) -> dict:
+    """Per-field arrays of the grid's shape, and the reasons as an index into a list per method."""
+    shape = sweep.grid.shape
+    data = {}
+    for f in sweep.fields:
+        arr = np.array([done[i][f.name] for i in range(sweep.grid.size)], dtype=float if f.kind == "f" else np.int32)
+        data[f.name] = arr.reshape(shape)
+    for prefix in sweep.prefixes:
+        texts = [done[i].get(f"{prefix}_reason", "") for i in range(sweep.grid.size)]
+        table = sorted(set(texts))
+        data[f"{prefix}_reason"] = np.array([table.index(t) for t in texts], dtype=np.int32).reshape(shape)
+        data[f"{prefix}_reasons"] = table
+    return data
+
+
+def history(meta: dict) -> str:
+    v = meta["versions"]
+    when = datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+    kernels = ", ".join(f"{k} {d[:16]}" for k, d in meta["kernels"].items())
+    return (f"{when} robochaos {v['robochaos']} (git {v['git_commit'] or 'none'}; kernels {kernels}): "
+            f"{meta.get('command') or 'robochaos.chaos_map'}")
+
+
+def to_dataset(sweep, data: dict, meta: dict) -> xr.Dataset:
+    """The Dataset of a finished sweep: what the NetCDF file holds."""
+    dims = sweep.grid.names
+    ref = sweep.reference_model
+    coords = {}
+    for name, values in sweep.grid.axes:
+        p = ref.parameter(name)
+        coords[name] = (name, np.array(values), {"units": p.get("units") or "1", "long_name": p["description"] or name})
+    for name, value in sweep.grid.fixed:
+        p = ref.parameter(name)
+        coords[name] = ((), value, {"units": p.get("units") or "1", "long_name": p["description"] or name,
+                                    "comment": "fixed for the whole map"})
+    variables = {}
+    for f in sweep.fields:
+        attrs = {"long_name": f.description, "units": f.units}
+        if f.kind in "cs":
+            names = CLASSES if f.kind == "c" else STATUSES
+            attrs.update(flag_values=np.arange(len(names), dtype=np.int32), flag_meanings=" ".join(names))
+        variables[f.name] = (dims, data[f.name], attrs)
+    for prefix in sweep.prefixes:
+        variables[f"{prefix}_reason"] = (dims, data[f"{prefix}_reason"], {
+            "long_name": "why the point failed: index into the attribute `reasons` (0 = none)", "units": "1",
+            "reasons": json.dumps(data[f"{prefix}_reasons"])})
+    attrs = {
+        "title": f"robochaos chaos map: {sweep.system_name}, method {sweep.method}",
+        "Conventions": "CF-1.8",
+        "institution": "robochaos",
+        "source": f"robochaos map (runtime/sweep.py): {meta['systems_text']}",
+        "history": history(meta),
+        "system": sweep.system_name,
+        "method": sweep.method,
+        "key": meta["key"],
+        "time": ref.manifest["time"],
+        "time_rate": ref.manifest["time_rate"],
+        "start": json.dumps(meta["start"]),
+        "parameters": json.dumps(meta["parameters"]),
+        "settings": json.dumps(meta["settings"]),
+        "versions": json.dumps(meta["versions"]),
+        "kernels": json.dumps(meta["kernels"]),
+        "rh_rtol": sweep.rh_rtol,
+        "fixed_point_starts": meta["fp_starts"],
+    }
+    return xr.Dataset(variables, coords=coords, attrs=attrs)
+
+
+def write_netcdf(out: Path, ds: xr.Dataset):
+    tmp = out.with_name(out.name + ".tmp")
+    ds.to_netcdf(tmp, engine="scipy", format="NETCDF3_64BIT")
+    os.replace(tmp, out)
+
+
+def write_csv(path: Path, ds: xr.Dataset, sweep):
+    """One row per point: the axes, every field (classes and statuses by name) and the reasons."""
+    dims = sweep.grid.names
+    kinds = {f.name: f.kind for f in sweep.fields}
+    reasons = {p: json.loads(ds[f"{p}_reason"].attrs["reasons"]) for p in sweep.prefixes}
+    arrays = {n: ds[n].values for n in kinds}
+    codes = {p: ds[f"{p}_reason"].values for p in sweep.prefixes}
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow([*dims, *kinds, *(f"{p}_reason" for p in reasons)])
+        for i in range(sweep.grid.size):
+            idx = np.unravel_index(i, sweep.grid.shape)
+            row = [sweep.grid.axes[k][1][j] for k, j in enumerate(idx)]
+            for n, kind in kinds.items():
+                v = arrays[n][idx]
+                row.append(CLASSES[v] if kind == "c" else STATUSES[v] if kind == "s" else
+                           int(v) if kind == "i" else repr(float(v)))
+            row += [reasons[p][codes[p][idx]] for p in reasons]
+            w.writerow(row)
+    os.replace(tmp, path)
+
+
+def write_meta(path: Path, meta: dict):
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(json.dumps(meta, indent=1) + "\n")
+    os.replace(tmp, path)

@@ -1,0 +1,139 @@
+"""What a map computes at one point, for any system and any slow flow.
+
+slowflow, the paper's method (sec. 4-5) for a slow flow of any size: the fixed points, the
+Routh-Hurwitz verdict (eq. 29-35, any n) at the one nearest the desired motion (smallest
+amplitude); where that verdict is not "asymptotically stable", the largest Lyapunov exponent of
+the slow flow from its `small` start decides. full: the largest Lyapunov exponent of the full
+equations from the chosen start (rest by default, as `lyap`), and the system's errors (the
+tracking error of a robot) on the attractor.
+
+A point never raises: a failure is a status with a reason.
+"""
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass
+
+import numpy as np
+
+from .lyapunov import lyapunov_spectrum
+from .stability import fixed_points
+
+# Map classes, in the paper's marker scheme (Fig. 2, 4): small dots, circles, black dots.
+CLASSES = ("stable_routh_hurwitz", "stable_lyapunov", "chaotic", "marginal", "failed")
+STATUSES = ("ok", "unbounded", "not_converged", "failed")
+_STATUS_OF = {"ok": 0, "nonfinite": 1, "unbounded": 1, "step_too_small": 2, "max_steps": 2}
+_CLASS_OF = {"stable": 1, "chaotic": 2, "marginal": 3}
+FP_STARTS = 64        # Newton starts per map point (a single point uses 400: runtime/stability.py)
+FP_SEED = 20261213
+_OMEGA = re.compile(r"omega\d+")
+
+
+@dataclass(frozen=True)
+class Field:
+    """One per-point result: kind f (float), i (int), c (class), s (status)."""
+    name: str
+    kind: str
+    description: str
+    units: str = "1"
+
+
+def slow_start(slow) -> str:
+    """The slow flow's start for its exponent: `small` (every amplitude 0.01) where it declares one."""
+    return "small" if "small" in slow.start_names else "rest"
+
+
+def _per_time(model) -> str:
+    return f"1/{model.manifest['time']}"
+
+
+def slow_fields(slow) -> list[Field]:
+    """The sf_* fields of a slow flow with n states: a_n..a_0 and h1, h2..h_(n-1) (eq. 35 for n = 4)."""
+    n, t = slow.n, _per_time(slow)
+    omegas = [c for c in slow.manifest["constants"] if _OMEGA.fullmatch(c)]
+    return [Field("sf_class", "c", "slow-flow verdict (the paper's method)"),
+            Field("sf_status", "s", "slow-flow outcome"),
+            *[Field(f"sf_{w}", "f", f"natural frequency {w} of the slow flow's linear part (per unit "
+                                    f"{slow.manifest['time']}; 1 is the forcing frequency)", t) for w in omegas],
+            Field("sf_n_fixed", "i", "fixed points found"),
+            Field("sf_n_stable", "i", "of them asymptotically stable (Routh-Hurwitz)"),
+            *[Field(f"sf_fp_{lab}", "f", f"slow-flow fixed point nearest the desired motion: {lab}",
+                    slow.units.get(s, "1")) for s, lab in zip(slow.states, slow.state_labels)],
+            Field("sf_fp_residual", "f", "max |rhs| at that fixed point", t),
+            *[Field(f"sf_a{k}", "f", f"characteristic polynomial coefficient a{k} (eq. 30-31)") for k in range(n, -1, -1)],
+            Field("sf_h1", "f", "h1 = min a_i (eq. 35)"),
+            *[Field(f"sf_h{k}", "f", f"Hurwitz determinant Delta_{k} (eq. 35's h{k} for four states)")
+              for k in range(2, n)],
+            Field("sf_lambda1", "f", "largest Lyapunov exponent of the slow flow (NaN where Routh-Hurwitz decided)", t),
+            Field("sf_stderr", "f", "its standard error over blocks", t),
+            Field("sf_last_block", "f", "its estimate over the last block", t)]
+
+
+def full_fields(full) -> list[Field]:
+    t = _per_time(full)
+    return [Field("full_class", "c", "full-equation verdict"),
+            Field("full_status", "s", "full-equation outcome"),
+            Field("full_lambda1", "f", "largest Lyapunov exponent of the full equations", t),
+            Field("full_stderr", "f", "its standard error over blocks", t),
+            Field("full_last_block", "f", "its estimate over the last block", t),
+            *[Field(f"full_track_{n}", "f", f"largest |{n}| after the transient (the tracking error of a robot: "
+                                            f"{n}_d - {n})", full.units.get(n, "1")) for n in full.error_names]]
+
+
+def blank(fields) -> dict:
+    return {f.name: (math.nan if f.kind == "f" else 0) for f in fields}
+
+
+def failed(rec: dict, prefix: str, reason: str) -> dict:
+    rec[f"{prefix}_class"] = CLASSES.index("failed")
+    rec[f"{prefix}_status"] = STATUSES.index("failed")
+    rec[f"{prefix}_reason"] = reason
+    return rec
+
+
+def _lyapunov_into(rec: dict, prefix: str, model, params, start, settings):
+    res = lyapunov_spectrum(model, params, start, exponents=1, **settings)
+    rec[f"{prefix}_status"] = _STATUS_OF[res.status]
+    rec[f"{prefix}_reason"] = "" if res.status == "ok" else res.message
+    rec[f"{prefix}_class"] = _CLASS_OF.get(res.verdict, CLASSES.index("failed"))
+    rec[f"{prefix}_lambda1"], rec[f"{prefix}_stderr"] = res.exponents[0], res.stderr[0]
+    rec[f"{prefix}_last_block"] = res.largest_last_block
+    return res
+
+
+def slowflow_point(slow, params, settings, rh_rtol, fps=None) -> dict:
+    """The paper's decision at one point: Routh-Hurwitz at the smallest fixed point, else the slow
+    flow's largest Lyapunov exponent (a record of sf_* fields). `fps`: fixed points already found
+    (default: FP_STARTS seeded Newton starts)."""
+    c = slow.constants(params)
+    rec = {f"sf_{n}": v for n, v in zip(slow.manifest["constants"], c) if _OMEGA.fullmatch(n)}
+    if not np.all(np.isfinite(c)):
+        bad = [n for n, v in zip(slow.manifest["constants"], c) if not math.isfinite(v)]
+        return failed(rec, "sf", f"slow-flow coefficients not finite ({', '.join(bad[:3])}"
+                                 f"{', ...' if len(bad) > 3 else ''}): a zero or double natural frequency")
+    if fps is None:
+        fps = fixed_points(slow, params, starts=FP_STARTS, seed=FP_SEED, rtol=rh_rtol)
+    rec["sf_n_fixed"] = len(fps)
+    rec["sf_n_stable"] = sum(f.routh_hurwitz.verdict == "asymptotically stable" for f in fps)
+    if fps:
+        f = fps[0]   # sorted by amplitude: the response nearest the desired motion
+        rh = f.routh_hurwitz
+        rec.update({f"sf_fp_{n}": v for n, v in zip(slow.state_labels, f.state)})
+        rec["sf_fp_residual"] = f.residual
+        rec.update({f"sf_a{k}": v for k, v in zip(range(len(rh.a) - 1, -1, -1), rh.a)})
+        rec["sf_h1"] = rh.h1
+        rec.update({f"sf_h{k}": h for k, h in enumerate(rh.hurwitz, 2)})
+        if rh.verdict == "asymptotically stable":
+            rec.update(sf_class=CLASSES.index("stable_routh_hurwitz"), sf_status=0, sf_reason="")
+            return rec
+    _lyapunov_into(rec, "sf", slow, params, slow_start(slow), settings)
+    return rec
+
+
+def full_point(full, params, start, settings) -> dict:
+    """The full equations' largest exponent from `start` and the errors on the attractor (full_* fields)."""
+    rec = {}
+    res = _lyapunov_into(rec, "full", full, params, start, settings)
+    rec.update({f"full_track_{n}": v for n, v in res.tracking_error.items()} if res.status == "ok" else {})
+    return rec

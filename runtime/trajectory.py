@@ -1,0 +1,54 @@
+"""A trajectory of a compiled system sampled on a given time grid (the Dormand-Prince 5(4)
+integrator of the engine, with dense output between steps)."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import status as st
+from .model import Model, ParameterError
+
+TRAJECTORY_DEFAULTS = dict(rtol=1e-8, atol=1e-10, max_norm=1e8, max_steps=100_000_000)
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """The states at `t`: `y[k, i]` is state i at time t[k]; rows past a failure are NaN."""
+    system: str
+    t: np.ndarray
+    y: np.ndarray
+    states: tuple
+    state_labels: tuple
+    status: str
+    message: str
+    parameters: dict
+
+    def to_dict(self) -> dict:
+        return {"system": self.system, "status": self.status, "message": self.message,
+                "states": list(self.state_labels), "parameters": self.parameters,
+                "t": self.t.tolist(), "y": self.y.tolist()}
+
+
+def trajectory(model: Model, times, params: dict | None = None, start="rest", **settings) -> Trajectory:
+    """Integrate from `start` at times[0] and sample at every entry of `times` (increasing)."""
+    unknown = sorted(set(settings) - set(TRAJECTORY_DEFAULTS))
+    if unknown:
+        raise ParameterError(f"unknown setting {', '.join(unknown)}; allowed: {', '.join(TRAJECTORY_DEFAULTS)}")
+    s = {**TRAJECTORY_DEFAULTS, **settings}
+    for key in ("rtol", "atol", "max_norm"):
+        if not (isinstance(s[key], (int, float)) and math.isfinite(s[key]) and s[key] > 0):
+            raise ParameterError(f"`{key}` must be a positive finite number, got {s[key]!r}")
+    if not (int(s["max_steps"]) == s["max_steps"] and s["max_steps"] >= 1):
+        raise ParameterError(f"`max_steps` must be a positive integer, got {s['max_steps']!r}")
+    t = np.asarray(times, dtype=float)
+    if t.ndim != 1 or t.size < 2 or not np.all(np.isfinite(t)) or np.any(np.diff(t) <= 0):
+        raise ParameterError(f"`times` must be at least 2 finite, increasing values, got shape {t.shape}")
+    c = model.constants(params)
+    y0 = model.start(start, c)
+    Y, code, t_stop, *_ = model.kernels.integrate(c, y0, t, float(s["rtol"]), float(s["atol"]), 0.0,
+                                                  float(s["max_norm"]), int(s["max_steps"]))
+    name, message = st.describe(code, t_stop)
+    return Trajectory(model.name, t, Y, tuple(model.states), tuple(model.state_labels), name, message,
+                      dict(zip(model.parameter_names, model.parameter_vector(params).tolist())))
