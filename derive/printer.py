@@ -12,6 +12,7 @@ import sympy as sp
 from sympy.printing.c import C99CodePrinter
 
 from .realroot import MAX_DEGREE, RealRoot
+from .system import SystemDefinitionError
 
 # The math functions the kernels may call; each is cimported from libc.math by the template.
 LIBM = ("sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh",
@@ -31,7 +32,7 @@ class KernelPrinter(C99CodePrinter):
         try:
             return self._slots[expr]
         except KeyError:
-            raise ValueError(f"`{expr}` is missing from the argument sequences (no kernel slot)") from None
+            raise SystemDefinitionError(f"`{expr}` is missing from the argument sequences (no kernel slot)") from None
 
     def _print_Pow(self, expr):
         base, exp = expr.args
@@ -51,7 +52,7 @@ class KernelPrinter(C99CodePrinter):
         for f in sorted(expr.atoms(sp.Function), key=str):
             name = "fabs" if isinstance(f, sp.Abs) else type(f).__name__
             if name not in LIBM and not isinstance(f, RealRoot):
-                raise ValueError(f"`{f}` uses `{name}`, which the kernels cannot compute "
+                raise SystemDefinitionError(f"`{f}` uses `{name}`, which the kernels cannot compute "
                                  f"(allowed: {', '.join(LIBM)})")
         return super().doprint(expr, assign_to)
 
@@ -61,9 +62,9 @@ class KernelPrinter(C99CodePrinter):
         slots = [self._slots.get(c) if isinstance(c, sp.Symbol) else None for c in coefficients]
         index = [int(m.group(1)) if s and (m := re.fullmatch(r"c\[(\d+)\]", s)) else None for s in slots]
         if None in index or index != list(range(index[0], index[0] + len(index))):
-            raise ValueError(f"`{expr}`: the coefficients of a RealRoot must be consecutive derived constants")
+            raise SystemDefinitionError(f"`{expr}`: the coefficients of a RealRoot must be consecutive derived constants")
         if len(index) - 1 > MAX_DEGREE:
-            raise ValueError(f"`{expr}` has degree {len(index) - 1}; the kernels find roots up to degree {MAX_DEGREE}")
+            raise SystemDefinitionError(f"`{expr}` has degree {len(index) - 1}; the kernels find roots up to degree {MAX_DEGREE}")
         return f"_real_root(&c[{index[0]}], {len(index) - 1}, {int(k)})"
 
     def _print_Pi(self, expr):
@@ -73,7 +74,7 @@ class KernelPrinter(C99CodePrinter):
         return "M_E"
 
     def _print_Piecewise(self, expr):
-        raise ValueError(f"`{expr}` is piecewise; the kernels need smooth closed forms")
+        raise SystemDefinitionError(f"`{expr}` is piecewise; the kernels need smooth closed forms")
 
     def emptyPrinter(self, expr):
-        raise ValueError(f"`{expr}` ({type(expr).__name__}) cannot be printed as kernel code")
+        raise SystemDefinitionError(f"`{expr}` ({type(expr).__name__}) cannot be printed as kernel code")

@@ -14,6 +14,8 @@ import numpy as np
 import sympy as sp
 from mpmath.libmp import prec_to_dps
 
+from .system import SystemDefinitionError
+
 MAX_DEGREE = 32  # the kernels' buffer; a larger polynomial is refused at generation time
 _REAL = 1e-4  # |Im| / (1 + |root|) below this: a multiple real root split by rounding (eps^(1/3) if triple)
 
@@ -38,7 +40,7 @@ class RealRoot(sp.Function):
     @classmethod
     def eval(cls, k, *coefficients):
         if not (k.is_Integer and 1 <= k <= len(coefficients) - 1):
-            raise ValueError(f"RealRoot({k}, ...): k must be an integer in 1..{len(coefficients) - 1} "
+            raise SystemDefinitionError(f"RealRoot({k}, ...): k must be an integer in 1..{len(coefficients) - 1} "
                              f"(the polynomial has degree {len(coefficients) - 1})")
         if all(c.is_Rational for c in coefficients) and coefficients[-1] != 0:
             x = sp.Dummy("x")

@@ -13,8 +13,10 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
+from ..base.errors import RobochaosError
 
-class SystemDefinitionError(ValueError):
+
+class SystemDefinitionError(RobochaosError):
     """A system description that cannot be turned into kernels."""
 
 

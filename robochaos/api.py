@@ -34,7 +34,8 @@ def builtin_systems() -> list[str]:
 
 
 def _is_file(system) -> bool:
-    return isinstance(system, (str, Path)) and Path(system).suffix == ".py"
+    """A path to a system file (checked there: it must be a .py file) rather than a name or folder."""
+    return isinstance(system, (str, Path)) and (Path(system).suffix == ".py" or Path(system).is_file())
 
 
 def load(system) -> Model:
@@ -236,7 +237,9 @@ def chaos_map(system, axes, params: dict | None = None, *, method: str = "full",
 
     Examples
     --------
-    >>> ds = robochaos.chaos_map("examples/lorenz.py", {"rho": [20, 28]}, t_end=300, transient=50)
+    >>> import robochaos
+    >>> ds = robochaos.chaos_map("examples/lorenz.py", {"rho": [20, 28]}, start="off_origin",
+    ...                          t_end=300.0, transient=50.0)
     >>> ds.full_lambda1.dims
     ('rho',)
     """

@@ -1,7 +1,11 @@
-"""The `robochaos` command line.
+"""The `robochaos` command line, a thin layer over the Python API (robochaos/api.py).
 
-Bad input exits with status 2 and a message naming the value and what is allowed; sympy is
-imported only for `--system` (to derive a user's file), never for the built-in models.
+One error path: an expected failure (bad input, an output that cannot be written, a scheduler
+that cannot be reached, a failed build: `RobochaosError`) exits with status 2 and a message naming
+the thing and what is allowed; an I/O error exits 1 with the file named; anything else is a bug,
+printed with its traceback and a request to report it (status 70). `--json` output is strict
+JSON (null for a non-finite number), and nothing else goes to standard output while it is made.
+sympy is imported only for `--system` (to derive a user's file), never for the built-in models.
 """
 from __future__ import annotations
 
@@ -9,16 +13,36 @@ import argparse
 import json
 import math
 import re
+import signal
 import sys
+import traceback
 from pathlib import Path
 
+from .base.errors import RobochaosError
 from .base.provenance import __version__
-from .runtime.build import BuildError
 from .runtime.lyapunov import DEFAULTS
 
+BUG = 70   # EX_SOFTWARE: an unexpected error, reported with its traceback
 
-class UsageError(ValueError):
-    pass
+
+class UsageError(RobochaosError):
+    """Options that do not go together."""
+
+
+def _finite(value):
+    """`value` with every non-finite float replaced by None, for strict JSON."""
+    if isinstance(value, dict):
+        return {k: _finite(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_finite(v) for v in value]
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def print_json(obj, indent=2):
+    """Strict JSON on standard output: NaN and infinities become null (RFC 8259 has neither)."""
+    print(json.dumps(_finite(obj), indent=indent, allow_nan=False))
 
 
 def _number(text: str) -> float:
@@ -89,13 +113,13 @@ def _params(args) -> dict:
 
 
 def cmd_lyap(args) -> int:
-    from .runtime.lyapunov import lyapunov_spectrum
+    from . import api
 
     model = _model(args)
     settings = {k: getattr(args, k) for k in ("t_end", "transient", "rtol", "atol", "qr_interval", "blocks")}
-    res = lyapunov_spectrum(model, _params(args), args.start, exponents=args.exponents, **settings)
+    res = api.lyapunov(model, _params(args), args.start, exponents=args.exponents, **settings)
     if args.json:
-        print(json.dumps(res.to_dict(), indent=2))
+        print_json(res.to_dict())
     else:
         print(format_result(res, model.manifest["time"]))
     return 0 if res.status == "ok" else 1
@@ -138,7 +162,7 @@ def cmd_coefficients(args) -> int:
     names = model.manifest["constants"]
     values = model.constants(_params(args))
     if args.json:
-        print(json.dumps({"system": model.name, "values": dict(zip(names, values.tolist()))}, indent=2))
+        print_json({"system": model.name, "values": dict(zip(names, values.tolist()))})
     else:
         print(f"slow flow {model.name} ({model.manifest['description']})")
         for name, value in zip(names, values):
@@ -152,6 +176,8 @@ def cmd_slowflow(args) -> int:
 
     from . import api
 
+    if args.plot is not None and not args.plot.parent.is_dir():
+        raise UsageError(f"--plot {args.plot}: the folder {args.plot.parent} does not exist")
     model = _slow_model(args)
     if not (args.t_end > 0 and args.samples >= 2):
         raise UsageError(f"--t-end must be positive and --samples at least 2, got {args.t_end}, {args.samples}")
@@ -159,7 +185,7 @@ def cmd_slowflow(args) -> int:
     traj = api.trajectory(model, times, _params(args), args.start, rtol=args.rtol, atol=args.atol)
     Y, name, message, status = traj.y, traj.status, traj.message, traj.status != "ok"
     if args.json:
-        print(json.dumps(traj.to_dict(), indent=1))
+        print_json(traj.to_dict(), indent=1)
     else:
         print(f"slow flow {model.name}: status {name} ({message})")
         print("  " + " ".join(f"{h:>12}" for h in [model.manifest["time"], *model.state_labels]))
@@ -194,12 +220,12 @@ def cmd_fixedpoints(args) -> int:
     decision = point.slowflow_point(model, params, MAP_DEFAULTS, args.rh_rtol, fps)
     verdict = point.CLASSES[decision["sf_class"]]
     if args.json:
-        print(json.dumps({"system": model.name, "count": len(fps), "fixed_points": [
+        print_json({"system": model.name, "count": len(fps), "fixed_points": [
             {"state": f.state, "residual": f.residual, "eigenvalues": [[e.real, e.imag] for e in f.eigenvalues],
              "a": f.routh_hurwitz.a, "h1": f.routh_hurwitz.h1, "hurwitz": f.routh_hurwitz.hurwitz,
              "verdict": f.routh_hurwitz.verdict} for f in fps],
             "map_verdict": verdict, "slowflow_lambda1": decision.get("sf_lambda1"),
-            "slowflow_stderr": decision.get("sf_stderr")}, indent=1))
+            "slowflow_stderr": decision.get("sf_stderr")}, indent=1)
         return 0
     print(f"slow flow {model.name}: {len(fps)} fixed points from {args.starts} seeded Newton starts")
     for f in fps:
@@ -215,6 +241,14 @@ def cmd_fixedpoints(args) -> int:
            f"from the `{point.slow_start(model)}` start (Routh-Hurwitz does not find the smallest fixed point asymptotically stable)")
     print(f"map verdict (docs/maps.md): {verdict}, by {how}")
     return 0
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM during a sweep: stop as Ctrl-C does, keeping the finished points."""
+
+
+def _terminated(signum, frame):
+    raise Terminated()
 
 
 def _map_axes(args, builtin: bool) -> list[tuple[str, str]]:
@@ -253,14 +287,17 @@ def cmd_map(args) -> int:
     else:
         backend = Threads(args.threads)
     out = args.out or Path("out") / f"map_{job.system_name}.nc"
-    if args.fresh:
-        journal.journal_path(out).unlink(missing_ok=True)
+    previous = signal.signal(signal.SIGTERM, _terminated)
     try:
-        ds = run(job, out, backend=backend, progress=not args.quiet, command=" ".join(["robochaos", *args.argv]))
-    except KeyboardInterrupt:
-        print(f"\nrobochaos: interrupted; finished points are kept in {journal.journal_path(out)}: "
+        ds = run(job, out, backend=backend, progress=not args.quiet, fresh=args.fresh,
+                 command=" ".join(["robochaos", *args.argv]))
+    except KeyboardInterrupt as exc:
+        how, code = ("terminated (SIGTERM)", 143) if isinstance(exc, Terminated) else ("interrupted", 130)
+        print(f"\nrobochaos: {how}; finished points are kept in {journal.journal_path(out)}: "
               f"run the same command again to resume", file=sys.stderr)
-        return 130
+        return code
+    finally:
+        signal.signal(signal.SIGTERM, previous)
     for prefix, what in (("sf", "slow flow"), ("full", "full equations")):
         if f"{prefix}_class" in ds:
             cls = ds[f"{prefix}_class"].values
@@ -289,7 +326,9 @@ def cmd_audit(args) -> int:
 
 
 def _add_variant(p):
-    p.add_argument("--variant", choices=("paper", "consistent"), default=None,
+    from .runtime import registry
+
+    p.add_argument("--variant", choices=registry.variants(), default=None,
                    help="a built-in robot's slow flow: the paper's ordering and resonances, or the consistent ones "
                         "(docs/mms.md); default paper")
 
@@ -403,9 +442,18 @@ def main(argv=None) -> int:
     args.argv = argv
     try:
         return args.func(args)
-    except (ValueError, BuildError) as exc:  # ParameterError, UsageError, SystemDefinitionError included
+    except RobochaosError as exc:   # bad input, outputs, scheduler, build: the message says what
         print(f"robochaos: error: {exc}", file=sys.stderr)
         return 2
+    except OSError as exc:
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"robochaos: error: {where}{exc.strerror or exc}", file=sys.stderr)
+        return 1
+    except Exception:
+        traceback.print_exc()
+        print(f"robochaos: this is a bug in robochaos {__version__}, not in your input: please report it with "
+              "the command and the traceback above", file=sys.stderr)
+        return BUG
 
 
 if __name__ == "__main__":

@@ -7,8 +7,10 @@ import itertools
 import os
 from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
 
+from ..base.errors import RobochaosError
 
-class BackendError(ValueError):
+
+class BackendError(RobochaosError):
     """A backend setting that is not allowed (thread count, scheduler address)."""
 
 

@@ -7,7 +7,8 @@ binary depends on (the kernels, the engine, the compiler and its flags, the Cyth
 versions). A build happens in a private
 temporary folder inside the cache and is moved into place with os.replace, so two processes
 building at once cannot corrupt the cache; modules are loaded by path under a name that
-contains the hash, so a rebuilt module is never confused with an old one.
+contains the hash, so a rebuilt module is never confused with an old one. A digest written
+beside each module is checked before it is loaded; a module that does not match is rebuilt.
 """
 from __future__ import annotations
 
@@ -23,6 +24,7 @@ import sysconfig
 import tempfile
 from pathlib import Path
 
+from ..base.errors import RobochaosError
 from ..base.paths import cache_root
 
 ENGINE = Path(__file__).with_name("engine.pxi")
@@ -37,7 +39,7 @@ DIRECTIVES = ("# cython: language_level=3, boundscheck=False, wraparound=False, 
 _loaded: dict = {}
 
 
-class BuildError(RuntimeError):
+class BuildError(RobochaosError, RuntimeError):
     """A failed compile: carries the command, the compiler's output and the kept build folder."""
 
     def __init__(self, step, command, output, folder):
@@ -90,6 +92,11 @@ def _compiler_version() -> str:
     return out.stdout.splitlines()[0] if out.stdout else ""
 
 
+def engine_digest() -> str:
+    """The sha256 of the engine source (runtime/engine.pxi)."""
+    return hashlib.sha256(ENGINE.read_bytes()).hexdigest()
+
+
 def build_key(kernels_text: str) -> str:
     import Cython
 
@@ -116,8 +123,12 @@ def build(system_dir) -> Path:
     name = f"rc_{system_dir.name}_{key[:20]}"
     suffix = sysconfig.get_config_var("EXT_SUFFIX") or ".so"
     target = cache_dir() / (name + suffix)
-    if target.exists():
+    if _verified(target):
         return target
+    if target.exists():
+        why = ("does not match its digest (truncated or corrupt)" if _digest_path(target).exists()
+               else "has no digest beside it")
+        print(f"robochaos: the cached module {target.name} {why}; building it again", file=sys.stderr, flush=True)
     manifest = system_dir / "system.json"
     label = json.loads(manifest.read_text())["name"] if manifest.is_file() else system_dir.name
     print(f"robochaos: compiling the kernels of {label} (once; cached in {cache_dir()})", file=sys.stderr, flush=True)
@@ -130,9 +141,30 @@ def build(system_dir) -> Path:
     _run("compiling", [*_compiler(), *_pic(), *CFLAGS, *_extra_flags(), f"-I{include}", "-c", f"{name}.c",
                        "-o", f"{name}.o"], folder)
     _run("linking", [*_linker(), f"{name}.o", "-o", name + suffix, "-lm"], folder)
-    os.replace(folder / (name + suffix), target)  # atomic: a racing build writes the same bytes
+    built = folder / (name + suffix)
+    digest = folder / "digest"
+    digest.write_text(_sha256(built) + "\n")
+    os.replace(digest, _digest_path(target))   # the digest first: a module is never trusted without one
+    os.replace(built, target)                  # atomic: a racing build writes the same bytes
     shutil.rmtree(folder, ignore_errors=True)
     return target
+
+
+def _digest_path(target: Path) -> Path:
+    return target.with_name(target.name + ".sha256")
+
+
+def _sha256(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def _verified(target: Path) -> bool:
+    """Whether a cached module is there and its bytes match the digest written beside it when it was
+    built: a truncated, corrupt or empty file is never loaded (it could crash the process)."""
+    try:
+        return _digest_path(target).read_text().strip() == _sha256(target)
+    except OSError:
+        return False
 
 
 def load(system_dir):

@@ -88,36 +88,41 @@ def to_dataset(sweep, data: dict, meta: dict) -> xr.Dataset:
     return xr.Dataset(variables, coords=coords, attrs=attrs)
 
 
+def _atomic(path: Path, write):
+    """write(tmp) to a private temporary beside `path`, then move it into place (or remove it)."""
+    tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
 def write_netcdf(out: Path, ds: xr.Dataset):
-    tmp = out.with_name(out.name + ".tmp")
-    ds.to_netcdf(tmp, engine="scipy", format="NETCDF3_64BIT")
-    os.replace(tmp, out)
+    _atomic(out, lambda tmp: ds.to_netcdf(tmp, engine="scipy", format="NETCDF3_64BIT"))
 
 
 def write_csv(path: Path, ds: xr.Dataset, sweep):
     """One row per point: the axes, every field (classes and statuses by name) and the reasons."""
-    dims = sweep.grid.names
     kinds = {f.name: f.kind for f in sweep.fields}
     reasons = {p: json.loads(ds[f"{p}_reason"].attrs["reasons"]) for p in sweep.prefixes}
     arrays = {n: ds[n].values for n in kinds}
     codes = {p: ds[f"{p}_reason"].values for p in sweep.prefixes}
-    tmp = path.with_name(path.name + ".tmp")
-    with open(tmp, "w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow([*dims, *kinds, *(f"{p}_reason" for p in reasons)])
-        for i in range(sweep.grid.size):
-            idx = np.unravel_index(i, sweep.grid.shape)
-            row = [sweep.grid.axes[k][1][j] for k, j in enumerate(idx)]
-            for n, kind in kinds.items():
-                v = arrays[n][idx]
-                row.append(CLASSES[v] if kind == "c" else STATUSES[v] if kind == "s" else
-                           int(v) if kind == "i" else repr(float(v)))
-            row += [reasons[p][codes[p][idx]] for p in reasons]
-            w.writerow(row)
-    os.replace(tmp, path)
+    rows = [[*sweep.grid.names, *kinds, *(f"{p}_reason" for p in reasons)]]
+    for i in range(sweep.grid.size):
+        idx = np.unravel_index(i, sweep.grid.shape)
+        row = [sweep.grid.axes[k][1][j] for k, j in enumerate(idx)]
+        for n, kind in kinds.items():
+            v = arrays[n][idx]
+            row.append(CLASSES[v] if kind == "c" else STATUSES[v] if kind == "s" else
+                       int(v) if kind == "i" else repr(float(v)))
+        rows.append(row + [reasons[p][codes[p][idx]] for p in reasons])
+
+    def write(tmp):
+        with open(tmp, "w", newline="") as fh:
+            csv.writer(fh).writerows(rows)
+    _atomic(path, write)
 
 
 def write_meta(path: Path, meta: dict):
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(json.dumps(meta, indent=1) + "\n")
-    os.replace(tmp, path)
+    _atomic(path, lambda tmp: tmp.write_text(json.dumps(meta, indent=1) + "\n"))

@@ -23,6 +23,7 @@ TILE_SECONDS = 2.0
 MAX_TILE = 4096
 TILES_PER_WORKER = 4     # at least this many tiles per worker, for balance
 RETRIES = 3
+CONNECT_SECONDS = 10     # an unreachable scheduler is reported after this long
 _SWEEPS: dict = {}       # per worker process: sweep key -> Sweep (kernels loaded once)
 
 
@@ -56,8 +57,12 @@ def run_tile(description: dict, key: str, indices: list[int]) -> list[dict]:
     if sweep is None:
         sweep = Sweep.from_description(description)
         if sweep.key != key:
-            raise RuntimeError(f"this worker's robochaos computes a different sweep (key {sweep.key[:12]}, "
-                               f"client {key[:12]}): install the same version and generated kernels")
+            mine = sweep.describe()
+            theirs = {**description, "systems": {r: {k: v for k, v in spec.items() if k != "files"}
+                                                 for r, spec in description["systems"].items()}}
+            diff = [k for k in mine if mine[k] != theirs.get(k)]
+            raise RuntimeError(f"this worker would compute a different sweep (its {', '.join(diff)} differ from "
+                               f"the client's): install the same robochaos, compiler and generated kernels")
         _SWEEPS[key] = sweep
     return [sweep.point(i) for i in indices]
 
@@ -69,7 +74,11 @@ def _client(scheduler: str):
         n = int(scheduler.split(":")[1])
         cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None)
         return Client(cluster), cluster
-    return Client(scheduler, timeout="30s"), None
+    try:
+        return Client(scheduler, timeout=f"{CONNECT_SECONDS}s"), None
+    except (OSError, TimeoutError) as exc:
+        raise BackendError(f"--scheduler {scheduler}: cannot reach the Dask scheduler within {CONNECT_SECONDS} s "
+                           f"({type(exc).__name__}: {exc}); is it running, and is the address right?") from None
 
 
 def tiles(todo: list[int], seconds_per_point: float, workers: int) -> list[list[int]]:
@@ -80,20 +89,21 @@ def tiles(todo: list[int], seconds_per_point: float, workers: int) -> list[list[
 
 
 def records(sweep: Sweep, todo: list[int], scheduler: str, progress: bool = True):
-    """Finished records as tiles finish. The first point is timed here to size the tiles."""
+    """Finished records as tiles finish. The client connects first (an unreachable scheduler is an
+    error before any work); the first point is timed here to size the tiles."""
     if not todo:
         return
     from distributed import as_completed
 
-    t0 = time.perf_counter()
-    first = sweep.point(todo[0])
-    per_point = time.perf_counter() - t0
-    yield first
-    rest = todo[1:]
-    if not rest:
-        return
     client, cluster = _client(scheduler)
     try:
+        t0 = time.perf_counter()
+        first = sweep.point(todo[0])
+        per_point = time.perf_counter() - t0
+        yield first
+        rest = todo[1:]
+        if not rest:
+            return
         n_workers = max(1, len(client.scheduler_info()["workers"]))
         parts = tiles(rest, per_point, n_workers)
         if progress:

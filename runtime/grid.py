@@ -12,13 +12,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..base.errors import RobochaosError
+
 MAX_AXES = 4
 # Every finished point is held as a record (~4 kB) while the files are written, and the journal
 # holds about 1 kB a point: 200,000 points (a 450 x 450 map, or 21^4) stay within a few GB.
 MAX_POINTS = 200_000
 
 
-class GridError(ValueError):
+class GridError(RobochaosError):
     """An axis, a grid or a fixed value that cannot be mapped; raised before any work starts."""
 
 

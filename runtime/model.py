@@ -15,13 +15,14 @@ from pathlib import Path
 
 import numpy as np
 
+from ..base.errors import RobochaosError
 from ..base.paths import cache_root
 from . import build, registry
 
 MANIFEST = "system.json"
 
 
-class ParameterError(ValueError):
+class ParameterError(RobochaosError):
     """A parameter, start or setting that is not allowed."""
 
 
@@ -158,8 +159,8 @@ def load_model(name_or_dir) -> Model:
         return Model(registry.folder(name_or_dir), (registry.entry(name_or_dir)["name"], None))
     path = Path(name_or_dir)
     if not path.is_dir():
-        raise ParameterError(f"unknown system {str(name_or_dir)!r}: not a built-in ({', '.join(registry.names())}) "
-                             "nor a generated folder")
+        raise ParameterError(f"unknown system {str(name_or_dir)!r}: not a built-in ({', '.join(registry.names())}), "
+                             "a system file (.py) nor a generated folder")
     return Model(path)
 
 

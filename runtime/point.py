@@ -102,6 +102,16 @@ def _lyapunov_into(rec: dict, prefix: str, model, params, start, settings):
     return res
 
 
+def _why_not_finite(omegas: dict, c) -> str:
+    """The likely cause of non-finite slow-flow coefficients, from the natural frequencies."""
+    w = sorted(v for v in omegas.values() if math.isfinite(v))
+    if any(v == 0 for v in w) or any(math.isclose(a, b, rel_tol=1e-12) for a, b in zip(w, w[1:])):
+        return "a zero or double natural frequency"
+    if np.isinf(c).any():
+        return "an overflow (the parameters are too large for double precision)"
+    return "a singular point of the coefficients (NaN)"
+
+
 def slowflow_point(slow, params, settings, rh_rtol, fps=None) -> dict:
     """The paper's decision at one point: Routh-Hurwitz at the smallest fixed point, else the slow
     flow's largest Lyapunov exponent (a record of sf_* fields). `fps`: fixed points already found
@@ -111,7 +121,7 @@ def slowflow_point(slow, params, settings, rh_rtol, fps=None) -> dict:
     if not np.all(np.isfinite(c)):
         bad = [n for n, v in zip(slow.manifest["constants"], c) if not math.isfinite(v)]
         return failed(rec, "sf", f"slow-flow coefficients not finite ({', '.join(bad[:3])}"
-                                 f"{', ...' if len(bad) > 3 else ''}): a zero or double natural frequency")
+                                 f"{', ...' if len(bad) > 3 else ''}): {_why_not_finite(rec, c)}")
     if fps is None:
         fps = fixed_points(slow, params, starts=FP_STARTS, seed=FP_SEED, rtol=rh_rtol)
     rec["sf_n_fixed"] = len(fps)

@@ -9,10 +9,11 @@ import json
 from functools import lru_cache
 from pathlib import Path
 
+from ..base.errors import RobochaosError
 from ..base.paths import INDEX_FILE, generated_dir
 
 
-class UnknownSystemError(ValueError):
+class UnknownSystemError(RobochaosError):
     """A built-in name, alias or slow-flow variant that the registry does not list."""
 
 
@@ -60,5 +61,7 @@ def slow_flow_folder(name: str, variant: str | None = None) -> Path:
     return generated_dir() / e["slow_flows"][variant]
 
 
-def variants(name: str) -> list[str]:
-    return list(entry(name)["slow_flows"])
+def variants(name: str | None = None) -> list[str]:
+    """The slow-flow variants of one built-in system, or of any (the command line's --variant choices)."""
+    systems = [entry(name)] if name else index()["systems"]
+    return sorted({v for e in systems for v in e["slow_flows"]})

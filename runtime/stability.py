@@ -13,6 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .model import ParameterError
+
 # A Hurwitz quantity counts as zero ("indeterminate", eq. 35's marginal case) when it is below
 # RH_RTOL times the size of the terms it is made of: the kernels evaluate the coefficients to
 # ~1e-13 relative, so 1e-9 flags only points within rounding-plus-Newton error of the boundary.
@@ -72,9 +74,9 @@ def routh_hurwitz(J, rtol: float = RH_RTOL) -> RouthHurwitz:
     for zero: every a_i > 0 and every Hurwitz determinant Delta_2 .. Delta_(n-1) > 0."""
     J = np.asarray(J, dtype=float)
     if J.ndim != 2 or J.shape[0] != J.shape[1] or not 1 <= J.shape[0] <= MAX_RH:
-        raise ValueError(f"the Routh-Hurwitz test needs a square Jacobian of size 1..{MAX_RH}, got shape {J.shape}")
+        raise ParameterError(f"the Routh-Hurwitz test needs a square Jacobian of size 1..{MAX_RH}, got shape {J.shape}")
     if not rtol >= 0:
-        raise ValueError(f"the tolerance must be >= 0, got {rtol}")
+        raise ParameterError(f"the tolerance must be >= 0, got {rtol}")
     n = J.shape[0]
     a = np.poly(J)             # a_n (= 1), ..., a_0 of det(lambda I - J)
     scale = np.abs(a).max()
@@ -108,11 +110,11 @@ def fixed_points_of(model, c, *, starts: int = N_STARTS, seed: int = SEED, radiu
                     rtol: float = RH_RTOL) -> list[FixedPoint]:
     """As fixed_points, for a given constant vector (the audit substitutes printed coefficients)."""
     if not (isinstance(starts, int) and starts >= 1):
-        raise ValueError(f"`starts` must be a positive integer, got {starts!r}")
+        raise ParameterError(f"`starts` must be a positive integer, got {starts!r}")
     if not radius > 0:
-        raise ValueError(f"`radius` must be positive, got {radius}")
+        raise ParameterError(f"`radius` must be positive, got {radius}")
     if not rtol >= 0:
-        raise ValueError(f"the Routh-Hurwitz tolerance must be >= 0, got {rtol}")
+        raise ParameterError(f"the Routh-Hurwitz tolerance must be >= 0, got {rtol}")
     c = np.asarray(c, dtype=float)
     rng = np.random.default_rng(seed)
     n = model.n

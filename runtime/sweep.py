@@ -16,14 +16,16 @@ from pathlib import Path
 
 import xarray as xr
 
-from ..base.provenance import versions
-from . import dataset
+from ..base.errors import RobochaosError
+from ..base.provenance import __version__, versions
+from . import build, dataset
 from .backends import Threads
 from .grid import Grid
-from .journal import journal_path, open_journal
+from .journal import JournalError, OutputLock, journal_path, open_journal
 from .lyapunov import DEFAULTS, check_settings
 from .model import Model
-from .point import FP_SEED, FP_STARTS, blank, failed, full_fields, full_point, slow_fields, slowflow_point
+from .point import (CLASSES, FP_SEED, FP_STARTS, STATUSES, blank, failed, full_fields, full_point, slow_fields,
+                    slowflow_point)
 from .progress import Progress
 from .stability import RH_RTOL
 
@@ -36,7 +38,7 @@ MAP_DEFAULTS = dict(t_end=2200.0, transient=200.0, rtol=1e-8, atol=1e-8, qr_inte
                     max_steps=4_000_000)
 
 
-class SweepError(ValueError):
+class SweepError(RobochaosError):
     """A method, a setting or an output that cannot be used; raised before any work starts."""
 
 
@@ -91,11 +93,16 @@ class Sweep:
         return self.reference_model.name
 
     def describe(self, portable: bool = False) -> dict:
-        """Everything that decides the numbers (the journal's key); `portable` adds a user system's
-        generated files, for a Dask worker that has not derived it."""
+        """Everything that can change a number (the journal's key): the grid, method, start and
+        settings, each system's generated files, and how they are computed (robochaos version,
+        engine source, and the build key of each kernel: compiler, flags, Cython, Python).
+        `portable` adds a user system's generated files, for a Dask worker that has not derived it."""
         return {"grid": self.grid.to_dict(), "method": self.method, "start": self.start,
                 "settings": self.settings, "rh_rtol": self.rh_rtol, "fp_starts": FP_STARTS, "fp_seed": FP_SEED,
-                "systems": {role: m.spec(portable) for role, m in self.models.items()}}
+                "systems": {role: m.spec(portable) for role, m in self.models.items()},
+                "engine": {"robochaos": __version__, "engine_sha256": build.engine_digest(),
+                           "builds": {m.name: build.build_key((m.directory / build.KERNELS).read_text())
+                                      for m in self.models.values()}}}
 
     @property
     def key(self) -> str:
@@ -107,6 +114,20 @@ class Sweep:
         models = {role: Model.from_spec(spec) for role, spec in d["systems"].items()}
         return cls(Grid.from_dict(d["grid"]), d["method"], full=models.get("full"), slow=models.get("slow"),
                    settings=dict(d["settings"]), rh_rtol=d["rh_rtol"], start=d["start"])
+
+    def valid_record(self, rec) -> bool:
+        """Whether a journal record is one of this sweep's points with every field of the right kind."""
+        if not (isinstance(rec, dict) and type(rec.get("i")) is int and 0 <= rec["i"] < self.grid.size):
+            return False
+        for f in self.fields:
+            v = rec.get(f.name)
+            if f.kind == "f":
+                ok = isinstance(v, (int, float)) and not isinstance(v, bool)
+            else:
+                ok = type(v) is int and 0 <= v < {"c": len(CLASSES), "s": len(STATUSES)}.get(f.kind, 2**31)
+            if not ok:
+                return False
+        return all(isinstance(rec.get(f"{p}_reason", ""), str) for p in self.prefixes)
 
     def point(self, i: int) -> dict:
         """Everything computed at flat point i; never raises (a failure is a status with a reason)."""
@@ -125,20 +146,26 @@ class Sweep:
 
 
 def run(sweep: Sweep, out=None, *, backend=None, progress: bool = True, replace_stale: bool = False,
-        command: str | None = None) -> xr.Dataset:
+        fresh: bool = False, command: str | None = None) -> xr.Dataset:
     """Compute every point and return the map as an `xarray.Dataset`.
 
-    With `out` (a .nc path) finished points are journaled beside it and an earlier run of the same
-    sweep resumes; the NetCDF file, a CSV and the settings (.meta.json) are written at the end.
+    With `out` (a .nc path) the output is locked for the run, finished points are journaled beside
+    it and an earlier run of the same sweep resumes (`fresh` discards it instead, after every
+    check); the NetCDF file, a CSV and the settings (.meta.json) are written at the end.
     `backend`: runtime.backends.Threads (the default, all cores) or runtime.distributed.Dask.
     """
     backend = backend or Threads()
-    done, fh = {}, None
-    if out is not None:
-        out = Path(out)
-        if out.suffix != ".nc":
-            raise SweepError(f"the output must be a NetCDF file ending in .nc, got {out}")
-        done, fh = open_journal(sweep.describe(), sweep.key, out, replace_stale)
+    if out is None:
+        return _compute(sweep, {}, None, None, backend, progress, command)
+    out = Path(out)
+    if out.suffix != ".nc":
+        raise SweepError(f"the output must be a NetCDF file ending in .nc, got {out}")
+    with OutputLock(out):
+        done, fh = open_journal(sweep.describe(), sweep.key, out, replace_stale, sweep.valid_record, fresh)
+        return _compute(sweep, done, fh, out, backend, progress, command)
+
+
+def _compute(sweep, done, fh, out, backend, progress, command) -> xr.Dataset:
     todo = [i for i in range(sweep.grid.size) if i not in done]
     label = f"map {sweep.system_name} ({sweep.method})"
     if done and progress:
@@ -153,6 +180,9 @@ def run(sweep: Sweep, out=None, *, backend=None, progress: bool = True, replace_
                 fh.flush()
             done[rec["i"]] = rec
             bar.step()
+    except OSError as exc:
+        raise JournalError(f"cannot append to {journal_path(out)}: {exc.strerror or exc}; the points finished "
+                           "before it are kept: free the disk or the folder and run the same command again") from None
     finally:
         if fh is not None:
             fh.close()
@@ -167,8 +197,12 @@ def run(sweep: Sweep, out=None, *, backend=None, progress: bool = True, replace_
             "classes": list(dataset.CLASSES), "statuses": list(dataset.STATUSES)}
     ds = dataset.to_dataset(sweep, dataset.assemble(sweep, done), meta)
     if out is not None:
-        dataset.write_netcdf(out, ds)
-        dataset.write_csv(out.with_suffix(".csv"), ds, sweep)
-        dataset.write_meta(out.with_suffix(".meta.json"), meta)
+        try:
+            dataset.write_netcdf(out, ds)
+            dataset.write_csv(out.with_suffix(".csv"), ds, sweep)
+            dataset.write_meta(out.with_suffix(".meta.json"), meta)
+        except OSError as exc:
+            raise JournalError(f"cannot write {exc.filename or out}: {exc.strerror or exc}; all {sweep.grid.size} "
+                               f"points are kept in {journal_path(out)}: make the folder writable and run the same "
+                               "command again (nothing is computed again)") from None
     return ds
-

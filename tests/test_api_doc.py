@@ -1,9 +1,18 @@
-"""docs/api.md is a worked session: its code blocks run, in order, in one namespace, from the root."""
+"""docs/api.md is a worked session: its code blocks run, in order, in one namespace, from the root;
+the API's docstring examples run too."""
+import doctest
 import re
 import subprocess
 import sys
 
 from conftest import ROOT
+from robochaos import api
+
+
+def test_the_api_docstring_examples_run(monkeypatch):
+    monkeypatch.chdir(ROOT)
+    result = doctest.testmod(api, optionflags=doctest.ELLIPSIS)
+    assert result.attempted >= 4 and result.failed == 0
 
 
 def test_the_api_session_in_the_docs_runs():

@@ -39,8 +39,9 @@ def test_two_processes_building_at_once_both_succeed(private_cache, tmp_path):
     outs = [p.communicate(timeout=300) for p in procs]
     assert [p.returncode for p in procs] == [0, 0], outs
     assert [o[0].strip() for o in outs] == ["4", "4"]
-    modules = list((private_cache / "kernels").glob("rc_pd_*"))
+    modules = [p for p in (private_cache / "kernels").glob("rc_pd_*") if p.suffix != ".sha256"]
     assert len(modules) == 1 and not list((private_cache / "kernels").glob("build-*"))
+    assert build._verified(modules[0])
 
 
 def test_failed_build_reports_command_output_and_keeps_folder(private_cache, tmp_path):

@@ -210,3 +210,52 @@ def test_layers_import_one_way_and_the_study_uses_only_the_public_api():
     for path in (ROOT / "study").glob("*.py"):
         text = path.read_text()
         assert "robochaos.runtime" not in text and "from ..runtime" not in text, path
+
+
+def _module_files() -> dict:
+    """robochaos module name -> its source file, over every package folder."""
+    out = {}
+    for layer, folder in PACKAGES.items():
+        package = "robochaos" if layer == "robochaos" else f"robochaos.{layer}"
+        for path in (ROOT / folder).rglob("*.py"):
+            parts = path.relative_to(ROOT / folder).with_suffix("").parts
+            name = ".".join([package, *parts]).removesuffix(".__init__")
+            out[name] = path
+    return out
+
+
+def _top_level_imports(name: str, path: Path, modules: dict) -> set:
+    """The robochaos modules `name` imports when it is imported (module-level statements only)."""
+    package = name if path.name == "__init__.py" else name.rsplit(".", 1)[0]
+    found = set()
+    for node in ast.parse(path.read_text()).body:
+        if isinstance(node, ast.ImportFrom):
+            base = package.split(".")[: len(package.split(".")) - node.level + 1] if node.level else []
+            target = ".".join(base + ([node.module] if node.module else []))
+            candidates = [f"{target}.{a.name}" for a in node.names] + [target]
+        elif isinstance(node, ast.Import):
+            candidates = [a.name for a in node.names]
+        else:
+            continue
+        found |= {c for c in candidates if c in modules and c != name}
+    return found
+
+
+def test_no_module_imports_itself_through_a_cycle():
+    modules = _module_files()
+    graph = {name: _top_level_imports(name, path, modules) for name, path in modules.items()}
+    state = {}
+
+    def visit(node, stack):
+        state[node] = "open"
+        for nxt in graph[node]:
+            if state.get(nxt) == "open":
+                raise AssertionError("import cycle: " + " -> ".join(stack[stack.index(nxt):] + [nxt]))
+            if nxt not in state:
+                visit(nxt, stack + [nxt])
+        state[node] = "done"
+
+    for name in sorted(graph):
+        if name not in state:
+            visit(name, [name])
+    assert graph["robochaos.runtime.distributed"] >= {"robochaos.runtime.sweep"}   # the check sees real edges

@@ -153,9 +153,14 @@ def _journal_points(path):
         return 0
 
 
+# 36 points of ~0.05 s each on one thread: long enough that the interrupts below land mid-sweep
+# on a loaded machine too
+RESUMED = ["map", "--method", "full", "--kp", "20:80:6", "--kv", "0.5:2:6", "--t-end", "2200", "--transient", "100"]
+POINTS = 36
+
+
 def _cli_map(out, threads=1):
-    cmd = [sys.executable, "-m", "robochaos.cli", "map", "--method", "full", "--kp", "20:80:4", "--kv", "0.5:2:4",
-           "--t-end", "1200", "--transient", "100", "--threads", str(threads), "--out", str(out)]
+    cmd = [sys.executable, "-m", "robochaos.cli", *RESUMED, "--threads", str(threads), "--out", str(out)]
     return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
 
@@ -186,12 +191,11 @@ def test_interrupted_sweeps_resume_and_lose_nothing(tmp_path):
     proc = _cli_map(out, threads=2)
     _, err = proc.communicate(timeout=120)
     assert proc.returncode == 0, err
-    assert f"resuming, {before} of 16 points" in err
+    assert f"resuming, {before} of {POINTS} points" in err
     meta = json.loads(out.with_suffix(".meta.json").read_text())
-    assert meta["computed_this_run"] == 16 - before
+    assert meta["computed_this_run"] == POINTS - before
     ref = tmp_path / "ref.nc"
-    assert main(["map", "--method", "full", "--kp", "20:80:4", "--kv", "0.5:2:4", "--t-end", "1200",
-                 "--transient", "100", "--quiet", "--out", str(ref)]) == 0
+    assert main([*RESUMED, "--quiet", "--out", str(ref)]) == 0
     a, b = out.with_suffix(".csv").read_text(), ref.with_suffix(".csv").read_text()
     assert a == b
 

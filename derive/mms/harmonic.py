@@ -17,6 +17,8 @@ from collections import defaultdict
 import symengine as se
 import sympy as sp
 
+from ..system import SystemDefinitionError
+
 _symbols: dict = {}  # name -> the sympy Symbol (with its assumptions) it came from
 _j = sp.Symbol("imaginary_unit", real=True)
 J = se.Symbol("imaginary_unit")  # i, as a symbol: symengine cannot substitute I -> -I
@@ -34,7 +36,7 @@ def to_engine(expr):
     for s in expr.free_symbols:
         old = _symbols.setdefault(s.name, s)
         if old != s:
-            raise ValueError(f"two different symbols are named `{s.name}` ({old.assumptions0} and {s.assumptions0})")
+            raise SystemDefinitionError(f"two different symbols are named `{s.name}` ({old.assumptions0} and {s.assumptions0})")
     return se.sympify(expr.xreplace({sp.I: _j}))
 
 
