@@ -90,7 +90,9 @@ def _add_system_options(p: argparse.ArgumentParser, slow=False, axes=False):
     if axes:
         g.add_argument("--axis", action="append", default=[], metavar="NAME=VALUES",
                        help="an axis over any parameter, repeatable, 1 to 4 in all, outermost first: NAME=start:stop:count "
-                            "or NAME=a,b,c (e.g. --axis rho=20:30:11); negative values work (--axis e=-0.9:-0.1:9)")
+                            "or NAME=a,b,c (e.g. --axis rho=20:30:11); negative values work (--axis e=-0.9:-0.1:9); "
+                            "the spellings above come first, in the order Omega, e, Kp, Kv; without any axis a "
+                            "built-in robot gets the paper's grid Kp=0:100:51, Kv=0:20:21")
 
 
 def _model(args):

@@ -54,3 +54,31 @@ def test_failed_build_reports_command_output_and_keeps_folder(private_cache, tmp
     assert "cython" in " ".join(err.command) and "broken" in str(err)
     assert err.output and os.path.isdir(err.folder)
     assert "build folder kept at" in str(err)
+
+
+def test_the_compiler_and_linker_come_from_python_or_the_environment(monkeypatch):
+    """sysconfig's CC and LDSHARED by default; $CC replaces the compiler at the head of LDSHARED (as
+    setuptools does); $LDSHARED replaces the link line; each is part of the cache key."""
+    config = {"CC": "gcc -pthread", "LDSHARED": "gcc -pthread -shared -L/opt/py/lib", "CCSHARED": "-fPIC"}
+    monkeypatch.setattr(build, "_config", lambda name: config.get(name, ""))
+    monkeypatch.delenv("CC", raising=False)
+    monkeypatch.delenv("LDSHARED", raising=False)
+    assert build._compiler() == ["gcc", "-pthread"] and build._pic() == ["-fPIC"]
+    assert build._linker() == ["gcc", "-pthread", "-shared", "-L/opt/py/lib"]
+    monkeypatch.setattr(build, "_compiler_version", lambda: "some compiler 1.0")
+    key = build.build_key("kernels")
+    monkeypatch.setenv("CC", "clang")
+    assert build._compiler() == ["clang"] and build._linker() == ["clang", "-shared", "-L/opt/py/lib"]
+    assert build.build_key("kernels") != key
+    monkeypatch.setenv("LDSHARED", "ld.lld -shared")
+    assert build._linker() == ["ld.lld", "-shared"]
+
+
+@pytest.mark.slow
+def test_another_compiler_command_builds_a_working_module(private_cache, pd):
+    """`CC=cc` (another spelling, another key) compiles and links through the same configuration."""
+    env = {**os.environ, "ROBOCHAOS_CACHE": str(private_cache), "CC": "cc"}
+    code = "import sys; from robochaos.runtime import build; print(build.load(sys.argv[1]).info()['N'])"
+    proc = subprocess.run([sys.executable, "-c", code, str(pd.directory)], env=env, capture_output=True, text=True,
+                          timeout=300)
+    assert proc.returncode == 0 and proc.stdout.strip() == "4", proc.stderr
