@@ -142,7 +142,7 @@ def trajectory(system, times, params: dict | None = None, start="rest", **settin
         Increasing times in the model's time; the run starts at times[0].
     params, start : as for `lyapunov`
     **settings
-        rtol (default 1e-8), atol (1e-10), max_norm, max_steps.
+        rtol, atol, max_norm, max_steps (defaults: LYAPUNOV_DEFAULTS).
 
     Returns
     -------
@@ -226,7 +226,7 @@ def chaos_map(system, axes, params: dict | None = None, *, method: str = "full",
         A journal at `out` from a different sweep is kept as *.journal.stale and the map starts
         afresh (for a job that owns its folder); by default it is refused.
     **settings
-        t_end, transient, rtol, atol, qr_interval, blocks, max_steps (runtime.sweep.MAP_DEFAULTS).
+        t_end, transient, rtol, atol, qr_interval, blocks, max_steps (MAP_DEFAULTS, the Lyapunov defaults).
 
     Returns
     -------

@@ -118,7 +118,8 @@ def cmd_lyap(args) -> int:
     from . import api
 
     model = _model(args)
-    settings = {k: getattr(args, k) for k in ("t_end", "transient", "rtol", "atol", "qr_interval", "blocks")}
+    settings = {k: getattr(args, k) for k in ("t_end", "transient", "rtol", "atol", "qr_interval", "blocks",
+                                              "max_steps")}
     res = api.lyapunov(model, _params(args), args.start, exponents=args.exponents, **settings)
     if args.json:
         print_json(res.to_dict())
@@ -136,13 +137,22 @@ def format_result(res, time_name: str) -> str:
         for k, (lam, err, lam_s) in enumerate(zip(res.exponents, res.stderr, res.exponents_per_second), 1):
             lines.append(f"  {k:>2} {lam:>16.5f} {err:>10.5f} {lam_s:>12.5f}")
         lines.append(f"largest exponent, first block {res.largest_first_block:.5f}, "
-                     f"last block {res.largest_last_block:.5f}")
-        lines.append(f"sum of exponents {sum(res.exponents):.5f}; mean divergence {res.divergence_mean:.5f}")
+                     f"last block {res.largest_last_block:.5f}, positive in {res.positive_block_fraction:.0%} "
+                     "of the blocks")
+        rule = res.sum_rule
+        lines.append(f"sum of exponents {sum(res.exponents):.5f}; mean divergence {res.divergence_mean:.5f}"
+                     + (f" (sum rule {'holds' if rule['ok'] else 'FAILS'}: difference {rule['difference']:.2g}, "
+                        f"tolerance {rule['tolerance']:.2g})" if rule else ""))
         if res.tracking_error:
             errs = ", ".join(f"{k} {v:.4g}" for k, v in res.tracking_error.items())
             lines.append(f"largest tracking error after the transient (rad): {errs}")
-        lines.append("verdict: " + ("chaotic (largest exponent > 3 stderr, last block > 0)" if res.chaotic
-                                    else "not chaotic"))
+        why = {"chaotic": "largest exponent > 3 stderr, last block > 0",
+               "transient_chaos": f"positive early blocks, settled from {time_name} = {res.settling_time:g}"
+               if res.settling_time is not None else "",
+               "stable": "largest exponent < -3 stderr, last block < 0",
+               "marginal": "neither chaotic nor stable by 3 stderr"}
+        lines.append(f"verdict: {res.verdict} ({why[res.verdict]})")
+    lines += [f"warning: {w}" for w in res.warnings]
     return "\n".join(lines)
 
 
@@ -349,7 +359,10 @@ def parser() -> argparse.ArgumentParser:
     g.add_argument("--rtol", type=_number, default=DEFAULTS["rtol"], help="relative tolerance; default %(default)s")
     g.add_argument("--atol", type=_number, default=DEFAULTS["atol"], help="absolute tolerance; default %(default)s")
     g.add_argument("--qr-interval", type=_number, default=DEFAULTS["qr_interval"],
-                   help="time between re-orthonormalisations; default %(default)s")
+                   help="the longest time between re-orthonormalisations (sooner where the tangent vectors' growth "
+                        "or conditioning needs it); default %(default)s")
+    g.add_argument("--max-steps", type=int, default=DEFAULTS["max_steps"],
+                   help="step budget of the run (status max_steps when it runs out); default %(default)s")
     g.add_argument("--blocks", type=int, default=DEFAULTS["blocks"],
                    help="blocks of the window for the standard error; default %(default)s")
     g.add_argument("--exponents", type=int, default=None, help="how many exponents (default: all)")
@@ -371,8 +384,8 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--start", default="small", help="values of the states (x,y,z,w for the robot), rest or small (all 0.01); default small")
     s.add_argument("--t-end", type=_number, default=200.0, help="end time (tau); default 200")
     s.add_argument("--samples", type=int, default=21, help="output times; default 21")
-    s.add_argument("--rtol", type=_number, default=1e-8, help="default 1e-8")
-    s.add_argument("--atol", type=_number, default=1e-10, help="default 1e-10")
+    s.add_argument("--rtol", type=_number, default=DEFAULTS["rtol"], help="default %(default)s")
+    s.add_argument("--atol", type=_number, default=DEFAULTS["atol"], help="default %(default)s")
     s.add_argument("--plot", type=Path, help="write a PNG of the trajectory")
     s.add_argument("--json", action="store_true", help="print as JSON")
     s.set_defaults(func=cmd_slowflow)

@@ -7,13 +7,15 @@
 #   starting step as in Hairer, Norsett and Wanner, Solving ODEs I, sec. II.4), FSAL, error
 #   control on every integrated component (state and tangent vectors), RMS norm.
 # - The Lyapunov spectrum by Benettin's method: tangent vectors of the variational equations,
-#   re-orthonormalised by modified Gram-Schmidt, log |R_kk| summed per block of the window.
+#   re-orthonormalised by modified Gram-Schmidt whenever their growth or conditioning passes
+#   QR_BOUND (and at least every qr_interval), log |R_kk| summed per block of the window; the
+#   divergence integrated along the trajectory as one more component (the sum rule's reference).
 
 import numpy as np
 from libc.math cimport isfinite, fabs, fmax, fmin, sqrt, log, pow, INFINITY
 
 cdef enum:
-    NV = N * (N + 1)   # the state and at most N tangent vectors
+    NV = N * (N + 1) + 1   # the state, at most N tangent vectors and the divergence integral
 
 # status codes; runtime/status.py holds the same table with the messages
 cdef enum:
@@ -22,6 +24,7 @@ cdef enum:
     ST_UNBOUNDED = 2
     ST_STEP_TOO_SMALL = 3
     ST_MAX_STEPS = 4
+    ST_TANGENT = 5
 
 # Dormand-Prince 5(4) tableau
 cdef double C2 = 1.0/5, C3 = 3.0/10, C4 = 4.0/5, C5 = 8.0/9
@@ -37,11 +40,17 @@ cdef double E6 = 22.0/525, E7 = -1.0/40
 # step-size control (Hairer's DOPRI5 defaults): safety factor, and the bounds on the change
 cdef double SAFETY = 0.9, FAC_MIN = 0.2, FAC_MAX = 10.0
 cdef double EPS = 2.220446049250313e-16
+# Re-orthonormalise as soon as a tangent vector's norm leaves [1/QR_BOUND, QR_BOUND] or its part
+# orthogonal to the vectors before it falls below 1/QR_BOUND of its norm: the QR then loses at most
+# a factor QR_BOUND of precision (~1e-13 left), however strongly the flow contracts, and the
+# integrator's tolerance still resolves the contracting direction.
+cdef double QR_BOUND = 1e3
 
 
 cdef struct DP:
     int n             # integrated components: N, or N + N*m with tangent vectors
     int m             # tangent vectors (0: state only)
+    int div           # 1: the last component integrates the divergence
     double t, h       # time and the next step to try
     double rtol, atol, max_norm, h_fixed
     long max_steps, nsteps, nrejected, nfev
@@ -62,6 +71,8 @@ cdef inline void _f(DP *s, double t, const double *Y, const double *c, double *d
         _rhs(t, Y, c, dY)
     else:
         _variational(t, Y, Y + N, s.m, c, dY, dY + N)
+    if s.div:
+        dY[s.n - 1] = _divergence(t, Y, c)
     s.nfev += 1
 
 
@@ -101,11 +112,16 @@ cdef void _dp_start(DP *s, const double *c) noexcept nogil:
         s.h = 1e-6
 
 
+cdef inline int _nonfinite(bint state_bad) noexcept nogil:
+    """The status of a step that cannot be made finite: the state's fault, or the tangent vectors'."""
+    return ST_NONFINITE if state_bad else ST_TANGENT
+
+
 cdef int _dp_step(DP *s, const double *c, double t_stop) noexcept nogil:
     """Advance by one accepted step, never past t_stop; return a status code."""
     cdef int i, n = s.n
     cdef double h, err, fac, h_min
-    cdef bint clamped, rejected = False, nonfinite = False
+    cdef bint clamped, rejected = False, nonfinite = False, state_bad = False
     while True:
         if s.nsteps >= s.max_steps:
             return ST_MAX_STEPS
@@ -115,7 +131,7 @@ cdef int _dp_step(DP *s, const double *c, double t_stop) noexcept nogil:
             h = t_stop - s.t
         h_min = 16 * EPS * fmax(fabs(s.t), 1.0)
         if h < h_min and not clamped:
-            return ST_NONFINITE if nonfinite else ST_STEP_TOO_SMALL
+            return _nonfinite(state_bad) if nonfinite else ST_STEP_TOO_SMALL
         for i in range(n):
             s.yt[i] = s.y[i] + h * A21 * s.k1[i]
         _f(s, s.t + C2 * h, s.yt, c, s.k2)
@@ -143,13 +159,15 @@ cdef int _dp_step(DP *s, const double *c, double t_stop) noexcept nogil:
         for i in range(n):
             s.k2[i] = fmax(fabs(s.y[i]), fabs(s.ynew[i]))
         err = _norm(s, s.yt, s.k2)
+        state_bad = False
         for i in range(n):
             if not isfinite(s.ynew[i]) or not isfinite(s.k7[i]):
                 err = INFINITY   # reject and shrink: a too-long step may overflow
+                state_bad = state_bad or i < N
         nonfinite = not isfinite(err)
         if s.h_fixed > 0:
             if nonfinite:
-                return ST_NONFINITE
+                return _nonfinite(state_bad)
         elif err > 1.0:
             s.nrejected += 1
             rejected = True
@@ -176,6 +194,7 @@ cdef void _dp_init(DP *s, const double *y0, double t0, double rtol, double atol,
     cdef int i
     s.n = N
     s.m = 0
+    s.div = 0
     s.t = t0
     s.rtol = rtol
     s.atol = atol
@@ -214,18 +233,50 @@ cdef int _gram_schmidt(double *V, int m, double *logs) noexcept nogil:
             nrm += V[j * m + k] * V[j * m + k]
         nrm = sqrt(nrm)
         if not (nrm > 0.0 and isfinite(nrm)):
-            return ST_NONFINITE
+            return ST_TANGENT
         logs[k] += log(nrm)
         for j in range(N):
             V[j * m + k] /= nrm
     return ST_OK
 
 
+cdef bint _needs_qr(const double *V, int m) noexcept nogil:
+    """Whether the tangent vectors need re-orthonormalising now: a norm left [1/QR_BOUND, QR_BOUND]
+    (growth), or a vector's part orthogonal to the ones before it fell below 1/QR_BOUND of its norm
+    (conditioning: the R_kk of a QR from the Cholesky factor of the Gram matrix V^T V)."""
+    cdef double G[N * N]
+    cdef double L[N * N]
+    cdef double acc, b2 = QR_BOUND * QR_BOUND
+    cdef int j, k, p, q
+    for k in range(m):
+        for p in range(k + 1):
+            acc = 0.0
+            for j in range(N):
+                acc += V[j * m + p] * V[j * m + k]
+            G[p * N + k] = acc
+        if G[k * N + k] > b2 or G[k * N + k] * b2 < 1.0:
+            return True
+    for k in range(m):      # Cholesky G = L L^T, column by column: L_kk^2 = |v_k orthogonal part|^2
+        acc = G[k * N + k]
+        for q in range(k):
+            acc -= L[k * N + q] * L[k * N + q]
+        if acc * b2 < G[k * N + k]:
+            return True
+        L[k * N + k] = sqrt(acc)
+        for p in range(k + 1, m):
+            acc = G[k * N + p]
+            for q in range(k):
+                acc -= L[p * N + q] * L[k * N + q]
+            L[p * N + k] = acc / L[k * N + k]
+    return False
+
+
 cdef struct LyapOut:
     int status
     double t_stop        # where the run ended (t_end, or where it failed)
-    double div_integral  # integral of the divergence over the averaging window
+    double div_integral  # integral of the divergence over the averaging window (an integrated component)
     long rec_n           # records written
+    long n_qr            # re-orthonormalisations
     long nsteps, nrejected, nfev
 
 
@@ -250,10 +301,11 @@ cdef void _lyapunov(const double *c, const double *y0, double t0, double transie
     """
     cdef DP s
     cdef int i, j, k, b, status
-    cdef double ta = t0 + transient, tb, last_qr, d_prev, d_new, t_prev
+    cdef double ta = t0 + transient, tb, last_qr
     cdef double cum[N]
     _dp_init(&s, y0, t0, rtol, atol, 0.0, max_norm, max_steps)
     out.rec_n = 0
+    out.n_qr = 0
     out.div_integral = 0.0
     for i in range(NERR):
         err_max[i] = 0.0
@@ -267,34 +319,32 @@ cdef void _lyapunov(const double *c, const double *y0, double t0, double transie
         status = _integrate_to(&s, c, ta)
     if status == ST_OK:
         s.m = m
-        s.n = N + N * m
+        s.div = 1
+        s.n = N + N * m + 1
         for j in range(N):
             for k in range(m):
                 s.y[N + j * m + k] = 1.0 if j == k else 0.0
+        s.y[s.n - 1] = 0.0
         if transient > 0:
             _f(&s, s.t, s.y, c, s.k1)
         else:
             _dp_start(&s, c)
         _track(c, &s, err_max)
-        d_prev = _divergence(s.t, s.y, c)
         for b in range(nblocks):
             tb = t_end if b == nblocks - 1 else ta + (t_end - ta) * (b + 1) / nblocks
             last_qr = s.t
             while s.t < tb and status == ST_OK:
-                t_prev = s.t
                 status = _dp_step(&s, c, tb)
                 if status != ST_OK:
                     break
-                d_new = _divergence(s.t, s.y, c)
-                out.div_integral += 0.5 * (s.t - t_prev) * (d_prev + d_new)
-                d_prev = d_new
                 _track(c, &s, err_max)
-                if s.t - last_qr >= qr_interval or s.t >= tb:
+                if s.t - last_qr >= qr_interval or s.t >= tb or _needs_qr(s.y + N, m):
                     status = _gram_schmidt(s.y + N, m, block_sums + b * m)
                     if status != ST_OK:
                         break
                     _f(&s, s.t, s.y, c, s.k1)   # the tangent part of the FSAL derivative changed
                     last_qr = s.t
+                    out.n_qr += 1
                     if out.rec_n < rec_cap:
                         rec_t[out.rec_n] = s.t
                         for k in range(m):
@@ -306,6 +356,8 @@ cdef void _lyapunov(const double *c, const double *y0, double t0, double transie
                 cum[k] += block_sums[b * m + k]
     out.status = status
     out.t_stop = s.t
+    if s.div:
+        out.div_integral = s.y[s.n - 1]
     out.nsteps = s.nsteps
     out.nrejected = s.nrejected
     out.nfev = s.nfev
@@ -522,7 +574,7 @@ def lyapunov(c, y0, double t0, double transient, double t_end, int m, double rto
         "status": out.status, "t_stop": out.t_stop, "block_sums": blocks.reshape(nblocks, m),
         "err_max": err_max[:NERR], "div_integral": out.div_integral, "y_end": y_end,
         "rec_t": rec_t[:n].copy(), "rec_sum": rec_sum[:n * m].reshape(n, m).copy(),
-        "nsteps": out.nsteps, "nrejected": out.nrejected, "nfev": out.nfev,
+        "nsteps": out.nsteps, "nrejected": out.nrejected, "nfev": out.nfev, "n_qr": out.n_qr,
     }
 
 

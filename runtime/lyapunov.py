@@ -1,10 +1,22 @@
-"""The Lyapunov spectrum of a compiled system, with its error, its finite-time check and the
+"""The Lyapunov spectrum of a compiled system, with its error, its finite-time checks and the
 tracking error on the attractor.
 
 The averaging window (transient, t_end] is split into blocks; each block gives an estimate of
-every exponent, and the standard error over blocks is the error bar. The largest exponent of
-the first and of the last block are reported as well: a chaotic transient that settles shows
-as a positive first block and a negative last one.
+every exponent, and the standard error over blocks is the error bar. The block estimates of the
+largest exponent are reported (first, last, every one, the fraction positive): a chaotic
+transient that settles shows as positive early blocks and a run of negative ones after
+(`transient_chaos`, with its settling time). With the full spectrum the sum rule is checked: the
+sum of the exponents must equal the mean divergence, integrated along the trajectory as one more
+component, within SUM_RULE_RTOL.
+
+Verdicts, the first that holds wins (docs/runtime.md):
+1. the run's status, where it is not ok;
+2. chaotic: the largest exponent above 3 standard errors, and its last block positive;
+3. transient_chaos: a run of at least max(2, blocks/4) negative blocks at the end, stable by the
+   same 3-standard-error test, after a block whose largest exponent is positive beyond 3 standard
+   deviations of that run; the settling time is the start of the run;
+4. stable: the largest exponent below zero by 3 standard errors, and its last block negative;
+5. marginal: none of these (an exponent indistinguishable from zero, or intermittent chaos).
 """
 from __future__ import annotations
 
@@ -18,11 +30,23 @@ from ..base.provenance import __version__
 from . import status as st
 from .model import Model, ParameterError
 
-# Defaults: the paper's ode45 tolerances (sec. 5); a transient of 200 and a window of 2000 in
-# tau (about 320 forcing periods); one re-orthonormalisation per unit of tau keeps tangent
-# growth below e^(lambda_max) per interval; ten blocks give a usable standard error.
+# The one set of defaults, for `lyap`, `map`, trajectories and the paper's study (docs/runtime.md):
+# - rtol 1e-6, atol 1e-9: the paper's ode45 tolerances (sec. 5), which it checked for convergence
+#   against smaller ones; at the paper's points 1e-8 moves the exponents by less than their error.
+# - a transient of 200 and a window of 2000 in tau (about 320 forcing periods for the robots), in
+#   ten blocks for a usable standard error;
+# - a re-orthonormalisation at least once per unit of time, sooner wherever the tangent vectors'
+#   growth or conditioning needs it (engine.pxi QR_BOUND);
+# - max_norm 1e8: a state beyond it diverges; max_steps 4e6: a regular run needs at most ~1e6 steps
+#   (robots ~1e5, Rossler's hyperchaos with four vectors ~2e5 per 2000 time units); near the paper
+#   variant's singular first order (omega2 -> Omega) the slow flow turns so stiff that an
+#   unbounded budget would take minutes per point, and there the run is `max_steps`.
 DEFAULTS = dict(t_end=2200.0, transient=200.0, rtol=1e-6, atol=1e-9, qr_interval=1.0, blocks=10,
-                max_norm=1e8, max_steps=200_000_000)
+                max_norm=1e8, max_steps=4_000_000)
+# The sum rule: both sides integrate the same trajectory at the same tolerance, so they differ by
+# integration error only (measured: <= 4e-5 of sum |lambda_k| on the robots, Lorenz and Rossler's
+# hyperchaos at rtol 1e-6 to 1e-8); 1e-3 flags a real failure (a collapsed tangent vector was 15 %).
+SUM_RULE_RTOL = 1e-3
 
 
 @dataclass
@@ -41,8 +65,16 @@ class LyapunovResult:
     t_stop: float
     settings: dict
     stats: dict
+    blocks: list = field(default_factory=list)   # the largest exponent's estimate over each block
+    settling_time: float | None = None           # transient_chaos: model time where it settles
+    sum_rule: dict | None = None                 # with the full spectrum: sum, divergence, difference, ok
+    warnings: list = field(default_factory=list)
     running_t: list = field(default_factory=list, repr=False)
     running: list = field(default_factory=list, repr=False)  # running exponents at running_t
+
+    @property
+    def positive_block_fraction(self) -> float:
+        return float(np.mean(np.array(self.blocks) > 0)) if self.blocks else math.nan
 
     @property
     def chaotic(self) -> bool:
@@ -52,11 +84,13 @@ class LyapunovResult:
 
     @property
     def verdict(self) -> str:
-        """chaotic / stable (largest exponent below zero by 3 stderr, last block too) / marginal / the status."""
+        """The status, chaotic, transient_chaos, stable or marginal: the first that holds (module doc)."""
         if self.status != "ok":
             return self.status
         if self.chaotic:
             return "chaotic"
+        if self.settling_time is not None:
+            return "transient_chaos"
         lam, err = self.exponents[0], self.stderr[0]
         return "stable" if lam + 3 * err < 0 and self.largest_last_block < 0 else "marginal"
 
@@ -66,6 +100,8 @@ class LyapunovResult:
             d.pop("running_t")
             d.pop("running")
         d["chaotic"] = self.chaotic
+        d["verdict"] = self.verdict
+        d["positive_block_fraction"] = self.positive_block_fraction
         return d
 
 
@@ -105,12 +141,23 @@ def lyapunov_spectrum(model: Model, params: dict | None = None, start="rest", *,
     name, message = st.describe(raw["status"], raw["t_stop"])
     window = s["t_end"] - s["transient"]
     rate = model.time_rate(c)
+    settling, sum_rule, warnings, blocks = None, None, [], []
     if raw["status"] == st.OK:
         block = raw["block_sums"] / (window / nblocks)
         lam = raw["block_sums"].sum(axis=0) / window
         err = block.std(axis=0, ddof=1) / math.sqrt(nblocks)
         first, last = block[0, 0], block[-1, 0]
         div = raw["div_integral"] / window
+        blocks = block[:, 0].tolist()
+        settle = settling_block(block[:, 0])
+        if settle is not None:
+            settling = float(s["transient"] + settle * window / nblocks)
+        if m == model.n:
+            sum_rule = check_sum_rule(lam, div)
+            if not sum_rule["ok"]:
+                warnings.append(f"the sum of the exponents ({sum_rule['sum']:.6g}) differs from the mean divergence "
+                                f"({div:.6g}) by {abs(sum_rule['difference']):.3g}, more than {SUM_RULE_RTOL:g} of "
+                                "sum |lambda_k|: the spectrum is not to be trusted (tighter rtol, shorter qr_interval)")
     else:  # no partial numbers: the status says why
         lam = err = np.full(m, np.nan)
         first = last = div = math.nan
@@ -127,6 +174,33 @@ def lyapunov_spectrum(model: Model, params: dict | None = None, start="rest", *,
                   "method": "Benettin/QR on the variational equations, Dormand-Prince 5(4)",
                   "robochaos": __version__, "kernels": model.kernels.__name__,
                   "python": platform.python_version(), "numpy": np.__version__},
-        stats={k: int(raw[k]) for k in ("nsteps", "nrejected", "nfev")},
+        stats={k: int(raw[k]) for k in ("nsteps", "nrejected", "nfev", "n_qr")},
+        blocks=blocks, settling_time=settling, sum_rule=sum_rule, warnings=warnings,
         running_t=running_t.tolist(), running=running.tolist(),
     )
+
+
+def settling_block(block) -> int | None:
+    """The block where a chaotic transient settles: the start of the run of negative blocks at the
+    end, if it is at least max(2, n/4) long, stable by 3 standard errors, and comes after a block
+    that is positive beyond 3 standard deviations of the run (module doc, rule 3); else None."""
+    block = np.asarray(block, dtype=float)
+    n = block.size
+    start = n
+    while start > 0 and block[start - 1] < 0:
+        start -= 1
+    tail = block[start:]
+    if start == 0 or tail.size < max(2, n // 4):
+        return None
+    spread = tail.std(ddof=1)
+    if not tail.mean() + 3 * spread / math.sqrt(tail.size) < 0:
+        return None
+    return start if block[:start].max() > 3 * spread else None
+
+
+def check_sum_rule(lam, div: float) -> dict:
+    """The sum of the full spectrum against the mean divergence, within SUM_RULE_RTOL of sum |lambda_k|."""
+    total = float(np.sum(lam))
+    tol = SUM_RULE_RTOL * max(float(np.abs(lam).sum()), 1e-12)
+    return {"sum": total, "divergence": float(div), "difference": total - float(div), "tolerance": tol,
+            "ok": bool(abs(total - div) <= tol)}

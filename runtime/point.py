@@ -21,10 +21,10 @@ from .lyapunov import lyapunov_spectrum
 from .stability import fixed_points
 
 # Map classes, in the paper's marker scheme (Fig. 2, 4): small dots, circles, black dots.
-CLASSES = ("stable_routh_hurwitz", "stable_lyapunov", "chaotic", "marginal", "failed")
+CLASSES = ("stable_routh_hurwitz", "stable_lyapunov", "chaotic", "marginal", "failed", "transient_chaos")
 STATUSES = ("ok", "unbounded", "not_converged", "failed")
-_STATUS_OF = {"ok": 0, "nonfinite": 1, "unbounded": 1, "step_too_small": 2, "max_steps": 2}
-_CLASS_OF = {"stable": 1, "chaotic": 2, "marginal": 3}
+_STATUS_OF = {"ok": 0, "nonfinite": 1, "unbounded": 1, "step_too_small": 2, "max_steps": 2, "tangent_collapse": 2}
+_CLASS_OF = {"stable": 1, "chaotic": 2, "marginal": 3, "transient_chaos": 5}
 FP_STARTS = 64        # Newton starts per map point (a single point uses 400: runtime/stability.py)
 FP_SEED = 20261213
 _OMEGA = re.compile(r"omega\d+")
@@ -66,8 +66,7 @@ def slow_fields(slow) -> list[Field]:
             *[Field(f"sf_h{k}", "f", f"Hurwitz determinant Delta_{k} (eq. 35's h{k} for four states)")
               for k in range(2, n)],
             Field("sf_lambda1", "f", "largest Lyapunov exponent of the slow flow (NaN where Routh-Hurwitz decided)", t),
-            Field("sf_stderr", "f", "its standard error over blocks", t),
-            Field("sf_last_block", "f", "its estimate over the last block", t)]
+            *_block_fields("sf", slow)]
 
 
 def full_fields(full) -> list[Field]:
@@ -75,10 +74,20 @@ def full_fields(full) -> list[Field]:
     return [Field("full_class", "c", "full-equation verdict"),
             Field("full_status", "s", "full-equation outcome"),
             Field("full_lambda1", "f", "largest Lyapunov exponent of the full equations", t),
-            Field("full_stderr", "f", "its standard error over blocks", t),
-            Field("full_last_block", "f", "its estimate over the last block", t),
+            *_block_fields("full", full),
             *[Field(f"full_track_{n}", "f", f"largest |{n}| after the transient (the tracking error of a robot: "
                                             f"{n}_d - {n})", full.units.get(n, "1")) for n in full.error_names]]
+
+
+def _block_fields(prefix: str, model) -> list[Field]:
+    """The error and block statistics of the largest exponent (runtime/lyapunov.py)."""
+    t = _per_time(model)
+    return [Field(f"{prefix}_stderr", "f", "its standard error over blocks", t),
+            Field(f"{prefix}_first_block", "f", "its estimate over the first block", t),
+            Field(f"{prefix}_last_block", "f", "its estimate over the last block", t),
+            Field(f"{prefix}_positive_fraction", "f", "the fraction of blocks where it is positive"),
+            Field(f"{prefix}_settling_time", "f", "transient_chaos: the model time where it settles (NaN otherwise)",
+                  model.units.get(model.manifest["time"], "1"))]
 
 
 def blank(fields) -> dict:
@@ -98,7 +107,9 @@ def _lyapunov_into(rec: dict, prefix: str, model, params, start, settings):
     rec[f"{prefix}_reason"] = "" if res.status == "ok" else res.message
     rec[f"{prefix}_class"] = _CLASS_OF.get(res.verdict, CLASSES.index("failed"))
     rec[f"{prefix}_lambda1"], rec[f"{prefix}_stderr"] = res.exponents[0], res.stderr[0]
-    rec[f"{prefix}_last_block"] = res.largest_last_block
+    rec[f"{prefix}_first_block"], rec[f"{prefix}_last_block"] = res.largest_first_block, res.largest_last_block
+    rec[f"{prefix}_positive_fraction"] = res.positive_block_fraction
+    rec[f"{prefix}_settling_time"] = math.nan if res.settling_time is None else res.settling_time
     return res
 
 

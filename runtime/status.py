@@ -7,6 +7,8 @@ CODES = {
     2: ("unbounded", "a state left the bound |y_i| <= max_norm (the trajectory diverges)"),
     3: ("step_too_small", "the step size fell below the resolution of the time (stiff or singular)"),
     4: ("max_steps", "the step budget ran out before the end time"),
+    5: ("tangent_collapse", "a tangent vector became zero, infinite or NaN while the state stayed finite "
+                            "(the Jacobian is infinite or undefined on the trajectory)"),
 }
 
 

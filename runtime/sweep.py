@@ -30,12 +30,8 @@ from .progress import Progress
 from .stability import RH_RTOL
 
 METHODS = ("slowflow", "full", "both")
-# The paper's map settings (issue 5): tau 2000 after a transient of 200, rtol = atol = 1e-8. A
-# step budget per run: a regular point needs at most ~1e6 steps; near the paper variant's singular
-# first order (omega2 -> Omega, E_f -> 0) the slow flow's coefficients reach 1e5 and it turns so
-# stiff that an unbounded budget would take minutes per point; there the point is "not_converged".
-MAP_DEFAULTS = dict(t_end=2200.0, transient=200.0, rtol=1e-8, atol=1e-8, qr_interval=1.0, blocks=10,
-                    max_steps=4_000_000)
+# A map's settings: the Lyapunov defaults (runtime/lyapunov.py), defined there once.
+MAP_DEFAULTS = {k: DEFAULTS[k] for k in ("t_end", "transient", "rtol", "atol", "qr_interval", "blocks", "max_steps")}
 
 
 class SweepError(RobochaosError):

@@ -8,9 +8,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import status as st
+from .lyapunov import DEFAULTS
 from .model import Model, ParameterError
 
-TRAJECTORY_DEFAULTS = dict(rtol=1e-8, atol=1e-10, max_norm=1e8, max_steps=100_000_000)
+TRAJECTORY_DEFAULTS = {k: DEFAULTS[k] for k in ("rtol", "atol", "max_norm", "max_steps")}
 
 
 @dataclass(frozen=True)

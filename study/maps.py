@@ -169,7 +169,9 @@ def plot(ds, path: Path, title: str):
                                        label="stable (Lyapunov)")),
               ("chaotic", dict(marker="o", s=16, c="k", label="chaotic")),
               ("marginal", dict(marker="x", s=14, c="tab:orange", lw=0.8, label="marginal")),
-              ("failed", dict(marker="+", s=14, c="tab:red", lw=0.8, label="failed"))]
+              ("failed", dict(marker="+", s=14, c="tab:red", lw=0.8, label="failed")),
+              ("transient_chaos", dict(marker="o", s=16, facecolors="none", edgecolors="k", lw=0.8,
+                                       label="transient chaos"))]
     for col, (ptitle, p) in enumerate(ps):
         ax = axes[0, col]
         for name, style in styles:

@@ -67,8 +67,9 @@ def test_a_second_run_on_a_locked_output_is_refused_with_the_pid(tmp_path, capsy
 
 def test_twin_runs_at_once_one_refused_and_no_point_lost(tmp_path):
     out = tmp_path / "m.nc"
-    cmd = [sys.executable, "-m", "robochaos.cli", *MAP[:-4], "--t-end", "1200", "--transient", "100",
-           "--kp", "20:80:4", "--out", str(out)]
+    # ~400 points on one thread (several seconds): the twin starts while the first still runs
+    cmd = [sys.executable, "-m", "robochaos.cli", "map", "--quiet", "--threads", "1", "--method", "full",
+           "--kp", "20:80:20", "--kv", "0.5:2:20", "--out", str(out)]
     first = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     deadline = time.time() + 60
     while not journal.journal_path(out).exists() and time.time() < deadline:
@@ -77,7 +78,7 @@ def test_twin_runs_at_once_one_refused_and_no_point_lost(tmp_path):
     _, err = first.communicate(timeout=120)
     assert first.returncode == 0, err
     assert twin.returncode == 2 and f"PID {first.pid}" in twin.stderr
-    assert _points(journal.journal_path(out)) == 8 and len(out.with_suffix(".csv").read_text().splitlines()) == 9
+    assert _points(journal.journal_path(out)) == 400 and len(out.with_suffix(".csv").read_text().splitlines()) == 401
 
 
 @pytest.fixture
@@ -213,7 +214,7 @@ def test_an_unexpected_error_is_a_traceback_asking_for_a_report(capsys, monkeypa
 
 def test_sigterm_stops_a_sweep_with_a_message_and_keeps_its_points(tmp_path):
     out = tmp_path / "m.nc"
-    cmd = [sys.executable, "-m", "robochaos.cli", "map", "--method", "full", "--kp", "20:80:6", "--kv", "0.5:2:6",
+    cmd = [sys.executable, "-m", "robochaos.cli", "map", "--method", "full", "--kp", "20:80:10", "--kv", "0.5:2:10",
            "--t-end", "2200", "--threads", "1", "--out", str(out)]
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     path = journal.journal_path(out)

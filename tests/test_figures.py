@@ -57,6 +57,7 @@ def test_table_verdicts_follow_from_the_recorded_runs(quick_out):
         c, r = run["case"], run["result"]
         lam, err = r["exponents"][0], r["stderr"][0]
         expected = ("chaotic" if lam > 3 * err and r["largest_last_block"] > 0
+                    else "transient_chaos" if r["settling_time"] is not None
                     else "stable" if lam + 3 * err < 0 and r["largest_last_block"] < 0 else "marginal")
         by_key.setdefault((c["controller"], c["Kv"], c["Omega"], c["e"]), {})[c["start"]] = expected
         assert sum(r["exponents"]) == pytest.approx(r["divergence_mean"], rel=5e-3, abs=1e-3)

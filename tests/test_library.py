@@ -41,7 +41,7 @@ def test_lorenz_map_over_rho_and_sigma_equals_lyap_at_its_points(tmp_path, capsy
     for rho in (20.0, 28.0):
         for sigma in (8.0, 10.0):
             res = _lyap(capsys, "--system", LORENZ, "--param", f"rho={rho}", "--param", f"sigma={sigma}",
-                        "--start", "off_origin", "--exponents", "1", "--rtol", "1e-8", "--atol", "1e-8", *SHORT)
+                        "--start", "off_origin", "--exponents", "1", *SHORT)   # one set of defaults
             assert ds.full_lambda1.sel(rho=rho, sigma=sigma).item() == res["exponents"][0]
     assert ds.full_lambda1.sel(rho=28.0, sigma=10.0).item() == pytest.approx(0.906, abs=0.1)   # Sprott, table A.1
     assert ds.full_class.sel(rho=28.0, sigma=10.0).item() == robochaos.CLASSES.index("chaotic")
@@ -74,8 +74,7 @@ def test_the_python_api_map_equals_the_command_line_map(tmp_path):
 def test_a_planar_3r_robot_maps_over_its_gains(tmp_path, capsys):
     ds, out = _map(tmp_path, "robot3r", "--system", ROBOT3R, "--axis", "Kp=40,60", "--axis", "Kv=1,4", *SHORT)
     assert [v for v in ds.data_vars if v.startswith("full_track_")] == [f"full_track_theta{i}" for i in (1, 2, 3)]
-    res = _lyap(capsys, "--system", ROBOT3R, "--Kp", "60", "--Kv", "1", "--exponents", "1", "--rtol", "1e-8",
-                "--atol", "1e-8", *SHORT)
+    res = _lyap(capsys, "--system", ROBOT3R, "--Kp", "60", "--Kv", "1", "--exponents", "1", *SHORT)
     assert ds.full_lambda1.sel(Kp=60.0, Kv=1.0).item() == res["exponents"][0]
     assert ds.full_track_theta3.sel(Kp=60.0, Kv=1.0).item() == res["tracking_error"]["theta3"]
     rows = list(csv.DictReader(open(out.with_suffix(".csv"))))

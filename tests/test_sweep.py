@@ -153,10 +153,10 @@ def _journal_points(path):
         return 0
 
 
-# 36 points of ~0.05 s each on one thread: long enough that the interrupts below land mid-sweep
-# on a loaded machine too
-RESUMED = ["map", "--method", "full", "--kp", "20:80:6", "--kv", "0.5:2:6", "--t-end", "2200", "--transient", "100"]
-POINTS = 36
+# 100 points of ~0.02 s each on one thread (2 s): long enough that the interrupts below land
+# mid-sweep on a loaded machine too
+RESUMED = ["map", "--method", "full", "--kp", "20:80:10", "--kv", "0.5:2:10", "--t-end", "2200", "--transient", "100"]
+POINTS = 100
 
 
 def _cli_map(out, threads=1):

@@ -1,0 +1,126 @@
+"""Lyapunov numerics that cannot be fooled (issue 13): re-orthonormalisation that adapts to a
+strongly contracting direction, the divergence as an integrated component and the sum rule,
+block statistics and the transient_chaos verdict, one set of defaults."""
+import json
+import math
+
+import numpy as np
+import pytest
+
+import robochaos
+from conftest import ROOT, SYSTEMS
+from robochaos.cli import main, parser
+from robochaos.runtime.lyapunov import DEFAULTS, SUM_RULE_RTOL, check_settings, lyapunov_spectrum, settling_block
+from robochaos.runtime.sweep import MAP_DEFAULTS
+
+ROSSLER_HYPER = (0.112, 0.019, 0.0, -25.19)   # Sprott, Chaos and Time-Series Analysis (2003), table A.1
+LORENZ = (0.9056, 0.0, -14.5723)              # the same table
+
+
+def _within(res, published):
+    for lam, err, ref in zip(res.exponents, res.stderr, published):
+        assert abs(lam - ref) < 3 * err + 5e-3, (res.exponents, res.stderr)
+
+
+def test_a_strongly_contracting_direction_at_default_settings():
+    """Rossler's hyperchaos (lambda4 ~ -25): within the published values' error at the defaults, the
+    sum rule holding; the re-orthonormalisation fires far more often than qr_interval asks."""
+    res = robochaos.lyapunov(str(ROOT / "examples" / "rossler_hyper.py"), start="start")
+    assert res.status == "ok" and res.verdict == "chaotic"
+    _within(res, ROSSLER_HYPER)
+    assert res.sum_rule["ok"] and not res.warnings
+    assert abs(res.sum_rule["difference"]) < 1e-4 * sum(abs(v) for v in res.exponents)
+    window = DEFAULTS["t_end"] - DEFAULTS["transient"]
+    assert res.stats["n_qr"] > 2 * window / DEFAULTS["qr_interval"]
+
+
+def test_lorenz_at_default_settings_and_its_exact_divergence(user_model):
+    res = lyapunov_spectrum(user_model("lorenz"), start="off_origin")
+    _within(res, LORENZ)
+    assert res.divergence_mean == pytest.approx(-(10 + 1 + 8 / 3), rel=1e-9)   # an integrated constant
+    assert res.sum_rule["ok"] and res.sum_rule["tolerance"] == pytest.approx(SUM_RULE_RTOL * sum(map(abs, res.exponents)))
+
+
+def test_the_divergence_integral_is_exact_on_a_closed_form(user_model):
+    """x' = (1 - 2t/T) x over (0, 40]: the mean divergence is exactly 0 (the trapezoid rule was not)."""
+    res = lyapunov_spectrum(user_model("ramp"), start="one", t_end=40.0, transient=0.0, blocks=4)
+    assert res.divergence_mean == pytest.approx(0.0, abs=1e-9)
+    assert res.sum_rule["sum"] == pytest.approx(0.0, abs=1e-6)
+
+
+def test_a_failed_sum_rule_is_a_warning():
+    rule = {"exponents": [0.9, 0.0, -14.0], "divergence": -13.667}
+    from robochaos.runtime.lyapunov import check_sum_rule
+    bad = check_sum_rule(np.array(rule["exponents"]), rule["divergence"])
+    assert not bad["ok"] and bad["difference"] == pytest.approx(0.567, abs=1e-9)
+    assert check_sum_rule(np.array([0.9, 0.0, -14.5667]), -13.6667)["ok"]
+
+
+def test_a_chaotic_transient_that_settles_is_named_with_its_settling_time(user_model):
+    """The exponent is +0.5 until t = 300, then -0.2: ten blocks of 100 after a transient of 100."""
+    res = lyapunov_spectrum(user_model("settles"), start="rest", t_end=1100.0, transient=100.0, blocks=10)
+    assert res.blocks[0] == pytest.approx(0.5, abs=1e-3) and res.blocks[-1] == pytest.approx(-0.2, abs=1e-3)
+    assert res.verdict == "transient_chaos" and res.settling_time == pytest.approx(300.0)   # to a block
+    assert res.positive_block_fraction == pytest.approx(0.2)
+    stable = lyapunov_spectrum(user_model("settles"), {"ts": -50.0}, start="rest", t_end=1100.0, transient=100.0)
+    assert stable.verdict == "stable" and stable.settling_time is None
+
+
+@pytest.mark.parametrize("blocks, start", [
+    ([0.3, 0.2, -0.1, -0.1, -0.12, -0.1], 2),       # settles after two positive blocks
+    ([0.3, -0.1, 0.2, -0.1, -0.1, -0.1], 3),        # the last positive block decides
+    ([0.3, 0.2, 0.1, 0.1, 0.1, -0.1], None),        # one negative block is not settled
+    ([-0.1, -0.1, -0.1, -0.1], None),               # never positive: stable, not transient
+    ([0.01, -0.5, -0.1, -0.9, -0.2, -0.6], None),   # the positive block is within the tail's noise
+])
+def test_the_settling_rule(blocks, start):
+    assert settling_block(blocks) == start
+
+
+def test_model_based_at_46_1_is_a_transient_over_a_long_window(mb):
+    """The issue's case: chaotic over the default window, settled on a period-1 orbit by 5e4 tau."""
+    res = lyapunov_spectrum(mb, {"Kp": 46, "Kv": 1, "e": -0.9}, t_end=50200.0, blocks=25)
+    assert res.verdict == "transient_chaos" and res.settling_time < 10000
+
+
+def test_a_tangent_failure_is_named_as_such(user_model):
+    res = lyapunov_spectrum(user_model("kink"), start="rest", t_end=5.0, transient=1.0)
+    assert res.status == "tangent_collapse" and "while the state stayed finite" in res.message
+
+
+def test_the_robots_keep_their_closed_form_spectrum(mb):
+    """e = 0: every exponent exactly -Kvn/2 at the defaults; the sum rule holds."""
+    res = lyapunov_spectrum(mb, {"e": 0.0, "Kp": 46.0, "Kv": 1.0, "Omega": 2.0})
+    np.testing.assert_allclose(res.exponents, -0.25, atol=2e-3)
+    assert res.divergence_mean == pytest.approx(-1.0, rel=1e-9) and res.sum_rule["ok"]
+
+
+def test_one_default_per_setting():
+    assert MAP_DEFAULTS == {k: DEFAULTS[k] for k in MAP_DEFAULTS}
+    for command in ("lyap", "map"):
+        args = parser().parse_args([command])
+        for key in ("t_end", "transient", "rtol", "atol", "qr_interval", "blocks", "max_steps"):
+            assert getattr(args, key) == DEFAULTS[key], (command, key)
+    check_settings({**DEFAULTS, "exponents": 1}, 1)
+
+
+def test_lyap_takes_a_step_budget_and_reports_block_statistics(capsys):
+    assert main(["lyap", "--max-steps", "50", "--json"]) == 1
+    res = json.loads(capsys.readouterr().out)
+    assert res["status"] == "max_steps"
+    assert main(["lyap", "--Kp", "54", "--Kv", "1", "--t-end", "700", "--transient", "100", "--json"]) == 0
+    res = json.loads(capsys.readouterr().out)
+    assert len(res["blocks"]) == 10 and res["verdict"] in robochaos.CLASSES + ("stable",)
+    assert res["positive_block_fraction"] == pytest.approx(np.mean(np.array(res["blocks"]) > 0))
+    assert res["sum_rule"]["ok"] and res["stats"]["n_qr"] >= 600
+
+
+def test_maps_carry_block_statistics_and_the_new_verdict(tmp_path):
+    ds = robochaos.chaos_map(str(SYSTEMS / "settles.py"), {"ts": [-50.0, 300.0]}, start="rest", t_end=1100.0,
+                             transient=100.0)
+    assert ds.full_class.attrs["flag_meanings"].split()[-1] == "transient_chaos"
+    cls = [robochaos.CLASSES[c] for c in ds.full_class.values]
+    assert cls == ["stable_lyapunov", "transient_chaos"]
+    assert math.isnan(ds.full_settling_time.values[0]) and ds.full_settling_time.values[1] == pytest.approx(300.0)
+    assert ds.full_positive_fraction.values.tolist() == pytest.approx([0.0, 0.2])
+    assert ds.full_first_block.values[1] == pytest.approx(0.5, abs=1e-3)
