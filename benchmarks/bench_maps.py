@@ -1,7 +1,8 @@
 """`make bench`: chaos-map throughput, on 1 thread and on all, in one process.
 
 Problem (issue 5): PD at Omega = 2 on the paper's grid, Kp 0-100 (51 values) x Kv 0-20 (21 values),
-tau = 2000 after a transient of 200, rtol = atol = 1e-8, the largest exponent per point (full
+tau = 2000 after a transient of 200, rtol = atol = 1e-8 (the issue's, not the defaults: so the
+scipy baseline runs at the same tolerances), the largest exponent per point (full
 equations) or fixed points + Routh-Hurwitz + the slow flow's largest exponent (slow flow).
 
 Two ratios, each against a baseline run in this process:
@@ -25,20 +26,20 @@ from pathlib import Path
 import numpy as np
 
 import robochaos
-from bench_lyapunov import TRANSIENT, WINDOW, bench_scipy, numeric_system
+from bench_lyapunov import TOL, TRANSIENT, WINDOW, bench_scipy, numeric_system
 from robochaos.runtime import point
 
 
 def timed_map(method: str, threads: int, kp: str, kv: str, folder: Path) -> tuple[float, object]:
     t0 = time.perf_counter()
-    ds = robochaos.chaos_map("pd", {"Kp": kp, "Kv": kv}, method=method, threads=threads,
+    ds = robochaos.chaos_map("pd", {"Kp": kp, "Kv": kv}, method=method, threads=threads, rtol=TOL, atol=TOL,
                              out=folder / f"{method}_{threads}.nc")
     return time.perf_counter() - t0, ds
 
 
 def timed_bare(method: str, threads: int, kp: str, kv: str) -> tuple[float, dict]:
     """The same points by the per-point functions on a thread pool: no grid object, journal or files."""
-    job = robochaos.sweep("pd", {"Kp": kp, "Kv": kv}, method=method)
+    job = robochaos.sweep("pd", {"Kp": kp, "Kv": kv}, method=method, rtol=TOL, atol=TOL)
     settings = job.settings
 
     def one(i):
@@ -63,7 +64,7 @@ def main():
     n = len(robochaos.grid({"Kp": args.kp, "Kv": args.kv}).values("Kp")) * \
         len(robochaos.grid({"Kp": args.kp, "Kv": args.kv}).values("Kv"))
     print(f"chaos map: PD, Omega = 2, {n} points ({args.kp} x {args.kv}), tau {TRANSIENT:g} + {WINDOW:g}, "
-          f"rtol = atol = 1e-8; {cores} cores, {platform.processor() or platform.machine()}")
+          f"rtol = atol = {TOL:g}; {cores} cores, {platform.processor() or platform.machine()}")
     per_point = {}
     with tempfile.TemporaryDirectory() as tmp:
         for method in ("full", "slowflow"):
