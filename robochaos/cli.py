@@ -423,6 +423,12 @@ def parser() -> argparse.ArgumentParser:
     for key, conv in (("t_end", _number), ("transient", _number), ("rtol", _number), ("atol", _number),
                       ("qr_interval", _number), ("blocks", int), ("max_steps", int)):
         g.add_argument("--" + key.replace("_", "-"), type=conv, default=MAP_DEFAULTS[key], help="default %(default)s")
+    g.add_argument("--stop-min-blocks", type=int, default=MAP_DEFAULTS["stop_min_blocks"],
+                   help="stop a point's run after any block from this one on where its verdict is settled (the "
+                        "largest exponent beyond +-stop-delta by stop-k standard errors, its last block on the same "
+                        "side); 0: the whole window; default %(default)s")
+    g.add_argument("--stop-k", type=_number, default=MAP_DEFAULTS["stop_k"], help="default %(default)s")
+    g.add_argument("--stop-delta", type=_number, default=MAP_DEFAULTS["stop_delta"], help="default %(default)s")
     g.add_argument("--rh-rtol", type=_number, default=1e-9, help="Routh-Hurwitz zero tolerance; default 1e-9")
     mp.set_defaults(func=cmd_map)
 

@@ -277,6 +277,7 @@ cdef struct LyapOut:
     double div_integral  # integral of the divergence over the averaging window (an integrated component)
     long rec_n           # records written
     long n_qr            # re-orthonormalisations
+    int blocks_done      # blocks of the window computed (fewer than nblocks where the run stopped early)
     long nsteps, nrejected, nfev
 
 
@@ -288,16 +289,33 @@ cdef void _track(const double *c, DP *s, double *err_max) noexcept nogil:
         err_max[i] = fmax(err_max[i], fabs(err[i]))
 
 
+cdef bint _settled(const double *block_sums, int nb, int m, double length, double k, double delta) noexcept nogil:
+    """The sequential stopping rule after nb blocks: the largest exponent's block mean beyond +-delta
+    by k standard errors, with its last block on the same side."""
+    cdef double mean = 0.0, var = 0.0, se, last
+    cdef int b
+    for b in range(nb):
+        mean += block_sums[b * m] / length
+    mean /= nb
+    for b in range(nb):
+        var += (block_sums[b * m] / length - mean) * (block_sums[b * m] / length - mean)
+    se = sqrt(var / (nb - 1) / nb)
+    last = block_sums[(nb - 1) * m] / length
+    return (mean - k * se > delta and last > 0) or (mean + k * se < -delta and last < 0)
+
+
 cdef void _lyapunov(const double *c, const double *y0, double t0, double transient, double t_end,
                     int m, double rtol, double atol, double qr_interval, int nblocks,
                     double max_norm, long max_steps,
                     double *block_sums, double *err_max, double *y_end,
-                    double *rec_t, double *rec_sum, long rec_cap, LyapOut *out) noexcept nogil:
+                    double *rec_t, double *rec_sum, long rec_cap,
+                    int stop_min, double stop_k, double stop_delta, LyapOut *out) noexcept nogil:
     """Benettin's method: transient on the state alone, then the state with m tangent vectors.
 
     block_sums[b*m + k] gets the sum of log |R_kk| over block b of the window
     (t0 + transient, t_end]; err_max[i] the largest |error_i| over the window; rec_* the running
-    sums at every re-orthonormalisation (at most rec_cap of them).
+    sums at every re-orthonormalisation (at most rec_cap of them). With stop_min >= 2 the run stops
+    after any block from the stop_min-th on where _settled holds (out.blocks_done says how many).
     """
     cdef DP s
     cdef int i, j, k, b, status
@@ -306,6 +324,7 @@ cdef void _lyapunov(const double *c, const double *y0, double t0, double transie
     _dp_init(&s, y0, t0, rtol, atol, 0.0, max_norm, max_steps)
     out.rec_n = 0
     out.n_qr = 0
+    out.blocks_done = 0
     out.div_integral = 0.0
     for i in range(NERR):
         err_max[i] = 0.0
@@ -354,6 +373,10 @@ cdef void _lyapunov(const double *c, const double *y0, double t0, double transie
                 break
             for k in range(m):
                 cum[k] += block_sums[b * m + k]
+            out.blocks_done = b + 1
+            if stop_min >= 2 and b + 1 >= stop_min and b + 1 < nblocks and \
+                    _settled(block_sums, b + 1, m, (t_end - ta) / nblocks, stop_k, stop_delta):
+                break
     out.status = status
     out.t_stop = s.t
     if s.div:
@@ -554,7 +577,8 @@ def integrate(c, y0, times, double rtol, double atol, double h_fixed=0.0,
 
 
 def lyapunov(c, y0, double t0, double transient, double t_end, int m, double rtol, double atol,
-             double qr_interval, int nblocks, double max_norm, long max_steps, long record):
+             double qr_interval, int nblocks, double max_norm, long max_steps, long record,
+             int stop_min=0, double stop_k=4.0, double stop_delta=0.0):
     """Raw Benettin run; runtime/lyapunov.py turns it into exponents with errors."""
     if not 1 <= m <= N:
         raise ValueError(f"the number of exponents must be between 1 and {N}, got {m}")
@@ -568,13 +592,15 @@ def lyapunov(c, y0, double t0, double transient, double t_end, int m, double rto
     cdef LyapOut out
     with nogil:
         _lyapunov(&cv[0], &yv[0], t0, transient, t_end, m, rtol, atol, qr_interval, nblocks,
-                  max_norm, max_steps, &bv[0], &ev[0], &yev[0], &rtv[0], &rsv[0], record, &out)
+                  max_norm, max_steps, &bv[0], &ev[0], &yev[0], &rtv[0], &rsv[0], record,
+                  stop_min, stop_k, stop_delta, &out)
     n = out.rec_n
     return {
         "status": out.status, "t_stop": out.t_stop, "block_sums": blocks.reshape(nblocks, m),
         "err_max": err_max[:NERR], "div_integral": out.div_integral, "y_end": y_end,
         "rec_t": rec_t[:n].copy(), "rec_sum": rec_sum[:n * m].reshape(n, m).copy(),
         "nsteps": out.nsteps, "nrejected": out.nrejected, "nfev": out.nfev, "n_qr": out.n_qr,
+        "blocks_done": out.blocks_done,
     }
 
 

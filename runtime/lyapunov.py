@@ -41,8 +41,12 @@ from .model import Model, ParameterError
 #   (robots ~1e5, Rossler's hyperchaos with four vectors ~2e5 per 2000 time units); near the paper
 #   variant's singular first order (omega2 -> Omega) the slow flow turns so stiff that an
 #   unbounded budget would take minutes per point, and there the run is `max_steps`.
+# - stop_min_blocks 0: the whole window; from 2 on, the run stops after any block from that one on
+#   where the largest exponent's mean over the blocks so far is beyond +-stop_delta by stop_k
+#   standard errors with its last block on the same side (a sequential rule: 4 standard errors,
+#   not 3, for the repeated looks).
 DEFAULTS = dict(t_end=2200.0, transient=200.0, rtol=1e-6, atol=1e-9, qr_interval=1.0, blocks=10,
-                max_norm=1e8, max_steps=4_000_000)
+                max_norm=1e8, max_steps=4_000_000, stop_min_blocks=0, stop_k=4.0, stop_delta=0.0)
 # The sum rule: both sides integrate the same trajectory at the same tolerance, so they differ by
 # integration error only (measured: <= 4e-5 of sum |lambda_k| on the robots, Lorenz and Rossler's
 # hyperchaos at rtol 1e-6 to 1e-8); 1e-3 flags a real failure (a collapsed tangent vector was 15 %).
@@ -110,7 +114,7 @@ def check_settings(s: dict, n: int):
     def need(ok, msg):
         if not ok:
             raise ParameterError(msg)
-    for key in ("t_end", "transient", "rtol", "atol", "qr_interval", "max_norm"):
+    for key in ("t_end", "transient", "rtol", "atol", "qr_interval", "max_norm", "stop_k", "stop_delta"):
         need(isinstance(s[key], (int, float)) and math.isfinite(s[key]), f"`{key}` must be a finite number, got {s[key]!r}")
     need(s["transient"] >= 0, f"`transient` must be >= 0, got {s['transient']}")
     need(s["t_end"] > s["transient"], f"`t_end` must be greater than `transient` ({s['transient']}), got {s['t_end']}")
@@ -119,6 +123,11 @@ def check_settings(s: dict, n: int):
     need(int(s["blocks"]) == s["blocks"] and s["blocks"] >= 2, f"`blocks` must be an integer >= 2, got {s['blocks']}")
     need(int(s["max_steps"]) == s["max_steps"] and s["max_steps"] >= 1,
          f"`max_steps` must be a positive integer, got {s['max_steps']}")
+    need(int(s["stop_min_blocks"]) == s["stop_min_blocks"] and (s["stop_min_blocks"] == 0 or
+                                                                2 <= s["stop_min_blocks"] <= s["blocks"]),
+         f"`stop_min_blocks` must be 0 (never stop early) or an integer from 2 to `blocks`, got {s['stop_min_blocks']}")
+    need(s["stop_k"] > 0 and s["stop_delta"] >= 0,
+         f"`stop_k` must be positive and `stop_delta` >= 0, got {s['stop_k']}, {s['stop_delta']}")
     need(int(s["exponents"]) == s["exponents"] and 1 <= s["exponents"] <= n,
          f"`exponents` must be an integer from 1 to {n}, got {s['exponents']}")
 
@@ -137,17 +146,20 @@ def lyapunov_spectrum(model: Model, params: dict | None = None, start="rest", *,
     cap = int((s["t_end"] - s["transient"]) / s["qr_interval"]) + nblocks + 2 if record else 0
     raw = model.kernels.lyapunov(c, y0, 0.0, float(s["transient"]), float(s["t_end"]), m, float(s["rtol"]),
                                  float(s["atol"]), float(s["qr_interval"]), nblocks, float(s["max_norm"]),
-                                 int(s["max_steps"]), cap)
+                                 int(s["max_steps"]), cap, int(s["stop_min_blocks"]), float(s["stop_k"]),
+                                 float(s["stop_delta"]))
     name, message = st.describe(raw["status"], raw["t_stop"])
     window = s["t_end"] - s["transient"]
     rate = model.time_rate(c)
     settling, sum_rule, warnings, blocks = None, None, [], []
     if raw["status"] == st.OK:
-        block = raw["block_sums"] / (window / nblocks)
-        lam = raw["block_sums"].sum(axis=0) / window
-        err = block.std(axis=0, ddof=1) / math.sqrt(nblocks)
+        done = int(raw["blocks_done"])       # fewer than nblocks where the sequential rule stopped the run
+        used = window * done / nblocks
+        block = raw["block_sums"][:done] / (window / nblocks)
+        lam = raw["block_sums"][:done].sum(axis=0) / used
+        err = block.std(axis=0, ddof=1) / math.sqrt(done)
         first, last = block[0, 0], block[-1, 0]
-        div = raw["div_integral"] / window
+        div = raw["div_integral"] / used
         blocks = block[:, 0].tolist()
         settle = settling_block(block[:, 0])
         if settle is not None:
@@ -174,7 +186,7 @@ def lyapunov_spectrum(model: Model, params: dict | None = None, start="rest", *,
                   "method": "Benettin/QR on the variational equations, Dormand-Prince 5(4)",
                   "robochaos": __version__, "kernels": model.kernels.__name__,
                   "python": platform.python_version(), "numpy": np.__version__},
-        stats={k: int(raw[k]) for k in ("nsteps", "nrejected", "nfev", "n_qr")},
+        stats={k: int(raw[k]) for k in ("nsteps", "nrejected", "nfev", "n_qr", "blocks_done")},
         blocks=blocks, settling_time=settling, sum_rule=sum_rule, warnings=warnings,
         running_t=running_t.tolist(), running=running.tolist(),
     )

@@ -87,7 +87,9 @@ def _block_fields(prefix: str, model) -> list[Field]:
             Field(f"{prefix}_last_block", "f", "its estimate over the last block", t),
             Field(f"{prefix}_positive_fraction", "f", "the fraction of blocks where it is positive"),
             Field(f"{prefix}_settling_time", "f", "transient_chaos: the model time where it settles (NaN otherwise)",
-                  model.units.get(model.manifest["time"], "1"))]
+                  model.units.get(model.manifest["time"], "1")),
+            Field(f"{prefix}_stop_time", "f", "the model time where the run ended (t_end, or earlier where the "
+                                              "sequential rule settled the verdict)", model.units.get(model.manifest["time"], "1"))]
 
 
 def blank(fields) -> dict:
@@ -110,6 +112,7 @@ def _lyapunov_into(rec: dict, prefix: str, model, params, start, settings):
     rec[f"{prefix}_first_block"], rec[f"{prefix}_last_block"] = res.largest_first_block, res.largest_last_block
     rec[f"{prefix}_positive_fraction"] = res.positive_block_fraction
     rec[f"{prefix}_settling_time"] = math.nan if res.settling_time is None else res.settling_time
+    rec[f"{prefix}_stop_time"] = res.t_stop
     return res
 
 

@@ -36,7 +36,7 @@ def _lyap(capsys, *argv):
 
 def test_lorenz_map_over_rho_and_sigma_equals_lyap_at_its_points(tmp_path, capsys):
     ds, _ = _map(tmp_path, "lorenz", "--system", LORENZ, "--axis", "rho=20:28:2", "--axis", "sigma=8,10",
-                 "--start", "off_origin", *SHORT)
+                 "--start", "off_origin", "--stop-min-blocks", "0", *SHORT)   # the whole window, as lyap
     assert ds.full_lambda1.dims == ("rho", "sigma") and ds.attrs["system"] == "lorenz"
     for rho in (20.0, 28.0):
         for sigma in (8.0, 10.0):
@@ -72,7 +72,8 @@ def test_the_python_api_map_equals_the_command_line_map(tmp_path):
 
 
 def test_a_planar_3r_robot_maps_over_its_gains(tmp_path, capsys):
-    ds, out = _map(tmp_path, "robot3r", "--system", ROBOT3R, "--axis", "Kp=40,60", "--axis", "Kv=1,4", *SHORT)
+    ds, out = _map(tmp_path, "robot3r", "--system", ROBOT3R, "--axis", "Kp=40,60", "--axis", "Kv=1,4",
+                   "--stop-min-blocks", "0", *SHORT)
     assert [v for v in ds.data_vars if v.startswith("full_track_")] == [f"full_track_theta{i}" for i in (1, 2, 3)]
     res = _lyap(capsys, "--system", ROBOT3R, "--Kp", "60", "--Kv", "1", "--exponents", "1", *SHORT)
     assert ds.full_lambda1.sel(Kp=60.0, Kv=1.0).item() == res["exponents"][0]

@@ -96,11 +96,15 @@ def test_the_robots_keep_their_closed_form_spectrum(mb):
 
 
 def test_one_default_per_setting():
-    assert MAP_DEFAULTS == {k: DEFAULTS[k] for k in MAP_DEFAULTS}
+    """Every setting has the Lyapunov default everywhere; the one map-specific value is the early stop."""
+    assert {k: v for k, v in MAP_DEFAULTS.items() if k != "stop_min_blocks"} == \
+        {k: DEFAULTS[k] for k in MAP_DEFAULTS if k != "stop_min_blocks"}
+    assert DEFAULTS["stop_min_blocks"] == 0 and MAP_DEFAULTS["stop_min_blocks"] == 3
     for command in ("lyap", "map"):
         args = parser().parse_args([command])
         for key in ("t_end", "transient", "rtol", "atol", "qr_interval", "blocks", "max_steps"):
             assert getattr(args, key) == DEFAULTS[key], (command, key)
+    assert parser().parse_args(["map"]).stop_min_blocks == 3
     check_settings({**DEFAULTS, "exponents": 1}, 1)
 
 
@@ -124,3 +128,37 @@ def test_maps_carry_block_statistics_and_the_new_verdict(tmp_path):
     assert math.isnan(ds.full_settling_time.values[0]) and ds.full_settling_time.values[1] == pytest.approx(300.0)
     assert ds.full_positive_fraction.values.tolist() == pytest.approx([0.0, 0.2])
     assert ds.full_first_block.values[1] == pytest.approx(0.5, abs=1e-3)
+
+
+def test_a_settled_verdict_stops_the_run_and_an_unsettled_one_runs_the_window(user_model):
+    """The sequential rule: a constant exponent of -0.2 is settled after the minimum three blocks; an
+    exponent of exactly 0 never is (it is within any number of standard errors of zero)."""
+    model = user_model("settles")
+    stable = lyapunov_spectrum(model, {"ts": -50.0}, t_end=1100.0, transient=100.0, stop_min_blocks=3)
+    assert stable.stats["blocks_done"] == 3 and stable.t_stop == pytest.approx(400.0)
+    assert stable.exponents[0] == pytest.approx(-0.2, abs=1e-6) and stable.verdict == "stable"
+    zero = lyapunov_spectrum(model, {"a": 0.0, "b": 0.0}, t_end=1100.0, transient=100.0, stop_min_blocks=3)
+    assert zero.stats["blocks_done"] == 10 and zero.t_stop == pytest.approx(1100.0)
+    late = lyapunov_spectrum(model, t_end=1100.0, transient=100.0, stop_min_blocks=3)   # +0.5 until 300: no stop
+    assert late.stats["blocks_done"] > 3 and late.verdict == "transient_chaos"
+
+
+@pytest.mark.parametrize("settings, match", [
+    (dict(stop_min_blocks=1), "`stop_min_blocks` must be 0"), (dict(stop_min_blocks=11), "from 2 to `blocks`"),
+    (dict(stop_k=0.0), "`stop_k` must be positive")])
+def test_bad_stopping_settings_are_refused(pd, settings, match):
+    from robochaos.runtime.model import ParameterError
+    with pytest.raises(ParameterError, match=match):
+        lyapunov_spectrum(pd, **settings)
+
+
+def test_a_map_that_stops_when_it_knows_records_where(tmp_path):
+    """The robots' chaotic (54, 1) and stable (54, 4) at Omega = 2: the same verdicts as the whole
+    window, each point's stop time recorded, and no later than t_end."""
+    common = dict(t_end=2200.0, transient=200.0, threads=2)
+    full = robochaos.chaos_map("pd", {"Kp": [54], "Kv": [1, 4]}, stop_min_blocks=0, **common)
+    early = robochaos.chaos_map("pd", {"Kp": [54], "Kv": [1, 4]}, stop_min_blocks=3, **common)
+    assert early.full_class.values.tolist() == full.full_class.values.tolist()
+    assert (full.full_stop_time.values == 2200.0).all()
+    assert (early.full_stop_time.values < 2200.0).all() and (early.full_stop_time.values >= 800.0).all()
+    assert early.full_stop_time.attrs["units"] == "1"
