@@ -159,9 +159,15 @@ RESUMED = ["map", "--method", "full", "--kp", "20:80:10", "--kv", "0.5:2:10", "-
 POINTS = 100
 
 
+def _default_sigint():
+    """A shell that starts the tests in the background ignores SIGINT for them, and an ignored SIGINT
+    is inherited: give the child the default, as an interactive Ctrl-C would find it."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _cli_map(out, threads=1):
     cmd = [sys.executable, "-m", "robochaos.cli", *RESUMED, "--threads", str(threads), "--out", str(out)]
-    return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, preexec_fn=_default_sigint)
 
 
 def _interrupt_when(proc, journal, points, sig):
