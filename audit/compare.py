@@ -13,8 +13,9 @@ from dataclasses import dataclass, field
 import numpy as np
 import sympy as sp
 
+from ..base.seeds import SEED
+
 TOL = 1e-8              # relative agreement that counts as equal (the evaluation is to ~1e-15)
-SEED = 20261213
 N_RANDOM = 12
 TABLE1_GAINS = ((54.0, 1.0, 2.0), (54.0, 4.0, 2.0), (46.0, 1.0, 2.0), (20.0, 5.0, 1.0))
 AUTO_EDITS = {"a sign": lambda e: -e, "a reciprocal": lambda e: 1 / e, "a missing factor 2": lambda e: 2 * e,

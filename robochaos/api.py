@@ -174,7 +174,7 @@ def fixed_points(system, params: dict | None = None, variant: str | None = None,
     list of FixedPoint
         `state` (n,), `residual`, `eigenvalues`, `routh_hurwitz` (`a`, `h1`, `hurwitz`, `verdict`).
     """
-    return _fixed_points(load_slow_flow(system, variant), params, starts=starts, seed=seed, rtol=rh_rtol)
+    return _fixed_points(load_slow_flow(system, variant), params, starts=starts, seed=seed, rh_rtol=rh_rtol)
 
 
 def grid(axes, params: dict | None = None) -> Grid:

@@ -245,7 +245,7 @@ def cmd_fixedpoints(args) -> int:
         print(f"  ({', '.join(f'{v:.6g}' for v in f.state)})  residual {f.residual:.1e}")
         hurwitz = ", ".join(f"h{k + 2} {h:.4g}" for k, h in enumerate(rh.hurwitz))
         print(f"    a{len(rh.a) - 1}..a0 = {', '.join(f'{v:.6g}' for v in rh.a)}; h1 {rh.h1:.4g}"
-              f"{', ' + hurwitz if hurwitz else ''} -> {rh.verdict} (zero below {rh.rtol:g} relative)")
+              f"{', ' + hurwitz if hurwitz else ''} -> {rh.verdict} (zero below {rh.rh_rtol:g} relative)")
         print(f"    eigenvalues: {', '.join(f'{e.real:.4g}{e.imag:+.4g}i' for e in f.eigenvalues)}")
     lam = decision.get("sf_lambda1", math.nan)
     how = ("Routh-Hurwitz at the smallest fixed point" if verdict == "stable_routh_hurwitz" else

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..base.seeds import SEED
 from .lyapunov import lyapunov_spectrum
 from .stability import fixed_points
 
@@ -26,7 +27,7 @@ STATUSES = ("ok", "unbounded", "not_converged", "failed")
 _STATUS_OF = {"ok": 0, "nonfinite": 1, "unbounded": 1, "step_too_small": 2, "max_steps": 2, "tangent_collapse": 2}
 _CLASS_OF = {"stable": 1, "chaotic": 2, "marginal": 3, "transient_chaos": 5}
 FP_STARTS = 64        # Newton starts per map point (a single point uses 400: runtime/stability.py)
-FP_SEED = 20261213
+FP_SEED = SEED
 _OMEGA = re.compile(r"omega\d+")
 
 
@@ -137,7 +138,7 @@ def slowflow_point(slow, params, settings, rh_rtol, fps=None) -> dict:
         return failed(rec, "sf", f"slow-flow coefficients not finite ({', '.join(bad[:3])}"
                                  f"{', ...' if len(bad) > 3 else ''}): {_why_not_finite(rec, c)}")
     if fps is None:
-        fps = fixed_points(slow, params, starts=FP_STARTS, seed=FP_SEED, rtol=rh_rtol)
+        fps = fixed_points(slow, params, starts=FP_STARTS, seed=FP_SEED, rh_rtol=rh_rtol)
     rec["sf_n_fixed"] = len(fps)
     rec["sf_n_stable"] = sum(f.routh_hurwitz.verdict == "asymptotically stable" for f in fps)
     if fps:

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..base.seeds import SEED
 from .model import ParameterError
 
 # A Hurwitz quantity counts as zero ("indeterminate", eq. 35's marginal case) when it is below
@@ -22,7 +23,6 @@ RH_RTOL = 1e-9
 NEWTON_TOL = 1e-12    # residual (max-norm of the rhs) accepted as a fixed point
 N_STARTS = 400
 MAX_RH = 12           # Routh-Hurwitz by term expansion: slow flows of up to six modes
-SEED = 20261213
 
 
 @dataclass(frozen=True)
@@ -31,7 +31,7 @@ class RouthHurwitz:
     h1: float          # min_i a_i
     hurwitz: tuple     # Delta_2 .. Delta_(n-1): for n = 4 (h2, h3) = (a2 a3 - a4 a1, a1 a2 a3 - a4 a1^2 - a3^2 a0)
     verdict: str       # asymptotically stable / unstable / indeterminate
-    rtol: float
+    rh_rtol: float     # the zero threshold, relative to the size of each quantity's terms
 
     @property
     def h2(self) -> float:
@@ -69,14 +69,14 @@ def _expand(M) -> tuple[float, float]:
     return walk(0, 0, 1.0, 1)
 
 
-def routh_hurwitz(J, rtol: float = RH_RTOL) -> RouthHurwitz:
+def routh_hurwitz(J, rh_rtol: float = RH_RTOL) -> RouthHurwitz:
     """Routh-Hurwitz test of an n x n Jacobian (eq. 30-35 for n = 4), with a relative tolerance
     for zero: every a_i > 0 and every Hurwitz determinant Delta_2 .. Delta_(n-1) > 0."""
     J = np.asarray(J, dtype=float)
     if J.ndim != 2 or J.shape[0] != J.shape[1] or not 1 <= J.shape[0] <= MAX_RH:
         raise ParameterError(f"the Routh-Hurwitz test needs a square Jacobian of size 1..{MAX_RH}, got shape {J.shape}")
-    if not rtol >= 0:
-        raise ParameterError(f"the tolerance must be >= 0, got {rtol}")
+    if not rh_rtol >= 0:
+        raise ParameterError(f"the Routh-Hurwitz tolerance must be >= 0, got {rh_rtol}")
     n = J.shape[0]
     a = np.poly(J)             # a_n (= 1), ..., a_0 of det(lambda I - J)
     scale = np.abs(a).max()
@@ -90,31 +90,31 @@ def routh_hurwitz(J, rtol: float = RH_RTOL) -> RouthHurwitz:
         det, size = _expand([[c(2 * j - i) for j in range(1, k + 1)] for i in range(1, k + 1)])
         hurwitz.append(det)
         values.append((det, size))
-    signs = [np.sign(v) if abs(v) > rtol * size else 0.0 for v, size in values]
+    signs = [np.sign(v) if abs(v) > rh_rtol * size else 0.0 for v, size in values]
     if min(signs) < 0:
         verdict = "unstable"
     elif min(signs) == 0:
         verdict = "indeterminate"
     else:
         verdict = "asymptotically stable"
-    return RouthHurwitz(tuple(float(v) for v in a), float(a.min()), tuple(float(h) for h in hurwitz), verdict, rtol)
+    return RouthHurwitz(tuple(float(v) for v in a), float(a.min()), tuple(float(h) for h in hurwitz), verdict, rh_rtol)
 
 
 def fixed_points(model, params: dict | None = None, *, starts: int = N_STARTS, seed: int = SEED,
-                 radius: float = 10.0, rtol: float = RH_RTOL) -> list[FixedPoint]:
+                 radius: float = 10.0, rh_rtol: float = RH_RTOL) -> list[FixedPoint]:
     """Every fixed point found from `starts` seeded Newton runs, with its Routh-Hurwitz verdict."""
-    return fixed_points_of(model, model.constants(params), starts=starts, seed=seed, radius=radius, rtol=rtol)
+    return fixed_points_of(model, model.constants(params), starts=starts, seed=seed, radius=radius, rh_rtol=rh_rtol)
 
 
 def fixed_points_of(model, c, *, starts: int = N_STARTS, seed: int = SEED, radius: float = 10.0,
-                    rtol: float = RH_RTOL) -> list[FixedPoint]:
+                    rh_rtol: float = RH_RTOL) -> list[FixedPoint]:
     """As fixed_points, for a given constant vector (the audit substitutes printed coefficients)."""
     if not (isinstance(starts, int) and starts >= 1):
         raise ParameterError(f"`starts` must be a positive integer, got {starts!r}")
     if not radius > 0:
         raise ParameterError(f"`radius` must be positive, got {radius}")
-    if not rtol >= 0:
-        raise ParameterError(f"the Routh-Hurwitz tolerance must be >= 0, got {rtol}")
+    if not rh_rtol >= 0:
+        raise ParameterError(f"the Routh-Hurwitz tolerance must be >= 0, got {rh_rtol}")
     c = np.asarray(c, dtype=float)
     rng = np.random.default_rng(seed)
     n = model.n
@@ -132,5 +132,5 @@ def fixed_points_of(model, c, *, starts: int = N_STARTS, seed: int = SEED, radiu
         eig = np.linalg.eigvals(J)
         eig = eig[np.lexsort((eig.imag, -eig.real))]
         out.append(FixedPoint(tuple(y.tolist()), float(res), tuple(complex(e) for e in eig),
-                              routh_hurwitz(J, rtol)))
+                              routh_hurwitz(J, rh_rtol)))
     return out

@@ -6,6 +6,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from robochaos.base.seeds import SEED
 from robochaos.derive.codegen import derive_kernels
 from robochaos.derive.load import load_system_file
 from robochaos.derive.render import write_system
@@ -53,4 +54,4 @@ def user_model(tmp_path_factory):
 
 @pytest.fixture
 def rng():
-    return np.random.default_rng(20261213)
+    return np.random.default_rng(SEED)

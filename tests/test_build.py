@@ -23,9 +23,19 @@ def test_second_load_reuses_the_cached_module(pd):
     assert build.load(pd.directory) is pd.kernels
 
 
-def test_key_changes_with_the_kernel_source(pd):
+def test_key_is_stable_and_covers_the_engine_and_the_opt_in_flags(pd, tmp_path, monkeypatch):
+    """The same inputs give the same key (a cache hit); the engine source and ROBOCHAOS_CFLAGS each
+    change it (a binary built from another engine or with other flags is never reused)."""
     text = (pd.directory / "kernels.pxi").read_text()
-    assert build.build_key(text) != build.build_key(text + "\n# changed\n")
+    key = build.build_key(text)
+    assert build.build_key(text) == key
+    monkeypatch.setenv("ROBOCHAOS_CFLAGS", "-march=native")
+    assert build.build_key(text) != key
+    monkeypatch.delenv("ROBOCHAOS_CFLAGS")
+    engine = tmp_path / "engine.pxi"
+    engine.write_text(build.ENGINE.read_text() + "\n# another engine\n")
+    monkeypatch.setattr(build, "ENGINE", engine)
+    assert build.build_key(text) != key
 
 
 def test_two_processes_building_at_once_both_succeed(private_cache, tmp_path):

@@ -35,9 +35,14 @@ def test_committed_generated_files_are_up_to_date(derived_twice):
 
 
 def test_every_generated_file_carries_a_banner(derived_twice):
+    """The banner opens the file: the first line of a kernel or document, the first key of a manifest."""
+    import json
+
     for name, data in derived_twice[0].items():
-        head = data[:400].decode()
-        if name.name == "__init__.py":
-            continue
-        assert "GENERATED FILE - DO NOT EDIT" in head or "do not edit" in head, name
-        assert "make derive" in head, name
+        text = data.decode()
+        if name.suffix == ".json":
+            first_key, banner = next(iter(json.loads(text).items()))
+            assert first_key == "generated_by" and banner.startswith("make derive") and "do not edit" in banner, name
+        else:
+            first = text.splitlines()[0]
+            assert "GENERATED FILE - DO NOT EDIT" in first and "make derive" in first, name
