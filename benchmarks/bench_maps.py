@@ -26,20 +26,25 @@ from pathlib import Path
 import numpy as np
 
 import robochaos
+from robochaos import MAP_DEFAULTS
 from bench_lyapunov import TOL, TRANSIENT, WINDOW, bench_scipy, numeric_system
 from robochaos.runtime import point
 
 
-def timed_map(method: str, threads: int, kp: str, kv: str, folder: Path) -> tuple[float, object]:
+# issue 5's problem: whole windows at rtol = atol = 1e-8, as the scipy baseline runs
+PROBLEM = dict(rtol=TOL, atol=TOL, stop_min_blocks=0)
+
+
+def timed_map(method: str, threads: int, kp: str, kv: str, folder: Path, **settings) -> tuple[float, object]:
     t0 = time.perf_counter()
-    ds = robochaos.chaos_map("pd", {"Kp": kp, "Kv": kv}, method=method, threads=threads, rtol=TOL, atol=TOL,
-                             out=folder / f"{method}_{threads}.nc")
+    ds = robochaos.chaos_map("pd", {"Kp": kp, "Kv": kv}, method=method, threads=threads,
+                             out=folder / f"{method}_{threads}_{len(settings)}.nc", **{**PROBLEM, **settings})
     return time.perf_counter() - t0, ds
 
 
 def timed_bare(method: str, threads: int, kp: str, kv: str) -> tuple[float, dict]:
     """The same points by the per-point functions on a thread pool: no grid object, journal or files."""
-    job = robochaos.sweep("pd", {"Kp": kp, "Kv": kv}, method=method, rtol=TOL, atol=TOL)
+    job = robochaos.sweep("pd", {"Kp": kp, "Kv": kv}, method=method, **PROBLEM)
     settings = job.settings
 
     def one(i):
@@ -79,6 +84,10 @@ def main():
                   f"({n / tn:6.1f} points/s); speed-up {t1 / tn:4.2f}x; identical numbers: {same}")
             print(f"{'':>9}      generic path / bare per-point work, {cores} threads: {tn:.2f} s / {tb:.2f} s = "
                   f"{tn / tb:.3f}x (same exponents: {bare_same})")
+            ts, ds = timed_map(method, cores, args.kp, args.kv, Path(tmp), stop_min_blocks=MAP_DEFAULTS["stop_min_blocks"])
+            agree = float((ds[f"{key.split('_')[0]}_class"].values == dn[f"{key.split('_')[0]}_class"].values).mean())
+            print(f"{'':>9}      stopping when it knows: {ts:.2f} s, whole windows / stopping {tn / ts:.2f}x, "
+                  f"verdicts agree at {100 * agree:.1f} % of the points")
     print(f"aim for the full-equation map: under 30 s on 2 cores; measured {per_point['full'] * n:.1f} s "
           f"on {cores}")
     tau, states, rhs = numeric_system(robochaos.load("pd"))

@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from .runtime import registry
-from .runtime.backends import Threads
+from .runtime.backends import make_backend
 from .runtime.grid import Grid, parse_axis
 from .runtime.lyapunov import DEFAULTS as LYAPUNOV_DEFAULTS
 from .runtime.lyapunov import LyapunovResult, lyapunov_spectrum
@@ -33,9 +33,21 @@ def builtin_systems() -> list[str]:
     return registry.names()
 
 
-def _is_file(system) -> bool:
-    """A path to a system file (checked there: it must be a .py file) rather than a name or folder."""
-    return isinstance(system, (str, Path)) and (Path(system).suffix == ".py" or Path(system).is_file())
+def _resolve(system, kind: str, builtin) -> Model:
+    """A Model as it is; a built-in name through `builtin(name)`; a system file (a path ending in
+    .py, or any existing file: derive refuses what is not Python) derived as `kind` (its `system`
+    or the slow flow of its `problem`); a generated folder; else an object to derive."""
+    if isinstance(system, Model):
+        return system
+    if isinstance(system, str) and system in registry.names():
+        return builtin(system)
+    path = isinstance(system, (str, Path))
+    if path and not (Path(system).suffix == ".py" or Path(system).is_file()):
+        return load_model(str(system))
+    from .derive import pipeline
+    if path:
+        return Model(pipeline.derived_file(system, kind))
+    return Model((pipeline.derived_system if kind == "system" else pipeline.derived_problem)(system))
 
 
 def load(system) -> Model:
@@ -58,17 +70,7 @@ def load(system) -> Model:
     >>> robochaos.load("pd").parameter_names[-3:]
     ['Kp', 'Kv', 'Omega']
     """
-    if isinstance(system, Model):
-        return system
-    if isinstance(system, str) and system in registry.names():
-        return load_model(system)
-    if _is_file(system):
-        from .derive.pipeline import derived_file
-        return Model(derived_file(system, "system"))
-    if isinstance(system, (str, Path)):
-        return load_model(str(system))
-    from .derive.pipeline import derived_system
-    return Model(derived_system(system))
+    return _resolve(system, "system", load_model)
 
 
 def load_slow_flow(system, variant: str | None = None) -> Model:
@@ -91,17 +93,7 @@ def load_slow_flow(system, variant: str | None = None) -> Model:
     if variant is not None and not (isinstance(system, str) and system in registry.names()):
         raise ParameterError(f"`variant` is for the built-in systems ({', '.join(registry.names())}); "
                              f"a file or object has one slow flow, got variant {variant!r}")
-    if isinstance(system, Model):
-        return system
-    if isinstance(system, str) and system in registry.names():
-        return _builtin_slow_flow(system, variant)
-    if _is_file(system):
-        from .derive.pipeline import derived_file
-        return Model(derived_file(system, "slowflow"))
-    if isinstance(system, (str, Path)):
-        return load_model(str(system))
-    from .derive.pipeline import derived_problem
-    return Model(derived_problem(system))
+    return _resolve(system, "slowflow", lambda name: _builtin_slow_flow(name, variant))
 
 
 def lyapunov(system, params: dict | None = None, start="rest", *, exponents: int | None = None,
@@ -245,12 +237,7 @@ def chaos_map(system, axes, params: dict | None = None, *, method: str = "full",
     """
     job = sweep(system, axes, params, method=method, variant=variant, slow_flow=slow_flow, start=start,
                 rh_rtol=rh_rtol, **settings)
-    if scheduler is not None:
-        from .runtime.distributed import Dask
-        backend = Dask(scheduler)
-    else:
-        backend = Threads(threads)
-    return run(job, out, backend=backend, progress=progress, replace_stale=replace_stale,
+    return run(job, out, backend=make_backend(threads, scheduler), progress=progress, replace_stale=replace_stale,
                command="robochaos.chaos_map")
 
 

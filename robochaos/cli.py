@@ -95,12 +95,19 @@ def _add_system_options(p: argparse.ArgumentParser, slow=False, axes=False):
                             "built-in robot gets the paper's grid Kp=0:100:51, Kv=0:20:21")
 
 
+def _system(args):
+    """The system the options name: a file (--system) or a built-in (--controller, default pd)."""
+    if args.system and args.controller:
+        raise UsageError("give either --controller or --system, not both")
+    if args.system and getattr(args, "variant", None) is not None:
+        raise UsageError("--variant is for the built-in systems; a system file has one slow flow (its `problem`)")
+    return args.system or args.controller or "pd"
+
+
 def _model(args):
     from . import api
 
-    if args.system and args.controller:
-        raise UsageError("give either --controller or --system, not both")
-    return api.load(args.system or args.controller or "pd")
+    return api.load(_system(args))
 
 
 def _params(args) -> dict:
@@ -140,9 +147,10 @@ def format_result(res, time_name: str) -> str:
                      f"last block {res.largest_last_block:.5f}, positive in {res.positive_block_fraction:.0%} "
                      "of the blocks")
         rule = res.sum_rule
-        lines.append(f"sum of exponents {sum(res.exponents):.5f}; mean divergence {res.divergence_mean:.5f}"
-                     + (f" (sum rule {'holds' if rule['ok'] else 'FAILS'}: difference {rule['difference']:.2g}, "
-                        f"tolerance {rule['tolerance']:.2g})" if rule else ""))
+        if rule:
+            lines.append(f"sum of exponents {rule['sum']:.5f}; mean divergence {rule['divergence']:.5f} (sum rule "
+                         f"{'holds' if rule['ok'] else 'FAILS'}: difference {rule['difference']:.2g}, tolerance "
+                         f"{rule['tolerance']:.2g})")
         if res.tracking_error:
             errs = ", ".join(f"{k} {v:.4g}" for k, v in res.tracking_error.items())
             lines.append(f"largest tracking error after the transient (rad): {errs}")
@@ -159,13 +167,7 @@ def format_result(res, time_name: str) -> str:
 def _slow_model(args):
     from . import api
 
-    if args.system and args.controller:
-        raise UsageError("give either --controller or --system, not both")
-    if args.system:
-        if args.variant is not None:
-            raise UsageError("--variant is for the built-in systems; a system file has one slow flow (its `problem`)")
-        return api.load_slow_flow(args.system)
-    return api.load_slow_flow(args.controller or "pd", args.variant)
+    return api.load_slow_flow(_system(args), args.variant)
 
 
 def cmd_coefficients(args) -> int:
@@ -280,24 +282,16 @@ def cmd_map(args) -> int:
     """A chaos map over 1 to 4 parameters of any system: slow flow, full equations or both."""
     from . import api
     from .runtime import journal, point
-    from .runtime.backends import Threads
+    from .runtime.backends import make_backend
     from .runtime.sweep import MAP_DEFAULTS, run
 
-    if args.system and args.controller:
-        raise UsageError("give either --controller or --system, not both")
-    system = args.system or args.controller or "pd"
+    system = _system(args)
     builtin = args.system is None
-    if not builtin and args.variant is not None:
-        raise UsageError("--variant is for the built-in systems; a system file has one slow flow (its `problem`)")
     method = args.method or ("both" if builtin else "full")
     settings = {k: getattr(args, k) for k in MAP_DEFAULTS}
     job = api.sweep(system, dict(_map_axes(args, builtin)), dict(args.param), method=method, variant=args.variant,
                     start=args.start, rh_rtol=args.rh_rtol, **settings)
-    if args.scheduler is not None:
-        from .runtime.distributed import Dask
-        backend = Dask(args.scheduler)
-    else:
-        backend = Threads(args.threads)
+    backend = make_backend(args.threads, args.scheduler)
     out = args.out or Path("out") / f"map_{job.system_name}.nc"
     previous = signal.signal(signal.SIGTERM, _terminated)
     try:

@@ -14,6 +14,14 @@ class BackendError(RobochaosError):
     """A backend setting that is not allowed (thread count, scheduler address)."""
 
 
+def make_backend(threads: int | None = None, scheduler: str | None = None):
+    """Threads in this process, or Dask where a scheduler is given (imported only then)."""
+    if scheduler is None:
+        return Threads(threads)
+    from .distributed import Dask
+    return Dask(scheduler)
+
+
 class Threads:
     """A thread pool in this process (the compiled integrations release the GIL)."""
 

@@ -22,6 +22,7 @@ import subprocess
 import sys
 import sysconfig
 import tempfile
+from functools import lru_cache
 from pathlib import Path
 
 from ..base.errors import RobochaosError
@@ -85,10 +86,17 @@ def _extra_flags() -> list[str]:
 
 
 def _compiler_version() -> str:
+    return _version_of(tuple(_compiler()))
+
+
+@lru_cache(maxsize=None)
+def _version_of(compiler: tuple) -> str:
+    """The first line of `compiler --version`, asked once per process and compiler (every build key
+    and every sweep description needs it)."""
     try:
-        out = subprocess.run([*_compiler(), "--version"], capture_output=True, text=True, check=True)
+        out = subprocess.run([*compiler, "--version"], capture_output=True, text=True, check=True)
     except (OSError, subprocess.CalledProcessError) as exc:
-        raise BuildError("finding the C compiler", [*_compiler(), "--version"], str(exc), "(none)") from None
+        raise BuildError("finding the C compiler", [*compiler, "--version"], str(exc), "(none)") from None
     return out.stdout.splitlines()[0] if out.stdout else ""
 
 

@@ -47,14 +47,13 @@ def to_dataset(sweep, data: dict, meta: dict) -> xr.Dataset:
     """The Dataset of a finished sweep: what the NetCDF file holds."""
     dims = sweep.grid.names
     ref = sweep.reference_model
-    coords = {}
-    for name, values in sweep.grid.axes:
+    def attrs_of(name, **extra):
         p = ref.parameter(name)
-        coords[name] = (name, np.array(values), {"units": p.get("units") or "1", "long_name": p["description"] or name})
-    for name, value in sweep.grid.fixed:
-        p = ref.parameter(name)
-        coords[name] = ((), value, {"units": p.get("units") or "1", "long_name": p["description"] or name,
-                                    "comment": "fixed for the whole map"})
+        return {"units": p.get("units") or "1", "long_name": p["description"] or name, **extra}
+
+    coords = {name: (name, np.array(values), attrs_of(name)) for name, values in sweep.grid.axes}
+    coords.update({name: ((), value, attrs_of(name, comment="fixed for the whole map"))
+                   for name, value in sweep.grid.fixed})
     variables = {}
     for f in sweep.fields:
         attrs = {"long_name": f.description, "units": f.units}

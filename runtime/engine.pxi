@@ -8,8 +8,9 @@
 #   control on every integrated component (state and tangent vectors), RMS norm.
 # - The Lyapunov spectrum by Benettin's method: tangent vectors of the variational equations,
 #   re-orthonormalised by modified Gram-Schmidt whenever their growth or conditioning passes
-#   QR_BOUND (and at least every qr_interval), log |R_kk| summed per block of the window; the
-#   divergence integrated along the trajectory as one more component (the sum rule's reference).
+#   QR_BOUND (and at least every qr_interval), log |R_kk| summed per block of the window; with the
+#   full spectrum, the divergence integrated along the trajectory as one more component (the sum
+#   rule's reference).
 
 import numpy as np
 from libc.math cimport isfinite, fabs, fmax, fmin, sqrt, log, pow, INFINITY
@@ -48,7 +49,7 @@ cdef double QR_BOUND = 1e3
 
 
 cdef struct DP:
-    int n             # integrated components: N, or N + N*m with tangent vectors
+    int n             # integrated components: N, or N + N*m with tangent vectors (+1 with the divergence)
     int m             # tangent vectors (0: state only)
     int div           # 1: the last component integrates the divergence
     double t, h       # time and the next step to try
@@ -338,12 +339,13 @@ cdef void _lyapunov(const double *c, const double *y0, double t0, double transie
         status = _integrate_to(&s, c, ta)
     if status == ST_OK:
         s.m = m
-        s.div = 1
-        s.n = N + N * m + 1
+        s.div = m == N     # the divergence is the sum rule's reference: integrated with the full spectrum only
+        s.n = N + N * m + s.div
         for j in range(N):
             for k in range(m):
                 s.y[N + j * m + k] = 1.0 if j == k else 0.0
-        s.y[s.n - 1] = 0.0
+        if s.div:
+            s.y[s.n - 1] = 0.0
         if transient > 0:
             _f(&s, s.t, s.y, c, s.k1)
         else:

@@ -38,7 +38,7 @@ class OutputLock:
     """An exclusive advisory lock on an output, released on exit (or when the process dies)."""
 
     def __init__(self, out: Path):
-        self.path = lock_path(out)
+        self.out, self.path = out, lock_path(out)
         self.fh = None
 
     def __enter__(self):
@@ -46,14 +46,14 @@ class OutputLock:
             self.path.parent.mkdir(parents=True, exist_ok=True)
             fh = open(self.path, "a+")
         except OSError as exc:
-            raise _cannot_write(self.path.with_name(self.path.name.removesuffix(".lock")), exc) from None
+            raise _cannot_write(self.out, exc) from None
         try:
             fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
             fh.seek(0)
             holder = fh.read().strip() or "unknown"
             fh.close()
-            raise JournalError(f"{self.path.name.removesuffix('.lock')} is being written by another robochaos run "
+            raise JournalError(f"{self.out.name} is being written by another robochaos run "
                                f"(PID {holder}); wait for it to finish, or choose another --out") from None
         fh.seek(0)
         fh.truncate()

@@ -63,7 +63,7 @@ class LyapunovResult:
     largest_first_block: float
     largest_last_block: float
     tracking_error: dict       # largest |error| after the transient, by name
-    divergence_mean: float     # time-averaged trace of the Jacobian over the window
+    divergence_mean: float     # time-averaged trace of the Jacobian over the window (NaN unless all exponents)
     status: str
     message: str
     t_stop: float
@@ -159,7 +159,7 @@ def lyapunov_spectrum(model: Model, params: dict | None = None, start="rest", *,
         lam = raw["block_sums"][:done].sum(axis=0) / used
         err = block.std(axis=0, ddof=1) / math.sqrt(done)
         first, last = block[0, 0], block[-1, 0]
-        div = raw["div_integral"] / used
+        div = raw["div_integral"] / used if m == model.n else math.nan   # integrated with the full spectrum only
         blocks = block[:, 0].tolist()
         settle = settling_block(block[:, 0])
         if settle is not None:

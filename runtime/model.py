@@ -11,6 +11,7 @@ import math
 import os
 import shutil
 import tempfile
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
@@ -54,7 +55,7 @@ class Model:
     def n(self) -> int:
         return len(self.states)
 
-    @property
+    @cached_property
     def digest(self) -> str:
         """A content hash of the generated files: what is computed (not how it was compiled)."""
         h = hashlib.sha256()

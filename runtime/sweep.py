@@ -34,7 +34,7 @@ METHODS = ("slowflow", "full", "both")
 # a map point stops once its verdict is settled, from the third of its ten blocks on (600 of
 # 2000 tau after the transient), where a single `lyap` run keeps the whole window it was asked for.
 # On the Fig. 2/4 grids this agrees with the whole window at 99.2-99.6 % of the points and runs
-# the full-equation map 4.8x faster (docs/maps.md lists every disagreement by kind).
+# the full-equation map 3x faster (docs/maps.md lists every disagreement by kind).
 MAP_STOP_MIN_BLOCKS = 3
 MAP_DEFAULTS = {**{k: DEFAULTS[k] for k in ("t_end", "transient", "rtol", "atol", "qr_interval", "blocks",
                                             "max_steps", "stop_k", "stop_delta")},

@@ -1,5 +1,5 @@
-"""A trajectory of a compiled system sampled on a given time grid (the Dormand-Prince 5(4)
-integrator of the engine, with dense output between steps)."""
+"""A trajectory of a compiled system sampled on a given time grid (the engine's Dormand-Prince
+5(4) integrator, its steps shortened to land on each sampled time)."""
 from __future__ import annotations
 
 import math

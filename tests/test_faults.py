@@ -13,7 +13,7 @@ import time
 import pytest
 
 import robochaos
-from conftest import ROOT, SYSTEMS
+from conftest import SYSTEMS
 from robochaos.cli import main
 from robochaos.runtime import build, journal
 from robochaos.runtime import dataset as ds_files

@@ -48,10 +48,10 @@ def test_the_divergence_integral_is_exact_on_a_closed_form(user_model):
     assert res.sum_rule["sum"] == pytest.approx(0.0, abs=1e-6)
 
 
-def test_a_failed_sum_rule_is_a_warning():
-    rule = {"exponents": [0.9, 0.0, -14.0], "divergence": -13.667}
+def test_the_sum_rule_check_flags_a_mismatch():
+    """Lorenz-sized numbers: a sum 0.567 off the divergence fails, one 3e-5 off holds."""
     from robochaos.runtime.lyapunov import check_sum_rule
-    bad = check_sum_rule(np.array(rule["exponents"]), rule["divergence"])
+    bad = check_sum_rule(np.array([0.9, 0.0, -14.0]), -13.667)
     assert not bad["ok"] and bad["difference"] == pytest.approx(0.567, abs=1e-9)
     assert check_sum_rule(np.array([0.9, 0.0, -14.5667]), -13.6667)["ok"]
 
@@ -162,3 +162,9 @@ def test_a_map_that_stops_when_it_knows_records_where(tmp_path):
     assert (full.full_stop_time.values == 2200.0).all()
     assert (early.full_stop_time.values < 2200.0).all() and (early.full_stop_time.values >= 800.0).all()
     assert early.full_stop_time.attrs["units"] == "1"
+
+
+def test_the_divergence_is_integrated_with_the_full_spectrum_only(user_model):
+    """One exponent of three: no sum rule, so no divergence integral (NaN), and no warning."""
+    res = lyapunov_spectrum(user_model("lorenz"), start="off_origin", exponents=1, t_end=300.0, transient=50.0)
+    assert math.isnan(res.divergence_mean) and res.sum_rule is None and not res.warnings

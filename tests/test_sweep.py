@@ -16,7 +16,7 @@ from robochaos.cli import main
 from robochaos.runtime import point
 from robochaos.runtime import sweep as sw
 from robochaos.runtime.backends import Threads
-from robochaos.runtime.grid import MAX_POINTS, Grid, GridError, parse_axis
+from robochaos.runtime.grid import MAX_POINTS, GridError, parse_axis
 from robochaos.runtime.journal import JournalError, journal_path
 from robochaos.runtime.lyapunov import lyapunov_spectrum
 from robochaos.runtime.stability import fixed_points
