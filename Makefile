@@ -39,6 +39,7 @@ audit: $(STAMP)  ## the appendix audit: out/audit.md and out/audit.json (also pa
 bench: $(STAMP)  ## speed against scipy and JiTCODE baselines, run in one process
 	$(BIN)/python benchmarks/bench_lyapunov.py
 	$(BIN)/python benchmarks/bench_maps.py
+	$(BIN)/python benchmarks/bench_orbits.py
 
 clean:  ## remove out/ and the kernel and derivation caches (ROBOCHAOS_CACHE, default ~/.cache/robochaos)
 	rm -rf out "$${ROBOCHAOS_CACHE:-$${XDG_CACHE_HOME:-$$HOME/.cache}/robochaos}"

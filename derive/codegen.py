@@ -43,7 +43,8 @@ class KernelSource:
 
 def input_hash(system: System) -> str:
     """A content hash of everything the generated code depends on in the system description."""
-    parts = [system.name, sp.srepr(system.time), sp.srepr(system.states), sp.srepr(system.time_rate)]
+    parts = [system.name, sp.srepr(system.time), sp.srepr(system.states), sp.srepr(system.time_rate),
+             sp.srepr(system.period), repr(system.symmetry)]
     parts += [f"{p.name}|{p.default!r}|{p.greater_than!r}|{p.description}|{p.reason}|{p.units}"
               for p in system.parameters]
     parts += [sp.srepr(system.derived), sp.srepr(system.rhs), sp.srepr(system.errors), sp.srepr(system.starts)]
@@ -52,8 +53,10 @@ def input_hash(system: System) -> str:
 
 
 def const_slots(system: System) -> dict:
-    """Parameters first, then derived constants, then time_rate: the layout of the constant vector."""
-    names = [p.symbol for p in system.parameters] + [s for s, _ in system.derived] + [sp.Symbol("time_rate")]
+    """Parameters first, then derived constants, then time_rate and forcing_period (0 for an
+    autonomous system): the layout of the constant vector."""
+    names = [p.symbol for p in system.parameters] + [s for s, _ in system.derived] + \
+        [sp.Symbol("time_rate"), sp.Symbol("forcing_period")]
     return {s: f"c[{i}]" for i, s in enumerate(names)}
 
 
@@ -79,7 +82,7 @@ def derive_kernels(system: System) -> KernelSource:
     n_params = len(system.parameters)
 
     # derived constants: evaluated in order, each from the parameters and earlier ones
-    derived_exprs = [e for _, e in system.derived] + [system.time_rate]
+    derived_exprs = [e for _, e in system.derived] + [system.time_rate, system.period or sp.Integer(0)]
     derived = Block((), tuple((slots[s], const_printer.doprint(e)) for s, e in
                               zip(list(slots)[n_params:], derived_exprs)))
 

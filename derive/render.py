@@ -63,6 +63,8 @@ def manifest(k: KernelSource, source: str) -> dict:
         "errors": [name for name, _ in s.errors],
         "starts": [name for name, _ in s.starts],
         "time_rate": str(s.time_rate),
+        "period": None if s.period is None else str(s.period),
+        "symmetry": None if s.symmetry is None else {"signs": list(s.symmetry.signs), "shift": s.symmetry.shift},
         "units": dict(s.units),
     }
 

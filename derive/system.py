@@ -20,6 +20,9 @@ class SystemDefinitionError(RobochaosError):
     """A system description that cannot be turned into kernels."""
 
 
+RESERVED = ("time_rate", "forcing_period")   # constant slots the code generator adds
+
+
 @dataclass(frozen=True)
 class Parameter:
     """A run-time parameter: one slot of the kernels' constant vector.
@@ -58,6 +61,26 @@ class Parameter:
         return str(self.symbol)
 
 
+@dataclass(frozen=True)
+class Symmetry:
+    """(y, t) -> (S y, t + shift * period) with S = diag(signs) maps solutions onto solutions:
+    rhs(t + shift * period, S y) = S rhs(t, y). Both robot controllers have it with every sign -1
+    and shift 1/2 (the desired motion is odd in half a period). Periodic orbits and their
+    continuation use it to tell a symmetry-breaking pitchfork from a fold."""
+
+    signs: tuple
+    shift: float = 0.5
+
+    def __post_init__(self):
+        signs = tuple(int(v) for v in self.signs)
+        if not signs or any(v not in (-1, 1) for v in signs):
+            raise SystemDefinitionError(f"symmetry signs must be +1 or -1, one per state, got {self.signs!r}")
+        if not 0 <= float(self.shift) < 1:
+            raise SystemDefinitionError(f"symmetry shift is a fraction of the period in [0, 1), got {self.shift!r}")
+        object.__setattr__(self, "signs", signs)
+        object.__setattr__(self, "shift", float(self.shift))
+
+
 def _as_pairs(items, what):
     """Accept a dict or a sequence of (key, value) pairs; keep the given order."""
     pairs = tuple(items.items()) if isinstance(items, dict) else tuple(tuple(p) for p in items)
@@ -77,6 +100,10 @@ class System:
       (the tracking error for a robot).
     - `starts`: (name, state tuple) pairs of named starting states, in parameters.
     - `time_rate`: d(model time)/d(seconds), in parameters (Omega for tau = Omega t).
+    - `period`: the forcing period in model time, in parameters (2 pi for the robots, 2 pi/Omega
+      for Duffing), where the rhs depends on time periodically: periodic orbits, their Floquet
+      multipliers and continuation need it. None for an autonomous system.
+    - `symmetry`: a `Symmetry` of the equations, if they have one.
     - `units`: name -> units of the time, states and errors (parameters carry their own), for the
       files a map writes; a name left out is written without physical units.
     """
@@ -90,6 +117,8 @@ class System:
     errors: tuple = ()
     starts: tuple = ()
     time_rate: sp.Expr = sp.Integer(1)
+    period: sp.Expr | None = None
+    symmetry: Symmetry | None = None
     description: str = ""
     state_labels: tuple = field(default=())
     units: tuple = ()
@@ -105,6 +134,8 @@ class System:
         set_("errors", tuple((str(n), sp.sympify(e)) for n, e in _as_pairs(self.errors, "errors")))
         set_("starts", tuple((str(n), tuple(sp.sympify(v) for v in s)) for n, s in _as_pairs(self.starts, "starts")))
         set_("time_rate", sp.sympify(self.time_rate))
+        if self.period is not None:
+            set_("period", sp.sympify(self.period))
         set_("state_labels", tuple(self.state_labels) or tuple(str(s) for s in self.states))
         set_("units", tuple((str(n), str(u)) for n, u in _as_pairs(self.units, "units")))
         self._validate()
@@ -124,8 +155,9 @@ class System:
         dup = sorted({n for n in names if names.count(n) > 1})
         if dup:
             raise SystemDefinitionError(f"names used twice (time, states, parameters, derived): {', '.join(dup)}")
-        if "time_rate" in names:
-            raise SystemDefinitionError("`time_rate` is a reserved name")
+        for reserved in RESERVED:
+            if reserved in names:
+                raise SystemDefinitionError(f"`{reserved}` is a reserved name")
         known = {p.symbol for p in self.parameters}
         for sym, expr in self.derived:
             if not isinstance(sym, sp.Symbol):
@@ -133,6 +165,16 @@ class System:
             self._check_symbols(expr, known, f"derived constant `{sym}`")
             known.add(sym)
         self._check_symbols(self.time_rate, known, "`time_rate`")
+        if self.period is not None:
+            self._check_symbols(self.period, known, "`period`")
+        if self.symmetry is not None:
+            if not isinstance(self.symmetry, Symmetry):
+                raise SystemDefinitionError(f"`symmetry` must be a Symmetry, got {self.symmetry!r}")
+            if len(self.symmetry.signs) != len(self.states):
+                raise SystemDefinitionError(f"`symmetry` has {len(self.symmetry.signs)} signs for "
+                                            f"{len(self.states)} states")
+            if self.period is None and self.symmetry.shift != 0:
+                raise SystemDefinitionError("a symmetry with a time shift needs the system's `period`")
         dynamic = known | {self.time, *self.states}
         for state, expr in zip(self.states, self.rhs):
             self._check_symbols(expr, dynamic, f"rhs of `{state}`")

@@ -12,7 +12,7 @@ roots of the characteristic polynomial at run time (N > 2, docs/mms.md).
 import sympy as sp
 
 from robochaos.derive.mms.problem import FORCING, MMSProblem, Ordering, Resonance, omega
-from robochaos.derive.system import Parameter, System
+from robochaos.derive.system import Parameter, Symmetry, System
 
 t = sp.Symbol("t", real=True)
 x = sp.symbols("x1:4", real=True)
@@ -44,6 +44,7 @@ system = System(
     parameters=PARAMETERS,
     rhs=(*v, *[-f + (F * sp.cos(Omega * t) if i == 0 else 0) for i, f in enumerate(_restoring(x, v))]),
     errors={"x1": x[0]},
+    period=2 * sp.pi / Omega, symmetry=Symmetry((-1,) * 6, 0.5),
 )
 
 # Weak damping and soft forcing near the primary resonance of the middle mode, Omega = omega2 + eps^2 sigma.

@@ -6,7 +6,7 @@ Explicit in time like the robot models; the tracking "error" here is the displac
 """
 import sympy as sp
 
-from robochaos.derive.system import Parameter, System
+from robochaos.derive.system import Parameter, Symmetry, System
 
 t = sp.Symbol("t", real=True)
 x, v = sp.symbols("x v", real=True)
@@ -27,6 +27,7 @@ system = System(
     ),
     rhs=(v, -2 * mu * v - w0**2 * x - alpha * x**3 + F * sp.cos(Omega * t)),
     errors={"x": x},
+    period=2 * sp.pi / Omega, symmetry=Symmetry((-1, -1), 0.5),   # (x, t) -> (-x, t + T/2)
 )
 
 # The same oscillator for the multiple-scales engine (python -m robochaos.derive --slowflow

@@ -11,7 +11,7 @@ is horizontal (no gravity, as in the paper). Torque tau = Kp (theta_d - theta) +
 import sympy as sp
 
 from robochaos.derive.mms.problem import FORCING, MMSProblem, Ordering, Resonance, omega
-from robochaos.derive.system import Parameter, System
+from robochaos.derive.system import Parameter, Symmetry, System
 
 t = sp.Symbol("t", real=True)
 q = sp.symbols("theta1:4", real=True)
@@ -68,6 +68,7 @@ system = System(
     time=t, states=(*q, *dq), state_labels=("θ1", "θ2", "θ3", "θ1'", "θ2'", "θ3'"),
     parameters=PARAMETERS, rhs=(*dq, *acc),
     errors=tuple((f"theta{i + 1}", desired[i] - q[i]) for i in range(3)),
+    period=2 * sp.pi / Omega, symmetry=Symmetry((-1,) * 6, 0.5),   # odd in half a period, as the 2R robot
 )
 
 # Near the superharmonic resonance 3 Omega = omega1 + eps^2 sigma (the paper's first condition),

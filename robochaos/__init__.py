@@ -7,14 +7,18 @@ and this package's Python API on top (robochaos/api.py, docs/api.md):
     res = robochaos.lyapunov("pd", {"Kp": 54, "Kv": 1})
     ds = robochaos.chaos_map("examples/lorenz.py", {"rho": "20:30:6"})
 
-`System`, `Parameter` and `MMSProblem` (to describe a system in a session) import sympy, on first use.
+    orb = robochaos.orbit("pd", {"Kp": 54, "Kv": 4})        # shooting, Floquet multipliers
+    branches = robochaos.continuation("pd", "Kv", (4, 0.5), {"Kp": 54})
+
+`System`, `Parameter`, `Symmetry` and `MMSProblem` (to describe a system in a session) import sympy, on first use.
 """
-from .api import (CLASSES, LYAPUNOV_DEFAULTS, MAP_DEFAULTS, STATUSES, FixedPoint, LyapunovResult, Model, Progress,
-                  Trajectory, builtin_systems, chaos_map, coefficients, fixed_points, grid, load, load_slow_flow,
-                  lyapunov, sweep, trajectory)
+from .api import (CLASSES, LYAPUNOV_DEFAULTS, MAP_DEFAULTS, ORBIT_DEFAULTS, STATUSES, Branch, Event, FixedPoint,
+                  LyapunovResult, Model, PeriodicOrbit, Progress, Trajectory, builtin_systems, chaos_map, coefficients,
+                  continuation, fixed_points, grid, load, load_slow_flow, lyapunov, orbit, orbits, sweep, trajectory)
 from .base.provenance import __version__
 
 _SYMBOLIC = {"System": "robochaos.derive.system", "Parameter": "robochaos.derive.system",
+             "Symmetry": "robochaos.derive.system",
              "MMSProblem": "robochaos.derive.mms.problem", "Ordering": "robochaos.derive.mms.problem",
              "Resonance": "robochaos.derive.mms.problem"}
 
@@ -28,5 +32,6 @@ def __getattr__(name):
 
 
 __all__ = ["__version__", "builtin_systems", "load", "load_slow_flow", "lyapunov", "trajectory", "coefficients",
-           "fixed_points", "grid", "sweep", "chaos_map", "Model", "LyapunovResult", "FixedPoint", "Trajectory",
-           "Progress", "MAP_DEFAULTS", "LYAPUNOV_DEFAULTS", "CLASSES", "STATUSES", *_SYMBOLIC]
+           "fixed_points", "grid", "sweep", "chaos_map", "orbit", "orbits", "continuation", "Model", "LyapunovResult",
+           "FixedPoint", "Trajectory", "PeriodicOrbit", "Branch", "Event", "Progress", "MAP_DEFAULTS",
+           "LYAPUNOV_DEFAULTS", "ORBIT_DEFAULTS", "CLASSES", "STATUSES", *_SYMBOLIC]

@@ -17,8 +17,10 @@ from .runtime.backends import make_backend
 from .runtime.grid import Grid, parse_axis
 from .runtime.lyapunov import DEFAULTS as LYAPUNOV_DEFAULTS
 from .runtime.lyapunov import LyapunovResult, lyapunov_spectrum
+from .runtime.continuation import Branch, Event, continue_fixed_points, continue_orbits
 from .runtime.model import Model, ParameterError, load_model
 from .runtime.model import load_slow_flow as _builtin_slow_flow
+from .runtime.orbit import ORBIT_DEFAULTS, PeriodicOrbit, periodic_orbit, periodic_orbits
 from .runtime.point import CLASSES, STATUSES
 from .runtime.progress import Progress
 from .runtime.stability import N_STARTS, RH_RTOL, SEED, FixedPoint
@@ -167,6 +169,91 @@ def fixed_points(system, params: dict | None = None, variant: str | None = None,
         `state` (n,), `residual`, `eigenvalues`, `routh_hurwitz` (`a`, `h1`, `hurwitz`, `verdict`).
     """
     return _fixed_points(load_slow_flow(system, variant), params, starts=starts, seed=seed, rh_rtol=rh_rtol)
+
+
+def orbit(system, params: dict | None = None, start="rest", *, period_multiple: int = 1, **settings) -> PeriodicOrbit:
+    """The period-k orbit of a periodically forced system (System.period) reached from `start`:
+    shooting on x(t0 + kT) - x(t0) after `transient_periods` forcing periods, with the monodromy
+    matrix from the compiled variational equations.
+
+    Parameters
+    ----------
+    system : anything `load` takes
+    params, start : as for `lyapunov`
+    period_multiple : int
+        k, for an orbit of k forcing periods (k >= 1).
+    **settings
+        rtol, atol, tol, max_iter, transient_periods, boundary_tol, harmonics, samples, max_norm,
+        max_steps (ORBIT_DEFAULTS).
+
+    Returns
+    -------
+    PeriodicOrbit
+        `status` (ok, not_converged with the residual and iterations, no_period, invalid_multiple,
+        integration_failed) and `message`; `state` at t0, `residual`, `iterations`, `multipliers`
+        (largest modulus first), `moduli`, `verdict` (stable, unstable, boundary within
+        `boundary_tol`), `symmetric` and `half_multipliers`, `harmonics`, `amplitude`.
+    """
+    return periodic_orbit(load(system), params, start, period_multiple=period_multiple, **settings)
+
+
+def orbits(system, params: dict | None = None, starts=("rest",), *, random: int = 0, radius: float = 1.0,
+           seed: int = SEED, period_multiple: int = 1, **settings) -> list[PeriodicOrbit]:
+    """Coexisting period-k orbits: `orbit` from each of `starts` and from `random` seeded states
+    uniform in [-radius, radius]^n; the distinct ones found, stable first."""
+    return periodic_orbits(load(system), params, starts, random=random, radius=radius, seed=seed,
+                           period_multiple=period_multiple, **settings)
+
+
+def continuation(system, parameter: str, span, params: dict | None = None, *, kind: str = "orbit",
+                 start="rest", variant: str | None = None, period_multiple: int = 1, switch: bool = True,
+                 out=None, command: str = "", **settings) -> list[Branch]:
+    """Pseudo-arclength continuation in one parameter, with bifurcations detected and located.
+
+    Parameters
+    ----------
+    system : anything `load` takes (kind "orbit"); anything `load_slow_flow` takes (kind "fixed_point")
+    parameter : str
+        The parameter continued.
+    span : (start value, end value)
+        From where (the first solution is found there) to where.
+    params : dict, optional
+        The other parameters' values.
+    kind : "orbit" or "fixed_point"
+        Periodic orbits of the full equations (folds, period doublings, Neimark-Sacker points,
+        symmetry-breaking pitchforks; with `switch`, the branches born at period doublings and
+        pitchforks are continued too), or fixed points of a slow flow (folds, Hopf points).
+    start : the full equations' start for the first orbit (as for `orbit`), or the fixed point's
+        state (default: the smallest one found).
+    out : path, optional
+        Write out (.nc), out.csv, out.events.csv and out.png.
+    **settings
+        ORBIT_DEFAULTS and continuation.CONTINUATION_DEFAULTS (ds, ds_min, ds_max, max_points,
+        corrector_iter, locate_tol, fd_step).
+
+    Returns
+    -------
+    list of Branch
+        `values`, `states`, `spectra`, `stable`, `amplitude`, `first_harmonic`, `events` (each
+        an Event: `kind`, `value`, `state`, `spectrum`, `accuracy`), `status`, `message`.
+    """
+    a, b = (float(v) for v in span)
+    if kind == "orbit":
+        model = load(system)
+        branches = continue_orbits(model, parameter, a, b, params, start, period_multiple=period_multiple,
+                                   switch=switch, **settings)
+    elif kind == "fixed_point":
+        model = load_slow_flow(system, variant)
+        state = None if isinstance(start, str) and start == "rest" else model.start(start, model.constants(params))
+        branches = continue_fixed_points(model, parameter, a, b, params, state, **settings)
+    else:
+        raise ParameterError(f"kind must be 'orbit' or 'fixed_point', got {kind!r}")
+    if out is not None:
+        from .runtime import branches as files
+        files.write(branches, model, {"kind": kind, "span": [a, b], "period_multiple": period_multiple,
+                                      "start": start if isinstance(start, str) else list(start), **settings},
+                    Path(out), command)
+    return branches
 
 
 def grid(axes, params: dict | None = None) -> Grid:

@@ -62,12 +62,20 @@ def _assignment(text: str) -> tuple[str, float]:
     return name.strip(), _number(value)
 
 
+def _range_assignment(text: str) -> tuple[str, str]:
+    name, sep, value = text.partition("=")
+    if not sep or not name:
+        raise argparse.ArgumentTypeError(f"must look like NAME=VALUE or NAME=FROM:TO, got {text!r}")
+    return name.strip(), value.strip()
+
+
 SPELLINGS = (("omega", "Omega"), ("e", "e"), ("kp", "Kp"), ("kv", "Kv"))   # the robots' options, map axis order
 PAPER_GRID = (("Kp", "0:100:51"), ("Kv", "0:20:21"))   # the paper's maps (Fig. 2, 4), a built-in robot's default
 
 
-def _add_system_options(p: argparse.ArgumentParser, slow=False, axes=False):
-    """--controller/--system, the robots' parameter spellings and --param; on `map` the spellings are axes."""
+def _add_system_options(p: argparse.ArgumentParser, slow=False, axes=False, ranges=False):
+    """--controller/--system, the robots' parameter spellings and --param; on `map` the spellings are
+    axes, on `continue` one of them (or one --param) is the range continued."""
     from .runtime import registry
 
     g = p.add_argument_group("system and parameters")
@@ -78,15 +86,18 @@ def _add_system_options(p: argparse.ArgumentParser, slow=False, axes=False):
                    help="your own system file, a Python file that is run to define `system = System(...)`"
                         + (" and `problem = MMSProblem(...)` (its slow flow)" if slow or axes else "")
                         + " (docs/systems.md); only run files you trust")
-    form = "a value, a list a,b,c or a range start:stop:count (an axis of the map)" if axes else "a value"
-    kind = str if axes else _number
+    form = ("a value, a list a,b,c or a range start:stop:count (an axis of the map)" if axes else
+            "a value, or FROM:TO for the one parameter continued" if ranges else "a value")
+    kind = str if axes or ranges else _number
     g.add_argument("--Kp", "--kp", dest="kp", type=kind, help=f"proportional gain Kp: {form}")
     g.add_argument("--Kv", "--kv", dest="kv", type=kind, help=f"derivative gain Kv: {form}")
     g.add_argument("--omega", "--Omega", dest="omega", type=kind,
                    help=f"frequency of the desired trajectory Omega, rad/s: {form}")
     g.add_argument("--e", dest="e", type=kind, help=f"model mismatch e > -1, model-based control only: {form}")
-    g.add_argument("--param", type=_assignment, action="append", default=[], metavar="NAME=VALUE",
-                   help="any parameter of the system, fixed, repeatable (e.g. --param m2=9)")
+    g.add_argument("--param", type=_range_assignment if ranges else _assignment, action="append", default=[],
+                   metavar="NAME=VALUE" + ("|NAME=FROM:TO" if ranges else ""),
+                   help="any parameter of the system, fixed, repeatable (e.g. --param m2=9)"
+                        + ("; NAME=FROM:TO is the parameter continued (e.g. --param Kv=4:0.5)" if ranges else ""))
     if axes:
         g.add_argument("--axis", action="append", default=[], metavar="NAME=VALUES",
                        help="an axis over any parameter, repeatable, 1 to 4 in all, outermost first: NAME=start:stop:count "
@@ -257,6 +268,99 @@ def cmd_fixedpoints(args) -> int:
     return 0
 
 
+def format_orbit(o) -> str:
+    lines = [f"system {o.system}: period-{o.period_multiple} orbit, status {o.status} ({o.message})"]
+    if o.status not in ("no_period", "invalid_multiple"):
+        lines.append(f"  residual {o.residual:.3g} after {o.iterations} Newton iterations; period {o.period:.6g}")
+    if not o.ok:
+        return "\n".join(lines)
+    lines.append(f"  state at t0 = {o.t0:g}: " + ", ".join(f"{lab} {v:.8g}" for lab, v in zip(o.state_labels, o.state)))
+    lines.append("  Floquet multipliers (modulus): " + ", ".join(
+        f"{z.real:.6g}{z.imag:+.6g}i ({abs(z):.6g})" for z in o.multipliers))
+    lines.append(f"  verdict: {o.verdict} (boundary within {o.boundary_tol:g} of modulus 1)")
+    if o.symmetric is not None:
+        lines.append(f"  symmetric under the system's symmetry: {'yes' if o.symmetric else 'no'}" + (
+            "; half-period map multipliers " + ", ".join(f"{z.real:.5g}{z.imag:+.5g}i" for z in o.half_multipliers)
+            if o.symmetric else ""))
+    lines.append("  harmonic amplitudes (j/k of the forcing frequency, j = 0..):")
+    for lab, row in zip(o.state_labels, o.harmonics):
+        lines.append(f"    {lab:>8}: " + " ".join(f"{v:.4g}" for v in row) + f"   max |{lab}| {o.amplitude[o.state_labels.index(lab)]:.5g}")
+    return "\n".join(lines)
+
+
+def cmd_orbit(args) -> int:
+    """Periodic orbits by shooting, with their Floquet multipliers."""
+    from . import api
+
+    model = _model(args)
+    settings = {k: getattr(args, k) for k in ("rtol", "atol", "tol", "transient_periods")}
+    if args.random:
+        found = api.orbits(model, _params(args), (args.start,), random=args.random, radius=args.radius,
+                           period_multiple=args.period_multiple, **settings)
+        if args.json:
+            print_json({"orbits": [o.to_dict() for o in found]})
+        else:
+            print(f"{len(found)} distinct period-{args.period_multiple} orbits from {1 + args.random} starts")
+            for o in found:
+                print(format_orbit(o))
+        return 0 if found else 1
+    o = api.orbit(model, _params(args), args.start, period_multiple=args.period_multiple, **settings)
+    if args.json:
+        print_json(o.to_dict())
+    else:
+        print(format_orbit(o))
+    return 0 if o.ok else (2 if o.status in ("no_period", "invalid_multiple") else 1)
+
+
+def _continued(args) -> tuple[str, tuple[float, float], dict]:
+    """(the parameter continued, (from, to), the fixed values) from the spellings and --param."""
+    values = _params(args)
+    ranges = [n for n, v in values.items() if ":" in v]
+    if len(ranges) != 1:
+        raise UsageError(f"give exactly one parameter as FROM:TO (the one continued), got {len(ranges)}"
+                         + (f": {', '.join(ranges)}" if ranges else " (e.g. --param Kv=4:0.5)"))
+    name = ranges[0]
+    parts = values.pop(name).split(":")
+    try:
+        span = tuple(_number(p) for p in parts)
+        fixed = {n: _number(v) for n, v in values.items()}
+    except argparse.ArgumentTypeError as exc:
+        raise UsageError(f"a parameter value {exc}") from None
+    if len(span) != 2 or span[0] == span[1]:
+        raise UsageError(f"`{name}` must be FROM:TO with two different numbers, got {':'.join(parts)!r}")
+    return name, span, fixed
+
+
+def cmd_continue(args) -> int:
+    """Pseudo-arclength continuation of periodic orbits (or slow-flow fixed points) in one parameter."""
+    from . import api
+
+    name, span, fixed = _continued(args)
+    system = _system(args)
+    settings = {k: getattr(args, k) for k in ("ds", "ds_max", "max_points") if getattr(args, k) is not None}
+    stem = Path(system).stem if args.system else system
+    out = args.out or Path("out") / f"continue_{stem}_{args.kind}_{name}.nc"
+    if not out.parent.is_dir():
+        raise UsageError(f"--out {out}: the folder {out.parent} does not exist")
+    branches = api.continuation(system, name, span, fixed, kind=args.kind, start=args.start, variant=args.variant,
+                                period_multiple=args.period_multiple, switch=not args.no_switch, out=out,
+                                command=" ".join(["robochaos", *args.argv]), **settings)
+    if args.json:
+        print_json({"branches": [{"status": b.status, "message": b.message, "period_multiple": b.period_multiple,
+                                  "points": len(b.values), "values": b.values, "stable": b.stable,
+                                  "events": [e.to_dict() for e in b.events]} for b in branches]})
+    else:
+        for i, b in enumerate(branches):
+            what = f"period-{b.period_multiple} orbits" if b.kind == "orbit" else "fixed points"
+            rng = f"{b.values[0]:.6g} to {b.values[-1]:.6g}" if b.values else "none"
+            print(f"branch {i}: {what}, {len(b.values)} points, {name} {rng}: {b.status} ({b.message})")
+            for e in b.events:
+                print(f"  {e.kind} at {name} = {e.value:.8g} (located to {e.accuracy:.1g})")
+        print(f"wrote {out}, {out.with_suffix('.csv')}, {out.with_suffix('.events.csv')}, {out.with_suffix('.png')}",
+              file=sys.stderr)
+    return 0 if branches[0].status in ("ok", "max_points", "unstable") else 1
+
+
 class Terminated(KeyboardInterrupt):
     """SIGTERM during a sweep: stop as Ctrl-C does, keeping the finished points."""
 
@@ -425,6 +529,41 @@ def parser() -> argparse.ArgumentParser:
     g.add_argument("--stop-delta", type=_number, default=MAP_DEFAULTS["stop_delta"], help="default %(default)s")
     g.add_argument("--rh-rtol", type=_number, default=1e-9, help="Routh-Hurwitz zero tolerance; default 1e-9")
     mp.set_defaults(func=cmd_map)
+
+    o = sub.add_parser("orbit", help="periodic orbit by shooting, with its Floquet multipliers (forced systems)")
+    _add_system_options(o)
+    from .runtime.orbit import ORBIT_DEFAULTS
+    o.add_argument("--start", default="rest", help="start of the transient before shooting, as for lyap; "
+                                                   "default %(default)s")
+    o.add_argument("--period-multiple", type=int, default=1, help="k: an orbit of k forcing periods; default 1")
+    o.add_argument("--random", type=int, default=0, help="also search from N seeded random states (coexisting orbits)")
+    o.add_argument("--radius", type=_number, default=1.0, help="random states in [-radius, radius]; default 1")
+    o.add_argument("--transient-periods", type=int, default=ORBIT_DEFAULTS["transient_periods"],
+                   help="forcing periods integrated before Newton; default %(default)s")
+    for key in ("rtol", "atol", "tol"):
+        o.add_argument("--" + key, type=_number, default=ORBIT_DEFAULTS[key], help="default %(default)s")
+    o.add_argument("--json", action="store_true", help="print as JSON")
+    o.set_defaults(func=cmd_orbit)
+
+    ct = sub.add_parser("continue", help="continue periodic orbits (or slow-flow fixed points) in one parameter, "
+                                         "with folds, period doublings, Neimark-Sacker, pitchfork and Hopf points")
+    _add_system_options(ct, slow=True, ranges=True)
+    _add_variant(ct)
+    ct.add_argument("--kind", choices=("orbit", "fixed_point"), default="orbit",
+                    help="orbit: periodic orbits of the full equations; fixed_point: fixed points of the slow flow; "
+                         "default %(default)s")
+    ct.add_argument("--start", default="rest", help="orbit: start of the transient for the first orbit; fixed_point: "
+                                                    "the first fixed point's state (default the smallest found)")
+    ct.add_argument("--period-multiple", type=int, default=1, help="orbits of k forcing periods; default 1")
+    ct.add_argument("--no-switch", action="store_true", help="do not follow the branches born at period doublings "
+                                                             "and pitchforks")
+    ct.add_argument("--ds", type=_number, default=None, help="first arclength step; default 0.01")
+    ct.add_argument("--ds-max", type=_number, default=None, help="largest arclength step; default 0.05")
+    ct.add_argument("--max-points", type=int, default=None, help="points per branch at most; default 400")
+    ct.add_argument("--out", type=Path, help="NetCDF output (.nc); .csv, .events.csv and .png beside it; default "
+                                             "out/continue_<system>_<kind>_<parameter>.nc")
+    ct.add_argument("--json", action="store_true", help="print the branches as JSON")
+    ct.set_defaults(func=cmd_continue)
 
     a = sub.add_parser("audit", help="audit the paper's appendix formulas against the derivation (out/audit.md)")
     a.add_argument("--out", type=Path, default=Path("out"), help="output folder; default %(default)s")

@@ -1,5 +1,5 @@
 # The numerical engine, compiled together with one system's generated kernels.pxi (which
-# defines N, NP, NC, NERR, NSTART, TIME_RATE_SLOT and the _rhs, _jacobian, _variational,
+# defines N, NP, NC, NERR, NSTART, TIME_RATE_SLOT, PERIOD_SLOT and the _rhs, _jacobian, _variational,
 # _divergence, _errors, _starts, _derived kernels). Everything below the Python wrappers is
 # nogil C, so sweeps can run it on all cores.
 #
@@ -46,6 +46,11 @@ cdef double EPS = 2.220446049250313e-16
 # a factor QR_BOUND of precision (~1e-13 left), however strongly the flow contracts, and the
 # integrator's tolerance still resolves the contracting direction.
 cdef double QR_BOUND = 1e3
+# The step budget is spread over the run: by time t at most max_steps * max(BUDGET_FLOOR,
+# BUDGET_PACE * (t - t_first) / (t_last - t_first)) steps, so a run stiff throughout, which would
+# spend max_steps and still not finish, stops as soon as that is clear (a stiff start may
+# spend up to BUDGET_FLOOR of it at once).
+cdef double BUDGET_PACE = 2.0, BUDGET_FLOOR = 1.0 / 16
 
 
 cdef struct DP:
@@ -53,6 +58,7 @@ cdef struct DP:
     int m             # tangent vectors (0: state only)
     int div           # 1: the last component integrates the divergence
     double t, h       # time and the next step to try
+    double t_first, t_last   # the run's span, for the step budget's pace
     double rtol, atol, max_norm, h_fixed
     long max_steps, nsteps, nrejected, nfev
     double y[NV]
@@ -118,13 +124,20 @@ cdef inline int _nonfinite(bint state_bad) noexcept nogil:
     return ST_NONFINITE if state_bad else ST_TANGENT
 
 
+cdef inline bint _over_budget(DP *s) noexcept nogil:
+    cdef double share = 1.0
+    if s.t_last > s.t_first:
+        share = fmax(BUDGET_FLOOR, fmin(1.0, BUDGET_PACE * (s.t - s.t_first) / (s.t_last - s.t_first)))
+    return s.nsteps >= s.max_steps * share
+
+
 cdef int _dp_step(DP *s, const double *c, double t_stop) noexcept nogil:
     """Advance by one accepted step, never past t_stop; return a status code."""
     cdef int i, n = s.n
     cdef double h, err, fac, h_min
     cdef bint clamped, rejected = False, nonfinite = False, state_bad = False
     while True:
-        if s.nsteps >= s.max_steps:
+        if _over_budget(s):
             return ST_MAX_STEPS
         h = s.h
         clamped = s.t + h >= t_stop - 4 * EPS * fabs(t_stop)
@@ -190,13 +203,15 @@ cdef int _dp_step(DP *s, const double *c, double t_stop) noexcept nogil:
         return ST_OK
 
 
-cdef void _dp_init(DP *s, const double *y0, double t0, double rtol, double atol, double h_fixed,
-                   double max_norm, long max_steps) noexcept nogil:
+cdef void _dp_init(DP *s, const double *y0, double t0, double t_last, double rtol, double atol,
+                   double h_fixed, double max_norm, long max_steps) noexcept nogil:
     cdef int i
     s.n = N
     s.m = 0
     s.div = 0
     s.t = t0
+    s.t_first = t0
+    s.t_last = t_last
     s.rtol = rtol
     s.atol = atol
     s.h_fixed = h_fixed
@@ -322,7 +337,7 @@ cdef void _lyapunov(const double *c, const double *y0, double t0, double transie
     cdef int i, j, k, b, status
     cdef double ta = t0 + transient, tb, last_qr
     cdef double cum[N]
-    _dp_init(&s, y0, t0, rtol, atol, 0.0, max_norm, max_steps)
+    _dp_init(&s, y0, t0, t_end, rtol, atol, 0.0, max_norm, max_steps)
     out.rec_n = 0
     out.n_qr = 0
     out.blocks_done = 0
@@ -485,7 +500,8 @@ def _vec(x, int n, name):
 
 def info():
     """Sizes of this system's kernels."""
-    return {"N": N, "NP": NP, "NC": NC, "NERR": NERR, "NSTART": NSTART, "TIME_RATE_SLOT": TIME_RATE_SLOT}
+    return {"N": N, "NP": NP, "NC": NC, "NERR": NERR, "NSTART": NSTART, "TIME_RATE_SLOT": TIME_RATE_SLOT,
+            "PERIOD_SLOT": PERIOD_SLOT}
 
 
 def derived(p):
@@ -565,7 +581,7 @@ def integrate(c, y0, times, double rtol, double atol, double h_fixed=0.0,
     cdef DP s
     cdef int status = ST_OK, i, j
     with nogil:
-        _dp_init(&s, &yv[0], tv[0], rtol, atol, h_fixed, max_norm, max_steps)
+        _dp_init(&s, &yv[0], tv[0], tv[tv.shape[0] - 1], rtol, atol, h_fixed, max_norm, max_steps)
         _dp_start(&s, &cv[0])
         for j in range(N):
             Yv[0, j] = s.y[j]
@@ -576,6 +592,35 @@ def integrate(c, y0, times, double rtol, double atol, double h_fixed=0.0,
             for j in range(N):
                 Yv[i, j] = s.y[j]
     return Y, status, s.t, s.nsteps, s.nrejected, s.nfev
+
+
+def flow(c, y0, double t0, double t1, double rtol, double atol, double max_norm=1e8,
+         long max_steps=4_000_000):
+    """The flow map from t0 to t1 and its derivative: (y(t1), Phi (N x N, the monodromy matrix
+    over a period), status, t_stop, nsteps). Phi integrates the variational equations from the
+    identity under the same error control as the state, never re-orthonormalised."""
+    cdef double[::1] cv = _vec(c, NC, "c"), yv = _vec(y0, N, "y0")
+    cdef DP s
+    cdef int status, i, j
+    y1 = np.full(N, np.nan)
+    Phi = np.full((N, N), np.nan)
+    cdef double[::1] y1v = y1
+    cdef double[:, ::1] Pv = Phi
+    with nogil:
+        _dp_init(&s, &yv[0], t0, t1, rtol, atol, 0.0, max_norm, max_steps)
+        s.m = N
+        s.n = N + N * N
+        for i in range(N):
+            for j in range(N):
+                s.y[N + i * N + j] = 1.0 if i == j else 0.0
+        _dp_start(&s, &cv[0])
+        status = _integrate_to(&s, &cv[0], t1)
+        if status == ST_OK:
+            for i in range(N):
+                y1v[i] = s.y[i]
+                for j in range(N):
+                    Pv[i, j] = s.y[N + i * N + j]
+    return y1, Phi, status, s.t, s.nsteps
 
 
 def lyapunov(c, y0, double t0, double transient, double t_end, int m, double rtol, double atol,

@@ -134,6 +134,17 @@ class Model:
     def time_rate(self, c) -> float:
         return float(c[self.kernels.info()["TIME_RATE_SLOT"]])
 
+    def period(self, c) -> float | None:
+        """The forcing period in model time (System.period), None for an autonomous system."""
+        if self.manifest.get("period") is None:
+            return None
+        return float(c[self.kernels.info()["PERIOD_SLOT"]])
+
+    @property
+    def symmetry(self) -> dict | None:
+        """{"signs": [...], "shift": fraction of the period} (System.symmetry), or None."""
+        return self.manifest.get("symmetry")
+
     def start(self, spec, c) -> np.ndarray:
         """A starting state: a name (`rest` is all zeros; others from the system) or N numbers."""
         if isinstance(spec, str):

@@ -60,3 +60,18 @@ def test_blow_up_is_a_status_with_its_time_not_a_crash(user_model):
     assert np.isnan(Y[-1]).all()
     Y, status, t_stop, *_ = model.kernels.integrate(c, [1.0], [0.0, 2.0], 1e-8, 1e-8, max_steps=50)
     assert status == 4 and t_stop < 1.0
+
+
+def test_the_step_budget_is_spread_over_the_run(user_model):
+    """A run that would spend its whole budget and still not finish stops as soon as it falls behind
+    twice the even pace (after a sixteenth of the budget); one that fits its budget is never stopped."""
+    model = user_model("stiff")
+    c = model.constants()
+    Y, status, t_stop, nsteps, *_ = model.kernels.integrate(c, [1.0], [0.0, 10.0], 1e-6, 1e-9, max_steps=1_000_000)
+    assert status == 0 and t_stop == 10.0
+    needed = nsteps
+    assert 1e5 < needed < 1_000_000
+    budget = needed // 3                 # the old rule would run to ~t = 3.3 and spend all of it
+    Y, status, t_stop, nsteps, *_ = model.kernels.integrate(c, [1.0], [0.0, 10.0], 1e-6, 1e-9, max_steps=budget)
+    assert status == 4
+    assert nsteps <= budget / 16 + 1 and t_stop < 10.0 / 16 * 3 / 2

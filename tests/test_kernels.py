@@ -13,7 +13,8 @@ def sympy_functions(system):
     params = [p.symbol for p in system.parameters]
     names = list(params)
     steps = []
-    for sym, expr in [*system.derived, (sp.Symbol("time_rate"), system.time_rate)]:
+    for sym, expr in [*system.derived, (sp.Symbol("time_rate"), system.time_rate),
+                      (sp.Symbol("forcing_period"), system.period or sp.Integer(0))]:
         steps.append(sp.lambdify(list(names), expr, "math"))
         names.append(sym)
     dyn = (system.time, system.states, names)

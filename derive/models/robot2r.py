@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..system import Parameter, System
+from ..system import Parameter, Symmetry, System
 
 tau = sp.Symbol("tau", real=True)
 theta1, theta2, dtheta1, dtheta2 = sp.symbols("theta1 theta2 dtheta1 dtheta2", real=True)
@@ -121,6 +121,6 @@ def robot_system(name, description, torque, parameters, derived):
     return System(
         name=name, description=description, time=tau, states=STATES, state_labels=STATE_LABELS,
         parameters=parameters, derived=derived, rhs=first_order(torque), errors=tracking_errors(),
-        starts=starts(), time_rate=Omega,
+        starts=starts(), time_rate=Omega, period=2 * sp.pi, symmetry=Symmetry((-1,) * len(STATES), 0.5),
         units={"tau": "1", **{str(x): "rad" for x in STATES}, **{n: "rad" for n, _ in tracking_errors()}},
     )

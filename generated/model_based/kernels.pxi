@@ -1,22 +1,24 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
 # system: model_based - 2R planar robot under model-based computed-torque control (Reddy and Ghosal, eq. 4-5, 10-11)
 # source: derive/models/model_based.py
-# inputs sha256: c36dbc35f2386a229de3d7a8374d35bee9330d4e545c8086a72ed06fcb3f6d5c
-# sympy 1.14.0, templates sha256: d2c4ceafb3caca7d0ed76ba545826f5cfc80c588ce03d6aed252ced10362f1d1
+# inputs sha256: ff7cb08e6010b9a9c11dfc46f23b8b43401578658d4baf654bb6057a82095fcb
+# sympy 1.14.0, templates sha256: ffadd7fdaaf223d66f09ffa95d09e8623d34aeb98b61178710023fa1d1189cbb
 #
 # Kernels over slots: t the time, y[0..N-1] the states (theta1, theta2, dtheta1, dtheta2),
 # c[0..NC-1] the constants: NP parameters (m1, m2, l1, r1, r2, I1, I2, Af1, Af2, Kp, Kv, Omega, e),
-# then the derived constants and time_rate. Included by the runtime's engine.
+# then the derived constants, time_rate and forcing_period (0: autonomous). Included by the
+# runtime's engine.
 
 from libc.math cimport sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, exp, log, sqrt, pow, fabs, M_PI, M_E
 
 cdef enum:
     N = 4
     NP = 13
-    NC = 23
+    NC = 24
     NERR = 2
     NSTART = 2
     TIME_RATE_SLOT = 22
+    PERIOD_SLOT = 23
 
 cdef inline void _derived(double *c) noexcept nogil:
     """Fill the derived constants c[NP:] from the parameters c[:NP]."""
@@ -30,6 +32,7 @@ cdef inline void _derived(double *c) noexcept nogil:
     c[20] = c[9]/(c[11]*c[11])
     c[21] = c[10]/c[11]
     c[22] = c[11]
+    c[23] = 2*M_PI
 
 
 cdef inline void _rhs(double t, const double *y, const double *c, double *dy) noexcept nogil:

@@ -1,22 +1,24 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
 # system: model_slowflow_consistent - slow flow of the computed-torque 2R robot (consistent variant)
 # source: derive/models/model_based_mms.py (variant consistent)
-# inputs sha256: fba1233ad9294a5b1b3881075bcd792c8eb31681d229b12360e26d933458eae4
-# sympy 1.14.0, templates sha256: d2c4ceafb3caca7d0ed76ba545826f5cfc80c588ce03d6aed252ced10362f1d1
+# inputs sha256: da1743b31e0568f1ab35c64f9a648b9bb9fc12a9b88cf9cb35b8f9654a80021c
+# sympy 1.14.0, templates sha256: ffadd7fdaaf223d66f09ffa95d09e8623d34aeb98b61178710023fa1d1189cbb
 #
 # Kernels over slots: t the time, y[0..N-1] the states (x1, y1, x2, y2),
 # c[0..NC-1] the constants: NP parameters (m1, m2, l1, r1, r2, I1, I2, Af1, Af2, Kp, Kv, Omega, e),
-# then the derived constants and time_rate. Included by the runtime's engine.
+# then the derived constants, time_rate and forcing_period (0: autonomous). Included by the
+# runtime's engine.
 
 from libc.math cimport sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, exp, log, sqrt, pow, fabs, M_PI, M_E
 
 cdef enum:
     N = 4
     NP = 13
-    NC = 47
+    NC = 48
     NERR = 0
     NSTART = 1
     TIME_RATE_SLOT = 46
+    PERIOD_SLOT = 47
 
 cdef inline void _derived(double *c) noexcept nogil:
     """Fill the derived constants c[NP:] from the parameters c[:NP]."""
@@ -54,6 +56,7 @@ cdef inline void _derived(double *c) noexcept nogil:
     c[44] = -3*c[20]*c[18]*(c[30]*c[30]*c[30])/(2*c[13]*c[28] + 4*c[14]*c[15]*c[30]*c[28] + 4*c[14]*c[15]*c[28] + 2*c[14]*c[28] + 2*(c[30]*c[30])*c[28] + 4*c[30]*c[28] + 2*c[28]) - 3*c[20]*c[18]*(c[30]*c[30])/(2*c[13]*c[28] + 4*c[14]*c[15]*c[30]*c[28] + 4*c[14]*c[15]*c[28] + 2*c[14]*c[28] + 2*(c[30]*c[30])*c[28] + 4*c[30]*c[28] + 2*c[28]) + 2*c[14]*c[15]*(c[30]*c[30]*c[30])*(c[28]*c[28])/(2*c[13]*c[28] + 4*c[14]*c[15]*c[30]*c[28] + 4*c[14]*c[15]*c[28] + 2*c[14]*c[28] + 2*(c[30]*c[30])*c[28] + 4*c[30]*c[28] + 2*c[28]) + 2*c[14]*c[15]*(c[30]*c[30])*(c[28]*c[28])/(2*c[13]*c[28] + 4*c[14]*c[15]*c[30]*c[28] + 4*c[14]*c[15]*c[28] + 2*c[14]*c[28] + 2*(c[30]*c[30])*c[28] + 4*c[30]*c[28] + 2*c[28]) + c[18]*(c[30]*c[30]*c[30])*(c[28]*c[28])/(2*c[13]*c[28] + 4*c[14]*c[15]*c[30]*c[28] + 4*c[14]*c[15]*c[28] + 2*c[14]*c[28] + 2*(c[30]*c[30])*c[28] + 4*c[30]*c[28] + 2*c[28]) + c[18]*(c[30]*c[30])*(c[28]*c[28])/(2*c[13]*c[28] + 4*c[14]*c[15]*c[30]*c[28] + 4*c[14]*c[15]*c[28] + 2*c[14]*c[28] + 2*(c[30]*c[30])*c[28] + 4*c[30]*c[28] + 2*c[28])
     c[45] = -4*c[20]*c[18]*(c[29]*c[29])*c[30]/(2*c[13]*c[28] + 4*c[14]*c[15]*c[30]*c[28] + 4*c[14]*c[15]*c[28] + 2*c[14]*c[28] + 2*(c[30]*c[30])*c[28] + 4*c[30]*c[28] + 2*c[28]) - 2*c[20]*c[18]*(c[29]*c[29])/(2*c[13]*c[28] + 4*c[14]*c[15]*c[30]*c[28] + 4*c[14]*c[15]*c[28] + 2*c[14]*c[28] + 2*(c[30]*c[30])*c[28] + 4*c[30]*c[28] + 2*c[28]) - 2*c[20]*c[18]*c[29]*(c[30]*c[30])/(2*c[13]*c[28] + 4*c[14]*c[15]*c[30]*c[28] + 4*c[14]*c[15]*c[28] + 2*c[14]*c[28] + 2*(c[30]*c[30])*c[28] + 4*c[30]*c[28] + 2*c[28]) - 4*c[20]*c[18]*c[29]*c[30]/(2*c[13]*c[28] + 4*c[14]*c[15]*c[30]*c[28] + 4*c[14]*c[15]*c[28] + 2*c[14]*c[28] + 2*(c[30]*c[30])*c[28] + 4*c[30]*c[28] + 2*c[28]) + 2*c[14]*c[15]*(c[29]*c[29])*c[30]*(c[28]*c[28])/(2*c[13]*c[28] + 4*c[14]*c[15]*c[30]*c[28] + 4*c[14]*c[15]*c[28] + 2*c[14]*c[28] + 2*(c[30]*c[30])*c[28] + 4*c[30]*c[28] + 2*c[28]) + 2*c[14]*c[15]*(c[29]*c[29])*(c[28]*c[28])/(2*c[13]*c[28] + 4*c[14]*c[15]*c[30]*c[28] + 4*c[14]*c[15]*c[28] + 2*c[14]*c[28] + 2*(c[30]*c[30])*c[28] + 4*c[30]*c[28] + 2*c[28]) + 2*c[14]*c[15]*c[29]*(c[30]*c[30])*(c[27]*c[27])/(2*c[13]*c[28] + 4*c[14]*c[15]*c[30]*c[28] + 4*c[14]*c[15]*c[28] + 2*c[14]*c[28] + 2*(c[30]*c[30])*c[28] + 4*c[30]*c[28] + 2*c[28]) + 2*c[14]*c[15]*(c[30]*c[30])*(c[27]*c[27])/(2*c[13]*c[28] + 4*c[14]*c[15]*c[30]*c[28] + 4*c[14]*c[15]*c[28] + 2*c[14]*c[28] + 2*(c[30]*c[30])*c[28] + 4*c[30]*c[28] + 2*c[28]) + 2*c[18]*(c[29]*c[29])*c[30]*(c[27]*c[27])/(2*c[13]*c[28] + 4*c[14]*c[15]*c[30]*c[28] + 4*c[14]*c[15]*c[28] + 2*c[14]*c[28] + 2*(c[30]*c[30])*c[28] + 4*c[30]*c[28] + 2*c[28]) + 4*c[18]*c[29]*c[30]*(c[27]*c[27])/(2*c[13]*c[28] + 4*c[14]*c[15]*c[30]*c[28] + 4*c[14]*c[15]*c[28] + 2*c[14]*c[28] + 2*(c[30]*c[30])*c[28] + 4*c[30]*c[28] + 2*c[28]) - 2*c[18]*(c[30]*c[30])*(c[27]*c[27])/(2*c[13]*c[28] + 4*c[14]*c[15]*c[30]*c[28] + 4*c[14]*c[15]*c[28] + 2*c[14]*c[28] + 2*(c[30]*c[30])*c[28] + 4*c[30]*c[28] + 2*c[28])
     c[46] = c[11]
+    c[47] = 0
 
 
 cdef inline void _rhs(double t, const double *y, const double *c, double *dy) noexcept nogil:

@@ -1,22 +1,24 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
 # system: model_slowflow_paper - slow flow of the computed-torque 2R robot (paper variant)
 # source: derive/models/model_based_mms.py (variant paper)
-# inputs sha256: 69247b2d295fcdf5c739509c677e20f54c530641bd25e17c61afad5ae608e837
-# sympy 1.14.0, templates sha256: d2c4ceafb3caca7d0ed76ba545826f5cfc80c588ce03d6aed252ced10362f1d1
+# inputs sha256: fe9a3e8d65e85dc0517c9210cc1742d16978ec019b3bfc6aeb600ddbced330af
+# sympy 1.14.0, templates sha256: ffadd7fdaaf223d66f09ffa95d09e8623d34aeb98b61178710023fa1d1189cbb
 #
 # Kernels over slots: t the time, y[0..N-1] the states (x1, y1, x2, y2),
 # c[0..NC-1] the constants: NP parameters (m1, m2, l1, r1, r2, I1, I2, Af1, Af2, Kp, Kv, Omega, e),
-# then the derived constants and time_rate. Included by the runtime's engine.
+# then the derived constants, time_rate and forcing_period (0: autonomous). Included by the
+# runtime's engine.
 
 from libc.math cimport sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, exp, log, sqrt, pow, fabs, M_PI, M_E
 
 cdef enum:
     N = 4
     NP = 13
-    NC = 104
+    NC = 105
     NERR = 0
     NSTART = 1
     TIME_RATE_SLOT = 103
+    PERIOD_SLOT = 104
 
 cdef inline void _derived(double *c) noexcept nogil:
     """Fill the derived constants c[NP:] from the parameters c[:NP]."""
@@ -111,6 +113,7 @@ cdef inline void _derived(double *c) noexcept nogil:
     c[101] = c[80]*(c[92] + c[93]*c[30])
     c[102] = c[80]*(c[94] + c[95]*c[30])
     c[103] = c[11]
+    c[104] = 0
 
 
 cdef inline void _rhs(double t, const double *y, const double *c, double *dy) noexcept nogil:

@@ -1,22 +1,24 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
 # system: pd - 2R planar robot under PD control (Reddy and Ghosal, eq. 8-9)
 # source: derive/models/pd.py
-# inputs sha256: b176f9c739beddc24f7cc5568245564f188773d5f7b700b114258b84408a449c
-# sympy 1.14.0, templates sha256: d2c4ceafb3caca7d0ed76ba545826f5cfc80c588ce03d6aed252ced10362f1d1
+# inputs sha256: 252b503390cf612455f81188a9282a25b9b4b18682161c2f18dc731d05ab7b3c
+# sympy 1.14.0, templates sha256: ffadd7fdaaf223d66f09ffa95d09e8623d34aeb98b61178710023fa1d1189cbb
 #
 # Kernels over slots: t the time, y[0..N-1] the states (theta1, theta2, dtheta1, dtheta2),
 # c[0..NC-1] the constants: NP parameters (m1, m2, l1, r1, r2, I1, I2, Af1, Af2, Kp, Kv, Omega),
-# then the derived constants and time_rate. Included by the runtime's engine.
+# then the derived constants, time_rate and forcing_period (0: autonomous). Included by the
+# runtime's engine.
 
 from libc.math cimport sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, exp, log, sqrt, pow, fabs, M_PI, M_E
 
 cdef enum:
     N = 4
     NP = 12
-    NC = 19
+    NC = 20
     NERR = 2
     NSTART = 2
     TIME_RATE_SLOT = 18
+    PERIOD_SLOT = 19
 
 cdef inline void _derived(double *c) noexcept nogil:
     """Fill the derived constants c[NP:] from the parameters c[:NP]."""
@@ -27,6 +29,7 @@ cdef inline void _derived(double *c) noexcept nogil:
     c[16] = c[9]/((c[11]*c[11])*(c[6] + c[1]*(c[4]*c[4])))
     c[17] = c[10]/(c[11]*(c[6] + c[1]*(c[4]*c[4])))
     c[18] = c[11]
+    c[19] = 2*M_PI
 
 
 cdef inline void _rhs(double t, const double *y, const double *c, double *dy) noexcept nogil:

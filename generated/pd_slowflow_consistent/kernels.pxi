@@ -1,22 +1,24 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
 # system: pd_slowflow_consistent - slow flow of the PD-controlled 2R robot (consistent variant)
 # source: derive/models/pd_mms.py (variant consistent)
-# inputs sha256: c89486b66a99481514c3653d34bf65c10ff144d75c99c0628e1dac41bf91c3d5
-# sympy 1.14.0, templates sha256: d2c4ceafb3caca7d0ed76ba545826f5cfc80c588ce03d6aed252ced10362f1d1
+# inputs sha256: 81c671594a5b8acedb70057bab001b8e28ca4745392c55b9a9ba4a61c63d13c1
+# sympy 1.14.0, templates sha256: ffadd7fdaaf223d66f09ffa95d09e8623d34aeb98b61178710023fa1d1189cbb
 #
 # Kernels over slots: t the time, y[0..N-1] the states (x1, y1, x2, y2),
 # c[0..NC-1] the constants: NP parameters (m1, m2, l1, r1, r2, I1, I2, Af1, Af2, Kp, Kv, Omega),
-# then the derived constants and time_rate. Included by the runtime's engine.
+# then the derived constants, time_rate and forcing_period (0: autonomous). Included by the
+# runtime's engine.
 
 from libc.math cimport sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, exp, log, sqrt, pow, fabs, M_PI, M_E
 
 cdef enum:
     N = 4
     NP = 12
-    NC = 43
+    NC = 44
     NERR = 0
     NSTART = 1
     TIME_RATE_SLOT = 42
+    PERIOD_SLOT = 43
 
 cdef inline void _derived(double *c) noexcept nogil:
     """Fill the derived constants c[NP:] from the parameters c[:NP]."""
@@ -51,6 +53,7 @@ cdef inline void _derived(double *c) noexcept nogil:
     c[40] = 2*c[13]*c[14]*(c[26]*c[26]*c[26])*(c[24]*c[24])/(2*c[12]*c[24] + 4*c[13]*c[14]*c[26]*c[24] + 4*c[13]*c[14]*c[24] + 2*c[13]*c[24] + 2*(c[26]*c[26])*c[24] + 4*c[26]*c[24] + 2*c[24]) + 2*c[13]*c[14]*(c[26]*c[26])*(c[24]*c[24])/(2*c[12]*c[24] + 4*c[13]*c[14]*c[26]*c[24] + 4*c[13]*c[14]*c[24] + 2*c[13]*c[24] + 2*(c[26]*c[26])*c[24] + 4*c[26]*c[24] + 2*c[24])
     c[41] = 2*c[13]*c[14]*(c[25]*c[25])*c[26]*(c[24]*c[24])/(2*c[12]*c[24] + 4*c[13]*c[14]*c[26]*c[24] + 4*c[13]*c[14]*c[24] + 2*c[13]*c[24] + 2*(c[26]*c[26])*c[24] + 4*c[26]*c[24] + 2*c[24]) + 2*c[13]*c[14]*(c[25]*c[25])*(c[24]*c[24])/(2*c[12]*c[24] + 4*c[13]*c[14]*c[26]*c[24] + 4*c[13]*c[14]*c[24] + 2*c[13]*c[24] + 2*(c[26]*c[26])*c[24] + 4*c[26]*c[24] + 2*c[24]) + 2*c[13]*c[14]*c[25]*(c[26]*c[26])*(c[23]*c[23])/(2*c[12]*c[24] + 4*c[13]*c[14]*c[26]*c[24] + 4*c[13]*c[14]*c[24] + 2*c[13]*c[24] + 2*(c[26]*c[26])*c[24] + 4*c[26]*c[24] + 2*c[24]) + 2*c[13]*c[14]*(c[26]*c[26])*(c[23]*c[23])/(2*c[12]*c[24] + 4*c[13]*c[14]*c[26]*c[24] + 4*c[13]*c[14]*c[24] + 2*c[13]*c[24] + 2*(c[26]*c[26])*c[24] + 4*c[26]*c[24] + 2*c[24])
     c[42] = c[11]
+    c[43] = 0
 
 
 cdef inline void _rhs(double t, const double *y, const double *c, double *dy) noexcept nogil:

@@ -1,22 +1,24 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
 # system: pd_slowflow_paper - slow flow of the PD-controlled 2R robot (paper variant)
 # source: derive/models/pd_mms.py (variant paper)
-# inputs sha256: 8528cf2286f84417f511b5b8a657a2b696b2081bc56078c7dde76858f70f414e
-# sympy 1.14.0, templates sha256: d2c4ceafb3caca7d0ed76ba545826f5cfc80c588ce03d6aed252ced10362f1d1
+# inputs sha256: 7e2478297f6f29f253718a13ab44b27558f9aad99912f72a0ffbc4c6d1451f0c
+# sympy 1.14.0, templates sha256: ffadd7fdaaf223d66f09ffa95d09e8623d34aeb98b61178710023fa1d1189cbb
 #
 # Kernels over slots: t the time, y[0..N-1] the states (x1, y1, x2, y2),
 # c[0..NC-1] the constants: NP parameters (m1, m2, l1, r1, r2, I1, I2, Af1, Af2, Kp, Kv, Omega),
-# then the derived constants and time_rate. Included by the runtime's engine.
+# then the derived constants, time_rate and forcing_period (0: autonomous). Included by the
+# runtime's engine.
 
 from libc.math cimport sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, exp, log, sqrt, pow, fabs, M_PI, M_E
 
 cdef enum:
     N = 4
     NP = 12
-    NC = 91
+    NC = 92
     NERR = 0
     NSTART = 1
     TIME_RATE_SLOT = 90
+    PERIOD_SLOT = 91
 
 cdef inline void _derived(double *c) noexcept nogil:
     """Fill the derived constants c[NP:] from the parameters c[:NP]."""
@@ -99,6 +101,7 @@ cdef inline void _derived(double *c) noexcept nogil:
     c[88] = c[70]*(c[80] + c[81]*c[26])
     c[89] = c[70]*(c[82] + c[83]*c[26])
     c[90] = c[11]
+    c[91] = 0
 
 
 cdef inline void _rhs(double t, const double *y, const double *c, double *dy) noexcept nogil:

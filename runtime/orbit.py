@@ -1,0 +1,284 @@
+"""Periodic orbits of a periodically forced system by shooting, and their Floquet multipliers.
+
+Newton on G(x) = phi(t0, t0 + kT, x) - x, where T is the system's forcing period (System.period)
+and k the period multiple; the Jacobian Phi - I comes from the compiled variational equations
+(engine `flow`), and Phi at the converged orbit is the monodromy matrix, whose eigenvalues are the
+Floquet multipliers. Where the system declares a symmetry (y, t) -> (S y, t + T/2) and k is odd, an
+orbit with S x(t0 + kT/2) = x(t0) is symmetric; its half-period map H(x) = S phi(t0, t0 + kT/2, x)
+has multipliers whose squares are the orbit's, and which tell a symmetry-breaking pitchfork
+(H's multiplier -1) from a fold (+1) (Swift and Wiesenfeld 1984).
+
+An orbit that cannot be found is a status with its reason, never an exception.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..base.seeds import SEED
+from . import status as st
+from .model import Model, ParameterError
+
+# Shooting needs the flow map to many more digits than the Newton tolerance: rtol 1e-10 and
+# atol 1e-12 give residuals near 1e-11 on the robots; tol is on max|G| / max(1, max|x|).
+ORBIT_DEFAULTS = dict(rtol=1e-10, atol=1e-12, tol=1e-9, max_iter=40, transient_periods=40,
+                      boundary_tol=1e-6, harmonics=5, samples=64, max_norm=1e8, max_steps=4_000_000)
+STATUSES = ("ok", "not_converged", "no_period", "invalid_multiple", "integration_failed")
+VERDICTS = ("stable", "unstable", "boundary")
+SYMMETRY_TOL = 1e-7      # |S x(t0 + kT/2) - x(t0)| / max(1, |x|) below it: a symmetric orbit
+
+
+@dataclass(frozen=True)
+class PeriodicOrbit:
+    """A period-k orbit through `state` at time `t0`, or why there is none (`status`, `message`).
+
+    `multipliers` are the monodromy matrix's eigenvalues, largest modulus first; `verdict` is
+    stable (all moduli below 1 - boundary_tol), unstable (one above 1 + boundary_tol) or
+    boundary. `harmonics[i, j]` is the amplitude of state i at j/k times the forcing frequency
+    (j = 0 the mean); `amplitude[i]` its largest |value| over the orbit.
+    """
+    system: str
+    parameters: dict
+    period_multiple: int
+    status: str
+    message: str
+    t0: float = 0.0
+    period: float = math.nan
+    state: np.ndarray = field(default_factory=lambda: np.empty(0))
+    residual: float = math.nan
+    iterations: int = 0
+    multipliers: np.ndarray = field(default_factory=lambda: np.empty(0, complex))
+    verdict: str = ""
+    boundary_tol: float = math.nan
+    symmetric: bool | None = None
+    half_multipliers: np.ndarray | None = None
+    harmonics: np.ndarray = field(default_factory=lambda: np.empty((0, 0)))
+    amplitude: np.ndarray = field(default_factory=lambda: np.empty(0))
+    monodromy: np.ndarray = field(default_factory=lambda: np.empty((0, 0)), repr=False)
+    state_labels: tuple = ()
+    nsteps: int = 0
+
+    @property
+    def ok(self) -> bool:
+        return self.status == "ok"
+
+    @property
+    def moduli(self) -> np.ndarray:
+        return np.abs(self.multipliers)
+
+    def to_dict(self) -> dict:
+        """JSON-ready: complex numbers as [re, im]."""
+        cx = lambda z: None if z is None else [[float(v.real), float(v.imag)] for v in z]  # noqa: E731
+        return {"system": self.system, "parameters": self.parameters, "period_multiple": self.period_multiple,
+                "status": self.status, "message": self.message, "t0": self.t0, "period": self.period,
+                "states": list(self.state_labels), "state": self.state.tolist(), "residual": self.residual,
+                "iterations": self.iterations, "multipliers": cx(self.multipliers),
+                "moduli": self.moduli.tolist(), "verdict": self.verdict, "boundary_tol": self.boundary_tol,
+                "symmetric": self.symmetric, "half_multipliers": cx(self.half_multipliers),
+                "harmonics": self.harmonics.tolist(), "amplitude": self.amplitude.tolist(),
+                "nsteps": self.nsteps}
+
+
+def check_settings(settings: dict) -> dict:
+    unknown = sorted(set(settings) - set(ORBIT_DEFAULTS))
+    if unknown:
+        raise ParameterError(f"unknown orbit setting {', '.join(unknown)}; allowed: {', '.join(ORBIT_DEFAULTS)}")
+    s = {**ORBIT_DEFAULTS, **settings}
+    for key in ("rtol", "atol", "tol", "boundary_tol", "max_norm"):
+        if not (isinstance(s[key], (int, float)) and math.isfinite(s[key]) and s[key] > 0):
+            raise ParameterError(f"`{key}` must be a positive finite number, got {s[key]!r}")
+    for key, lo in (("max_iter", 1), ("transient_periods", 0), ("harmonics", 0), ("samples", 8), ("max_steps", 1)):
+        if not (isinstance(s[key], (int, float)) and int(s[key]) == s[key] and s[key] >= lo):
+            raise ParameterError(f"`{key}` must be an integer >= {lo}, got {s[key]!r}")
+    return s
+
+
+class Shooter:
+    """The flow map of one system at one parameter point over k forcing periods, with its checks."""
+
+    def __init__(self, model: Model, c: np.ndarray, k: int, settings: dict, t0: float = 0.0):
+        self.model, self.c, self.k, self.s, self.t0 = model, c, k, settings, t0
+        self.T = model.period(c)
+        self.nsteps = 0
+
+    def problem(self) -> tuple[str, str] | None:
+        """(status, message) where no orbit can be sought, else None."""
+        if self.T is None:
+            return "no_period", (f"system `{self.model.name}` declares no forcing period (System.period): "
+                                 "periodic orbits need a periodically forced system")
+        if not (isinstance(self.k, (int, np.integer)) and self.k >= 1):
+            return "invalid_multiple", f"the period multiple must be an integer >= 1, got {self.k!r}"
+        if not (math.isfinite(self.T) and self.T > 0):
+            return "no_period", f"the forcing period must be positive and finite, got {self.T}"
+        return None
+
+    def flow(self, x, duration=None):
+        """(y(t0 + duration), Phi, status code, t_stop); duration defaults to kT."""
+        s = self.s
+        y1, Phi, code, t_stop, nsteps = self.model.kernels.flow(
+            self.c, x, self.t0, self.t0 + (self.k * self.T if duration is None else duration),
+            float(s["rtol"]), float(s["atol"]), float(s["max_norm"]), int(s["max_steps"]))
+        self.nsteps += nsteps
+        return y1, Phi, code, t_stop
+
+    def settle(self, x):
+        """The state after transient_periods forcing periods from x (at a time congruent to t0)."""
+        n = int(self.s["transient_periods"])
+        if n == 0:
+            return x, st.OK, self.t0
+        Y, code, t_stop, nsteps, *_ = self.model.kernels.integrate(
+            self.c, x, [self.t0, self.t0 + n * self.T], float(self.s["rtol"]), float(self.s["atol"]), 0.0,
+            float(self.s["max_norm"]), int(self.s["max_steps"]))
+        self.nsteps += nsteps
+        return Y[-1], code, t_stop
+
+
+def _scale(x) -> float:
+    return max(1.0, float(np.max(np.abs(x))))
+
+
+def newton(sh: Shooter, x) -> tuple[np.ndarray, np.ndarray | None, float, int, int, float]:
+    """Damped Newton on phi(x) - x: (x, Phi at x, residual, iterations, status code, t_stop)."""
+    tol, n = float(sh.s["tol"]), len(x)
+    y1, Phi, code, t_stop = sh.flow(x)
+    if code != st.OK:
+        return x, None, math.inf, 0, code, t_stop
+    G = y1 - x
+    r = float(np.max(np.abs(G)))
+    for it in range(int(sh.s["max_iter"])):
+        if r <= tol * _scale(x):
+            return x, Phi, r, it, st.OK, t_stop
+        try:
+            dx = np.linalg.solve(Phi - np.eye(n), -G)
+        except np.linalg.LinAlgError:
+            return x, Phi, r, it, st.OK, t_stop
+        lam = 1.0
+        while lam > 1e-3:
+            xn = x + lam * dx
+            yn, Pn, code, t_stop = sh.flow(xn)
+            rn = float(np.max(np.abs(yn - xn))) if code == st.OK else math.inf
+            if rn < r:
+                break
+            lam /= 2
+        if not rn < r:
+            return x, Phi, r, it + 1, st.OK, t_stop
+        x, Phi, G, r = xn, Pn, yn - xn, rn
+    return x, Phi, r, int(sh.s["max_iter"]), st.OK, t_stop
+
+
+def stability(multipliers, boundary_tol: float) -> str:
+    m = float(np.max(np.abs(multipliers)))
+    return "stable" if m < 1 - boundary_tol else ("unstable" if m > 1 + boundary_tol else "boundary")
+
+
+def sorted_eigvals(M) -> np.ndarray:
+    w = np.linalg.eigvals(M)
+    return w[np.lexsort((-w.imag, -np.abs(w)))]
+
+
+def half_period_map(sh: Shooter, x):
+    """(H(x) - x, multipliers of DH) for a symmetric system and odd k, else None."""
+    sym = sh.model.symmetry
+    if sym is None or sym["shift"] != 0.5 or sh.k % 2 == 0:
+        return None
+    S = np.diag(np.asarray(sym["signs"], dtype=float))
+    y, Phi, code, _ = sh.flow(x, sh.k * sh.T / 2)
+    if code != st.OK:
+        return None
+    return S @ y - x, sorted_eigvals(S @ Phi)
+
+
+def harmonics(sh: Shooter, x, n_harmonics: int, samples: int):
+    """Amplitudes of harmonics 0..n_harmonics (of 1/(kT)) and max |x_i| over one orbit."""
+    m = samples * sh.k
+    times = sh.t0 + sh.k * sh.T * np.arange(m + 1) / m
+    Y, code, *_ = sh.model.kernels.integrate(sh.c, x, times, float(sh.s["rtol"]), float(sh.s["atol"]), 0.0,
+                                             float(sh.s["max_norm"]), int(sh.s["max_steps"]))
+    Y = Y[:-1]
+    F = np.abs(np.fft.rfft(Y, axis=0)) / m
+    F[1:] *= 2
+    return F[:n_harmonics + 1].T.copy(), np.max(np.abs(Y), axis=0)
+
+
+def check_declarations(model: Model, c, seed: int = SEED):
+    """The declared period and symmetry hold at seeded random points (a wrong declaration would give
+    orbits of the wrong system): a ParameterError naming the mismatch otherwise."""
+    T = model.period(c)
+    if T is None:
+        return
+    rng = np.random.default_rng(seed)
+    f = model.kernels.rhs
+    sym = model.symmetry
+    S = None if sym is None else np.asarray(sym["signs"], dtype=float)
+    for _ in range(3):
+        t, y = rng.uniform(0, T), rng.uniform(-1, 1, model.n)
+        ref = f(t, y, c)
+        scale = 1e-9 * (1 + np.max(np.abs(ref)))
+        if np.max(np.abs(f(t + T, y, c) - ref)) > scale:
+            raise ParameterError(f"system `{model.name}` declares the forcing period {T:g}, but its rhs at "
+                                 f"t + {T:g} differs from the rhs at t = {t:.6g}")
+        if S is not None and np.max(np.abs(f(t + sym["shift"] * T, S * y, c) - S * ref)) > scale:
+            raise ParameterError(f"system `{model.name}` declares the symmetry (y, t) -> (S y, t + "
+                                 f"{sym['shift']:g} T) with S = diag{tuple(sym['signs'])}, which its rhs does not have")
+
+
+def periodic_orbit(model: Model, params: dict | None = None, start="rest", *, period_multiple: int = 1,
+                   t0: float = 0.0, **settings) -> PeriodicOrbit:
+    """The period-k orbit reached from `start` (a name or a state) after transient_periods forcing
+    periods, refined by shooting; a PeriodicOrbit whose status says whether it was found."""
+    s = check_settings(settings)
+    c = model.constants(params)
+    base = dict(system=model.name, parameters=dict(zip(model.parameter_names, model.parameter_vector(params).tolist())),
+                period_multiple=period_multiple, state_labels=tuple(model.state_labels))
+    sh = Shooter(model, c, period_multiple, s, t0)
+    bad = sh.problem()
+    if bad:
+        return PeriodicOrbit(**base, status=bad[0], message=bad[1])
+    check_declarations(model, c)
+    x0 = model.start(start, c)
+    x, code, t_stop = sh.settle(x0)
+    if code != st.OK:
+        name, msg = st.describe(code, t_stop)
+        return PeriodicOrbit(**base, status="integration_failed", message=f"the transient: {msg} ({name})",
+                             nsteps=sh.nsteps)
+    return refine(sh, x, base)
+
+
+def refine(sh: Shooter, x, base: dict) -> PeriodicOrbit:
+    """Shooting from x, and the orbit's multipliers, symmetry and harmonics."""
+    s = sh.s
+    x, Phi, r, iters, code, t_stop = newton(sh, np.asarray(x, dtype=float))
+    common = dict(base, t0=sh.t0, period=sh.k * sh.T, residual=r, iterations=iters, boundary_tol=float(s["boundary_tol"]))
+    if code != st.OK:
+        name, msg = st.describe(code, t_stop)
+        return PeriodicOrbit(**common, state=x, status="integration_failed", message=f"{msg} ({name})", nsteps=sh.nsteps)
+    if not r <= float(s["tol"]) * _scale(x):
+        return PeriodicOrbit(**common, state=x, status="not_converged", nsteps=sh.nsteps,
+                             message=f"Newton did not converge: residual {r:.3g} after {iters} iterations "
+                                     f"(tolerance {float(s['tol']) * _scale(x):.3g})")
+    mult = sorted_eigvals(Phi)
+    half = half_period_map(sh, x)
+    symmetric = None if half is None else bool(np.max(np.abs(half[0])) <= SYMMETRY_TOL * _scale(x))
+    H, amp = harmonics(sh, x, int(s["harmonics"]), int(s["samples"]))
+    return PeriodicOrbit(**common, state=x, status="ok", message="converged", multipliers=mult,
+                         verdict=stability(mult, float(s["boundary_tol"])), symmetric=symmetric,
+                         half_multipliers=half[1] if symmetric else None, harmonics=H, amplitude=amp,
+                         monodromy=Phi, nsteps=sh.nsteps)
+
+
+def periodic_orbits(model: Model, params: dict | None = None, starts=("rest",), *, random: int = 0,
+                    radius: float = 1.0, seed: int = SEED, period_multiple: int = 1, **settings) -> list[PeriodicOrbit]:
+    """Coexisting period-k orbits: one search from each of `starts` and from `random` seeded states
+    uniform in [-radius, radius]^n; the distinct converged orbits, stable first, then by amplitude."""
+    if not (isinstance(random, int) and random >= 0):
+        raise ParameterError(f"`random` must be an integer >= 0, got {random!r}")
+    rng = np.random.default_rng(seed)
+    all_starts = list(starts) + [rng.uniform(-radius, radius, model.n) for _ in range(random)]
+    found = []
+    for start in all_starts:
+        orb = periodic_orbit(model, params, start, period_multiple=period_multiple, **settings)
+        if orb.ok and not any(np.max(np.abs(orb.state - o.state)) <= 1e-6 * _scale(o.state) for o in found):
+            found.append(orb)
+    return sorted(found, key=lambda o: (o.verdict != "stable", float(np.max(o.amplitude))))

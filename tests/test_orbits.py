@@ -1,0 +1,166 @@
+"""Periodic orbits, Floquet multipliers and continuation (runtime/orbit.py, runtime/continuation.py),
+against closed forms (the forced linear oscillator, Nayfeh's Duffing frequency response), a second
+method (a long simulation, the Lyapunov exponent) and brackets found by plain shooting."""
+import json
+import math
+
+import numpy as np
+import pytest
+from scipy.optimize import brentq
+
+import robochaos
+from robochaos.cli import main
+from robochaos.runtime.model import ParameterError
+
+DUFFING = "examples/duffing.py"
+
+
+@pytest.fixture(scope="module")
+def duffing(user_model):
+    return user_model("duffing")
+
+
+def test_linear_oscillator_orbit_and_multipliers_match_the_closed_form(duffing):
+    """x'' + 2 mu x' + w0^2 x = F cos(Omega t): x = X cos(Omega t - phi), multipliers exp(lambda T)."""
+    mu, w0, F, Om = 0.1, 1.3, 0.7, 0.8
+    orb = robochaos.orbit(duffing, {"mu": mu, "w0": w0, "alpha": 0.0, "F": F, "Omega": Om})
+    assert orb.ok and orb.verdict == "stable" and orb.symmetric
+    X = F / math.hypot(w0**2 - Om**2, 2 * mu * Om)
+    phi = math.atan2(2 * mu * Om, w0**2 - Om**2)
+    np.testing.assert_allclose(orb.state, [X * math.cos(phi), X * Om * math.sin(phi)], atol=1e-9)
+    T = 2 * math.pi / Om
+    lam = -mu + 1j * math.sqrt(w0**2 - mu**2)
+    exact = np.exp(np.array([lam, lam.conjugate()]) * T)
+    np.testing.assert_allclose(np.sort_complex(orb.multipliers), np.sort_complex(exact), atol=1e-8)
+    np.testing.assert_allclose(np.sort_complex(orb.half_multipliers**2), np.sort_complex(exact), atol=1e-8)
+    assert orb.harmonics[0, 1] == pytest.approx(X, rel=1e-9)
+    assert orb.harmonics[0, 0] < 1e-9 and orb.harmonics[0, 2] < 1e-9
+
+
+def test_shooting_equals_the_end_of_a_long_simulation_and_the_lyapunov_exponent():
+    params = {"Kp": 54, "Kv": 4, "Omega": 2}
+    orb = robochaos.orbit("pd", params)
+    assert orb.ok and orb.verdict == "stable" and orb.residual < 1e-9
+    periods = 400
+    traj = robochaos.trajectory("pd", [0.0, periods * orb.period], params, rtol=1e-11, atol=1e-13)
+    np.testing.assert_allclose(traj.y[-1], orb.state, atol=1e-7)
+    lyap = robochaos.lyapunov("pd", params, exponents=1)
+    assert lyap.exponents[0] == pytest.approx(math.log(orb.moduli[0]) / orb.period, abs=3 * lyap.stderr[0] + 1e-3)
+
+
+def test_what_cannot_be_an_orbit_is_a_status(user_model):
+    lorenz = robochaos.orbit(user_model("lorenz"))
+    assert lorenz.status == "no_period" and "forcing period" in lorenz.message
+    assert robochaos.orbit("pd", period_multiple=0).status == "invalid_multiple"
+    chaotic = robochaos.orbit("pd", {"Kp": 54, "Kv": 1}, max_iter=3)
+    assert chaotic.status == "not_converged" and chaotic.iterations == 3 and chaotic.residual > 1e-6
+    assert "residual" in chaotic.message and "3 iterations" in chaotic.message
+    with pytest.raises(ParameterError, match="unknown orbit setting"):
+        robochaos.orbit("pd", rtoll=1)
+
+
+def test_a_wrong_declaration_is_refused():
+    import sympy as sp
+    t, x, v, w = sp.symbols("t x v w", real=True)
+    wrong = robochaos.System(name="wrong_period", time=t, states=(x, v),
+                             parameters=(robochaos.Parameter(w, 2.0, "frequency", 0),),
+                             rhs=(v, -x - 0.1 * v + sp.cos(w * t)), period=sp.pi / w)
+    with pytest.raises(ParameterError, match="forcing period"):
+        robochaos.orbit(wrong)
+
+
+def test_the_orbit_command_and_its_exit_codes(capsys):
+    assert main(["orbit", "--Kp", "54", "--Kv", "4", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    api = robochaos.orbit("pd", {"Kp": 54, "Kv": 4})
+    np.testing.assert_allclose(out["state"], api.state, rtol=1e-12)
+    np.testing.assert_allclose(out["moduli"], api.moduli, rtol=1e-12)
+    assert out["verdict"] == "stable" and out["symmetric"] is True
+    assert main(["orbit", "--period-multiple", "0"]) == 2
+    assert "integer >= 1" in capsys.readouterr().out
+    assert main(["orbit", "--Kv", "1", "--tol", "1e-14", "--transient-periods", "0"]) == 1
+
+
+def test_the_pd_robot_route_pitchfork_then_period_doubling():
+    """The continued symmetric orbit loses stability in a symmetry-breaking pitchfork, the asymmetric
+    orbit in a period doubling; plain shooting from a transient on either side brackets each."""
+    branches = robochaos.continuation("pd", "Kv", (4.0, 2.3), {"Kp": 54}, max_branches=3)
+    events = [(b, e) for b in branches for e in b.events]
+    kinds = [e.kind for _, e in events]
+    assert kinds[:2] == ["pitchfork", "period_doubling"], kinds
+    pf, pd = events[0][1].value, events[1][1].value
+    assert 2.3 < pd < pf < 4.0
+    above = robochaos.orbit("pd", {"Kp": 54, "Kv": pf + 0.02})
+    below = robochaos.orbit("pd", {"Kp": 54, "Kv": pf - 0.02}, transient_periods=200)
+    assert above.verdict == "stable" and above.symmetric is True
+    assert below.verdict == "stable" and below.symmetric is False
+    assert robochaos.orbit("pd", {"Kp": 54, "Kv": pd + 0.01}, transient_periods=200).verdict == "stable"
+    period2 = robochaos.orbit("pd", {"Kp": 54, "Kv": pd - 0.01}, period_multiple=2, transient_periods=200)
+    assert period2.verdict == "stable"
+    assert robochaos.orbit("pd", {"Kp": 54, "Kv": pd - 0.01}, transient_periods=200).status != "ok" or \
+        robochaos.orbit("pd", {"Kp": 54, "Kv": pd - 0.01}, transient_periods=200).verdict == "unstable"
+    assert all(abs(e.accuracy) <= 1e-6 for _, e in events)
+    assert branches[1].period_multiple == 1 and branches[2].period_multiple == 2
+
+
+def _nayfeh_folds(mu, alpha, F):
+    """Fold frequencies of a^2 (mu^2 + (sigma - 3 alpha a^2/8)^2) = F^2/4 (Nayfeh and Mook 4.1.1, w0 = 1):
+    with u = sigma - 3 alpha a^2/8, a fold has u^2 - (3 alpha a^2/4) u + mu^2 = 0."""
+    folds = []
+    for sign in (1, -1):
+        def u(a):
+            b = 0.75 * alpha * a * a
+            return (b + sign * math.sqrt(b * b - 4 * mu * mu)) / 2
+        h = lambda a: a * a * (mu * mu + u(a) ** 2) - F * F / 4  # noqa: E731
+        a0 = math.sqrt(2 * mu / (0.75 * alpha)) * (1 + 1e-12)
+        grid = np.geomspace(a0, 10 * F / mu, 2000)
+        vals = [h(a) for a in grid]
+        for lo, hi, vlo, vhi in zip(grid, grid[1:], vals, vals[1:]):
+            if vlo * vhi < 0:
+                a = brentq(h, lo, hi, xtol=1e-15)
+                folds.append(1 + u(a) + 3 * alpha * a * a / 8)
+    return sorted(folds)
+
+
+def test_duffing_slow_flow_folds_match_nayfeh():
+    p = {"mu": 0.05, "alpha": 1.0, "F": 0.1}
+    branch, = robochaos.continuation(DUFFING, "Omega", (0.9, 1.5), p, kind="fixed_point")
+    folds = sorted(e.value for e in branch.events if e.kind == "fold")
+    np.testing.assert_allclose(folds, _nayfeh_folds(0.05, 1.0, 0.1), rtol=1e-7)
+    assert branch.values[-1] >= 1.5 and branch.status == "ok"
+
+
+def test_duffing_full_branch_through_two_folds_approaches_nayfeh_as_the_forcing_shrinks():
+    """mu ~ s^2, F ~ s^3 keeps the first-order picture (amplitude ~ s, detuning ~ s^2); the full
+    equations' folds approach it with an error ~ s^2 relative to the detuning."""
+    errors = []
+    for s in (1.0, 0.7):
+        mu, F = 0.01 * s**2, 0.008 * s**3
+        p = {"mu": mu, "alpha": 1.0, "F": F}
+        branch = robochaos.continuation(DUFFING, "Omega", (1 - 0.03 * s**2, 1 + 0.08 * s**2), p,
+                                        ds=1e-3 * s**2, ds_max=5e-3 * s**2)[0]
+        folds = sorted(e.value for e in branch.events if e.kind == "fold")
+        assert len(folds) == 2 and branch.values[-1] >= 1 + 0.08 * s**2, (folds, branch.message)  # through both
+        assert np.any(np.diff(branch.values) < 0)                       # it turned back between them
+        ref = _nayfeh_folds(mu, 1.0, F)
+        errors.append(max(abs(f - r) / (r - 1) for f, r in zip(folds, ref)))
+    assert errors[1] < errors[0] / 1.5 and errors[1] < 0.1, errors
+
+
+def test_the_continue_command_writes_the_branch(tmp_path, capsys):
+    out = tmp_path / "c.nc"
+    assert main(["continue", "--param", "Kv=4:2.6", "--Kp", "54", "--no-switch", "--out", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "pitchfork at Kv = 2.67" in text
+    import xarray as xr
+    ds = xr.open_dataset(out, engine="scipy")
+    api, = robochaos.continuation("pd", "Kv", (4, 2.6), {"Kp": 54}, switch=False)
+    np.testing.assert_allclose(ds.Kv.values, api.values, rtol=1e-12)
+    assert list(ds.event_kind.values) == ["pitchfork"] and ds.Kv.attrs["units"] == "N m s/rad"
+    rows = (tmp_path / "c.csv").read_text().splitlines()
+    assert rows[0].startswith("branch,period_multiple,Kv,stable") and len(rows) == len(api.values) + 1
+    assert (tmp_path / "c.events.csv").read_text().count("pitchfork") == 1 and (tmp_path / "c.png").stat().st_size > 0
+    for bad, msg in ((["--param", "Kv=4"], "exactly one"), (["--param", "Kv=4:2", "--Kp", "1:2"], "exactly one"),
+                     (["--param", "Kv=4:4"], "two different")):
+        assert main(["continue", *bad, "--out", str(out)]) == 2
+        assert msg in capsys.readouterr().err
