@@ -12,8 +12,9 @@ and this package's Python API on top (robochaos/api.py, docs/api.md):
 
 `System`, `Parameter`, `Symmetry` and `MMSProblem` (to describe a system in a session) import sympy, on first use.
 """
-from .api import (CLASSES, LYAPUNOV_DEFAULTS, MAP_DEFAULTS, ORBIT_DEFAULTS, STATUSES, Branch, Event, FixedPoint,
-                  LyapunovResult, Model, PeriodicOrbit, Progress, Trajectory, builtin_systems, chaos_map, coefficients,
+from .api import (CLASSES, FLOQUET_CLASSES, LYAPUNOV_DEFAULTS, MAP_DEFAULTS, ORBIT_DEFAULTS, STATUSES, Branch, Event, FixedPoint,
+                  LyapunovResult, Model, PeriodicOrbit, Progress, Trajectory, bifurcation_diagram, builtin_systems, chaos_map,
+                  coefficients,
                   continuation, fixed_points, grid, load, load_slow_flow, lyapunov, orbit, orbits, sweep, trajectory)
 from .base.provenance import __version__
 
@@ -32,6 +33,6 @@ def __getattr__(name):
 
 
 __all__ = ["__version__", "builtin_systems", "load", "load_slow_flow", "lyapunov", "trajectory", "coefficients",
-           "fixed_points", "grid", "sweep", "chaos_map", "orbit", "orbits", "continuation", "Model", "LyapunovResult",
+           "fixed_points", "grid", "sweep", "chaos_map", "orbit", "orbits", "continuation", "bifurcation_diagram", "Model", "LyapunovResult",
            "FixedPoint", "Trajectory", "PeriodicOrbit", "Branch", "Event", "Progress", "MAP_DEFAULTS",
-           "LYAPUNOV_DEFAULTS", "ORBIT_DEFAULTS", "CLASSES", "STATUSES", *_SYMBOLIC]
+           "LYAPUNOV_DEFAULTS", "ORBIT_DEFAULTS", "CLASSES", "FLOQUET_CLASSES", "STATUSES", *_SYMBOLIC]

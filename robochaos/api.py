@@ -21,7 +21,7 @@ from .runtime.continuation import Branch, Event, continue_fixed_points, continue
 from .runtime.model import Model, ParameterError, load_model
 from .runtime.model import load_slow_flow as _builtin_slow_flow
 from .runtime.orbit import ORBIT_DEFAULTS, PeriodicOrbit, periodic_orbit, periodic_orbits
-from .runtime.point import CLASSES, STATUSES
+from .runtime.point import CLASSES, FLOQUET_CLASSES, STATUSES
 from .runtime.progress import Progress
 from .runtime.stability import N_STARTS, RH_RTOL, SEED, FixedPoint
 from .runtime.stability import fixed_points as _fixed_points
@@ -256,6 +256,30 @@ def continuation(system, parameter: str, span, params: dict | None = None, *, ki
     return branches
 
 
+def bifurcation_diagram(system, parameter: str, values, params: dict | None = None, *, start="rest", out=None,
+                        branches=None, state: str | None = None, threads: int | None = None,
+                        scheduler: str | None = None, progress: bool = False, **settings):
+    """The stroboscopic bifurcation diagram over one parameter: `chaos_map(..., method="strobe")`
+    (the state once per forcing period after `strobe_transient` periods, for `strobe_periods`
+    periods, and the largest Lyapunov exponent), in parallel on the map backends, resumable.
+
+    With `out` (.nc) the map's files and a PNG (out.png: the samples of `state`, default the first,
+    over the parameter, lambda1 beneath, and `branches` from `continuation` laid over) are written.
+    Returns the map's Dataset.
+    """
+    model = load(system)
+    if isinstance(values, str) and values.count(":") == 2:       # FROM:TO:N in either direction
+        a, b, n = values.split(":")
+        values = ":".join(sorted((a, b), key=float) + [n])
+    vals = np.sort(np.atleast_1d(parse_axis(values, parameter) if isinstance(values, str) else values).astype(float))
+    ds = chaos_map(model, {parameter: vals}, params, method="strobe", start=start, out=out, threads=threads,
+                   scheduler=scheduler, progress=progress, **settings)
+    if out is not None:
+        from .runtime import diagrams
+        diagrams.plot(ds, model, Path(out).with_suffix(".png"), state, branches)
+    return ds
+
+
 def grid(axes, params: dict | None = None) -> Grid:
     """A map's grid: `axes` name -> values (a sequence, or text `start:stop:count` / `a,b,c`), in order
     (the last varies fastest), and fixed parameter values `params`."""
@@ -268,7 +292,7 @@ def grid(axes, params: dict | None = None) -> Grid:
 def sweep(system, axes, params: dict | None = None, *, method: str = "full", variant: str | None = None,
           slow_flow=None, start="rest", rh_rtol: float = RH_RTOL, **settings) -> Sweep:
     """The sweep `chaos_map` runs (for `describe()`, `key`, or running it on a backend of your own)."""
-    full = load(system) if method in ("full", "both") else None
+    full = load(system) if method in ("full", "both", "floquet", "strobe") else None
     slow = None
     if method in ("slowflow", "both"):
         slow = load_slow_flow(slow_flow if slow_flow is not None else system,
@@ -288,9 +312,13 @@ def chaos_map(system, axes, params: dict | None = None, *, method: str = "full",
         1 to 4 parameters of the system; values a sequence or text `start:stop:count` / `a,b,c`.
     params : dict, optional
         Fixed values of other parameters.
-    method : {"full", "slowflow", "both"}
+    method : {"full", "slowflow", "both", "floquet"}
         full: the largest Lyapunov exponent of the full equations from `start`; slowflow: the
-        paper's rule (fixed points, Routh-Hurwitz, then the slow flow's exponent); both.
+        paper's rule (fixed points, Routh-Hurwitz, then the slow flow's exponent); both;
+        floquet: the period-1 orbit by shooting and its Floquet multipliers (fl_* variables),
+        each point of a line along the last axis started from its neighbour's orbit;
+        strobe: full, and the state once per forcing period after a transient (st_<state>_<k>), the
+        stroboscopic bifurcation diagram over one axis.
     variant, slow_flow
         The slow flow: a built-in's `variant`, or anything `load_slow_flow` takes (default: the
         system's own, the `problem` of a system file).
@@ -305,7 +333,8 @@ def chaos_map(system, axes, params: dict | None = None, *, method: str = "full",
         A journal at `out` from a different sweep is kept as *.journal.stale and the map starts
         afresh (for a job that owns its folder); by default it is refused.
     **settings
-        t_end, transient, rtol, atol, qr_interval, blocks, max_steps (MAP_DEFAULTS, the Lyapunov defaults).
+        t_end, transient, rtol, atol, qr_interval, blocks, max_steps (MAP_DEFAULTS, the Lyapunov defaults);
+        for floquet, ORBIT_DEFAULTS; strobe adds strobe_transient and strobe_periods (in forcing periods).
 
     Returns
     -------

@@ -361,6 +361,42 @@ def cmd_continue(args) -> int:
     return 0 if branches[0].status in ("ok", "max_points", "unstable") else 1
 
 
+def cmd_diagram(args) -> int:
+    """The stroboscopic bifurcation diagram over one parameter, lambda1 beneath, continued branches over it."""
+    from . import api
+
+    values = dict(args.param)
+    for flag, name in SPELLINGS:
+        if getattr(args, flag) is not None:
+            values[name] = getattr(args, flag)
+    swept = [n for n, v in values.items() if v.count(":") == 2]
+    if len(swept) != 1:
+        raise UsageError("give exactly one parameter as FROM:TO:COUNT (the one swept), e.g. --param Kv=4:0.5:120")
+    name = swept[0]
+    text = values.pop(name)
+    try:
+        fixed = {n: _number(v) for n, v in values.items()}
+    except argparse.ArgumentTypeError as exc:
+        raise UsageError(f"a parameter value {exc}") from None
+    system = _system(args)
+    stem = Path(system).stem if args.system else system
+    out = args.out or Path("out") / f"diagram_{stem}_{name}.nc"
+    if not out.parent.is_dir():
+        raise UsageError(f"--out {out}: the folder {out.parent} does not exist")
+    branches = None
+    if args.branches:
+        a, b = (_number(v) for v in text.split(":")[:2])
+        branches = api.continuation(system, name, (a, b), fixed, start=args.start,
+                                    out=out.with_name(out.stem + "_branches.nc"))
+    ds = api.bifurcation_diagram(system, name, text, fixed, start=args.start, out=out, branches=branches,
+                                 threads=args.threads, progress=not args.quiet)
+    for b in branches or []:
+        for e in b.events:
+            print(f"{e.kind} at {name} = {e.value:.8g} (period-{b.period_multiple} branch)")
+    print(f"wrote {out} (.csv, .meta.json, .png){' and the branches beside it' if branches else ''}", file=sys.stderr)
+    return 0 if ds.sizes[name] else 1
+
+
 class Terminated(KeyboardInterrupt):
     """SIGTERM during a sweep: stop as Ctrl-C does, keeping the finished points."""
 
@@ -392,7 +428,7 @@ def cmd_map(args) -> int:
     system = _system(args)
     builtin = args.system is None
     method = args.method or ("both" if builtin else "full")
-    settings = {k: getattr(args, k) for k in MAP_DEFAULTS}
+    settings = {} if method == "floquet" else {k: getattr(args, k) for k in MAP_DEFAULTS}
     job = api.sweep(system, dict(_map_axes(args, builtin)), dict(args.param), method=method, variant=args.variant,
                     start=args.start, rh_rtol=args.rh_rtol, **settings)
     backend = make_backend(args.threads, args.scheduler)
@@ -408,10 +444,11 @@ def cmd_map(args) -> int:
         return code
     finally:
         signal.signal(signal.SIGTERM, previous)
-    for prefix, what in (("sf", "slow flow"), ("full", "full equations")):
+    for prefix, what, names in (("sf", "slow flow", point.CLASSES), ("full", "full equations", point.CLASSES),
+                                ("fl", "period-1 orbit", point.FLOQUET_CLASSES)):
         if f"{prefix}_class" in ds:
             cls = ds[f"{prefix}_class"].values
-            counts = {name: int((cls == k).sum()) for k, name in enumerate(point.CLASSES)}
+            counts = {name: int((cls == k).sum()) for k, name in enumerate(names)}
             print(f"{what}: " + ", ".join(f"{n} {v}" for n, v in counts.items() if v))
     print(f"wrote {out}, {out.with_suffix('.csv')}, {out.with_suffix('.meta.json')}")
     return 0
@@ -503,9 +540,11 @@ def parser() -> argparse.ArgumentParser:
     mp.add_argument("--start", default="rest",
                     help="the full equations' start, as for lyap: rest, a start the system names, or comma-separated "
                          "values; default %(default)s (the slow flow starts from its `small` state)")
-    mp.add_argument("--method", choices=("slowflow", "full", "both"), default=None,
+    mp.add_argument("--method", choices=("slowflow", "full", "both", "floquet"), default=None,
                     help="slowflow: fixed points, Routh-Hurwitz, then slow-flow Lyapunov (the paper's method); "
-                         "full: the largest Lyapunov exponent of the full equations; "
+                         "full: the largest Lyapunov exponent of the full equations; floquet: the period-1 orbit's "
+                         "Floquet multipliers by shooting, each point from its neighbour's orbit (docs/orbits.md; "
+                         "the integration options below are the Lyapunov method's and do not apply); "
                          "default both for a built-in robot, full for a system file")
     _add_variant(mp)
     mp.add_argument("--out", type=Path, help="NetCDF output (.nc); a .csv and .meta.json go beside it; "
@@ -564,6 +603,17 @@ def parser() -> argparse.ArgumentParser:
                                              "out/continue_<system>_<kind>_<parameter>.nc")
     ct.add_argument("--json", action="store_true", help="print the branches as JSON")
     ct.set_defaults(func=cmd_continue)
+
+    dg = sub.add_parser("diagram", help="stroboscopic bifurcation diagram over one parameter, with lambda1 and "
+                                         "the continued branches")
+    _add_system_options(dg, ranges=True)
+    dg.add_argument("--start", default="rest", help="start of every run, as for lyap; default %(default)s")
+    dg.add_argument("--branches", action="store_true", help="also continue the period-1 orbit from the first value "
+                                                            "(robochaos continue) and draw its branches")
+    dg.add_argument("--out", type=Path, help="NetCDF output (.nc); default out/diagram_<system>_<parameter>.nc")
+    dg.add_argument("--threads", type=int, default=None, help="worker threads; default all cores")
+    dg.add_argument("--quiet", action="store_true", help="no progress line")
+    dg.set_defaults(func=cmd_diagram)
 
     a = sub.add_parser("audit", help="audit the paper's appendix formulas against the derivation (out/audit.md)")
     a.add_argument("--out", type=Path, default=Path("out"), help="output folder; default %(default)s")

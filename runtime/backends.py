@@ -1,5 +1,6 @@
 """Where a sweep's points run. A backend has `describe()` (recorded beside the results) and
-`records(sweep, todo, progress)`, which yields each point's record as it finishes, in any order.
+`records(sweep, units, progress)`, which yields each point's record as its unit (Sweep.units: a
+point, or a line of the Floquet map) finishes, in any order of units.
 Threads here; Dask in runtime/distributed.py, with the same interface."""
 from __future__ import annotations
 
@@ -34,18 +35,18 @@ class Threads:
     def describe(self) -> dict:
         return {"backend": "threads", "threads": self.workers}
 
-    def records(self, sweep, todo: list[int], progress: bool = True):
-        """Finished records as they finish; 2 points per thread in flight, so an interrupt loses few."""
+    def records(self, sweep, units: list[dict], progress: bool = True):
+        """Finished records as their units finish; 2 units per thread in flight, so an interrupt loses few."""
         pool = ThreadPoolExecutor(self.workers)
         try:
-            queue = iter(todo)
-            pending = {pool.submit(sweep.point, i) for i in itertools.islice(queue, 2 * self.workers)}
+            queue = iter(units)
+            pending = {pool.submit(sweep.compute, u) for u in itertools.islice(queue, 2 * self.workers)}
             while pending:
                 finished, pending = wait(pending, return_when=FIRST_COMPLETED)
                 for fut in finished:
-                    yield fut.result()
+                    yield from fut.result()
                     nxt = next(queue, None)
                     if nxt is not None:
-                        pending.add(pool.submit(sweep.point, nxt))
+                        pending.add(pool.submit(sweep.compute, nxt))
         finally:
             pool.shutdown(wait=True, cancel_futures=True)

@@ -14,8 +14,8 @@ One algorithm for two kinds of solution, each a `BranchProblem`:
 A step: the tangent v of the branch (the null vector of [G_x | G_p], oriented as the last one), a
 predictor z + ds v, and Newton on (G(z) = 0, v.(z - z_pred) = 0). ds halves when Newton fails and
 grows by 1.5 after an easy step, within [ds_min, ds_max]. An event between two points is located
-by the secant-bisection method on its test function along the same predictor line, to
-|test| <= locate_tol.
+by the secant-bisection method on its test function along the same predictor line, until the
+critical multiplier (eigenvalue) is within locate_tol of its crossing.
 """
 from __future__ import annotations
 
@@ -138,18 +138,25 @@ class OrbitProblem:
 
     @staticmethod
     def critical(kind, spectrum):
-        """(index of the critical eigenvalue, signed distance from the crossing)."""
+        """(index of the critical multiplier, a smooth test that changes sign at the crossing): for a
+        fold or a period doubling det(Phi -+ I) / prod(1 + |mu|) and the real multiplier nearest +1
+        or -1 (a complex pair can meet on the real axis and split across +1: the determinant sees
+        that, the distance of one multiplier does not); for Neimark-Sacker |mu| - 1 of the complex
+        multiplier nearest the unit circle."""
         mu = spectrum
-        if kind == "fold":
-            i = int(np.argmin(np.abs(mu - 1)))
-            return i, float(mu[i].real - 1)
-        if kind == "period_doubling":
-            i = int(np.argmin(np.abs(mu + 1)))
-            return i, float(mu[i].real + 1)
         cplx = np.abs(mu.imag) > 1e-9 * np.maximum(1, np.abs(mu))
+        if kind in ("fold", "period_doubling"):
+            target = 1.0 if kind == "fold" else -1.0
+            d = np.where(cplx, np.inf, np.abs(mu.real - target))
+            return int(np.argmin(d)), float((np.prod(mu - target) / np.prod(1 + np.abs(mu))).real)
         d = np.where(cplx, np.abs(np.abs(mu) - 1), np.inf)
         i = int(np.argmin(d))
-        return i, float(abs(mu[i]) - 1)
+        return i, (float(abs(mu[i]) - 1) if np.isfinite(d[i]) else math.nan)
+
+    @staticmethod
+    def distance(kind, mu) -> float:
+        """How far the critical multiplier is from its crossing (the located event's accuracy)."""
+        return float(abs(mu - 1) if kind == "fold" else abs(mu + 1) if kind == "period_doubling" else abs(abs(mu) - 1))
 
     def classify(self, kind, x, p, was_symmetric) -> str:
         """On a symmetric branch, a +1 crossing is a pitchfork where the half-period map's multiplier
@@ -222,6 +229,10 @@ class FixedPointProblem:
         i = int(np.argmin(d))
         return i, float(lam[i].real)
 
+    @staticmethod
+    def distance(kind, lam) -> float:
+        return float(abs(lam) if kind == "fold" else abs(lam.real))
+
     def classify(self, kind, x, p, was_symmetric) -> str:
         return kind
 
@@ -258,13 +269,17 @@ class Continuation:
         self.pb, self.s = problem, _check(settings)
 
     def jacobian(self, x, p):
-        """(G, [G_x | G_p], spectrum): G_p by a forward difference of G."""
-        r = self.pb.residual(x, p)
-        if r is None:
-            return None
-        G, Gx, spec = r
+        """(G, [G_x | G_p], spectrum): G_p by a forward difference of G; None where the flow fails or
+        p leaves the parameter's allowed range (the step is then shortened)."""
         h = self.s["fd_step"] * max(1.0, abs(p))
-        Gh = self.pb.g_only(x, p + h)
+        try:
+            r = self.pb.residual(x, p)
+            if r is None:
+                return None
+            G, Gx, spec = r
+            Gh = self.pb.g_only(x, p + h)
+        except ParameterError:
+            return None
         if Gh is None:
             return None
         return G, np.column_stack([Gx, (Gh - G) / h]), spec
@@ -299,22 +314,24 @@ class Continuation:
 
     def locate(self, kind, za, va, ds_b):
         """The point between za (sigma = 0) and za + ds_b va where the event's test function crosses
-        zero: secant-bisection (Illinois) in sigma. (z, spectrum, |test|)."""
+        zero: secant-bisection (Illinois) in sigma, until the critical multiplier is within locate_tol of its
+        crossing. (z, spectrum, that distance)."""
         def g(sigma):
             out = self.correct(za + sigma * va, va)
             if out is None:
                 return None
             z, _, spec, _ = out
-            return self.pb.critical(kind, spec)[1], z, spec
+            i, test = self.pb.critical(kind, spec)
+            return test, z, spec, self.pb.distance(kind, spec[i])
         lo, hi = 0.0, ds_b
         ga, gb = g(lo), g(hi)
-        if ga is None or gb is None:
-            return None
-        best = min((ga, gb), key=lambda r: abs(r[0]))
+        if ga is None or gb is None or not ga[0] * gb[0] <= 0:
+            return None     # no crossing of this test (e.g. a complex pair outside the circle turned real)
+        best = min((ga, gb), key=lambda r: r[3])
         fa, fb = ga[0], gb[0]
         side = 0
-        for _ in range(40):
-            if abs(best[0]) <= self.s["locate_tol"]:
+        for _ in range(60):
+            if best[3] <= self.s["locate_tol"] or abs(hi - lo) < 1e-15 * max(1.0, abs(ds_b)):
                 break
             mid = hi - fb * (hi - lo) / (fb - fa) if fb != fa and fa * fb < 0 else (lo + hi) / 2
             if not min(lo, hi) < mid < max(lo, hi):
@@ -322,7 +339,7 @@ class Continuation:
             gm = g(mid)
             if gm is None:
                 return None
-            if abs(gm[0]) < abs(best[0]):
+            if gm[3] < best[3]:
                 best = gm
             if gm[0] * fb < 0:
                 lo, fa = hi, fb
@@ -331,7 +348,7 @@ class Continuation:
                 fa = fa / 2 if side == 1 else fa
                 side = 1
             hi, fb = mid, gm[0]
-        return best[1], best[2], abs(best[0])
+        return best[1], best[2], best[3]
 
     def run(self, branch: Branch, z0, direction: float, stop, v0=None, max_unstable=None):
         """Continue from the solution z0 = (x, p): dp/ds starts with the sign of `direction` (or
@@ -400,9 +417,10 @@ class Continuation:
             found = self.locate(kind, za, va, ds)
             if found is None:
                 continue
-            z, spec, acc = found
+            z, spec, _ = found
             x, p = z[:n], z[n]
             i, _ = self.pb.critical(kind, spec)
+            acc = self.pb.distance(kind, spec[i])
             w, V = np.linalg.eig(self.pb.matrix(x, p))
             j = int(np.argmin(np.abs(w - spec[i])))
             vec = V[:, j]

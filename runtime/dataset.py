@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from .point import CLASSES, STATUSES
+from .point import FLAGS
 
 
 def assemble(sweep, done: dict) -> dict:
@@ -57,8 +57,8 @@ def to_dataset(sweep, data: dict, meta: dict) -> xr.Dataset:
     variables = {}
     for f in sweep.fields:
         attrs = {"long_name": f.description, "units": f.units}
-        if f.kind in "cs":
-            names = CLASSES if f.kind == "c" else STATUSES
+        if f.kind in FLAGS:
+            names = FLAGS[f.kind]
             attrs.update(flag_values=np.arange(len(names), dtype=np.int32), flag_meanings=" ".join(names))
         variables[f.name] = (dims, data[f.name], attrs)
     for prefix in sweep.prefixes:
@@ -113,8 +113,7 @@ def write_csv(path: Path, ds: xr.Dataset, sweep):
         row = [sweep.grid.axes[k][1][j] for k, j in enumerate(idx)]
         for n, kind in kinds.items():
             v = arrays[n][idx]
-            row.append(CLASSES[v] if kind == "c" else STATUSES[v] if kind == "s" else
-                       int(v) if kind == "i" else repr(float(v)))
+            row.append(FLAGS[kind][v] if kind in FLAGS else int(v) if kind == "i" else repr(float(v)))
         rows.append(row + [reasons[p][codes[p][idx]] for p in reasons])
 
     def write(tmp):

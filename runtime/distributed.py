@@ -47,12 +47,12 @@ class Dask:
     def describe(self) -> dict:
         return {"backend": "dask", "scheduler": self.scheduler}
 
-    def records(self, sweep: Sweep, todo: list[int], progress: bool = True):
-        return records(sweep, todo, self.scheduler, progress)
+    def records(self, sweep: Sweep, units: list[dict], progress: bool = True):
+        return records(sweep, units, self.scheduler, progress)
 
 
-def run_tile(description: dict, key: str, indices: list[int]) -> list[dict]:
-    """On a worker: the records of a tile of points."""
+def run_tile(description: dict, key: str, units: list[dict]) -> list[dict]:
+    """On a worker: the records of a tile of units (Sweep.units)."""
     sweep = _SWEEPS.get(key)
     if sweep is None:
         sweep = Sweep.from_description(description)
@@ -64,7 +64,7 @@ def run_tile(description: dict, key: str, indices: list[int]) -> list[dict]:
             raise RuntimeError(f"this worker would compute a different sweep (its {', '.join(diff)} differ from "
                                f"the client's): install the same robochaos, compiler and generated kernels")
         _SWEEPS[key] = sweep
-    return [sweep.point(i) for i in indices]
+    return [rec for unit in units for rec in sweep.compute(unit)]
 
 
 def _client(scheduler: str):
@@ -81,34 +81,35 @@ def _client(scheduler: str):
                            f"({type(exc).__name__}: {exc}); is it running, and is the address right?") from None
 
 
-def tiles(todo: list[int], seconds_per_point: float, workers: int) -> list[list[int]]:
+def tiles(todo: list, seconds_per_unit: float, workers: int) -> list[list]:
     """Contiguous tiles of about TILE_SECONDS each, at least TILES_PER_WORKER per worker when there is enough work."""
-    size = max(1, min(MAX_TILE, math.ceil(TILE_SECONDS / max(seconds_per_point, 1e-6))))
+    size = max(1, min(MAX_TILE, math.ceil(TILE_SECONDS / max(seconds_per_unit, 1e-6))))
     size = max(1, min(size, math.ceil(len(todo) / (TILES_PER_WORKER * max(workers, 1)))))
     return [todo[k:k + size] for k in range(0, len(todo), size)]
 
 
-def records(sweep: Sweep, todo: list[int], scheduler: str, progress: bool = True):
+def records(sweep: Sweep, units: list[dict], scheduler: str, progress: bool = True):
     """Finished records as tiles finish. The client connects first (an unreachable scheduler is an
-    error before any work); the first point is timed here to size the tiles."""
-    if not todo:
+    error before any work); the first unit is computed here, timed, to size the tiles."""
+    if not units:
         return
     from distributed import as_completed
 
     client, cluster = _client(scheduler)
     try:
         t0 = time.perf_counter()
-        first = sweep.point(todo[0])
-        per_point = time.perf_counter() - t0
-        yield first
-        rest = todo[1:]
+        first = sweep.compute(units[0])
+        per_point = (time.perf_counter() - t0) / len(first)
+        yield from first
+        rest = units[1:]
         if not rest:
             return
         n_workers = max(1, len(client.scheduler_info()["workers"]))
-        parts = tiles(rest, per_point, n_workers)
+        per_unit = per_point * len(first)
+        parts = tiles(rest, per_unit, n_workers)
         if progress:
-            print(f"dask {scheduler}: {n_workers} workers, {len(parts)} tiles of up to {len(parts[0])} points "
-                  f"(about {per_point * len(parts[0]):.1f} s each)", file=sys.stderr)
+            print(f"dask {scheduler}: {n_workers} workers, {len(parts)} tiles of up to {len(parts[0])} units "
+                  f"(about {per_unit * len(parts[0]):.1f} s each)", file=sys.stderr)
         description = sweep.describe(portable=True)
         futures = [client.submit(run_tile, description, sweep.key, part, pure=False, retries=RETRIES)
                    for part in parts]

@@ -155,7 +155,7 @@ def newton(sh: Shooter, x) -> tuple[np.ndarray, np.ndarray | None, float, int, i
         except np.linalg.LinAlgError:
             return x, Phi, r, it, st.OK, t_stop
         lam = 1.0
-        while lam > 1e-3:
+        while lam > 1 / 16:
             xn = x + lam * dx
             yn, Pn, code, t_stop = sh.flow(xn)
             rn = float(np.max(np.abs(yn - xn))) if code == st.OK else math.inf

@@ -19,11 +19,23 @@ import numpy as np
 
 from ..base.seeds import SEED
 from .lyapunov import lyapunov_spectrum
+from .orbit import ORBIT_DEFAULTS, Shooter, check_settings, periodic_orbit, refine, stability
 from .stability import fixed_points
 
 # Map classes, in the paper's marker scheme (Fig. 2, 4): small dots, circles, black dots.
 CLASSES = ("stable_routh_hurwitz", "stable_lyapunov", "chaotic", "marginal", "failed", "transient_chaos")
 STATUSES = ("ok", "unbounded", "not_converged", "failed")
+# The Floquet map's classes (map --method floquet): the period-1 orbit's stability and, where it is
+# unstable, how its largest multiplier left the unit circle (through +1: a fold or a pitchfork;
+# through -1: a period doubling; a complex pair: a torus, Neimark-Sacker), or no orbit found.
+FLOQUET_CLASSES = ("stable", "unstable_real_positive", "unstable_real_negative", "unstable_complex", "boundary",
+                   "not_found")
+FLAGS = {"c": CLASSES, "s": STATUSES, "o": FLOQUET_CLASSES}   # the categorical field kinds and their names
+# A Floquet map's settings: the orbit defaults with the flow map to 1e-8 (multipliers to ~1e-7, well
+# inside boundary_tol 1e-6; 2.5x fewer steps than the single orbit's 1e-10) and fewer Newton
+# iterations; a start from the neighbour's orbit gets NEIGHBOUR_ITER before the transient is tried.
+FLOQUET_MAP_DEFAULTS = {**ORBIT_DEFAULTS, "rtol": 1e-8, "atol": 1e-10, "tol": 1e-7, "max_iter": 8}
+NEIGHBOUR_ITER = 5
 _STATUS_OF = {"ok": 0, "nonfinite": 1, "unbounded": 1, "step_too_small": 2, "max_steps": 2, "tangent_collapse": 2}
 _CLASS_OF = {"stable": 1, "chaotic": 2, "marginal": 3, "transient_chaos": 5}
 FP_STARTS = 64        # Newton starts per map point (a single point uses 400: runtime/stability.py)
@@ -33,7 +45,7 @@ _OMEGA = re.compile(r"omega\d+")
 
 @dataclass(frozen=True)
 class Field:
-    """One per-point result: kind f (float), i (int), c (class), s (status)."""
+    """One per-point result: kind f (float), i (int), c (class), s (status), o (Floquet class)."""
     name: str
     kind: str
     description: str
@@ -98,7 +110,7 @@ def blank(fields) -> dict:
 
 
 def failed(rec: dict, prefix: str, reason: str) -> dict:
-    rec[f"{prefix}_class"] = CLASSES.index("failed")
+    rec[f"{prefix}_class"] = FLOQUET_CLASSES.index("not_found") if prefix == "fl" else CLASSES.index("failed")
     rec[f"{prefix}_status"] = STATUSES.index("failed")
     rec[f"{prefix}_reason"] = reason
     return rec
@@ -162,3 +174,82 @@ def full_point(full, params, start, settings) -> dict:
     res = _lyapunov_into(rec, "full", full, params, start, settings)
     rec.update({f"full_track_{n}": v for n, v in res.tracking_error.items()} if res.status == "ok" else {})
     return rec
+
+
+def floquet_fields(full) -> list[Field]:
+    """The fl_* fields: the period-1 orbit, its multipliers and its stability class."""
+    units = full.units
+    return [Field("fl_class", "o", "the period-1 orbit's Floquet class"),
+            Field("fl_status", "s", "shooting outcome"),
+            Field("fl_max_modulus", "f", "largest Floquet multiplier modulus"),
+            *[Field(f"fl_mult{k}_{part}", "f", f"Floquet multiplier {k} (largest modulus first), {name} part")
+              for k in range(1, full.n + 1) for part, name in (("re", "real"), ("im", "imaginary"))],
+            Field("fl_symmetric", "i", "1: a symmetric orbit, 0: asymmetric, -1: no symmetry declared or no orbit"),
+            Field("fl_residual", "f", "shooting residual max|x(t0 + T) - x(t0)|"),
+            Field("fl_iterations", "i", "Newton iterations"),
+            Field("fl_from_neighbour", "i", "1: Newton started from the previous point's orbit, 0: from a transient"),
+            *[Field(f"fl_state_{s}", "f", f"the orbit's {lab} at t0 = 0", units.get(s, "1"))
+              for s, lab in zip(full.states, full.state_labels)],
+            *[Field(f"fl_first_harmonic_{s}", "f", f"amplitude of {lab} at the forcing frequency", units.get(s, "1"))
+              for s, lab in zip(full.states, full.state_labels)]]
+
+
+def floquet_class(multipliers, boundary_tol: float) -> int:
+    verdict = stability(multipliers, boundary_tol)
+    if verdict != "unstable":
+        return FLOQUET_CLASSES.index(verdict)
+    mu = multipliers[0]
+    if abs(mu.imag) > 1e-9 * abs(mu):
+        return FLOQUET_CLASSES.index("unstable_complex")
+    return FLOQUET_CLASSES.index("unstable_real_positive" if mu.real > 0 else "unstable_real_negative")
+
+
+def floquet_point(full, params, start, settings, previous=None) -> dict:
+    """The period-1 orbit at one point: Newton from `previous` (the neighbour's orbit) where given
+    and converging, else from `start` after the transient (fl_* fields)."""
+    orb = None
+    if previous is not None:
+        s = check_settings(settings)
+        sh = Shooter(full, full.constants(params), 1, {**s, "max_iter": min(NEIGHBOUR_ITER, int(s["max_iter"]))})
+        base = dict(system=full.name, parameters={}, period_multiple=1, state_labels=tuple(full.state_labels))
+        orb = refine(sh, np.asarray(previous, dtype=float), base)
+        if not orb.ok:
+            orb = None
+    from_neighbour = orb is not None
+    if orb is None:
+        orb = periodic_orbit(full, params, start, **settings)
+    rec = {"fl_from_neighbour": int(from_neighbour), "fl_residual": orb.residual, "fl_iterations": orb.iterations}
+    if not orb.ok:
+        rec.update(fl_class=FLOQUET_CLASSES.index("not_found"),
+                   fl_status=STATUSES.index("not_converged" if orb.status == "not_converged" else "failed"),
+                   fl_reason=orb.message, fl_symmetric=-1)
+        return rec
+    rec.update(fl_class=floquet_class(orb.multipliers, orb.boundary_tol), fl_status=0, fl_reason="",
+               fl_max_modulus=float(orb.moduli[0]), fl_symmetric=-1 if orb.symmetric is None else int(orb.symmetric))
+    for k, z in enumerate(orb.multipliers, 1):
+        rec[f"fl_mult{k}_re"], rec[f"fl_mult{k}_im"] = float(z.real), float(z.imag)
+    rec.update({f"fl_state_{s}": float(v) for s, v in zip(full.states, orb.state)})
+    rec.update({f"fl_first_harmonic_{s}": float(v) for s, v in zip(full.states, orb.harmonics[:, 1])})
+    return rec
+
+
+# The stroboscopic samples of map --method strobe (a bifurcation diagram): the state once per forcing
+# period, after strobe_transient periods from the start, for strobe_periods periods.
+STROBE_DEFAULTS = {"strobe_transient": 150, "strobe_periods": 48}
+
+
+def strobe_fields(full, settings) -> list[Field]:
+    units = full.units
+    return [Field(f"st_{s}_{k}", "f", f"{lab} at t = (strobe_transient + {k}) forcing periods", units.get(s, "1"))
+            for s, lab in zip(full.states, full.state_labels) for k in range(int(settings["strobe_periods"]))]
+
+
+def strobe_point(full, params, start, settings) -> dict:
+    """The state sampled once per forcing period after the transient (NaN past a failure)."""
+    c = full.constants(params)
+    T = full.period(c)
+    n0, n = int(settings["strobe_transient"]), int(settings["strobe_periods"])
+    times = np.concatenate([[0.0], T * (n0 + np.arange(n))])
+    Y, *_ = full.kernels.integrate(c, full.start(start, c), times, float(settings["rtol"]), float(settings["atol"]),
+                                   0.0, float(settings.get("max_norm", 1e8)), int(settings["max_steps"]))
+    return {f"st_{s}_{k}": float(Y[1 + k, i]) for i, s in enumerate(full.states) for k in range(n)}

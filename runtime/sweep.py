@@ -24,12 +24,14 @@ from .grid import Grid
 from .journal import JournalError, OutputLock, journal_path, open_journal
 from .lyapunov import DEFAULTS, check_settings
 from .model import Model
-from .point import (CLASSES, FP_SEED, FP_STARTS, STATUSES, blank, failed, full_fields, full_point, slow_fields,
-                    slowflow_point)
+from .orbit import check_settings as check_orbit_settings
+from .point import (FLAGS, FLOQUET_MAP_DEFAULTS, FP_SEED, FP_STARTS, STROBE_DEFAULTS, blank, failed,
+                    floquet_fields, floquet_point, full_fields, full_point, slow_fields, slowflow_point, strobe_fields,
+                    strobe_point)
 from .progress import Progress
 from .stability import RH_RTOL
 
-METHODS = ("slowflow", "full", "both")
+METHODS = ("slowflow", "full", "both", "floquet", "strobe")
 # A map's settings: the Lyapunov defaults (runtime/lyapunov.py), defined there once, but for one:
 # a map point stops once its verdict is settled, from the third of its ten blocks on (600 of
 # 2000 tau after the transient), where a single `lyap` run keeps the whole window it was asked for.
@@ -56,27 +58,41 @@ class Sweep:
                  settings: dict | None = None, rh_rtol: float = RH_RTOL, start="rest"):
         if method not in METHODS:
             raise SweepError(f"unknown method {method!r}; allowed: {', '.join(METHODS)}")
-        if method in ("full", "both") and full is None:
+        if method in ("full", "both", "floquet", "strobe") and full is None:
             raise SweepError(f"method {method} needs the full equations of the system")
         if method in ("slowflow", "both") and slow is None:
             raise SweepError(f"method {method} needs a slow flow; this system has none (a system file "
                              "gets one by defining `problem = MMSProblem(...)`)")
-        unknown = sorted(set(settings or {}) - set(MAP_DEFAULTS))
+        allowed = {"floquet": FLOQUET_MAP_DEFAULTS, "strobe": {**MAP_DEFAULTS, **STROBE_DEFAULTS}}.get(method, MAP_DEFAULTS)
+        unknown = sorted(set(settings or {}) - set(allowed))
         if unknown:
-            raise SweepError(f"unknown setting {', '.join(unknown)}; allowed: {', '.join(MAP_DEFAULTS)}")
+            raise SweepError(f"unknown setting {', '.join(unknown)} for method {method}; allowed: {', '.join(allowed)}")
         if not rh_rtol >= 0:
             raise SweepError(f"the Routh-Hurwitz tolerance must be >= 0, got {rh_rtol}")
         self.grid, self.method, self.rh_rtol = grid, method, float(rh_rtol)
-        self.full = full if method in ("full", "both") else None
+        self.full = full if method in ("full", "both", "floquet", "strobe") else None
         self.slow = slow if method in ("slowflow", "both") else None
-        self.settings = {**MAP_DEFAULTS, **(settings or {})}
+        self.settings = {**allowed, **(settings or {})}
         for model in (m for m in (self.full, self.slow) if m is not None):   # the full equations name it first
             grid.check(model)
-            check_settings({**DEFAULTS, **self.settings, "exponents": 1}, model.n)   # before any work starts
+            if method in ("floquet", "strobe") and model.period(model.constants(grid.params(0))) is None:
+                raise SweepError(f"method {method} needs a periodically forced system; `{model.name}` declares "
+                                 "no forcing period (System.period)")
+            if method == "floquet":
+                check_orbit_settings(self.settings)
+            else:
+                lyap = {k: v for k, v in self.settings.items() if k not in STROBE_DEFAULTS}
+                check_settings({**DEFAULTS, **lyap, "exponents": 1}, model.n)   # before any work starts
+            for key in STROBE_DEFAULTS if method == "strobe" else ():
+                v = self.settings[key]
+                if not (isinstance(v, int) and not isinstance(v, bool) and v >= (1 if key == "strobe_periods" else 0)):
+                    raise SweepError(f"`{key}` must be an integer >= {1 if key == 'strobe_periods' else 0}, got {v!r}")
         if self.full is not None:
             self.full.start(start, self.full.constants(grid.params(0)))
         self.start = start if isinstance(start, str) else [float(v) for v in start]
-        self.fields = (slow_fields(self.slow) if self.slow else []) + (full_fields(self.full) if self.full else [])
+        self.fields = (slow_fields(self.slow) if self.slow else []) + \
+            (floquet_fields(self.full) if method == "floquet" else full_fields(self.full) if self.full else []) + \
+            (strobe_fields(self.full, self.settings) if method == "strobe" else [])
 
     @property
     def models(self) -> dict:
@@ -84,6 +100,8 @@ class Sweep:
 
     @property
     def prefixes(self) -> list[str]:
+        if self.method == "floquet":
+            return ["fl"]
         return [p for p, m in (("sf", self.slow), ("full", self.full)) if m is not None]
 
     @property
@@ -127,17 +145,57 @@ class Sweep:
             if f.kind == "f":
                 ok = isinstance(v, (int, float)) and not isinstance(v, bool)
             else:
-                ok = type(v) is int and 0 <= v < {"c": len(CLASSES), "s": len(STATUSES)}.get(f.kind, 2**31)
+                ok = type(v) is int and (0 <= v < len(FLAGS[f.kind]) if f.kind in FLAGS else -2**31 <= v < 2**31)
             if not ok:
                 return False
         return all(isinstance(rec.get(f"{p}_reason", ""), str) for p in self.prefixes)
 
-    def point(self, i: int) -> dict:
+    def units(self, todo: list[int], done: dict) -> list[dict]:
+        """The work in independent units: one point each, but for the Floquet method one line along
+        the last axis (the points left to do, in order), each point started from its predecessor's
+        orbit; a line resumed after an interruption starts from its last journaled point's orbit,
+        so the numbers do not depend on interruptions, threads or backends."""
+        if self.method != "floquet":
+            return [{"indices": [i]} for i in todo]
+        n_last = self.grid.shape[-1]
+        lines: dict = {}
+        for i in sorted(todo):
+            lines.setdefault(i // n_last, []).append(i)
+        units = []
+        for indices in lines.values():
+            first = indices[0]
+            prev = done.get(first - 1) if first % n_last else None
+            units.append({"indices": indices, "previous": self._orbit_state(prev)})
+        return units
+
+    def _orbit_state(self, rec):
+        if rec is None or rec.get("fl_status") != 0:
+            return None
+        return [rec[f"fl_state_{s}"] for s in self.full.states]
+
+    def compute(self, unit: dict) -> list[dict]:
+        """The records of one unit (see `units`), in order."""
+        if self.method != "floquet":
+            return [self.point(i) for i in unit["indices"]]
+        out, previous = [], unit.get("previous")
+        for i in unit["indices"]:
+            rec = self.point(i, previous)
+            out.append(rec)
+            previous = self._orbit_state(rec)
+        return out
+
+    def point(self, i: int, previous=None) -> dict:
         """Everything computed at flat point i; never raises (a failure is a status with a reason)."""
         params = self.grid.params(i)
         rec = {"i": i, **blank(self.fields)}
-        jobs = (("sf", self.slow, lambda: slowflow_point(self.slow, params, self.settings, self.rh_rtol)),
-                ("full", self.full, lambda: full_point(self.full, params, self.start, self.settings)))
+        if self.method == "floquet":
+            jobs = (("fl", self.full, lambda: floquet_point(self.full, params, self.start, self.settings, previous)),)
+        else:
+            lyap = {k: v for k, v in self.settings.items() if k not in STROBE_DEFAULTS}
+            jobs = (("sf", self.slow, lambda: slowflow_point(self.slow, params, lyap, self.rh_rtol)),
+                    ("full", self.full, lambda: full_point(self.full, params, self.start, lyap)))
+            if self.method == "strobe":
+                jobs += (("full", self.full, lambda: strobe_point(self.full, params, self.start, self.settings)),)
         for prefix, model, job in jobs:
             if model is None:
                 continue
@@ -177,7 +235,7 @@ def _compute(sweep, done, fh, out, backend, progress, command) -> xr.Dataset:
     bar = Progress(sweep.grid.size, len(done), label, progress and bool(todo))
     t0 = time.perf_counter()
     try:
-        for rec in backend.records(sweep, todo, progress):
+        for rec in backend.records(sweep, sweep.units(todo, done), progress):
             if fh is not None:
                 fh.write(json.dumps(rec) + "\n")
                 fh.flush()
@@ -197,7 +255,7 @@ def _compute(sweep, done, fh, out, backend, progress, command) -> xr.Dataset:
             "systems_text": "; ".join(f"{role} {m.name} ({m.manifest['description']})"
                                       for role, m in sweep.models.items()),
             "parameters": dict(zip(ref.parameter_names, ref.parameter_vector(dict(sweep.grid.fixed)).tolist())),
-            "classes": list(dataset.CLASSES), "statuses": list(dataset.STATUSES)}
+            "classes": list(FLAGS["c"]), "statuses": list(FLAGS["s"]), "floquet_classes": list(FLAGS["o"])}
     ds = dataset.to_dataset(sweep, dataset.assemble(sweep, done), meta)
     if out is not None:
         try:

@@ -11,10 +11,11 @@ import robochaos
 def main_job(out, quick: bool = False) -> int:
     from ..audit.compare import Verdict
     from ..audit.report import build, summary_lines
-    from . import lyapunov_claims
+    from . import lyapunov_claims, routes
 
     out = Path(out)
     sections = lyapunov_claims.main(out, quick=quick)
+    sections += routes.main(out, quick=quick)
     print("the appendix audit", file=sys.stderr)
     audit = build(out)
     (out / "report.md").write_text("\n".join([

@@ -5,6 +5,7 @@ import json
 import numpy as np
 import pytest
 
+import robochaos
 from robochaos.cli import main
 from robochaos.study import lyapunov_claims as figures
 
@@ -47,6 +48,23 @@ def test_maps_are_drawn_and_their_tables_follow_from_the_map_files(quick_out):
     assert all(o["reproduced"] in ("yes", "no") and o["evidence"] for o in obs)
     report = (quick_out / "report.md").read_text()
     assert "The paper's observations" in report and "Fig. 3 and Fig. 5" in report
+
+
+def test_the_routes_to_chaos_follow_from_their_files(quick_out):
+    """The report's bifurcation table is the branches' events file, and the Floquet table counts the
+    Floquet map's classes."""
+    import xarray as xr
+    report = (quick_out / "report.md").read_text()
+    for stem in ("route_pd_Kv", "route_model_e"):
+        assert (quick_out / f"{stem}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+        events = list(csv.DictReader(open(quick_out / f"{stem}_branches.events.csv")))
+        assert events, stem
+        for e in events:
+            assert f"| {float(e[stem.rsplit('_', 1)[1]]):.6g} |" in report
+    with xr.open_dataset(quick_out / "floquet_pd.nc", engine="scipy") as fl:
+        stable = int((fl.fl_class.values == robochaos.FLOQUET_CLASSES.index("stable")).sum())
+    assert f"| PD, Ω = 2 | {stable} |" in report
+    assert (quick_out / "floquet_boundaries.png").exists()
 
 
 def test_table_verdicts_follow_from_the_recorded_runs(quick_out):

@@ -164,3 +164,79 @@ def test_the_continue_command_writes_the_branch(tmp_path, capsys):
                      (["--param", "Kv=4:4"], "two different")):
         assert main(["continue", *bad, "--out", str(out)]) == 2
         assert msg in capsys.readouterr().err
+
+
+FL_GRID = {"Kp": [50.0, 54.0, 58.0], "Kv": [1.0, 2.0, 3.0, 4.0, 6.0]}
+
+
+def test_the_floquet_map_matches_single_orbits_and_the_thread_count():
+    """Each point's largest multiplier equals the one `orbit` finds there (neighbour starts change the
+    route to the orbit, not the orbit); one thread and two give the same numbers."""
+    from robochaos.runtime.point import FLOQUET_CLASSES, FLOQUET_MAP_DEFAULTS
+    ds = robochaos.chaos_map("pd", FL_GRID, method="floquet", threads=2)
+    one = robochaos.chaos_map("pd", FL_GRID, method="floquet", threads=1)
+    for v in ds.data_vars:
+        np.testing.assert_array_equal(ds[v].values, one[v].values)
+    settings = {k: FLOQUET_MAP_DEFAULTS[k] for k in ("rtol", "atol", "tol")}
+    assert ds.fl_from_neighbour.values.sum() > 0
+    compared = 0
+    for i, kp in enumerate(FL_GRID["Kp"]):
+        for j, kv in enumerate(FL_GRID["Kv"]):
+            orb = robochaos.orbit("pd", {"Kp": kp, "Kv": kv}, transient_periods=200, **settings)
+            cls = FLOQUET_CLASSES[int(ds.fl_class.values[i, j])]
+            if orb.ok and cls != "not_found" and np.allclose(orb.state, [ds[f"fl_state_{s}"].values[i, j] for s in
+                                                                          ("theta1", "theta2", "dtheta1", "dtheta2")],
+                                                             atol=1e-5):
+                assert ds.fl_max_modulus.values[i, j] == pytest.approx(orb.moduli[0], abs=1e-6)
+                assert (cls == "stable") == (orb.verdict == "stable")
+                compared += 1
+    assert compared >= 10
+    assert FLOQUET_CLASSES[int(ds.fl_class.sel(Kp=54.0, Kv=4.0))] == "stable"
+    assert ds.fl_class.attrs["flag_meanings"].split() == list(FLOQUET_CLASSES)
+
+
+def test_an_interrupted_floquet_map_resumes_to_the_same_numbers(tmp_path):
+    """A line cut in the middle resumes from its last journaled orbit: the same file as an
+    uninterrupted run."""
+    from robochaos.runtime.journal import journal_path
+    full = robochaos.chaos_map("pd", FL_GRID, method="floquet", out=tmp_path / "a.nc")
+    out = tmp_path / "b.nc"
+    robochaos.chaos_map("pd", FL_GRID, method="floquet", out=out)
+    journal = journal_path(out)
+    lines = journal.read_text().splitlines()
+    keep = [lines[0]] + [ln for ln in lines[1:] if json.loads(ln)["i"] in (0, 1, 2, 5, 6)]   # lines cut mid-way
+    journal.write_text("\n".join(keep) + "\n")
+    out.unlink()
+    resumed = robochaos.chaos_map("pd", FL_GRID, method="floquet", out=out)
+    assert json.loads(out.with_suffix(".meta.json").read_text())["computed_this_run"] == 15 - 5
+    for v in full.data_vars:
+        np.testing.assert_array_equal(full[v].values, resumed[v].values)
+
+
+def test_a_floquet_map_needs_a_forced_system(user_model):
+    from robochaos.runtime.sweep import SweepError
+    with pytest.raises(SweepError, match="forcing period"):
+        robochaos.chaos_map(user_model("lorenz"), {"rho": [20, 28]}, method="floquet")
+
+
+def test_the_stroboscopic_samples_are_the_orbits_and_the_diagram_command(tmp_path, capsys):
+    """Past the transient the samples of a stable period-1 point all equal the shooting orbit's state
+    at t0; past the first period doubling they alternate between the period-2 orbit's two states."""
+    ds = robochaos.bifurcation_diagram("pd", "Kv", [2.49, 4.0], {"Kp": 54})
+    from robochaos.runtime.diagrams import strobe_samples
+    S = {s: strobe_samples(ds, s) for s in ("theta1", "theta2", "dtheta1", "dtheta2")}
+    one = robochaos.orbit("pd", {"Kp": 54, "Kv": 4.0})
+    np.testing.assert_allclose(np.stack([S[s][1] for s in S]).T, np.tile(one.state, (S["theta1"].shape[1], 1)),
+                               atol=1e-5)
+    two = robochaos.orbit("pd", {"Kp": 54, "Kv": 2.49}, period_multiple=2, transient_periods=200)
+    assert two.ok and two.verdict == "stable"
+    other = robochaos.trajectory("pd", [0.0, two.period / 2], {"Kp": 54, "Kv": 2.49}, two.state, rtol=1e-11,
+                                 atol=1e-13).y[-1]
+    samples = np.stack([S[s][0] for s in S]).T            # (periods, states)
+    d = [min(np.max(np.abs(row - two.state)), np.max(np.abs(row - other))) for row in samples]
+    assert max(d) < 1e-4 and np.max(np.abs(two.state - other)) > 1e-2
+    out = tmp_path / "d.nc"
+    assert main(["diagram", "--param", "Kv=4:2.4:6", "--Kp", "54", "--out", str(out), "--quiet"]) == 0
+    assert out.with_suffix(".png").stat().st_size > 0 and out.with_suffix(".csv").exists()
+    assert main(["diagram", "--param", "Kv=4:2.4", "--out", str(out)]) == 2
+    assert "FROM:TO:COUNT" in capsys.readouterr().err
