@@ -268,6 +268,80 @@ def cmd_fixedpoints(args) -> int:
     return 0
 
 
+def cmd_trajectory(args) -> int:
+    """One run of the full equations: printed or JSON samples, and with --plot a time series, a phase
+    portrait and (for a forced system) the stroboscopic Poincare section."""
+    import numpy as np
+
+    from . import api
+
+    if args.plot is not None and not args.plot.parent.is_dir():
+        raise UsageError(f"--plot {args.plot}: the folder {args.plot.parent} does not exist")
+    if not (args.t_end > 0 and args.samples >= 2 and 0 <= args.transient < args.t_end):
+        raise UsageError(f"need --t-end > 0, --samples >= 2 and 0 <= --transient < --t-end, got {args.t_end}, "
+                         f"{args.samples}, {args.transient}")
+    model = _model(args)
+    params = _params(args)
+    times = np.linspace(0.0, args.t_end, args.samples)
+    traj = api.trajectory(model, times, params, args.start, rtol=args.rtol, atol=args.atol)
+    T = model.period(model.constants(params))
+    strobe = None
+    if T is not None:
+        k0 = int(np.ceil(args.transient / T))
+        kt = T * np.arange(k0, int(args.t_end / T) + 1)
+        if kt.size >= 1:
+            st = api.trajectory(model, np.concatenate([[0.0], kt]), params, args.start, rtol=args.rtol, atol=args.atol)
+            strobe = st.y[1:]
+    if args.json:
+        d = traj.to_dict()
+        d["strobe"] = None if strobe is None else strobe.tolist()
+        print_json(d, indent=1)
+    else:
+        print(f"system {model.name}: status {traj.status} ({traj.message})")
+        print("  " + " ".join(f"{h:>12}" for h in [model.manifest["time"], *model.state_labels]))
+        step = max(1, len(times) // 20)
+        for t, row in zip(times[::step], traj.y[::step]):
+            print("  " + " ".join(f"{v:>12.6g}" for v in (t, *row)))
+    if args.plot:
+        _plot_trajectory(model, traj, strobe, args)
+        print(f"wrote {args.plot}", file=sys.stderr)
+    return 0 if traj.status == "ok" else 1
+
+
+def _plot_trajectory(model, traj, strobe, args):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    i, j = (model.states.index(s) for s in args.phase) if args.phase else (0, min(model.n - 1, model.n // 2))
+    keep = traj.t >= args.transient
+    labels = model.state_labels
+    fig, axes = plt.subplots(1, 3, figsize=(14, 4.2), layout="constrained")
+    for k, lab in enumerate(labels):
+        axes[0].plot(traj.t, traj.y[:, k], lw=0.7, label=lab)
+    axes[0].axvline(args.transient, color="0.6", lw=0.6)
+    axes[0].set_xlabel(model.manifest["time"])
+    axes[0].set_title("time series (the transient left of the grey line)", fontsize=9)
+    axes[0].legend(fontsize=7)
+    axes[1].plot(traj.y[keep, i], traj.y[keep, j], lw=0.5)
+    axes[1].set_xlabel(labels[i])
+    axes[1].set_ylabel(labels[j])
+    axes[1].set_title("phase portrait after the transient", fontsize=9)
+    if strobe is not None and len(strobe):
+        axes[2].plot(strobe[:, i], strobe[:, j], ".", ms=2.5, color="k")
+        axes[2].set_title(f"stroboscopic Poincaré section: once per forcing period ({len(strobe)} points)",
+                          fontsize=9)
+    else:
+        axes[2].text(0.5, 0.5, "no forcing period declared:\nno stroboscopic section", ha="center", va="center")
+        axes[2].set_axis_off()
+    axes[2].set_xlabel(labels[i])
+    axes[2].set_ylabel(labels[j])
+    params = ", ".join(f"{k} = {v:g}" for k, v in _params(args).items())
+    fig.suptitle(f"{model.name}{': ' + params if params else ''}: {traj.status}", fontsize=10)
+    fig.savefig(args.plot, dpi=150)
+    plt.close(fig)
+
+
 def format_orbit(o) -> str:
     lines = [f"system {o.system}: period-{o.period_multiple} orbit, status {o.status} ({o.message})"]
     if o.status not in ("no_period", "invalid_multiple"):
@@ -568,6 +642,22 @@ def parser() -> argparse.ArgumentParser:
     g.add_argument("--stop-delta", type=_number, default=MAP_DEFAULTS["stop_delta"], help="default %(default)s")
     g.add_argument("--rh-rtol", type=_number, default=1e-9, help="Routh-Hurwitz zero tolerance; default 1e-9")
     mp.set_defaults(func=cmd_map)
+
+    tr = sub.add_parser("trajectory", help="one run of the full equations: samples, and a time series, phase "
+                                           "portrait and stroboscopic Poincare section (--plot)")
+    _add_system_options(tr)
+    tr.add_argument("--start", default="rest", help="starting state, as for lyap; default %(default)s")
+    tr.add_argument("--t-end", type=_number, default=600.0, help="end time (model time); default %(default)s")
+    tr.add_argument("--transient", type=_number, default=200.0,
+                    help="time left out of the phase portrait and the section; default %(default)s")
+    tr.add_argument("--samples", type=int, default=6001, help="output times; default %(default)s")
+    tr.add_argument("--rtol", type=_number, default=DEFAULTS["rtol"], help="default %(default)s")
+    tr.add_argument("--atol", type=_number, default=DEFAULTS["atol"], help="default %(default)s")
+    tr.add_argument("--phase", nargs=2, metavar=("X", "Y"), help="the two states of the phase portrait and the "
+                                                               "section (default the first and the one n/2 after it)")
+    tr.add_argument("--plot", type=Path, help="write the three panels as a PNG")
+    tr.add_argument("--json", action="store_true", help="print the samples (and the section) as JSON")
+    tr.set_defaults(func=cmd_trajectory)
 
     o = sub.add_parser("orbit", help="periodic orbit by shooting, with its Floquet multipliers (forced systems)")
     _add_system_options(o)

@@ -240,3 +240,21 @@ def test_the_stroboscopic_samples_are_the_orbits_and_the_diagram_command(tmp_pat
     assert out.with_suffix(".png").stat().st_size > 0 and out.with_suffix(".csv").exists()
     assert main(["diagram", "--param", "Kv=4:2.4", "--out", str(out)]) == 2
     assert "FROM:TO:COUNT" in capsys.readouterr().err
+
+
+def test_the_trajectory_command_plots_and_its_section_is_the_orbit(tmp_path, capsys, user_model):
+    """At a stable period-1 point the stroboscopic section collapses onto the shooting orbit's state."""
+    png = tmp_path / "t.png"
+    assert main(["trajectory", "--Kp", "54", "--Kv", "4", "--t-end", "1500", "--transient", "1000",
+                 "--samples", "301", "--json", "--plot", str(png)]) == 0
+    out = json.loads(capsys.readouterr().out)
+    section = np.array(out["strobe"])
+    assert len(section) == math.floor(1500 / (2 * math.pi)) - math.ceil(1000 / (2 * math.pi)) + 1
+    np.testing.assert_allclose(section, np.tile(robochaos.orbit("pd", {"Kp": 54, "Kv": 4}).state, (len(section), 1)),
+                               atol=1e-5)
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    lorenz = user_model("lorenz")
+    assert main(["trajectory", "--system", str(lorenz.directory), "--t-end", "10", "--transient", "1",
+                 "--samples", "11", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["strobe"] is None
+    assert main(["trajectory", "--t-end", "10", "--transient", "20"]) == 2
