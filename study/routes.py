@@ -17,7 +17,7 @@ ROUTES = (
     ("pd", "Kv", (4.0, 0.5), {"Kp": 54.0, "Omega": 2.0}, "Fig. 3: stable at Kv = 4, chaotic at Kv = 1"),
     ("model", "e", (0.0, -0.9), {"Kp": 46.0, "Kv": 1.0, "Omega": 2.0}, "Fig. 5: chaotic at e = -0.9"),
 )
-COUNTS = {"default": 100, "quick": 25}
+COUNTS = {"default": 100, "quick": 15}
 NAMES = {"fold": "fold", "period_doubling": "period doubling", "neimark_sacker": "Neimark-Sacker (torus)",
          "pitchfork": "symmetry-breaking pitchfork", "hopf": "Hopf"}
 
@@ -35,8 +35,8 @@ def chaos_onset(ds, name: str, start: float) -> float | None:
 
 def run_route(out: Path, controller, name, span, fixed, quick: bool):
     stem = f"route_{controller}_{name}"
-    branches = robochaos.continuation(controller, name, span, fixed, max_branches=4 if quick else 6,
-                                      out=out / f"{stem}_branches.nc")
+    branches = robochaos.continuation(controller, name, span, fixed, max_branches=3 if quick else 6,
+                                      max_points=150 if quick else 400, out=out / f"{stem}_branches.nc")
     n = COUNTS["quick" if quick else "default"]
     ds = robochaos.bifurcation_diagram(controller, name, f"{span[0]}:{span[1]}:{n}", fixed, out=out / f"{stem}.nc",
                                        branches=branches, progress=True, replace_stale=True)
