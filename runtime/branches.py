@@ -132,7 +132,8 @@ def plot(branches: list, model, path: Path, state: str | None = None):
     ax.set_ylabel(f"max |{label}|" + (" over the orbit" if branches[0].kind == "orbit" else ""))
     ax.set_title(f"{model.name}: {branches[0].kind.replace('_', ' ')} branches (solid stable, dashed unstable)",
                  fontsize=10)
-    ax.legend(fontsize=8)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=150)
     plt.close(fig)

@@ -511,6 +511,8 @@ def continue_orbits(model: Model, name: str, start_value: float, end_value: floa
     model.parameter(name)
     fixed = {k: v for k, v in (params or {}).items() if k != name}
     orb = periodic_orbit(model, {**fixed, name: start_value}, start, period_multiple=period_multiple, **orbit_s)
+    if orb.status in ("no_period", "invalid_multiple"):
+        raise ParameterError(orb.message)
     if not orb.ok:
         return [_failed(model, name, "orbit", fixed, period_multiple,
                         f"no periodic orbit at {name} = {start_value:g} to start from: {orb.message}")]

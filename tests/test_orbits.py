@@ -164,6 +164,9 @@ def test_the_continue_command_writes_the_branch(tmp_path, capsys):
                      (["--param", "Kv=4:4"], "two different")):
         assert main(["continue", *bad, "--out", str(out)]) == 2
         assert msg in capsys.readouterr().err
+    lorenz = tmp_path / "lorenz.nc"
+    assert main(["continue", "--system", "examples/lorenz.py", "--param", "rho=20:30", "--out", str(lorenz)]) == 2
+    assert "forcing period" in capsys.readouterr().err and not lorenz.exists()
 
 
 FL_GRID = {"Kp": [50.0, 54.0, 58.0], "Kv": [1.0, 2.0, 3.0, 4.0, 6.0]}
