@@ -104,7 +104,9 @@ def floquet_overlay(out: Path, quick: bool) -> list[str]:
                     f" | {int((chaotic & stable).sum())} |")
     fig.savefig(out / "floquet_boundaries.png", dpi=150)
     plt.close(fig)
-    return ["### The period-1 orbit's stability over the gains (`map --method floquet`)", "",
+    from . import validity
+    tail = validity.main(out, folder / "fig2_pd.nc", out / "floquet_pd.nc")
+    return tail + ["### The period-1 orbit's stability over the gains (`map --method floquet`)", "",
             "`floquet_boundaries.png`: the boundary of the region where the period-1 orbit is stable, drawn on the "
             "full equations' λ1, coloured by how the largest multiplier leaves the unit circle; `floquet_pd.nc`, "
             "`floquet_model.nc`. Points by class, and the chaotic points (full equations) where a stable period-1 "

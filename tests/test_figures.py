@@ -65,6 +65,8 @@ def test_the_routes_to_chaos_follow_from_their_files(quick_out):
         stable = int((fl.fl_class.values == robochaos.FLOQUET_CLASSES.index("stable")).sum())
     assert f"| PD, Ω = 2 | {stable} |" in report
     assert (quick_out / "floquet_boundaries.png").exists()
+    assert "Where the multiple-scales approximation holds" in report
+    assert (quick_out / "validity_pd.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
 def test_table_verdicts_follow_from_the_recorded_runs(quick_out):

@@ -261,3 +261,21 @@ def test_the_trajectory_command_plots_and_its_section_is_the_orbit(tmp_path, cap
                  "--samples", "11", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["strobe"] is None
     assert main(["trajectory", "--t-end", "10", "--transient", "20"]) == 2
+
+
+def test_the_validity_measure_is_small_where_the_expansion_holds():
+    """study/validity.py's first-order response against the full orbit's first harmonic: within 2 %
+    at Af scaled by eps = 0.2 and 0.1 with Kv = eps^2 (where the expansion is consistent; test_mms's
+    point, omega1 near 3); more than 100 % off at the paper's Af and Kv = 4."""
+    from robochaos.study.validity import first_order_response
+    errors = []
+    for eps in (0.2, 0.1):
+        kp = 54 * (3 / 3.2101127221272567) ** 2 * (1 - 0.5 * eps**2 / 3) ** 2
+        small = {"Kp": kp, "Kv": eps**2, "Omega": 2.0, "Af1": eps * np.pi / 2, "Af2": eps * np.pi / 4}
+        orb = robochaos.orbit("pd", small, transient_periods=400)
+        pred = first_order_response("consistent", small)
+        errors.append(max(abs(pred[j] - orb.harmonics[i, 1]) / orb.harmonics[i, 1]
+                          for i, j in enumerate(("theta1", "theta2"))))
+    assert max(errors) < 0.02, errors
+    paper = robochaos.orbit("pd", {"Kp": 54, "Kv": 4})
+    assert first_order_response("consistent", {"Kp": 54, "Kv": 4, "Omega": 2.0})["theta1"] > 2 * paper.harmonics[0, 1]
