@@ -279,3 +279,20 @@ def test_the_validity_measure_is_small_where_the_expansion_holds():
     assert max(errors) < 0.02, errors
     paper = robochaos.orbit("pd", {"Kp": 54, "Kv": 4})
     assert first_order_response("consistent", {"Kp": 54, "Kv": 4, "Omega": 2.0})["theta1"] > 2 * paper.harmonics[0, 1]
+
+
+def test_the_driven_pendulum_cascade_against_baker_gollub_and_feigenbaum(user_model):
+    """Baker and Gollub's pendulum (q = 2, omega_D = 2/3): the symmetric period-1 orbit first breaks
+    its symmetry in a pitchfork (a symmetric orbit cannot period-double: Swift and Wiesenfeld 1984),
+    then period doublings follow, the first below g = 1.07 (period two there, Baker and Gollub) and
+    the next above it, with gaps whose ratio is near Feigenbaum's delta = 4.669."""
+    pendulum = user_model("pendulum")
+    branches = robochaos.continuation(pendulum, "g", (0.9, 1.09), start=[0.1, 0.0], max_branches=4)
+    assert [e.kind for e in branches[0].events] == ["pitchfork"]
+    pds = sorted(e.value for b in branches for e in b.events if e.kind == "period_doubling")
+    assert len(pds) >= 3 and pds[0] < 1.07 < pds[1], pds
+    delta = (pds[1] - pds[0]) / (pds[2] - pds[1])
+    assert delta == pytest.approx(4.669, rel=0.15), (pds, delta)
+    two = robochaos.orbit(pendulum, {"g": 1.07}, [0.1, 0.0], period_multiple=2, transient_periods=300)
+    assert two.verdict == "stable"
+    assert robochaos.orbit(pendulum, {"g": 1.07}, [0.1, 0.0], transient_periods=300).verdict == "unstable"
