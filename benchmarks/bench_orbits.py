@@ -39,6 +39,8 @@ def main():
     print(f"  baseline, the map's largest Lyapunov exponent at the point (median of 3): {lyap * 1e3:.0f} ms")
     print(f"  ratio: the orbit and its multipliers cost {shoot / lyap:.3f} of the exponent")
     grid = {"Kp": "0:100:51", "Kv": "0:20:21"}
+    for method in ("floquet", "full"):    # the first map in a process imports xarray (and Dask): not timed
+        robochaos.chaos_map("pd", {"Kp": [54.0], "Kv": [4.0]}, {"Omega": 2.0}, method=method)
     timed = {}
     for name, kw in (("floquet", dict(method="floquet")), ("lyapunov", dict(method="full")),
                      ("lyapunov, whole windows", dict(method="full", stop_min_blocks=0))):
