@@ -296,3 +296,16 @@ def test_the_driven_pendulum_cascade_against_baker_gollub_and_feigenbaum(user_mo
     two = robochaos.orbit(pendulum, {"g": 1.07}, [0.1, 0.0], period_multiple=2, transient_periods=300)
     assert two.verdict == "stable"
     assert robochaos.orbit(pendulum, {"g": 1.07}, [0.1, 0.0], transient_periods=300).verdict == "unstable"
+
+
+def test_fixed_point_continuation_finds_the_brusselator_hopf(user_model):
+    """The Brusselator's fixed point (a, b/a) loses stability in a Hopf bifurcation at b = 1 + a^2."""
+    model = user_model("brusselator")
+    for a in (1.0, 1.5):
+        branch, = robochaos.continuation(model, "b", (1.2, 1.5 + a * a), {"a": a}, kind="fixed_point",
+                                         start=[a, 1.2 / a])
+        events = [(e.kind, e.value) for e in branch.events]
+        assert [k for k, _ in events] == ["hopf"], events
+        assert events[0][1] == pytest.approx(1 + a * a, abs=1e-6)
+        np.testing.assert_allclose(branch.states[-1], [a, branch.values[-1] / a], atol=1e-8)
+        assert branch.stable[0] and not branch.stable[-1]
