@@ -276,9 +276,22 @@ def periodic_orbits(model: Model, params: dict | None = None, starts=("rest",), 
         raise ParameterError(f"`random` must be an integer >= 0, got {random!r}")
     rng = np.random.default_rng(seed)
     all_starts = list(starts) + [rng.uniform(-radius, radius, model.n) for _ in range(random)]
-    found = []
+    found, phases = [], []
     for start in all_starts:
         orb = periodic_orbit(model, params, start, period_multiple=period_multiple, **settings)
-        if orb.ok and not any(np.max(np.abs(orb.state - o.state)) <= 1e-6 * _scale(o.state) for o in found):
+        if orb.ok and not any(np.max(np.abs(orb.state - p)) <= 1e-6 * _scale(p) for ph in phases for p in ph):
             found.append(orb)
+            phases.append(_phases(model, orb))
     return sorted(found, key=lambda o: (o.verdict != "stable", float(np.max(o.amplitude))))
+
+
+def _phases(model: Model, orb: PeriodicOrbit) -> np.ndarray:
+    """The orbit's states at t0 + jT, j = 0..k-1: a period-k orbit found from another start may pass
+    t0 (mod T) at any of them, and is the same orbit."""
+    k = orb.period_multiple
+    if k == 1:
+        return orb.state[None, :]
+    c = model.constants(orb.parameters)
+    T = orb.period / k
+    Y, *_ = model.kernels.integrate(c, orb.state, orb.t0 + T * np.arange(k), 1e-11, 1e-13)
+    return Y

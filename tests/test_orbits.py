@@ -309,3 +309,17 @@ def test_fixed_point_continuation_finds_the_brusselator_hopf(user_model):
         assert events[0][1] == pytest.approx(1 + a * a, abs=1e-6)
         np.testing.assert_allclose(branch.states[-1], [a, branch.values[-1] / a], atol=1e-8)
         assert branch.stable[0] and not branch.stable[-1]
+
+
+def test_coexisting_orbits_are_listed_once_each():
+    """Seeded starts meet a period-2 orbit at either of its phases, x(t0) or x(t0 + T): it is listed
+    once. (PD just past the first period doubling: the asymmetric orbit's period-2 successor and its
+    mirror image are two distinct orbits.)"""
+    params = {"Kp": 54, "Kv": 2.49}
+    found = robochaos.orbits("pd", params, ("rest", "desired"), random=6, radius=1.0, period_multiple=2,
+                             transient_periods=200)
+    assert found and all(o.ok for o in found)
+    for a in found:
+        other_phase = robochaos.trajectory("pd", [0.0, a.period / 2], params, a.state, rtol=1e-11, atol=1e-13).y[-1]
+        assert np.max(np.abs(other_phase - a.state)) > 1e-3              # a true period-2 orbit
+        assert not any(np.max(np.abs(other_phase - b.state)) < 1e-5 for b in found), "listed at both phases"
