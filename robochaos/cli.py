@@ -439,10 +439,7 @@ def cmd_diagram(args) -> int:
     """The stroboscopic bifurcation diagram over one parameter, lambda1 beneath, continued branches over it."""
     from . import api
 
-    values = dict(args.param)
-    for flag, name in SPELLINGS:
-        if getattr(args, flag) is not None:
-            values[name] = getattr(args, flag)
+    values = _params(args)
     swept = [n for n, v in values.items() if v.count(":") == 2]
     if len(swept) != 1:
         raise UsageError("give exactly one parameter as FROM:TO:COUNT (the one swept), e.g. --param Kv=4:0.5:120")

@@ -26,7 +26,7 @@ import numpy as np
 
 from . import status as st
 from .model import Model, ParameterError
-from .orbit import SYMMETRY_TOL, Shooter, check_declarations, check_settings, harmonics, half_period_map, sorted_eigvals
+from .orbit import Shooter, check_settings, harmonics, half_period_map, sorted_eigvals, symmetry_of
 
 # max_unstable: a branch switched onto at a period doubling or pitchfork stops after this many
 # unstable points in a row (past its own next bifurcation it is of little use and, with
@@ -77,10 +77,14 @@ class Branch:
     message: str = ""
 
 
+def _complex(z) -> np.ndarray:
+    """Which of the eigenvalues z are complex (not real to rounding)."""
+    return np.abs(z.imag) > 1e-9 * np.maximum(1, np.abs(z))
+
+
 class OrbitProblem:
     """Period-k orbits of `model` along parameter `name`, the others fixed."""
     kind = "orbit"
-    spectrum_kind = "multipliers"
 
     def __init__(self, model: Model, name: str, fixed: dict, k: int, settings: dict):
         model.parameter(name)
@@ -107,9 +111,7 @@ class OrbitProblem:
 
     def g_only(self, x, p):
         sh = self.shooter(p)
-        Y, code, *_ = self.model.kernels.integrate(sh.c, x, [0.0, self.k * sh.T], float(self.s["rtol"]),
-                                                   float(self.s["atol"]), 0.0, float(self.s["max_norm"]),
-                                                   int(self.s["max_steps"]))
+        Y, code, _ = sh.states(x, [sh.t0, sh.t0 + self.k * sh.T])
         return None if code != st.OK else Y[-1] - x
 
     def tol(self, x) -> float:
@@ -117,11 +119,9 @@ class OrbitProblem:
 
     def describe(self, x, p) -> dict:
         sh = self.shooter(p)
-        half = half_period_map(sh, x)
-        H, amp = harmonics(sh, x, 1 if self.k == 1 else self.k, int(self.s["samples"]))
-        symmetric = None if half is None else bool(np.max(np.abs(half[0])) <= SYMMETRY_TOL * max(1, np.max(np.abs(x))))
-        return {"amplitude": amp, "first_harmonic": H[:, self.k], "symmetric": symmetric,
-                "half": half[1] if symmetric else None}
+        symmetric, _ = symmetry_of(sh, x)
+        H, amp = harmonics(sh, x, self.k, int(self.s["samples"]))
+        return {"amplitude": amp, "first_harmonic": H[:, self.k], "symmetric": symmetric}
 
     @staticmethod
     def is_stable(spectrum) -> bool:
@@ -132,7 +132,7 @@ class OrbitProblem:
         """Test functions whose sign change marks an event: det(Phi - I), det(Phi + I), and the number
         of complex multipliers outside the unit circle."""
         mu = spectrum
-        cplx = np.abs(mu.imag) > 1e-9 * np.maximum(1, np.abs(mu))
+        cplx = _complex(mu)
         return {"fold": float(np.prod(mu - 1).real), "period_doubling": float(np.prod(mu + 1).real),
                 "neimark_sacker": int(np.sum(cplx & (np.abs(mu) > 1)))}
 
@@ -144,7 +144,7 @@ class OrbitProblem:
         that, the distance of one multiplier does not); for Neimark-Sacker |mu| - 1 of the complex
         multiplier nearest the unit circle."""
         mu = spectrum
-        cplx = np.abs(mu.imag) > 1e-9 * np.maximum(1, np.abs(mu))
+        cplx = _complex(mu)
         if kind in ("fold", "period_doubling"):
             target = 1.0 if kind == "fold" else -1.0
             d = np.where(cplx, np.inf, np.abs(mu.real - target))
@@ -177,7 +177,6 @@ class OrbitProblem:
 class FixedPointProblem:
     """Fixed points of an autonomous `model` (a slow flow) along parameter `name`."""
     kind = "fixed_point"
-    spectrum_kind = "eigenvalues"
 
     def __init__(self, model: Model, name: str, fixed: dict, settings: dict):
         model.parameter(name)
@@ -206,7 +205,7 @@ class FixedPointProblem:
         return self.s["tol"] * max(1.0, float(np.max(np.abs(x))))
 
     def describe(self, x, p) -> dict:
-        return {"amplitude": np.abs(x), "first_harmonic": np.full(len(x), np.nan), "symmetric": None, "half": None}
+        return {"amplitude": np.abs(x), "first_harmonic": np.full(len(x), np.nan), "symmetric": None}
 
     @staticmethod
     def is_stable(spectrum) -> bool:
@@ -215,7 +214,7 @@ class FixedPointProblem:
     @staticmethod
     def tests(spectrum) -> dict:
         lam = spectrum
-        cplx = np.abs(lam.imag) > 1e-9 * np.maximum(1, np.abs(lam))
+        cplx = _complex(lam)
         return {"fold": float(np.prod(lam).real), "hopf": int(np.sum(cplx & (lam.real > 0)))}
 
     @staticmethod
@@ -224,7 +223,7 @@ class FixedPointProblem:
         if kind == "fold":
             i = int(np.argmin(np.abs(lam)))
             return i, float(lam[i].real)
-        cplx = np.abs(lam.imag) > 1e-9 * np.maximum(1, np.abs(lam))
+        cplx = _complex(lam)
         d = np.where(cplx, np.abs(lam.real), np.inf)
         i = int(np.argmin(d))
         return i, float(lam[i].real)
@@ -516,7 +515,6 @@ def continue_orbits(model: Model, name: str, start_value: float, end_value: floa
     if not orb.ok:
         return [_failed(model, name, "orbit", fixed, period_multiple,
                         f"no periodic orbit at {name} = {start_value:g} to start from: {orb.message}")]
-    check_declarations(model, model.constants({**fixed, name: start_value}))
     factory = lambda k: OrbitProblem(model, name, fixed, k, orbit_s)  # noqa: E731
     branches = [continue_branch(factory(period_multiple), orb.state, start_value, end_value, **cont_s)]
     todo = list(branches) if switch else []

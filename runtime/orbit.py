@@ -123,15 +123,20 @@ class Shooter:
         self.nsteps += nsteps
         return y1, Phi, code, t_stop
 
+    def states(self, x, times):
+        """The state alone from x at t0, sampled at `times` (from t0): (Y, status code, t_stop)."""
+        Y, code, t_stop, nsteps, *_ = self.model.kernels.integrate(
+            self.c, x, times, float(self.s["rtol"]), float(self.s["atol"]), 0.0,
+            float(self.s["max_norm"]), int(self.s["max_steps"]))
+        self.nsteps += nsteps
+        return Y, code, t_stop
+
     def settle(self, x):
         """The state after transient_periods forcing periods from x (at a time congruent to t0)."""
         n = int(self.s["transient_periods"])
         if n == 0:
             return x, st.OK, self.t0
-        Y, code, t_stop, nsteps, *_ = self.model.kernels.integrate(
-            self.c, x, [self.t0, self.t0 + n * self.T], float(self.s["rtol"]), float(self.s["atol"]), 0.0,
-            float(self.s["max_norm"]), int(self.s["max_steps"]))
-        self.nsteps += nsteps
+        Y, code, t_stop = self.states(x, [self.t0, self.t0 + n * self.T])
         return Y[-1], code, t_stop
 
 
@@ -178,6 +183,16 @@ def sorted_eigvals(M) -> np.ndarray:
     return w[np.lexsort((-w.imag, -np.abs(w)))]
 
 
+def symmetry_of(sh: Shooter, x) -> tuple[bool | None, np.ndarray | None]:
+    """(whether the orbit through x is symmetric, its half-period map's multipliers if it is);
+    (None, None) where no symmetry applies."""
+    half = half_period_map(sh, x)
+    if half is None:
+        return None, None
+    symmetric = bool(np.max(np.abs(half[0])) <= SYMMETRY_TOL * _scale(x))
+    return symmetric, half[1] if symmetric else None
+
+
 def half_period_map(sh: Shooter, x):
     """(H(x) - x, multipliers of DH) for a symmetric system and odd k, else None."""
     sym = sh.model.symmetry
@@ -194,9 +209,7 @@ def harmonics(sh: Shooter, x, n_harmonics: int, samples: int):
     """Amplitudes of harmonics 0..n_harmonics (of 1/(kT)) and max |x_i| over one orbit."""
     m = samples * sh.k
     times = sh.t0 + sh.k * sh.T * np.arange(m + 1) / m
-    Y, code, *_ = sh.model.kernels.integrate(sh.c, x, times, float(sh.s["rtol"]), float(sh.s["atol"]), 0.0,
-                                             float(sh.s["max_norm"]), int(sh.s["max_steps"]))
-    Y = Y[:-1]
+    Y = sh.states(x, times)[0][:-1]
     F = np.abs(np.fft.rfft(Y, axis=0)) / m
     F[1:] *= 2
     return F[:n_harmonics + 1].T.copy(), np.max(np.abs(Y), axis=0)
@@ -259,12 +272,11 @@ def refine(sh: Shooter, x, base: dict) -> PeriodicOrbit:
                              message=f"Newton did not converge: residual {r:.3g} after {iters} iterations "
                                      f"(tolerance {float(s['tol']) * _scale(x):.3g})")
     mult = sorted_eigvals(Phi)
-    half = half_period_map(sh, x)
-    symmetric = None if half is None else bool(np.max(np.abs(half[0])) <= SYMMETRY_TOL * _scale(x))
+    symmetric, half = symmetry_of(sh, x)
     H, amp = harmonics(sh, x, int(s["harmonics"]), int(s["samples"]))
     return PeriodicOrbit(**common, state=x, status="ok", message="converged", multipliers=mult,
                          verdict=stability(mult, float(s["boundary_tol"])), symmetric=symmetric,
-                         half_multipliers=half[1] if symmetric else None, harmonics=H, amplitude=amp,
+                         half_multipliers=half, harmonics=H, amplitude=amp,
                          monodromy=Phi, nsteps=sh.nsteps)
 
 

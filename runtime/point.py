@@ -19,7 +19,7 @@ import numpy as np
 
 from ..base.seeds import SEED
 from .lyapunov import lyapunov_spectrum
-from .orbit import ORBIT_DEFAULTS, Shooter, check_settings, periodic_orbit, refine, stability
+from .orbit import ORBIT_DEFAULTS, periodic_orbit, stability
 from .stability import fixed_points
 
 # Map classes, in the paper's marker scheme (Fig. 2, 4): small dots, circles, black dots.
@@ -208,11 +208,9 @@ def floquet_point(full, params, start, settings, previous=None) -> dict:
     """The period-1 orbit at one point: Newton from `previous` (the neighbour's orbit) where given
     and converging, else from `start` after the transient (fl_* fields)."""
     orb = None
-    if previous is not None:
-        s = check_settings(settings)
-        sh = Shooter(full, full.constants(params), 1, {**s, "max_iter": min(NEIGHBOUR_ITER, int(s["max_iter"]))})
-        base = dict(system=full.name, parameters={}, period_multiple=1, state_labels=tuple(full.state_labels))
-        orb = refine(sh, np.asarray(previous, dtype=float), base)
+    if previous is not None:   # shooting straight from the neighbour's orbit: no transient
+        orb = periodic_orbit(full, params, previous, **{**settings, "transient_periods": 0,
+                                                        "max_iter": min(NEIGHBOUR_ITER, int(settings["max_iter"]))})
         if not orb.ok:
             orb = None
     from_neighbour = orb is not None

@@ -73,6 +73,7 @@ class Sweep:
         self.full = full if method in ("full", "both", "floquet", "strobe") else None
         self.slow = slow if method in ("slowflow", "both") else None
         self.settings = {**allowed, **(settings or {})}
+        self.lyapunov_settings = {k: v for k, v in self.settings.items() if k not in STROBE_DEFAULTS}
         for model in (m for m in (self.full, self.slow) if m is not None):   # the full equations name it first
             grid.check(model)
             if method in ("floquet", "strobe") and model.period(model.constants(grid.params(0))) is None:
@@ -81,8 +82,7 @@ class Sweep:
             if method == "floquet":
                 check_orbit_settings(self.settings)
             else:
-                lyap = {k: v for k, v in self.settings.items() if k not in STROBE_DEFAULTS}
-                check_settings({**DEFAULTS, **lyap, "exponents": 1}, model.n)   # before any work starts
+                check_settings({**DEFAULTS, **self.lyapunov_settings, "exponents": 1}, model.n)   # before any work
             for key in STROBE_DEFAULTS if method == "strobe" else ():
                 v = self.settings[key]
                 if not (isinstance(v, int) and not isinstance(v, bool) and v >= (1 if key == "strobe_periods" else 0)):
@@ -191,7 +191,7 @@ class Sweep:
         if self.method == "floquet":
             jobs = (("fl", self.full, lambda: floquet_point(self.full, params, self.start, self.settings, previous)),)
         else:
-            lyap = {k: v for k, v in self.settings.items() if k not in STROBE_DEFAULTS}
+            lyap = self.lyapunov_settings
             jobs = (("sf", self.slow, lambda: slowflow_point(self.slow, params, lyap, self.rh_rtol)),
                     ("full", self.full, lambda: full_point(self.full, params, self.start, lyap)))
             if self.method == "strobe":

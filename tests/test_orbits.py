@@ -151,10 +151,11 @@ def test_the_continue_command_writes_the_branch(tmp_path, capsys):
     out = tmp_path / "c.nc"
     assert main(["continue", "--param", "Kv=4:2.6", "--Kp", "54", "--no-switch", "--out", str(out)]) == 0
     text = capsys.readouterr().out
-    assert "pitchfork at Kv = 2.67" in text
     import xarray as xr
     ds = xr.open_dataset(out, engine="scipy")
     api, = robochaos.continuation("pd", "Kv", (4, 2.6), {"Kp": 54}, switch=False)
+    assert [e.kind for e in api.events] == ["pitchfork"]
+    assert f"pitchfork at Kv = {api.events[0].value:.8g}" in text            # the CLI prints the API's event
     np.testing.assert_allclose(ds.Kv.values, api.values, rtol=1e-12)
     assert list(ds.event_kind.values) == ["pitchfork"] and ds.Kv.attrs["units"] == "N m s/rad"
     rows = (tmp_path / "c.csv").read_text().splitlines()
