@@ -7,9 +7,11 @@ formulas) is evaluated too: that is what a reader following the appendix would c
 """
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 
+import mpmath
 import numpy as np
 import sympy as sp
 
@@ -56,9 +58,19 @@ def points(defaults: dict, controller: str = "pd", seed: int = SEED, n_random: i
     return out
 
 
-def _value(expr, env: dict):
-    v = complex(sp.N(expr.xreplace({s: env[s.name] for s in expr.free_symbols}), 30))
-    return v
+@functools.lru_cache(maxsize=None)
+def _compiled(expr):
+    """expr as an mpmath function of its free symbols (by name): compiled once, evaluated at every point."""
+    symbols = sorted(expr.free_symbols, key=lambda s: s.name)
+    return tuple(s.name for s in symbols), sp.lambdify(symbols, expr, "mpmath")
+
+
+def _value(expr, env: dict) -> complex:
+    """expr at env (name -> number), evaluated with 30 digits so that cancellation inside a formula
+    costs nothing at double precision."""
+    names, fn = _compiled(expr)
+    with mpmath.workdps(30):
+        return complex(fn(*(env[n] for n in names)))
 
 
 def _rel(a, b):

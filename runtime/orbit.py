@@ -144,6 +144,9 @@ def _scale(x) -> float:
     return max(1.0, float(np.max(np.abs(x))))
 
 
+LINE_SEARCH_TRIES = 4     # Newton's step, then halved: 1, 1/2, 1/4, 1/8 of it
+
+
 def newton(sh: Shooter, x) -> tuple[np.ndarray, np.ndarray | None, float, int, int, float]:
     """Damped Newton on phi(x) - x: (x, Phi at x, residual, iterations, status code, t_stop)."""
     tol, n = float(sh.s["tol"]), len(x)
@@ -159,8 +162,8 @@ def newton(sh: Shooter, x) -> tuple[np.ndarray, np.ndarray | None, float, int, i
             dx = np.linalg.solve(Phi - np.eye(n), -G)
         except np.linalg.LinAlgError:
             return x, Phi, r, it, st.OK, t_stop
-        lam = 1.0
-        while lam > 1 / 16:
+        lam = min(1.0, _scale(x) / max(float(np.max(np.abs(dx))), 1e-300))   # no step beyond the state's size
+        for _ in range(LINE_SEARCH_TRIES):
             xn = x + lam * dx
             yn, Pn, code, t_stop = sh.flow(xn)
             rn = float(np.max(np.abs(yn - xn))) if code == st.OK else math.inf

@@ -324,3 +324,28 @@ def test_coexisting_orbits_are_listed_once_each():
         other_phase = robochaos.trajectory("pd", [0.0, a.period / 2], params, a.state, rtol=1e-11, atol=1e-13).y[-1]
         assert np.max(np.abs(other_phase - a.state)) > 1e-3              # a true period-2 orbit
         assert not any(np.max(np.abs(other_phase - b.state)) < 1e-5 for b in found), "listed at both phases"
+
+
+def test_a_newton_step_never_leaves_the_state_scale():
+    """A nearly singular Phi - I gives a huge Newton step; the trial states stay within
+    max(1, max|x|) of x (an unbounded step threw the robot's flow far out, 0.2 s a trial), and
+    Newton still converges on the affine map x -> A x + b, whose fixed point is known."""
+    from robochaos.runtime import orbit
+
+    A = np.diag([1.0 + 1e-9, 0.5])
+    b = np.array([1e-9 * 3.0, 1.0])          # fixed point (-3, 2): x = A x + b
+    trials = []
+
+    class Affine:
+        s = {"tol": 1e-12, "max_iter": 60}
+
+        def flow(self, x, duration=None):
+            trials.append(np.array(x))
+            return A @ x + b, A, 0, 0.0
+
+    x0 = np.array([0.5, 0.0])
+    x, _, r, iters, code, _ = orbit.newton(Affine(), x0)
+    steps = [np.max(np.abs(u - v)) for u, v in zip(trials[1:], trials[:-1])]
+    assert max(steps) <= max(1.0, max(np.max(np.abs(t)) for t in trials)) + 1e-12
+    assert code == 0 and r <= 1e-12 * max(1.0, np.max(np.abs(x)))
+    assert np.allclose(x, [-3.0, 2.0], atol=1e-9)
