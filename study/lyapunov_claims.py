@@ -23,7 +23,7 @@ import numpy as np
 
 import robochaos
 
-from . import maps
+from . import maps, plotting
 
 DEFAULTS = robochaos.LYAPUNOV_DEFAULTS
 
@@ -132,7 +132,7 @@ def plot_running(results_by_title: dict, path: Path, suptitle: str):
     np.atleast_1d(axes)[0].set_ylabel("running Lyapunov exponent (per unit τ)")
     fig.suptitle(suptitle)
     fig.tight_layout()
-    fig.savefig(path, dpi=130)
+    plotting.save(fig, path)
     plt.close(fig)
 
 

@@ -15,6 +15,8 @@ import numpy as np
 
 import robochaos
 
+from . import plotting
+
 CLASSES = robochaos.CLASSES
 FIG2_OMEGAS = (0.2, 0.5, 1.0, 2.0, 4.0, 8.0)
 FIG4_OMEGA = 2.0
@@ -30,6 +32,12 @@ NEAR_SINGULAR = 0.05      # |omega_k - 1| below this: near the paper variant's s
 STABLE = (CLASSES.index("stable_routh_hurwitz"), CLASSES.index("stable_lyapunov"))
 CHAOTIC = CLASSES.index("chaotic")
 PANEL_TITLES = {"Omega": "Ω", "e": "e"}
+CAPTION = ("λ1: a diverging scale centred at 0, clipped at the largest positive exponent. Tracking error: the "
+           "largest over the joints after the transient, the unwrapped angle difference (where a joint slips whole "
+           "turns, at Kv = 0, it reads far above π). Kp = 0 (the first column): no restoring force, a neutral drift "
+           "(λ1 = 0 exactly), and the slow flow is not defined (a zero natural frequency). Kv = 0 (the bottom row): "
+           "undamped. Both lie outside the paper's premise and are left out of the counts. White cells: no exponent, "
+           "the run failed (unbounded or out of its step budget). Slow-flow markers in the paper's scheme (Fig. 2, 4).")
 
 
 def figure_maps(resolution: str, variant: str = "paper") -> dict:
@@ -148,7 +156,7 @@ def plot(ds, path: Path, title: str):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    from matplotlib.colors import LogNorm, TwoSlopeNorm
+    from matplotlib.colors import LogNorm
 
     kp, kv = ds.Kp.values, ds.Kv.values
     KP, KV = np.meshgrid(kp, kv, indexing="ij")
@@ -159,8 +167,7 @@ def plot(ds, path: Path, title: str):
     for ax in axes.ravel():
         ax.sharex(axes[0, 0])
         ax.sharey(axes[0, 0])
-    lam_all = np.concatenate([p["full_lambda1"].ravel() for _, p in ps])
-    lim = max(np.nanmax(np.abs(lam_all)) if np.isfinite(lam_all).any() else 1.0, 1e-3)
+    lnorm = plotting.lambda_norm(np.concatenate([p["full_lambda1"].ravel() for _, p in ps]))
     track_all = np.concatenate([np.fmax(*[p[k] for k in p if k.startswith("full_track_")]).ravel() for _, p in ps])
     tpos = track_all[np.isfinite(track_all) & (track_all > 0)]
     tnorm = LogNorm(max(tpos.min(), 1e-6), tpos.max()) if tpos.size else None
@@ -180,7 +187,7 @@ def plot(ds, path: Path, title: str):
                 ax.scatter(KP[m], KV[m], **style)
         ax.set_title(f"{ptitle}: slow flow")
         ax = axes[1, col]
-        im = ax.pcolormesh(kp, kv, p["full_lambda1"].T, cmap="RdBu_r", norm=TwoSlopeNorm(0.0, -lim, lim), shading="nearest")
+        im = ax.pcolormesh(kp, kv, p["full_lambda1"].T, cmap="RdBu_r", norm=lnorm, shading="nearest")
         m = p["full_class"] == CHAOTIC
         ax.scatter(KP[m], KV[m], marker="o", s=5, c="k")
         ax.set_title(f"{ptitle}: full, λ1")
@@ -188,9 +195,9 @@ def plot(ds, path: Path, title: str):
         track = np.fmax(*[p[k] for k in p if k.startswith("full_track_")])
         im2 = ax.pcolormesh(kp, kv, track.T, cmap="viridis", norm=tnorm, shading="nearest")
         ax.set_title(f"{ptitle}: tracking error")
-        ax.set_xlabel("Kp")
+        ax.set_xlabel(f"Kp ({ds.Kp.attrs.get('units', '1')})")
     for row in range(3):
-        axes[row, 0].set_ylabel("Kv")
+        axes[row, 0].set_ylabel(f"Kv ({ds.Kv.attrs.get('units', '1')})")
         for ax in axes[row, 1:]:
             ax.tick_params(labelleft=False)
     h, labels = axes[0, 0].get_legend_handles_labels()
@@ -202,10 +209,13 @@ def plot(ds, path: Path, title: str):
     lax = fig.add_subplot(gs[0, -1])
     lax.axis("off")
     lax.legend(h, labels, loc="center left", fontsize=8, title="slow flow", title_fontsize=8)
-    fig.colorbar(im, cax=fig.add_subplot(gs[1, -1]), label="largest exponent (per unit τ)")
-    fig.colorbar(im2, cax=fig.add_subplot(gs[2, -1]), label="max |θd - θ| after transient (rad)")
+    fig.colorbar(im, cax=fig.add_subplot(gs[1, -1]), extend="both",
+                 label="λ1 (per unit τ)")
+    fig.colorbar(im2, cax=fig.add_subplot(gs[2, -1]), label="max |θd - θ| (rad)")
     fig.suptitle(title)
-    fig.savefig(path, dpi=120)
+    fig.get_layout_engine().set(rect=(0, 0.05, 1, 0.95))
+    fig.text(0.01, 0.005, CAPTION, fontsize=7, va="bottom", wrap=True)
+    plotting.save(fig, path)
     plt.close(fig)
 
 

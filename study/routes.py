@@ -12,6 +12,8 @@ import numpy as np
 
 import robochaos
 
+from . import plotting
+
 # (controller, parameter, FROM:TO:COUNT from the stable end, fixed values, what the paper says there)
 ROUTES = (
     ("pd", "Kv", (4.0, 0.5), {"Kp": 54.0, "Omega": 2.0}, "Fig. 3: stable at Kv = 4, chaotic at Kv = 1"),
@@ -59,7 +61,6 @@ def floquet_overlay(out: Path, quick: bool) -> list[str]:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     import xarray as xr
-    from matplotlib.colors import TwoSlopeNorm
 
     classes = robochaos.FLOQUET_CLASSES
     folder = out / ("maps_quick" if quick else "maps")
@@ -72,8 +73,7 @@ def floquet_overlay(out: Path, quick: bool) -> list[str]:
         fl = robochaos.chaos_map(controller, {"Kp": kp, "Kv": kv}, sel, method="floquet",
                                  out=out / f"floquet_{controller}.nc", replace_stale=True)
         lam = panel.full_lambda1.transpose("Kp", "Kv").values
-        lim = max(float(np.nanmax(np.abs(lam))), 1e-3)
-        ax.pcolormesh(kp, kv, lam.T, cmap="RdBu_r", norm=TwoSlopeNorm(0.0, -lim, lim), shading="nearest")
+        ax.pcolormesh(kp, kv, lam.T, cmap="RdBu_r", norm=plotting.lambda_norm(lam), shading="nearest")
         c = fl.fl_class.transpose("Kp", "Kv").values
         stable = c == classes.index("stable")
         drawn = set()
@@ -94,15 +94,15 @@ def floquet_overlay(out: Path, quick: bool) -> list[str]:
                             label=None if kind in drawn else label)
                     drawn.add(kind)
         ax.set_title(f"{title}: λ1 of the full equations, the period-1 orbit's stability boundary", fontsize=8)
-        ax.set_xlabel("Kp")
-        ax.set_ylabel("Kv")
+        ax.set_xlabel(f"Kp ({panel.Kp.attrs.get('units', '1')})")
+        ax.set_ylabel(f"Kv ({panel.Kv.attrs.get('units', '1')})")
         if drawn:
             ax.legend(fontsize=7, loc="upper right")
         counts = {k: int((c == classes.index(k)).sum()) for k in classes}
         chaotic = panel.full_class.transpose("Kp", "Kv").values == robochaos.CLASSES.index("chaotic")
         rows.append(f"| {title} | " + " | ".join(str(counts[k]) for k in classes) +
                     f" | {int((chaotic & stable).sum())} |")
-    fig.savefig(out / "floquet_boundaries.png", dpi=150)
+    plotting.save(fig, out / "floquet_boundaries.png")
     plt.close(fig)
     from . import validity
     tail = validity.main(out, folder / "fig2_pd.nc", out / "floquet_pd.nc")

@@ -12,6 +12,8 @@ import numpy as np
 
 import robochaos
 
+from . import plotting
+
 VALID = 0.10            # "the approximation holds": relative error of the first harmonic under 10 %
 VARIANTS = ("paper", "consistent")
 JOINTS = (("theta1", "F1"), ("theta2", "F2"))
@@ -70,7 +72,7 @@ def main(out: Path, maps_file: Path, floquet_file: Path) -> list[str]:
         ax.set_ylabel("Kv (N m s/rad)")
         ax.legend(fontsize=7, loc="upper right")
     fig.colorbar(im, ax=axes, label="max over the joints of |predicted - full| / full")
-    fig.savefig(out / "validity_pd.png", dpi=150)
+    plotting.save(fig, out / "validity_pd.png")
     plt.close(fig)
     rows = []
     for v in VARIANTS:

@@ -69,6 +69,34 @@ def test_the_routes_to_chaos_follow_from_their_files(quick_out):
     assert (quick_out / "validity_pd.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
+def _png_dpi(path) -> float:
+    """The resolution a PNG declares (its pHYs chunk, pixels per metre), in dots per inch."""
+    data = path.read_bytes()
+    i = data.index(b"pHYs")
+    return int.from_bytes(data[i + 4:i + 8], "big") * 0.0254
+
+
+def test_every_study_figure_is_a_300_dpi_png_with_a_pdf_beside_it(quick_out):
+    from robochaos.study import plotting
+
+    for stem in ("fig2_pd_maps", "fig4_model_maps", "fig3_pd_lyapunov", "fig5_model_lyapunov",
+                 "floquet_boundaries", "validity_pd"):
+        assert _png_dpi(quick_out / f"{stem}.png") == pytest.approx(plotting.DPI, abs=0.5), stem
+        assert (quick_out / f"{stem}.pdf").read_bytes()[:5] == b"%PDF-", stem
+
+
+def test_the_exponent_scale_is_centred_at_zero_and_clipped_at_the_chaotic_range():
+    """A stable exponent of -3.3 beside a chaotic 0.25 must not wash the chaos out (the old scale,
+    +-max|lambda|, put 0.25 at 0.54 of the colour range): 0.25 is the full red, -3.3 saturates blue."""
+    from robochaos.study import plotting
+
+    norm = plotting.lambda_norm([-3.3, -0.5, 0.0, 0.1, 0.25, np.nan])
+    assert float(norm(0.25)) == pytest.approx(1.0) and float(norm(0.0)) == pytest.approx(0.5)
+    assert float(norm(-3.3)) < 0.0 and float(norm(0.1)) == pytest.approx(0.7)
+    quiet = plotting.lambda_norm([-2.0, -0.1])        # nothing chaotic: the scale stays readable
+    assert float(quiet(plotting.LAMBDA_MIN_SCALE)) == pytest.approx(1.0)
+
+
 def test_table_verdicts_follow_from_the_recorded_runs(quick_out):
     data = json.loads((quick_out / "lyapunov_claims.json").read_text())
     assert data["meta"]["settings"]["t_end"] == figures.QUICK["t_end"] and data["meta"]["numpy"]
