@@ -31,8 +31,9 @@ from bench_lyapunov import TOL, TRANSIENT, WINDOW, bench_scipy, numeric_system
 from robochaos.runtime import point
 
 
-# issue 5's problem: whole windows at rtol = atol = 1e-8, as the scipy baseline runs
-PROBLEM = dict(rtol=TOL, atol=TOL, stop_min_blocks=0)
+# issue 5's problem: whole windows at rtol = atol = 1e-8, as the scipy baseline runs (Benettin at
+# every point: no early stop, no exponent from a settled orbit)
+PROBLEM = dict(rtol=TOL, atol=TOL, stop_min_blocks=0, stop_orbit=0)
 
 
 def timed_map(method: str, threads: int, kp: str, kv: str, folder: Path, **settings) -> tuple[float, object]:
@@ -84,7 +85,8 @@ def main():
                   f"({n / tn:6.1f} points/s); speed-up {t1 / tn:4.2f}x; identical numbers: {same}")
             print(f"{'':>9}      generic path / bare per-point work, {cores} threads: {tn:.2f} s / {tb:.2f} s = "
                   f"{tn / tb:.3f}x (same exponents: {bare_same})")
-            ts, ds = timed_map(method, cores, args.kp, args.kv, Path(tmp), stop_min_blocks=MAP_DEFAULTS["stop_min_blocks"])
+            ts, ds = timed_map(method, cores, args.kp, args.kv, Path(tmp),
+                               **{k: MAP_DEFAULTS[k] for k in ("stop_min_blocks", "stop_orbit")})
             agree = float((ds[f"{key.split('_')[0]}_class"].values == dn[f"{key.split('_')[0]}_class"].values).mean())
             print(f"{'':>9}      stopping when it knows: {ts:.2f} s, whole windows / stopping {tn / ts:.2f}x, "
                   f"verdicts agree at {100 * agree:.1f} % of the points")

@@ -637,6 +637,9 @@ def parser() -> argparse.ArgumentParser:
                         "side); 0: the whole window; default %(default)s")
     g.add_argument("--stop-k", type=_number, default=MAP_DEFAULTS["stop_k"], help="default %(default)s")
     g.add_argument("--stop-delta", type=_number, default=MAP_DEFAULTS["stop_delta"], help="default %(default)s")
+    g.add_argument("--stop-orbit", type=int, choices=(0, 1), default=MAP_DEFAULTS["stop_orbit"],
+                   help="1: a forced run settled on a stable period-1 orbit after its transient takes its exponent "
+                        "from the orbit's Floquet multipliers; 0: always Benettin's window; default %(default)s")
     g.add_argument("--rh-rtol", type=_number, default=1e-9, help="Routh-Hurwitz zero tolerance; default 1e-9")
     mp.set_defaults(func=cmd_map)
 

@@ -29,6 +29,7 @@ import numpy as np
 from ..base.provenance import __version__
 from . import status as st
 from .model import Model, ParameterError
+from .orbit import ORBIT_DEFAULTS, Shooter, newton, sorted_eigvals
 
 # The one set of defaults, for `lyap`, `map`, trajectories and the paper's study (docs/runtime.md):
 # - rtol 1e-6, atol 1e-9: the paper's ode45 tolerances (sec. 5), which it checked for convergence
@@ -45,8 +46,17 @@ from .model import Model, ParameterError
 #   where the largest exponent's mean over the blocks so far is beyond +-stop_delta by stop_k
 #   standard errors with its last block on the same side (a sequential rule: 4 standard errors,
 #   not 3, for the repeated looks).
+# - stop_orbit 0: Benettin over the window; 1: a periodically forced run that has settled on a
+#   stable period-1 orbit by the end of its transient is not integrated further (settled_orbit).
 DEFAULTS = dict(t_end=2200.0, transient=200.0, rtol=1e-6, atol=1e-9, qr_interval=1.0, blocks=10,
-                max_norm=1e8, max_steps=4_000_000, stop_min_blocks=0, stop_k=4.0, stop_delta=0.0)
+                max_norm=1e8, max_steps=4_000_000, stop_min_blocks=0, stop_k=4.0, stop_delta=0.0, stop_orbit=0)
+# stop_orbit: the state after the transient must come back within ORBIT_RETURN_TOL (relative to
+# max(1, |x|)) after one forcing period, Newton must refine it to ORBIT_NEWTON_TOL, and every
+# multiplier must lie inside exp(-ORBIT_MARGIN T): an exponent within ORBIT_MARGIN of zero (an
+# undamped or a neutral orbit) gets Benettin's window.
+ORBIT_RETURN_TOL = 1e-3
+ORBIT_NEWTON_TOL = 1e-7
+ORBIT_MARGIN = 1e-3
 # The sum rule: both sides integrate the same trajectory at the same tolerance, so they differ by
 # integration error only (measured: <= 4e-5 of sum |lambda_k| on the robots, Lorenz and Rossler's
 # hyperchaos at rtol 1e-6 to 1e-8); 1e-3 flags a real failure (a collapsed tangent vector was 15 %).
@@ -128,6 +138,7 @@ def check_settings(s: dict, n: int):
          f"`stop_min_blocks` must be 0 (never stop early) or an integer from 2 to `blocks`, got {s['stop_min_blocks']}")
     need(s["stop_k"] > 0 and s["stop_delta"] >= 0,
          f"`stop_k` must be positive and `stop_delta` >= 0, got {s['stop_k']}, {s['stop_delta']}")
+    need(s["stop_orbit"] in (0, 1), f"`stop_orbit` must be 0 or 1, got {s['stop_orbit']!r}")
     need(int(s["exponents"]) == s["exponents"] and 1 <= s["exponents"] <= n,
          f"`exponents` must be an integer from 1 to {n}, got {s['exponents']}")
 
@@ -142,16 +153,48 @@ def lyapunov_spectrum(model: Model, params: dict | None = None, start="rest", *,
     check_settings(s, model.n)
     c = model.constants(params)
     y0 = model.start(start, c)
+    m = int(s["exponents"])
+    orbit = settled_orbit(model, c, y0, s) if s["stop_orbit"] else None
+    part = benettin(model, c, y0, s, record) if orbit is None else on_orbit(model, c, s, *orbit)
+    lam, err = part["lam"][:m], part["err"][:m]
+    name, message = st.describe(part["status"], part["t_stop"])
+    rate = model.time_rate(c)
+    sum_rule, warnings = None, []
+    if part["status"] == st.OK:
+        if orbit is not None:
+            message = (f"settled on a stable period-1 orbit by tau = {s['transient']:g}: the exponents are "
+                       "ln|mu_k| / T of its Floquet multipliers")
+        if m == model.n:
+            sum_rule = check_sum_rule(lam, part["div"])
+            if not sum_rule["ok"]:
+                warnings.append(f"the sum of the exponents ({sum_rule['sum']:.6g}) differs from the mean divergence "
+                                f"({part['div']:.6g}) by {abs(sum_rule['difference']):.3g}, more than {SUM_RULE_RTOL:g} of "
+                                "sum |lambda_k|: the spectrum is not to be trusted (tighter rtol, shorter qr_interval)")
+    return LyapunovResult(
+        system=model.name, exponents=lam.tolist(), stderr=err.tolist(),
+        exponents_per_second=(lam * rate).tolist(), time_rate=rate,
+        largest_first_block=float(part["first"]), largest_last_block=float(part["last"]),
+        tracking_error=dict(zip(model.error_names, part["err_max"].tolist())),
+        divergence_mean=float(part["div"]), status=name, message=message, t_stop=float(part["t_stop"]),
+        settings={**s, "start": start if isinstance(start, str) else list(map(float, start)),
+                  "y0": y0.tolist(), "parameters": dict(zip(model.parameter_names, model.parameter_vector(params).tolist())),
+                  "method": part["method"], "robochaos": __version__, "kernels": model.kernels.__name__,
+                  "python": platform.python_version(), "numpy": np.__version__},
+        stats=part["stats"], blocks=part["blocks"], settling_time=part["settling"], sum_rule=sum_rule,
+        warnings=warnings, running_t=part["running_t"], running=part["running"],
+    )
+
+
+def benettin(model: Model, c, y0, s: dict, record: bool) -> dict:
+    """Benettin's run over the window: the exponents, their errors and the block statistics."""
     m, nblocks = int(s["exponents"]), int(s["blocks"])
     cap = int((s["t_end"] - s["transient"]) / s["qr_interval"]) + nblocks + 2 if record else 0
     raw = model.kernels.lyapunov(c, y0, 0.0, float(s["transient"]), float(s["t_end"]), m, float(s["rtol"]),
                                  float(s["atol"]), float(s["qr_interval"]), nblocks, float(s["max_norm"]),
                                  int(s["max_steps"]), cap, int(s["stop_min_blocks"]), float(s["stop_k"]),
                                  float(s["stop_delta"]))
-    name, message = st.describe(raw["status"], raw["t_stop"])
     window = s["t_end"] - s["transient"]
-    rate = model.time_rate(c)
-    settling, sum_rule, warnings, blocks = None, None, [], []
+    settling, blocks = None, []
     if raw["status"] == st.OK:
         done = int(raw["blocks_done"])       # fewer than nblocks where the sequential rule stopped the run
         used = window * done / nblocks
@@ -164,32 +207,56 @@ def lyapunov_spectrum(model: Model, params: dict | None = None, start="rest", *,
         settle = settling_block(block[:, 0])
         if settle is not None:
             settling = float(s["transient"] + settle * window / nblocks)
-        if m == model.n:
-            sum_rule = check_sum_rule(lam, div)
-            if not sum_rule["ok"]:
-                warnings.append(f"the sum of the exponents ({sum_rule['sum']:.6g}) differs from the mean divergence "
-                                f"({div:.6g}) by {abs(sum_rule['difference']):.3g}, more than {SUM_RULE_RTOL:g} of "
-                                "sum |lambda_k|: the spectrum is not to be trusted (tighter rtol, shorter qr_interval)")
     else:  # no partial numbers: the status says why
         lam = err = np.full(m, np.nan)
         first = last = div = math.nan
     running_t = raw["rec_t"] - s["transient"]
-    running = raw["rec_sum"] / np.maximum(running_t, 1e-300)[:, None]
-    return LyapunovResult(
-        system=model.name, exponents=lam.tolist(), stderr=err.tolist(),
-        exponents_per_second=(lam * rate).tolist(), time_rate=rate,
-        largest_first_block=float(first), largest_last_block=float(last),
-        tracking_error=dict(zip(model.error_names, raw["err_max"].tolist())),
-        divergence_mean=float(div), status=name, message=message, t_stop=float(raw["t_stop"]),
-        settings={**s, "start": start if isinstance(start, str) else list(map(float, start)),
-                  "y0": y0.tolist(), "parameters": dict(zip(model.parameter_names, model.parameter_vector(params).tolist())),
-                  "method": "Benettin/QR on the variational equations, Dormand-Prince 5(4)",
-                  "robochaos": __version__, "kernels": model.kernels.__name__,
-                  "python": platform.python_version(), "numpy": np.__version__},
-        stats={k: int(raw[k]) for k in ("nsteps", "nrejected", "nfev", "n_qr", "blocks_done")},
-        blocks=blocks, settling_time=settling, sum_rule=sum_rule, warnings=warnings,
-        running_t=running_t.tolist(), running=running.tolist(),
-    )
+    return dict(lam=lam, err=err, first=first, last=last, div=div, blocks=blocks, settling=settling,
+                status=raw["status"], t_stop=raw["t_stop"], err_max=raw["err_max"],
+                stats={k: int(raw[k]) for k in ("nsteps", "nrejected", "nfev", "n_qr", "blocks_done")},
+                running_t=running_t.tolist(),
+                running=(raw["rec_sum"] / np.maximum(running_t, 1e-300)[:, None]).tolist(),
+                method="Benettin/QR on the variational equations, Dormand-Prince 5(4)")
+
+
+def settled_orbit(model: Model, c, y0, s: dict):
+    """(the orbit's state at the end of the transient, its monodromy matrix, steps taken) where the
+    run has settled on a stable period-1 orbit by then (DEFAULTS: stop_orbit), else None."""
+    T = model.period(c)
+    if T is None or not (math.isfinite(T) and T > 0):
+        return None
+    ta = float(s["transient"])
+    Y, code, _, nsteps, *_ = model.kernels.integrate(c, y0, [0.0, ta, ta + T], float(s["rtol"]), float(s["atol"]),
+                                                      0.0, float(s["max_norm"]), int(s["max_steps"]))
+    scale = max(1.0, float(np.max(np.abs(Y[1]))))
+    if code != st.OK or not np.max(np.abs(Y[2] - Y[1])) <= ORBIT_RETURN_TOL * scale:
+        return None
+    sh = Shooter(model, c, 1, {**ORBIT_DEFAULTS, **{k: s[k] for k in ("rtol", "atol", "max_norm", "max_steps")},
+                              "tol": ORBIT_NEWTON_TOL, "max_iter": 8}, ta)
+    x, Phi, r, _, code, _ = newton(sh, Y[1])
+    if code != st.OK or not r <= ORBIT_NEWTON_TOL * max(1.0, float(np.max(np.abs(x)))):
+        return None
+    if not np.log(np.max(np.abs(np.linalg.eigvals(Phi)))) / T < -ORBIT_MARGIN:
+        return None
+    return x, Phi, nsteps + sh.nsteps
+
+
+def on_orbit(model: Model, c, s: dict, x, Phi, nsteps: int) -> dict:
+    """The exponents of a run settled on a stable period-1 orbit: ln|mu_k| / T of its multipliers
+    (exact for that attractor, so no standard error and no blocks), the mean divergence ln|det Phi| / T
+    (Liouville), and the errors over one period of the orbit."""
+    T, ta = model.period(c), float(s["transient"])
+    lam = np.log(np.abs(sorted_eigvals(Phi))) / T
+    raw = model.kernels.lyapunov(c, x, ta, 0.0, ta + T, 1, float(s["rtol"]), float(s["atol"]),
+                                 float(s["qr_interval"]), 2, float(s["max_norm"]), int(s["max_steps"]), 0)
+    return dict(lam=lam, err=np.zeros_like(lam), first=lam[0], last=lam[0],
+                div=float(np.log(abs(np.linalg.det(Phi))) / T) if int(s["exponents"]) == model.n else math.nan,
+                blocks=[], settling=None,
+                status=raw["status"], t_stop=ta + T, err_max=raw["err_max"],
+                stats={"nsteps": nsteps + int(raw["nsteps"]), "nrejected": int(raw["nrejected"]),
+                       "nfev": int(raw["nfev"]), "n_qr": 0, "blocks_done": 0},
+                running_t=[], running=[],
+                method="Floquet multipliers of the stable period-1 orbit reached after the transient (stop_orbit)")
 
 
 def settling_block(block) -> int | None:

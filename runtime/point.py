@@ -101,8 +101,10 @@ def _block_fields(prefix: str, model) -> list[Field]:
             Field(f"{prefix}_positive_fraction", "f", "the fraction of blocks where it is positive"),
             Field(f"{prefix}_settling_time", "f", "transient_chaos: the model time where it settles (NaN otherwise)",
                   model.units.get(model.manifest["time"], "1")),
-            Field(f"{prefix}_stop_time", "f", "the model time where the run ended (t_end, or earlier where the "
-                                              "sequential rule settled the verdict)", model.units.get(model.manifest["time"], "1"))]
+            Field(f"{prefix}_stop_time", "f", "the model time where the run ended (t_end; earlier where the "
+                                              "sequential rule settled the verdict; transient + one forcing period "
+                                              "where the run had settled on a stable period-1 orbit, stop_orbit)",
+                  model.units.get(model.manifest["time"], "1"))]
 
 
 def blank(fields) -> dict:

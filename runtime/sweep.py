@@ -32,15 +32,16 @@ from .progress import Progress
 from .stability import RH_RTOL
 
 METHODS = ("slowflow", "full", "both", "floquet", "strobe")
-# A map's settings: the Lyapunov defaults (runtime/lyapunov.py), defined there once, but for one:
-# a map point stops once its verdict is settled, from the third of its ten blocks on (600 of
-# 2000 tau after the transient), where a single `lyap` run keeps the whole window it was asked for.
-# On the Fig. 2/4 grids this agrees with the whole window at 99.2-99.6 % of the points and runs
-# the full-equation map 3x faster (docs/maps.md lists every disagreement by kind).
+# A map's settings: the Lyapunov defaults (runtime/lyapunov.py), defined there once, but for two,
+# where a single `lyap` run keeps the whole window it was asked for: a map point stops once its
+# verdict is settled, from the third of its ten blocks on (600 of 2000 tau after the transient),
+# and a forced run that has settled on a stable period-1 orbit by the end of its transient takes
+# its exponent from the orbit's multipliers (stop_orbit). docs/maps.md has the agreement with whole
+# windows on the Fig. 2/4 grids, every disagreement by kind, and the speed.
 MAP_STOP_MIN_BLOCKS = 3
 MAP_DEFAULTS = {**{k: DEFAULTS[k] for k in ("t_end", "transient", "rtol", "atol", "qr_interval", "blocks",
                                             "max_steps", "stop_k", "stop_delta")},
-                "stop_min_blocks": MAP_STOP_MIN_BLOCKS}
+                "stop_min_blocks": MAP_STOP_MIN_BLOCKS, "stop_orbit": 1}
 
 
 class SweepError(RobochaosError):

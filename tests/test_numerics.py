@@ -11,6 +11,7 @@ import robochaos
 from conftest import ROOT, SYSTEMS
 from robochaos.cli import main, parser
 from robochaos.runtime.lyapunov import DEFAULTS, SUM_RULE_RTOL, check_settings, lyapunov_spectrum, settling_block
+from robochaos.runtime.model import ParameterError
 from robochaos.runtime.sweep import MAP_DEFAULTS
 
 ROSSLER_HYPER = (0.112, 0.019, 0.0, -25.19)   # Sprott, Chaos and Time-Series Analysis (2003), table A.1
@@ -96,16 +97,56 @@ def test_the_robots_keep_their_closed_form_spectrum(mb):
 
 
 def test_one_default_per_setting():
-    """Every setting has the Lyapunov default everywhere; the one map-specific value is the early stop."""
-    assert {k: v for k, v in MAP_DEFAULTS.items() if k != "stop_min_blocks"} == \
-        {k: DEFAULTS[k] for k in MAP_DEFAULTS if k != "stop_min_blocks"}
+    """Every setting has the Lyapunov default everywhere; the map-specific values are the early stops."""
+    own = ("stop_min_blocks", "stop_orbit")
+    assert {k: v for k, v in MAP_DEFAULTS.items() if k not in own} == {k: DEFAULTS[k] for k in MAP_DEFAULTS if k not in own}
     assert DEFAULTS["stop_min_blocks"] == 0 and MAP_DEFAULTS["stop_min_blocks"] == 3
+    assert DEFAULTS["stop_orbit"] == 0 and MAP_DEFAULTS["stop_orbit"] == 1 == parser().parse_args(["map"]).stop_orbit
     for command in ("lyap", "map"):
         args = parser().parse_args([command])
         for key in ("t_end", "transient", "rtol", "atol", "qr_interval", "blocks", "max_steps"):
             assert getattr(args, key) == DEFAULTS[key], (command, key)
     assert parser().parse_args(["map"]).stop_min_blocks == 3
     check_settings({**DEFAULTS, "exponents": 1}, 1)
+
+
+def test_a_run_settled_on_a_stable_orbit_takes_the_exact_floquet_exponents(mb, pd, user_model):
+    """stop_orbit: computed torque at e = 0 has every exponent exactly -Kvn/2 = -0.25 (Benettin's
+    window only gets within 2e-3); the damped linear oscillator -mu twice; the PD robot at (54, 4)
+    the shooting solver's multipliers at rtol 1e-10. No standard error, no blocks, Liouville's sum
+    rule, t_stop one forcing period after the transient."""
+    res = lyapunov_spectrum(mb, {"e": 0.0, "Kp": 46.0, "Kv": 1.0, "Omega": 2.0}, stop_orbit=1)
+    np.testing.assert_allclose(res.exponents, -0.25, atol=1e-6)
+    assert res.stderr == [0.0] * 4 and res.blocks == [] and res.verdict == "stable"
+    assert res.t_stop == pytest.approx(DEFAULTS["transient"] + 2 * math.pi) and "Floquet" in res.settings["method"]
+    assert res.sum_rule["ok"] and res.divergence_mean == pytest.approx(-1.0, rel=1e-5)   # at rtol 1e-6
+    duffing = user_model("duffing")
+    linear = {"mu": 0.1, "w0": 1.3, "alpha": 0.0, "F": 0.7, "Omega": 0.8}
+    np.testing.assert_allclose(lyapunov_spectrum(duffing, linear, stop_orbit=1).exponents, -0.1, atol=1e-6)
+    point = {"Kp": 54.0, "Kv": 4.0, "Omega": 2.0}
+    orb = robochaos.orbit(pd, point)
+    settled = lyapunov_spectrum(pd, point, exponents=1, stop_orbit=1)
+    window = lyapunov_spectrum(pd, point, exponents=1)
+    assert settled.exponents[0] == pytest.approx(math.log(orb.moduli[0]) / orb.period, abs=1e-6)
+    assert abs(settled.exponents[0] - window.exponents[0]) < 4 * window.stderr[0]
+    for name, err in window.tracking_error.items():   # over one period of the orbit against the window
+        assert settled.tracking_error[name] == pytest.approx(err, rel=1e-2)
+
+
+def test_what_has_not_settled_on_a_stable_orbit_gets_benettins_window(pd, user_model):
+    """Chaos (PD at (54, 1)) gives the same numbers with and without stop_orbit; an undamped
+    oscillator (multipliers on the unit circle) and an unforced system are never settled."""
+    short = dict(t_end=700.0, transient=100.0, exponents=1)
+    a = lyapunov_spectrum(pd, {"Kp": 54.0, "Kv": 1.0, "Omega": 2.0}, stop_orbit=1, **short)
+    b = lyapunov_spectrum(pd, {"Kp": 54.0, "Kv": 1.0, "Omega": 2.0}, **short)
+    assert a.exponents == b.exponents and a.blocks == b.blocks and a.settings["method"].startswith("Benettin")
+    undamped = lyapunov_spectrum(user_model("duffing"), {"mu": 0.0, "w0": 1.3, "alpha": 0.0, "F": 0.7, "Omega": 0.8},
+                                 stop_orbit=1, **short)
+    assert undamped.settings["method"].startswith("Benettin") and len(undamped.blocks) == 10
+    lorenz = lyapunov_spectrum(user_model("lorenz"), stop_orbit=1, **short)
+    assert lorenz.settings["method"].startswith("Benettin")
+    with pytest.raises(ParameterError, match="stop_orbit"):
+        lyapunov_spectrum(pd, stop_orbit=2)
 
 
 def test_lyap_takes_a_step_budget_and_reports_block_statistics(capsys):
@@ -154,14 +195,18 @@ def test_bad_stopping_settings_are_refused(pd, settings, match):
 
 def test_a_map_that_stops_when_it_knows_records_where(tmp_path):
     """The robots' chaotic (54, 1) and stable (54, 4) at Omega = 2: the same verdicts as the whole
-    window, each point's stop time recorded, and no later than t_end."""
+    window, each point's stop time recorded, and no later than t_end; at the map defaults the stable
+    point has settled on its orbit one forcing period after the transient."""
     common = dict(t_end=2200.0, transient=200.0, threads=2)
-    full = robochaos.chaos_map("pd", {"Kp": [54], "Kv": [1, 4]}, stop_min_blocks=0, **common)
-    early = robochaos.chaos_map("pd", {"Kp": [54], "Kv": [1, 4]}, stop_min_blocks=3, **common)
-    assert early.full_class.values.tolist() == full.full_class.values.tolist()
+    full = robochaos.chaos_map("pd", {"Kp": [54], "Kv": [1, 4]}, stop_min_blocks=0, stop_orbit=0, **common)
+    early = robochaos.chaos_map("pd", {"Kp": [54], "Kv": [1, 4]}, stop_min_blocks=3, stop_orbit=0, **common)
+    settled = robochaos.chaos_map("pd", {"Kp": [54], "Kv": [1, 4]}, **common)
+    assert early.full_class.values.tolist() == full.full_class.values.tolist() == settled.full_class.values.tolist()
     assert (full.full_stop_time.values == 2200.0).all()
     assert (early.full_stop_time.values < 2200.0).all() and (early.full_stop_time.values >= 800.0).all()
     assert early.full_stop_time.attrs["units"] == "1"
+    chaotic, stable = settled.full_stop_time.values[0]
+    assert chaotic == early.full_stop_time.values[0, 0] and stable == pytest.approx(200.0 + 2 * math.pi)
 
 
 def test_the_divergence_is_integrated_with_the_full_spectrum_only(user_model):
