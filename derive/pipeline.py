@@ -67,6 +67,8 @@ def copy_into(cached: Path, outdir: Path) -> list[Path]:
 def write_slow_flow(system, coeffs, res, folder, source) -> list[Path]:
     """The slow flow's kernels, manifest and derivation document."""
     from .mms.report import derivation_markdown
+    for w in res.warnings:   # in the derivation document too
+        print(f"robochaos: warning ({system.name}): {w}", file=sys.stderr)
     kernels = derive_kernels(system)
     changed = write_system(kernels, folder, source)
     doc = folder / DERIVATION_FILE

@@ -35,6 +35,24 @@ def test_duffing_primary_resonance_is_nayfeh_and_mook():
     assert sp.simplify(diff) == 0
 
 
+def test_a_term_pushed_past_the_order_is_named_not_dropped_silently():
+    """Nayfeh's ordering (x = eps x0, the cubic coefficient at eps) written into this engine, whose
+    states carry eps already, puts alpha x^3 at eps^4, past the order-3 expansion: the slow flow
+    comes out linear, and a warning names the term. The engine's own ordering keeps it, silently."""
+    import dataclasses
+
+    prob = load_problem_file(ROOT / "examples" / "duffing.py")
+    mu, alpha, F = (sp.Symbol(n, real=True) for n in ("mu", "alpha", "F"))
+    nayfeh = dataclasses.replace(prob, ordering=Ordering("Nayfeh's, misread", {mu: 2, F: 3, alpha: 1}))
+    res = solve(nayfeh)
+    (eq,) = res.amplitude_equations
+    A, Ab = res.amplitudes[0], res.conjugates[0]
+    assert sp.Poly(resolve(eq, res.intermediates), A, Ab).total_degree() == 1      # the cubic term is gone
+    (warning,) = res.warnings
+    assert "equation 1" in warning and "alpha*x**3 (at eps^4)" in warning and "Nayfeh" in warning
+    assert solve(prob).warnings == []
+
+
 ROTATION = sp.Matrix([[sp.Rational(3, 5), -sp.Rational(4, 5)], [sp.Rational(4, 5), sp.Rational(3, 5)]])
 SKEW = sp.Matrix([[1, 2], [1, -1]])  # not orthogonal: K0 = T diag(w^2) T^-1 is not symmetric
 W = (2, 1)  # natural frequencies of z1, z2; omega1 is the higher

@@ -90,7 +90,7 @@ class _Engine:
         self.p = problem
         self.n = len(problem.coordinates)
         self.K = problem.order
-        self.terms = expand_problem(problem)
+        self.terms, dropped = expand_problem(problem)
         self.M0, self.K0, self.forcing = _linear_part(self.terms, problem)
         self.omegas = [omega(k + 1) for k in range(self.n)]
         self.freqs = [*self.omegas, problem.forcing_frequency]
@@ -99,7 +99,7 @@ class _Engine:
         self.intermediates = []
         self.conj = {}  # symbol -> conjugate symbol, both ways
         self.rvecs = [self.relation_vector(r.relation) for r in problem.resonances]
-        self.warnings = []
+        self.warnings = list(dropped)
         self._pivots = {}  # pivot by matrix
         for a, b in zip(self.A, self.Ab):
             self.conj[a], self.conj[b] = b, a

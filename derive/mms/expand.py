@@ -72,15 +72,17 @@ def _non_polynomial_atom(expr, states):
     return None
 
 
-def expand_problem(problem: MMSProblem) -> list[list[Term]]:
-    """Each equation as a list of ordered terms, up to eps^problem.order."""
+def expand_problem(problem: MMSProblem) -> tuple[list[list[Term]], list[str]]:
+    """Each equation as a list of ordered terms, up to eps^problem.order; and a warning per
+    equation naming the terms that the states alone would keep but the ordering's powers of
+    epsilon push past that order (they are left out, never silently)."""
     K = problem.order
     states = problem.states
     ordering = problem.ordering
     state_syms = [s for s in ordering.powers if s not in ordering.forcing_only]
     free_syms = [s for s in ordering.powers if s not in ordering.state_only]
     zero = {s: 0 for s in states}
-    out = []
+    out, warnings = [], []
     for i, E in enumerate(problem.equations, 1):
         where = f"equation {i}"
         bad = _non_polynomial_atom(E, states)
@@ -98,10 +100,14 @@ def expand_problem(problem: MMSProblem) -> list[list[Term]]:
                           + _scale(sp.expand(free), ordering.powers, free_syms))
         total = _exponential_form(total, problem, where)
         poly = sp.Poly(total, eps, *states, Z, Zi, domain="EX")
-        terms = []
+        terms, pushed = [], []
         for monom, coeff in poly.terms():
             n, powers, a, b = monom[0], monom[1:-2], monom[-2], monom[-1]
             if n > K:
+                if sum(powers) <= K:   # within the expansion by its states: the ordering pushed it out
+                    harmonic = f"*exp({a - b}*I*Omega_f*tau)" if a != b else ""
+                    pushed.append(f"{sp.sstr(coeff * sp.Mul(*[s**p for s, p in zip(states, powers)]))}{harmonic} "
+                                  f"(at eps^{n})")
                 continue
             if n == 0:
                 term = coeff * sp.Mul(*[s**p for s, p in zip(states, powers)])
@@ -111,4 +117,10 @@ def expand_problem(problem: MMSProblem) -> list[list[Term]]:
         if any(not c.coefficient.is_polynomial(*states) for c in terms):
             raise MMSError(f"{where}: the expansion is not polynomial in the states")
         out.append(sorted(terms, key=lambda t: (t.order, t.powers, t.m, str(t.coefficient))))
-    return out
+        if pushed:
+            warnings.append(
+                f"{where}: {len(pushed)} term(s) left out of the expansion to eps^{K}, pushed past it by the "
+                f"ordering's powers of epsilon: {'; '.join(sorted(pushed))}. If that is not meant: the states "
+                "already carry eps here (q = eps q0 + ...), so an ordering taken over from Nayfeh's convention "
+                "(u = O(1), the cubic coefficient at eps) is too high (docs/mms.md has the translation)")
+    return out, warnings
