@@ -18,18 +18,30 @@ from .render import MANIFEST_FILE
 from .system import SystemDefinitionError
 
 
+def _outside_generated(out: Path) -> Path:
+    """out, unless it lies in the project's generated/ (the built-in systems, rewritten only by
+    `make derive`): a user file's kernels never go there."""
+    if out.resolve().is_relative_to(generated_dir().resolve()):
+        raise SystemDefinitionError(f"--out {out}: generated/ holds the built-in systems and is rewritten only by "
+                                    "`make derive`; write a user file's kernels elsewhere")
+    return out
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m robochaos.derive", description=__doc__.splitlines()[0])
     ap.add_argument("--system", help="a user system file (defines `system = System(...)`)")
     ap.add_argument("--slowflow", help="a user file defining `problem = MMSProblem(...)`: derive its slow flow")
-    ap.add_argument("--out", type=Path, help="output folder (default: generated/, or generated/<name> for a file)")
+    ap.add_argument("--out", type=Path, help="output folder (default: generated/ for the built-in systems; "
+                                             "derived/<name> in the current folder for a file)")
     args = ap.parse_args(argv)
     try:
         if args.slowflow or args.system:
             kind, path = ("slowflow", args.slowflow) if args.slowflow else ("system", args.system)
+            if args.out:
+                _outside_generated(args.out)
             folder = derived_file(path, kind)
             name = json.loads((folder / MANIFEST_FILE).read_text())["name"]
-            changed = copy_into(folder, args.out or generated_dir() / name)
+            changed = copy_into(folder, _outside_generated(args.out or Path("derived") / name))
         else:
             changed = derive_builtin(args.out or generated_dir())
     except (SystemDefinitionError, ValueError) as exc:
@@ -38,7 +50,7 @@ def main(argv=None) -> int:
     for path in changed:
         print(f"wrote {path}", file=sys.stderr)
     if not changed:
-        print("generated/ is up to date", file=sys.stderr)
+        print(f"{'the output' if args.slowflow or args.system else 'generated/'} is up to date", file=sys.stderr)
     return 0
 
 

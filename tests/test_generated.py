@@ -46,3 +46,18 @@ def test_every_generated_file_carries_a_banner(derived_twice):
         else:
             first = text.splitlines()[0]
             assert "GENERATED FILE - DO NOT EDIT" in first and "make derive" in first, name
+
+
+def test_a_user_file_is_derived_beside_the_user_never_into_generated(tmp_path, monkeypatch, capsys):
+    """`python -m robochaos.derive --slowflow FILE` without --out writes ./derived/<name>; an --out
+    inside the project's generated/ is refused (exit 2, nothing written)."""
+    from robochaos.base.paths import generated_dir
+    from robochaos.derive.__main__ import main
+
+    before = sorted(p.name for p in generated_dir().iterdir())
+    monkeypatch.chdir(tmp_path)
+    assert main(["--slowflow", str(ROOT / "examples" / "duffing.py")]) == 0
+    assert (tmp_path / "derived" / "duffing_slowflow" / "derivation.md").is_file()
+    assert main(["--slowflow", str(ROOT / "examples" / "duffing.py"), "--out", str(generated_dir() / "mine")]) == 2
+    assert "rewritten only by `make derive`" in capsys.readouterr().err
+    assert sorted(p.name for p in generated_dir().iterdir()) == before
