@@ -279,11 +279,14 @@ def main(out: Path, quick: bool = False, threads: int | None = None) -> list[str
         "",
         "### The paper's observations (section 5)",
         "",
+        "Counted over positive gains only: at Kp = 0 the robot has no restoring force (a neutral drift, and no "
+        "slow flow: a zero natural frequency) and at Kv = 0 it is undamped, both outside the paper's premise.",
+        "",
         *_md(obs, ["observation", "method", "reproduced", "evidence"]),
         "",
         "### Agreement between the slow flow and the full equations",
         "",
-        "`chaos_missed_by_slowflow`: the slow flow calls the point stable, the full equations chaotic; "
+        "Over every point of each panel, Kp = 0 and Kv = 0 included. `chaos_missed_by_slowflow`: the slow flow calls the point stable, the full equations chaotic; "
         "`chaos_only_in_slowflow`: the reverse; `slowflow_chaotic_near_singular`: slow-flow chaotic points "
         f"where a natural frequency is within {NEAR_SINGULAR:g} of the forcing frequency, where the paper "
         "variant's first-order response (F1, F2 ~ 1/E_f) is singular and its slow flow not to be trusted.",

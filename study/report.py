@@ -11,7 +11,7 @@ import robochaos
 def main_job(out, quick: bool = False) -> int:
     from ..audit.compare import Verdict
     from ..audit.report import build, summary_lines
-    from . import lyapunov_claims, routes
+    from . import lyapunov_claims, routes, summary
 
     out = Path(out)
     sections = lyapunov_claims.main(out, quick=quick)
@@ -26,6 +26,7 @@ def main_job(out, quick: bool = False) -> int:
         "derived slow flows and from the full equations, and the audit of their appendix; each observation of "
         "the paper is marked reproduced or not, with the numbers behind it.",
         "",
+        *summary.lines(out),
         *sections,
         "## The appendix audit",
         "",

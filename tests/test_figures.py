@@ -69,6 +69,27 @@ def test_the_routes_to_chaos_follow_from_their_files(quick_out):
     assert (quick_out / "validity_pd.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
+def test_the_report_opens_with_a_summary_read_back_from_the_files(quick_out):
+    """The summary comes before every section, and its verdicts and counts are the files' own."""
+    from collections import Counter
+
+    report = (quick_out / "report.md").read_text()
+    assert report.index("## Summary") < report.index("## The chaos maps") < report.index("## The appendix audit")
+    summary = report[report.index("## Summary"):report.index("## The chaos maps")]
+    rows = list(csv.DictReader(open(quick_out / "paper_observations.csv")))
+    for obs in {r["observation"] for r in rows}:
+        mine = {r["method"]: r["reproduced"] for r in rows if r["observation"] == obs}
+        line = next(l for l in summary.splitlines() if l.startswith(f"| {obs} |"))
+        assert line == f"| {obs} | " + " | ".join(mine.get(m, "–") for m in
+                                                   ("full equations", "slow flow (paper variant)",
+                                                    "slow flow (consistent variant)")) + " |"
+    audit = json.loads((quick_out / "audit.json").read_text())
+    for verdict, n in Counter(v["verdict"] for v in audit["verdicts_model"]).items():
+        assert f"{n} {verdict}" in summary
+    held = sum(r["holds"] == "yes" for r in csv.DictReader(open(quick_out / "lyapunov_claims.csv")))
+    assert f"{held} of " in summary and "Kv = 0 it is undamped" in summary
+
+
 def _png_dpi(path) -> float:
     """The resolution a PNG declares (its pHYs chunk, pixels per metre), in dots per inch."""
     data = path.read_bytes()
