@@ -6,7 +6,7 @@ VENV    ?= .venv
 BIN     := $(VENV)/bin
 STAMP   := $(VENV)/.installed-$(subst /,_,$(PY))
 
-.PHONY: help venv derive test test-all figures audit bench clean
+.PHONY: help venv derive lint test test-all figures audit bench clean
 
 help:  ## list the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/'
@@ -24,10 +24,14 @@ venv: $(STAMP)  ## create .venv with the pinned requirements and robochaos insta
 derive: $(STAMP)  ## regenerate generated/ from derive/ and templates/ (sympy)
 	$(BIN)/python -m robochaos.derive
 
-test: $(STAMP)  ## the fast test set (what CI runs)
+lint: $(STAMP)  ## ruff: the lint rules and the format check of pyproject.toml (part of `make test`)
+	$(BIN)/ruff check .
+	$(BIN)/ruff format --check .
+
+test: lint  ## lint, then the fast test set (what CI runs)
 	$(BIN)/python -m pytest -q
 
-test-all: $(STAMP)  ## every test, the slow numerical checks included
+test-all: lint  ## lint, then every test, the slow numerical checks included
 	$(BIN)/python -m pytest -q -m ''
 
 figures: $(STAMP)  ## the main job: the paper's figures, tables and report into out/

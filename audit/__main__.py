@@ -1,4 +1,5 @@
 """`make audit`: python -m robochaos.audit [--out out], the same as `robochaos audit`."""
+
 import sys
 
 from robochaos.cli import main

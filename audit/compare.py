@@ -5,6 +5,7 @@ Each printed formula is evaluated "isolated": every input it names is taken from
 typo upstream does not spread. The printed recipe end to end (every input from the printed
 formulas) is evaluated too: that is what a reader following the appendix would compute.
 """
+
 from __future__ import annotations
 
 import functools
@@ -17,11 +18,15 @@ import sympy as sp
 
 from ..base.seeds import SEED
 
-TOL = 1e-8              # relative agreement that counts as equal (the evaluation is to ~1e-15)
+TOL = 1e-8  # relative agreement that counts as equal (the evaluation is to ~1e-15)
 N_RANDOM = 12
 TABLE1_GAINS = ((54.0, 1.0, 2.0), (54.0, 4.0, 2.0), (46.0, 1.0, 2.0), (20.0, 5.0, 1.0))
-AUTO_EDITS = {"a sign": lambda e: -e, "a reciprocal": lambda e: 1 / e, "a missing factor 2": lambda e: 2 * e,
-              "a spurious factor 2": lambda e: e / 2}
+AUTO_EDITS = {
+    "a sign": lambda e: -e,
+    "a reciprocal": lambda e: 1 / e,
+    "a missing factor 2": lambda e: 2 * e,
+    "a spurious factor 2": lambda e: e / 2,
+}
 
 
 @dataclass
@@ -29,36 +34,45 @@ class Verdict:
     name: str
     where: str
     text: str
-    verdict: str                 # matches / matches under a stated reading / differs / used but never defined / cannot be compared
+    verdict: str  # matches / matches under a stated reading / differs / used but never defined / cannot be compared
     reading: str = ""
     edit: str = ""
     corrected: str = ""
-    max_rel_error: float = math.nan        # of the literal reading, isolated
-    max_rel_error_best: float = math.nan   # of the reading or edit the verdict names
-    table1: dict = field(default_factory=dict)   # point -> (printed, derived)
+    max_rel_error: float = math.nan  # of the literal reading, isolated
+    max_rel_error_best: float = math.nan  # of the reading or edit the verdict names
+    table1: dict = field(default_factory=dict)  # point -> (printed, derived)
     symbolic: str = ""
     note: str = ""
     compare: str = ""
 
 
-def points(defaults: dict, controller: str = "pd", seed: int = SEED, n_random: int = N_RANDOM) -> list[tuple[str, dict]]:
+def points(
+    defaults: dict, controller: str = "pd", seed: int = SEED, n_random: int = N_RANDOM
+) -> list[tuple[str, dict]]:
     """Table 1 at the paper's test gains, and seeded random points in the physical range (and e in
     -0.9..-0.1 for computed torque, away from the double frequency at e = 0)."""
-    out = [(f"Table 1, (Kp, Kv, Omega) = ({kp:g}, {kv:g}, {om:g})", {**defaults, "Kp": kp, "Kv": kv, "Omega": om})
-           for kp, kv, om in TABLE1_GAINS]
+    out = [
+        (f"Table 1, (Kp, Kv, Omega) = ({kp:g}, {kv:g}, {om:g})", {**defaults, "Kp": kp, "Kv": kv, "Omega": om})
+        for kp, kv, om in TABLE1_GAINS
+    ]
     rng = np.random.default_rng(seed)
     physical = ("m1", "m2", "l1", "r1", "r2", "I1", "I2")
     for i in range(n_random):
         p = {k: defaults[k] * rng.uniform(0.5, 2.0) for k in physical}
-        p.update(Kp=rng.uniform(5, 100), Kv=rng.uniform(0.1, 20), Omega=rng.uniform(0.2, 8),
-                 Af1=rng.uniform(0.2, 1.6), Af2=rng.uniform(0.2, 1.6))
+        p.update(
+            Kp=rng.uniform(5, 100),
+            Kv=rng.uniform(0.1, 20),
+            Omega=rng.uniform(0.2, 8),
+            Af1=rng.uniform(0.2, 1.6),
+            Af2=rng.uniform(0.2, 1.6),
+        )
         if controller == "model":
             p["e"] = rng.uniform(-0.9, -0.1)
         out.append((f"random {i + 1}", p))
     return out
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _compiled(expr):
     """expr as an mpmath function of its free symbols (by name): compiled once, evaluated at every point."""
     symbols = sorted(expr.free_symbols, key=lambda s: s.name)
@@ -110,13 +124,18 @@ def judge(f, per_point: list[tuple[str, dict, dict]], symbolic: str = "") -> Ver
         errs = [_rel(_value(expr, env), t) for (_, _, env), t in zip(per_point, targets)]
         errors.append((max(errs), label, expr, edit))
     literal_err = errors[0][0]
-    v = Verdict(f.name, f.where, f.text, "", max_rel_error=literal_err, note=f.note, compare=f.compare,
-                symbolic=symbolic)
-    for (point, _, env), t in zip(per_point[:len(TABLE1_GAINS)], targets):
+    v = Verdict(
+        f.name, f.where, f.text, "", max_rel_error=literal_err, note=f.note, compare=f.compare, symbolic=symbolic
+    )
+    for (point, _, env), t in zip(per_point[: len(TABLE1_GAINS)], targets):
         v.table1[point] = (_value(f.literal, env), t)
     matching = [e for e in errors if e[0] < TOL]
     if all(abs(t) < 1e-300 for t in targets) and not matching:
-        v.verdict, v.edit, v.max_rel_error_best = "differs", "the derivation has no such term (zero at every point)", math.inf
+        v.verdict, v.edit, v.max_rel_error_best = (
+            "differs",
+            "the derivation has no such term (zero at every point)",
+            math.inf,
+        )
         return v
     if not matching:
         v.verdict = "differs"
@@ -127,7 +146,7 @@ def judge(f, per_point: list[tuple[str, dict, dict]], symbolic: str = "") -> Ver
     v.max_rel_error_best = err
     if not edit:
         literal = label == next(iter(f.readings))
-        plain = literal and len(f.readings) == 1 and not f.compare   # an ambiguous text is a reading
+        plain = literal and len(f.readings) == 1 and not f.compare  # an ambiguous text is a reading
         v.verdict = "matches" if plain else "matches under a stated reading"
         v.reading = label if len(f.readings) > 1 or not literal else ""
         if f.compare:

@@ -1,5 +1,6 @@
 """What the printed recipe changes: the slow-flow coefficients at the paper's test gains computed
 both ways, and the fixed points and Routh-Hurwitz verdicts of the slow flow built from each."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -52,8 +53,15 @@ def coefficient_table(pts, n_gains: int, controller: str = "pd") -> list[dict]:
         for name in _printed_names(controller):
             dv = _derived_value(controller, name, d)
             pv = complex(recipe[name]).real
-            rows.append({"point": label, "coefficient": name, "derived": dv, "printed recipe": pv,
-                         "relative difference": abs(pv - dv) / max(abs(dv), 1e-300)})
+            rows.append(
+                {
+                    "point": label,
+                    "coefficient": name,
+                    "derived": dv,
+                    "printed recipe": pv,
+                    "relative difference": abs(pv - dv) / max(abs(dv), 1e-300),
+                }
+            )
     return rows
 
 
@@ -75,8 +83,14 @@ def stability_table(pts, n_gains: int, controller: str = "pd") -> list[dict]:
         c_printed = np.array([printed[n] for n in names])
         for source, vec in (("derived", c), ("printed recipe", c_printed)):
             fps = fixed_points_of(sf, vec)
-            rows.append({"point": label, "coefficients": source, "fixed points": len(fps),
-                         "stable": sum(f.routh_hurwitz.verdict == "asymptotically stable" for f in fps),
-                         "verdict at the smallest": fps[0].routh_hurwitz.verdict if fps else "no fixed point",
-                         "largest real part there": max(e.real for e in fps[0].eigenvalues) if fps else float("nan")})
+            rows.append(
+                {
+                    "point": label,
+                    "coefficients": source,
+                    "fixed points": len(fps),
+                    "stable": sum(f.routh_hurwitz.verdict == "asymptotically stable" for f in fps),
+                    "verdict at the smallest": fps[0].routh_hurwitz.verdict if fps else "no fixed point",
+                    "largest real part there": max(e.real for e in fps[0].eigenvalues) if fps else float("nan"),
+                }
+            )
     return rows

@@ -5,13 +5,13 @@ first-order terms, the named coefficients J, and the appendix's intermediate ter
 equation row's secular coefficients before the projection), L (the projections) and D (the
 weights of the left eigenvector), named by derive/mms/forms.py `row_terms`.
 """
+
 from __future__ import annotations
 
 import re
 from functools import lru_cache
 
 import sympy as sp
-
 
 from robochaos.derive.models import model_based_mms, pd_mms
 from robochaos.runtime.model import load_slow_flow
@@ -67,15 +67,20 @@ def evaluate(controller: str, params: dict) -> dict:
     model = load_slow_flow(controller, "paper")
     values = dict(zip(model.manifest["constants"], model.constants({k: params[k] for k in model.parameter_names})))
     out = {**params, **{k: float(v) for k, v in values.items()}}
-    if controller == "model":   # eq. 28's names need the paper's split of the cross and forcing terms
+    if controller == "model":  # eq. 28's names need the paper's split of the cross and forcing terms
         out.update(paper_split(out))
     return out
 
 
-_PART = {"1": "the D2 A_k coefficient / (i omega_k)", "21": "Im of the A_k coefficient", "22": "Re of the A_k coefficient",
-         "23": "Re of the |A1|^2 A_k coefficient", "24": "Re of the |A2|^2 A_k coefficient",
-         "3": "the cross-mode coefficient / (i E1 + E2)^2 (mode 1) or (-i E1 + E2)^2 (mode 2)",
-         "4": "the forcing coefficient / (i E1 + E2)^3"}
+_PART = {
+    "1": "the D2 A_k coefficient / (i omega_k)",
+    "21": "Im of the A_k coefficient",
+    "22": "Re of the A_k coefficient",
+    "23": "Re of the |A1|^2 A_k coefficient",
+    "24": "Re of the |A2|^2 A_k coefficient",
+    "3": "the cross-mode coefficient / (i E1 + E2)^2 (mode 1) or (-i E1 + E2)^2 (mode 2)",
+    "4": "the forcing coefficient / (i E1 + E2)^3",
+}
 
 
 def derived_form(name: str) -> str:

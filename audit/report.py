@@ -1,4 +1,5 @@
 """out/audit.md and out/audit.json: the verdicts, the evidence, and what the typos change."""
+
 from __future__ import annotations
 
 import json
@@ -46,19 +47,28 @@ def build(out: Path) -> dict:
     eq27 = run.slow_flow_check(pts[:n])
     eq26 = run.polar_check(pts[:n])
     data = {
-        "meta": {"robochaos": __version__, "python": platform.python_version(), "sympy": sp.__version__,
-                 "numpy": np.__version__, "tolerance": compare.TOL, "seed": compare.SEED,
-                 "points": [p[0] for p in pts], "variant": "paper",
-                 "isolated": "each printed formula evaluated with every input taken from the derivation"},
+        "meta": {
+            "robochaos": __version__,
+            "python": platform.python_version(),
+            "sympy": sp.__version__,
+            "numpy": np.__version__,
+            "tolerance": compare.TOL,
+            "seed": compare.SEED,
+            "points": [p[0] for p in pts],
+            "variant": "paper",
+            "isolated": "each printed formula evaluated with every input taken from the derivation",
+        },
         "verdicts": [asdict(v) for v in verdicts],
         "verdicts_model": [asdict(v) for v in model_verdicts],
         "slow_flow_eq27": eq27,
         "polar_eq26": eq26,
         "consequences": {"coefficients": coeffs, "stability": stab},
-        "consequences_model": {"coefficients": consequences.coefficient_table(model_pts, n, "model"),
-                               "stability": consequences.stability_table(model_pts, n, "model"),
-                               "omega_recipe": {p[0]: [p[2]["omega1"], p[2]["omega2"]] for p in model_pts[:n]},
-                               "omega_derived": {p[0]: [p[1]["omega1"], p[1]["omega2"]] for p in model_pts[:n]}},
+        "consequences_model": {
+            "coefficients": consequences.coefficient_table(model_pts, n, "model"),
+            "stability": consequences.stability_table(model_pts, n, "model"),
+            "omega_recipe": {p[0]: [p[2]["omega1"], p[2]["omega2"]] for p in model_pts[:n]},
+            "omega_derived": {p[0]: [p[1]["omega1"], p[1]["omega2"]] for p in model_pts[:n]},
+        },
         "second_opinion": opinions["pd"],
         "second_opinion_model": opinions["model"],
     }
@@ -76,8 +86,11 @@ def second_opinions(controller: str, point) -> dict:
     light = {**params, "Kv": 0.1, "Af1": 0.0, "Af2": 0.0}
     d_light = derived.evaluate(controller, light)
     recipe_light = compare.printed_recipe(run.PRINTED[controller].FORMULAS, d_light)
-    return {"damping": second_opinion.damping(light, d_light, recipe_light, controller),
-            "frequency": second_opinion.frequency_shift(params, d, recipe, controller), "point": label}
+    return {
+        "damping": second_opinion.damping(light, d_light, recipe_light, controller),
+        "frequency": second_opinion.frequency_shift(params, d, recipe, controller),
+        "point": label,
+    }
 
 
 def _json_default(o):
@@ -98,11 +111,15 @@ def summary_lines(verdicts) -> list[str]:
     reading = [v for v in verdicts if v.verdict == "matches under a stated reading"]
     undefined = [v for v in verdicts if v.verdict == "used but never defined"]
     ok = [v for v in verdicts if v.verdict == "matches"]
-    lines = [f"- {len(ok)} printed formulas match the derivation, {len(reading)} match under a stated reading, "
-             f"{len(wrong)} differ, {len(undefined)} names are used but never defined"
-             + (f", {len(unjudged)} cannot be compared." if unjudged else ".")]
+    lines = [
+        f"- {len(ok)} printed formulas match the derivation, {len(reading)} match under a stated reading, "
+        f"{len(wrong)} differ, {len(undefined)} names are used but never defined"
+        + (f", {len(unjudged)} cannot be compared." if unjudged else ".")
+    ]
     for v in wrong:
-        lines.append(f"- **{v.name}** ({v.where}) differs: {v.edit}" + (f"; corrected: `{v.corrected}`" if v.corrected else ""))
+        lines.append(
+            f"- **{v.name}** ({v.where}) differs: {v.edit}" + (f"; corrected: `{v.corrected}`" if v.corrected else "")
+        )
     for v in reading:
         lines.append(f"- {v.name} matches under a reading: {v.reading}")
     if undefined:
@@ -118,58 +135,95 @@ def _supports(measured, derived_value, printed) -> str:
 
 
 def _opinion_rows(o) -> list[str]:
-    rows = ["| coefficient | measured | derived | printed recipe | the measurement supports | what is measured |",
-            "|---|---|---|---|---|---|"]
-    rows += [f"| {r['coefficient']} | {r['measured']:.6g} | {r['derived']:.6g} | {complex(r['printed recipe']).real:.6g} | "
-             f"{_supports(r['measured'], r['derived'], r['printed recipe'])} | "
-             f"-Re of mode {1 if r['coefficient'] == 'J121' else 2}'s eigenvalue, linearised, Af = 0, Kv = 0.1 |"
-             for r in o["damping"]]
+    rows = [
+        "| coefficient | measured | derived | printed recipe | the measurement supports | what is measured |",
+        "|---|---|---|---|---|---|",
+    ]
+    rows += [
+        f"| {r['coefficient']} | {r['measured']:.6g} | {r['derived']:.6g} | {complex(r['printed recipe']).real:.6g} | "
+        f"{_supports(r['measured'], r['derived'], r['printed recipe'])} | "
+        f"-Re of mode {1 if r['coefficient'] == 'J121' else 2}'s eigenvalue, linearised, Af = 0, Kv = 0.1 |"
+        for r in o["damping"]
+    ]
     f = o["frequency"]
-    rows.append(f"| J123 | {f['measured']:.6g} | {f['derived']:.6g} | {complex(f['printed recipe']).real:.6g} | "
-                f"{_supports(f['measured'], f['derived'], f['printed recipe'])} | frequency shift of free vibration on "
-                f"mode 1, fitted over a1 = {', '.join(map(str, f['amplitudes a1']))} |")
+    rows.append(
+        f"| J123 | {f['measured']:.6g} | {f['derived']:.6g} | {complex(f['printed recipe']).real:.6g} | "
+        f"{_supports(f['measured'], f['derived'], f['printed recipe'])} | frequency shift of free vibration on "
+        f"mode 1, fitted over a1 = {', '.join(map(str, f['amplitudes a1']))} |"
+    )
     return rows
 
 
 def _coefficient_rows(rows, point) -> list[str]:
     """The slow-flow coefficients at one test point, derived against the printed recipe."""
-    return ["| point | coefficient | derived | printed recipe | relative difference |", "|---|---|---|---|---|"] + \
-        [f"| {r['point']} | {r['coefficient']} | {r['derived']:.6g} | {complex(r['printed recipe']).real:.6g} | "
-         f"{r['relative difference']:.3g} |" for r in rows if r["point"] == point]
+    return ["| point | coefficient | derived | printed recipe | relative difference |", "|---|---|---|---|---|"] + [
+        f"| {r['point']} | {r['coefficient']} | {r['derived']:.6g} | {complex(r['printed recipe']).real:.6g} | "
+        f"{r['relative difference']:.3g} |"
+        for r in rows
+        if r["point"] == point
+    ]
 
 
 def _stability_rows(rows) -> list[str]:
     """Fixed points and the Routh-Hurwitz verdict at the smallest, from each set of coefficients."""
-    return ["| point | coefficients | fixed points | stable | verdict at the smallest | largest real part there |",
-            "|---|---|---|---|---|---|"] + \
-        [f"| {r['point']} | {r['coefficients']} | {r['fixed points']} | {r['stable']} | {r['verdict at the smallest']} "
-         f"| {r['largest real part there']:.4g} |" for r in rows]
+    return [
+        "| point | coefficients | fixed points | stable | verdict at the smallest | largest real part there |",
+        "|---|---|---|---|---|---|",
+    ] + [
+        f"| {r['point']} | {r['coefficients']} | {r['fixed points']} | {r['stable']} | {r['verdict at the smallest']} "
+        f"| {r['largest real part there']:.4g} |"
+        for r in rows
+    ]
 
 
 def _model_consequences(c) -> list[str]:
     point = next(iter(c["omega_recipe"]))
     (w1p, w2p), (w1, w2) = c["omega_recipe"][point], c["omega_derived"][point]
     complex_w = abs(complex(w1p).imag) > 1e-12
-    return ["### What the typos change (computed torque)", "",
-            f"At {point}, e = -0.9, the printed recipe gives omega1, omega2 = {_num(w1p)}, {_num(w2p)} "
-            f"(derived {w1:.6g}, {w2:.6g})" + (": its discriminant Lq2 is negative, the natural frequencies are "
-                                               "complex and so are the coefficients built on them (real parts below)."
-                                               if complex_w else "."), "",
-            *_coefficient_rows(c["coefficients"], point), "", *_stability_rows(c["stability"])]
+    return [
+        "### What the typos change (computed torque)",
+        "",
+        f"At {point}, e = -0.9, the printed recipe gives omega1, omega2 = {_num(w1p)}, {_num(w2p)} "
+        f"(derived {w1:.6g}, {w2:.6g})"
+        + (
+            ": its discriminant Lq2 is negative, the natural frequencies are "
+            "complex and so are the coefficients built on them (real parts below)."
+            if complex_w
+            else "."
+        ),
+        "",
+        *_coefficient_rows(c["coefficients"], point),
+        "",
+        *_stability_rows(c["stability"]),
+    ]
 
 
 def _rows(verdicts, res_defs) -> list[str]:
-    lines = ["| formula | where | printed | derived | verdict | reading or edit | max rel. difference (literal; named) | "
-             "at (54, 1, 2): printed, derived |", "|---|---|---|---|---|---|---|---|"]
+    lines = [
+        "| formula | where | printed | derived | verdict | reading or edit | max rel. difference (literal; named) | "
+        "at (54, 1, 2): printed, derived |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
     first = next(iter(verdicts[-1].table1)) if verdicts[-1].table1 else None
     for v in verdicts:
         pv, dv = v.table1.get(first, (None, None)) if first else (None, None)
-        extra = "; ".join(x for x in (v.reading, v.edit, v.corrected and f"corrected `{v.corrected}`", v.note,
-                                      v.symbolic and f"symbolic: {v.symbolic}") if x)
+        extra = "; ".join(
+            x
+            for x in (
+                v.reading,
+                v.edit,
+                v.corrected and f"corrected `{v.corrected}`",
+                v.note,
+                v.symbolic and f"symbolic: {v.symbolic}",
+            )
+            if x
+        )
         err = "-" if math.isnan(v.max_rel_error) else f"{v.max_rel_error:.2g}; {v.max_rel_error_best:.2g}"
-        lines.append(f"| {v.name} | {v.where} | {_cell('$' + v.text + '$') if v.text else '-'} | "
-                     f"{_cell(_derived_text(v.name.split(' (')[0], res_defs))} | {v.verdict} | {_cell(extra)} | {err} | "
-                     f"{_num(pv)}, {_num(dv)} |")
+        lines.append(
+            f"| {v.name} | {v.where} | {_cell('$' + v.text + '$') if v.text else '-'} | "
+            f"{_cell(_derived_text(v.name.split(' (')[0], res_defs))} | {v.verdict} | {_cell(extra)} | {err} | "
+            f"{_num(pv)}, {_num(dv)} |"
+        )
     return lines
 
 
@@ -212,10 +266,15 @@ def markdown(data, verdicts, res_defs, model_verdicts) -> str:
         "",
         "## Eq. 26 and eq. 27",
         "",
-        *[f"- eq. 26, {r['point']}: {r['verdict']} ({r['reading']}); largest relative difference "
-          f"{r['max_rel_error']:.2g}" for r in data["polar_eq26"]],
-        *[f"- eq. 27, {r['point']}: {r['verdict']}; largest relative difference {r['max_rel_error']:.2g} ({r['frame']})"
-          for r in data["slow_flow_eq27"]],
+        *[
+            f"- eq. 26, {r['point']}: {r['verdict']} ({r['reading']}); largest relative difference "
+            f"{r['max_rel_error']:.2g}"
+            for r in data["polar_eq26"]
+        ],
+        *[
+            f"- eq. 27, {r['point']}: {r['verdict']}; largest relative difference {r['max_rel_error']:.2g} ({r['frame']})"
+            for r in data["slow_flow_eq27"]
+        ],
         "",
         "## Every formula (PD, and eq. 8, 11, 20)",
         "",

@@ -1,5 +1,6 @@
 """Collect the verdicts: every printed formula (PD, computed torque, eq. 8, 11, 20, 27) at every audit
 point, isolated and as a recipe."""
+
 from __future__ import annotations
 
 import re
@@ -15,7 +16,7 @@ from robochaos.runtime.model import load_model
 from . import compare, derived
 
 PRINTED = {"pd": printed_pd, "model": printed_model}
-MODEL_E = -0.9     # computed torque is audited at the paper's Fig. 4c mismatch (e = 0: a double frequency)
+MODEL_E = -0.9  # computed torque is audited at the paper's Fig. 4c mismatch (e = 0: a double frequency)
 
 
 def audit_points(controller: str = "pd"):
@@ -30,7 +31,10 @@ def audit_points(controller: str = "pd"):
     for label, params in compare.points(defaults, controller):
         d = derived.evaluate(controller, params)
         recipe = compare.printed_recipe(printed.FORMULAS, d)
-        isolated = {**d, **{f.name: compare.target(f, d) for f in renormalised}}   # the derivation's, in the paper's normalisation
+        isolated = {
+            **d,
+            **{f.name: compare.target(f, d) for f in renormalised},
+        }  # the derivation's, in the paper's normalisation
         out.append((label, d, recipe, isolated))
     return out
 
@@ -55,7 +59,7 @@ def symbolic_first_order(controller: str = "pd") -> dict:
         diff = sp.expand(expr - target)
         radicals = any(not a.exp.is_Integer for a in diff.atoms(sp.Pow))
         if diff != 0 and not radicals:
-            diff = sp.cancel(sp.together(diff))   # a rational function: zero iff identically equal
+            diff = sp.cancel(sp.together(diff))  # a rational function: zero iff identically equal
             out[f.name] = "equal" if diff == 0 else "not equal"
         else:
             out[f.name] = "equal" if diff == 0 else "not decided (radicals)"
@@ -69,9 +73,16 @@ def verdicts(pts=None, controller: str = "pd") -> list:
     symbolic = symbolic_first_order(controller)
     out = [compare.judge(f, per_point, symbolic.get(f.name, "")) for f in printed.FORMULAS]
     for name, where in printed.UNDEFINED.items():
-        out.append(compare.Verdict(name, where, "", "used but never defined",
-                                   table1={label: (None, d.get(name)) for label, d, _, _ in pts[:len(compare.TABLE1_GAINS)]},
-                                   note="the derivation defines it: " + _meaning(name)))
+        out.append(
+            compare.Verdict(
+                name,
+                where,
+                "",
+                "used but never defined",
+                table1={label: (None, d.get(name)) for label, d, _, _ in pts[: len(compare.TABLE1_GAINS)]},
+                note="the derivation defines it: " + _meaning(name),
+            )
+        )
     corrected = derived.symbolic_terms(controller)
     for v in out:
         if v.verdict == "differs" and not v.corrected and v.name in corrected:
@@ -79,19 +90,26 @@ def verdicts(pts=None, controller: str = "pd") -> list:
     if controller == "model":
         for v in out:
             if v.name in ("R15", "R25") and v.verdict == "differs":
-                v.note = ("perhaps a sign convention of J25 rather than a typo: eq. 28's z', w' print mode 2's cross "
-                          "term with mode 1's factors, which cannot hold as printed (the A1 term is at "
-                          "exp(-2 i sigma1 T1), its factors are the conjugates); R13 matches in that conjugate form")
+                v.note = (
+                    "perhaps a sign convention of J25 rather than a typo: eq. 28's z', w' print mode 2's cross "
+                    "term with mode 1's factors, which cannot hold as printed (the A1 term is at "
+                    "exp(-2 i sigma1 T1), its factors are the conjugates); R13 matches in that conjugate form"
+                )
             v.name = f"{v.name} (model)"
     return out
 
 
 def _meaning(name):
-    return {"J131": "-Re of the A2 exp(2 i sigma1 T1) coefficient in A1'", "J132": "its Im",
-            "J231": "-Re of the A1 exp(-2 i sigma1 T1) coefficient in A2'", "J232": "its Im",
-            "J151": "eq. 26's forcing terms: the appendix's J14 (i E1 + E2)^3 in polar form",
-            "J152": "as J151", "Q23": "row 2 of the A2 term's J13 part (L13 needs it)",
-            "R23": "row 2 of the A1 term's J23 part (L23 needs it)"}[name]
+    return {
+        "J131": "-Re of the A2 exp(2 i sigma1 T1) coefficient in A1'",
+        "J132": "its Im",
+        "J231": "-Re of the A1 exp(-2 i sigma1 T1) coefficient in A2'",
+        "J232": "its Im",
+        "J151": "eq. 26's forcing terms: the appendix's J14 (i E1 + E2)^3 in polar form",
+        "J152": "as J151",
+        "Q23": "row 2 of the A2 term's J13 part (L13 needs it)",
+        "R23": "row 2 of the A1 term's J23 part (L23 needs it)",
+    }[name]
 
 
 def slow_flow_check(pts) -> list[dict]:
@@ -110,15 +128,23 @@ def slow_flow_check(pts) -> list[dict]:
     out = []
     for label, d, _, _ in pts:
         vals = {**d, **{k: consequences.paper_value(k, d) for k in consequences.PAIRS}}
-        f = sp.lambdify(xs, [e.xreplace({s: vals[s.name] for s in e.free_symbols - set(xs)}) for e in printed_pd.SLOW_FLOW])
+        f = sp.lambdify(
+            xs, [e.xreplace({s: vals[s.name] for s in e.free_symbols - set(xs)}) for e in printed_pd.SLOW_FLOW]
+        )
         c = sf.constants({k: d[k] for k in sf.parameter_names})
         err = 0.0
         for _ in range(20):
             s = rng.normal(size=4) * 3
             ours = sf.kernels.rhs(0.0, s * flip, c) * flip
             err = max(err, float(np.abs(np.array(f(*s)) - ours).max() / np.abs(ours).max()))
-        out.append({"point": label, "max_rel_error": err, "frame": "x = x1, y = -y1, z = x2, w = -y2",
-                    "verdict": "matches under a stated reading" if err < compare.TOL else "differs"})
+        out.append(
+            {
+                "point": label,
+                "max_rel_error": err,
+                "frame": "x = x1, y = -y1, z = x2, w = -y2",
+                "verdict": "matches under a stated reading" if err < compare.TOL else "differs",
+            }
+        )
     return out
 
 
@@ -133,30 +159,56 @@ def equation_verdicts() -> list:
     ours1 = ((r.robot_inertia() * eqs.ddq + r.robot_coriolis()).xreplace(groups) * (r.m2 * r.r2**2 + r.I2)).expand()
     diff1 = sp.simplify(ours1 - eqs.eq1_lhs())
     dropped = diff1[1] == 0 and sp.simplify(diff1[0] - r.I2 * eqs.ddq[0]) == 0
-    out.append(compare.Verdict("eq. 1", "eq. 1", eqs.EQ1_TEXT, "matches" if diff1 == sp.zeros(2, 1) else "differs",
-                               edit="a dropped I2 in the (1, 1) inertia entry (eq. 8 has it)" if dropped else "",
-                               symbolic="the only difference" if dropped else "",
-                               note="the equations of motion from the physics, times m2 r2^2 + I2"))
+    out.append(
+        compare.Verdict(
+            "eq. 1",
+            "eq. 1",
+            eqs.EQ1_TEXT,
+            "matches" if diff1 == sp.zeros(2, 1) else "differs",
+            edit="a dropped I2 in the (1, 1) inertia entry (eq. 8 has it)" if dropped else "",
+            symbolic="the only difference" if dropped else "",
+            note="the equations of motion from the physics, times m2 r2^2 + I2",
+        )
+    )
     diff8 = sp.simplify(r.robot_inertia() * eqs.ddq + r.robot_coriolis() - eqs.eq8_lhs())
-    out.append(compare.Verdict("eq. 8", "eq. 8", eqs.EQ8_TEXT, "matches" if diff8 == sp.zeros(2, 1) else "differs",
-                               symbolic="equal" if diff8 == sp.zeros(2, 1) else "not equal",
-                               note="inertia and Coriolis terms of the PD equations"))
+    out.append(
+        compare.Verdict(
+            "eq. 8",
+            "eq. 8",
+            eqs.EQ8_TEXT,
+            "matches" if diff8 == sp.zeros(2, 1) else "differs",
+            symbolic="equal" if diff8 == sp.zeros(2, 1) else "not equal",
+            note="inertia and Coriolis terms of the PD equations",
+        )
+    )
     diff11 = sp.simplify(model_based.torque() - eqs.eq11_torque())
     typo = model_based.alpha2 * (sp.sin(eqs.th2) - eqs.th2) * eqs.d1**2
     only_typo = diff11[0] == 0 and sp.simplify(diff11[1] - typo) == 0
-    out.append(compare.Verdict("eq. 11", "eq. 11", eqs.EQ11_TEXT, "differs" if diff11 != sp.zeros(2, 1) else "matches",
-                               edit="a dropped sin: alpha2 theta2 theta1'^2 for alpha2 sin(theta2) theta1'^2" if only_typo
-                               else "", symbolic="the only difference" if only_typo else "",
-                               note="the estimated centripetal torque of row 2"))
+    out.append(
+        compare.Verdict(
+            "eq. 11",
+            "eq. 11",
+            eqs.EQ11_TEXT,
+            "differs" if diff11 != sp.zeros(2, 1) else "matches",
+            edit="a dropped sin: alpha2 theta2 theta1'^2 for alpha2 sin(theta2) theta1'^2" if only_typo else "",
+            symbolic="the only difference" if only_typo else "",
+            note="the estimated centripetal torque of row 2",
+        )
+    )
     for name, controller in (("PD", "pd"), ("model-based", "model")):
         res = derived.derivation("paper", controller)[0]
-        zero = all(se.expand(res.records[0].solution[k]) == 0 for k in range(2))   # order 2: D1 A_k
-        out.append(compare.Verdict(f"eq. 20 ({name})", "eq. 19-20", r"\partial A_1/\partial T_1 = 0, \partial A_2/\partial T_1 = 0",
-                                   "matches" if zero else "differs",
-                                   edit="" if zero else "D1 A_k is not zero under this ordering",
-                                   note="the engine's order-2 solvability conditions, paper variant"))
+        zero = all(se.expand(res.records[0].solution[k]) == 0 for k in range(2))  # order 2: D1 A_k
+        out.append(
+            compare.Verdict(
+                f"eq. 20 ({name})",
+                "eq. 19-20",
+                r"\partial A_1/\partial T_1 = 0, \partial A_2/\partial T_1 = 0",
+                "matches" if zero else "differs",
+                edit="" if zero else "D1 A_k is not zero under this ordering",
+                note="the engine's order-2 solvability conditions, paper variant",
+            )
+        )
     return out
-
 
 
 def polar_check(pts) -> list[dict]:
@@ -176,8 +228,13 @@ def polar_check(pts) -> list[dict]:
         vals = {**d, "J151": d["J14r"], "J152": d["J14"]}
         names = {s for e in equations for s in e.free_symbols} - set(gens)
         eqs = [sp.lambdify(gens, e.xreplace({s: vals[s.name] for s in names})) for e in equations]
-        polar = [sp.lambdify((P.a1, P.b1, P.a2, P.b2, P.gamma, P.delta),
-                             e.xreplace({s: vals[s.name] for s in e.free_symbols if s.name in vals})) for e in P.POLAR]
+        polar = [
+            sp.lambdify(
+                (P.a1, P.b1, P.a2, P.b2, P.gamma, P.delta),
+                e.xreplace({s: vals[s.name] for s in e.free_symbols if s.name in vals}),
+            )
+            for e in P.POLAR
+        ]
         err = 0.0
         for _ in range(20):
             A, B, T = rng.uniform(0.1, 2, 2), rng.uniform(-np.pi, np.pi, 2), rng.uniform(0, 50)
@@ -191,6 +248,12 @@ def polar_check(pts) -> list[dict]:
             delta, gamma = 3 * d["sigma1"] * T - B[0], 2 * d["sigma1"] * T + B[1] - B[0]
             printed = np.array([f(A[0], B[0], A[1], B[1], gamma, delta) for f in polar])
             err = max(err, float(np.abs(printed - np.array(ours)).max() / np.abs(ours).max()))
-        out.append({"point": label, "max_rel_error": err, "reading": "J151, J152 = the derivation's J14r, J14",
-                    "verdict": "matches under a stated reading" if err < compare.TOL else "differs"})
+        out.append(
+            {
+                "point": label,
+                "max_rel_error": err,
+                "reading": "J151, J152 = the derivation's J14r, J14",
+                "verdict": "matches under a stated reading" if err < compare.TOL else "differs",
+            }
+        )
     return out

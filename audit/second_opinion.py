@@ -10,20 +10,21 @@ printed recipe.
   omega1 + J123 a1^2 + O(a1^4); the period is measured from zero crossings over 400 periods and
   J123 fitted over three amplitudes.
 """
+
 from __future__ import annotations
 
 import numpy as np
 
 from robochaos.runtime.model import load_model
 
-AMPLITUDES = (0.01, 0.02, 0.03)   # a1: theta1 swings by 2 a1 rad
+AMPLITUDES = (0.01, 0.02, 0.03)  # a1: theta1 swings by 2 a1 rad
 PERIODS = 400
 
 
 def _mode_rates(model, params):
     c = model.constants({**params, "Af1": 0.0, "Af2": 0.0})
     lam = np.linalg.eigvals(model.kernels.jacobian(0.0, np.zeros(model.n), c))
-    up = sorted((l for l in lam if l.imag > 0), key=lambda l: -l.imag)   # mode 1 is the faster
+    up = sorted((l for l in lam if l.imag > 0), key=lambda l: -l.imag)  # mode 1 is the faster
     return [-l.real for l in up], [l.imag for l in up]
 
 
@@ -31,8 +32,15 @@ def damping(params: dict, derived: dict, recipe: dict, controller: str = "pd") -
     rates, freqs = _mode_rates(load_model(controller), params)
     rows = []
     for k, name in ((0, "J121"), (1, "J221")):
-        rows.append({"coefficient": name, "measured": rates[k], "measured frequency": freqs[k],
-                     "derived": derived[name], "printed recipe": complex(recipe[name]).real})
+        rows.append(
+            {
+                "coefficient": name,
+                "measured": rates[k],
+                "measured frequency": freqs[k],
+                "derived": derived[name],
+                "printed recipe": complex(recipe[name]).real,
+            }
+        )
     return rows
 
 
@@ -60,5 +68,11 @@ def frequency_shift(params: dict, derived: dict, recipe: dict, controller: str =
         shifts.append(_frequency(model, c, y0, w1) - w1)
     A2 = np.array(AMPLITUDES) ** 2
     fit = np.linalg.lstsq(np.column_stack([A2, A2**2]), np.array(shifts), rcond=None)[0]
-    return {"coefficient": "J123", "amplitudes a1": list(AMPLITUDES), "measured shifts": shifts,
-            "measured": float(fit[0]), "derived": derived["J123"], "printed recipe": complex(recipe["J123"]).real}
+    return {
+        "coefficient": "J123",
+        "amplitudes a1": list(AMPLITUDES),
+        "measured shifts": shifts,
+        "measured": float(fit[0]),
+        "derived": derived["J123"],
+        "printed recipe": complex(recipe["J123"]).real,
+    }

@@ -1,11 +1,12 @@
 """Where things live, shared by derive/ and runtime/ (this module imports neither)."""
+
 from __future__ import annotations
 
 import os
 from importlib import resources
 from pathlib import Path
 
-INDEX_FILE = "index.json"   # the registry of built-in systems, written by `make derive`
+INDEX_FILE = "index.json"  # the registry of built-in systems, written by `make derive`
 
 
 def cache_root() -> Path:

@@ -1,5 +1,6 @@
 """What produced a result: the robochaos version, the git commit of the source tree, the versions
 of the numerical packages. Recorded beside every result file."""
+
 from __future__ import annotations
 
 import platform
@@ -10,7 +11,7 @@ from pathlib import Path
 
 try:
     __version__ = metadata.version("robochaos")
-except metadata.PackageNotFoundError:   # run from a source tree that is not installed
+except metadata.PackageNotFoundError:  # run from a source tree that is not installed
     __version__ = "0+unknown"
 
 
@@ -22,10 +23,16 @@ def git_commit() -> str | None:
     if not (root / ".git").exists():
         return None
     try:
-        head = subprocess.run(["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True, text=True,
-                              timeout=10, check=True).stdout.strip()
-        dirty = subprocess.run(["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no"],
-                               capture_output=True, text=True, timeout=10, check=True).stdout.strip()
+        head = subprocess.run(
+            ["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True, text=True, timeout=10, check=True
+        ).stdout.strip()
+        dirty = subprocess.run(
+            ["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no"],
+            capture_output=True,
+            text=True,
+            timeout=10,
+            check=True,
+        ).stdout.strip()
     except (OSError, subprocess.SubprocessError):
         return None
     return head + ("-dirty" if dirty else "")
@@ -36,5 +43,10 @@ def versions() -> dict:
     import numpy
     import scipy
 
-    return {"robochaos": __version__, "git_commit": git_commit(), "python": platform.python_version(),
-            "numpy": numpy.__version__, "scipy": scipy.__version__}
+    return {
+        "robochaos": __version__,
+        "git_commit": git_commit(),
+        "python": platform.python_version(),
+        "numpy": numpy.__version__,
+        "scipy": scipy.__version__,
+    }

@@ -11,6 +11,7 @@ tau = 2000 of averaging, rtol = atol = 1e-8, re-orthonormalisation every unit of
 Prints wall times and ratios; `--scipy-tau T` shortens the scipy run to T of averaging and
 scales its time to the full window (stated in the output).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -41,8 +42,9 @@ def bench_robochaos(model, repeats=5):
     times, res = [], None
     for _ in range(repeats):
         t0 = time.perf_counter()
-        res = lyapunov_spectrum(model, PARAMS, "rest", t_end=TRANSIENT + WINDOW, transient=TRANSIENT,
-                                rtol=TOL, atol=TOL, qr_interval=QR)
+        res = lyapunov_spectrum(
+            model, PARAMS, "rest", t_end=TRANSIENT + WINDOW, transient=TRANSIENT, rtol=TOL, atol=TOL, qr_interval=QR
+        )
         times.append(time.perf_counter() - t0)
     return min(times), res
 
@@ -75,7 +77,9 @@ def bench_scipy(tau, states, rhs, window):
 
 def bench_jitcode(tau, states, rhs):
     import symengine
-    from jitcode import jitcode_lyap, t as jt, y as jy
+    from jitcode import jitcode_lyap
+    from jitcode import t as jt
+    from jitcode import y as jy
 
     subs = {tau: sp.Symbol("JT")} | {s: sp.Symbol(f"JY{i}") for i, s in enumerate(states)}
     table = {"JT": jt} | {f"JY{i}": jy(i) for i in range(len(states))}
@@ -114,15 +118,19 @@ def main():
     args = ap.parse_args()
     model = load_model("pd")
     tau, states, rhs = numeric_system(model)
-    print(f"problem: PD (Kp, Kv) = (54, 1), Omega = 2, transient {TRANSIENT:g}, window {WINDOW:g} tau, "
-          f"rtol = atol = {TOL:g}; {platform.processor() or platform.machine()}, python {platform.python_version()}")
+    print(
+        f"problem: PD (Kp, Kv) = (54, 1), Omega = 2, transient {TRANSIENT:g}, window {WINDOW:g} tau, "
+        f"rtol = atol = {TOL:g}; {platform.processor() or platform.machine()}, python {platform.python_version()}"
+    )
 
     t_rc, res = bench_robochaos(model)
     nfev = res.stats["nfev"]
     ops, trig = operations_per_evaluation(model)
-    print(f"robochaos : {t_rc:8.3f} s  exponents {np.round(res.exponents, 4)}  steps {res.stats['nsteps']}, "
-          f"evaluations {nfev}, {1e9 * t_rc / nfev:.0f} ns per evaluation "
-          f"(~{ops} operations, {trig} sin/cos, per evaluation of f and J V)")
+    print(
+        f"robochaos : {t_rc:8.3f} s  exponents {np.round(res.exponents, 4)}  steps {res.stats['nsteps']}, "
+        f"evaluations {nfev}, {1e9 * t_rc / nfev:.0f} ns per evaluation "
+        f"(~{ops} operations, {trig} sin/cos, per evaluation of f and J V)"
+    )
 
     t_jc, t_build, lam_jc = bench_jitcode(tau, states, rhs)
     print(f"JiTCODE   : {t_jc:8.3f} s  exponents {np.round(lam_jc, 4)}  (module build {t_build:.1f} s, not counted)")

@@ -13,6 +13,7 @@ Two ratios, each against a baseline run in this process:
   four-exponent spectrum by solve_ivp at the same point and tolerances), run here on a shortened
   window and scaled to the full one.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -24,12 +25,11 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
+from bench_lyapunov import TOL, TRANSIENT, WINDOW, bench_scipy, numeric_system
 
 import robochaos
 from robochaos import MAP_DEFAULTS
-from bench_lyapunov import TOL, TRANSIENT, WINDOW, bench_scipy, numeric_system
 from robochaos.runtime import point
-
 
 # issue 5's problem: whole windows at rtol = atol = 1e-8, as the scipy baseline runs (Benettin at
 # every point: no early stop, no exponent from a settled orbit)
@@ -38,8 +38,14 @@ PROBLEM = dict(rtol=TOL, atol=TOL, stop_min_blocks=0, stop_orbit=0)
 
 def timed_map(method: str, threads: int, kp: str, kv: str, folder: Path, **settings) -> tuple[float, object]:
     t0 = time.perf_counter()
-    ds = robochaos.chaos_map("pd", {"Kp": kp, "Kv": kv}, method=method, threads=threads,
-                             out=folder / f"{method}_{threads}_{len(settings)}.nc", **{**PROBLEM, **settings})
+    ds = robochaos.chaos_map(
+        "pd",
+        {"Kp": kp, "Kv": kv},
+        method=method,
+        threads=threads,
+        out=folder / f"{method}_{threads}_{len(settings)}.nc",
+        **{**PROBLEM, **settings},
+    )
     return time.perf_counter() - t0, ds
 
 
@@ -67,10 +73,13 @@ def main():
     ap.add_argument("--scipy-tau", type=float, default=100.0, help="averaging window of the scipy run (scaled)")
     args = ap.parse_args()
     cores = os.cpu_count() or 1
-    n = len(robochaos.grid({"Kp": args.kp, "Kv": args.kv}).values("Kp")) * \
-        len(robochaos.grid({"Kp": args.kp, "Kv": args.kv}).values("Kv"))
-    print(f"chaos map: PD, Omega = 2, {n} points ({args.kp} x {args.kv}), tau {TRANSIENT:g} + {WINDOW:g}, "
-          f"rtol = atol = {TOL:g}; {cores} cores, {platform.processor() or platform.machine()}")
+    n = len(robochaos.grid({"Kp": args.kp, "Kv": args.kv}).values("Kp")) * len(
+        robochaos.grid({"Kp": args.kp, "Kv": args.kv}).values("Kv")
+    )
+    print(
+        f"chaos map: PD, Omega = 2, {n} points ({args.kp} x {args.kv}), tau {TRANSIENT:g} + {WINDOW:g}, "
+        f"rtol = atol = {TOL:g}; {cores} cores, {platform.processor() or platform.machine()}"
+    )
     per_point = {}
     with tempfile.TemporaryDirectory() as tmp:
         for method in ("full", "slowflow"):
@@ -81,23 +90,36 @@ def main():
             key = f"{'full' if method == 'full' else 'sf'}_lambda1"
             bare_same = np.array_equal(dn[key].values.ravel(), [r.get(key, np.nan) for r in recs], equal_nan=True)
             per_point[method] = tn / n
-            print(f"{method:>9} map: 1 thread {t1:7.2f} s ({n / t1:6.1f} points/s); {cores} threads {tn:7.2f} s "
-                  f"({n / tn:6.1f} points/s); speed-up {t1 / tn:4.2f}x; identical numbers: {same}")
-            print(f"{'':>9}      generic path / bare per-point work, {cores} threads: {tn:.2f} s / {tb:.2f} s = "
-                  f"{tn / tb:.3f}x (same exponents: {bare_same})")
-            ts, ds = timed_map(method, cores, args.kp, args.kv, Path(tmp),
-                               **{k: MAP_DEFAULTS[k] for k in ("stop_min_blocks", "stop_orbit")})
+            print(
+                f"{method:>9} map: 1 thread {t1:7.2f} s ({n / t1:6.1f} points/s); {cores} threads {tn:7.2f} s "
+                f"({n / tn:6.1f} points/s); speed-up {t1 / tn:4.2f}x; identical numbers: {same}"
+            )
+            print(
+                f"{'':>9}      generic path / bare per-point work, {cores} threads: {tn:.2f} s / {tb:.2f} s = "
+                f"{tn / tb:.3f}x (same exponents: {bare_same})"
+            )
+            ts, ds = timed_map(
+                method,
+                cores,
+                args.kp,
+                args.kv,
+                Path(tmp),
+                **{k: MAP_DEFAULTS[k] for k in ("stop_min_blocks", "stop_orbit")},
+            )
             agree = float((ds[f"{key.split('_')[0]}_class"].values == dn[f"{key.split('_')[0]}_class"].values).mean())
-            print(f"{'':>9}      stopping when it knows: {ts:.2f} s, whole windows / stopping {tn / ts:.2f}x, "
-                  f"verdicts agree at {100 * agree:.1f} % of the points")
-    print(f"aim for the full-equation map: under 30 s on 2 cores; measured {per_point['full'] * n:.1f} s "
-          f"on {cores}")
+            print(
+                f"{'':>9}      stopping when it knows: {ts:.2f} s, whole windows / stopping {tn / ts:.2f}x, "
+                f"verdicts agree at {100 * agree:.1f} % of the points"
+            )
+    print(f"aim for the full-equation map: under 30 s on 2 cores; measured {per_point['full'] * n:.1f} s on {cores}")
     tau, states, rhs = numeric_system(robochaos.load("pd"))
     t_sp, _ = bench_scipy(tau, states, rhs, args.scipy_tau)
     scipy_point = t_sp * (WINDOW + TRANSIENT) / (args.scipy_tau + TRANSIENT)
-    print(f"scipy baseline: {scipy_point:.1f} s per point (ran {args.scipy_tau:g} tau of averaging, scaled); "
-          f"full-equation map per point on {cores} threads: {1e3 * per_point['full']:.1f} ms; "
-          f"ratio {scipy_point / per_point['full']:.0f}x")
+    print(
+        f"scipy baseline: {scipy_point:.1f} s per point (ran {args.scipy_tau:g} tau of averaging, scaled); "
+        f"full-equation map per point on {cores} threads: {1e3 * per_point['full']:.1f} ms; "
+        f"ratio {scipy_point / per_point['full']:.0f}x"
+    )
 
 
 if __name__ == "__main__":

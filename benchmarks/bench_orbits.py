@@ -9,6 +9,7 @@ every point, and over whole windows.
 The solve: 40 forcing periods of transient from rest, then damped Newton with the monodromy matrix
 from the compiled variational equations, the multipliers, the symmetry check and the harmonics
 (everything `robochaos orbit` reports)."""
+
 from __future__ import annotations
 
 import platform
@@ -38,16 +39,20 @@ def main():
     print(f"machine: {platform.processor() or platform.machine()}, python {platform.python_version()}")
     print(f"PD period-1 orbit at {POINT}: {orb.iterations} Newton iterations, residual {orb.residual:.1e}")
     print(f"  shooting solve (median of 20): {shoot * 1e3:.1f} ms  (issue 12's bound: 50 ms)")
-    print(f"  baseline, the largest Lyapunov exponent at the point by Benettin's method, stopping after 3 of 10 "
-          f"blocks as a map does (median of 3): {lyap * 1e3:.0f} ms")
+    print(
+        f"  baseline, the largest Lyapunov exponent at the point by Benettin's method, stopping after 3 of 10 "
+        f"blocks as a map does (median of 3): {lyap * 1e3:.0f} ms"
+    )
     print(f"  ratio: the orbit and its multipliers cost {shoot / lyap:.3f} of the exponent")
     grid = {"Kp": "0:100:51", "Kv": "0:20:21"}
-    for method in ("floquet", "full"):    # the first map in a process imports xarray (and Dask): not timed
+    for method in ("floquet", "full"):  # the first map in a process imports xarray (and Dask): not timed
         robochaos.chaos_map("pd", {"Kp": [54.0], "Kv": [4.0]}, {"Omega": 2.0}, method=method)
-    runs = (("the Floquet map", dict(method="floquet")),
-            ("the Lyapunov map at the map defaults", dict(method="full")),
-            ("the Lyapunov map, Benettin at every point (stop_orbit 0)", dict(method="full", stop_orbit=0)),
-            ("the Lyapunov map over whole windows", dict(method="full", stop_min_blocks=0, stop_orbit=0)))
+    runs = (
+        ("the Floquet map", dict(method="floquet")),
+        ("the Lyapunov map at the map defaults", dict(method="full")),
+        ("the Lyapunov map, Benettin at every point (stop_orbit 0)", dict(method="full", stop_orbit=0)),
+        ("the Lyapunov map over whole windows", dict(method="full", stop_min_blocks=0, stop_orbit=0)),
+    )
     timed = {}
     for name, kw in runs:
         t0 = time.perf_counter()
@@ -57,6 +62,7 @@ def main():
     print("PD 51 x 21 map at Omega = 2, all cores:")
     for name, _ in runs:
         print(f"  {name}: {timed[name]:.2f} s ({timed[name] / base:.1f}x the Floquet map)")
+
 
 if __name__ == "__main__":
     main()

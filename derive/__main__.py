@@ -5,6 +5,7 @@ and the slow flows of the multiple-scales engine (derive/models/pd_mms.py, model
 variants paper and consistent), and the registry generated/index.json. The work is cached
 (derive/pipeline.py): a rerun with nothing changed only copies.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -22,8 +23,10 @@ def _outside_generated(out: Path) -> Path:
     """out, unless it lies in the project's generated/ (the built-in systems, rewritten only by
     `make derive`): a user file's kernels never go there."""
     if out.resolve().is_relative_to(generated_dir().resolve()):
-        raise SystemDefinitionError(f"--out {out}: generated/ holds the built-in systems and is rewritten only by "
-                                    "`make derive`; write a user file's kernels elsewhere")
+        raise SystemDefinitionError(
+            f"--out {out}: generated/ holds the built-in systems and is rewritten only by "
+            "`make derive`; write a user file's kernels elsewhere"
+        )
     return out
 
 
@@ -31,8 +34,12 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m robochaos.derive", description=__doc__.splitlines()[0])
     ap.add_argument("--system", help="a user system file (defines `system = System(...)`)")
     ap.add_argument("--slowflow", help="a user file defining `problem = MMSProblem(...)`: derive its slow flow")
-    ap.add_argument("--out", type=Path, help="output folder (default: generated/ for the built-in systems; "
-                                             "derived/<name> in the current folder for a file)")
+    ap.add_argument(
+        "--out",
+        type=Path,
+        help="output folder (default: generated/ for the built-in systems; "
+        "derived/<name> in the current folder for a file)",
+    )
     args = ap.parse_args(argv)
     try:
         if args.slowflow or args.system:

@@ -4,6 +4,7 @@ The result, `KernelSource`, is plain strings and names: the templates only loop 
 Everything here is deterministic (canonical CSE order, names sorted where order is free), so
 `make derive` rewrites generated/ byte for byte.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -20,7 +21,7 @@ from .system import System
 class Block:
     """Straight-line code: local temporaries, then assignments to outputs."""
 
-    temps: tuple   # (name, code)
+    temps: tuple  # (name, code)
     outputs: tuple  # (lhs, code)
 
 
@@ -43,10 +44,17 @@ class KernelSource:
 
 def input_hash(system: System) -> str:
     """A content hash of everything the generated code depends on in the system description."""
-    parts = [system.name, sp.srepr(system.time), sp.srepr(system.states), sp.srepr(system.time_rate),
-             sp.srepr(system.period), repr(system.symmetry)]
-    parts += [f"{p.name}|{p.default!r}|{p.greater_than!r}|{p.description}|{p.reason}|{p.units}"
-              for p in system.parameters]
+    parts = [
+        system.name,
+        sp.srepr(system.time),
+        sp.srepr(system.states),
+        sp.srepr(system.time_rate),
+        sp.srepr(system.period),
+        repr(system.symmetry),
+    ]
+    parts += [
+        f"{p.name}|{p.default!r}|{p.greater_than!r}|{p.description}|{p.reason}|{p.units}" for p in system.parameters
+    ]
     parts += [sp.srepr(system.derived), sp.srepr(system.rhs), sp.srepr(system.errors), sp.srepr(system.starts)]
     parts += [system.description, repr(system.state_labels), repr(system.units), sp.__version__]
     return hashlib.sha256("\n".join(parts).encode()).hexdigest()
@@ -55,8 +63,11 @@ def input_hash(system: System) -> str:
 def const_slots(system: System) -> dict:
     """Parameters first, then derived constants, then time_rate and forcing_period (0 for an
     autonomous system): the layout of the constant vector."""
-    names = [p.symbol for p in system.parameters] + [s for s, _ in system.derived] + \
-        [sp.Symbol("time_rate"), sp.Symbol("forcing_period")]
+    names = (
+        [p.symbol for p in system.parameters]
+        + [s for s, _ in system.derived]
+        + [sp.Symbol("time_rate"), sp.Symbol("forcing_period")]
+    )
     return {s: f"c[{i}]" for i, s in enumerate(names)}
 
 
@@ -83,8 +94,9 @@ def derive_kernels(system: System) -> KernelSource:
 
     # derived constants: evaluated in order, each from the parameters and earlier ones
     derived_exprs = [e for _, e in system.derived] + [system.time_rate, system.period or sp.Integer(0)]
-    derived = Block((), tuple((slots[s], const_printer.doprint(e)) for s, e in
-                              zip(list(slots)[n_params:], derived_exprs)))
+    derived = Block(
+        (), tuple((slots[s], const_printer.doprint(e)) for s, e in zip(list(slots)[n_params:], derived_exprs))
+    )
 
     f = sp.Matrix(system.rhs)
     J = f.jacobian(sp.Matrix(system.states))
@@ -109,8 +121,17 @@ def derive_kernels(system: System) -> KernelSource:
     starts = _cse_block(const_printer, start_exprs, [f"out[{i}]" for i in range(len(start_exprs))], avoid)
 
     return KernelSource(
-        system=system, input_hash=input_hash(system), n_params=n_params, n_consts=len(slots),
-        derived=derived, rhs=rhs, jacobian=jacobian, variational=variational, var_rows=tuple(rows),
-        divergence=divergence, errors=errors, starts=starts,
+        system=system,
+        input_hash=input_hash(system),
+        n_params=n_params,
+        n_consts=len(slots),
+        derived=derived,
+        rhs=rhs,
+        jacobian=jacobian,
+        variational=variational,
+        var_rows=tuple(rows),
+        divergence=divergence,
+        errors=errors,
+        starts=starts,
         real_roots=any(e.has(RealRoot) for e in derived_exprs),
     )

@@ -6,6 +6,7 @@ loaded, always as source (a compiled extension is never loaded as a system), wit
 prints sent to stderr (so `--json` output stays clean), and a `sys.exit()` in the file reported as
 an error, not obeyed.
 """
+
 from __future__ import annotations
 
 import contextlib
@@ -25,6 +26,7 @@ def load_system_file(path) -> System:
 def load_problem_file(path):
     """A multiple-scales problem: the file must define `problem`, an `MMSProblem`."""
     from .mms.problem import MMSProblem
+
     return _load(path, "problem", MMSProblem, "problem = MMSProblem(...)", "from robochaos import MMSProblem")
 
 
@@ -34,8 +36,10 @@ def require_file(path) -> Path:
     if not path.is_file():
         raise SystemDefinitionError(f"system file {str(path)!r} does not exist")
     if path.suffix != ".py":
-        raise SystemDefinitionError(f"system file {str(path)!r} is not a Python file: a system is described in a "
-                                    "file ending in .py (docs/systems.md)")
+        raise SystemDefinitionError(
+            f"system file {str(path)!r} is not a Python file: a system is described in a "
+            "file ending in .py (docs/systems.md)"
+        )
     return path
 
 
@@ -51,12 +55,15 @@ def _load(path, attr, kind, example, how):
     except SystemDefinitionError:
         raise
     except SystemExit as exc:
-        raise SystemDefinitionError(f"system file {str(path)!r} called sys.exit({exc.code!r}) while it was "
-                                    "loaded; a system file must only define the system") from None
+        raise SystemDefinitionError(
+            f"system file {str(path)!r} called sys.exit({exc.code!r}) while it was "
+            "loaded; a system file must only define the system"
+        ) from None
     except Exception as exc:
         raise SystemDefinitionError(f"system file {str(path)!r} failed to run: {type(exc).__name__}: {exc}") from exc
     value = getattr(module, attr, None)
     if not isinstance(value, kind):
         raise SystemDefinitionError(
-            f"system file {str(path)!r} must define `{example}` ({how}); found {type(value).__name__}")
+            f"system file {str(path)!r} must define `{example}` ({how}); found {type(value).__name__}"
+        )
     return value

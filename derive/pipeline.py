@@ -4,6 +4,7 @@ The symbolic work is cached by a hash of every source it depends on (derive/, te
 sympy and symengine versions) and of the system it derives: a rerun with nothing changed only
 copies.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -67,7 +68,8 @@ def copy_into(cached: Path, outdir: Path) -> list[Path]:
 def write_slow_flow(system, coeffs, res, folder, source) -> list[Path]:
     """The slow flow's kernels, manifest and derivation document."""
     from .mms.report import derivation_markdown
-    for w in res.warnings:   # in the derivation document too
+
+    for w in res.warnings:  # in the derivation document too
         print(f"robochaos: warning ({system.name}): {w}", file=sys.stderr)
     kernels = derive_kernels(system)
     changed = write_system(kernels, folder, source)
@@ -83,6 +85,7 @@ def _full(module):
     def build(folder):
         system = import_module(f"robochaos.derive.models.{module}").system
         write_system(derive_kernels(system), folder, f"derive/models/{module}.py")
+
     return build
 
 
@@ -90,6 +93,7 @@ def _slow(module, variant):
     def build(folder):
         system, coeffs, res = import_module(f"robochaos.derive.models.{module}").slow_flow(variant)
         write_slow_flow(system, coeffs, res, folder, f"derive/models/{module}.py (variant {variant})")
+
     return build
 
 
@@ -97,9 +101,11 @@ def _problem(problem, source):
     def build(folder):
         from .mms.engine import solve
         from .mms.forms import slow_flow_system
+
         res = solve(problem)
         system, coeffs = slow_flow_system(res, problem.name, problem.description)
         write_slow_flow(system, coeffs, res, folder, source)
+
     return build
 
 
@@ -111,11 +117,14 @@ def derived_file(path, kind: str) -> Path:
         raise ValueError(f"kind must be 'system' or 'slowflow', got {kind!r}")
     digest = hashlib.sha256(require_file(path).read_bytes()).hexdigest()
     if kind == "system":
+
         def build(folder):
             write_system(derive_kernels(load_system_file(path)), folder, str(path))
     else:
+
         def build(folder):
             _problem(load_problem_file(path), str(path))(folder)
+
     return _cached(f"{sources_hash()}|{kind}|{digest}", build, f"{kind} of {path}")
 
 
@@ -126,6 +135,7 @@ def derived_system(system: System) -> Path:
 
     def build(folder):
         write_system(derive_kernels(system), folder, f"System object {system.name!r}")
+
     return _cached(f"{sources_hash()}|object|{input_hash(system)}", build, f"system {system.name}")
 
 
@@ -133,11 +143,15 @@ def derived_problem(problem) -> Path:
     """The derived slow-flow folder of an `MMSProblem` built in the session, cached by its content
     (its printed form, which names every expression)."""
     from .mms.problem import MMSProblem
+
     if not isinstance(problem, MMSProblem):
         raise SystemDefinitionError(f"expected a robochaos MMSProblem, got {type(problem).__name__}")
     digest = hashlib.sha256(repr(problem).encode()).hexdigest()
-    return _cached(f"{sources_hash()}|problem|{digest}", _problem(problem, f"MMSProblem object {problem.name!r}"),
-                   f"slow flow {problem.name}")
+    return _cached(
+        f"{sources_hash()}|problem|{digest}",
+        _problem(problem, f"MMSProblem object {problem.name!r}"),
+        f"slow flow {problem.name}",
+    )
 
 
 def derive_builtin(outdir: Path) -> list[Path]:

@@ -4,6 +4,7 @@ Each symbol prints as its slot (`y[0]`, `c[3]`, `t`); a symbol without a slot is
 generation time, before any compiler runs. Small integer powers become products (pow() is
 slow and gcc only rewrites pow(x, 2) without -ffast-math).
 """
+
 from __future__ import annotations
 
 import re
@@ -15,8 +16,23 @@ from .realroot import MAX_DEGREE, RealRoot
 from .system import SystemDefinitionError
 
 # The math functions the kernels may call; each is cimported from libc.math by the template.
-LIBM = ("sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh",
-        "exp", "log", "sqrt", "pow", "fabs")
+LIBM = (
+    "sin",
+    "cos",
+    "tan",
+    "asin",
+    "acos",
+    "atan",
+    "atan2",
+    "sinh",
+    "cosh",
+    "tanh",
+    "exp",
+    "log",
+    "sqrt",
+    "pow",
+    "fabs",
+)
 
 _MAX_UNROLLED_POWER = 4  # x**4 as three multiplications beats pow(); above that pow() is fine
 
@@ -52,8 +68,9 @@ class KernelPrinter(C99CodePrinter):
         for f in sorted(expr.atoms(sp.Function), key=str):
             name = "fabs" if isinstance(f, sp.Abs) else type(f).__name__
             if name not in LIBM and not isinstance(f, RealRoot):
-                raise SystemDefinitionError(f"`{f}` uses `{name}`, which the kernels cannot compute "
-                                 f"(allowed: {', '.join(LIBM)})")
+                raise SystemDefinitionError(
+                    f"`{f}` uses `{name}`, which the kernels cannot compute (allowed: {', '.join(LIBM)})"
+                )
         return super().doprint(expr, assign_to)
 
     def _print_RealRoot(self, expr):
@@ -62,9 +79,13 @@ class KernelPrinter(C99CodePrinter):
         slots = [self._slots.get(c) if isinstance(c, sp.Symbol) else None for c in coefficients]
         index = [int(m.group(1)) if s and (m := re.fullmatch(r"c\[(\d+)\]", s)) else None for s in slots]
         if None in index or index != list(range(index[0], index[0] + len(index))):
-            raise SystemDefinitionError(f"`{expr}`: the coefficients of a RealRoot must be consecutive derived constants")
+            raise SystemDefinitionError(
+                f"`{expr}`: the coefficients of a RealRoot must be consecutive derived constants"
+            )
         if len(index) - 1 > MAX_DEGREE:
-            raise SystemDefinitionError(f"`{expr}` has degree {len(index) - 1}; the kernels find roots up to degree {MAX_DEGREE}")
+            raise SystemDefinitionError(
+                f"`{expr}` has degree {len(index) - 1}; the kernels find roots up to degree {MAX_DEGREE}"
+            )
         return f"_real_root(&c[{index[0]}], {len(index) - 1}, {int(k)})"
 
     def _print_Pi(self, expr):

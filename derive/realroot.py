@@ -6,6 +6,7 @@ kernels compute numerically (templates/roots.pxi.j2, Laguerre's method from abov
 evaluates with numpy (lambdify) or exactly for rational coefficients. NaN where the roots are not
 all real or the leading coefficient is zero.
 """
+
 from __future__ import annotations
 
 import math
@@ -40,8 +41,10 @@ class RealRoot(sp.Function):
     @classmethod
     def eval(cls, k, *coefficients):
         if not (k.is_Integer and 1 <= k <= len(coefficients) - 1):
-            raise SystemDefinitionError(f"RealRoot({k}, ...): k must be an integer in 1..{len(coefficients) - 1} "
-                             f"(the polynomial has degree {len(coefficients) - 1})")
+            raise SystemDefinitionError(
+                f"RealRoot({k}, ...): k must be an integer in 1..{len(coefficients) - 1} "
+                f"(the polynomial has degree {len(coefficients) - 1})"
+            )
         if all(c.is_Rational for c in coefficients) and coefficients[-1] != 0:
             x = sp.Dummy("x")
             roots = sp.Poly(sum(c * x**j for j, c in enumerate(coefficients)), x).real_roots()

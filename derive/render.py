@@ -1,4 +1,5 @@
 """Render `KernelSource` through the Jinja templates into generated/<system>/."""
+
 from __future__ import annotations
 
 import hashlib
@@ -31,14 +32,18 @@ def _environment() -> jinja2.Environment:
     return jinja2.Environment(
         loader=jinja2.FileSystemLoader(templates_dir()),
         undefined=jinja2.StrictUndefined,  # a misspelt name fails instead of printing nothing
-        trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True, autoescape=False,
+        trim_blocks=True,
+        lstrip_blocks=True,
+        keep_trailing_newline=True,
+        autoescape=False,
     )
 
 
 def render_kernels(k: KernelSource, source: str) -> str:
     template = _environment().get_template("kernels.pxi.j2")
-    return template.render(k=k, source=source, sympy_version=sp.__version__, templates_hash=templates_hash(),
-                           max_degree=MAX_DEGREE)
+    return template.render(
+        k=k, source=source, sympy_version=sp.__version__, templates_hash=templates_hash(), max_degree=MAX_DEGREE
+    )
 
 
 def manifest(k: KernelSource, source: str) -> dict:
@@ -55,8 +60,14 @@ def manifest(k: KernelSource, source: str) -> dict:
         "states": [str(x) for x in s.states],
         "state_labels": list(s.state_labels),
         "parameters": [
-            {"name": p.name, "default": p.default, "description": p.description,
-             "greater_than": p.greater_than, "reason": p.reason, "units": p.units}
+            {
+                "name": p.name,
+                "default": p.default,
+                "description": p.description,
+                "greater_than": p.greater_than,
+                "reason": p.reason,
+                "units": p.units,
+            }
             for p in s.parameters
         ],
         "constants": [str(c) for c in const_slots(s)],

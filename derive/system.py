@@ -6,6 +6,7 @@ constants (the paper's P1, Kpn, ...), the right-hand side, and optional extras (
 errors, named starting states, the rate that converts the model's time to seconds).
 The two robot models and a user's own system are written the same way.
 """
+
 from __future__ import annotations
 
 import math
@@ -20,7 +21,7 @@ class SystemDefinitionError(RobochaosError):
     """A system description that cannot be turned into kernels."""
 
 
-RESERVED = ("time_rate", "forcing_period")   # constant slots the code generator adds
+RESERVED = ("time_rate", "forcing_period")  # constant slots the code generator adds
 
 
 @dataclass(frozen=True)
@@ -48,12 +49,14 @@ class Parameter:
             default = float(self.default)
         except (TypeError, ValueError):
             raise SystemDefinitionError(
-                f"parameter `{self.symbol}` needs a numeric default, got {self.default!r}") from None
+                f"parameter `{self.symbol}` needs a numeric default, got {self.default!r}"
+            ) from None
         if not math.isfinite(default):
             raise SystemDefinitionError(f"parameter `{self.symbol}` default must be finite, got {default}")
         if self.greater_than is not None and not default > self.greater_than:
             raise SystemDefinitionError(
-                f"parameter `{self.symbol}` default {default} violates its bound > {self.greater_than}")
+                f"parameter `{self.symbol}` default {default} violates its bound > {self.greater_than}"
+            )
         object.__setattr__(self, "default", default)
 
     @property
@@ -147,7 +150,8 @@ class System:
             raise SystemDefinitionError(f"`states` must be a non-empty sequence of sympy Symbols, got {self.states!r}")
         if len(self.rhs) != len(self.states):
             raise SystemDefinitionError(
-                f"`rhs` has {len(self.rhs)} expressions for {len(self.states)} states; they must match")
+                f"`rhs` has {len(self.rhs)} expressions for {len(self.states)} states; they must match"
+            )
         if len(self.state_labels) != len(self.states):
             raise SystemDefinitionError("`state_labels` must have one label per state")
         names = [str(s) for s in (self.time, *self.states)] + [p.name for p in self.parameters]
@@ -171,8 +175,9 @@ class System:
             if not isinstance(self.symmetry, Symmetry):
                 raise SystemDefinitionError(f"`symmetry` must be a Symmetry, got {self.symmetry!r}")
             if len(self.symmetry.signs) != len(self.states):
-                raise SystemDefinitionError(f"`symmetry` has {len(self.symmetry.signs)} signs for "
-                                            f"{len(self.states)} states")
+                raise SystemDefinitionError(
+                    f"`symmetry` has {len(self.symmetry.signs)} signs for {len(self.states)} states"
+                )
             if self.period is None and self.symmetry.shift != 0:
                 raise SystemDefinitionError("a symmetry with a time shift needs the system's `period`")
         dynamic = known | {self.time, *self.states}
@@ -180,15 +185,17 @@ class System:
             self._check_symbols(expr, dynamic, f"rhs of `{state}`")
         for name, expr in self.errors:
             self._check_symbols(expr, dynamic, f"error `{name}`")
-        unitless = sorted({n for n, _ in self.units} - {str(self.time), *map(str, self.states),
-                                                          *(n for n, _ in self.errors)})
+        unitless = sorted(
+            {n for n, _ in self.units} - {str(self.time), *map(str, self.states), *(n for n, _ in self.errors)}
+        )
         if unitless:
-            raise SystemDefinitionError(f"`units` names {', '.join(unitless)}, which is not the time, a state "
-                                        "or an error (parameters carry their own units)")
+            raise SystemDefinitionError(
+                f"`units` names {', '.join(unitless)}, which is not the time, a state "
+                "or an error (parameters carry their own units)"
+            )
         for name, start in self.starts:
             if len(start) != len(self.states):
-                raise SystemDefinitionError(
-                    f"start `{name}` has {len(start)} values for {len(self.states)} states")
+                raise SystemDefinitionError(f"start `{name}` has {len(start)} values for {len(self.states)} states")
             for v in start:
                 self._check_symbols(v, known, f"start `{name}`")
 
@@ -198,7 +205,8 @@ class System:
         if unknown:
             raise SystemDefinitionError(
                 f"{where} uses {', '.join(unknown)}, which is not a state, the time, a parameter "
-                "or an earlier derived constant")
+                "or an earlier derived constant"
+            )
         bad = [a for a in sp.preorder_traversal(expr) if isinstance(a, (sp.Derivative, sp.Integral, sp.Piecewise))]
         bad += [a for a in sp.preorder_traversal(expr) if isinstance(a, sp.core.function.AppliedUndef)]
         if bad:

@@ -9,6 +9,7 @@ roots of the characteristic polynomial at run time (N > 2, docs/mms.md).
     robochaos lyap --system examples/chain3.py --param F=2
     python -m robochaos.derive --slowflow examples/chain3.py --out /tmp/chain3_slowflow
 """
+
 import sympy as sp
 
 from robochaos.derive.mms.problem import FORCING, MMSProblem, Ordering, Resonance, omega
@@ -33,27 +34,36 @@ PARAMETERS = (
 def _restoring(q, dq):
     """Spring, cubic and dashpot forces on each mass (moved to the left-hand side)."""
     x1, x2, x3 = q
-    return (k * (2 * x1 - x2) + alpha * x1**3,
-            k * (2 * x2 - x1 - x3),
-            k * (2 * x3 - x2) + c * dq[2])
+    return (k * (2 * x1 - x2) + alpha * x1**3, k * (2 * x2 - x1 - x3), k * (2 * x3 - x2) + c * dq[2])
 
 
 system = System(
-    name="chain3", description="three masses in a chain, cubic first spring, one dashpot",
-    time=t, states=(*x, *v), state_labels=("x1", "x2", "x3", "x1'", "x2'", "x3'"),
+    name="chain3",
+    description="three masses in a chain, cubic first spring, one dashpot",
+    time=t,
+    states=(*x, *v),
+    state_labels=("x1", "x2", "x3", "x1'", "x2'", "x3'"),
     parameters=PARAMETERS,
     rhs=(*v, *[-f + (F * sp.cos(Omega * t) if i == 0 else 0) for i, f in enumerate(_restoring(x, v))]),
     errors={"x1": x[0]},
-    period=2 * sp.pi / Omega, symmetry=Symmetry((-1,) * 6, 0.5),
+    period=2 * sp.pi / Omega,
+    symmetry=Symmetry((-1,) * 6, 0.5),
 )
 
 # Weak damping and soft forcing near the primary resonance of the middle mode, Omega = omega2 + eps^2 sigma.
 problem = MMSProblem(
-    name="chain3_slowflow", description="slow flow of the three-mass chain near omega2",
-    time=t, coordinates=x, velocities=v, accelerations=acc,
-    equations=tuple(a + f - (F * sp.cos(Omega * t) if i == 0 else 0)
-                    for i, (a, f) in enumerate(zip(acc, _restoring(x, v)))),
-    parameters=PARAMETERS, derived=(), forcing_frequency=Omega,
+    name="chain3_slowflow",
+    description="slow flow of the three-mass chain near omega2",
+    time=t,
+    coordinates=x,
+    velocities=v,
+    accelerations=acc,
+    equations=tuple(
+        a + f - (F * sp.cos(Omega * t) if i == 0 else 0) for i, (a, f) in enumerate(zip(acc, _restoring(x, v)))
+    ),
+    parameters=PARAMETERS,
+    derived=(),
+    forcing_frequency=Omega,
     ordering=Ordering("soft", {c: 2, F: 3}, description="damping at eps^2, forcing at eps^3 (soft)"),
     resonances=(Resonance(sp.Eq(FORCING, omega(2)), sigma),),
 )

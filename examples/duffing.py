@@ -4,6 +4,7 @@ Explicit in time like the robot models; the tracking "error" here is the displac
 
     robochaos lyap --system examples/duffing.py --param F=40 --exponents 2
 """
+
 import sympy as sp
 
 from robochaos.derive.system import Parameter, Symmetry, System
@@ -27,7 +28,8 @@ system = System(
     ),
     rhs=(v, -2 * mu * v - w0**2 * x - alpha * x**3 + F * sp.cos(Omega * t)),
     errors={"x": x},
-    period=2 * sp.pi / Omega, symmetry=Symmetry((-1, -1), 0.5),   # (x, t) -> (-x, t + T/2)
+    period=2 * sp.pi / Omega,
+    symmetry=Symmetry((-1, -1), 0.5),  # (x, t) -> (-x, t + T/2)
 )
 
 # The same oscillator for the multiple-scales engine (python -m robochaos.derive --slowflow
@@ -38,10 +40,16 @@ from robochaos.derive.mms.problem import FORCING, MMSProblem, Ordering, Resonanc
 dx, ddx = sp.symbols("dx ddx", real=True)
 sigma = sp.Symbol("sigma", real=True)
 problem = MMSProblem(
-    name="duffing_slowflow", description="slow flow of the Duffing oscillator near primary resonance",
-    time=t, coordinates=(x,), velocities=(dx,), accelerations=(ddx,),
+    name="duffing_slowflow",
+    description="slow flow of the Duffing oscillator near primary resonance",
+    time=t,
+    coordinates=(x,),
+    velocities=(dx,),
+    accelerations=(ddx,),
     equations=(ddx + 2 * mu * dx + w0**2 * x + alpha * x**3 - F * sp.cos(Omega * t),),
-    parameters=system.parameters, derived=(), forcing_frequency=Omega,
+    parameters=system.parameters,
+    derived=(),
+    forcing_frequency=Omega,
     ordering=Ordering("soft", {mu: 2, F: 3}, description="damping at eps^2, forcing at eps^3 (soft)"),
     resonances=(Resonance(sp.Eq(FORCING, omega(1)), sigma),),
 )

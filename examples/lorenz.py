@@ -6,6 +6,7 @@
 At sigma = 10, rho = 28, beta = 8/3 the published spectrum is about 0.9056, 0, -14.5723
 (Sprott, Chaos and Time-Series Analysis, 2003, table A.1).
 """
+
 import sympy as sp
 
 from robochaos.derive.system import Parameter, System

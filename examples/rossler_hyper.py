@@ -6,6 +6,7 @@ contracting direction: a test of the re-orthonormalisation (lambda4 ~ -25 per un
 At a = 0.25, b = 3, c = 0.5, d = 0.05 the published spectrum is about 0.112, 0.019, 0, -25.188
 (Sprott, Chaos and Time-Series Analysis, 2003, table A.1: "hyperchaotic Rossler").
 """
+
 import sympy as sp
 
 from robochaos import Parameter, System
@@ -19,8 +20,12 @@ system = System(
     description="Rossler (1979) hyperchaos",
     time=t,
     states=(x, y, z, w),
-    parameters=(Parameter(a, 0.25, "y feedback"), Parameter(b, 3.0, "z offset"),
-                Parameter(c, 0.5, "w coupling"), Parameter(d, 0.05, "w growth")),
+    parameters=(
+        Parameter(a, 0.25, "y feedback"),
+        Parameter(b, 3.0, "z offset"),
+        Parameter(c, 0.5, "w coupling"),
+        Parameter(d, 0.05, "w growth"),
+    ),
     rhs=(-y - z, x + a * y + w, b + x * z, -c * z + d * w),
     starts={"start": (-10, -6, 0, 10)},
 )

@@ -12,27 +12,87 @@ and this package's Python API on top (robochaos/api.py, docs/api.md):
 
 `System`, `Parameter`, `Symmetry` and `MMSProblem` (to describe a system in a session) import sympy, on first use.
 """
-from .api import (CLASSES, FLOQUET_CLASSES, LYAPUNOV_DEFAULTS, MAP_DEFAULTS, ORBIT_DEFAULTS, STATUSES, Branch, Event, FixedPoint,
-                  LyapunovResult, Model, PeriodicOrbit, Progress, Trajectory, bifurcation_diagram, builtin_systems, chaos_map,
-                  coefficients,
-                  continuation, fixed_points, grid, load, load_slow_flow, lyapunov, orbit, orbits, sweep, trajectory)
+
+from .api import (
+    CLASSES,
+    FLOQUET_CLASSES,
+    LYAPUNOV_DEFAULTS,
+    MAP_DEFAULTS,
+    ORBIT_DEFAULTS,
+    STATUSES,
+    Branch,
+    Event,
+    FixedPoint,
+    LyapunovResult,
+    Model,
+    PeriodicOrbit,
+    Progress,
+    Trajectory,
+    bifurcation_diagram,
+    builtin_systems,
+    chaos_map,
+    coefficients,
+    continuation,
+    fixed_points,
+    grid,
+    load,
+    load_slow_flow,
+    lyapunov,
+    orbit,
+    orbits,
+    sweep,
+    trajectory,
+)
 from .base.provenance import __version__
 
-_SYMBOLIC = {"System": "robochaos.derive.system", "Parameter": "robochaos.derive.system",
-             "Symmetry": "robochaos.derive.system",
-             "MMSProblem": "robochaos.derive.mms.problem", "Ordering": "robochaos.derive.mms.problem",
-             "Resonance": "robochaos.derive.mms.problem"}
+_SYMBOLIC = {
+    "System": "robochaos.derive.system",
+    "Parameter": "robochaos.derive.system",
+    "Symmetry": "robochaos.derive.system",
+    "MMSProblem": "robochaos.derive.mms.problem",
+    "Ordering": "robochaos.derive.mms.problem",
+    "Resonance": "robochaos.derive.mms.problem",
+}
 
 
 def __getattr__(name):
     """The symbolic classes, imported (with sympy) only when asked for."""
     if name in _SYMBOLIC:
         from importlib import import_module
+
         return getattr(import_module(_SYMBOLIC[name]), name)
     raise AttributeError(f"module 'robochaos' has no attribute {name!r}")
 
 
-__all__ = ["__version__", "builtin_systems", "load", "load_slow_flow", "lyapunov", "trajectory", "coefficients",
-           "fixed_points", "grid", "sweep", "chaos_map", "orbit", "orbits", "continuation", "bifurcation_diagram", "Model", "LyapunovResult",
-           "FixedPoint", "Trajectory", "PeriodicOrbit", "Branch", "Event", "Progress", "MAP_DEFAULTS",
-           "LYAPUNOV_DEFAULTS", "ORBIT_DEFAULTS", "CLASSES", "FLOQUET_CLASSES", "STATUSES", *_SYMBOLIC]
+__all__ = [
+    "__version__",
+    "builtin_systems",
+    "load",
+    "load_slow_flow",
+    "lyapunov",
+    "trajectory",
+    "coefficients",
+    "fixed_points",
+    "grid",
+    "sweep",
+    "chaos_map",
+    "orbit",
+    "orbits",
+    "continuation",
+    "bifurcation_diagram",
+    "Model",
+    "LyapunovResult",
+    "FixedPoint",
+    "Trajectory",
+    "PeriodicOrbit",
+    "Branch",
+    "Event",
+    "Progress",
+    "MAP_DEFAULTS",
+    "LYAPUNOV_DEFAULTS",
+    "ORBIT_DEFAULTS",
+    "CLASSES",
+    "FLOQUET_CLASSES",
+    "STATUSES",
+    *_SYMBOLIC,
+]

@@ -6,6 +6,7 @@ system file (a Python file defining `system = System(...)` and, for slow flows,
 folder, or an already loaded `Model`. Files and objects are derived with sympy once and cached
 by content; the built-in systems need no sympy at all. docs/api.md is a worked session.
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -14,10 +15,10 @@ import numpy as np
 
 from .runtime import registry
 from .runtime.backends import make_backend
+from .runtime.continuation import Branch, Event, continue_fixed_points, continue_orbits
 from .runtime.grid import Grid, parse_axis
 from .runtime.lyapunov import DEFAULTS as LYAPUNOV_DEFAULTS
 from .runtime.lyapunov import LyapunovResult, lyapunov_spectrum
-from .runtime.continuation import Branch, Event, continue_fixed_points, continue_orbits
 from .runtime.model import Model, ParameterError, load_model
 from .runtime.model import load_slow_flow as _builtin_slow_flow
 from .runtime.orbit import ORBIT_DEFAULTS, PeriodicOrbit, periodic_orbit, periodic_orbits
@@ -47,6 +48,7 @@ def _resolve(system, kind: str, builtin) -> Model:
     if path and not (Path(system).suffix == ".py" or Path(system).is_file()):
         return load_model(str(system))
     from .derive import pipeline
+
     if path:
         return Model(pipeline.derived_file(system, kind))
     return Model((pipeline.derived_system if kind == "system" else pipeline.derived_problem)(system))
@@ -93,13 +95,16 @@ def load_slow_flow(system, variant: str | None = None) -> Model:
         derived constants.
     """
     if variant is not None and not (isinstance(system, str) and system in registry.names()):
-        raise ParameterError(f"`variant` is for the built-in systems ({', '.join(registry.names())}); "
-                             f"a file or object has one slow flow, got variant {variant!r}")
+        raise ParameterError(
+            f"`variant` is for the built-in systems ({', '.join(registry.names())}); "
+            f"a file or object has one slow flow, got variant {variant!r}"
+        )
     return _resolve(system, "slowflow", lambda name: _builtin_slow_flow(name, variant))
 
 
-def lyapunov(system, params: dict | None = None, start="rest", *, exponents: int | None = None,
-             record: bool = False, **settings) -> LyapunovResult:
+def lyapunov(
+    system, params: dict | None = None, start="rest", *, exponents: int | None = None, record: bool = False, **settings
+) -> LyapunovResult:
     """The Lyapunov spectrum of the full equations (Benettin's method on the variational equations).
 
     Parameters
@@ -158,8 +163,15 @@ def coefficients(system, params: dict | None = None, variant: str | None = None)
     return dict(zip(model.manifest["constants"], model.constants(params).tolist()))
 
 
-def fixed_points(system, params: dict | None = None, variant: str | None = None, *, starts: int = N_STARTS,
-                 seed: int = SEED, rh_rtol: float = RH_RTOL) -> list[FixedPoint]:
+def fixed_points(
+    system,
+    params: dict | None = None,
+    variant: str | None = None,
+    *,
+    starts: int = N_STARTS,
+    seed: int = SEED,
+    rh_rtol: float = RH_RTOL,
+) -> list[FixedPoint]:
     """The slow flow's fixed points from `starts` seeded Newton runs, smallest amplitude first, each
     with its residual, eigenvalues and Routh-Hurwitz verdict (paper eq. 29-35, any size).
 
@@ -197,17 +209,46 @@ def orbit(system, params: dict | None = None, start="rest", *, period_multiple: 
     return periodic_orbit(load(system), params, start, period_multiple=period_multiple, **settings)
 
 
-def orbits(system, params: dict | None = None, starts=("rest",), *, random: int = 0, radius: float = 1.0,
-           seed: int = SEED, period_multiple: int = 1, **settings) -> list[PeriodicOrbit]:
+def orbits(
+    system,
+    params: dict | None = None,
+    starts=("rest",),
+    *,
+    random: int = 0,
+    radius: float = 1.0,
+    seed: int = SEED,
+    period_multiple: int = 1,
+    **settings,
+) -> list[PeriodicOrbit]:
     """Coexisting period-k orbits: `orbit` from each of `starts` and from `random` seeded states
     uniform in [-radius, radius]^n; the distinct ones found, stable first."""
-    return periodic_orbits(load(system), params, starts, random=random, radius=radius, seed=seed,
-                           period_multiple=period_multiple, **settings)
+    return periodic_orbits(
+        load(system),
+        params,
+        starts,
+        random=random,
+        radius=radius,
+        seed=seed,
+        period_multiple=period_multiple,
+        **settings,
+    )
 
 
-def continuation(system, parameter: str, span, params: dict | None = None, *, kind: str = "orbit",
-                 start="rest", variant: str | None = None, period_multiple: int = 1, switch: bool = True,
-                 out=None, command: str = "", **settings) -> list[Branch]:
+def continuation(
+    system,
+    parameter: str,
+    span,
+    params: dict | None = None,
+    *,
+    kind: str = "orbit",
+    start="rest",
+    variant: str | None = None,
+    period_multiple: int = 1,
+    switch: bool = True,
+    out=None,
+    command: str = "",
+    **settings,
+) -> list[Branch]:
     """Pseudo-arclength continuation in one parameter, with bifurcations detected and located.
 
     Parameters
@@ -240,8 +281,9 @@ def continuation(system, parameter: str, span, params: dict | None = None, *, ki
     a, b = (float(v) for v in span)
     if kind == "orbit":
         model = load(system)
-        branches = continue_orbits(model, parameter, a, b, params, start, period_multiple=period_multiple,
-                                   switch=switch, **settings)
+        branches = continue_orbits(
+            model, parameter, a, b, params, start, period_multiple=period_multiple, switch=switch, **settings
+        )
     elif kind == "fixed_point":
         model = load_slow_flow(system, variant)
         state = None if isinstance(start, str) and start == "rest" else model.start(start, model.constants(params))
@@ -250,15 +292,38 @@ def continuation(system, parameter: str, span, params: dict | None = None, *, ki
         raise ParameterError(f"kind must be 'orbit' or 'fixed_point', got {kind!r}")
     if out is not None:
         from .runtime import branches as files
-        files.write(branches, model, {"kind": kind, "span": [a, b], "period_multiple": period_multiple,
-                                      "start": start if isinstance(start, str) else list(start), **settings},
-                    Path(out), command)
+
+        files.write(
+            branches,
+            model,
+            {
+                "kind": kind,
+                "span": [a, b],
+                "period_multiple": period_multiple,
+                "start": start if isinstance(start, str) else list(start),
+                **settings,
+            },
+            Path(out),
+            command,
+        )
     return branches
 
 
-def bifurcation_diagram(system, parameter: str, values, params: dict | None = None, *, start="rest", out=None,
-                        branches=None, state: str | None = None, threads: int | None = None,
-                        scheduler: str | None = None, progress: bool = False, **settings):
+def bifurcation_diagram(
+    system,
+    parameter: str,
+    values,
+    params: dict | None = None,
+    *,
+    start="rest",
+    out=None,
+    branches=None,
+    state: str | None = None,
+    threads: int | None = None,
+    scheduler: str | None = None,
+    progress: bool = False,
+    **settings,
+):
     """The stroboscopic bifurcation diagram over one parameter: `chaos_map(..., method="strobe")`
     (the state once per forcing period after `strobe_transient` periods, for `strobe_periods`
     periods, and the largest Lyapunov exponent), in parallel on the map backends, resumable.
@@ -268,14 +333,25 @@ def bifurcation_diagram(system, parameter: str, values, params: dict | None = No
     Returns the map's Dataset.
     """
     model = load(system)
-    if isinstance(values, str) and values.count(":") == 2:       # FROM:TO:N in either direction
+    if isinstance(values, str) and values.count(":") == 2:  # FROM:TO:N in either direction
         a, b, n = values.split(":")
         values = ":".join(sorted((a, b), key=float) + [n])
     vals = np.sort(np.atleast_1d(parse_axis(values, parameter) if isinstance(values, str) else values).astype(float))
-    ds = chaos_map(model, {parameter: vals}, params, method="strobe", start=start, out=out, threads=threads,
-                   scheduler=scheduler, progress=progress, **settings)
+    ds = chaos_map(
+        model,
+        {parameter: vals},
+        params,
+        method="strobe",
+        start=start,
+        out=out,
+        threads=threads,
+        scheduler=scheduler,
+        progress=progress,
+        **settings,
+    )
     if out is not None:
         from .runtime import diagrams
+
         diagrams.plot(ds, model, Path(out).with_suffix(".png"), state, branches)
     return ds
 
@@ -285,24 +361,52 @@ def grid(axes, params: dict | None = None) -> Grid:
     (the last varies fastest), and fixed parameter values `params`."""
     if not hasattr(axes, "items"):
         raise ParameterError(f"`axes` must be a mapping name -> values, got {type(axes).__name__}")
-    return Grid(tuple((str(n), parse_axis(v, str(n)) if isinstance(v, str) else tuple(np.atleast_1d(v).tolist()))
-                      for n, v in axes.items()), tuple((params or {}).items()))
+    return Grid(
+        tuple(
+            (str(n), parse_axis(v, str(n)) if isinstance(v, str) else tuple(np.atleast_1d(v).tolist()))
+            for n, v in axes.items()
+        ),
+        tuple((params or {}).items()),
+    )
 
 
-def sweep(system, axes, params: dict | None = None, *, method: str = "full", variant: str | None = None,
-          slow_flow=None, start="rest", rh_rtol: float = RH_RTOL, **settings) -> Sweep:
+def sweep(
+    system,
+    axes,
+    params: dict | None = None,
+    *,
+    method: str = "full",
+    variant: str | None = None,
+    slow_flow=None,
+    start="rest",
+    rh_rtol: float = RH_RTOL,
+    **settings,
+) -> Sweep:
     """The sweep `chaos_map` runs (for `describe()`, `key`, or running it on a backend of your own)."""
     full = load(system) if method in ("full", "both", "floquet", "strobe") else None
     slow = None
     if method in ("slowflow", "both"):
-        slow = load_slow_flow(slow_flow if slow_flow is not None else system,
-                              variant if slow_flow is None else None)
+        slow = load_slow_flow(slow_flow if slow_flow is not None else system, variant if slow_flow is None else None)
     return Sweep(grid(axes, params), method, full=full, slow=slow, settings=settings, rh_rtol=rh_rtol, start=start)
 
 
-def chaos_map(system, axes, params: dict | None = None, *, method: str = "full", variant: str | None = None,
-              slow_flow=None, start="rest", rh_rtol: float = RH_RTOL, out=None, threads: int | None = None,
-              scheduler: str | None = None, progress: bool = False, replace_stale: bool = False, **settings):
+def chaos_map(
+    system,
+    axes,
+    params: dict | None = None,
+    *,
+    method: str = "full",
+    variant: str | None = None,
+    slow_flow=None,
+    start="rest",
+    rh_rtol: float = RH_RTOL,
+    out=None,
+    threads: int | None = None,
+    scheduler: str | None = None,
+    progress: bool = False,
+    replace_stale: bool = False,
+    **settings,
+):
     """A chaos map: every point of a grid over the system's own parameters, as an `xarray.Dataset`.
 
     Parameters
@@ -351,12 +455,54 @@ def chaos_map(system, axes, params: dict | None = None, *, method: str = "full",
     >>> ds.full_lambda1.dims
     ('rho',)
     """
-    job = sweep(system, axes, params, method=method, variant=variant, slow_flow=slow_flow, start=start,
-                rh_rtol=rh_rtol, **settings)
-    return run(job, out, backend=make_backend(threads, scheduler), progress=progress, replace_stale=replace_stale,
-               command="robochaos.chaos_map")
+    job = sweep(
+        system,
+        axes,
+        params,
+        method=method,
+        variant=variant,
+        slow_flow=slow_flow,
+        start=start,
+        rh_rtol=rh_rtol,
+        **settings,
+    )
+    return run(
+        job,
+        out,
+        backend=make_backend(threads, scheduler),
+        progress=progress,
+        replace_stale=replace_stale,
+        command="robochaos.chaos_map",
+    )
 
 
-__all__ = ["builtin_systems", "load", "load_slow_flow", "lyapunov", "trajectory", "coefficients", "fixed_points",
-           "grid", "sweep", "chaos_map", "Model", "LyapunovResult", "FixedPoint", "Trajectory", "Progress",
-           "MAP_DEFAULTS", "LYAPUNOV_DEFAULTS", "CLASSES", "STATUSES"]
+__all__ = [
+    "CLASSES",
+    "FLOQUET_CLASSES",
+    "LYAPUNOV_DEFAULTS",
+    "MAP_DEFAULTS",
+    "ORBIT_DEFAULTS",
+    "STATUSES",
+    "Branch",
+    "Event",
+    "FixedPoint",
+    "LyapunovResult",
+    "Model",
+    "PeriodicOrbit",
+    "Progress",
+    "Trajectory",
+    "bifurcation_diagram",
+    "builtin_systems",
+    "chaos_map",
+    "coefficients",
+    "continuation",
+    "fixed_points",
+    "grid",
+    "load",
+    "load_slow_flow",
+    "lyapunov",
+    "orbit",
+    "orbits",
+    "sweep",
+    "trajectory",
+]

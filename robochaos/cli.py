@@ -7,6 +7,7 @@ printed with its traceback and a request to report it (status 70). `--json` outp
 JSON (null for a non-finite number), and nothing else goes to standard output while it is made.
 sympy is imported only for `--system` (to derive a user's file), never for the built-in models.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -22,7 +23,7 @@ from .base.errors import RobochaosError
 from .base.provenance import __version__
 from .runtime.lyapunov import DEFAULTS
 
-BUG = 70   # EX_SOFTWARE: an unexpected error, reported with its traceback
+BUG = 70  # EX_SOFTWARE: an unexpected error, reported with its traceback
 
 
 class UsageError(RobochaosError):
@@ -69,8 +70,8 @@ def _range_assignment(text: str) -> tuple[str, str]:
     return name.strip(), value.strip()
 
 
-SPELLINGS = (("omega", "Omega"), ("e", "e"), ("kp", "Kp"), ("kv", "Kv"))   # the robots' options, map axis order
-PAPER_GRID = (("Kp", "0:100:51"), ("Kv", "0:20:21"))   # the paper's maps (Fig. 2, 4), a built-in robot's default
+SPELLINGS = (("omega", "Omega"), ("e", "e"), ("kp", "Kp"), ("kv", "Kv"))  # the robots' options, map axis order
+PAPER_GRID = (("Kp", "0:100:51"), ("Kv", "0:20:21"))  # the paper's maps (Fig. 2, 4), a built-in robot's default
 
 
 def _add_system_options(p: argparse.ArgumentParser, slow=False, axes=False, ranges=False):
@@ -79,31 +80,53 @@ def _add_system_options(p: argparse.ArgumentParser, slow=False, axes=False, rang
     from .runtime import registry
 
     g = p.add_argument_group("system and parameters")
-    g.add_argument("--controller", choices=registry.names(), default=None,
-                   help="a built-in system (generated/index.json): pd (eq. 8-9) or model (computed torque, eq. 11); "
-                        "default pd")
-    g.add_argument("--system", type=Path,
-                   help="your own system file, a Python file that is run to define `system = System(...)`"
-                        + (" and `problem = MMSProblem(...)` (its slow flow)" if slow or axes else "")
-                        + " (docs/systems.md); only run files you trust")
-    form = ("a value, a list a,b,c or a range start:stop:count (an axis of the map)" if axes else
-            "a value, or FROM:TO for the one parameter continued" if ranges else "a value")
+    g.add_argument(
+        "--controller",
+        choices=registry.names(),
+        default=None,
+        help="a built-in system (generated/index.json): pd (eq. 8-9) or model (computed torque, eq. 11); default pd",
+    )
+    g.add_argument(
+        "--system",
+        type=Path,
+        help="your own system file, a Python file that is run to define `system = System(...)`"
+        + (" and `problem = MMSProblem(...)` (its slow flow)" if slow or axes else "")
+        + " (docs/systems.md); only run files you trust",
+    )
+    form = (
+        "a value, a list a,b,c or a range start:stop:count (an axis of the map)"
+        if axes
+        else "a value, or FROM:TO for the one parameter continued"
+        if ranges
+        else "a value"
+    )
     kind = str if axes or ranges else _number
     g.add_argument("--Kp", "--kp", dest="kp", type=kind, help=f"proportional gain Kp: {form}")
     g.add_argument("--Kv", "--kv", dest="kv", type=kind, help=f"derivative gain Kv: {form}")
-    g.add_argument("--omega", "--Omega", dest="omega", type=kind,
-                   help=f"frequency of the desired trajectory Omega, rad/s: {form}")
+    g.add_argument(
+        "--omega", "--Omega", dest="omega", type=kind, help=f"frequency of the desired trajectory Omega, rad/s: {form}"
+    )
     g.add_argument("--e", dest="e", type=kind, help=f"model mismatch e > -1, model-based control only: {form}")
-    g.add_argument("--param", type=_range_assignment if ranges else _assignment, action="append", default=[],
-                   metavar="NAME=VALUE" + ("|NAME=FROM:TO" if ranges else ""),
-                   help="any parameter of the system, fixed, repeatable (e.g. --param m2=9)"
-                        + ("; NAME=FROM:TO is the parameter continued (e.g. --param Kv=4:0.5)" if ranges else ""))
+    g.add_argument(
+        "--param",
+        type=_range_assignment if ranges else _assignment,
+        action="append",
+        default=[],
+        metavar="NAME=VALUE" + ("|NAME=FROM:TO" if ranges else ""),
+        help="any parameter of the system, fixed, repeatable (e.g. --param m2=9)"
+        + ("; NAME=FROM:TO is the parameter continued (e.g. --param Kv=4:0.5)" if ranges else ""),
+    )
     if axes:
-        g.add_argument("--axis", action="append", default=[], metavar="NAME=VALUES",
-                       help="an axis over any parameter, repeatable, 1 to 4 in all, outermost first: NAME=start:stop:count "
-                            "or NAME=a,b,c (e.g. --axis rho=20:30:11); negative values work (--axis e=-0.9:-0.1:9); "
-                            "the spellings above come first, in the order Omega, e, Kp, Kv; without any axis a "
-                            "built-in robot gets the paper's grid Kp=0:100:51, Kv=0:20:21")
+        g.add_argument(
+            "--axis",
+            action="append",
+            default=[],
+            metavar="NAME=VALUES",
+            help="an axis over any parameter, repeatable, 1 to 4 in all, outermost first: NAME=start:stop:count "
+            "or NAME=a,b,c (e.g. --axis rho=20:30:11); negative values work (--axis e=-0.9:-0.1:9); "
+            "the spellings above come first, in the order Omega, e, Kp, Kv; without any axis a "
+            "built-in robot gets the paper's grid Kp=0:100:51, Kv=0:20:21",
+        )
 
 
 def _system(args):
@@ -136,8 +159,9 @@ def cmd_lyap(args) -> int:
     from . import api
 
     model = _model(args)
-    settings = {k: getattr(args, k) for k in ("t_end", "transient", "rtol", "atol", "qr_interval", "blocks",
-                                              "max_steps")}
+    settings = {
+        k: getattr(args, k) for k in ("t_end", "transient", "rtol", "atol", "qr_interval", "blocks", "max_steps")
+    }
     res = api.lyapunov(model, _params(args), args.start, exponents=args.exponents, **settings)
     if args.json:
         print_json(res.to_dict())
@@ -149,27 +173,36 @@ def cmd_lyap(args) -> int:
 def format_result(res, time_name: str) -> str:
     lines = [f"system {res.system}: status {res.status} ({res.message})"]
     if res.status == "ok":
-        lines.append(f"Lyapunov exponents over {time_name} in ({res.settings['transient']:g}, "
-                     f"{res.settings['t_end']:g}], {res.settings['blocks']} blocks:")
+        lines.append(
+            f"Lyapunov exponents over {time_name} in ({res.settings['transient']:g}, "
+            f"{res.settings['t_end']:g}], {res.settings['blocks']} blocks:"
+        )
         lines.append(f"  {'k':>2} {'per unit ' + time_name:>16} {'stderr':>10} {'per second':>12}")
         for k, (lam, err, lam_s) in enumerate(zip(res.exponents, res.stderr, res.exponents_per_second), 1):
             lines.append(f"  {k:>2} {lam:>16.5f} {err:>10.5f} {lam_s:>12.5f}")
-        lines.append(f"largest exponent, first block {res.largest_first_block:.5f}, "
-                     f"last block {res.largest_last_block:.5f}, positive in {res.positive_block_fraction:.0%} "
-                     "of the blocks")
+        lines.append(
+            f"largest exponent, first block {res.largest_first_block:.5f}, "
+            f"last block {res.largest_last_block:.5f}, positive in {res.positive_block_fraction:.0%} "
+            "of the blocks"
+        )
         rule = res.sum_rule
         if rule:
-            lines.append(f"sum of exponents {rule['sum']:.5f}; mean divergence {rule['divergence']:.5f} (sum rule "
-                         f"{'holds' if rule['ok'] else 'FAILS'}: difference {rule['difference']:.2g}, tolerance "
-                         f"{rule['tolerance']:.2g})")
+            lines.append(
+                f"sum of exponents {rule['sum']:.5f}; mean divergence {rule['divergence']:.5f} (sum rule "
+                f"{'holds' if rule['ok'] else 'FAILS'}: difference {rule['difference']:.2g}, tolerance "
+                f"{rule['tolerance']:.2g})"
+            )
         if res.tracking_error:
             errs = ", ".join(f"{k} {v:.4g}" for k, v in res.tracking_error.items())
             lines.append(f"largest tracking error after the transient (rad): {errs}")
-        why = {"chaotic": "largest exponent > 3 stderr, last block > 0",
-               "transient_chaos": f"positive early blocks, settled from {time_name} = {res.settling_time:g}"
-               if res.settling_time is not None else "",
-               "stable": "largest exponent < -3 stderr, last block < 0",
-               "marginal": "neither chaotic nor stable by 3 stderr"}
+        why = {
+            "chaotic": "largest exponent > 3 stderr, last block > 0",
+            "transient_chaos": f"positive early blocks, settled from {time_name} = {res.settling_time:g}"
+            if res.settling_time is not None
+            else "",
+            "stable": "largest exponent < -3 stderr, last block < 0",
+            "marginal": "neither chaotic nor stable by 3 stderr",
+        }
         lines.append(f"verdict: {res.verdict} ({why[res.verdict]})")
     lines += [f"warning: {w}" for w in res.warnings]
     return "\n".join(lines)
@@ -218,6 +251,7 @@ def cmd_slowflow(args) -> int:
             print("  " + " ".join(f"{v:>12.6g}" for v in (t, *row)))
     if args.plot:
         import matplotlib
+
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
 
@@ -245,25 +279,46 @@ def cmd_fixedpoints(args) -> int:
     decision = point.slowflow_point(model, params, MAP_DEFAULTS, args.rh_rtol, fps)
     verdict = point.CLASSES[decision["sf_class"]]
     if args.json:
-        print_json({"system": model.name, "count": len(fps), "fixed_points": [
-            {"state": f.state, "residual": f.residual, "eigenvalues": [[e.real, e.imag] for e in f.eigenvalues],
-             "a": f.routh_hurwitz.a, "h1": f.routh_hurwitz.h1, "hurwitz": f.routh_hurwitz.hurwitz,
-             "verdict": f.routh_hurwitz.verdict} for f in fps],
-            "map_verdict": verdict, "slowflow_lambda1": decision.get("sf_lambda1"),
-            "slowflow_stderr": decision.get("sf_stderr")}, indent=1)
+        print_json(
+            {
+                "system": model.name,
+                "count": len(fps),
+                "fixed_points": [
+                    {
+                        "state": f.state,
+                        "residual": f.residual,
+                        "eigenvalues": [[e.real, e.imag] for e in f.eigenvalues],
+                        "a": f.routh_hurwitz.a,
+                        "h1": f.routh_hurwitz.h1,
+                        "hurwitz": f.routh_hurwitz.hurwitz,
+                        "verdict": f.routh_hurwitz.verdict,
+                    }
+                    for f in fps
+                ],
+                "map_verdict": verdict,
+                "slowflow_lambda1": decision.get("sf_lambda1"),
+                "slowflow_stderr": decision.get("sf_stderr"),
+            },
+            indent=1,
+        )
         return 0
     print(f"slow flow {model.name}: {len(fps)} fixed points from {args.starts} seeded Newton starts")
     for f in fps:
         rh = f.routh_hurwitz
         print(f"  ({', '.join(f'{v:.6g}' for v in f.state)})  residual {f.residual:.1e}")
         hurwitz = ", ".join(f"h{k + 2} {h:.4g}" for k, h in enumerate(rh.hurwitz))
-        print(f"    a{len(rh.a) - 1}..a0 = {', '.join(f'{v:.6g}' for v in rh.a)}; h1 {rh.h1:.4g}"
-              f"{', ' + hurwitz if hurwitz else ''} -> {rh.verdict} (zero below {rh.rh_rtol:g} relative)")
+        print(
+            f"    a{len(rh.a) - 1}..a0 = {', '.join(f'{v:.6g}' for v in rh.a)}; h1 {rh.h1:.4g}"
+            f"{', ' + hurwitz if hurwitz else ''} -> {rh.verdict} (zero below {rh.rh_rtol:g} relative)"
+        )
         print(f"    eigenvalues: {', '.join(f'{e.real:.4g}{e.imag:+.4g}i' for e in f.eigenvalues)}")
     lam = decision.get("sf_lambda1", math.nan)
-    how = ("Routh-Hurwitz at the smallest fixed point" if verdict == "stable_routh_hurwitz" else
-           f"the slow flow's largest Lyapunov exponent {lam:.4g} +- {decision.get('sf_stderr', math.nan):.2g} "
-           f"from the `{point.slow_start(model)}` start (Routh-Hurwitz does not find the smallest fixed point asymptotically stable)")
+    how = (
+        "Routh-Hurwitz at the smallest fixed point"
+        if verdict == "stable_routh_hurwitz"
+        else f"the slow flow's largest Lyapunov exponent {lam:.4g} +- {decision.get('sf_stderr', math.nan):.2g} "
+        f"from the `{point.slow_start(model)}` start (Routh-Hurwitz does not find the smallest fixed point asymptotically stable)"
+    )
     print(f"map verdict (docs/maps.md): {verdict}, by {how}")
     return 0
 
@@ -278,8 +333,10 @@ def cmd_trajectory(args) -> int:
     if args.plot is not None and not args.plot.parent.is_dir():
         raise UsageError(f"--plot {args.plot}: the folder {args.plot.parent} does not exist")
     if not (args.t_end > 0 and args.samples >= 2 and 0 <= args.transient < args.t_end):
-        raise UsageError(f"need --t-end > 0, --samples >= 2 and 0 <= --transient < --t-end, got {args.t_end}, "
-                         f"{args.samples}, {args.transient}")
+        raise UsageError(
+            f"need --t-end > 0, --samples >= 2 and 0 <= --transient < --t-end, got {args.t_end}, "
+            f"{args.samples}, {args.transient}"
+        )
     model = _model(args)
     params = _params(args)
     times = np.linspace(0.0, args.t_end, args.samples)
@@ -310,6 +367,7 @@ def cmd_trajectory(args) -> int:
 
 def _plot_trajectory(model, traj, strobe, args):
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
@@ -329,8 +387,7 @@ def _plot_trajectory(model, traj, strobe, args):
     axes[1].set_title("phase portrait after the transient", fontsize=9)
     if strobe is not None and len(strobe):
         axes[2].plot(strobe[:, i], strobe[:, j], ".", ms=2.5, color="k")
-        axes[2].set_title(f"stroboscopic Poincaré section: once per forcing period ({len(strobe)} points)",
-                          fontsize=9)
+        axes[2].set_title(f"stroboscopic Poincaré section: once per forcing period ({len(strobe)} points)", fontsize=9)
     else:
         axes[2].text(0.5, 0.5, "no forcing period declared:\nno stroboscopic section", ha="center", va="center")
         axes[2].set_axis_off()
@@ -349,16 +406,27 @@ def format_orbit(o) -> str:
     if not o.ok:
         return "\n".join(lines)
     lines.append(f"  state at t0 = {o.t0:g}: " + ", ".join(f"{lab} {v:.8g}" for lab, v in zip(o.state_labels, o.state)))
-    lines.append("  Floquet multipliers (modulus): " + ", ".join(
-        f"{z.real:.6g}{z.imag:+.6g}i ({abs(z):.6g})" for z in o.multipliers))
+    lines.append(
+        "  Floquet multipliers (modulus): "
+        + ", ".join(f"{z.real:.6g}{z.imag:+.6g}i ({abs(z):.6g})" for z in o.multipliers)
+    )
     lines.append(f"  verdict: {o.verdict} (boundary within {o.boundary_tol:g} of modulus 1)")
     if o.symmetric is not None:
-        lines.append(f"  symmetric under the system's symmetry: {'yes' if o.symmetric else 'no'}" + (
-            "; half-period map multipliers " + ", ".join(f"{z.real:.5g}{z.imag:+.5g}i" for z in o.half_multipliers)
-            if o.symmetric else ""))
+        lines.append(
+            f"  symmetric under the system's symmetry: {'yes' if o.symmetric else 'no'}"
+            + (
+                "; half-period map multipliers " + ", ".join(f"{z.real:.5g}{z.imag:+.5g}i" for z in o.half_multipliers)
+                if o.symmetric
+                else ""
+            )
+        )
     lines.append("  harmonic amplitudes (j/k of the forcing frequency, j = 0..):")
     for lab, row in zip(o.state_labels, o.harmonics):
-        lines.append(f"    {lab:>8}: " + " ".join(f"{v:.4g}" for v in row) + f"   max |{lab}| {o.amplitude[o.state_labels.index(lab)]:.5g}")
+        lines.append(
+            f"    {lab:>8}: "
+            + " ".join(f"{v:.4g}" for v in row)
+            + f"   max |{lab}| {o.amplitude[o.state_labels.index(lab)]:.5g}"
+        )
     return "\n".join(lines)
 
 
@@ -369,8 +437,15 @@ def cmd_orbit(args) -> int:
     model = _model(args)
     settings = {k: getattr(args, k) for k in ("rtol", "atol", "tol", "transient_periods")}
     if args.random:
-        found = api.orbits(model, _params(args), (args.start,), random=args.random, radius=args.radius,
-                           period_multiple=args.period_multiple, **settings)
+        found = api.orbits(
+            model,
+            _params(args),
+            (args.start,),
+            random=args.random,
+            radius=args.radius,
+            period_multiple=args.period_multiple,
+            **settings,
+        )
         if args.json:
             print_json({"orbits": [o.to_dict() for o in found]})
         else:
@@ -391,8 +466,10 @@ def _continued(args) -> tuple[str, tuple[float, float], dict]:
     values = _params(args)
     ranges = [n for n, v in values.items() if ":" in v]
     if len(ranges) != 1:
-        raise UsageError(f"give exactly one parameter as FROM:TO (the one continued), got {len(ranges)}"
-                         + (f": {', '.join(ranges)}" if ranges else " (e.g. --param Kv=4:0.5)"))
+        raise UsageError(
+            f"give exactly one parameter as FROM:TO (the one continued), got {len(ranges)}"
+            + (f": {', '.join(ranges)}" if ranges else " (e.g. --param Kv=4:0.5)")
+        )
     name = ranges[0]
     parts = values.pop(name).split(":")
     try:
@@ -416,13 +493,37 @@ def cmd_continue(args) -> int:
     out = args.out or Path("out") / f"continue_{stem}_{args.kind}_{name}.nc"
     if not out.parent.is_dir():
         raise UsageError(f"--out {out}: the folder {out.parent} does not exist")
-    branches = api.continuation(system, name, span, fixed, kind=args.kind, start=args.start, variant=args.variant,
-                                period_multiple=args.period_multiple, switch=not args.no_switch, out=out,
-                                command=" ".join(["robochaos", *args.argv]), **settings)
+    branches = api.continuation(
+        system,
+        name,
+        span,
+        fixed,
+        kind=args.kind,
+        start=args.start,
+        variant=args.variant,
+        period_multiple=args.period_multiple,
+        switch=not args.no_switch,
+        out=out,
+        command=" ".join(["robochaos", *args.argv]),
+        **settings,
+    )
     if args.json:
-        print_json({"branches": [{"status": b.status, "message": b.message, "period_multiple": b.period_multiple,
-                                  "points": len(b.values), "values": b.values, "stable": b.stable,
-                                  "events": [e.to_dict() for e in b.events]} for b in branches]})
+        print_json(
+            {
+                "branches": [
+                    {
+                        "status": b.status,
+                        "message": b.message,
+                        "period_multiple": b.period_multiple,
+                        "points": len(b.values),
+                        "values": b.values,
+                        "stable": b.stable,
+                        "events": [e.to_dict() for e in b.events],
+                    }
+                    for b in branches
+                ]
+            }
+        )
     else:
         for i, b in enumerate(branches):
             what = f"period-{b.period_multiple} orbits" if b.kind == "orbit" else "fixed points"
@@ -430,8 +531,10 @@ def cmd_continue(args) -> int:
             print(f"branch {i}: {what}, {len(b.values)} points, {name} {rng}: {b.status} ({b.message})")
             for e in b.events:
                 print(f"  {e.kind} at {name} = {e.value:.8g} (located to {e.accuracy:.1g})")
-        print(f"wrote {out}, {out.with_suffix('.csv')}, {out.with_suffix('.events.csv')}, {out.with_suffix('.png')}",
-              file=sys.stderr)
+        print(
+            f"wrote {out}, {out.with_suffix('.csv')}, {out.with_suffix('.events.csv')}, {out.with_suffix('.png')}",
+            file=sys.stderr,
+        )
     return 0 if branches[0].status in ("ok", "max_points", "unstable") else 1
 
 
@@ -457,10 +560,20 @@ def cmd_diagram(args) -> int:
     branches = None
     if args.branches:
         a, b = (_number(v) for v in text.split(":")[:2])
-        branches = api.continuation(system, name, (a, b), fixed, start=args.start,
-                                    out=out.with_name(out.stem + "_branches.nc"))
-    ds = api.bifurcation_diagram(system, name, text, fixed, start=args.start, out=out, branches=branches,
-                                 threads=args.threads, progress=not args.quiet)
+        branches = api.continuation(
+            system, name, (a, b), fixed, start=args.start, out=out.with_name(out.stem + "_branches.nc")
+        )
+    ds = api.bifurcation_diagram(
+        system,
+        name,
+        text,
+        fixed,
+        start=args.start,
+        out=out,
+        branches=branches,
+        threads=args.threads,
+        progress=not args.quiet,
+    )
     for b in branches or []:
         for e in b.events:
             print(f"{e.kind} at {name} = {e.value:.8g} (period-{b.period_multiple} branch)")
@@ -500,23 +613,43 @@ def cmd_map(args) -> int:
     builtin = args.system is None
     method = args.method or ("both" if builtin else "full")
     settings = {} if method == "floquet" else {k: getattr(args, k) for k in MAP_DEFAULTS}
-    job = api.sweep(system, dict(_map_axes(args, builtin)), dict(args.param), method=method, variant=args.variant,
-                    start=args.start, rh_rtol=args.rh_rtol, **settings)
+    job = api.sweep(
+        system,
+        dict(_map_axes(args, builtin)),
+        dict(args.param),
+        method=method,
+        variant=args.variant,
+        start=args.start,
+        rh_rtol=args.rh_rtol,
+        **settings,
+    )
     backend = make_backend(args.threads, args.scheduler)
     out = args.out or Path("out") / f"map_{job.system_name}.nc"
     previous = signal.signal(signal.SIGTERM, _terminated)
     try:
-        ds = run(job, out, backend=backend, progress=not args.quiet, fresh=args.fresh,
-                 command=" ".join(["robochaos", *args.argv]))
+        ds = run(
+            job,
+            out,
+            backend=backend,
+            progress=not args.quiet,
+            fresh=args.fresh,
+            command=" ".join(["robochaos", *args.argv]),
+        )
     except KeyboardInterrupt as exc:
         how, code = ("terminated (SIGTERM)", 143) if isinstance(exc, Terminated) else ("interrupted", 130)
-        print(f"\nrobochaos: {how}; finished points are kept in {journal.journal_path(out)}: "
-              f"run the same command again to resume", file=sys.stderr)
+        print(
+            f"\nrobochaos: {how}; finished points are kept in {journal.journal_path(out)}: "
+            f"run the same command again to resume",
+            file=sys.stderr,
+        )
         return code
     finally:
         signal.signal(signal.SIGTERM, previous)
-    for prefix, what, names in (("sf", "slow flow", point.CLASSES), ("full", "full equations", point.CLASSES),
-                                ("fl", "period-1 orbit", point.FLOQUET_CLASSES)):
+    for prefix, what, names in (
+        ("sf", "slow flow", point.CLASSES),
+        ("full", "full equations", point.CLASSES),
+        ("fl", "period-1 orbit", point.FLOQUET_CLASSES),
+    ):
         if f"{prefix}_class" in ds:
             cls = ds[f"{prefix}_class"].values
             counts = {name: int((cls == k).sum()) for k, name in enumerate(names)}
@@ -533,8 +666,8 @@ def cmd_figures(args) -> int:
 
 def cmd_audit(args) -> int:
     """The appendix audit (sympy and the kernels): out/audit.md and out/audit.json."""
-    from .audit.report import build, summary_lines
     from .audit.compare import Verdict
+    from .audit.report import build, summary_lines
 
     data = build(args.out)
     print("PD and the equations:\n" + "\n".join(summary_lines([Verdict(**v) for v in data["verdicts"]])))
@@ -546,9 +679,13 @@ def cmd_audit(args) -> int:
 def _add_variant(p):
     from .runtime import registry
 
-    p.add_argument("--variant", choices=registry.variants(), default=None,
-                   help="a built-in robot's slow flow: the paper's ordering and resonances, or the consistent ones "
-                        "(docs/mms.md); default paper")
+    p.add_argument(
+        "--variant",
+        choices=registry.variants(),
+        default=None,
+        help="a built-in robot's slow flow: the paper's ordering and resonances, or the consistent ones "
+        "(docs/mms.md); default paper",
+    )
 
 
 def parser() -> argparse.ArgumentParser:
@@ -558,23 +695,46 @@ def parser() -> argparse.ArgumentParser:
     p = sub.add_parser("lyap", help="Lyapunov spectrum of the full equations at one set of parameters")
     _add_system_options(p)
     g = p.add_argument_group("integration")
-    g.add_argument("--t-end", type=_number, default=DEFAULTS["t_end"],
-                   help="end of the run in the model's time (tau); default %(default)s")
-    g.add_argument("--transient", type=_number, default=DEFAULTS["transient"],
-                   help="time discarded before averaging; default %(default)s")
+    g.add_argument(
+        "--t-end",
+        type=_number,
+        default=DEFAULTS["t_end"],
+        help="end of the run in the model's time (tau); default %(default)s",
+    )
+    g.add_argument(
+        "--transient",
+        type=_number,
+        default=DEFAULTS["transient"],
+        help="time discarded before averaging; default %(default)s",
+    )
     g.add_argument("--rtol", type=_number, default=DEFAULTS["rtol"], help="relative tolerance; default %(default)s")
     g.add_argument("--atol", type=_number, default=DEFAULTS["atol"], help="absolute tolerance; default %(default)s")
-    g.add_argument("--qr-interval", type=_number, default=DEFAULTS["qr_interval"],
-                   help="the longest time between re-orthonormalisations (sooner where the tangent vectors' growth "
-                        "or conditioning needs it); default %(default)s")
-    g.add_argument("--max-steps", type=int, default=DEFAULTS["max_steps"],
-                   help="step budget of the run (status max_steps when it runs out); default %(default)s")
-    g.add_argument("--blocks", type=int, default=DEFAULTS["blocks"],
-                   help="blocks of the window for the standard error; default %(default)s")
+    g.add_argument(
+        "--qr-interval",
+        type=_number,
+        default=DEFAULTS["qr_interval"],
+        help="the longest time between re-orthonormalisations (sooner where the tangent vectors' growth "
+        "or conditioning needs it); default %(default)s",
+    )
+    g.add_argument(
+        "--max-steps",
+        type=int,
+        default=DEFAULTS["max_steps"],
+        help="step budget of the run (status max_steps when it runs out); default %(default)s",
+    )
+    g.add_argument(
+        "--blocks",
+        type=int,
+        default=DEFAULTS["blocks"],
+        help="blocks of the window for the standard error; default %(default)s",
+    )
     g.add_argument("--exponents", type=int, default=None, help="how many exponents (default: all)")
-    g.add_argument("--start", default="rest",
-                   help="starting state: rest (all zeros), desired (on the desired trajectory), "
-                        "or comma-separated values; default %(default)s")
+    g.add_argument(
+        "--start",
+        default="rest",
+        help="starting state: rest (all zeros), desired (on the desired trajectory), "
+        "or comma-separated values; default %(default)s",
+    )
     p.add_argument("--json", action="store_true", help="print the result as JSON")
     p.set_defaults(func=cmd_lyap)
 
@@ -587,7 +747,11 @@ def parser() -> argparse.ArgumentParser:
     s = sub.add_parser("slowflow", help="integrate the slow flow (eq. 27/28) from a start")
     _add_system_options(s, slow=True)
     _add_variant(s)
-    s.add_argument("--start", default="small", help="values of the states (x,y,z,w for the robot), rest or small (all 0.01); default small")
+    s.add_argument(
+        "--start",
+        default="small",
+        help="values of the states (x,y,z,w for the robot), rest or small (all 0.01); default small",
+    )
     s.add_argument("--t-end", type=_number, default=200.0, help="end time (tau); default 200")
     s.add_argument("--samples", type=int, default=21, help="output times; default 21")
     s.add_argument("--rtol", type=_number, default=DEFAULTS["rtol"], help="default %(default)s")
@@ -600,61 +764,103 @@ def parser() -> argparse.ArgumentParser:
     _add_system_options(fp, slow=True)
     _add_variant(fp)
     fp.add_argument("--starts", type=int, default=400, help="seeded Newton starts; default 400")
-    fp.add_argument("--rh-rtol", type=_number, default=1e-9,
-                    help="a Hurwitz quantity below this times its terms' size counts as zero (indeterminate); "
-                         "default 1e-9")
+    fp.add_argument(
+        "--rh-rtol",
+        type=_number,
+        default=1e-9,
+        help="a Hurwitz quantity below this times its terms' size counts as zero (indeterminate); default 1e-9",
+    )
     fp.add_argument("--json", action="store_true", help="print as JSON")
     fp.set_defaults(func=cmd_fixedpoints)
 
     mp = sub.add_parser("map", help="chaos map over 1 to 4 parameters of any system: slow flow, full equations or both")
     _add_system_options(mp, axes=True)
-    mp.add_argument("--start", default="rest",
-                    help="the full equations' start, as for lyap: rest, a start the system names, or comma-separated "
-                         "values; default %(default)s (the slow flow starts from its `small` state)")
-    mp.add_argument("--method", choices=("slowflow", "full", "both", "floquet"), default=None,
-                    help="slowflow: fixed points, Routh-Hurwitz, then slow-flow Lyapunov (the paper's method); "
-                         "full: the largest Lyapunov exponent of the full equations; floquet: the period-1 orbit's "
-                         "Floquet multipliers by shooting, each point from its neighbour's orbit (docs/orbits.md; "
-                         "the integration options below are the Lyapunov method's and do not apply); "
-                         "default both for a built-in robot, full for a system file")
+    mp.add_argument(
+        "--start",
+        default="rest",
+        help="the full equations' start, as for lyap: rest, a start the system names, or comma-separated "
+        "values; default %(default)s (the slow flow starts from its `small` state)",
+    )
+    mp.add_argument(
+        "--method",
+        choices=("slowflow", "full", "both", "floquet"),
+        default=None,
+        help="slowflow: fixed points, Routh-Hurwitz, then slow-flow Lyapunov (the paper's method); "
+        "full: the largest Lyapunov exponent of the full equations; floquet: the period-1 orbit's "
+        "Floquet multipliers by shooting, each point from its neighbour's orbit (docs/orbits.md; "
+        "the integration options below are the Lyapunov method's and do not apply); "
+        "default both for a built-in robot, full for a system file",
+    )
     _add_variant(mp)
-    mp.add_argument("--out", type=Path, help="NetCDF output (.nc); a .csv and .meta.json go beside it; "
-                                             "default out/map_<system>.nc")
+    mp.add_argument(
+        "--out", type=Path, help="NetCDF output (.nc); a .csv and .meta.json go beside it; default out/map_<system>.nc"
+    )
     mp.add_argument("--threads", type=int, default=None, help="worker threads; default all cores")
-    mp.add_argument("--scheduler", default=None,
-                    help="run on Dask: tcp://HOST:PORT (a running scheduler) or local:N (N worker processes here); "
-                         "docs/distributed.md")
+    mp.add_argument(
+        "--scheduler",
+        default=None,
+        help="run on Dask: tcp://HOST:PORT (a running scheduler) or local:N (N worker processes here); "
+        "docs/distributed.md",
+    )
     mp.add_argument("--fresh", action="store_true", help="discard finished points of an earlier run of this output")
     mp.add_argument("--quiet", action="store_true", help="no progress line")
     g = mp.add_argument_group("integration (both methods)")
     from .runtime.sweep import MAP_DEFAULTS
-    for key, conv in (("t_end", _number), ("transient", _number), ("rtol", _number), ("atol", _number),
-                      ("qr_interval", _number), ("blocks", int), ("max_steps", int)):
+
+    for key, conv in (
+        ("t_end", _number),
+        ("transient", _number),
+        ("rtol", _number),
+        ("atol", _number),
+        ("qr_interval", _number),
+        ("blocks", int),
+        ("max_steps", int),
+    ):
         g.add_argument("--" + key.replace("_", "-"), type=conv, default=MAP_DEFAULTS[key], help="default %(default)s")
-    g.add_argument("--stop-min-blocks", type=int, default=MAP_DEFAULTS["stop_min_blocks"],
-                   help="stop a point's run after any block from this one on where its verdict is settled (the "
-                        "largest exponent beyond +-stop-delta by stop-k standard errors, its last block on the same "
-                        "side); 0: the whole window; default %(default)s")
+    g.add_argument(
+        "--stop-min-blocks",
+        type=int,
+        default=MAP_DEFAULTS["stop_min_blocks"],
+        help="stop a point's run after any block from this one on where its verdict is settled (the "
+        "largest exponent beyond +-stop-delta by stop-k standard errors, its last block on the same "
+        "side); 0: the whole window; default %(default)s",
+    )
     g.add_argument("--stop-k", type=_number, default=MAP_DEFAULTS["stop_k"], help="default %(default)s")
     g.add_argument("--stop-delta", type=_number, default=MAP_DEFAULTS["stop_delta"], help="default %(default)s")
-    g.add_argument("--stop-orbit", type=int, choices=(0, 1), default=MAP_DEFAULTS["stop_orbit"],
-                   help="1: a forced run settled on a stable period-1 orbit after its transient takes its exponent "
-                        "from the orbit's Floquet multipliers; 0: always Benettin's window; default %(default)s")
+    g.add_argument(
+        "--stop-orbit",
+        type=int,
+        choices=(0, 1),
+        default=MAP_DEFAULTS["stop_orbit"],
+        help="1: a forced run settled on a stable period-1 orbit after its transient takes its exponent "
+        "from the orbit's Floquet multipliers; 0: always Benettin's window; default %(default)s",
+    )
     g.add_argument("--rh-rtol", type=_number, default=1e-9, help="Routh-Hurwitz zero tolerance; default 1e-9")
     mp.set_defaults(func=cmd_map)
 
-    tr = sub.add_parser("trajectory", help="one run of the full equations: samples, and a time series, phase "
-                                           "portrait and stroboscopic Poincare section (--plot)")
+    tr = sub.add_parser(
+        "trajectory",
+        help="one run of the full equations: samples, and a time series, phase "
+        "portrait and stroboscopic Poincare section (--plot)",
+    )
     _add_system_options(tr)
     tr.add_argument("--start", default="rest", help="starting state, as for lyap; default %(default)s")
     tr.add_argument("--t-end", type=_number, default=600.0, help="end time (model time); default %(default)s")
-    tr.add_argument("--transient", type=_number, default=200.0,
-                    help="time left out of the phase portrait and the section; default %(default)s")
+    tr.add_argument(
+        "--transient",
+        type=_number,
+        default=200.0,
+        help="time left out of the phase portrait and the section; default %(default)s",
+    )
     tr.add_argument("--samples", type=int, default=6001, help="output times; default %(default)s")
     tr.add_argument("--rtol", type=_number, default=DEFAULTS["rtol"], help="default %(default)s")
     tr.add_argument("--atol", type=_number, default=DEFAULTS["atol"], help="default %(default)s")
-    tr.add_argument("--phase", nargs=2, metavar=("X", "Y"), help="the two states of the phase portrait and the "
-                                                               "section (default the first and the one n/2 after it)")
+    tr.add_argument(
+        "--phase",
+        nargs=2,
+        metavar=("X", "Y"),
+        help="the two states of the phase portrait and the section (default the first and the one n/2 after it)",
+    )
     tr.add_argument("--plot", type=Path, help="write the three panels as a PNG")
     tr.add_argument("--json", action="store_true", help="print the samples (and the section) as JSON")
     tr.set_defaults(func=cmd_trajectory)
@@ -662,44 +868,70 @@ def parser() -> argparse.ArgumentParser:
     o = sub.add_parser("orbit", help="periodic orbit by shooting, with its Floquet multipliers (forced systems)")
     _add_system_options(o)
     from .runtime.orbit import ORBIT_DEFAULTS
-    o.add_argument("--start", default="rest", help="start of the transient before shooting, as for lyap; "
-                                                   "default %(default)s")
+
+    o.add_argument(
+        "--start", default="rest", help="start of the transient before shooting, as for lyap; default %(default)s"
+    )
     o.add_argument("--period-multiple", type=int, default=1, help="k: an orbit of k forcing periods; default 1")
     o.add_argument("--random", type=int, default=0, help="also search from N seeded random states (coexisting orbits)")
     o.add_argument("--radius", type=_number, default=1.0, help="random states in [-radius, radius]; default 1")
-    o.add_argument("--transient-periods", type=int, default=ORBIT_DEFAULTS["transient_periods"],
-                   help="forcing periods integrated before Newton; default %(default)s")
+    o.add_argument(
+        "--transient-periods",
+        type=int,
+        default=ORBIT_DEFAULTS["transient_periods"],
+        help="forcing periods integrated before Newton; default %(default)s",
+    )
     for key in ("rtol", "atol", "tol"):
         o.add_argument("--" + key, type=_number, default=ORBIT_DEFAULTS[key], help="default %(default)s")
     o.add_argument("--json", action="store_true", help="print as JSON")
     o.set_defaults(func=cmd_orbit)
 
-    ct = sub.add_parser("continue", help="continue periodic orbits (or slow-flow fixed points) in one parameter, "
-                                         "with folds, period doublings, Neimark-Sacker, pitchfork and Hopf points")
+    ct = sub.add_parser(
+        "continue",
+        help="continue periodic orbits (or slow-flow fixed points) in one parameter, "
+        "with folds, period doublings, Neimark-Sacker, pitchfork and Hopf points",
+    )
     _add_system_options(ct, slow=True, ranges=True)
     _add_variant(ct)
-    ct.add_argument("--kind", choices=("orbit", "fixed_point"), default="orbit",
-                    help="orbit: periodic orbits of the full equations; fixed_point: fixed points of the slow flow; "
-                         "default %(default)s")
-    ct.add_argument("--start", default="rest", help="orbit: start of the transient for the first orbit; fixed_point: "
-                                                    "the first fixed point's state (default the smallest found)")
+    ct.add_argument(
+        "--kind",
+        choices=("orbit", "fixed_point"),
+        default="orbit",
+        help="orbit: periodic orbits of the full equations; fixed_point: fixed points of the slow flow; "
+        "default %(default)s",
+    )
+    ct.add_argument(
+        "--start",
+        default="rest",
+        help="orbit: start of the transient for the first orbit; fixed_point: "
+        "the first fixed point's state (default the smallest found)",
+    )
     ct.add_argument("--period-multiple", type=int, default=1, help="orbits of k forcing periods; default 1")
-    ct.add_argument("--no-switch", action="store_true", help="do not follow the branches born at period doublings "
-                                                             "and pitchforks")
+    ct.add_argument(
+        "--no-switch", action="store_true", help="do not follow the branches born at period doublings and pitchforks"
+    )
     ct.add_argument("--ds", type=_number, default=None, help="first arclength step; default 0.01")
     ct.add_argument("--ds-max", type=_number, default=None, help="largest arclength step; default 0.05")
     ct.add_argument("--max-points", type=int, default=None, help="points per branch at most; default 400")
-    ct.add_argument("--out", type=Path, help="NetCDF output (.nc); .csv, .events.csv and .png beside it; default "
-                                             "out/continue_<system>_<kind>_<parameter>.nc")
+    ct.add_argument(
+        "--out",
+        type=Path,
+        help="NetCDF output (.nc); .csv, .events.csv and .png beside it; default "
+        "out/continue_<system>_<kind>_<parameter>.nc",
+    )
     ct.add_argument("--json", action="store_true", help="print the branches as JSON")
     ct.set_defaults(func=cmd_continue)
 
-    dg = sub.add_parser("diagram", help="stroboscopic bifurcation diagram over one parameter, with lambda1 and "
-                                         "the continued branches")
+    dg = sub.add_parser(
+        "diagram", help="stroboscopic bifurcation diagram over one parameter, with lambda1 and the continued branches"
+    )
     _add_system_options(dg, ranges=True)
     dg.add_argument("--start", default="rest", help="start of every run, as for lyap; default %(default)s")
-    dg.add_argument("--branches", action="store_true", help="also continue the period-1 orbit from the first value "
-                                                            "(robochaos continue) and draw its branches")
+    dg.add_argument(
+        "--branches",
+        action="store_true",
+        help="also continue the period-1 orbit from the first value (robochaos continue) and draw its branches",
+    )
     dg.add_argument("--out", type=Path, help="NetCDF output (.nc); default out/diagram_<system>_<parameter>.nc")
     dg.add_argument("--threads", type=int, default=None, help="worker threads; default all cores")
     dg.add_argument("--quiet", action="store_true", help="no progress line")
@@ -736,7 +968,7 @@ def main(argv=None) -> int:
     args.argv = argv
     try:
         return args.func(args)
-    except RobochaosError as exc:   # bad input, outputs, scheduler, build: the message says what
+    except RobochaosError as exc:  # bad input, outputs, scheduler, build: the message says what
         print(f"robochaos: error: {exc}", file=sys.stderr)
         return 2
     except OSError as exc:
@@ -745,8 +977,11 @@ def main(argv=None) -> int:
         return 1
     except Exception:
         traceback.print_exc()
-        print(f"robochaos: this is a bug in robochaos {__version__}, not in your input: please report it with "
-              "the command and the traceback above", file=sys.stderr)
+        print(
+            f"robochaos: this is a bug in robochaos {__version__}, not in your input: please report it with "
+            "the command and the traceback above",
+            file=sys.stderr,
+        )
         return BUG
 
 

@@ -2,6 +2,7 @@
 `records(sweep, units, progress)`, which yields each point's record as its unit (Sweep.units: a
 point, or a line of the Floquet map) finishes, in any order of units.
 Threads here; Dask in runtime/distributed.py, with the same interface."""
+
 from __future__ import annotations
 
 import itertools
@@ -20,6 +21,7 @@ def make_backend(threads: int | None = None, scheduler: str | None = None):
     if scheduler is None:
         return Threads(threads)
     from .distributed import Dask
+
     return Dask(scheduler)
 
 

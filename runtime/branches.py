@@ -1,6 +1,7 @@
 """Continued branches as files: a CF NetCDF (xarray), a CSV of the points, a CSV of the
 bifurcation points and a plot (amplitude against the parameter, stable solid, unstable dashed,
 the bifurcations marked), with the settings and versions beside them."""
+
 from __future__ import annotations
 
 import csv
@@ -13,9 +14,13 @@ import xarray as xr
 from ..base.provenance import versions
 from .dataset import _atomic, write_netcdf
 
-MARKERS = {"fold": ("o", "fold (LP)"), "period_doubling": ("s", "period doubling (PD)"),
-           "neimark_sacker": ("D", "Neimark-Sacker (NS)"), "pitchfork": ("^", "symmetry-breaking pitchfork (BP)"),
-           "hopf": ("*", "Hopf (H)")}
+MARKERS = {
+    "fold": ("o", "fold (LP)"),
+    "period_doubling": ("s", "period doubling (PD)"),
+    "neimark_sacker": ("D", "Neimark-Sacker (NS)"),
+    "pitchfork": ("^", "symmetry-breaking pitchfork (BP)"),
+    "hopf": ("*", "Hopf (H)"),
+}
 
 
 def to_dataset(branches: list, model, settings: dict, command: str = "") -> xr.Dataset:
@@ -29,17 +34,35 @@ def to_dataset(branches: list, model, settings: dict, command: str = "") -> xr.D
     spectra = take(lambda b, j: b.spectra[j]) if rows else np.zeros((0, n), complex)
     what = "Floquet multiplier" if b0.kind == "orbit" else "eigenvalue of the Jacobian"
     data = {
-        "branch": ("point", take(lambda b, j: i_of(branches, b)).astype(np.int32),
-                   {"long_name": "branch number (0: the branch continued from the start)", "units": "1"}),
-        "period_multiple": ("point", take(lambda b, j: b.period_multiple).astype(np.int32),
-                            {"long_name": "period of the orbit in forcing periods (0: a fixed point)", "units": "1"}),
-        b0.parameter: ("point", take(lambda b, j: b.values[j]),
-                       {"long_name": p["description"] or b0.parameter, "units": p.get("units") or "1"}),
-        "stable": ("point", take(lambda b, j: b.stable[j]).astype(np.int8),
-                   {"long_name": "1 where every multiplier is inside the unit circle (orbits) or every eigenvalue "
-                                 "in the left half plane (fixed points)", "units": "1"}),
-        "symmetric": ("point", take(lambda b, j: -1 if b.symmetric[j] is None else int(b.symmetric[j])).astype(np.int8),
-                      {"long_name": "1: a symmetric orbit, 0: asymmetric, -1: no symmetry analysed", "units": "1"}),
+        "branch": (
+            "point",
+            take(lambda b, j: i_of(branches, b)).astype(np.int32),
+            {"long_name": "branch number (0: the branch continued from the start)", "units": "1"},
+        ),
+        "period_multiple": (
+            "point",
+            take(lambda b, j: b.period_multiple).astype(np.int32),
+            {"long_name": "period of the orbit in forcing periods (0: a fixed point)", "units": "1"},
+        ),
+        b0.parameter: (
+            "point",
+            take(lambda b, j: b.values[j]),
+            {"long_name": p["description"] or b0.parameter, "units": p.get("units") or "1"},
+        ),
+        "stable": (
+            "point",
+            take(lambda b, j: b.stable[j]).astype(np.int8),
+            {
+                "long_name": "1 where every multiplier is inside the unit circle (orbits) or every eigenvalue "
+                "in the left half plane (fixed points)",
+                "units": "1",
+            },
+        ),
+        "symmetric": (
+            "point",
+            take(lambda b, j: -1 if b.symmetric[j] is None else int(b.symmetric[j])).astype(np.int8),
+            {"long_name": "1: a symmetric orbit, 0: asymmetric, -1: no symmetry analysed", "units": "1"},
+        ),
         "spectrum_real": (("point", "k"), spectra.real, {"long_name": f"{what}, real part", "units": "1"}),
         "spectrum_imag": (("point", "k"), spectra.imag, {"long_name": f"{what}, imaginary part", "units": "1"}),
         "spectrum_modulus": (("point", "k"), np.abs(spectra), {"long_name": f"{what}, modulus", "units": "1"}),
@@ -47,27 +70,58 @@ def to_dataset(branches: list, model, settings: dict, command: str = "") -> xr.D
     units = model.units
     for i, (s, lab) in enumerate(zip(model.states, labels)):
         u = units.get(s, "1")
-        data[f"state_{s}"] = ("point", take(lambda b, j: b.states[j][i]),
-                              {"long_name": f"{lab} at the phase t0 (orbits) or the fixed point", "units": u})
-        data[f"amplitude_{s}"] = ("point", take(lambda b, j: b.amplitude[j][i]),
-                                  {"long_name": f"max |{lab}| over the orbit", "units": u})
-        data[f"first_harmonic_{s}"] = ("point", take(lambda b, j: b.first_harmonic[j][i]),
-                                       {"long_name": f"amplitude of {lab} at the forcing frequency", "units": u})
+        data[f"state_{s}"] = (
+            "point",
+            take(lambda b, j: b.states[j][i]),
+            {"long_name": f"{lab} at the phase t0 (orbits) or the fixed point", "units": u},
+        )
+        data[f"amplitude_{s}"] = (
+            "point",
+            take(lambda b, j: b.amplitude[j][i]),
+            {"long_name": f"max |{lab}| over the orbit", "units": u},
+        )
+        data[f"first_harmonic_{s}"] = (
+            "point",
+            take(lambda b, j: b.first_harmonic[j][i]),
+            {"long_name": f"amplitude of {lab} at the forcing frequency", "units": u},
+        )
     events = [(i, e) for i, b in enumerate(branches) for e in b.events]
-    data["event_kind"] = ("event", np.array([e.kind for _, e in events], dtype=str),
-                          {"long_name": "bifurcation: " + ", ".join(MARKERS), "units": "1"})
-    data["event_branch"] = ("event", np.array([i for i, _ in events], dtype=np.int32),
-                            {"long_name": "the branch it lies on", "units": "1"})
-    data["event_value"] = ("event", np.array([e.value for _, e in events], dtype=float),
-                           {"long_name": f"{b0.parameter} at the bifurcation", "units": p.get("units") or "1"})
-    data["event_accuracy"] = ("event", np.array([e.accuracy for _, e in events], dtype=float),
-                              {"long_name": "|test function| where located (the critical multiplier's distance "
-                                            "from +1, -1 or the unit circle; an eigenvalue's real part)", "units": "1"})
-    attrs = {"title": f"robochaos continuation: {model.name}, {b0.kind} branches in {b0.parameter}",
-             "Conventions": "CF-1.8", "institution": "robochaos", "system": model.name,
-             "parameter": b0.parameter, "fixed": json.dumps(b0.fixed), "settings": json.dumps(settings),
-             "versions": json.dumps(versions()), "history": command or "robochaos.continuation",
-             "branch_status": json.dumps([[b.status, b.message] for b in branches])}
+    data["event_kind"] = (
+        "event",
+        np.array([e.kind for _, e in events], dtype=str),
+        {"long_name": "bifurcation: " + ", ".join(MARKERS), "units": "1"},
+    )
+    data["event_branch"] = (
+        "event",
+        np.array([i for i, _ in events], dtype=np.int32),
+        {"long_name": "the branch it lies on", "units": "1"},
+    )
+    data["event_value"] = (
+        "event",
+        np.array([e.value for _, e in events], dtype=float),
+        {"long_name": f"{b0.parameter} at the bifurcation", "units": p.get("units") or "1"},
+    )
+    data["event_accuracy"] = (
+        "event",
+        np.array([e.accuracy for _, e in events], dtype=float),
+        {
+            "long_name": "|test function| where located (the critical multiplier's distance "
+            "from +1, -1 or the unit circle; an eigenvalue's real part)",
+            "units": "1",
+        },
+    )
+    attrs = {
+        "title": f"robochaos continuation: {model.name}, {b0.kind} branches in {b0.parameter}",
+        "Conventions": "CF-1.8",
+        "institution": "robochaos",
+        "system": model.name,
+        "parameter": b0.parameter,
+        "fixed": json.dumps(b0.fixed),
+        "settings": json.dumps(settings),
+        "versions": json.dumps(versions()),
+        "history": command or "robochaos.continuation",
+        "branch_status": json.dumps([[b.status, b.message] for b in branches]),
+    }
     return xr.Dataset(data, attrs=attrs)
 
 
@@ -86,8 +140,14 @@ def write(branches: list, model, settings: dict, out: Path, command: str = "", p
     _atomic(points, lambda tmp: _csv(tmp, rows))
     events = out.with_suffix(".events.csv")
     ev = [["branch", "kind", ds.attrs["parameter"], "accuracy"]] + [
-        [int(ds.event_branch[i]), str(ds.event_kind.values[i]), repr(float(ds.event_value[i])),
-         repr(float(ds.event_accuracy[i]))] for i in range(ds.sizes["event"])]
+        [
+            int(ds.event_branch[i]),
+            str(ds.event_kind.values[i]),
+            repr(float(ds.event_value[i])),
+            repr(float(ds.event_accuracy[i])),
+        ]
+        for i in range(ds.sizes["event"])
+    ]
     _atomic(events, lambda tmp: _csv(tmp, ev))
     png = out.with_suffix(".png")
     plot(branches, model, png, plot_state)
@@ -106,6 +166,7 @@ def _csv(tmp, rows):
 def plot(branches: list, model, path: Path, state: str | None = None):
     """Amplitude of one state (default the first) against the parameter."""
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
@@ -120,8 +181,14 @@ def plot(branches: list, model, path: Path, state: str | None = None):
         colour = f"C{k % 10}"
         for mask, style in ((st, "-"), (~st, "--")):
             yy = np.where(mask, y, np.nan)
-            ax.plot(x, yy, style, color=colour, lw=1.4,
-                    label=f"branch {k}: period {b.period_multiple}" if style == "-" and b.kind == "orbit" else None)
+            ax.plot(
+                x,
+                yy,
+                style,
+                color=colour,
+                lw=1.4,
+                label=f"branch {k}: period {b.period_multiple}" if style == "-" and b.kind == "orbit" else None,
+            )
         for e in b.events:
             m, name = MARKERS[e.kind]
             j = min(max(e.index, 0), len(y) - 1)
@@ -130,8 +197,9 @@ def plot(branches: list, model, path: Path, state: str | None = None):
     p = model.parameter(branches[0].parameter)
     ax.set_xlabel(f"{branches[0].parameter}" + (f" ({p['units']})" if p.get("units") not in (None, "", "1") else ""))
     ax.set_ylabel(f"max |{label}|" + (" over the orbit" if branches[0].kind == "orbit" else ""))
-    ax.set_title(f"{model.name}: {branches[0].kind.replace('_', ' ')} branches (solid stable, dashed unstable)",
-                 fontsize=10)
+    ax.set_title(
+        f"{model.name}: {branches[0].kind.replace('_', ' ')} branches (solid stable, dashed unstable)", fontsize=10
+    )
     if ax.get_legend_handles_labels()[0]:
         ax.legend(fontsize=8)
     fig.tight_layout()

@@ -10,6 +10,7 @@ building at once cannot corrupt the cache; modules are loaded by path under a na
 contains the hash, so a rebuilt module is never confused with an old one. A digest written
 beside each module is checked before it is loaded; a module that does not match is rebuilt.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -22,7 +23,7 @@ import subprocess
 import sys
 import sysconfig
 import tempfile
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 
 from ..base.errors import RobochaosError
@@ -34,8 +35,10 @@ KERNELS = "kernels.pxi"
 # -O3 without -ffast-math: fast-math would drop the isfinite() checks that report divergence.
 # -fno-math-errno only lets gcc inline sqrt; it changes no result.
 CFLAGS = ("-O3", "-fno-math-errno", "-Wno-unused-function")
-DIRECTIVES = ("# cython: language_level=3, boundscheck=False, wraparound=False, cdivision=True, "
-              "initializedcheck=False, nonecheck=False")
+DIRECTIVES = (
+    "# cython: language_level=3, boundscheck=False, wraparound=False, cdivision=True, "
+    "initializedcheck=False, nonecheck=False"
+)
 
 _loaded: dict = {}
 
@@ -71,8 +74,8 @@ def _linker() -> list[str]:
         return shlex.split(os.environ["LDSHARED"])
     ldshared = shlex.split(_config("LDSHARED") or "cc -shared")
     configured = shlex.split(_config("CC"))
-    if os.environ.get("CC") and ldshared[:len(configured)] == configured:
-        ldshared = _compiler() + ldshared[len(configured):]
+    if os.environ.get("CC") and ldshared[: len(configured)] == configured:
+        ldshared = _compiler() + ldshared[len(configured) :]
     return ldshared
 
 
@@ -89,7 +92,7 @@ def _compiler_version() -> str:
     return _version_of(tuple(_compiler()))
 
 
-@lru_cache(maxsize=None)
+@cache
 def _version_of(compiler: tuple) -> str:
     """The first line of `compiler --version`, asked once per process and compiler (every build key
     and every sweep description needs it)."""
@@ -109,10 +112,20 @@ def build_key(kernels_text: str) -> str:
     import Cython
 
     h = hashlib.sha256()
-    for part in (kernels_text, ENGINE.read_text(), DIRECTIVES, " ".join(CFLAGS), " ".join(_extra_flags()),
-                 " ".join(_compiler()), " ".join(_pic()), " ".join(_linker()), _compiler_version(),
-                 Cython.__version__, sys.version,
-                 sysconfig.get_config_var("EXT_SUFFIX") or ""):
+    for part in (
+        kernels_text,
+        ENGINE.read_text(),
+        DIRECTIVES,
+        " ".join(CFLAGS),
+        " ".join(_extra_flags()),
+        " ".join(_compiler()),
+        " ".join(_pic()),
+        " ".join(_linker()),
+        _compiler_version(),
+        Cython.__version__,
+        sys.version,
+        sysconfig.get_config_var("EXT_SUFFIX") or "",
+    ):
         h.update(part.encode() + b"\0")
     return h.hexdigest()
 
@@ -134,8 +147,11 @@ def build(system_dir) -> Path:
     if _verified(target):
         return target
     if target.exists():
-        why = ("does not match its digest (truncated or corrupt)" if _digest_path(target).exists()
-               else "has no digest beside it")
+        why = (
+            "does not match its digest (truncated or corrupt)"
+            if _digest_path(target).exists()
+            else "has no digest beside it"
+        )
         print(f"robochaos: the cached module {target.name} {why}; building it again", file=sys.stderr, flush=True)
     manifest = system_dir / "system.json"
     label = json.loads(manifest.read_text())["name"] if manifest.is_file() else system_dir.name
@@ -146,14 +162,17 @@ def build(system_dir) -> Path:
     (folder / f"{name}.pyx").write_text(f'{DIRECTIVES}\ninclude "{KERNELS}"\ninclude "{ENGINE.name}"\n')
     _run("cythonizing", [sys.executable, "-m", "cython", "-3", f"{name}.pyx", "-o", f"{name}.c"], folder)
     include = sysconfig.get_paths()["include"]
-    _run("compiling", [*_compiler(), *_pic(), *CFLAGS, *_extra_flags(), f"-I{include}", "-c", f"{name}.c",
-                       "-o", f"{name}.o"], folder)
+    _run(
+        "compiling",
+        [*_compiler(), *_pic(), *CFLAGS, *_extra_flags(), f"-I{include}", "-c", f"{name}.c", "-o", f"{name}.o"],
+        folder,
+    )
     _run("linking", [*_linker(), f"{name}.o", "-o", name + suffix, "-lm"], folder)
     built = folder / (name + suffix)
     digest = folder / "digest"
     digest.write_text(_sha256(built) + "\n")
-    os.replace(digest, _digest_path(target))   # the digest first: a module is never trusted without one
-    os.replace(built, target)                  # atomic: a racing build writes the same bytes
+    os.replace(digest, _digest_path(target))  # the digest first: a module is never trusted without one
+    os.replace(built, target)  # atomic: a racing build writes the same bytes
     shutil.rmtree(folder, ignore_errors=True)
     return target
 

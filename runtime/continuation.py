@@ -17,6 +17,7 @@ grows by 1.5 after an easy step, within [ds_min, ds_max]. An event between two p
 by the secant-bisection method on its test function along the same predictor line, until the
 critical multiplier (eigenvalue) is within locate_tol of its crossing.
 """
+
 from __future__ import annotations
 
 import math
@@ -26,14 +27,15 @@ import numpy as np
 
 from . import status as st
 from .model import Model, ParameterError
-from .orbit import Shooter, check_settings, harmonics, half_period_map, sorted_eigvals, symmetry_of
+from .orbit import Shooter, check_settings, half_period_map, harmonics, sorted_eigvals, symmetry_of
 
 # max_unstable: a branch switched onto at a period doubling or pitchfork stops after this many
 # unstable points in a row (past its own next bifurcation it is of little use and, with
 # multipliers in the hundreds and k periods per flow, costs the most). The first branch runs on
 # (its unstable parts, the middle of a fold's S, are part of the picture).
-CONTINUATION_DEFAULTS = dict(ds=0.01, ds_min=1e-6, ds_max=0.05, max_points=400, max_unstable=25,
-                             corrector_iter=8, locate_tol=1e-6, fd_step=1e-7)
+CONTINUATION_DEFAULTS = dict(
+    ds=0.01, ds_min=1e-6, ds_max=0.05, max_points=400, max_unstable=25, corrector_iter=8, locate_tol=1e-6, fd_step=1e-7
+)
 EVENTS = ("fold", "period_doubling", "neimark_sacker", "pitchfork", "hopf")
 
 
@@ -42,26 +44,33 @@ class Event:
     """A bifurcation located on a branch: `kind` in EVENTS, at parameter value `value`, with the
     state, spectrum and critical eigenvector there (`vector`, for switching branches), and the
     test function's magnitude where it was located (`accuracy`)."""
+
     kind: str
     value: float
     state: np.ndarray
     spectrum: np.ndarray
     vector: np.ndarray
     accuracy: float
-    index: int           # the branch point after which it lies
+    index: int  # the branch point after which it lies
 
     def to_dict(self) -> dict:
-        return {"kind": self.kind, "value": self.value, "state": self.state.tolist(),
-                "spectrum": [[float(z.real), float(z.imag)] for z in self.spectrum],
-                "accuracy": self.accuracy, "after_point": self.index}
+        return {
+            "kind": self.kind,
+            "value": self.value,
+            "state": self.state.tolist(),
+            "spectrum": [[float(z.real), float(z.imag)] for z in self.spectrum],
+            "accuracy": self.accuracy,
+            "after_point": self.index,
+        }
 
 
 @dataclass
 class Branch:
     """A continued branch: per point the parameter, state, spectrum, stability and amplitudes."""
+
     system: str
     parameter: str
-    kind: str                      # "orbit" or "fixed_point"
+    kind: str  # "orbit" or "fixed_point"
     state_labels: tuple
     fixed: dict
     period_multiple: int = 0
@@ -70,7 +79,7 @@ class Branch:
     spectra: list = field(default_factory=list)
     stable: list = field(default_factory=list)
     symmetric: list = field(default_factory=list)
-    amplitude: list = field(default_factory=list)       # max |x_i| over the orbit (|x_i| for a fixed point)
+    amplitude: list = field(default_factory=list)  # max |x_i| over the orbit (|x_i| for a fixed point)
     first_harmonic: list = field(default_factory=list)  # amplitude at the forcing frequency (orbits)
     events: list = field(default_factory=list)
     status: str = "ok"
@@ -84,6 +93,7 @@ def _complex(z) -> np.ndarray:
 
 class OrbitProblem:
     """Period-k orbits of `model` along parameter `name`, the others fixed."""
+
     kind = "orbit"
 
     def __init__(self, model: Model, name: str, fixed: dict, k: int, settings: dict):
@@ -91,8 +101,10 @@ class OrbitProblem:
         self.model, self.name, self.fixed, self.k = model, name, dict(fixed), k
         self.s = check_settings(settings)
         if model.period(model.constants(fixed)) is None:
-            raise ParameterError(f"system `{model.name}` declares no forcing period (System.period): "
-                                 "periodic orbits need a periodically forced system")
+            raise ParameterError(
+                f"system `{model.name}` declares no forcing period (System.period): "
+                "periodic orbits need a periodically forced system"
+            )
 
     def shooter(self, p: float) -> Shooter:
         c = self.model.constants({**self.fixed, self.name: p})
@@ -133,8 +145,11 @@ class OrbitProblem:
         of complex multipliers outside the unit circle."""
         mu = spectrum
         cplx = _complex(mu)
-        return {"fold": float(np.prod(mu - 1).real), "period_doubling": float(np.prod(mu + 1).real),
-                "neimark_sacker": int(np.sum(cplx & (np.abs(mu) > 1)))}
+        return {
+            "fold": float(np.prod(mu - 1).real),
+            "period_doubling": float(np.prod(mu + 1).real),
+            "neimark_sacker": int(np.sum(cplx & (np.abs(mu) > 1))),
+        }
 
     @staticmethod
     def critical(kind, spectrum):
@@ -176,6 +191,7 @@ class OrbitProblem:
 
 class FixedPointProblem:
     """Fixed points of an autonomous `model` (a slow flow) along parameter `name`."""
+
     kind = "fixed_point"
 
     def __init__(self, model: Model, name: str, fixed: dict, settings: dict):
@@ -247,8 +263,9 @@ def sorted_eigvals_flow(J) -> np.ndarray:
 def _check(s: dict) -> dict:
     unknown = sorted(set(s) - set(CONTINUATION_DEFAULTS))
     if unknown:
-        raise ParameterError(f"unknown continuation setting {', '.join(unknown)}; "
-                             f"allowed: {', '.join(CONTINUATION_DEFAULTS)}")
+        raise ParameterError(
+            f"unknown continuation setting {', '.join(unknown)}; allowed: {', '.join(CONTINUATION_DEFAULTS)}"
+        )
     s = {**CONTINUATION_DEFAULTS, **s}
     for key in ("ds", "ds_min", "ds_max", "locate_tol", "fd_step"):
         if not (isinstance(s[key], (int, float)) and math.isfinite(s[key]) and s[key] > 0):
@@ -315,6 +332,7 @@ class Continuation:
         """The point between za (sigma = 0) and za + ds_b va where the event's test function crosses
         zero: secant-bisection (Illinois) in sigma, until the critical multiplier is within locate_tol of its
         crossing. (z, spectrum, that distance)."""
+
         def g(sigma):
             out = self.correct(za + sigma * va, va)
             if out is None:
@@ -322,10 +340,11 @@ class Continuation:
             z, _, spec, _ = out
             i, test = self.pb.critical(kind, spec)
             return test, z, spec, self.pb.distance(kind, spec[i])
+
         lo, hi = 0.0, ds_b
         ga, gb = g(lo), g(hi)
         if ga is None or gb is None or not ga[0] * gb[0] <= 0:
-            return None     # no crossing of this test (e.g. a complex pair outside the circle turned real)
+            return None  # no crossing of this test (e.g. a complex pair outside the circle turned real)
         best = min((ga, gb), key=lambda r: r[3])
         fa, fb = ga[0], gb[0]
         side = 0
@@ -370,8 +389,10 @@ class Continuation:
                 ds /= 2
                 if ds < self.s["ds_min"]:
                     branch.status = "step_too_small"
-                    branch.message = (f"the corrector failed at every step down to ds_min = {self.s['ds_min']:g} "
-                                      f"after {self.pb.name} = {z[n]:.6g}")
+                    branch.message = (
+                        f"the corrector failed at every step down to ds_min = {self.s['ds_min']:g} "
+                        f"after {self.pb.name} = {z[n]:.6g}"
+                    )
                     break
                 continue
             z1, A1, spec1, iters = out
@@ -424,16 +445,31 @@ class Continuation:
             j = int(np.argmin(np.abs(w - spec[i])))
             vec = V[:, j]
             vec = (vec / np.linalg.norm(vec)).real if abs(spec[i].imag) < 1e-12 else vec / np.linalg.norm(vec)
-            branch.events.append(Event(self.pb.classify(kind, x, p, branch.symmetric[-1]), float(p), x.copy(), spec, vec,
-                                       acc, len(branch.values) - 1))
+            branch.events.append(
+                Event(
+                    self.pb.classify(kind, x, p, branch.symmetric[-1]),
+                    float(p),
+                    x.copy(),
+                    spec,
+                    vec,
+                    acc,
+                    len(branch.values) - 1,
+                )
+            )
 
 
 def continue_branch(problem, start_state, start_value: float, end_value: float, **settings) -> Branch:
     """Continue `problem`'s branch from a solution at start_value towards end_value."""
     cont = Continuation(problem, settings)
     model = problem.model
-    branch = Branch(model.name, problem.name, problem.kind, tuple(model.state_labels), dict(problem.fixed),
-                    period_multiple=problem.k)
+    branch = Branch(
+        model.name,
+        problem.name,
+        problem.kind,
+        tuple(model.state_labels),
+        dict(problem.fixed),
+        period_multiple=problem.k,
+    )
     lo, hi = sorted((start_value, end_value))
     span = hi - lo
     stop = lambda p: not (lo - 1e-9 * max(1, span) <= p <= hi + 1e-9 * max(1, span))  # noqa: E731
@@ -450,8 +486,9 @@ def _is_new(kind, base, x, p) -> bool:
     return base.describe(x, p)["symmetric"] is False
 
 
-def switch_branch(problem_factory, branch: Branch, event: Event, end_value: float, amplitude: float = 1e-2,
-                  **settings) -> Branch:
+def switch_branch(
+    problem_factory, branch: Branch, event: Event, end_value: float, amplitude: float = 1e-2, **settings
+) -> Branch:
     """Continue the branch born at a period doubling (period 2k) or a pitchfork (the asymmetric
     branch) from `event`: the new branch leaves the event point along the critical eigenvector."""
     if event.kind not in ("period_doubling", "pitchfork"):
@@ -486,26 +523,42 @@ def switch_branch(problem_factory, branch: Branch, event: Event, end_value: floa
 def split_settings(settings: dict) -> tuple[dict, dict]:
     """(orbit settings, continuation settings) from one dict; anything else is an error."""
     from .orbit import ORBIT_DEFAULTS
+
     unknown = sorted(set(settings) - set(ORBIT_DEFAULTS) - set(CONTINUATION_DEFAULTS))
     if unknown:
-        raise ParameterError(f"unknown setting {', '.join(unknown)}; allowed: "
-                             f"{', '.join([*ORBIT_DEFAULTS, *CONTINUATION_DEFAULTS])}")
-    return ({k: v for k, v in settings.items() if k in ORBIT_DEFAULTS},
-            {k: v for k, v in settings.items() if k in CONTINUATION_DEFAULTS})
+        raise ParameterError(
+            f"unknown setting {', '.join(unknown)}; allowed: {', '.join([*ORBIT_DEFAULTS, *CONTINUATION_DEFAULTS])}"
+        )
+    return (
+        {k: v for k, v in settings.items() if k in ORBIT_DEFAULTS},
+        {k: v for k, v in settings.items() if k in CONTINUATION_DEFAULTS},
+    )
 
 
 def _failed(model, name, kind, fixed, k, message) -> Branch:
-    return Branch(model.name, name, kind, tuple(model.state_labels), fixed, period_multiple=k,
-                  status="failed", message=message)
+    return Branch(
+        model.name, name, kind, tuple(model.state_labels), fixed, period_multiple=k, status="failed", message=message
+    )
 
 
-def continue_orbits(model: Model, name: str, start_value: float, end_value: float, params: dict | None = None,
-                    start="rest", *, period_multiple: int = 1, switch: bool = True, max_branches: int = 6,
-                    **settings) -> list[Branch]:
+def continue_orbits(
+    model: Model,
+    name: str,
+    start_value: float,
+    end_value: float,
+    params: dict | None = None,
+    start="rest",
+    *,
+    period_multiple: int = 1,
+    switch: bool = True,
+    max_branches: int = 6,
+    **settings,
+) -> list[Branch]:
     """The branch of period-k orbits through the one reached from `start` at name = start_value,
     continued to end_value; with `switch`, the branches born at its period doublings and pitchforks
     too (and theirs), up to max_branches in all. Branch 0 is the first."""
     from .orbit import periodic_orbit
+
     orbit_s, cont_s = split_settings(settings)
     model.parameter(name)
     fixed = {k: v for k, v in (params or {}).items() if k != name}
@@ -513,8 +566,16 @@ def continue_orbits(model: Model, name: str, start_value: float, end_value: floa
     if orb.status in ("no_period", "invalid_multiple"):
         raise ParameterError(orb.message)
     if not orb.ok:
-        return [_failed(model, name, "orbit", fixed, period_multiple,
-                        f"no periodic orbit at {name} = {start_value:g} to start from: {orb.message}")]
+        return [
+            _failed(
+                model,
+                name,
+                "orbit",
+                fixed,
+                period_multiple,
+                f"no periodic orbit at {name} = {start_value:g} to start from: {orb.message}",
+            )
+        ]
     factory = lambda k: OrbitProblem(model, name, fixed, k, orbit_s)  # noqa: E731
     branches = [continue_branch(factory(period_multiple), orb.state, start_value, end_value, **cont_s)]
     todo = list(branches) if switch else []
@@ -528,12 +589,14 @@ def continue_orbits(model: Model, name: str, start_value: float, end_value: floa
     return branches
 
 
-def continue_fixed_points(model: Model, name: str, start_value: float, end_value: float,
-                          params: dict | None = None, state=None, **settings) -> list[Branch]:
+def continue_fixed_points(
+    model: Model, name: str, start_value: float, end_value: float, params: dict | None = None, state=None, **settings
+) -> list[Branch]:
     """The branch of fixed points of an autonomous system (a slow flow) through `state` (default:
     the one of smallest amplitude found by seeded Newton starts) at name = start_value, continued to
     end_value, with its folds and Hopf points."""
     from .stability import fixed_points
+
     model.parameter(name)
     fixed = {k: v for k, v in (params or {}).items() if k != name}
     tol = {k: settings.pop(k) for k in ("tol",) if k in settings}

@@ -6,12 +6,13 @@ fixed parameter values are scalar coordinates; `history` records the robochaos v
 commit, the kernels' digests and the command. NetCDF-3 (64-bit offset) through xarray's scipy
 engine; xarray opens it with `xr.open_dataset(path, engine="scipy")`.
 """
+
 from __future__ import annotations
 
 import csv
 import json
 import os
-from datetime import datetime, timezone
+from datetime import UTC, datetime
 from pathlib import Path
 
 import numpy as np
@@ -37,23 +38,27 @@ def assemble(sweep, done: dict) -> dict:
 
 def history(meta: dict) -> str:
     v = meta["versions"]
-    when = datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+    when = datetime.now(UTC).strftime("%Y-%m-%dT%H:%M:%SZ")
     kernels = ", ".join(f"{k} {d[:16]}" for k, d in meta["kernels"].items())
-    return (f"{when} robochaos {v['robochaos']} (git {v['git_commit'] or 'none'}; kernels {kernels}): "
-            f"{meta.get('command') or 'robochaos.chaos_map'}")
+    return (
+        f"{when} robochaos {v['robochaos']} (git {v['git_commit'] or 'none'}; kernels {kernels}): "
+        f"{meta.get('command') or 'robochaos.chaos_map'}"
+    )
 
 
 def to_dataset(sweep, data: dict, meta: dict) -> xr.Dataset:
     """The Dataset of a finished sweep: what the NetCDF file holds."""
     dims = sweep.grid.names
     ref = sweep.reference_model
+
     def attrs_of(name, **extra):
         p = ref.parameter(name)
         return {"units": p.get("units") or "1", "long_name": p["description"] or name, **extra}
 
     coords = {name: (name, np.array(values), attrs_of(name)) for name, values in sweep.grid.axes}
-    coords.update({name: ((), value, attrs_of(name, comment="fixed for the whole map"))
-                   for name, value in sweep.grid.fixed})
+    coords.update(
+        {name: ((), value, attrs_of(name, comment="fixed for the whole map")) for name, value in sweep.grid.fixed}
+    )
     variables = {}
     for f in sweep.fields:
         attrs = {"long_name": f.description, "units": f.units}
@@ -62,9 +67,15 @@ def to_dataset(sweep, data: dict, meta: dict) -> xr.Dataset:
             attrs.update(flag_values=np.arange(len(names), dtype=np.int32), flag_meanings=" ".join(names))
         variables[f.name] = (dims, data[f.name], attrs)
     for prefix in sweep.prefixes:
-        variables[f"{prefix}_reason"] = (dims, data[f"{prefix}_reason"], {
-            "long_name": "why the point failed: index into the attribute `reasons` (0 = none)", "units": "1",
-            "reasons": json.dumps(data[f"{prefix}_reasons"])})
+        variables[f"{prefix}_reason"] = (
+            dims,
+            data[f"{prefix}_reason"],
+            {
+                "long_name": "why the point failed: index into the attribute `reasons` (0 = none)",
+                "units": "1",
+                "reasons": json.dumps(data[f"{prefix}_reasons"]),
+            },
+        )
     attrs = {
         "title": f"robochaos chaos map: {sweep.system_name}, method {sweep.method}",
         "Conventions": "CF-1.8",
@@ -119,6 +130,7 @@ def write_csv(path: Path, ds: xr.Dataset, sweep):
     def write(tmp):
         with open(tmp, "w", newline="") as fh:
             csv.writer(fh).writerows(rows)
+
     _atomic(path, write)
 
 

@@ -2,6 +2,7 @@
 forcing period after a transient) drawn against the parameter, the largest Lyapunov exponent
 beneath it on the same axis, and continued branches (runtime/continuation.py) with their
 bifurcation points laid over it."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -21,6 +22,7 @@ def plot(ds, model, path: Path, state: str | None = None, branches=None):
     """Top: the samples of `state` (default the first) against the map's one axis, with the branches'
     state at t0 (stable solid, unstable dashed) and their events; bottom: full_lambda1."""
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
@@ -39,12 +41,25 @@ def plot(ds, model, path: Path, state: str | None = None, branches=None):
         y = np.array([s[model.states.index(state)] for s in b.states])
         st = np.array(b.stable, dtype=bool)
         for mask, style in ((st, "-"), (~st, ":")):
-            top.plot(v, np.where(mask, y, np.nan), style, color=f"C{k % 10}", lw=1.2,
-                     label=f"period-{b.period_multiple} branch {k}" if style == "-" else None)
+            top.plot(
+                v,
+                np.where(mask, y, np.nan),
+                style,
+                color=f"C{k % 10}",
+                lw=1.2,
+                label=f"period-{b.period_multiple} branch {k}" if style == "-" else None,
+            )
         for e in b.events:
             m, name = MARKERS[e.kind]
-            top.plot([e.value], [e.state[model.states.index(state)]], m, ms=7, mfc="none", color="k",
-                     label=None if name in seen else name)
+            top.plot(
+                [e.value],
+                [e.state[model.states.index(state)]],
+                m,
+                ms=7,
+                mfc="none",
+                color="k",
+                label=None if name in seen else name,
+            )
             bottom.axvline(e.value, color="0.7", lw=0.6)
             seen.add(name)
     top.set_ylabel(f"{label} once per forcing period")

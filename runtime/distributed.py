@@ -9,6 +9,7 @@ worker dies is run again elsewhere by the scheduler (and `retries` covers a fail
 imported only here, and only when a scheduler is given. `Dask` has the interface of the
 backends in runtime/backends.py.
 """
+
 from __future__ import annotations
 
 import math
@@ -21,10 +22,10 @@ from .sweep import Sweep
 
 TILE_SECONDS = 2.0
 MAX_TILE = 4096
-TILES_PER_WORKER = 4     # at least this many tiles per worker, for balance
+TILES_PER_WORKER = 4  # at least this many tiles per worker, for balance
 RETRIES = 3
-CONNECT_SECONDS = 10     # an unreachable scheduler is reported after this long
-_SWEEPS: dict = {}       # per worker process: sweep key -> Sweep (kernels loaded once)
+CONNECT_SECONDS = 10  # an unreachable scheduler is reported after this long
+_SWEEPS: dict = {}  # per worker process: sweep key -> Sweep (kernels loaded once)
 
 
 def check_address(scheduler: str):
@@ -58,11 +59,17 @@ def run_tile(description: dict, key: str, units: list[dict]) -> list[dict]:
         sweep = Sweep.from_description(description)
         if sweep.key != key:
             mine = sweep.describe()
-            theirs = {**description, "systems": {r: {k: v for k, v in spec.items() if k != "files"}
-                                                 for r, spec in description["systems"].items()}}
+            theirs = {
+                **description,
+                "systems": {
+                    r: {k: v for k, v in spec.items() if k != "files"} for r, spec in description["systems"].items()
+                },
+            }
             diff = [k for k in mine if mine[k] != theirs.get(k)]
-            raise RuntimeError(f"this worker would compute a different sweep (its {', '.join(diff)} differ from "
-                               f"the client's): install the same robochaos, compiler and generated kernels")
+            raise RuntimeError(
+                f"this worker would compute a different sweep (its {', '.join(diff)} differ from "
+                f"the client's): install the same robochaos, compiler and generated kernels"
+            )
         _SWEEPS[key] = sweep
     return [rec for unit in units for rec in sweep.compute(unit)]
 
@@ -77,15 +84,17 @@ def _client(scheduler: str):
     try:
         return Client(scheduler, timeout=f"{CONNECT_SECONDS}s"), None
     except (OSError, TimeoutError) as exc:
-        raise BackendError(f"--scheduler {scheduler}: cannot reach the Dask scheduler within {CONNECT_SECONDS} s "
-                           f"({type(exc).__name__}: {exc}); is it running, and is the address right?") from None
+        raise BackendError(
+            f"--scheduler {scheduler}: cannot reach the Dask scheduler within {CONNECT_SECONDS} s "
+            f"({type(exc).__name__}: {exc}); is it running, and is the address right?"
+        ) from None
 
 
 def tiles(todo: list, seconds_per_unit: float, workers: int) -> list[list]:
     """Contiguous tiles of about TILE_SECONDS each, at least TILES_PER_WORKER per worker when there is enough work."""
     size = max(1, min(MAX_TILE, math.ceil(TILE_SECONDS / max(seconds_per_unit, 1e-6))))
     size = max(1, min(size, math.ceil(len(todo) / (TILES_PER_WORKER * max(workers, 1)))))
-    return [todo[k:k + size] for k in range(0, len(todo), size)]
+    return [todo[k : k + size] for k in range(0, len(todo), size)]
 
 
 def records(sweep: Sweep, units: list[dict], scheduler: str, progress: bool = True):
@@ -108,11 +117,13 @@ def records(sweep: Sweep, units: list[dict], scheduler: str, progress: bool = Tr
         per_unit = per_point * len(first)
         parts = tiles(rest, per_unit, n_workers)
         if progress:
-            print(f"dask {scheduler}: {n_workers} workers, {len(parts)} tiles of up to {len(parts[0])} units "
-                  f"(about {per_unit * len(parts[0]):.1f} s each)", file=sys.stderr)
+            print(
+                f"dask {scheduler}: {n_workers} workers, {len(parts)} tiles of up to {len(parts[0])} units "
+                f"(about {per_unit * len(parts[0]):.1f} s each)",
+                file=sys.stderr,
+            )
         description = sweep.describe(portable=True)
-        futures = [client.submit(run_tile, description, sweep.key, part, pure=False, retries=RETRIES)
-                   for part in parts]
+        futures = [client.submit(run_tile, description, sweep.key, part, pure=False, retries=RETRIES) for part in parts]
         for fut in as_completed(futures):
             yield from fut.result()
     finally:

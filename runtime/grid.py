@@ -5,6 +5,7 @@ numbers; negative values are allowed in every form. A grid is checked against th
 (every axis a declared parameter, not a derived constant; every value inside the parameter's
 declared bound) before any point is computed.
 """
+
 from __future__ import annotations
 
 import math
@@ -31,8 +32,10 @@ def parse_axis(text: str, name: str) -> tuple:
         if ":" in text:
             parts = text.split(":")
             if len(parts) != 3:
-                raise GridError(f"{what}: a range is start:stop:count (for example 0:100:51), got {len(parts)} "
-                                f"field{'s' if len(parts) != 1 else ''}")
+                raise GridError(
+                    f"{what}: a range is start:stop:count (for example 0:100:51), got {len(parts)} "
+                    f"field{'s' if len(parts) != 1 else ''}"
+                )
             start, stop, count = float(parts[0]), float(parts[1]), parts[2]
             if not count.strip().lstrip("-").isdigit():
                 raise GridError(f"{what}: the count must be a whole number, got {count!r}")
@@ -76,15 +79,19 @@ class Grid:
     fixed: tuple = ()
 
     def __post_init__(self):
-        axes = tuple((str(n), tuple(float(v) for v in vals)) for n, vals in
-                     (self.axes.items() if isinstance(self.axes, dict) else self.axes))
-        fixed = tuple((str(n), float(v)) for n, v in
-                      (self.fixed.items() if isinstance(self.fixed, dict) else self.fixed))
+        axes = tuple(
+            (str(n), tuple(float(v) for v in vals))
+            for n, vals in (self.axes.items() if isinstance(self.axes, dict) else self.axes)
+        )
+        fixed = tuple(
+            (str(n), float(v)) for n, v in (self.fixed.items() if isinstance(self.fixed, dict) else self.fixed)
+        )
         object.__setattr__(self, "axes", axes)
         object.__setattr__(self, "fixed", fixed)
         if not 1 <= len(axes) <= MAX_AXES:
-            raise GridError(f"a map has 1 to {MAX_AXES} axes, got {len(axes)}"
-                            f"{' (' + ', '.join(self.names) + ')' if axes else ''}")
+            raise GridError(
+                f"a map has 1 to {MAX_AXES} axes, got {len(axes)}{' (' + ', '.join(self.names) + ')' if axes else ''}"
+            )
         names = [n for n, _ in axes]
         for n in sorted({n for n in names if names.count(n) > 1}):
             raise GridError(f"axis {n} is given twice")
@@ -101,9 +108,11 @@ class Grid:
             if not math.isfinite(v):
                 raise GridError(f"fixed value {n} must be finite, got {v}")
         if self.size > MAX_POINTS:
-            raise GridError(f"the grid has {self.size:,} points ({' x '.join(map(str, self.shape))}), more than "
-                            f"a map may have ({MAX_POINTS:,}: every finished point is held in memory while the files "
-                            f"are written); split it into several maps")
+            raise GridError(
+                f"the grid has {self.size:,} points ({' x '.join(map(str, self.shape))}), more than "
+                f"a map may have ({MAX_POINTS:,}: every finished point is held in memory while the files "
+                f"are written); split it into several maps"
+            )
 
     @property
     def names(self) -> tuple:
@@ -131,10 +140,14 @@ class Grid:
             kind = "axis" if name in self.names else "fixed value"
             if name not in model.parameter_names:
                 if name in model.manifest["constants"]:
-                    raise GridError(f"{kind} {name} is a derived constant of `{model.name}` (computed from its "
-                                    f"parameters); map one of its parameters: {', '.join(model.parameter_names)}")
-                raise GridError(f"{kind} {name} is not a parameter of `{model.name}`; its parameters: "
-                                f"{', '.join(model.parameter_names)}")
+                    raise GridError(
+                        f"{kind} {name} is a derived constant of `{model.name}` (computed from its "
+                        f"parameters); map one of its parameters: {', '.join(model.parameter_names)}"
+                    )
+                raise GridError(
+                    f"{kind} {name} is not a parameter of `{model.name}`; its parameters: "
+                    f"{', '.join(model.parameter_names)}"
+                )
             p = model.params[model.parameter_names.index(name)]
             lo = p["greater_than"]
             bad = [v for v in vals if lo is not None and not v > lo]
@@ -146,5 +159,5 @@ class Grid:
         return {"axes": [[n, list(v)] for n, v in self.axes], "fixed": [[n, v] for n, v in self.fixed]}
 
     @classmethod
-    def from_dict(cls, d: dict) -> "Grid":
+    def from_dict(cls, d: dict) -> Grid:
         return cls(tuple((n, tuple(v)) for n, v in d["axes"]), tuple((n, v) for n, v in d["fixed"]))

@@ -5,6 +5,7 @@ interrupted sweep resumes where it stopped and a different sweep is never mixed 
 an advisory lock (flock) on `<out>.lock`, held for the whole run: a second run on the same
 output is refused with the PID that holds it.
 """
+
 from __future__ import annotations
 
 import fcntl
@@ -53,8 +54,10 @@ class OutputLock:
             fh.seek(0)
             holder = fh.read().strip() or "unknown"
             fh.close()
-            raise JournalError(f"{self.out.name} is being written by another robochaos run "
-                               f"(PID {holder}); wait for it to finish, or choose another --out") from None
+            raise JournalError(
+                f"{self.out.name} is being written by another robochaos run "
+                f"(PID {holder}); wait for it to finish, or choose another --out"
+            ) from None
         fh.seek(0)
         fh.truncate()
         fh.write(f"{os.getpid()}\n")
@@ -103,22 +106,31 @@ def open_journal(description: dict, key: str, out: Path, replace_stale: bool, va
             try:
                 old = json.loads(lines[0].decode("utf-8"))
             except (IndexError, UnicodeDecodeError, json.JSONDecodeError):
-                raise JournalError(f"{path} is not a robochaos map journal; delete it, run with --fresh, or choose "
-                                   "another --out") from None
+                raise JournalError(
+                    f"{path} is not a robochaos map journal; delete it, run with --fresh, or choose another --out"
+                ) from None
             if not isinstance(old, dict) or old.get("key") != key:
                 old = old if isinstance(old, dict) else {}
                 diff = [k for k in description if old.get(k) != header[k]]
                 if not replace_stale:
-                    raise JournalError(f"{path} holds a different sweep (its {', '.join(diff) or 'version'} differ); "
-                                       f"run with --fresh to discard it, or choose another --out")
-                print(f"{path}: an earlier sweep with other {', '.join(diff) or 'versions'}; kept as "
-                      f"{path.name}.stale, starting afresh", file=sys.stderr)
+                    raise JournalError(
+                        f"{path} holds a different sweep (its {', '.join(diff) or 'version'} differ); "
+                        f"run with --fresh to discard it, or choose another --out"
+                    )
+                print(
+                    f"{path}: an earlier sweep with other {', '.join(diff) or 'versions'}; kept as "
+                    f"{path.name}.stale, starting afresh",
+                    file=sys.stderr,
+                )
                 os.replace(path, path.with_name(path.name + ".stale"))
                 return open_journal(description, key, out, False, valid)
             done, dropped = _records(lines[1:], valid)
             if dropped:
-                print(f"{path}: {dropped} unreadable or malformed record{'s' if dropped > 1 else ''} dropped "
-                      "(a run killed mid-write leaves one); those points are computed again", file=sys.stderr)
+                print(
+                    f"{path}: {dropped} unreadable or malformed record{'s' if dropped > 1 else ''} dropped "
+                    "(a run killed mid-write leaves one); those points are computed again",
+                    file=sys.stderr,
+                )
             # rewrite without the dropped lines, so that appends start on a fresh line
             tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
             tmp.write_text("\n".join([json.dumps(old)] + [json.dumps(done[i]) for i in sorted(done)]) + "\n")

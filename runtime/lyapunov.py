@@ -18,6 +18,7 @@ Verdicts, the first that holds wins (docs/runtime.md):
 4. stable: the largest exponent below zero by 3 standard errors, and its last block negative;
 5. marginal: none of these (an exponent indistinguishable from zero, or intermittent chaos).
 """
+
 from __future__ import annotations
 
 import math
@@ -48,8 +49,20 @@ from .orbit import ORBIT_DEFAULTS, Shooter, newton, sorted_eigvals
 #   not 3, for the repeated looks).
 # - stop_orbit 0: Benettin over the window; 1: a periodically forced run that has settled on a
 #   stable period-1 orbit by the end of its transient is not integrated further (settled_orbit).
-DEFAULTS = dict(t_end=2200.0, transient=200.0, rtol=1e-6, atol=1e-9, qr_interval=1.0, blocks=10,
-                max_norm=1e8, max_steps=4_000_000, stop_min_blocks=0, stop_k=4.0, stop_delta=0.0, stop_orbit=0)
+DEFAULTS = dict(
+    t_end=2200.0,
+    transient=200.0,
+    rtol=1e-6,
+    atol=1e-9,
+    qr_interval=1.0,
+    blocks=10,
+    max_norm=1e8,
+    max_steps=4_000_000,
+    stop_min_blocks=0,
+    stop_k=4.0,
+    stop_delta=0.0,
+    stop_orbit=0,
+)
 # stop_orbit: the state after the transient must come back within ORBIT_RETURN_TOL (relative to
 # max(1, |x|)) after one forcing period, Newton must refine it to ORBIT_NEWTON_TOL, and every
 # multiplier must lie inside exp(-ORBIT_MARGIN T): an exponent within ORBIT_MARGIN of zero (an
@@ -66,22 +79,22 @@ SUM_RULE_RTOL = 1e-3
 @dataclass
 class LyapunovResult:
     system: str
-    exponents: list            # per unit of the model's time (tau), largest first
-    stderr: list               # standard error over blocks, same units
+    exponents: list  # per unit of the model's time (tau), largest first
+    stderr: list  # standard error over blocks, same units
     exponents_per_second: list  # exponents times d(tau)/dt
-    time_rate: float           # d(tau)/dt (Omega for the robots)
+    time_rate: float  # d(tau)/dt (Omega for the robots)
     largest_first_block: float
     largest_last_block: float
-    tracking_error: dict       # largest |error| after the transient, by name
-    divergence_mean: float     # time-averaged trace of the Jacobian over the window (NaN unless all exponents)
+    tracking_error: dict  # largest |error| after the transient, by name
+    divergence_mean: float  # time-averaged trace of the Jacobian over the window (NaN unless all exponents)
     status: str
     message: str
     t_stop: float
     settings: dict
     stats: dict
-    blocks: list = field(default_factory=list)   # the largest exponent's estimate over each block
-    settling_time: float | None = None           # transient_chaos: model time where it settles
-    sum_rule: dict | None = None                 # with the full spectrum: sum, divergence, difference, ok
+    blocks: list = field(default_factory=list)  # the largest exponent's estimate over each block
+    settling_time: float | None = None  # transient_chaos: model time where it settles
+    sum_rule: dict | None = None  # with the full spectrum: sum, divergence, difference, ok
     warnings: list = field(default_factory=list)
     running_t: list = field(default_factory=list, repr=False)
     running: list = field(default_factory=list, repr=False)  # running exponents at running_t
@@ -121,30 +134,44 @@ class LyapunovResult:
 
 def check_settings(s: dict, n: int):
     """Raise ParameterError naming the first setting that is not allowed."""
+
     def need(ok, msg):
         if not ok:
             raise ParameterError(msg)
+
     for key in ("t_end", "transient", "rtol", "atol", "qr_interval", "max_norm", "stop_k", "stop_delta"):
-        need(isinstance(s[key], (int, float)) and math.isfinite(s[key]), f"`{key}` must be a finite number, got {s[key]!r}")
+        need(
+            isinstance(s[key], (int, float)) and math.isfinite(s[key]),
+            f"`{key}` must be a finite number, got {s[key]!r}",
+        )
     need(s["transient"] >= 0, f"`transient` must be >= 0, got {s['transient']}")
     need(s["t_end"] > s["transient"], f"`t_end` must be greater than `transient` ({s['transient']}), got {s['t_end']}")
     need(s["rtol"] > 0 and s["atol"] > 0, f"`rtol` and `atol` must be positive, got {s['rtol']}, {s['atol']}")
     need(s["qr_interval"] > 0, f"`qr_interval` must be positive, got {s['qr_interval']}")
     need(int(s["blocks"]) == s["blocks"] and s["blocks"] >= 2, f"`blocks` must be an integer >= 2, got {s['blocks']}")
-    need(int(s["max_steps"]) == s["max_steps"] and s["max_steps"] >= 1,
-         f"`max_steps` must be a positive integer, got {s['max_steps']}")
-    need(int(s["stop_min_blocks"]) == s["stop_min_blocks"] and (s["stop_min_blocks"] == 0 or
-                                                                2 <= s["stop_min_blocks"] <= s["blocks"]),
-         f"`stop_min_blocks` must be 0 (never stop early) or an integer from 2 to `blocks`, got {s['stop_min_blocks']}")
-    need(s["stop_k"] > 0 and s["stop_delta"] >= 0,
-         f"`stop_k` must be positive and `stop_delta` >= 0, got {s['stop_k']}, {s['stop_delta']}")
+    need(
+        int(s["max_steps"]) == s["max_steps"] and s["max_steps"] >= 1,
+        f"`max_steps` must be a positive integer, got {s['max_steps']}",
+    )
+    need(
+        int(s["stop_min_blocks"]) == s["stop_min_blocks"]
+        and (s["stop_min_blocks"] == 0 or 2 <= s["stop_min_blocks"] <= s["blocks"]),
+        f"`stop_min_blocks` must be 0 (never stop early) or an integer from 2 to `blocks`, got {s['stop_min_blocks']}",
+    )
+    need(
+        s["stop_k"] > 0 and s["stop_delta"] >= 0,
+        f"`stop_k` must be positive and `stop_delta` >= 0, got {s['stop_k']}, {s['stop_delta']}",
+    )
     need(s["stop_orbit"] in (0, 1), f"`stop_orbit` must be 0 or 1, got {s['stop_orbit']!r}")
-    need(int(s["exponents"]) == s["exponents"] and 1 <= s["exponents"] <= n,
-         f"`exponents` must be an integer from 1 to {n}, got {s['exponents']}")
+    need(
+        int(s["exponents"]) == s["exponents"] and 1 <= s["exponents"] <= n,
+        f"`exponents` must be an integer from 1 to {n}, got {s['exponents']}",
+    )
 
 
-def lyapunov_spectrum(model: Model, params: dict | None = None, start="rest", *, exponents=None,
-                      record=False, **settings) -> LyapunovResult:
+def lyapunov_spectrum(
+    model: Model, params: dict | None = None, start="rest", *, exponents=None, record=False, **settings
+) -> LyapunovResult:
     """Benettin's method on the compiled variational equations; see DEFAULTS for the settings."""
     unknown = sorted(set(settings) - set(DEFAULTS))
     if unknown:
@@ -162,26 +189,49 @@ def lyapunov_spectrum(model: Model, params: dict | None = None, start="rest", *,
     sum_rule, warnings = None, []
     if part["status"] == st.OK:
         if orbit is not None:
-            message = (f"settled on a stable period-1 orbit by tau = {s['transient']:g}: the exponents are "
-                       "ln|mu_k| / T of its Floquet multipliers")
+            message = (
+                f"settled on a stable period-1 orbit by tau = {s['transient']:g}: the exponents are "
+                "ln|mu_k| / T of its Floquet multipliers"
+            )
         if m == model.n:
             sum_rule = check_sum_rule(lam, part["div"])
             if not sum_rule["ok"]:
-                warnings.append(f"the sum of the exponents ({sum_rule['sum']:.6g}) differs from the mean divergence "
-                                f"({part['div']:.6g}) by {abs(sum_rule['difference']):.3g}, more than {SUM_RULE_RTOL:g} of "
-                                "sum |lambda_k|: the spectrum is not to be trusted (tighter rtol, shorter qr_interval)")
+                warnings.append(
+                    f"the sum of the exponents ({sum_rule['sum']:.6g}) differs from the mean divergence "
+                    f"({part['div']:.6g}) by {abs(sum_rule['difference']):.3g}, more than {SUM_RULE_RTOL:g} of "
+                    "sum |lambda_k|: the spectrum is not to be trusted (tighter rtol, shorter qr_interval)"
+                )
     return LyapunovResult(
-        system=model.name, exponents=lam.tolist(), stderr=err.tolist(),
-        exponents_per_second=(lam * rate).tolist(), time_rate=rate,
-        largest_first_block=float(part["first"]), largest_last_block=float(part["last"]),
+        system=model.name,
+        exponents=lam.tolist(),
+        stderr=err.tolist(),
+        exponents_per_second=(lam * rate).tolist(),
+        time_rate=rate,
+        largest_first_block=float(part["first"]),
+        largest_last_block=float(part["last"]),
         tracking_error=dict(zip(model.error_names, part["err_max"].tolist())),
-        divergence_mean=float(part["div"]), status=name, message=message, t_stop=float(part["t_stop"]),
-        settings={**s, "start": start if isinstance(start, str) else list(map(float, start)),
-                  "y0": y0.tolist(), "parameters": dict(zip(model.parameter_names, model.parameter_vector(params).tolist())),
-                  "method": part["method"], "robochaos": __version__, "kernels": model.kernels.__name__,
-                  "python": platform.python_version(), "numpy": np.__version__},
-        stats=part["stats"], blocks=part["blocks"], settling_time=part["settling"], sum_rule=sum_rule,
-        warnings=warnings, running_t=part["running_t"], running=part["running"],
+        divergence_mean=float(part["div"]),
+        status=name,
+        message=message,
+        t_stop=float(part["t_stop"]),
+        settings={
+            **s,
+            "start": start if isinstance(start, str) else list(map(float, start)),
+            "y0": y0.tolist(),
+            "parameters": dict(zip(model.parameter_names, model.parameter_vector(params).tolist())),
+            "method": part["method"],
+            "robochaos": __version__,
+            "kernels": model.kernels.__name__,
+            "python": platform.python_version(),
+            "numpy": np.__version__,
+        },
+        stats=part["stats"],
+        blocks=part["blocks"],
+        settling_time=part["settling"],
+        sum_rule=sum_rule,
+        warnings=warnings,
+        running_t=part["running_t"],
+        running=part["running"],
     )
 
 
@@ -189,20 +239,34 @@ def benettin(model: Model, c, y0, s: dict, record: bool) -> dict:
     """Benettin's run over the window: the exponents, their errors and the block statistics."""
     m, nblocks = int(s["exponents"]), int(s["blocks"])
     cap = int((s["t_end"] - s["transient"]) / s["qr_interval"]) + nblocks + 2 if record else 0
-    raw = model.kernels.lyapunov(c, y0, 0.0, float(s["transient"]), float(s["t_end"]), m, float(s["rtol"]),
-                                 float(s["atol"]), float(s["qr_interval"]), nblocks, float(s["max_norm"]),
-                                 int(s["max_steps"]), cap, int(s["stop_min_blocks"]), float(s["stop_k"]),
-                                 float(s["stop_delta"]))
+    raw = model.kernels.lyapunov(
+        c,
+        y0,
+        0.0,
+        float(s["transient"]),
+        float(s["t_end"]),
+        m,
+        float(s["rtol"]),
+        float(s["atol"]),
+        float(s["qr_interval"]),
+        nblocks,
+        float(s["max_norm"]),
+        int(s["max_steps"]),
+        cap,
+        int(s["stop_min_blocks"]),
+        float(s["stop_k"]),
+        float(s["stop_delta"]),
+    )
     window = s["t_end"] - s["transient"]
     settling, blocks = None, []
     if raw["status"] == st.OK:
-        done = int(raw["blocks_done"])       # fewer than nblocks where the sequential rule stopped the run
+        done = int(raw["blocks_done"])  # fewer than nblocks where the sequential rule stopped the run
         used = window * done / nblocks
         block = raw["block_sums"][:done] / (window / nblocks)
         lam = raw["block_sums"][:done].sum(axis=0) / used
         err = block.std(axis=0, ddof=1) / math.sqrt(done)
         first, last = block[0, 0], block[-1, 0]
-        div = raw["div_integral"] / used if m == model.n else math.nan   # integrated with the full spectrum only
+        div = raw["div_integral"] / used if m == model.n else math.nan  # integrated with the full spectrum only
         blocks = block[:, 0].tolist()
         settle = settling_block(block[:, 0])
         if settle is not None:
@@ -211,12 +275,22 @@ def benettin(model: Model, c, y0, s: dict, record: bool) -> dict:
         lam = err = np.full(m, np.nan)
         first = last = div = math.nan
     running_t = raw["rec_t"] - s["transient"]
-    return dict(lam=lam, err=err, first=first, last=last, div=div, blocks=blocks, settling=settling,
-                status=raw["status"], t_stop=raw["t_stop"], err_max=raw["err_max"],
-                stats={k: int(raw[k]) for k in ("nsteps", "nrejected", "nfev", "n_qr", "blocks_done")},
-                running_t=running_t.tolist(),
-                running=(raw["rec_sum"] / np.maximum(running_t, 1e-300)[:, None]).tolist(),
-                method="Benettin/QR on the variational equations, Dormand-Prince 5(4)")
+    return dict(
+        lam=lam,
+        err=err,
+        first=first,
+        last=last,
+        div=div,
+        blocks=blocks,
+        settling=settling,
+        status=raw["status"],
+        t_stop=raw["t_stop"],
+        err_max=raw["err_max"],
+        stats={k: int(raw[k]) for k in ("nsteps", "nrejected", "nfev", "n_qr", "blocks_done")},
+        running_t=running_t.tolist(),
+        running=(raw["rec_sum"] / np.maximum(running_t, 1e-300)[:, None]).tolist(),
+        method="Benettin/QR on the variational equations, Dormand-Prince 5(4)",
+    )
 
 
 def settled_orbit(model: Model, c, y0, s: dict):
@@ -226,13 +300,24 @@ def settled_orbit(model: Model, c, y0, s: dict):
     if T is None or not (math.isfinite(T) and T > 0):
         return None
     ta = float(s["transient"])
-    Y, code, _, nsteps, *_ = model.kernels.integrate(c, y0, [0.0, ta, ta + T], float(s["rtol"]), float(s["atol"]),
-                                                      0.0, float(s["max_norm"]), int(s["max_steps"]))
+    Y, code, _, nsteps, *_ = model.kernels.integrate(
+        c, y0, [0.0, ta, ta + T], float(s["rtol"]), float(s["atol"]), 0.0, float(s["max_norm"]), int(s["max_steps"])
+    )
     scale = max(1.0, float(np.max(np.abs(Y[1]))))
     if code != st.OK or not np.max(np.abs(Y[2] - Y[1])) <= ORBIT_RETURN_TOL * scale:
         return None
-    sh = Shooter(model, c, 1, {**ORBIT_DEFAULTS, **{k: s[k] for k in ("rtol", "atol", "max_norm", "max_steps")},
-                              "tol": ORBIT_NEWTON_TOL, "max_iter": 8}, ta)
+    sh = Shooter(
+        model,
+        c,
+        1,
+        {
+            **ORBIT_DEFAULTS,
+            **{k: s[k] for k in ("rtol", "atol", "max_norm", "max_steps")},
+            "tol": ORBIT_NEWTON_TOL,
+            "max_iter": 8,
+        },
+        ta,
+    )
     x, Phi, r, _, code, _ = newton(sh, Y[1])
     if code != st.OK or not r <= ORBIT_NEWTON_TOL * max(1.0, float(np.max(np.abs(x)))):
         return None
@@ -247,16 +332,43 @@ def on_orbit(model: Model, c, s: dict, x, Phi, nsteps: int) -> dict:
     (Liouville), and the errors over one period of the orbit."""
     T, ta = model.period(c), float(s["transient"])
     lam = np.log(np.abs(sorted_eigvals(Phi))) / T
-    raw = model.kernels.lyapunov(c, x, ta, 0.0, ta + T, 1, float(s["rtol"]), float(s["atol"]),
-                                 float(s["qr_interval"]), 2, float(s["max_norm"]), int(s["max_steps"]), 0)
-    return dict(lam=lam, err=np.zeros_like(lam), first=lam[0], last=lam[0],
-                div=float(np.log(abs(np.linalg.det(Phi))) / T) if int(s["exponents"]) == model.n else math.nan,
-                blocks=[], settling=None,
-                status=raw["status"], t_stop=ta + T, err_max=raw["err_max"],
-                stats={"nsteps": nsteps + int(raw["nsteps"]), "nrejected": int(raw["nrejected"]),
-                       "nfev": int(raw["nfev"]), "n_qr": 0, "blocks_done": 0},
-                running_t=[], running=[],
-                method="Floquet multipliers of the stable period-1 orbit reached after the transient (stop_orbit)")
+    raw = model.kernels.lyapunov(
+        c,
+        x,
+        ta,
+        0.0,
+        ta + T,
+        1,
+        float(s["rtol"]),
+        float(s["atol"]),
+        float(s["qr_interval"]),
+        2,
+        float(s["max_norm"]),
+        int(s["max_steps"]),
+        0,
+    )
+    return dict(
+        lam=lam,
+        err=np.zeros_like(lam),
+        first=lam[0],
+        last=lam[0],
+        div=float(np.log(abs(np.linalg.det(Phi))) / T) if int(s["exponents"]) == model.n else math.nan,
+        blocks=[],
+        settling=None,
+        status=raw["status"],
+        t_stop=ta + T,
+        err_max=raw["err_max"],
+        stats={
+            "nsteps": nsteps + int(raw["nsteps"]),
+            "nrejected": int(raw["nrejected"]),
+            "nfev": int(raw["nfev"]),
+            "n_qr": 0,
+            "blocks_done": 0,
+        },
+        running_t=[],
+        running=[],
+        method="Floquet multipliers of the stable period-1 orbit reached after the transient (stop_orbit)",
+    )
 
 
 def settling_block(block) -> int | None:
@@ -281,5 +393,10 @@ def check_sum_rule(lam, div: float) -> dict:
     """The sum of the full spectrum against the mean divergence, within SUM_RULE_RTOL of sum |lambda_k|."""
     total = float(np.sum(lam))
     tol = SUM_RULE_RTOL * max(float(np.abs(lam).sum()), 1e-12)
-    return {"sum": total, "divergence": float(div), "difference": total - float(div), "tolerance": tol,
-            "ok": bool(abs(total - div) <= tol)}
+    return {
+        "sum": total,
+        "divergence": float(div),
+        "difference": total - float(div),
+        "tolerance": tol,
+        "ok": bool(abs(total - div) <= tol),
+    }

@@ -3,6 +3,7 @@
 Parameters are validated here, at the boundary, with messages that name the value and what is
 allowed; the kernels never see a bad one.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -66,8 +67,9 @@ class Model:
     def parameter(self, name: str) -> dict:
         """The manifest entry of parameter `name`."""
         if name not in self.parameter_names:
-            raise ParameterError(f"unknown parameter {name!r} for system `{self.name}`; "
-                                 f"allowed: {', '.join(self.parameter_names)}")
+            raise ParameterError(
+                f"unknown parameter {name!r} for system `{self.name}`; allowed: {', '.join(self.parameter_names)}"
+            )
         return self.params[self.parameter_names.index(name)]
 
     def spec(self, portable: bool = False) -> dict:
@@ -80,7 +82,7 @@ class Model:
         return spec
 
     @classmethod
-    def from_spec(cls, spec: dict) -> "Model":
+    def from_spec(cls, spec: dict) -> Model:
         """The system that `spec()` described; its generated files are checked against the digest."""
         if "builtin" in spec:
             name, variant = spec["builtin"]
@@ -93,13 +95,15 @@ class Model:
                     (tmp / f).write_text(text)
                 try:
                     os.replace(tmp, folder)
-                except OSError:   # another process wrote the same files first
+                except OSError:  # another process wrote the same files first
                     shutil.rmtree(tmp, ignore_errors=True)
             model = cls(folder)
         if model.digest != spec["digest"]:
-            raise ParameterError(f"system `{model.name}` here differs from the one described "
-                                 f"(digest {model.digest[:12]}, expected {spec['digest'][:12]}): "
-                                 "install the same robochaos and generated kernels")
+            raise ParameterError(
+                f"system `{model.name}` here differs from the one described "
+                f"(digest {model.digest[:12]}, expected {spec['digest'][:12]}): "
+                "install the same robochaos and generated kernels"
+            )
         return model
 
     def parameter_vector(self, values: dict | None = None) -> np.ndarray:
@@ -108,8 +112,11 @@ class Model:
         unknown = sorted(set(values) - set(self.parameter_names))
         if unknown:
             derived = [n for n in unknown if n in self.manifest["constants"]]
-            what = (f"{', '.join(map(repr, derived))} is a derived constant (computed from the parameters)"
-                    if derived else f"unknown parameter {', '.join(map(repr, unknown))}")
+            what = (
+                f"{', '.join(map(repr, derived))} is a derived constant (computed from the parameters)"
+                if derived
+                else f"unknown parameter {', '.join(map(repr, unknown))}"
+            )
             raise ParameterError(f"{what} for system `{self.name}`; allowed: {', '.join(self.parameter_names)}")
         vec = []
         for p in self.params:
@@ -156,12 +163,15 @@ class Model:
             try:
                 spec = [float(v) for v in spec.split(",")]
             except ValueError:
-                raise ParameterError(f"start must be one of {', '.join(self.start_names)} or {self.n} "
-                                     f"comma-separated numbers, got {spec!r}") from None
+                raise ParameterError(
+                    f"start must be one of {', '.join(self.start_names)} or {self.n} "
+                    f"comma-separated numbers, got {spec!r}"
+                ) from None
         y0 = np.asarray(spec, dtype=float)
         if y0.shape != (self.n,) or not np.all(np.isfinite(y0)):
-            raise ParameterError(f"a starting state needs {self.n} finite numbers "
-                                 f"({', '.join(self.states)}), got {spec!r}")
+            raise ParameterError(
+                f"a starting state needs {self.n} finite numbers ({', '.join(self.states)}), got {spec!r}"
+            )
         return y0
 
 
@@ -171,8 +181,10 @@ def load_model(name_or_dir) -> Model:
         return Model(registry.folder(name_or_dir), (registry.entry(name_or_dir)["name"], None))
     path = Path(name_or_dir)
     if not path.is_dir():
-        raise ParameterError(f"unknown system {str(name_or_dir)!r}: not a built-in ({', '.join(registry.names())}), "
-                             "a system file (.py) nor a generated folder")
+        raise ParameterError(
+            f"unknown system {str(name_or_dir)!r}: not a built-in ({', '.join(registry.names())}), "
+            "a system file (.py) nor a generated folder"
+        )
     return Model(path)
 
 

@@ -10,6 +10,7 @@ has multipliers whose squares are the orbit's, and which tell a symmetry-breakin
 
 An orbit that cannot be found is a status with its reason, never an exception.
 """
+
 from __future__ import annotations
 
 import math
@@ -23,11 +24,21 @@ from .model import Model, ParameterError
 
 # Shooting needs the flow map to many more digits than the Newton tolerance: rtol 1e-10 and
 # atol 1e-12 give residuals near 1e-11 on the robots; tol is on max|G| / max(1, max|x|).
-ORBIT_DEFAULTS = dict(rtol=1e-10, atol=1e-12, tol=1e-9, max_iter=40, transient_periods=40,
-                      boundary_tol=1e-6, harmonics=5, samples=64, max_norm=1e8, max_steps=4_000_000)
+ORBIT_DEFAULTS = dict(
+    rtol=1e-10,
+    atol=1e-12,
+    tol=1e-9,
+    max_iter=40,
+    transient_periods=40,
+    boundary_tol=1e-6,
+    harmonics=5,
+    samples=64,
+    max_norm=1e8,
+    max_steps=4_000_000,
+)
 STATUSES = ("ok", "not_converged", "no_period", "invalid_multiple", "integration_failed")
 VERDICTS = ("stable", "unstable", "boundary")
-SYMMETRY_TOL = 1e-7      # |S x(t0 + kT/2) - x(t0)| / max(1, |x|) below it: a symmetric orbit
+SYMMETRY_TOL = 1e-7  # |S x(t0 + kT/2) - x(t0)| / max(1, |x|) below it: a symmetric orbit
 
 
 @dataclass(frozen=True)
@@ -39,6 +50,7 @@ class PeriodicOrbit:
     boundary. `harmonics[i, j]` is the amplitude of state i at j/k times the forcing frequency
     (j = 0 the mean); `amplitude[i]` its largest |value| over the orbit.
     """
+
     system: str
     parameters: dict
     period_multiple: int
@@ -71,14 +83,28 @@ class PeriodicOrbit:
     def to_dict(self) -> dict:
         """JSON-ready: complex numbers as [re, im]."""
         cx = lambda z: None if z is None else [[float(v.real), float(v.imag)] for v in z]  # noqa: E731
-        return {"system": self.system, "parameters": self.parameters, "period_multiple": self.period_multiple,
-                "status": self.status, "message": self.message, "t0": self.t0, "period": self.period,
-                "states": list(self.state_labels), "state": self.state.tolist(), "residual": self.residual,
-                "iterations": self.iterations, "multipliers": cx(self.multipliers),
-                "moduli": self.moduli.tolist(), "verdict": self.verdict, "boundary_tol": self.boundary_tol,
-                "symmetric": self.symmetric, "half_multipliers": cx(self.half_multipliers),
-                "harmonics": self.harmonics.tolist(), "amplitude": self.amplitude.tolist(),
-                "nsteps": self.nsteps}
+        return {
+            "system": self.system,
+            "parameters": self.parameters,
+            "period_multiple": self.period_multiple,
+            "status": self.status,
+            "message": self.message,
+            "t0": self.t0,
+            "period": self.period,
+            "states": list(self.state_labels),
+            "state": self.state.tolist(),
+            "residual": self.residual,
+            "iterations": self.iterations,
+            "multipliers": cx(self.multipliers),
+            "moduli": self.moduli.tolist(),
+            "verdict": self.verdict,
+            "boundary_tol": self.boundary_tol,
+            "symmetric": self.symmetric,
+            "half_multipliers": cx(self.half_multipliers),
+            "harmonics": self.harmonics.tolist(),
+            "amplitude": self.amplitude.tolist(),
+            "nsteps": self.nsteps,
+        }
 
 
 def check_settings(settings: dict) -> dict:
@@ -106,8 +132,10 @@ class Shooter:
     def problem(self) -> tuple[str, str] | None:
         """(status, message) where no orbit can be sought, else None."""
         if self.T is None:
-            return "no_period", (f"system `{self.model.name}` declares no forcing period (System.period): "
-                                 "periodic orbits need a periodically forced system")
+            return "no_period", (
+                f"system `{self.model.name}` declares no forcing period (System.period): "
+                "periodic orbits need a periodically forced system"
+            )
         if not (isinstance(self.k, (int, np.integer)) and self.k >= 1):
             return "invalid_multiple", f"the period multiple must be an integer >= 1, got {self.k!r}"
         if not (math.isfinite(self.T) and self.T > 0):
@@ -118,16 +146,30 @@ class Shooter:
         """(y(t0 + duration), Phi, status code, t_stop); duration defaults to kT."""
         s = self.s
         y1, Phi, code, t_stop, nsteps = self.model.kernels.flow(
-            self.c, x, self.t0, self.t0 + (self.k * self.T if duration is None else duration),
-            float(s["rtol"]), float(s["atol"]), float(s["max_norm"]), int(s["max_steps"]))
+            self.c,
+            x,
+            self.t0,
+            self.t0 + (self.k * self.T if duration is None else duration),
+            float(s["rtol"]),
+            float(s["atol"]),
+            float(s["max_norm"]),
+            int(s["max_steps"]),
+        )
         self.nsteps += nsteps
         return y1, Phi, code, t_stop
 
     def states(self, x, times):
         """The state alone from x at t0, sampled at `times` (from t0): (Y, status code, t_stop)."""
         Y, code, t_stop, nsteps, *_ = self.model.kernels.integrate(
-            self.c, x, times, float(self.s["rtol"]), float(self.s["atol"]), 0.0,
-            float(self.s["max_norm"]), int(self.s["max_steps"]))
+            self.c,
+            x,
+            times,
+            float(self.s["rtol"]),
+            float(self.s["atol"]),
+            0.0,
+            float(self.s["max_norm"]),
+            int(self.s["max_steps"]),
+        )
         self.nsteps += nsteps
         return Y, code, t_stop
 
@@ -144,7 +186,7 @@ def _scale(x) -> float:
     return max(1.0, float(np.max(np.abs(x))))
 
 
-LINE_SEARCH_TRIES = 4     # Newton's step, then halved: 1, 1/2, 1/4, 1/8 of it
+LINE_SEARCH_TRIES = 4  # Newton's step, then halved: 1, 1/2, 1/4, 1/8 of it
 
 
 def newton(sh: Shooter, x) -> tuple[np.ndarray, np.ndarray | None, float, int, int, float]:
@@ -162,7 +204,7 @@ def newton(sh: Shooter, x) -> tuple[np.ndarray, np.ndarray | None, float, int, i
             dx = np.linalg.solve(Phi - np.eye(n), -G)
         except np.linalg.LinAlgError:
             return x, Phi, r, it, st.OK, t_stop
-        lam = min(1.0, _scale(x) / max(float(np.max(np.abs(dx))), 1e-300))   # no step beyond the state's size
+        lam = min(1.0, _scale(x) / max(float(np.max(np.abs(dx))), 1e-300))  # no step beyond the state's size
         for _ in range(LINE_SEARCH_TRIES):
             xn = x + lam * dx
             yn, Pn, code, t_stop = sh.flow(xn)
@@ -215,7 +257,7 @@ def harmonics(sh: Shooter, x, n_harmonics: int, samples: int):
     Y = sh.states(x, times)[0][:-1]
     F = np.abs(np.fft.rfft(Y, axis=0)) / m
     F[1:] *= 2
-    return F[:n_harmonics + 1].T.copy(), np.max(np.abs(Y), axis=0)
+    return F[: n_harmonics + 1].T.copy(), np.max(np.abs(Y), axis=0)
 
 
 def check_declarations(model: Model, c, seed: int = SEED):
@@ -233,21 +275,30 @@ def check_declarations(model: Model, c, seed: int = SEED):
         ref = f(t, y, c)
         scale = 1e-9 * (1 + np.max(np.abs(ref)))
         if np.max(np.abs(f(t + T, y, c) - ref)) > scale:
-            raise ParameterError(f"system `{model.name}` declares the forcing period {T:g}, but its rhs at "
-                                 f"t + {T:g} differs from the rhs at t = {t:.6g}")
+            raise ParameterError(
+                f"system `{model.name}` declares the forcing period {T:g}, but its rhs at "
+                f"t + {T:g} differs from the rhs at t = {t:.6g}"
+            )
         if S is not None and np.max(np.abs(f(t + sym["shift"] * T, S * y, c) - S * ref)) > scale:
-            raise ParameterError(f"system `{model.name}` declares the symmetry (y, t) -> (S y, t + "
-                                 f"{sym['shift']:g} T) with S = diag{tuple(sym['signs'])}, which its rhs does not have")
+            raise ParameterError(
+                f"system `{model.name}` declares the symmetry (y, t) -> (S y, t + "
+                f"{sym['shift']:g} T) with S = diag{tuple(sym['signs'])}, which its rhs does not have"
+            )
 
 
-def periodic_orbit(model: Model, params: dict | None = None, start="rest", *, period_multiple: int = 1,
-                   t0: float = 0.0, **settings) -> PeriodicOrbit:
+def periodic_orbit(
+    model: Model, params: dict | None = None, start="rest", *, period_multiple: int = 1, t0: float = 0.0, **settings
+) -> PeriodicOrbit:
     """The period-k orbit reached from `start` (a name or a state) after transient_periods forcing
     periods, refined by shooting; a PeriodicOrbit whose status says whether it was found."""
     s = check_settings(settings)
     c = model.constants(params)
-    base = dict(system=model.name, parameters=dict(zip(model.parameter_names, model.parameter_vector(params).tolist())),
-                period_multiple=period_multiple, state_labels=tuple(model.state_labels))
+    base = dict(
+        system=model.name,
+        parameters=dict(zip(model.parameter_names, model.parameter_vector(params).tolist())),
+        period_multiple=period_multiple,
+        state_labels=tuple(model.state_labels),
+    )
     sh = Shooter(model, c, period_multiple, s, t0)
     bad = sh.problem()
     if bad:
@@ -257,8 +308,9 @@ def periodic_orbit(model: Model, params: dict | None = None, start="rest", *, pe
     x, code, t_stop = sh.settle(x0)
     if code != st.OK:
         name, msg = st.describe(code, t_stop)
-        return PeriodicOrbit(**base, status="integration_failed", message=f"the transient: {msg} ({name})",
-                             nsteps=sh.nsteps)
+        return PeriodicOrbit(
+            **base, status="integration_failed", message=f"the transient: {msg} ({name})", nsteps=sh.nsteps
+        )
     return refine(sh, x, base)
 
 
@@ -266,25 +318,53 @@ def refine(sh: Shooter, x, base: dict) -> PeriodicOrbit:
     """Shooting from x, and the orbit's multipliers, symmetry and harmonics."""
     s = sh.s
     x, Phi, r, iters, code, t_stop = newton(sh, np.asarray(x, dtype=float))
-    common = dict(base, t0=sh.t0, period=sh.k * sh.T, residual=r, iterations=iters, boundary_tol=float(s["boundary_tol"]))
+    common = dict(
+        base, t0=sh.t0, period=sh.k * sh.T, residual=r, iterations=iters, boundary_tol=float(s["boundary_tol"])
+    )
     if code != st.OK:
         name, msg = st.describe(code, t_stop)
-        return PeriodicOrbit(**common, state=x, status="integration_failed", message=f"{msg} ({name})", nsteps=sh.nsteps)
+        return PeriodicOrbit(
+            **common, state=x, status="integration_failed", message=f"{msg} ({name})", nsteps=sh.nsteps
+        )
     if not r <= float(s["tol"]) * _scale(x):
-        return PeriodicOrbit(**common, state=x, status="not_converged", nsteps=sh.nsteps,
-                             message=f"Newton did not converge: residual {r:.3g} after {iters} iterations "
-                                     f"(tolerance {float(s['tol']) * _scale(x):.3g})")
+        return PeriodicOrbit(
+            **common,
+            state=x,
+            status="not_converged",
+            nsteps=sh.nsteps,
+            message=f"Newton did not converge: residual {r:.3g} after {iters} iterations "
+            f"(tolerance {float(s['tol']) * _scale(x):.3g})",
+        )
     mult = sorted_eigvals(Phi)
     symmetric, half = symmetry_of(sh, x)
     H, amp = harmonics(sh, x, int(s["harmonics"]), int(s["samples"]))
-    return PeriodicOrbit(**common, state=x, status="ok", message="converged", multipliers=mult,
-                         verdict=stability(mult, float(s["boundary_tol"])), symmetric=symmetric,
-                         half_multipliers=half, harmonics=H, amplitude=amp,
-                         monodromy=Phi, nsteps=sh.nsteps)
+    return PeriodicOrbit(
+        **common,
+        state=x,
+        status="ok",
+        message="converged",
+        multipliers=mult,
+        verdict=stability(mult, float(s["boundary_tol"])),
+        symmetric=symmetric,
+        half_multipliers=half,
+        harmonics=H,
+        amplitude=amp,
+        monodromy=Phi,
+        nsteps=sh.nsteps,
+    )
 
 
-def periodic_orbits(model: Model, params: dict | None = None, starts=("rest",), *, random: int = 0,
-                    radius: float = 1.0, seed: int = SEED, period_multiple: int = 1, **settings) -> list[PeriodicOrbit]:
+def periodic_orbits(
+    model: Model,
+    params: dict | None = None,
+    starts=("rest",),
+    *,
+    random: int = 0,
+    radius: float = 1.0,
+    seed: int = SEED,
+    period_multiple: int = 1,
+    **settings,
+) -> list[PeriodicOrbit]:
     """Coexisting period-k orbits: one search from each of `starts` and from `random` seeded states
     uniform in [-radius, radius]^n; the distinct converged orbits, stable first, then by amplitude."""
     if not (isinstance(random, int) and random >= 0):

@@ -9,6 +9,7 @@ tracking error of a robot) on the attractor.
 
 A point never raises: a failure is a status with a reason.
 """
+
 from __future__ import annotations
 
 import math
@@ -28,9 +29,15 @@ STATUSES = ("ok", "unbounded", "not_converged", "failed")
 # The Floquet map's classes (map --method floquet): the period-1 orbit's stability and, where it is
 # unstable, how its largest multiplier left the unit circle (through +1: a fold or a pitchfork;
 # through -1: a period doubling; a complex pair: a torus, Neimark-Sacker), or no orbit found.
-FLOQUET_CLASSES = ("stable", "unstable_real_positive", "unstable_real_negative", "unstable_complex", "boundary",
-                   "not_found")
-FLAGS = {"c": CLASSES, "s": STATUSES, "o": FLOQUET_CLASSES}   # the categorical field kinds and their names
+FLOQUET_CLASSES = (
+    "stable",
+    "unstable_real_positive",
+    "unstable_real_negative",
+    "unstable_complex",
+    "boundary",
+    "not_found",
+)
+FLAGS = {"c": CLASSES, "s": STATUSES, "o": FLOQUET_CLASSES}  # the categorical field kinds and their names
 # A Floquet map's settings: the orbit defaults with the flow map to 1e-8 (multipliers to ~1e-7, well
 # inside boundary_tol 1e-6; 2.5x fewer steps than the single orbit's 1e-10) and fewer Newton
 # iterations; a start from the neighbour's orbit gets NEIGHBOUR_ITER before the transient is tried.
@@ -38,7 +45,7 @@ FLOQUET_MAP_DEFAULTS = {**ORBIT_DEFAULTS, "rtol": 1e-8, "atol": 1e-10, "tol": 1e
 NEIGHBOUR_ITER = 5
 _STATUS_OF = {"ok": 0, "nonfinite": 1, "unbounded": 1, "step_too_small": 2, "max_steps": 2, "tangent_collapse": 2}
 _CLASS_OF = {"stable": 1, "chaotic": 2, "marginal": 3, "transient_chaos": 5}
-FP_STARTS = 64        # Newton starts per map point (a single point uses 400: runtime/stability.py)
+FP_STARTS = 64  # Newton starts per map point (a single point uses 400: runtime/stability.py)
 FP_SEED = SEED
 _OMEGA = re.compile(r"omega\d+")
 
@@ -46,6 +53,7 @@ _OMEGA = re.compile(r"omega\d+")
 @dataclass(frozen=True)
 class Field:
     """One per-point result: kind f (float), i (int), c (class), s (status), o (Floquet class)."""
+
     name: str
     kind: str
     description: str
@@ -65,46 +73,81 @@ def slow_fields(slow) -> list[Field]:
     """The sf_* fields of a slow flow with n states: a_n..a_0 and h1, h2..h_(n-1) (eq. 35 for n = 4)."""
     n, t = slow.n, _per_time(slow)
     omegas = [c for c in slow.manifest["constants"] if _OMEGA.fullmatch(c)]
-    return [Field("sf_class", "c", "slow-flow verdict (the paper's method)"),
-            Field("sf_status", "s", "slow-flow outcome"),
-            *[Field(f"sf_{w}", "f", f"natural frequency {w} of the slow flow's linear part (per unit "
-                                    f"{slow.manifest['time']}; 1 is the forcing frequency)", t) for w in omegas],
-            Field("sf_n_fixed", "i", "fixed points found"),
-            Field("sf_n_stable", "i", "of them asymptotically stable (Routh-Hurwitz)"),
-            *[Field(f"sf_fp_{lab}", "f", f"slow-flow fixed point nearest the desired motion: {lab}",
-                    slow.units.get(s, "1")) for s, lab in zip(slow.states, slow.state_labels)],
-            Field("sf_fp_residual", "f", "max |rhs| at that fixed point", t),
-            *[Field(f"sf_a{k}", "f", f"characteristic polynomial coefficient a{k} (eq. 30-31)") for k in range(n, -1, -1)],
-            Field("sf_h1", "f", "h1 = min a_i (eq. 35)"),
-            *[Field(f"sf_h{k}", "f", f"Hurwitz determinant Delta_{k} (eq. 35's h{k} for four states)")
-              for k in range(2, n)],
-            Field("sf_lambda1", "f", "largest Lyapunov exponent of the slow flow (NaN where Routh-Hurwitz decided)", t),
-            *_block_fields("sf", slow)]
+    return [
+        Field("sf_class", "c", "slow-flow verdict (the paper's method)"),
+        Field("sf_status", "s", "slow-flow outcome"),
+        *[
+            Field(
+                f"sf_{w}",
+                "f",
+                f"natural frequency {w} of the slow flow's linear part (per unit "
+                f"{slow.manifest['time']}; 1 is the forcing frequency)",
+                t,
+            )
+            for w in omegas
+        ],
+        Field("sf_n_fixed", "i", "fixed points found"),
+        Field("sf_n_stable", "i", "of them asymptotically stable (Routh-Hurwitz)"),
+        *[
+            Field(
+                f"sf_fp_{lab}", "f", f"slow-flow fixed point nearest the desired motion: {lab}", slow.units.get(s, "1")
+            )
+            for s, lab in zip(slow.states, slow.state_labels)
+        ],
+        Field("sf_fp_residual", "f", "max |rhs| at that fixed point", t),
+        *[Field(f"sf_a{k}", "f", f"characteristic polynomial coefficient a{k} (eq. 30-31)") for k in range(n, -1, -1)],
+        Field("sf_h1", "f", "h1 = min a_i (eq. 35)"),
+        *[
+            Field(f"sf_h{k}", "f", f"Hurwitz determinant Delta_{k} (eq. 35's h{k} for four states)")
+            for k in range(2, n)
+        ],
+        Field("sf_lambda1", "f", "largest Lyapunov exponent of the slow flow (NaN where Routh-Hurwitz decided)", t),
+        *_block_fields("sf", slow),
+    ]
 
 
 def full_fields(full) -> list[Field]:
     t = _per_time(full)
-    return [Field("full_class", "c", "full-equation verdict"),
-            Field("full_status", "s", "full-equation outcome"),
-            Field("full_lambda1", "f", "largest Lyapunov exponent of the full equations", t),
-            *_block_fields("full", full),
-            *[Field(f"full_track_{n}", "f", f"largest |{n}| after the transient (the tracking error of a robot: "
-                                            f"{n}_d - {n})", full.units.get(n, "1")) for n in full.error_names]]
+    return [
+        Field("full_class", "c", "full-equation verdict"),
+        Field("full_status", "s", "full-equation outcome"),
+        Field("full_lambda1", "f", "largest Lyapunov exponent of the full equations", t),
+        *_block_fields("full", full),
+        *[
+            Field(
+                f"full_track_{n}",
+                "f",
+                f"largest |{n}| after the transient (the tracking error of a robot: {n}_d - {n})",
+                full.units.get(n, "1"),
+            )
+            for n in full.error_names
+        ],
+    ]
 
 
 def _block_fields(prefix: str, model) -> list[Field]:
     """The error and block statistics of the largest exponent (runtime/lyapunov.py)."""
     t = _per_time(model)
-    return [Field(f"{prefix}_stderr", "f", "its standard error over blocks", t),
-            Field(f"{prefix}_first_block", "f", "its estimate over the first block", t),
-            Field(f"{prefix}_last_block", "f", "its estimate over the last block", t),
-            Field(f"{prefix}_positive_fraction", "f", "the fraction of blocks where it is positive"),
-            Field(f"{prefix}_settling_time", "f", "transient_chaos: the model time where it settles (NaN otherwise)",
-                  model.units.get(model.manifest["time"], "1")),
-            Field(f"{prefix}_stop_time", "f", "the model time where the run ended (t_end; earlier where the "
-                                              "sequential rule settled the verdict; transient + one forcing period "
-                                              "where the run had settled on a stable period-1 orbit, stop_orbit)",
-                  model.units.get(model.manifest["time"], "1"))]
+    return [
+        Field(f"{prefix}_stderr", "f", "its standard error over blocks", t),
+        Field(f"{prefix}_first_block", "f", "its estimate over the first block", t),
+        Field(f"{prefix}_last_block", "f", "its estimate over the last block", t),
+        Field(f"{prefix}_positive_fraction", "f", "the fraction of blocks where it is positive"),
+        Field(
+            f"{prefix}_settling_time",
+            "f",
+            "transient_chaos: the model time where it settles (NaN otherwise)",
+            model.units.get(model.manifest["time"], "1"),
+        ),
+        Field(
+            f"{prefix}_stop_time",
+            "f",
+            "the model time where the run ended (t_end; earlier where the "
+            "sequential rule settled the verdict; transient + one forcing period "
+            "where the run had settled on a stable period-1 orbit, stop_orbit)",
+            model.units.get(model.manifest["time"], "1"),
+        ),
+    ]
 
 
 def blank(fields) -> dict:
@@ -149,14 +192,18 @@ def slowflow_point(slow, params, settings, rh_rtol, fps=None) -> dict:
     rec = {f"sf_{n}": v for n, v in zip(slow.manifest["constants"], c) if _OMEGA.fullmatch(n)}
     if not np.all(np.isfinite(c)):
         bad = [n for n, v in zip(slow.manifest["constants"], c) if not math.isfinite(v)]
-        return failed(rec, "sf", f"slow-flow coefficients not finite ({', '.join(bad[:3])}"
-                                 f"{', ...' if len(bad) > 3 else ''}): {_why_not_finite(rec, c)}")
+        return failed(
+            rec,
+            "sf",
+            f"slow-flow coefficients not finite ({', '.join(bad[:3])}"
+            f"{', ...' if len(bad) > 3 else ''}): {_why_not_finite(rec, c)}",
+        )
     if fps is None:
         fps = fixed_points(slow, params, starts=FP_STARTS, seed=FP_SEED, rh_rtol=rh_rtol)
     rec["sf_n_fixed"] = len(fps)
     rec["sf_n_stable"] = sum(f.routh_hurwitz.verdict == "asymptotically stable" for f in fps)
     if fps:
-        f = fps[0]   # sorted by amplitude: the response nearest the desired motion
+        f = fps[0]  # sorted by amplitude: the response nearest the desired motion
         rh = f.routh_hurwitz
         rec.update({f"sf_fp_{n}": v for n, v in zip(slow.state_labels, f.state)})
         rec["sf_fp_residual"] = f.residual
@@ -181,19 +228,28 @@ def full_point(full, params, start, settings) -> dict:
 def floquet_fields(full) -> list[Field]:
     """The fl_* fields: the period-1 orbit, its multipliers and its stability class."""
     units = full.units
-    return [Field("fl_class", "o", "the period-1 orbit's Floquet class"),
-            Field("fl_status", "s", "shooting outcome"),
-            Field("fl_max_modulus", "f", "largest Floquet multiplier modulus"),
-            *[Field(f"fl_mult{k}_{part}", "f", f"Floquet multiplier {k} (largest modulus first), {name} part")
-              for k in range(1, full.n + 1) for part, name in (("re", "real"), ("im", "imaginary"))],
-            Field("fl_symmetric", "i", "1: a symmetric orbit, 0: asymmetric, -1: no symmetry declared or no orbit"),
-            Field("fl_residual", "f", "shooting residual max|x(t0 + T) - x(t0)|"),
-            Field("fl_iterations", "i", "Newton iterations"),
-            Field("fl_from_neighbour", "i", "1: Newton started from the previous point's orbit, 0: from a transient"),
-            *[Field(f"fl_state_{s}", "f", f"the orbit's {lab} at t0 = 0", units.get(s, "1"))
-              for s, lab in zip(full.states, full.state_labels)],
-            *[Field(f"fl_first_harmonic_{s}", "f", f"amplitude of {lab} at the forcing frequency", units.get(s, "1"))
-              for s, lab in zip(full.states, full.state_labels)]]
+    return [
+        Field("fl_class", "o", "the period-1 orbit's Floquet class"),
+        Field("fl_status", "s", "shooting outcome"),
+        Field("fl_max_modulus", "f", "largest Floquet multiplier modulus"),
+        *[
+            Field(f"fl_mult{k}_{part}", "f", f"Floquet multiplier {k} (largest modulus first), {name} part")
+            for k in range(1, full.n + 1)
+            for part, name in (("re", "real"), ("im", "imaginary"))
+        ],
+        Field("fl_symmetric", "i", "1: a symmetric orbit, 0: asymmetric, -1: no symmetry declared or no orbit"),
+        Field("fl_residual", "f", "shooting residual max|x(t0 + T) - x(t0)|"),
+        Field("fl_iterations", "i", "Newton iterations"),
+        Field("fl_from_neighbour", "i", "1: Newton started from the previous point's orbit, 0: from a transient"),
+        *[
+            Field(f"fl_state_{s}", "f", f"the orbit's {lab} at t0 = 0", units.get(s, "1"))
+            for s, lab in zip(full.states, full.state_labels)
+        ],
+        *[
+            Field(f"fl_first_harmonic_{s}", "f", f"amplitude of {lab} at the forcing frequency", units.get(s, "1"))
+            for s, lab in zip(full.states, full.state_labels)
+        ],
+    ]
 
 
 def floquet_class(multipliers, boundary_tol: float) -> int:
@@ -210,9 +266,13 @@ def floquet_point(full, params, start, settings, previous=None) -> dict:
     """The period-1 orbit at one point: Newton from `previous` (the neighbour's orbit) where given
     and converging, else from `start` after the transient (fl_* fields)."""
     orb = None
-    if previous is not None:   # shooting straight from the neighbour's orbit: no transient
-        orb = periodic_orbit(full, params, previous, **{**settings, "transient_periods": 0,
-                                                        "max_iter": min(NEIGHBOUR_ITER, int(settings["max_iter"]))})
+    if previous is not None:  # shooting straight from the neighbour's orbit: no transient
+        orb = periodic_orbit(
+            full,
+            params,
+            previous,
+            **{**settings, "transient_periods": 0, "max_iter": min(NEIGHBOUR_ITER, int(settings["max_iter"]))},
+        )
         if not orb.ok:
             orb = None
     from_neighbour = orb is not None
@@ -220,12 +280,20 @@ def floquet_point(full, params, start, settings, previous=None) -> dict:
         orb = periodic_orbit(full, params, start, **settings)
     rec = {"fl_from_neighbour": int(from_neighbour), "fl_residual": orb.residual, "fl_iterations": orb.iterations}
     if not orb.ok:
-        rec.update(fl_class=FLOQUET_CLASSES.index("not_found"),
-                   fl_status=STATUSES.index("not_converged" if orb.status == "not_converged" else "failed"),
-                   fl_reason=orb.message, fl_symmetric=-1)
+        rec.update(
+            fl_class=FLOQUET_CLASSES.index("not_found"),
+            fl_status=STATUSES.index("not_converged" if orb.status == "not_converged" else "failed"),
+            fl_reason=orb.message,
+            fl_symmetric=-1,
+        )
         return rec
-    rec.update(fl_class=floquet_class(orb.multipliers, orb.boundary_tol), fl_status=0, fl_reason="",
-               fl_max_modulus=float(orb.moduli[0]), fl_symmetric=-1 if orb.symmetric is None else int(orb.symmetric))
+    rec.update(
+        fl_class=floquet_class(orb.multipliers, orb.boundary_tol),
+        fl_status=0,
+        fl_reason="",
+        fl_max_modulus=float(orb.moduli[0]),
+        fl_symmetric=-1 if orb.symmetric is None else int(orb.symmetric),
+    )
     for k, z in enumerate(orb.multipliers, 1):
         rec[f"fl_mult{k}_re"], rec[f"fl_mult{k}_im"] = float(z.real), float(z.imag)
     rec.update({f"fl_state_{s}": float(v) for s, v in zip(full.states, orb.state)})
@@ -240,8 +308,11 @@ STROBE_DEFAULTS = {"strobe_transient": 150, "strobe_periods": 48}
 
 def strobe_fields(full, settings) -> list[Field]:
     units = full.units
-    return [Field(f"st_{s}_{k}", "f", f"{lab} at t = (strobe_transient + {k}) forcing periods", units.get(s, "1"))
-            for s, lab in zip(full.states, full.state_labels) for k in range(int(settings["strobe_periods"]))]
+    return [
+        Field(f"st_{s}_{k}", "f", f"{lab} at t = (strobe_transient + {k}) forcing periods", units.get(s, "1"))
+        for s, lab in zip(full.states, full.state_labels)
+        for k in range(int(settings["strobe_periods"]))
+    ]
 
 
 def strobe_point(full, params, start, settings) -> dict:
@@ -250,6 +321,14 @@ def strobe_point(full, params, start, settings) -> dict:
     T = full.period(c)
     n0, n = int(settings["strobe_transient"]), int(settings["strobe_periods"])
     times = np.concatenate([[0.0], T * (n0 + np.arange(n))])
-    Y, *_ = full.kernels.integrate(c, full.start(start, c), times, float(settings["rtol"]), float(settings["atol"]),
-                                   0.0, float(settings.get("max_norm", 1e8)), int(settings["max_steps"]))
+    Y, *_ = full.kernels.integrate(
+        c,
+        full.start(start, c),
+        times,
+        float(settings["rtol"]),
+        float(settings["atol"]),
+        0.0,
+        float(settings.get("max_norm", 1e8)),
+        int(settings["max_steps"]),
+    )
     return {f"st_{s}_{k}": float(Y[1 + k, i]) for i, s in enumerate(full.states) for k in range(n)}

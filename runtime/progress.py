@@ -1,4 +1,5 @@
 """One progress line on stderr for long work: done, rate and time left."""
+
 from __future__ import annotations
 
 import math
@@ -22,8 +23,10 @@ class Progress:
         self.last = now
         rate = (self.done - self.start_done) / max(now - self.t0, 1e-9)
         left = (self.total - self.done) / rate if rate > 0 else math.inf
-        msg = (f"{self.label}: {self.done}/{self.total} points ({100 * self.done / self.total:.0f}%), "
-               f"{rate:.1f} points/s, about {duration(left)} left")
+        msg = (
+            f"{self.label}: {self.done}/{self.total} points ({100 * self.done / self.total:.0f}%), "
+            f"{rate:.1f} points/s, about {duration(left)} left"
+        )
         print(("\r" + msg + "\033[K") if self.tty else msg, end="" if self.tty else "\n", file=sys.stderr, flush=True)
         if self.tty and self.done == self.total:
             print(file=sys.stderr)

@@ -3,6 +3,7 @@
 The runtime, the sweeps and the command line resolve every built-in name here, so a system is
 named in one place only.
 """
+
 from __future__ import annotations
 
 import json
@@ -56,8 +57,9 @@ def slow_flow_folder(name: str, variant: str | None = None) -> Path:
     e = entry(name)
     variant = variant or e["default_slow_flow"]
     if variant not in e["slow_flows"]:
-        raise UnknownSystemError(f"unknown slow-flow variant {variant!r} of `{e['name']}`; allowed: "
-                                 f"{', '.join(e['slow_flows']) or 'none'}")
+        raise UnknownSystemError(
+            f"unknown slow-flow variant {variant!r} of `{e['name']}`; allowed: {', '.join(e['slow_flows']) or 'none'}"
+        )
     return generated_dir() / e["slow_flows"][variant]
 
 

@@ -7,6 +7,7 @@ a4 lambda^4 + ... + a0 (eq. 30-31), the Hurwitz determinants and h1, h2, h3 (eq.
 slow flow of another size n (one mode, three modes) the same test with a_n .. a_0 and the Hurwitz
 determinants Delta_2 .. Delta_(n-1) (h2, h3 are Delta_2, Delta_3 for n = 4).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -20,18 +21,18 @@ from .model import ParameterError
 # RH_RTOL times the size of the terms it is made of: the kernels evaluate the coefficients to
 # ~1e-13 relative, so 1e-9 flags only points within rounding-plus-Newton error of the boundary.
 RH_RTOL = 1e-9
-NEWTON_TOL = 1e-12    # residual (max-norm of the rhs) accepted as a fixed point
+NEWTON_TOL = 1e-12  # residual (max-norm of the rhs) accepted as a fixed point
 N_STARTS = 400
-MAX_RH = 12           # Routh-Hurwitz by term expansion: slow flows of up to six modes
+MAX_RH = 12  # Routh-Hurwitz by term expansion: slow flows of up to six modes
 
 
 @dataclass(frozen=True)
 class RouthHurwitz:
-    a: tuple           # (a_n, ..., a_0): (a4, a3, a2, a1, a0) for the robot
-    h1: float          # min_i a_i
-    hurwitz: tuple     # Delta_2 .. Delta_(n-1): for n = 4 (h2, h3) = (a2 a3 - a4 a1, a1 a2 a3 - a4 a1^2 - a3^2 a0)
-    verdict: str       # asymptotically stable / unstable / indeterminate
-    rh_rtol: float     # the zero threshold, relative to the size of each quantity's terms
+    a: tuple  # (a_n, ..., a_0): (a4, a3, a2, a1, a0) for the robot
+    h1: float  # min_i a_i
+    hurwitz: tuple  # Delta_2 .. Delta_(n-1): for n = 4 (h2, h3) = (a2 a3 - a4 a1, a1 a2 a3 - a4 a1^2 - a3^2 a0)
+    verdict: str  # asymptotically stable / unstable / indeterminate
+    rh_rtol: float  # the zero threshold, relative to the size of each quantity's terms
 
     @property
     def h2(self) -> float:
@@ -61,7 +62,7 @@ def _expand(M) -> tuple[float, float]:
         det = size = 0.0
         for j in range(n):
             if not used >> j & 1 and M[i][j] != 0.0:
-                flips = bin(used >> j).count("1")   # columns used so far to the right of j
+                flips = bin(used >> j).count("1")  # columns used so far to the right of j
                 d, s = walk(i + 1, used | 1 << j, term * M[i][j], -sign if flips % 2 else sign)
                 det, size = det + d, size + s
         return det, size
@@ -78,15 +79,15 @@ def routh_hurwitz(J, rh_rtol: float = RH_RTOL) -> RouthHurwitz:
     if not rh_rtol >= 0:
         raise ParameterError(f"the Routh-Hurwitz tolerance must be >= 0, got {rh_rtol}")
     n = J.shape[0]
-    a = np.poly(J)             # a_n (= 1), ..., a_0 of det(lambda I - J)
+    a = np.poly(J)  # a_n (= 1), ..., a_0 of det(lambda I - J)
     scale = np.abs(a).max()
 
-    def c(m):                  # the paper's a_(n-m): c_0 = a_n, c_1 = a_(n-1), ...
+    def c(m):  # the paper's a_(n-m): c_0 = a_n, c_1 = a_(n-1), ...
         return a[m] if 0 <= m <= n else 0.0
 
     values = [(v, scale) for v in a[1:]]
     hurwitz = []
-    for k in range(2, n):      # leading k x k minor of the Hurwitz matrix H_ij = c_(2j - i)
+    for k in range(2, n):  # leading k x k minor of the Hurwitz matrix H_ij = c_(2j - i)
         det, size = _expand([[c(2 * j - i) for j in range(1, k + 1)] for i in range(1, k + 1)])
         hurwitz.append(det)
         values.append((det, size))
@@ -100,14 +101,22 @@ def routh_hurwitz(J, rh_rtol: float = RH_RTOL) -> RouthHurwitz:
     return RouthHurwitz(tuple(float(v) for v in a), float(a.min()), tuple(float(h) for h in hurwitz), verdict, rh_rtol)
 
 
-def fixed_points(model, params: dict | None = None, *, starts: int = N_STARTS, seed: int = SEED,
-                 radius: float = 10.0, rh_rtol: float = RH_RTOL) -> list[FixedPoint]:
+def fixed_points(
+    model,
+    params: dict | None = None,
+    *,
+    starts: int = N_STARTS,
+    seed: int = SEED,
+    radius: float = 10.0,
+    rh_rtol: float = RH_RTOL,
+) -> list[FixedPoint]:
     """Every fixed point found from `starts` seeded Newton runs, with its Routh-Hurwitz verdict."""
     return fixed_points_of(model, model.constants(params), starts=starts, seed=seed, radius=radius, rh_rtol=rh_rtol)
 
 
-def fixed_points_of(model, c, *, starts: int = N_STARTS, seed: int = SEED, radius: float = 10.0,
-                    rh_rtol: float = RH_RTOL) -> list[FixedPoint]:
+def fixed_points_of(
+    model, c, *, starts: int = N_STARTS, seed: int = SEED, radius: float = 10.0, rh_rtol: float = RH_RTOL
+) -> list[FixedPoint]:
     """As fixed_points, for a given constant vector (the audit substitutes printed coefficients)."""
     if not (isinstance(starts, int) and starts >= 1):
         raise ParameterError(f"`starts` must be a positive integer, got {starts!r}")
@@ -131,6 +140,5 @@ def fixed_points_of(model, c, *, starts: int = N_STARTS, seed: int = SEED, radiu
         J = model.kernels.jacobian(0.0, y, c)
         eig = np.linalg.eigvals(J)
         eig = eig[np.lexsort((eig.imag, -eig.real))]
-        out.append(FixedPoint(tuple(y.tolist()), float(res), tuple(complex(e) for e in eig),
-                              routh_hurwitz(J, rh_rtol)))
+        out.append(FixedPoint(tuple(y.tolist()), float(res), tuple(complex(e) for e in eig), routh_hurwitz(J, rh_rtol)))
     return out

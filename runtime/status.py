@@ -6,10 +6,16 @@ CODES = {
     1: ("nonfinite", "the state or its derivative became NaN or infinite"),
     2: ("unbounded", "a state left the bound |y_i| <= max_norm (the trajectory diverges)"),
     3: ("step_too_small", "the step size fell below the resolution of the time (stiff or singular)"),
-    4: ("max_steps", "the step budget ran out before the end time (or would: spent at more than "
-                   "twice the pace that fits the run into it)"),
-    5: ("tangent_collapse", "a tangent vector became zero, infinite or NaN while the state stayed finite "
-                            "(the Jacobian is infinite or undefined on the trajectory)"),
+    4: (
+        "max_steps",
+        "the step budget ran out before the end time (or would: spent at more than "
+        "twice the pace that fits the run into it)",
+    ),
+    5: (
+        "tangent_collapse",
+        "a tangent vector became zero, infinite or NaN while the state stayed finite "
+        "(the Jacobian is infinite or undefined on the trajectory)",
+    ),
 }
 
 

@@ -6,6 +6,7 @@ in runtime/backends.py (threads) and runtime/distributed.py (Dask), the files in
 runtime/dataset.py. Each point is computed on its own with fixed seeds, so the numbers do not
 depend on the backend, the number of threads or the order in which points finish.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -25,9 +26,23 @@ from .journal import JournalError, OutputLock, journal_path, open_journal
 from .lyapunov import DEFAULTS, check_settings
 from .model import Model
 from .orbit import check_settings as check_orbit_settings
-from .point import (FLAGS, FLOQUET_MAP_DEFAULTS, FP_SEED, FP_STARTS, STROBE_DEFAULTS, blank, failed,
-                    floquet_fields, floquet_point, full_fields, full_point, slow_fields, slowflow_point, strobe_fields,
-                    strobe_point)
+from .point import (
+    FLAGS,
+    FLOQUET_MAP_DEFAULTS,
+    FP_SEED,
+    FP_STARTS,
+    STROBE_DEFAULTS,
+    blank,
+    failed,
+    floquet_fields,
+    floquet_point,
+    full_fields,
+    full_point,
+    slow_fields,
+    slowflow_point,
+    strobe_fields,
+    strobe_point,
+)
 from .progress import Progress
 from .stability import RH_RTOL
 
@@ -39,9 +54,14 @@ METHODS = ("slowflow", "full", "both", "floquet", "strobe")
 # its exponent from the orbit's multipliers (stop_orbit). docs/maps.md has the agreement with whole
 # windows on the Fig. 2/4 grids, every disagreement by kind, and the speed.
 MAP_STOP_MIN_BLOCKS = 3
-MAP_DEFAULTS = {**{k: DEFAULTS[k] for k in ("t_end", "transient", "rtol", "atol", "qr_interval", "blocks",
-                                            "max_steps", "stop_k", "stop_delta")},
-                "stop_min_blocks": MAP_STOP_MIN_BLOCKS, "stop_orbit": 1}
+MAP_DEFAULTS = {
+    **{
+        k: DEFAULTS[k]
+        for k in ("t_end", "transient", "rtol", "atol", "qr_interval", "blocks", "max_steps", "stop_k", "stop_delta")
+    },
+    "stop_min_blocks": MAP_STOP_MIN_BLOCKS,
+    "stop_orbit": 1,
+}
 
 
 class SweepError(RobochaosError):
@@ -55,16 +75,29 @@ class Sweep:
     slowflow and both; `start` is the full equations' starting state (a name or numbers).
     """
 
-    def __init__(self, grid: Grid, method: str = "both", *, full: Model | None = None, slow: Model | None = None,
-                 settings: dict | None = None, rh_rtol: float = RH_RTOL, start="rest"):
+    def __init__(
+        self,
+        grid: Grid,
+        method: str = "both",
+        *,
+        full: Model | None = None,
+        slow: Model | None = None,
+        settings: dict | None = None,
+        rh_rtol: float = RH_RTOL,
+        start="rest",
+    ):
         if method not in METHODS:
             raise SweepError(f"unknown method {method!r}; allowed: {', '.join(METHODS)}")
         if method in ("full", "both", "floquet", "strobe") and full is None:
             raise SweepError(f"method {method} needs the full equations of the system")
         if method in ("slowflow", "both") and slow is None:
-            raise SweepError(f"method {method} needs a slow flow; this system has none (a system file "
-                             "gets one by defining `problem = MMSProblem(...)`)")
-        allowed = {"floquet": FLOQUET_MAP_DEFAULTS, "strobe": {**MAP_DEFAULTS, **STROBE_DEFAULTS}}.get(method, MAP_DEFAULTS)
+            raise SweepError(
+                f"method {method} needs a slow flow; this system has none (a system file "
+                "gets one by defining `problem = MMSProblem(...)`)"
+            )
+        allowed = {"floquet": FLOQUET_MAP_DEFAULTS, "strobe": {**MAP_DEFAULTS, **STROBE_DEFAULTS}}.get(
+            method, MAP_DEFAULTS
+        )
         unknown = sorted(set(settings or {}) - set(allowed))
         if unknown:
             raise SweepError(f"unknown setting {', '.join(unknown)} for method {method}; allowed: {', '.join(allowed)}")
@@ -75,15 +108,17 @@ class Sweep:
         self.slow = slow if method in ("slowflow", "both") else None
         self.settings = {**allowed, **(settings or {})}
         self.lyapunov_settings = {k: v for k, v in self.settings.items() if k not in STROBE_DEFAULTS}
-        for model in (m for m in (self.full, self.slow) if m is not None):   # the full equations name it first
+        for model in (m for m in (self.full, self.slow) if m is not None):  # the full equations name it first
             grid.check(model)
             if method in ("floquet", "strobe") and model.period(model.constants(grid.params(0))) is None:
-                raise SweepError(f"method {method} needs a periodically forced system; `{model.name}` declares "
-                                 "no forcing period (System.period)")
+                raise SweepError(
+                    f"method {method} needs a periodically forced system; `{model.name}` declares "
+                    "no forcing period (System.period)"
+                )
             if method == "floquet":
                 check_orbit_settings(self.settings)
             else:
-                check_settings({**DEFAULTS, **self.lyapunov_settings, "exponents": 1}, model.n)   # before any work
+                check_settings({**DEFAULTS, **self.lyapunov_settings, "exponents": 1}, model.n)  # before any work
             for key in STROBE_DEFAULTS if method == "strobe" else ():
                 v = self.settings[key]
                 if not (isinstance(v, int) and not isinstance(v, bool) and v >= (1 if key == "strobe_periods" else 0)):
@@ -91,9 +126,11 @@ class Sweep:
         if self.full is not None:
             self.full.start(start, self.full.constants(grid.params(0)))
         self.start = start if isinstance(start, str) else [float(v) for v in start]
-        self.fields = (slow_fields(self.slow) if self.slow else []) + \
-            (floquet_fields(self.full) if method == "floquet" else full_fields(self.full) if self.full else []) + \
-            (strobe_fields(self.full, self.settings) if method == "strobe" else [])
+        self.fields = (
+            (slow_fields(self.slow) if self.slow else [])
+            + (floquet_fields(self.full) if method == "floquet" else full_fields(self.full) if self.full else [])
+            + (strobe_fields(self.full, self.settings) if method == "strobe" else [])
+        )
 
     @property
     def models(self) -> dict:
@@ -119,23 +156,41 @@ class Sweep:
         settings, each system's generated files, and how they are computed (robochaos version,
         engine source, and the build key of each kernel: compiler, flags, Cython, Python).
         `portable` adds a user system's generated files, for a Dask worker that has not derived it."""
-        return {"grid": self.grid.to_dict(), "method": self.method, "start": self.start,
-                "settings": self.settings, "rh_rtol": self.rh_rtol, "fp_starts": FP_STARTS, "fp_seed": FP_SEED,
-                "systems": {role: m.spec(portable) for role, m in self.models.items()},
-                "engine": {"robochaos": __version__, "engine_sha256": build.engine_digest(),
-                           "builds": {m.name: build.build_key((m.directory / build.KERNELS).read_text())
-                                      for m in self.models.values()}}}
+        return {
+            "grid": self.grid.to_dict(),
+            "method": self.method,
+            "start": self.start,
+            "settings": self.settings,
+            "rh_rtol": self.rh_rtol,
+            "fp_starts": FP_STARTS,
+            "fp_seed": FP_SEED,
+            "systems": {role: m.spec(portable) for role, m in self.models.items()},
+            "engine": {
+                "robochaos": __version__,
+                "engine_sha256": build.engine_digest(),
+                "builds": {
+                    m.name: build.build_key((m.directory / build.KERNELS).read_text()) for m in self.models.values()
+                },
+            },
+        }
 
     @property
     def key(self) -> str:
         return hashlib.sha256(json.dumps(self.describe(), sort_keys=True).encode()).hexdigest()
 
     @classmethod
-    def from_description(cls, d: dict) -> "Sweep":
+    def from_description(cls, d: dict) -> Sweep:
         """The sweep that describe() described (on a Dask worker: its kernels from its own cache)."""
         models = {role: Model.from_spec(spec) for role, spec in d["systems"].items()}
-        return cls(Grid.from_dict(d["grid"]), d["method"], full=models.get("full"), slow=models.get("slow"),
-                   settings=dict(d["settings"]), rh_rtol=d["rh_rtol"], start=d["start"])
+        return cls(
+            Grid.from_dict(d["grid"]),
+            d["method"],
+            full=models.get("full"),
+            slow=models.get("slow"),
+            settings=dict(d["settings"]),
+            rh_rtol=d["rh_rtol"],
+            start=d["start"],
+        )
 
     def valid_record(self, rec) -> bool:
         """Whether a journal record is one of this sweep's points with every field of the right kind."""
@@ -146,7 +201,7 @@ class Sweep:
             if f.kind == "f":
                 ok = isinstance(v, (int, float)) and not isinstance(v, bool)
             else:
-                ok = type(v) is int and (0 <= v < len(FLAGS[f.kind]) if f.kind in FLAGS else -2**31 <= v < 2**31)
+                ok = type(v) is int and (0 <= v < len(FLAGS[f.kind]) if f.kind in FLAGS else -(2**31) <= v < 2**31)
             if not ok:
                 return False
         return all(isinstance(rec.get(f"{p}_reason", ""), str) for p in self.prefixes)
@@ -193,8 +248,10 @@ class Sweep:
             jobs = (("fl", self.full, lambda: floquet_point(self.full, params, self.start, self.settings, previous)),)
         else:
             lyap = self.lyapunov_settings
-            jobs = (("sf", self.slow, lambda: slowflow_point(self.slow, params, lyap, self.rh_rtol)),
-                    ("full", self.full, lambda: full_point(self.full, params, self.start, lyap)))
+            jobs = (
+                ("sf", self.slow, lambda: slowflow_point(self.slow, params, lyap, self.rh_rtol)),
+                ("full", self.full, lambda: full_point(self.full, params, self.start, lyap)),
+            )
             if self.method == "strobe":
                 jobs += (("full", self.full, lambda: strobe_point(self.full, params, self.start, self.settings)),)
         for prefix, model, job in jobs:
@@ -202,13 +259,21 @@ class Sweep:
                 continue
             try:
                 rec.update(job())
-            except Exception as exc:   # a bad point never stops the sweep
+            except Exception as exc:  # a bad point never stops the sweep
                 failed(rec, prefix, f"{type(exc).__name__}: {exc}")
         return rec
 
 
-def run(sweep: Sweep, out=None, *, backend=None, progress: bool = True, replace_stale: bool = False,
-        fresh: bool = False, command: str | None = None) -> xr.Dataset:
+def run(
+    sweep: Sweep,
+    out=None,
+    *,
+    backend=None,
+    progress: bool = True,
+    replace_stale: bool = False,
+    fresh: bool = False,
+    command: str | None = None,
+) -> xr.Dataset:
     """Compute every point and return the map as an `xarray.Dataset`.
 
     With `out` (a .nc path) the output is locked for the run, finished points are journaled beside
@@ -231,8 +296,10 @@ def _compute(sweep, done, fh, out, backend, progress, command) -> xr.Dataset:
     todo = [i for i in range(sweep.grid.size) if i not in done]
     label = f"map {sweep.system_name} ({sweep.method})"
     if done and progress:
-        print(f"{label}: resuming, {len(done)} of {sweep.grid.size} points already in {journal_path(out)}",
-              file=sys.stderr)
+        print(
+            f"{label}: resuming, {len(done)} of {sweep.grid.size} points already in {journal_path(out)}",
+            file=sys.stderr,
+        )
     bar = Progress(sweep.grid.size, len(done), label, progress and bool(todo))
     t0 = time.perf_counter()
     try:
@@ -243,20 +310,30 @@ def _compute(sweep, done, fh, out, backend, progress, command) -> xr.Dataset:
             done[rec["i"]] = rec
             bar.step()
     except OSError as exc:
-        raise JournalError(f"cannot append to {journal_path(out)}: {exc.strerror or exc}; the points finished "
-                           "before it are kept: free the disk or the folder and run the same command again") from None
+        raise JournalError(
+            f"cannot append to {journal_path(out)}: {exc.strerror or exc}; the points finished "
+            "before it are kept: free the disk or the folder and run the same command again"
+        ) from None
     finally:
         if fh is not None:
             fh.close()
     ref = sweep.reference_model
-    meta = {**sweep.describe(), "key": sweep.key, **backend.describe(), "points": sweep.grid.size,
-            "computed_this_run": len(todo), "wall_seconds_this_run": time.perf_counter() - t0,
-            "versions": versions(), "command": command,
-            "kernels": {m.name: m.digest for m in sweep.models.values()},
-            "systems_text": "; ".join(f"{role} {m.name} ({m.manifest['description']})"
-                                      for role, m in sweep.models.items()),
-            "parameters": dict(zip(ref.parameter_names, ref.parameter_vector(dict(sweep.grid.fixed)).tolist())),
-            "classes": list(FLAGS["c"]), "statuses": list(FLAGS["s"]), "floquet_classes": list(FLAGS["o"])}
+    meta = {
+        **sweep.describe(),
+        "key": sweep.key,
+        **backend.describe(),
+        "points": sweep.grid.size,
+        "computed_this_run": len(todo),
+        "wall_seconds_this_run": time.perf_counter() - t0,
+        "versions": versions(),
+        "command": command,
+        "kernels": {m.name: m.digest for m in sweep.models.values()},
+        "systems_text": "; ".join(f"{role} {m.name} ({m.manifest['description']})" for role, m in sweep.models.items()),
+        "parameters": dict(zip(ref.parameter_names, ref.parameter_vector(dict(sweep.grid.fixed)).tolist())),
+        "classes": list(FLAGS["c"]),
+        "statuses": list(FLAGS["s"]),
+        "floquet_classes": list(FLAGS["o"]),
+    }
     ds = dataset.to_dataset(sweep, dataset.assemble(sweep, done), meta)
     if out is not None:
         try:
@@ -264,7 +341,9 @@ def _compute(sweep, done, fh, out, backend, progress, command) -> xr.Dataset:
             dataset.write_csv(out.with_suffix(".csv"), ds, sweep)
             dataset.write_meta(out.with_suffix(".meta.json"), meta)
         except OSError as exc:
-            raise JournalError(f"cannot write {exc.filename or out}: {exc.strerror or exc}; all {sweep.grid.size} "
-                               f"points are kept in {journal_path(out)}: make the folder writable and run the same "
-                               "command again (nothing is computed again)") from None
+            raise JournalError(
+                f"cannot write {exc.filename or out}: {exc.strerror or exc}; all {sweep.grid.size} "
+                f"points are kept in {journal_path(out)}: make the folder writable and run the same "
+                "command again (nothing is computed again)"
+            ) from None
     return ds

@@ -1,5 +1,6 @@
 """A trajectory of a compiled system sampled on a given time grid (the engine's Dormand-Prince
 5(4) integrator, its steps shortened to land on each sampled time)."""
+
 from __future__ import annotations
 
 import math
@@ -17,6 +18,7 @@ TRAJECTORY_DEFAULTS = {k: DEFAULTS[k] for k in ("rtol", "atol", "max_norm", "max
 @dataclass(frozen=True)
 class Trajectory:
     """The states at `t`: `y[k, i]` is state i at time t[k]; rows past a failure are NaN."""
+
     system: str
     t: np.ndarray
     y: np.ndarray
@@ -27,9 +29,15 @@ class Trajectory:
     parameters: dict
 
     def to_dict(self) -> dict:
-        return {"system": self.system, "status": self.status, "message": self.message,
-                "states": list(self.state_labels), "parameters": self.parameters,
-                "t": self.t.tolist(), "y": self.y.tolist()}
+        return {
+            "system": self.system,
+            "status": self.status,
+            "message": self.message,
+            "states": list(self.state_labels),
+            "parameters": self.parameters,
+            "t": self.t.tolist(),
+            "y": self.y.tolist(),
+        }
 
 
 def trajectory(model: Model, times, params: dict | None = None, start="rest", **settings) -> Trajectory:
@@ -48,8 +56,17 @@ def trajectory(model: Model, times, params: dict | None = None, start="rest", **
         raise ParameterError(f"`times` must be at least 2 finite, increasing values, got shape {t.shape}")
     c = model.constants(params)
     y0 = model.start(start, c)
-    Y, code, t_stop, *_ = model.kernels.integrate(c, y0, t, float(s["rtol"]), float(s["atol"]), 0.0,
-                                                  float(s["max_norm"]), int(s["max_steps"]))
+    Y, code, t_stop, *_ = model.kernels.integrate(
+        c, y0, t, float(s["rtol"]), float(s["atol"]), 0.0, float(s["max_norm"]), int(s["max_steps"])
+    )
     name, message = st.describe(code, t_stop)
-    return Trajectory(model.name, t, Y, tuple(model.states), tuple(model.state_labels), name, message,
-                      dict(zip(model.parameter_names, model.parameter_vector(params).tolist())))
+    return Trajectory(
+        model.name,
+        t,
+        Y,
+        tuple(model.states),
+        tuple(model.state_labels),
+        name,
+        message,
+        dict(zip(model.parameter_names, model.parameter_vector(params).tolist())),
+    )

@@ -6,6 +6,7 @@ its Fig. 2b nor the e of its Fig. 4c, nor a starting state, so every point is co
 Omega in OMEGAS (PD) and e in MISMATCHES (model-based), from several starts, and the table
 says where "first point chaotic, second stable" holds and where the verdict depends on the start.
 """
+
 from __future__ import annotations
 
 import csv
@@ -31,9 +32,9 @@ OMEGAS = (0.2, 0.5, 1.0, 2.0, 4.0, 8.0)
 MISMATCHES = (-0.9, -0.8, -0.6, -0.3, 0.0)
 PD_POINTS = ((54.0, 1.0, "chaotic"), (54.0, 4.0, "stable"))
 MODEL_POINTS = ((46.0, 1.0, "chaotic"), (46.0, 8.0, "stable"))
-FIG_OMEGA = 2.0      # Fig. 3 and 5 are drawn at Omega = 2 (the paper's model-based Omega)
-FIG5_E = -0.9        # the strongest underestimate the paper maps; chaos is claimed for e < -0.6
-SEED = 20260417      # random starting states
+FIG_OMEGA = 2.0  # Fig. 3 and 5 are drawn at Omega = 2 (the paper's model-based Omega)
+FIG5_E = -0.9  # the strongest underestimate the paper maps; chaos is claimed for e < -0.6
+SEED = 20260417  # random starting states
 N_RANDOM = 3
 QUICK = dict(t_end=700.0, transient=100.0)
 
@@ -63,8 +64,12 @@ def random_starts(n: int, seed: int = SEED) -> dict:
 def cases(n_random: int) -> list[Case]:
     starts = ["rest", "desired"] + list(random_starts(n_random))
     out = [Case("pd", kp, kv, om, None, claim, s) for om in OMEGAS for kp, kv, claim in PD_POINTS for s in starts]
-    out += [Case("model", kp, kv, FIG_OMEGA, e, claim, s) for e in MISMATCHES for kp, kv, claim in MODEL_POINTS
-            for s in starts]
+    out += [
+        Case("model", kp, kv, FIG_OMEGA, e, claim, s)
+        for e in MISMATCHES
+        for kp, kv, claim in MODEL_POINTS
+        for s in starts
+    ]
     return out
 
 
@@ -102,19 +107,32 @@ def claims_table(todo, results):
     for (controller, kp, kv, om, e, claim), row in rows.items():
         found = set(row["verdicts"].values())
         holds = "yes" if found == {claim} else ("no" if claim not in found else "depends on start")
-        table.append(dict(controller=controller, Kp=kp, Kv=kv, Omega=om, e=e, claim=claim, holds=holds,
-                          **{f"verdict_{s}": v for s, v in row["verdicts"].items()},
-                          lambda1_rest=row["lam"]["rest"], stderr_rest=row["err"]["rest"],
-                          lambda1_max=max(row["lam"].values()), lambda1_min=min(row["lam"].values()),
-                          first_block_rest=row["blocks_rest"].largest_first_block,
-                          last_block_rest=row["blocks_rest"].largest_last_block,
-                          positive_blocks_rest=row["blocks_rest"].positive_block_fraction,
-                          tracking_error_rest=row["track"]["rest"]))
+        table.append(
+            dict(
+                controller=controller,
+                Kp=kp,
+                Kv=kv,
+                Omega=om,
+                e=e,
+                claim=claim,
+                holds=holds,
+                **{f"verdict_{s}": v for s, v in row["verdicts"].items()},
+                lambda1_rest=row["lam"]["rest"],
+                stderr_rest=row["err"]["rest"],
+                lambda1_max=max(row["lam"].values()),
+                lambda1_min=min(row["lam"].values()),
+                first_block_rest=row["blocks_rest"].largest_first_block,
+                last_block_rest=row["blocks_rest"].largest_last_block,
+                positive_blocks_rest=row["blocks_rest"].positive_block_fraction,
+                tracking_error_rest=row["track"]["rest"],
+            )
+        )
     return table
 
 
 def plot_running(results_by_title: dict, path: Path, suptitle: str):
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
@@ -145,9 +163,20 @@ def _fmt(v):
 
 
 def write_table(table, out: Path, starts: list[str]):
-    cols = ["controller", "Kp", "Kv", "Omega", "e", "claim", "holds"] + [f"verdict_{s}" for s in starts] + \
-        ["lambda1_rest", "stderr_rest", "lambda1_min", "lambda1_max", "first_block_rest", "last_block_rest",
-         "positive_blocks_rest", "tracking_error_rest"]
+    cols = (
+        ["controller", "Kp", "Kv", "Omega", "e", "claim", "holds"]
+        + [f"verdict_{s}" for s in starts]
+        + [
+            "lambda1_rest",
+            "stderr_rest",
+            "lambda1_min",
+            "lambda1_max",
+            "first_block_rest",
+            "last_block_rest",
+            "positive_blocks_rest",
+            "tracking_error_rest",
+        ]
+    )
     with open(out / "lyapunov_claims.csv", "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=cols)
         w.writeheader()
@@ -173,64 +202,90 @@ def main(out, quick=False) -> list[str]:
     results = run_cases(todo, settings, n_random, record=is_fig)
     elapsed = time.perf_counter() - t0
     figs = {(c.controller, c.Kv): r for c, r in zip(todo, results) if is_fig(c)}
-    plot_running({"(a) (Kp, Kv) = (54, 1)": figs[("pd", 1.0)], "(b) (Kp, Kv) = (54, 4)": figs[("pd", 4.0)]},
-                 out / "fig3_pd_lyapunov.png", f"Fig. 3: PD control, Ω = {FIG_OMEGA:g}, start at rest")
-    plot_running({"(a) (Kp, Kv) = (46, 1)": figs[("model", 1.0)], "(b) (Kp, Kv) = (46, 8)": figs[("model", 8.0)]},
-                 out / "fig5_model_lyapunov.png",
-                 f"Fig. 5: model-based control, Ω = {FIG_OMEGA:g}, e = {FIG5_E:g}, start at rest")
+    plot_running(
+        {"(a) (Kp, Kv) = (54, 1)": figs[("pd", 1.0)], "(b) (Kp, Kv) = (54, 4)": figs[("pd", 4.0)]},
+        out / "fig3_pd_lyapunov.png",
+        f"Fig. 3: PD control, Ω = {FIG_OMEGA:g}, start at rest",
+    )
+    plot_running(
+        {"(a) (Kp, Kv) = (46, 1)": figs[("model", 1.0)], "(b) (Kp, Kv) = (46, 8)": figs[("model", 8.0)]},
+        out / "fig5_model_lyapunov.png",
+        f"Fig. 5: model-based control, Ω = {FIG_OMEGA:g}, e = {FIG5_E:g}, start at rest",
+    )
     table = claims_table(todo, results)
     md = write_table(table, out, starts)
-    meta = {"robochaos": robochaos.__version__, "python": platform.python_version(), "numpy": np.__version__,
-            "settings": settings, "random_start_seed": SEED, "random_starts": {k: v.tolist() for k, v in
-                                                                              random_starts(n_random).items()},
-            "quick": quick, "wall_seconds": elapsed}
-    (out / "lyapunov_claims.json").write_text(json.dumps(
-        {"meta": meta, "table": table,
-         "runs": [{"case": c.__dict__, "result": r.to_dict()} for c, r in zip(todo, results)]}, indent=1))
+    meta = {
+        "robochaos": robochaos.__version__,
+        "python": platform.python_version(),
+        "numpy": np.__version__,
+        "settings": settings,
+        "random_start_seed": SEED,
+        "random_starts": {k: v.tolist() for k, v in random_starts(n_random).items()},
+        "quick": quick,
+        "wall_seconds": elapsed,
+    }
+    (out / "lyapunov_claims.json").write_text(
+        json.dumps(
+            {
+                "meta": meta,
+                "table": table,
+                "runs": [{"case": c.__dict__, "result": r.to_dict()} for c, r in zip(todo, results)],
+            },
+            indent=1,
+        )
+    )
     fig35 = write_claims(out, md, table, meta)
-    print(f"wrote {out}/fig3_pd_lyapunov.png, fig5_model_lyapunov.png, lyapunov_claims.(md|csv|json) "
-          f"in {elapsed:.0f} s", file=sys.stderr)
+    print(
+        f"wrote {out}/fig3_pd_lyapunov.png, fig5_model_lyapunov.png, lyapunov_claims.(md|csv|json) in {elapsed:.0f} s",
+        file=sys.stderr,
+    )
     map_lines = maps.main(out, quick=quick)
     return map_lines + ["#" + line if line.startswith("#") else line for line in fig35]
 
 
 def write_claims(out: Path, md_table: list[str], table, meta) -> list[str]:
     """lyapunov_claims.md; returns its lines for the report."""
+
     def count(ctrl, claim, holds):
         return sum(1 for r in table if r["controller"] == ctrl and r["claim"] == claim and r["holds"] == holds)
+
     s = meta["settings"]
     summary = []
     for ctrl, what, n in (("pd", "Omega", len(OMEGAS)), ("model", "e", len(MISMATCHES))):
         for claim in ("chaotic", "stable"):
-            summary.append(f"- {ctrl}, claimed {claim}: holds at {count(ctrl, claim, 'yes')} of {n} values of {what}, "
-                           f"depends on the start at {count(ctrl, claim, 'depends on start')}, "
-                           f"fails at {count(ctrl, claim, 'no')}.")
-    text = "\n".join([
-        "# The paper's claims about its Fig. 3 and Fig. 5, on the full equations",
-        "",
-        "Generated by `make figures` (robochaos " + meta["robochaos"] + "). Each verdict is from the Lyapunov",
-        f"spectrum of the full equations over tau in ({s['transient']:g}, {s['t_end']:g}], rtol {s['rtol']:g}, "
-        f"atol {s['atol']:g}, {s['blocks']} blocks;",
-        "chaotic: largest exponent above 3 standard errors and positive in the last block; transient_chaos:",
-        "positive early blocks, then a settled run of negative ones; stable: below zero by 3 standard errors",
-        "and in the last block; marginal: neither (the first that holds wins, docs/runtime.md). The block",
-        "columns (from rest) show how the finite-time exponent moved over the window. The claim holds where every",
-        "start gives the claimed verdict. Starts: at rest, on the desired trajectory, and seeded random",
-        f"states (seed {meta['random_start_seed']}). Tracking error: the largest |theta_d,i - theta_i| after the",
-        "transient, in rad, from rest. A negative exponent is not tracking: see that column.",
-        "A marginal verdict with a clearly positive exponent but a negative last block is intermittent chaos",
-        "or a transient too short to call settled; a longer run (`robochaos lyap --t-end`) tells.",
-        "",
-        "## Summary",
-        "",
-        *summary,
-        "",
-        "## Table",
-        "",
-        *md_table,
-        "",
-        "Figures: `fig3_pd_lyapunov.png` (Omega = 2), `fig5_model_lyapunov.png` (Omega = 2, e = -0.9).",
-        "",
-    ])
+            summary.append(
+                f"- {ctrl}, claimed {claim}: holds at {count(ctrl, claim, 'yes')} of {n} values of {what}, "
+                f"depends on the start at {count(ctrl, claim, 'depends on start')}, "
+                f"fails at {count(ctrl, claim, 'no')}."
+            )
+    text = "\n".join(
+        [
+            "# The paper's claims about its Fig. 3 and Fig. 5, on the full equations",
+            "",
+            "Generated by `make figures` (robochaos " + meta["robochaos"] + "). Each verdict is from the Lyapunov",
+            f"spectrum of the full equations over tau in ({s['transient']:g}, {s['t_end']:g}], rtol {s['rtol']:g}, "
+            f"atol {s['atol']:g}, {s['blocks']} blocks;",
+            "chaotic: largest exponent above 3 standard errors and positive in the last block; transient_chaos:",
+            "positive early blocks, then a settled run of negative ones; stable: below zero by 3 standard errors",
+            "and in the last block; marginal: neither (the first that holds wins, docs/runtime.md). The block",
+            "columns (from rest) show how the finite-time exponent moved over the window. The claim holds where every",
+            "start gives the claimed verdict. Starts: at rest, on the desired trajectory, and seeded random",
+            f"states (seed {meta['random_start_seed']}). Tracking error: the largest |theta_d,i - theta_i| after the",
+            "transient, in rad, from rest. A negative exponent is not tracking: see that column.",
+            "A marginal verdict with a clearly positive exponent but a negative last block is intermittent chaos",
+            "or a transient too short to call settled; a longer run (`robochaos lyap --t-end`) tells.",
+            "",
+            "## Summary",
+            "",
+            *summary,
+            "",
+            "## Table",
+            "",
+            *md_table,
+            "",
+            "Figures: `fig3_pd_lyapunov.png` (Omega = 2), `fig5_model_lyapunov.png` (Omega = 2, e = -0.9).",
+            "",
+        ]
+    )
     (out / "lyapunov_claims.md").write_text(text)
     return text.splitlines()

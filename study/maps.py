@@ -3,6 +3,7 @@ for four e), by the slow flow in the paper's marker scheme, beside the full equa
 exponent and tracking error on the same grid; the agreement between the two methods, and the
 paper's section-5 observations checked against each.
 """
+
 from __future__ import annotations
 
 import csv
@@ -26,18 +27,20 @@ RESOLUTIONS = {
     "default": ("0:100:51", "0:20:21", {}),
     "quick": ("0:100:11", "0:20:6", dict(t_end=700.0, transient=100.0)),
 }
-LOW_KV = 5.0              # "low Kv" in the paper's observation: the lowest quarter of its 0-20 range
-MID_KP = (10.0, 90.0)     # "mid-range Kp": away from both ends of 0-100
-NEAR_SINGULAR = 0.05      # |omega_k - 1| below this: near the paper variant's singular first order (omega_k = Omega)
+LOW_KV = 5.0  # "low Kv" in the paper's observation: the lowest quarter of its 0-20 range
+MID_KP = (10.0, 90.0)  # "mid-range Kp": away from both ends of 0-100
+NEAR_SINGULAR = 0.05  # |omega_k - 1| below this: near the paper variant's singular first order (omega_k = Omega)
 STABLE = (CLASSES.index("stable_routh_hurwitz"), CLASSES.index("stable_lyapunov"))
 CHAOTIC = CLASSES.index("chaotic")
 PANEL_TITLES = {"Omega": "Ω", "e": "e"}
-CAPTION = ("λ1: a diverging scale centred at 0, clipped at the largest positive exponent. Tracking error: the "
-           "largest over the joints after the transient, the unwrapped angle difference (where a joint slips whole "
-           "turns, at Kv = 0, it reads far above π). Kp = 0 (the first column): no restoring force, a neutral drift "
-           "(λ1 = 0 exactly), and the slow flow is not defined (a zero natural frequency). Kv = 0 (the bottom row): "
-           "undamped. Both lie outside the paper's premise and are left out of the counts. White cells: no exponent, "
-           "the run failed (unbounded or out of its step budget). Slow-flow markers in the paper's scheme (Fig. 2, 4).")
+CAPTION = (
+    "λ1: a diverging scale centred at 0, clipped at the largest positive exponent. Tracking error: the "
+    "largest over the joints after the transient, the unwrapped angle difference (where a joint slips whole "
+    "turns, at Kv = 0, it reads far above π). Kp = 0 (the first column): no restoring force, a neutral drift "
+    "(λ1 = 0 exactly), and the slow flow is not defined (a zero natural frequency). Kv = 0 (the bottom row): "
+    "undamped. Both lie outside the paper's premise and are left out of the counts. White cells: no exponent, "
+    "the run failed (unbounded or out of its step budget). Slow-flow markers in the paper's scheme (Fig. 2, 4)."
+)
 
 
 def figure_maps(resolution: str, variant: str = "paper") -> dict:
@@ -70,14 +73,21 @@ def agreement(panel: dict) -> dict:
     s, f = panel["sf_class"], panel["full_class"]
     s_ch, f_ch = s == CHAOTIC, f == CHAOTIC
     s_st, f_st = np.isin(s, STABLE), f == CLASSES.index("stable_lyapunov")
-    return {"points": int(s.size),
-            "slowflow_chaotic": int(s_ch.sum()), "slowflow_stable": int(s_st.sum()),
-            "slowflow_stable_rh": int((s == STABLE[0]).sum()), "slowflow_other": int((~s_ch & ~s_st).sum()),
-            "full_chaotic": int(f_ch.sum()), "full_stable": int(f_st.sum()), "full_other": int((~f_ch & ~f_st).sum()),
-            "both_chaotic": int((s_ch & f_ch).sum()), "both_stable": int((s_st & f_st).sum()),
-            "chaos_missed_by_slowflow": int((s_st & f_ch).sum()),
-            "chaos_only_in_slowflow": int((s_ch & f_st).sum()),
-            "slowflow_chaotic_near_singular": int((s_ch & _near_singular(panel)).sum())}
+    return {
+        "points": int(s.size),
+        "slowflow_chaotic": int(s_ch.sum()),
+        "slowflow_stable": int(s_st.sum()),
+        "slowflow_stable_rh": int((s == STABLE[0]).sum()),
+        "slowflow_other": int((~s_ch & ~s_st).sum()),
+        "full_chaotic": int(f_ch.sum()),
+        "full_stable": int(f_st.sum()),
+        "full_other": int((~f_ch & ~f_st).sum()),
+        "both_chaotic": int((s_ch & f_ch).sum()),
+        "both_stable": int((s_st & f_st).sum()),
+        "chaos_missed_by_slowflow": int((s_st & f_ch).sum()),
+        "chaos_only_in_slowflow": int((s_ch & f_st).sum()),
+        "slowflow_chaotic_near_singular": int((s_ch & _near_singular(panel)).sum()),
+    }
 
 
 def _near_singular(panel: dict) -> np.ndarray:
@@ -116,23 +126,40 @@ def observations(sources: list[tuple]) -> list[dict]:
         by_om = {om: _chaotic_gains(kp, kv, _plane(d2, key, Omega=om)) for om in d2.Omega.values.tolist()}
         low = [om for om in by_om if om <= 2.0]
         n_low = {om: by_om[om][0].size for om in low}
-        in_box = {om: int(((by_om[om][1] <= LOW_KV) & (by_om[om][0] >= MID_KP[0]) & (by_om[om][0] <= MID_KP[1])).sum())
-                  for om in low}
+        in_box = {
+            om: int(((by_om[om][1] <= LOW_KV) & (by_om[om][0] >= MID_KP[0]) & (by_om[om][0] <= MID_KP[1])).sum())
+            for om in low
+        }
         ok = any(n_low.values()) and all(in_box[om] >= 0.9 * n_low[om] for om in low)
-        rows.append(dict(observation=f"PD: chaos for low Kv (<= {LOW_KV:g}) and mid-range Kp "
-                                     f"({MID_KP[0]:g}-{MID_KP[1]:g}) at low Ω (<= 2)",
-                         method=method, reproduced="yes" if ok else "no",
-                         evidence="; ".join(f"Ω={om:g}: {n_low[om]} chaotic, {in_box[om]} in the box" for om in low)))
+        rows.append(
+            dict(
+                observation=f"PD: chaos for low Kv (<= {LOW_KV:g}) and mid-range Kp "
+                f"({MID_KP[0]:g}-{MID_KP[1]:g}) at low Ω (<= 2)",
+                method=method,
+                reproduced="yes" if ok else "no",
+                evidence="; ".join(f"Ω={om:g}: {n_low[om]} chaotic, {in_box[om]} in the box" for om in low),
+            )
+        )
         high = [om for om in by_om if om >= 8.0]
         n_high = {om: by_om[om][0].size for om in high}
-        rows.append(dict(observation="PD: no chaos at any gains for Ω >= 8", method=method,
-                         reproduced="yes" if not any(n_high.values()) else "no",
-                         evidence="; ".join(f"Ω={om:g}: {n} chaotic" for om, n in n_high.items())))
+        rows.append(
+            dict(
+                observation="PD: no chaos at any gains for Ω >= 8",
+                method=method,
+                reproduced="yes" if not any(n_high.values()) else "no",
+                evidence="; ".join(f"Ω={om:g}: {n} chaotic" for om, n in n_high.items()),
+            )
+        )
         means = [(om, float(by_om[om][0].mean())) for om in sorted(by_om) if by_om[om][0].size]
         shifts = len(means) >= 2 and all(a[1] <= b[1] for a, b in zip(means, means[1:]))
-        rows.append(dict(observation="PD: the chaotic region moves to lower Kp as Ω falls (near the origin at Ω = 0.2)",
-                         method=method, reproduced="yes" if shifts else "no",
-                         evidence="; ".join(f"Ω={om:g}: mean Kp {m:.0f}" for om, m in means) or "no chaotic points"))
+        rows.append(
+            dict(
+                observation="PD: the chaotic region moves to lower Kp as Ω falls (near the origin at Ω = 0.2)",
+                method=method,
+                reproduced="yes" if shifts else "no",
+                evidence="; ".join(f"Ω={om:g}: mean Kp {m:.0f}" for om, m in means) or "no chaotic points",
+            )
+        )
         es = d4.e.values.tolist()
         kp4, kv4 = d4.Kp.values, d4.Kv.values
         by_e = {e: int(_positive_chaotic(kp4, kv4, _plane(d4, key, e=e)).sum()) for e in es}
@@ -143,10 +170,17 @@ def observations(sources: list[tuple]) -> list[dict]:
                 panel = {k: _plane(d4, k, e=e) for k in ("sf_class", "sf_omega1", "sf_omega2") if k in d4}
                 mask = _positive_chaotic(kp4, kv4, panel["sf_class"])
                 near[e] = int((mask & _near_singular(panel)).sum())
-        rows.append(dict(observation="model-based, Ω = 2: chaos only for e < -0.6", method=method,
-                         reproduced="yes" if ok else "no",
-                         evidence="; ".join(f"e={e:g}: {n} chaotic" + (f" ({near[e]} near ω_k = Ω)" if e in near else "")
-                                            for e, n in by_e.items())))
+        rows.append(
+            dict(
+                observation="model-based, Ω = 2: chaos only for e < -0.6",
+                method=method,
+                reproduced="yes" if ok else "no",
+                evidence="; ".join(
+                    f"e={e:g}: {n} chaotic" + (f" ({near[e]} near ω_k = Ω)" if e in near else "")
+                    for e, n in by_e.items()
+                ),
+            )
+        )
     return rows
 
 
@@ -154,6 +188,7 @@ def plot(ds, path: Path, title: str):
     """Row 1: the slow-flow map in the paper's markers; row 2: the full equations' largest exponent;
     row 3: the tracking error on the attractor (full equations, from rest)."""
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib.colors import LogNorm
@@ -171,14 +206,17 @@ def plot(ds, path: Path, title: str):
     track_all = np.concatenate([np.fmax(*[p[k] for k in p if k.startswith("full_track_")]).ravel() for _, p in ps])
     tpos = track_all[np.isfinite(track_all) & (track_all > 0)]
     tnorm = LogNorm(max(tpos.min(), 1e-6), tpos.max()) if tpos.size else None
-    styles = [("stable_routh_hurwitz", dict(marker=".", s=4, c="0.35", label="stable (Routh-Hurwitz)")),
-              ("stable_lyapunov", dict(marker="o", s=14, facecolors="none", edgecolors="tab:blue", lw=0.7,
-                                       label="stable (Lyapunov)")),
-              ("chaotic", dict(marker="o", s=16, c="k", label="chaotic")),
-              ("marginal", dict(marker="x", s=14, c="tab:orange", lw=0.8, label="marginal")),
-              ("failed", dict(marker="+", s=14, c="tab:red", lw=0.8, label="failed")),
-              ("transient_chaos", dict(marker="o", s=16, facecolors="none", edgecolors="k", lw=0.8,
-                                       label="transient chaos"))]
+    styles = [
+        ("stable_routh_hurwitz", dict(marker=".", s=4, c="0.35", label="stable (Routh-Hurwitz)")),
+        (
+            "stable_lyapunov",
+            dict(marker="o", s=14, facecolors="none", edgecolors="tab:blue", lw=0.7, label="stable (Lyapunov)"),
+        ),
+        ("chaotic", dict(marker="o", s=16, c="k", label="chaotic")),
+        ("marginal", dict(marker="x", s=14, c="tab:orange", lw=0.8, label="marginal")),
+        ("failed", dict(marker="+", s=14, c="tab:red", lw=0.8, label="failed")),
+        ("transient_chaos", dict(marker="o", s=16, facecolors="none", edgecolors="k", lw=0.8, label="transient chaos")),
+    ]
     for col, (ptitle, p) in enumerate(ps):
         ax = axes[0, col]
         for name, style in styles:
@@ -209,8 +247,7 @@ def plot(ds, path: Path, title: str):
     lax = fig.add_subplot(gs[0, -1])
     lax.axis("off")
     lax.legend(h, labels, loc="center left", fontsize=8, title="slow flow", title_fontsize=8)
-    fig.colorbar(im, cax=fig.add_subplot(gs[1, -1]), extend="both",
-                 label="λ1 (per unit τ)")
+    fig.colorbar(im, cax=fig.add_subplot(gs[1, -1]), extend="both", label="λ1 (per unit τ)")
     fig.colorbar(im2, cax=fig.add_subplot(gs[2, -1]), label="max |θd - θ| (rad)")
     fig.suptitle(title)
     fig.get_layout_engine().set(rect=(0, 0.05, 1, 0.95))
@@ -220,8 +257,9 @@ def plot(ds, path: Path, title: str):
 
 
 def _md(rows: list[dict], cols: list[str]) -> list[str]:
-    return ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)] + \
-        ["| " + " | ".join(str(r[c]) for c in cols) + " |" for r in rows]
+    return ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)] + [
+        "| " + " | ".join(str(r[c]) for c in cols) + " |" for r in rows
+    ]
 
 
 def main(out: Path, quick: bool = False, threads: int | None = None) -> list[str]:
@@ -236,8 +274,14 @@ def main(out: Path, quick: bool = False, threads: int | None = None) -> list[str
             system = spec.pop("system")
             tag = "" if variant == "paper" else "_consistent"
             print(f"{name}: {system}, {spec['method']}, {variant} slow flow", file=sys.stderr)
-            results[name + tag] = robochaos.chaos_map(system, out=folder / f"{name}_{system}{tag}.nc", threads=threads,
-                                                      progress=True, replace_stale=True, **spec)
+            results[name + tag] = robochaos.chaos_map(
+                system,
+                out=folder / f"{name}_{system}{tag}.nc",
+                threads=threads,
+                progress=True,
+                replace_stale=True,
+                **spec,
+            )
     d2, d4 = results["fig2"], results["fig4"]
     c2, c4 = results["fig2_consistent"], results["fig4_consistent"]
     plot(d2, out / "fig2_pd_maps.png", "Fig. 2: chaos maps for PD control")
@@ -255,8 +299,13 @@ def main(out: Path, quick: bool = False, threads: int | None = None) -> list[str
         w = csv.DictWriter(fh, fieldnames=cols)
         w.writeheader()
         w.writerows(table)
-    obs = observations([("slow flow (paper variant)", d2, d4, "sf_class"), ("full equations", d2, d4, "full_class"),
-                        ("slow flow (consistent variant)", c2, c4, "sf_class")])
+    obs = observations(
+        [
+            ("slow flow (paper variant)", d2, d4, "sf_class"),
+            ("full equations", d2, d4, "full_class"),
+            ("slow flow (consistent variant)", c2, c4, "sf_class"),
+        ]
+    )
     with open(out / "paper_observations.csv", "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(obs[0]))
         w.writeheader()
@@ -291,8 +340,25 @@ def main(out: Path, quick: bool = False, threads: int | None = None) -> list[str
         f"where a natural frequency is within {NEAR_SINGULAR:g} of the forcing frequency, where the paper "
         "variant's first-order response (F1, F2 ~ 1/E_f) is singular and its slow flow not to be trusted.",
         "",
-        *_md(table, ["figure", "panel", "slow flow", "points", "slowflow_chaotic", "full_chaotic", "both_chaotic",
-                     "slowflow_stable", "full_stable", "both_stable", "chaos_missed_by_slowflow",
-                     "chaos_only_in_slowflow", "slowflow_chaotic_near_singular", "slowflow_other", "full_other"]),
+        *_md(
+            table,
+            [
+                "figure",
+                "panel",
+                "slow flow",
+                "points",
+                "slowflow_chaotic",
+                "full_chaotic",
+                "both_chaotic",
+                "slowflow_stable",
+                "full_stable",
+                "both_stable",
+                "chaos_missed_by_slowflow",
+                "chaos_only_in_slowflow",
+                "slowflow_chaotic_near_singular",
+                "slowflow_other",
+                "full_other",
+            ],
+        ),
         "",
     ]

@@ -1,13 +1,14 @@
 """What every figure of the study shares: how it is saved, and the colour scale of the largest
 Lyapunov exponent."""
+
 from __future__ import annotations
 
 from pathlib import Path
 
 import numpy as np
 
-DPI = 300                 # print resolution; a PDF (vector) is written beside every PNG
-LAMBDA_MIN_SCALE = 0.05   # the exponent's colour scale never ends below this (per unit tau)
+DPI = 300  # print resolution; a PDF (vector) is written beside every PNG
+LAMBDA_MIN_SCALE = 0.05  # the exponent's colour scale never ends below this (per unit tau)
 
 
 def save(fig, path: Path) -> None:

@@ -1,4 +1,5 @@
 """Shared fixtures: compiled models (built once per session into the normal kernel cache)."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -49,6 +50,7 @@ def user_model(tmp_path_factory):
                 path = SYSTEMS / f"{name}.py"
             cache[name] = derive_file(path, tmp_path_factory.mktemp(name))
         return cache[name]
+
     return get
 
 

@@ -1,5 +1,6 @@
 """The appendix audit: every verdict asserted, so a change to the engine or the transcription that flips
 one fails; the second opinion from the full equations; what the typos change."""
+
 import json
 
 import pytest
@@ -9,26 +10,52 @@ from robochaos.derive.appendix import model as printed_model
 from robochaos.derive.appendix import pd as printed_pd
 
 DIFFERS = {
-    "c21": "a reciprocal", "c22": "a reciprocal", "R24": "a sign",
-    "R11": "a misplaced bracket", "S11": "a misplaced bracket",
-    "eq. 11": "a dropped sin", "eq. 1": "a dropped I2",
+    "c21": "a reciprocal",
+    "c22": "a reciprocal",
+    "R24": "a sign",
+    "R11": "a misplaced bracket",
+    "S11": "a misplaced bracket",
+    "eq. 11": "a dropped sin",
+    "eq. 1": "a dropped I2",
 }
 READINGS = {
-    "Lq1": "Lq1/Kpn**2", "Lq2": "Lq2/Kpn", "omega1": "1/(2 Lq3)", "omega2": "1/(2 Lq3)",
-    "L21": "S1j in the first term", "L23": "S1j in the first term",
-    "J13": "(-J131 + I*J132)", "J14": "(-J14r + I*J14)", "J23": "(-J231 + I*J232)",
+    "Lq1": "Lq1/Kpn**2",
+    "Lq2": "Lq2/Kpn",
+    "omega1": "1/(2 Lq3)",
+    "omega2": "1/(2 Lq3)",
+    "L21": "S1j in the first term",
+    "L23": "S1j in the first term",
+    "J13": "(-J131 + I*J132)",
+    "J14": "(-J14r + I*J14)",
+    "J23": "(-J231 + I*J232)",
 }
 UNDEFINED = set(printed_pd.UNDEFINED)
 
 
-MODEL_DIFFERS = {"Lq2": "a missing -", "Lq3": "a spurious term 2 P1 alpha3^2", "omega1": "a missing factor 2",
-                 "omega2": "a missing factor 2", "Q224": "the sign of the last term", "R223": "the sign of the last term",
-                 "Q24": "the P2P3 terms", "R15": "a sign", "R25": "a sign",
-                 "Q222": "no single edit found", "R222": "no single edit found",
-                 "Ja5": "the sign of the E1 term", "Ja6": "the sign of the E1 term"}
-MODEL_READINGS = {"Lq1": "Lq2/Kpn", "Q122": "(E^2/2) on both terms",
-                  **{f"J{k}": f"J{k}s" for k in (13, 14, 15, 16, 23, 25)},
-                  "Ja1": "J131", "Ja2": "J132", "Ja3": "J14r", "Ja4": "J14"}
+MODEL_DIFFERS = {
+    "Lq2": "a missing -",
+    "Lq3": "a spurious term 2 P1 alpha3^2",
+    "omega1": "a missing factor 2",
+    "omega2": "a missing factor 2",
+    "Q224": "the sign of the last term",
+    "R223": "the sign of the last term",
+    "Q24": "the P2P3 terms",
+    "R15": "a sign",
+    "R25": "a sign",
+    "Q222": "no single edit found",
+    "R222": "no single edit found",
+    "Ja5": "the sign of the E1 term",
+    "Ja6": "the sign of the E1 term",
+}
+MODEL_READINGS = {
+    "Lq1": "Lq2/Kpn",
+    "Q122": "(E^2/2) on both terms",
+    **{f"J{k}": f"J{k}s" for k in (13, 14, 15, 16, 23, 25)},
+    "Ja1": "J131",
+    "Ja2": "J132",
+    "Ja3": "J14r",
+    "Ja4": "J14",
+}
 
 
 @pytest.fixture(scope="module")
@@ -40,7 +67,11 @@ def audit(tmp_path_factory):
 
 def test_every_printed_formula_has_its_verdict(audit):
     _, data, by_name = audit
-    names = {f.name for f in printed_pd.FORMULAS} | UNDEFINED | {"eq. 1", "eq. 8", "eq. 11", "eq. 20 (PD)", "eq. 20 (model-based)"}
+    names = (
+        {f.name for f in printed_pd.FORMULAS}
+        | UNDEFINED
+        | {"eq. 1", "eq. 8", "eq. 11", "eq. 20 (PD)", "eq. 20 (model-based)"}
+    )
     assert set(by_name) == names
     for name, v in by_name.items():
         if name in DIFFERS:
@@ -96,8 +127,9 @@ def test_the_full_equations_side_with_the_derivation(audit, key):
 def test_eq27_holds_in_the_papers_frame_and_the_typos_change_the_verdict(audit):
     _, data, _ = audit
     for key in ("slow_flow_eq27", "polar_eq26"):
-        assert all(r["verdict"] == "matches under a stated reading" and r["max_rel_error"] < 1e-10
-                   for r in data[key]), key
+        assert all(
+            r["verdict"] == "matches under a stated reading" and r["max_rel_error"] < 1e-10 for r in data[key]
+        ), key
     stab = {(r["point"], r["coefficients"]): r for r in data["consequences"]["stability"]}
     p = "Table 1, (Kp, Kv, Omega) = (54, 1, 2)"
     assert stab[(p, "derived")]["verdict at the smallest"] == "unstable"

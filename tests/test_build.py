@@ -1,12 +1,13 @@
 """The kernel cache: content-hash keys, atomic concurrent builds, explained failures."""
+
 import os
 import shutil
 import subprocess
 import sys
 
 import pytest
-
 from conftest import ROOT
+
 from robochaos.runtime import build
 
 
@@ -41,11 +42,14 @@ def test_key_is_stable_and_covers_the_engine_and_the_opt_in_flags(pd, tmp_path, 
 def test_two_processes_building_at_once_both_succeed(private_cache, tmp_path):
     src = tmp_path / "pd"
     shutil.copytree(ROOT / "generated" / "pd", src)
-    code = ("import sys; from robochaos.runtime import build; m = build.load(sys.argv[1]); "
-            "print(m.info()['N'])")
+    code = "import sys; from robochaos.runtime import build; m = build.load(sys.argv[1]); print(m.info()['N'])"
     env = {**os.environ, "ROBOCHAOS_CACHE": str(private_cache)}
-    procs = [subprocess.Popen([sys.executable, "-c", code, str(src)], env=env, stdout=subprocess.PIPE,
-                              stderr=subprocess.PIPE, text=True) for _ in range(2)]
+    procs = [
+        subprocess.Popen(
+            [sys.executable, "-c", code, str(src)], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+        )
+        for _ in range(2)
+    ]
     outs = [p.communicate(timeout=300) for p in procs]
     assert [p.returncode for p in procs] == [0, 0], outs
     assert [o[0].strip() for o in outs] == ["4", "4"]
@@ -89,6 +93,7 @@ def test_another_compiler_command_builds_a_working_module(private_cache, pd):
     """`CC=cc` (another spelling, another key) compiles and links through the same configuration."""
     env = {**os.environ, "ROBOCHAOS_CACHE": str(private_cache), "CC": "cc"}
     code = "import sys; from robochaos.runtime import build; print(build.load(sys.argv[1]).info()['N'])"
-    proc = subprocess.run([sys.executable, "-c", code, str(pd.directory)], env=env, capture_output=True, text=True,
-                          timeout=300)
+    proc = subprocess.run(
+        [sys.executable, "-c", code, str(pd.directory)], env=env, capture_output=True, text=True, timeout=300
+    )
     assert proc.returncode == 0 and proc.stdout.strip() == "4", proc.stderr

@@ -1,11 +1,12 @@
 """The command line: results as text and JSON, and bad input refused with a named value."""
+
 import json
 import subprocess
 import sys
 
 import pytest
-
 from conftest import ROOT, SYSTEMS
+
 from robochaos.cli import main
 
 SHORT = ["--t-end", "300", "--transient", "50"]
@@ -18,8 +19,9 @@ def run(capsys, *args):
 
 
 def test_json_result_is_consistent(capsys):
-    code, out, _ = run(capsys, "lyap", "--controller", "pd", "--Kp", "54", "--Kv", "1", "--omega", "2",
-                       *SHORT, "--json")
+    code, out, _ = run(
+        capsys, "lyap", "--controller", "pd", "--Kp", "54", "--Kv", "1", "--omega", "2", *SHORT, "--json"
+    )
     res = json.loads(out)
     assert code == 0 and res["status"] == "ok" and len(res["exponents"]) == 4
     assert res["settings"]["parameters"]["Kp"] == 54 and res["settings"]["parameters"]["Omega"] == 2
@@ -36,26 +38,42 @@ def test_text_output_labels_units(capsys):
 
 
 def test_user_system_with_param(capsys):
-    code, out, _ = run(capsys, "lyap", "--system", str(ROOT / "examples" / "lorenz.py"), "--param", "rho=28",
-                       "--start", "1,1,1", "--t-end", "200", "--transient", "20", "--json")
+    code, out, _ = run(
+        capsys,
+        "lyap",
+        "--system",
+        str(ROOT / "examples" / "lorenz.py"),
+        "--param",
+        "rho=28",
+        "--start",
+        "1,1,1",
+        "--t-end",
+        "200",
+        "--transient",
+        "20",
+        "--json",
+    )
     res = json.loads(out)
     assert code == 0 and len(res["exponents"]) == 3 and res["exponents"][0] > 0.5
 
 
-@pytest.mark.parametrize("args, message", [
-    (["--omega", "0"], "`Omega` must be greater than 0"),
-    (["--omega", "-2"], "`Omega` must be greater than 0"),
-    (["--controller", "model", "--e", "-1"], "`e` must be greater than -1 (masses cannot be negative), got -1"),
-    (["--controller", "model", "--e", "-1.5"], "got -1.5"),
-    (["--controller", "pd", "--e", "0.1"], "unknown parameter 'e' for system `pd`"),
-    (["--param", "mass=3"], "unknown parameter 'mass'"),
-    (["--param", "m1=-2"], "`m1` must be greater than 0 (a mass, length or inertia must be positive)"),
-    (["--start", "1,2"], "a starting state needs 4 finite numbers"),
-    (["--start", "sideways"], "start must be one of rest, desired"),
-    (["--t-end", "100"], "`t_end` must be greater than `transient`"),
-    (["--system", str(SYSTEMS / "no_system.py")], "must define `system = System(...)`"),
-    (["--system", str(SYSTEMS / "missing.py")], "does not exist"),
-])
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["--omega", "0"], "`Omega` must be greater than 0"),
+        (["--omega", "-2"], "`Omega` must be greater than 0"),
+        (["--controller", "model", "--e", "-1"], "`e` must be greater than -1 (masses cannot be negative), got -1"),
+        (["--controller", "model", "--e", "-1.5"], "got -1.5"),
+        (["--controller", "pd", "--e", "0.1"], "unknown parameter 'e' for system `pd`"),
+        (["--param", "mass=3"], "unknown parameter 'mass'"),
+        (["--param", "m1=-2"], "`m1` must be greater than 0 (a mass, length or inertia must be positive)"),
+        (["--start", "1,2"], "a starting state needs 4 finite numbers"),
+        (["--start", "sideways"], "start must be one of rest, desired"),
+        (["--t-end", "100"], "`t_end` must be greater than `transient`"),
+        (["--system", str(SYSTEMS / "no_system.py")], "must define `system = System(...)`"),
+        (["--system", str(SYSTEMS / "missing.py")], "does not exist"),
+    ],
+)
 def test_bad_input_is_refused_with_the_value_named(capsys, args, message):
     code, out, err = run(capsys, "lyap", *args)
     assert code == 2 and out == ""
@@ -63,8 +81,9 @@ def test_bad_input_is_refused_with_the_value_named(capsys, args, message):
 
 
 def test_non_number_is_refused_by_the_installed_command():
-    proc = subprocess.run([sys.executable, "-m", "robochaos.cli", "lyap", "--Kp", "abc"],
-                          capture_output=True, text=True)
+    proc = subprocess.run(
+        [sys.executable, "-m", "robochaos.cli", "lyap", "--Kp", "abc"], capture_output=True, text=True
+    )
     assert proc.returncode == 2 and "must be a number, got 'abc'" in proc.stderr
 
 
@@ -72,27 +91,42 @@ def test_coefficients_agree_with_linear_algebra(capsys, pd):
     """omega_k, E_f and F from `robochaos coefficients` against numpy on the full equations."""
     import numpy as np
 
-    code, out, _ = run(capsys, "coefficients", "--controller", "pd", "--Kp", "54", "--Kv", "1", "--omega", "2",
-                       "--json")
+    code, out, _ = run(
+        capsys, "coefficients", "--controller", "pd", "--Kp", "54", "--Kv", "1", "--omega", "2", "--json"
+    )
     v = json.loads(out)["values"]
     assert code == 0
     c = pd.constants({"Kp": 54.0, "Kv": 0.0, "Omega": 2.0, "Af1": 0.0, "Af2": 0.0})
-    jac = pd.kernels.jacobian(0.0, np.zeros(4), c)       # [[0, I], [-M0^-1 K0, 0]] at rest, undamped
-    A = -jac[2:, :2]                                      # M0^-1 K0
+    jac = pd.kernels.jacobian(0.0, np.zeros(4), c)  # [[0, I], [-M0^-1 K0, 0]] at rest, undamped
+    A = -jac[2:, :2]  # M0^-1 K0
     w2 = np.sort(np.linalg.eigvals(A).real)[::-1]
     assert [v["omega1"], v["omega2"]] == pytest.approx(np.sqrt(w2), rel=1e-12)
-    M0 = np.array([[v["P1"] + 1 + v["P2"] + 2 * v["P2"] * v["P3"], 1 + v["P2"] * v["P3"]],
-                   [1 + v["P2"] * v["P3"], 1.0]])
+    M0 = np.array(
+        [[v["P1"] + 1 + v["P2"] + 2 * v["P2"] * v["P3"], 1 + v["P2"] * v["P3"]], [1 + v["P2"] * v["P3"], 1.0]]
+    )
     K0 = v["Kpn"] * np.eye(2)
     assert v["E_f"] == pytest.approx(np.linalg.det(K0 - M0), rel=1e-12)
-    F = np.linalg.solve(K0 - M0, [v["Af1"], v["Af2"]])   # forced response per unit (i E1 + E2)
+    F = np.linalg.solve(K0 - M0, [v["Af1"], v["Af2"]])  # forced response per unit (i E1 + E2)
     assert [v["F1"], v["F2"]] == pytest.approx(F, rel=1e-12)
-    assert v["sigma1"] == pytest.approx((3 - v["omega1"]) / 3, rel=1e-12)   # eq. 22: 3 = omega1 + 3 sigma1
+    assert v["sigma1"] == pytest.approx((3 - v["omega1"]) / 3, rel=1e-12)  # eq. 22: 3 = omega1 + 3 sigma1
 
 
 def test_slowflow_command_integrates_and_refuses_bad_input(capsys, tmp_path):
-    code, out, _ = run(capsys, "slowflow", "--controller", "pd", "--variant", "consistent", "--samples", "3",
-                       "--t-end", "10", "--json", "--plot", str(tmp_path / "sf.png"))
+    code, out, _ = run(
+        capsys,
+        "slowflow",
+        "--controller",
+        "pd",
+        "--variant",
+        "consistent",
+        "--samples",
+        "3",
+        "--t-end",
+        "10",
+        "--json",
+        "--plot",
+        str(tmp_path / "sf.png"),
+    )
     res = json.loads(out)
     assert code == 0 and res["status"] == "ok" and len(res["y"]) == 3 and res["y"][0] == [0.01] * 4
     assert (tmp_path / "sf.png").read_bytes()[:4] == b"\x89PNG"
@@ -101,8 +135,7 @@ def test_slowflow_command_integrates_and_refuses_bad_input(capsys, tmp_path):
 
 
 def test_fixedpoints_command_reports_verdicts(capsys):
-    code, out, _ = run(capsys, "fixedpoints", "--controller", "pd", "--Kp", "54", "--Kv", "4", "--omega", "2",
-                       "--json")
+    code, out, _ = run(capsys, "fixedpoints", "--controller", "pd", "--Kp", "54", "--Kv", "4", "--omega", "2", "--json")
     res = json.loads(out)
     assert code == 0 and res["count"] == len(res["fixed_points"]) >= 1
     for fp in res["fixed_points"]:
@@ -115,8 +148,7 @@ def test_fixedpoints_command_reports_verdicts(capsys):
 
 def test_fixedpoints_command_gives_the_maps_decision(capsys):
     """At (54, 1), Omega = 2 the smallest fixed point is unstable, so the slow flow's exponent decides."""
-    code, out, _ = run(capsys, "fixedpoints", "--controller", "pd", "--Kp", "54", "--Kv", "1", "--omega", "2",
-                       "--json")
+    code, out, _ = run(capsys, "fixedpoints", "--controller", "pd", "--Kp", "54", "--Kv", "1", "--omega", "2", "--json")
     res = json.loads(out)
     smallest = res["fixed_points"][0]
     assert code == 0 and max(re for re, _ in smallest["eigenvalues"]) > 0
@@ -134,7 +166,8 @@ def test_user_slow_flow_of_three_degrees_of_freedom(capsys):
     v = json.loads(out)["values"]
     K = 2 * np.array([[2.0, -1, 0], [-1, 2, -1], [0, -1, 2]])
     assert code == 0 and [v[f"omega{k}"] for k in (1, 2, 3)] == pytest.approx(
-        np.sqrt(np.sort(np.linalg.eigvalsh(K))[::-1]), rel=1e-12)
+        np.sqrt(np.sort(np.linalg.eigvalsh(K))[::-1]), rel=1e-12
+    )
     code, out, _ = run(capsys, "fixedpoints", "--system", chain, "--param", "F=0.05", "--starts", "50", "--json")
     res = json.loads(out)
     assert code == 0 and res["count"] >= 1
@@ -143,11 +176,14 @@ def test_user_slow_flow_of_three_degrees_of_freedom(capsys):
         assert (max(re for re, _ in fp["eigenvalues"]) < 0) == (res["map_verdict"].startswith("stable"))
 
 
-@pytest.mark.parametrize("args, message", [
-    (["--system", str(ROOT / "examples" / "lorenz.py")], "must define `problem = MMSProblem(...)`"),
-    (["--system", str(SYSTEMS / "missing.py")], "does not exist"),
-    (["--system", str(ROOT / "examples" / "chain3.py"), "--controller", "pd"], "not both"),
-])
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["--system", str(ROOT / "examples" / "lorenz.py")], "must define `problem = MMSProblem(...)`"),
+        (["--system", str(SYSTEMS / "missing.py")], "does not exist"),
+        (["--system", str(ROOT / "examples" / "chain3.py"), "--controller", "pd"], "not both"),
+    ],
+)
 def test_bad_user_slow_flows_are_refused(capsys, args, message):
     code, out, err = run(capsys, "coefficients", *args)
     assert code == 2 and out == "" and message in err

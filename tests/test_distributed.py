@@ -1,5 +1,6 @@
 """The Dask backend: a real LocalCluster with two worker processes gives the local backend's numbers,
 and a worker killed mid-sweep loses no point."""
+
 import json
 import os
 import signal
@@ -7,7 +8,6 @@ import subprocess
 import sys
 import threading
 import time
-
 from pathlib import Path
 
 import numpy as np
@@ -46,10 +46,9 @@ def test_local_cluster_gives_the_local_numbers(tmp_path, reference):
 def test_a_user_system_runs_on_workers_that_never_derived_it(tmp_path, monkeypatch):
     """The tiles carry the system's generated files: workers with an empty cache give the threads' numbers."""
     lorenz = Path(__file__).resolve().parents[1] / "examples" / "lorenz.py"
-    sweep = robochaos.sweep(str(lorenz), {"rho": (20.0, 24.0, 28.0)}, start="off_origin", t_end=200.0,
-                            transient=20.0)
+    sweep = robochaos.sweep(str(lorenz), {"rho": (20.0, 24.0, 28.0)}, start="off_origin", t_end=200.0, transient=20.0)
     here = sw.run(sweep, backend=Threads(1), progress=False)
-    monkeypatch.setenv("ROBOCHAOS_CACHE", str(tmp_path / "worker_cache"))   # inherited by the worker processes
+    monkeypatch.setenv("ROBOCHAOS_CACHE", str(tmp_path / "worker_cache"))  # inherited by the worker processes
     there = sw.run(sweep, backend=dist.Dask("local:1"), progress=False)
     assert np.array_equal(here.full_lambda1.values, there.full_lambda1.values)
     assert list((tmp_path / "worker_cache" / "systems").iterdir())
@@ -59,13 +58,18 @@ def test_a_worker_killed_mid_sweep_loses_no_point(tmp_path, reference):
     from distributed import Client, LocalCluster
 
     out = tmp_path / "killed.nc"
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
-            Client(cluster) as client:
+    with (
+        LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster,
+        Client(cluster) as client,
+    ):
         pids = client.run(os.getpid)
         result = {}
         backend = dist.Dask(cluster.scheduler_address)
-        runner = threading.Thread(target=lambda: result.update(
-            json.loads(json.dumps(sw.run(job(), out, progress=False, backend=backend).attrs, default=str))))
+        runner = threading.Thread(
+            target=lambda: result.update(
+                json.loads(json.dumps(sw.run(job(), out, progress=False, backend=backend).attrs, default=str))
+            )
+        )
         runner.start()
         journal = journal_path(out)
         deadline = time.time() + 120
@@ -74,7 +78,7 @@ def test_a_worker_killed_mid_sweep_loses_no_point(tmp_path, reference):
         at_kill = len(journal.read_text().splitlines()) - 1
         os.kill(sorted(pids.values())[0], signal.SIGKILL)
         runner.join(timeout=300)
-    assert 4 <= at_kill < job().grid.size - 4          # the kill came mid-sweep
+    assert 4 <= at_kill < job().grid.size - 4  # the kill came mid-sweep
     meta = json.loads(out.with_suffix(".meta.json").read_text())
     assert not runner.is_alive() and result and meta["computed_this_run"] == job().grid.size
     assert out.with_suffix(".csv").read_text() == reference
@@ -84,25 +88,29 @@ def test_tiles_run_for_seconds_and_balance_the_workers():
     todo = list(range(1000))
     parts = dist.tiles(todo, 0.01, 2)
     assert [i for p in parts for i in p] == todo
-    assert len(parts[0]) == 125                     # 8 tiles: at least 4 per worker
+    assert len(parts[0]) == 125  # 8 tiles: at least 4 per worker
     assert len(dist.tiles(todo, 0.0001, 1)[0]) == 250
-    assert len(dist.tiles(list(range(100_000)), 0.01, 2)[0]) == 200   # ~TILE_SECONDS each
+    assert len(dist.tiles(list(range(100_000)), 0.01, 2)[0]) == 200  # ~TILE_SECONDS each
 
 
 @pytest.mark.parametrize("address", ["localhost:8786", "local:0", "tcp://", "local:two"])
 def test_bad_scheduler_addresses_are_refused(address, capsys, tmp_path):
-    assert main(["map", "--quiet", "--kp", "54", "--kv", "1", "--scheduler", address,
-                 "--out", str(tmp_path / "m.nc")]) == 2
+    assert (
+        main(["map", "--quiet", "--kp", "54", "--kv", "1", "--scheduler", address, "--out", str(tmp_path / "m.nc")])
+        == 2
+    )
     assert "--scheduler" in capsys.readouterr().err
     assert not list(tmp_path.iterdir())
 
 
 def test_without_a_scheduler_the_dask_backend_is_not_loaded(tmp_path):
     """(xarray itself imports dask where it is installed; robochaos starts no client and loads no backend.)"""
-    code = ("import sys; from robochaos.cli import main; "
-            f"main(['map', '--quiet', '--method', 'full', '--kp', '54', '--kv', '1', '--t-end', '300', "
-            f"'--transient', '50', '--out', r'{tmp_path / 'm.nc'}']); "
-            "import gc, distributed; print('robochaos.runtime.distributed' in sys.modules, "
-            "any(isinstance(o, distributed.Client) for o in gc.get_objects()))")
+    code = (
+        "import sys; from robochaos.cli import main; "
+        f"main(['map', '--quiet', '--method', 'full', '--kp', '54', '--kv', '1', '--t-end', '300', "
+        f"'--transient', '50', '--out', r'{tmp_path / 'm.nc'}']); "
+        "import gc, distributed; print('robochaos.runtime.distributed' in sys.modules, "
+        "any(isinstance(o, distributed.Client) for o in gc.get_objects()))"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip().splitlines()[-1] == "False False"

@@ -2,6 +2,7 @@
 output, corrupt cached kernels, malformed journals, read-only outputs, unreachable schedulers,
 chatty and exiting system files, non-finite JSON, SIGTERM; expected failures are messages, bugs
 are tracebacks with a request to report them."""
+
 import json
 import os
 import shutil
@@ -11,16 +12,30 @@ import sys
 import time
 
 import pytest
+from conftest import SYSTEMS
 
 import robochaos
-from conftest import SYSTEMS
 from robochaos.cli import main
 from robochaos.runtime import build, journal
 from robochaos.runtime import dataset as ds_files
 from robochaos.runtime import distributed as dist
 
-MAP = ["map", "--quiet", "--threads", "2", "--method", "full", "--kp", "40,54", "--kv", "1,4", "--t-end", "300",
-       "--transient", "50"]
+MAP = [
+    "map",
+    "--quiet",
+    "--threads",
+    "2",
+    "--method",
+    "full",
+    "--kp",
+    "40,54",
+    "--kv",
+    "1,4",
+    "--t-end",
+    "300",
+    "--transient",
+    "50",
+]
 
 
 def _run(capsys, *argv):
@@ -37,11 +52,11 @@ def _points(path):
 def test_a_journal_of_another_engine_or_version_is_refused_naming_it(tmp_path, capsys, monkeypatch):
     out = tmp_path / "m.nc"
     assert _run(capsys, *MAP, "--out", str(out))[0] == 0
-    monkeypatch.setattr(build, "engine_digest", lambda: "0" * 64)          # an updated engine
+    monkeypatch.setattr(build, "engine_digest", lambda: "0" * 64)  # an updated engine
     code, _, err = _run(capsys, *MAP, "--out", str(out))
     assert code == 2 and "different sweep (its engine differ)" in err
     monkeypatch.undo()
-    monkeypatch.setattr("robochaos.runtime.sweep.__version__", "9.9")     # an updated robochaos
+    monkeypatch.setattr("robochaos.runtime.sweep.__version__", "9.9")  # an updated robochaos
     code, _, err = _run(capsys, *MAP, "--out", str(out))
     assert code == 2 and "engine" in err and _points(journal.journal_path(out)) == 4
 
@@ -62,14 +77,29 @@ def test_a_second_run_on_a_locked_output_is_refused_with_the_pid(tmp_path, capsy
         code, _, err = _run(capsys, *MAP, "--out", str(out))
     assert code == 2 and f"being written by another robochaos run (PID {os.getpid()})" in err
     assert not journal.journal_path(out).exists()
-    assert _run(capsys, *MAP, "--out", str(out))[0] == 0          # released
+    assert _run(capsys, *MAP, "--out", str(out))[0] == 0  # released
 
 
 def test_twin_runs_at_once_one_refused_and_no_point_lost(tmp_path):
     out = tmp_path / "m.nc"
     # ~400 points on one thread (several seconds): the twin starts while the first still runs
-    cmd = [sys.executable, "-m", "robochaos.cli", "map", "--quiet", "--threads", "1", "--method", "full",
-           "--kp", "20:80:20", "--kv", "0.5:2:20", "--out", str(out)]
+    cmd = [
+        sys.executable,
+        "-m",
+        "robochaos.cli",
+        "map",
+        "--quiet",
+        "--threads",
+        "1",
+        "--method",
+        "full",
+        "--kp",
+        "20:80:20",
+        "--kv",
+        "0.5:2:20",
+        "--out",
+        str(out),
+    ]
     first = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     deadline = time.time() + 60
     while not journal.journal_path(out).exists() and time.time() < deadline:
@@ -109,8 +139,13 @@ def test_a_damaged_cached_module_is_not_trusted(cached_pd, damage):
 def test_a_truncated_cached_module_is_rebuilt_and_loads(cached_pd, pd):
     cached_pd.write_bytes(cached_pd.read_bytes()[:1000])
     code = "import sys; from robochaos.runtime import build; print(build.load(sys.argv[1]).info()['N'])"
-    proc = subprocess.run([sys.executable, "-c", code, str(pd.directory)], capture_output=True, text=True,
-                          timeout=300, env=os.environ.copy())
+    proc = subprocess.run(
+        [sys.executable, "-c", code, str(pd.directory)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env=os.environ.copy(),
+    )
     assert proc.returncode == 0 and proc.stdout.strip() == "4", proc.stderr
     assert "does not match its digest" in proc.stderr and build._verified(cached_pd)
 
@@ -134,6 +169,7 @@ def test_malformed_journal_records_are_dropped_and_computed_again(tmp_path, caps
 def _fail_replace(monkeypatch, module):
     def refuse(src, dst):
         raise PermissionError(13, "Permission denied", str(dst))
+
     monkeypatch.setattr(module.os, "replace", refuse)
 
 
@@ -164,11 +200,14 @@ def test_an_unreachable_scheduler_is_a_message(tmp_path, capsys, monkeypatch):
     assert not journal.journal_path(tmp_path / "m.nc").exists() or _points(journal.journal_path(tmp_path / "m.nc")) == 0
 
 
-@pytest.mark.parametrize("make, message", [
-    (lambda d: d / "x.yaml", "is not a Python file"),
-    (lambda d: d / "kernels.so", "is not a Python file"),
-    (lambda d: SYSTEMS / "exits.py", "called sys.exit(3)"),
-])
+@pytest.mark.parametrize(
+    "make, message",
+    [
+        (lambda d: d / "x.yaml", "is not a Python file"),
+        (lambda d: d / "kernels.so", "is not a Python file"),
+        (lambda d: SYSTEMS / "exits.py", "called sys.exit(3)"),
+    ],
+)
 def test_bad_system_files_are_messages(tmp_path, capsys, make, message):
     path = make(tmp_path)
     if not path.exists():
@@ -183,13 +222,25 @@ def test_a_plot_in_a_missing_folder_is_refused_before_work(tmp_path, capsys):
 
 
 def test_json_stays_strict_and_clean(capsys):
-    code, out, err = _run(capsys, "lyap", "--system", str(SYSTEMS / "chatty.py"), "--start", "one", "--t-end", "20",
-                          "--transient", "2", "--json")
+    code, out, err = _run(
+        capsys,
+        "lyap",
+        "--system",
+        str(SYSTEMS / "chatty.py"),
+        "--start",
+        "one",
+        "--t-end",
+        "20",
+        "--transient",
+        "2",
+        "--json",
+    )
     assert code == 0 and json.loads(out)["exponents"] == pytest.approx([-1.0], abs=1e-6)
     code, out, _ = _run(capsys, "lyap", "--Kp", "1e300", "--json", "--t-end", "30", "--transient", "5")
 
     def refuse(name):
         raise AssertionError(f"{name} in --json output")
+
     res = json.loads(out, parse_constant=refuse)
     assert code == 1 and res["exponents"] == [None] * 4 and res["status"] != "ok"
 
@@ -207,6 +258,7 @@ def test_a_file_that_prints_sends_it_to_stderr(capsys):
 def test_an_unexpected_error_is_a_traceback_asking_for_a_report(capsys, monkeypatch):
     def boom(*a, **k):
         raise ValueError("an internal inconsistency")
+
     monkeypatch.setattr(robochaos.api, "lyapunov_spectrum", boom)
     code, _, err = _run(capsys, "lyap")
     assert code == 70 and "Traceback" in err and "please report it" in err
@@ -214,8 +266,24 @@ def test_an_unexpected_error_is_a_traceback_asking_for_a_report(capsys, monkeypa
 
 def test_sigterm_stops_a_sweep_with_a_message_and_keeps_its_points(tmp_path):
     out = tmp_path / "m.nc"
-    cmd = [sys.executable, "-m", "robochaos.cli", "map", "--method", "full", "--kp", "20:80:10", "--kv", "0.5:2:10",
-           "--t-end", "2200", "--threads", "1", "--out", str(out)]
+    cmd = [
+        sys.executable,
+        "-m",
+        "robochaos.cli",
+        "map",
+        "--method",
+        "full",
+        "--kp",
+        "20:80:10",
+        "--kv",
+        "0.5:2:10",
+        "--t-end",
+        "2200",
+        "--threads",
+        "1",
+        "--out",
+        str(out),
+    ]
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     path = journal.journal_path(out)
     deadline = time.time() + 120

@@ -1,4 +1,5 @@
 """`robochaos figures --quick`: the Fig. 3/5 study writes its plots and a table that agrees with its runs."""
+
 import csv
 import json
 
@@ -33,7 +34,7 @@ def test_maps_are_drawn_and_their_tables_follow_from_the_map_files(quick_out):
     for name in ("fig2_pd_maps.png", "fig4_model_maps.png"):
         assert (quick_out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     rows = list(csv.DictReader(open(quick_out / "maps_agreement.csv")))
-    assert len(rows) == 2 * (len(maps.FIG2_OMEGAS) + len(maps.FIG4_ES))   # paper and consistent slow flows
+    assert len(rows) == 2 * (len(maps.FIG2_OMEGAS) + len(maps.FIG4_ES))  # paper and consistent slow flows
     with xr.open_dataset(quick_out / "maps_quick" / "fig2_pd.nc", engine="scipy") as ds:
         assert list(ds.Omega.values) == list(maps.FIG2_OMEGAS)
         for row, om in zip([r for r in rows if r["slow flow"] == "paper"], maps.FIG2_OMEGAS):
@@ -44,7 +45,11 @@ def test_maps_are_drawn_and_their_tables_follow_from_the_map_files(quick_out):
             assert int(row["both_chaotic"]) == int(((sf == 2) & (full == 2)).sum())
             assert int(row["points"]) == sf.size
     obs = list(csv.DictReader(open(quick_out / "paper_observations.csv")))
-    assert {o["method"] for o in obs} == {"slow flow (paper variant)", "full equations", "slow flow (consistent variant)"}
+    assert {o["method"] for o in obs} == {
+        "slow flow (paper variant)",
+        "full equations",
+        "slow flow (consistent variant)",
+    }
     assert all(o["reproduced"] in ("yes", "no") and o["evidence"] for o in obs)
     report = (quick_out / "report.md").read_text()
     assert "The paper's observations" in report and "Fig. 3 and Fig. 5" in report
@@ -54,6 +59,7 @@ def test_the_routes_to_chaos_follow_from_their_files(quick_out):
     """The report's bifurcation table is the branches' events file, and the Floquet table counts the
     Floquet map's classes."""
     import xarray as xr
+
     report = (quick_out / "report.md").read_text()
     for stem in ("route_pd_Kv", "route_model_e"):
         assert (quick_out / f"{stem}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
@@ -75,14 +81,20 @@ def test_the_report_opens_with_a_summary_read_back_from_the_files(quick_out):
 
     report = (quick_out / "report.md").read_text()
     assert report.index("## Summary") < report.index("## The chaos maps") < report.index("## The appendix audit")
-    summary = report[report.index("## Summary"):report.index("## The chaos maps")]
+    summary = report[report.index("## Summary") : report.index("## The chaos maps")]
     rows = list(csv.DictReader(open(quick_out / "paper_observations.csv")))
     for obs in {r["observation"] for r in rows}:
         mine = {r["method"]: r["reproduced"] for r in rows if r["observation"] == obs}
         line = next(l for l in summary.splitlines() if l.startswith(f"| {obs} |"))
-        assert line == f"| {obs} | " + " | ".join(mine.get(m, "–") for m in
-                                                   ("full equations", "slow flow (paper variant)",
-                                                    "slow flow (consistent variant)")) + " |"
+        assert (
+            line
+            == f"| {obs} | "
+            + " | ".join(
+                mine.get(m, "–")
+                for m in ("full equations", "slow flow (paper variant)", "slow flow (consistent variant)")
+            )
+            + " |"
+        )
     audit = json.loads((quick_out / "audit.json").read_text())
     for verdict, n in Counter(v["verdict"] for v in audit["verdicts_model"]).items():
         assert f"{n} {verdict}" in summary
@@ -94,14 +106,20 @@ def _png_dpi(path) -> float:
     """The resolution a PNG declares (its pHYs chunk, pixels per metre), in dots per inch."""
     data = path.read_bytes()
     i = data.index(b"pHYs")
-    return int.from_bytes(data[i + 4:i + 8], "big") * 0.0254
+    return int.from_bytes(data[i + 4 : i + 8], "big") * 0.0254
 
 
 def test_every_study_figure_is_a_300_dpi_png_with_a_pdf_beside_it(quick_out):
     from robochaos.study import plotting
 
-    for stem in ("fig2_pd_maps", "fig4_model_maps", "fig3_pd_lyapunov", "fig5_model_lyapunov",
-                 "floquet_boundaries", "validity_pd"):
+    for stem in (
+        "fig2_pd_maps",
+        "fig4_model_maps",
+        "fig3_pd_lyapunov",
+        "fig5_model_lyapunov",
+        "floquet_boundaries",
+        "validity_pd",
+    ):
         assert _png_dpi(quick_out / f"{stem}.png") == pytest.approx(plotting.DPI, abs=0.5), stem
         assert (quick_out / f"{stem}.pdf").read_bytes()[:5] == b"%PDF-", stem
 
@@ -114,7 +132,7 @@ def test_the_exponent_scale_is_centred_at_zero_and_clipped_at_the_chaotic_range(
     norm = plotting.lambda_norm([-3.3, -0.5, 0.0, 0.1, 0.25, np.nan])
     assert float(norm(0.25)) == pytest.approx(1.0) and float(norm(0.0)) == pytest.approx(0.5)
     assert float(norm(-3.3)) < 0.0 and float(norm(0.1)) == pytest.approx(0.7)
-    quiet = plotting.lambda_norm([-2.0, -0.1])        # nothing chaotic: the scale stays readable
+    quiet = plotting.lambda_norm([-2.0, -0.1])  # nothing chaotic: the scale stays readable
     assert float(quiet(plotting.LAMBDA_MIN_SCALE)) == pytest.approx(1.0)
 
 
@@ -125,17 +143,24 @@ def test_table_verdicts_follow_from_the_recorded_runs(quick_out):
     for run in data["runs"]:
         c, r = run["case"], run["result"]
         lam, err = r["exponents"][0], r["stderr"][0]
-        expected = ("chaotic" if lam > 3 * err and r["largest_last_block"] > 0
-                    else "transient_chaos" if r["settling_time"] is not None
-                    else "stable" if lam + 3 * err < 0 and r["largest_last_block"] < 0 else "marginal")
+        expected = (
+            "chaotic"
+            if lam > 3 * err and r["largest_last_block"] > 0
+            else "transient_chaos"
+            if r["settling_time"] is not None
+            else "stable"
+            if lam + 3 * err < 0 and r["largest_last_block"] < 0
+            else "marginal"
+        )
         by_key.setdefault((c["controller"], c["Kv"], c["Omega"], c["e"]), {})[c["start"]] = expected
         assert sum(r["exponents"]) == pytest.approx(r["divergence_mean"], rel=5e-3, abs=1e-3)
     for row in data["table"]:
         verdicts = by_key[(row["controller"], row["Kv"], row["Omega"], row["e"])]
         assert {k: row[f"verdict_{k}"] for k in verdicts} == verdicts
         found = set(verdicts.values())
-        assert row["holds"] == ("yes" if found == {row["claim"]} else
-                                "no" if row["claim"] not in found else "depends on start")
+        assert row["holds"] == (
+            "yes" if found == {row["claim"]} else "no" if row["claim"] not in found else "depends on start"
+        )
 
 
 def test_random_starts_are_seeded():

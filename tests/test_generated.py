@@ -1,18 +1,19 @@
 """generated/ is what `make derive` writes, byte for byte, whatever the hash seed."""
+
 import os
 import subprocess
 import sys
 
 import pytest
-
 from conftest import ROOT
 
 
 def _derive_into(out, seed):
     """A full derivation (own empty cache) into `out` under PYTHONHASHSEED=seed."""
     env = {**os.environ, "PYTHONHASHSEED": str(seed), "ROBOCHAOS_CACHE": str(out.parent / f"cache{seed}")}
-    subprocess.run([sys.executable, "-m", "robochaos.derive", "--out", str(out)], check=True, env=env,
-                   capture_output=True)
+    subprocess.run(
+        [sys.executable, "-m", "robochaos.derive", "--out", str(out)], check=True, env=env, capture_output=True
+    )
     return {p.relative_to(out): p.read_bytes() for p in sorted(out.rglob("*")) if p.is_file()}
 
 

@@ -4,6 +4,7 @@ Under model-based control with no mismatch (e = 0) the computed torque cancels t
 dynamics exactly, so the servo error obeys e'' + Kvn e' + Kpn e = 0: the full nonlinear robot
 then has a closed-form solution theta = theta_d - e(tau).
 """
+
 import numpy as np
 import pytest
 
@@ -12,7 +13,7 @@ def exact_model_based(mb, c, y0, tau):
     """theta(tau) from the closed-form linear error dynamics (underdamped)."""
     kpn, kvn = c[mb.manifest["constants"].index("Kpn")], c[mb.manifest["constants"].index("Kvn")]
     af = np.array([c[mb.parameter_names.index("Af1")], c[mb.parameter_names.index("Af2")]])
-    e0, de0 = -y0[:2], af - y0[2:]                     # e = theta_d - theta at tau = 0
+    e0, de0 = -y0[:2], af - y0[2:]  # e = theta_d - theta at tau = 0
     mu, w = -kvn / 2, np.sqrt(kpn - kvn**2 / 4)
     A, B = e0, (de0 - mu * e0) / w
     ex = np.exp(mu * tau)
@@ -56,7 +57,7 @@ def test_blow_up_is_a_status_with_its_time_not_a_crash(user_model):
     model = user_model("blowup")
     c = model.constants()
     Y, status, t_stop, *_ = model.kernels.integrate(c, [1.0], [0.0, 2.0], 1e-8, 1e-8)
-    assert status == 2 and 0.99 < t_stop < 1.0          # unbounded just before t = 1
+    assert status == 2 and 0.99 < t_stop < 1.0  # unbounded just before t = 1
     assert np.isnan(Y[-1]).all()
     Y, status, t_stop, *_ = model.kernels.integrate(c, [1.0], [0.0, 2.0], 1e-8, 1e-8, max_steps=50)
     assert status == 4 and t_stop < 1.0
@@ -71,7 +72,7 @@ def test_the_step_budget_is_spread_over_the_run(user_model):
     assert status == 0 and t_stop == 10.0
     needed = nsteps
     assert 1e5 < needed < 1_000_000
-    budget = needed // 3                 # the old rule would run to ~t = 3.3 and spend all of it
+    budget = needed // 3  # the old rule would run to ~t = 3.3 and spend all of it
     Y, status, t_stop, nsteps, *_ = model.kernels.integrate(c, [1.0], [0.0, 10.0], 1e-6, 1e-9, max_steps=budget)
     assert status == 4
     assert nsteps <= budget / 16 + 1 and t_stop < 10.0 / 16 * 3 / 2

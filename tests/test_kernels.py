@@ -1,9 +1,11 @@
 """Tier 3: compiled kernels against plain sympy evaluation at seeded random points."""
+
 import numpy as np
 import pytest
 import sympy as sp
 
-from robochaos.derive.models import model_based, pd as pd_model
+from robochaos.derive.models import model_based
+from robochaos.derive.models import pd as pd_model
 
 MODELS = {"pd": pd_model.system, "model": model_based.system}
 
@@ -13,8 +15,11 @@ def sympy_functions(system):
     params = [p.symbol for p in system.parameters]
     names = list(params)
     steps = []
-    for sym, expr in [*system.derived, (sp.Symbol("time_rate"), system.time_rate),
-                      (sp.Symbol("forcing_period"), system.period or sp.Integer(0))]:
+    for sym, expr in [
+        *system.derived,
+        (sp.Symbol("time_rate"), system.time_rate),
+        (sp.Symbol("forcing_period"), system.period or sp.Integer(0)),
+    ]:
         steps.append(sp.lambdify(list(names), expr, "math"))
         names.append(sym)
     dyn = (system.time, system.states, names)
@@ -31,7 +36,7 @@ def sympy_functions(system):
         return values
 
     return dict(
-        derived=lambda p: consts(p)[len(params):],
+        derived=lambda p: consts(p)[len(params) :],
         rhs=lambda t, y, p: rhs(t, y, consts(p)),
         jac=lambda t, y, p: jac(t, y, consts(p)),
         errors=lambda t, y, p: err(t, y, consts(p)),
@@ -44,11 +49,12 @@ def assert_matches_sympy(model, ref, values, rng, atol=1e-12):
     against `sympy_functions` (10^-9 relative)."""
     p = model.parameter_vector(values)
     c = model.kernels.derived(p)
-    np.testing.assert_allclose(c[len(p):], ref["derived"](p), rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(c[len(p) :], ref["derived"](p), rtol=1e-9, atol=1e-12)
     y = rng.uniform(-0.5, 0.5, model.n)
     np.testing.assert_allclose(model.kernels.rhs(0.0, y, c), ref["rhs"](0.0, y, p), rtol=1e-9, atol=atol)
-    np.testing.assert_allclose(model.kernels.jacobian(0.0, y, c), np.array(ref["jac"](0.0, y, p), float),
-                               rtol=1e-9, atol=atol)
+    np.testing.assert_allclose(
+        model.kernels.jacobian(0.0, y, c), np.array(ref["jac"](0.0, y, p), float), rtol=1e-9, atol=atol
+    )
 
 
 def random_point(model, rng):
@@ -72,7 +78,7 @@ def test_rhs_jacobian_errors_starts_match_sympy(case, rng):
     for _ in range(25):
         t, y, p = random_point(model, rng)
         c = k.derived(p)
-        np.testing.assert_allclose(c[len(p):], ref["derived"](p), rtol=1e-13)
+        np.testing.assert_allclose(c[len(p) :], ref["derived"](p), rtol=1e-13)
         np.testing.assert_allclose(k.rhs(t, y, c), ref["rhs"](t, y, p), rtol=1e-11, atol=1e-12)
         np.testing.assert_allclose(k.jacobian(t, y, c), np.array(ref["jac"](t, y, p), float), rtol=1e-10, atol=1e-11)
         np.testing.assert_allclose(k.errors(t, y, c), ref["errors"](t, y, p), rtol=1e-13, atol=1e-14)

@@ -1,5 +1,6 @@
 """robochaos as a library: maps of any system over any of its parameters, the Python API against the
 command line, the robots through the generic path, CF files, and a runtime that needs no sympy."""
+
 import ast
 import csv
 import json
@@ -10,9 +11,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 import xarray as xr
+from conftest import ROOT
 
 import robochaos
-from conftest import ROOT
 from robochaos.cli import main
 
 LORENZ = str(ROOT / "examples" / "lorenz.py")
@@ -35,15 +36,40 @@ def _lyap(capsys, *argv):
 
 
 def test_lorenz_map_over_rho_and_sigma_equals_lyap_at_its_points(tmp_path, capsys):
-    ds, _ = _map(tmp_path, "lorenz", "--system", LORENZ, "--axis", "rho=20:28:2", "--axis", "sigma=8,10",
-                 "--start", "off_origin", "--stop-min-blocks", "0", *SHORT)   # the whole window, as lyap
+    ds, _ = _map(
+        tmp_path,
+        "lorenz",
+        "--system",
+        LORENZ,
+        "--axis",
+        "rho=20:28:2",
+        "--axis",
+        "sigma=8,10",
+        "--start",
+        "off_origin",
+        "--stop-min-blocks",
+        "0",
+        *SHORT,
+    )  # the whole window, as lyap
     assert ds.full_lambda1.dims == ("rho", "sigma") and ds.attrs["system"] == "lorenz"
     for rho in (20.0, 28.0):
         for sigma in (8.0, 10.0):
-            res = _lyap(capsys, "--system", LORENZ, "--param", f"rho={rho}", "--param", f"sigma={sigma}",
-                        "--start", "off_origin", "--exponents", "1", *SHORT)   # one set of defaults
+            res = _lyap(
+                capsys,
+                "--system",
+                LORENZ,
+                "--param",
+                f"rho={rho}",
+                "--param",
+                f"sigma={sigma}",
+                "--start",
+                "off_origin",
+                "--exponents",
+                "1",
+                *SHORT,
+            )  # one set of defaults
             assert ds.full_lambda1.sel(rho=rho, sigma=sigma).item() == res["exponents"][0]
-    assert ds.full_lambda1.sel(rho=28.0, sigma=10.0).item() == pytest.approx(0.906, abs=0.1)   # Sprott, table A.1
+    assert ds.full_lambda1.sel(rho=28.0, sigma=10.0).item() == pytest.approx(0.906, abs=0.1)  # Sprott, table A.1
     assert ds.full_class.sel(rho=28.0, sigma=10.0).item() == robochaos.CLASSES.index("chaotic")
 
 
@@ -63,17 +89,29 @@ def test_the_robot_map_through_axis_equals_the_one_through_kp_kv(tmp_path):
 
 def test_the_python_api_map_equals_the_command_line_map(tmp_path):
     cli, _ = _map(tmp_path, "cli", "--controller", "pd", "--kp", "40,54", "--kv", "1,4", *SHORT)
-    api = robochaos.chaos_map("pd", {"Kp": [40, 54], "Kv": "1,4"}, method="both", threads=2,
-                              t_end=300.0, transient=50.0)
-    assert api.sizes == cli.sizes and json.loads(api.attrs["parameters"])["Omega"] == 2.0   # at its default
+    api = robochaos.chaos_map(
+        "pd", {"Kp": [40, 54], "Kv": "1,4"}, method="both", threads=2, t_end=300.0, transient=50.0
+    )
+    assert api.sizes == cli.sizes and json.loads(api.attrs["parameters"])["Omega"] == 2.0  # at its default
     for k in cli.data_vars:
         assert np.array_equal(cli[k].values, api[k].values, equal_nan=True), k
     assert json.loads(api.attrs["settings"]) == json.loads(cli.attrs["settings"])
 
 
 def test_a_planar_3r_robot_maps_over_its_gains(tmp_path, capsys):
-    ds, out = _map(tmp_path, "robot3r", "--system", ROBOT3R, "--axis", "Kp=40,60", "--axis", "Kv=1,4",
-                   "--stop-min-blocks", "0", *SHORT)
+    ds, out = _map(
+        tmp_path,
+        "robot3r",
+        "--system",
+        ROBOT3R,
+        "--axis",
+        "Kp=40,60",
+        "--axis",
+        "Kv=1,4",
+        "--stop-min-blocks",
+        "0",
+        *SHORT,
+    )
     assert [v for v in ds.data_vars if v.startswith("full_track_")] == [f"full_track_theta{i}" for i in (1, 2, 3)]
     res = _lyap(capsys, "--system", ROBOT3R, "--Kp", "60", "--Kv", "1", "--exponents", "1", *SHORT)
     assert ds.full_lambda1.sel(Kp=60.0, Kv=1.0).item() == res["exponents"][0]
@@ -85,8 +123,9 @@ def test_a_planar_3r_robot_maps_over_its_gains(tmp_path, capsys):
 def test_the_slow_flow_rule_works_for_a_slow_flow_of_six_states(tmp_path):
     """The three-mass chain: fixed points, Routh-Hurwitz with a6..a0 and Delta_2..Delta_5, each
     recorded verdict against the eigenvalues of the recorded fixed point."""
-    ds = robochaos.chaos_map(CHAIN, {"F": [0.05, 0.5], "c": [0.05, 0.2]}, method="slowflow", threads=2,
-                             t_end=300.0, transient=50.0)
+    ds = robochaos.chaos_map(
+        CHAIN, {"F": [0.05, 0.5], "c": [0.05, 0.2]}, method="slowflow", threads=2, t_end=300.0, transient=50.0
+    )
     slow = robochaos.load_slow_flow(CHAIN)
     assert slow.n == 6
     assert {f"sf_a{k}" for k in range(7)} | {f"sf_h{k}" for k in range(1, 6)} <= set(ds.data_vars)
@@ -101,39 +140,68 @@ def test_the_slow_flow_rule_works_for_a_slow_flow_of_six_states(tmp_path):
             assert [p[f"sf_a{k}"].item() for k in range(6, -1, -1)] == pytest.approx(np.poly(J), rel=1e-9, abs=1e-12)
             growth = np.linalg.eigvals(J).real.max()
             by_rh = p.sf_class.item() == robochaos.CLASSES.index("stable_routh_hurwitz")
-            assert (growth < 0) if by_rh else np.isfinite(p.sf_lambda1.item())   # else the exponent decided
+            assert (growth < 0) if by_rh else np.isfinite(p.sf_lambda1.item())  # else the exponent decided
             if growth > 0:
                 assert not by_rh
 
 
 def test_files_follow_cf(tmp_path):
-    ds, out = _map(tmp_path, "cf", "--controller", "pd", "--kp", "40,54", "--kv", "1", "--param", "Omega=1.5",
-                   "--method", "full", *SHORT)
+    ds, out = _map(
+        tmp_path,
+        "cf",
+        "--controller",
+        "pd",
+        "--kp",
+        "40,54",
+        "--kv",
+        "1",
+        "--param",
+        "Omega=1.5",
+        "--method",
+        "full",
+        *SHORT,
+    )
     for name in [*ds.coords, *ds.data_vars]:
         assert ds[name].attrs.get("units"), name
     assert (ds.Kp.units, ds.Kv.units, ds.Omega.units) == ("N m/rad", "N m s/rad", "rad/s")
     assert ds.full_lambda1.units == "1/tau" and ds.attrs["time"] == "tau"
-    assert ds.Omega.dims == () and ds.Omega.item() == 1.5          # a fixed value: a scalar coordinate, no dimension
+    assert ds.Omega.dims == () and ds.Omega.item() == 1.5  # a fixed value: a scalar coordinate, no dimension
     assert ds.attrs["Conventions"].startswith("CF-")
     history = ds.attrs["history"]
     meta = json.loads(out.with_suffix(".meta.json").read_text())
     assert robochaos.__version__ in history and meta["kernels"]["pd"][:16] in history and "robochaos map" in history
     model = robochaos.load("model")
-    assert model.parameter("Kp")["units"] == "s-2"      # computed torque's gain is an acceleration command
+    assert model.parameter("Kp")["units"] == "s-2"  # computed torque's gain is an acceleration command
 
 
 def test_a_system_built_in_the_session_needs_no_file(capsys):
     import sympy as sp
 
     from robochaos import Parameter, System
+
     x, y, z, t = sp.symbols("x y z t", real=True)
     sigma, rho, beta = sp.symbols("sigma rho beta", real=True)
-    system = System(name="lorenz_here", time=t, states=(x, y, z),
-                    parameters=(Parameter(sigma, 10.0), Parameter(rho, 28.0), Parameter(beta, 8 / 3)),
-                    rhs=(sigma * (y - x), x * (rho - z) - y, x * y - beta * z))
+    system = System(
+        name="lorenz_here",
+        time=t,
+        states=(x, y, z),
+        parameters=(Parameter(sigma, 10.0), Parameter(rho, 28.0), Parameter(beta, 8 / 3)),
+        rhs=(sigma * (y - x), x * (rho - z) - y, x * y - beta * z),
+    )
     here = robochaos.lyapunov(system, {"rho": 28.0}, [1, 1, 1], t_end=200.0, transient=20.0)
-    filed = _lyap(capsys, "--system", LORENZ, "--param", "beta=2.6666666666666665", "--start", "1,1,1",
-                  "--t-end", "200", "--transient", "20")
+    filed = _lyap(
+        capsys,
+        "--system",
+        LORENZ,
+        "--param",
+        "beta=2.6666666666666665",
+        "--start",
+        "1,1,1",
+        "--t-end",
+        "200",
+        "--transient",
+        "20",
+    )
     assert here.exponents == filed["exponents"]
     traj = robochaos.trajectory(system, np.linspace(0, 1, 11), start=[1, 1, 1])
     assert traj.status == "ok" and traj.y.shape == (11, 3) and traj.y[0].tolist() == [1, 1, 1]
@@ -158,20 +226,35 @@ def test_importing_the_runtime_and_running_a_spectrum_loads_no_sympy():
     """A spectrum loads neither sympy, jinja2 nor derive/; a map adds xarray (which itself imports
     dask, and so jinja2, where dask is installed) but still no sympy and no derive/."""
     symbolic = ("sympy", "symengine", "robochaos.derive", "robochaos.study", "robochaos.runtime.distributed")
-    code = ("import sys, robochaos; r = robochaos.lyapunov('pd', t_end=120.0, transient=20.0); "
-            f"bad = lambda extra: sorted(m for m in sys.modules if m.startswith({symbolic!r} + extra)); "
-            "print(r.status, bad(('jinja2',))); "
-            "ds = robochaos.chaos_map('pd', {'Kp': [54]}, t_end=120.0, transient=20.0); print(bad(()))")
+    code = (
+        "import sys, robochaos; r = robochaos.lyapunov('pd', t_end=120.0, transient=20.0); "
+        f"bad = lambda extra: sorted(m for m in sys.modules if m.startswith({symbolic!r} + extra)); "
+        "print(r.status, bad(('jinja2',))); "
+        "ds = robochaos.chaos_map('pd', {'Kp': [54]}, t_end=120.0, transient=20.0); print(bad(()))"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip().splitlines()[-2:] == ["ok []", "[]"]
 
 
-PACKAGES = {"base": "base", "derive": "derive", "runtime": "runtime", "study": "study", "audit": "audit",
-            "templates": "templates", "generated": "generated", "robochaos": "robochaos"}
+PACKAGES = {
+    "base": "base",
+    "derive": "derive",
+    "runtime": "runtime",
+    "study": "study",
+    "audit": "audit",
+    "templates": "templates",
+    "generated": "generated",
+    "robochaos": "robochaos",
+}
 # what each layer may import (module-level and lazy imports alike): data flows one way
-ALLOWED = {"base": {"base"}, "derive": {"base", "derive"}, "runtime": {"base", "runtime"},
-           "robochaos": {"robochaos", "base", "runtime", "derive", "study", "audit"},
-           "study": {"study", "robochaos", "audit"}, "audit": {"audit", "base", "derive", "runtime", "robochaos"}}
+ALLOWED = {
+    "base": {"base"},
+    "derive": {"base", "derive"},
+    "runtime": {"base", "runtime"},
+    "robochaos": {"robochaos", "base", "runtime", "derive", "study", "audit"},
+    "study": {"study", "robochaos", "audit"},
+    "audit": {"audit", "base", "derive", "runtime", "robochaos"},
+}
 
 
 def _imports(path: Path, package: str) -> set:
@@ -193,7 +276,9 @@ def _imports(path: Path, package: str) -> set:
         for name in names:
             parts = name.split(".")
             if parts[0] == "robochaos":
-                found.add(parts[1] if len(parts) > 1 and parts[1] in PACKAGES and parts[1] != "robochaos" else "robochaos")
+                found.add(
+                    parts[1] if len(parts) > 1 and parts[1] in PACKAGES and parts[1] != "robochaos" else "robochaos"
+                )
     return found
 
 
@@ -250,7 +335,7 @@ def test_no_module_imports_itself_through_a_cycle():
         state[node] = "open"
         for nxt in graph[node]:
             if state.get(nxt) == "open":
-                raise AssertionError("import cycle: " + " -> ".join(stack[stack.index(nxt):] + [nxt]))
+                raise AssertionError("import cycle: " + " -> ".join(stack[stack.index(nxt) :] + [nxt]))
             if nxt not in state:
                 visit(nxt, stack + [nxt])
         state[node] = "done"
@@ -258,4 +343,4 @@ def test_no_module_imports_itself_through_a_cycle():
     for name in sorted(graph):
         if name not in state:
             visit(name, [name])
-    assert graph["robochaos.runtime.distributed"] >= {"robochaos.runtime.sweep"}   # the check sees real edges
+    assert graph["robochaos.runtime.distributed"] >= {"robochaos.runtime.sweep"}  # the check sees real edges

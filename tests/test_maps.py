@@ -1,4 +1,5 @@
 """The map tables: agreement counts and the paper's observations, on hand-made class arrays."""
+
 import numpy as np
 import xarray as xr
 
@@ -17,7 +18,7 @@ def test_agreement_counts_each_kind_of_disagreement():
     assert (a["slowflow_stable"], a["slowflow_stable_rh"], a["full_stable"], a["both_stable"]) == (2, 1, 3, 1)
     assert a["chaos_missed_by_slowflow"] == 1 and a["chaos_only_in_slowflow"] == 1
     assert a["slowflow_other"] == 2 and a["full_other"] == 0
-    assert a["slowflow_chaotic_near_singular"] == 2   # (0, 2) at 1.01 and (1, 0) at 0.97
+    assert a["slowflow_chaotic_near_singular"] == 2  # (0, 2) at 1.01 and (1, 0) at 0.97
 
 
 KP, KV = (10.0, 50.0, 100.0), (1.0, 10.0)
@@ -25,17 +26,23 @@ KP, KV = (10.0, 50.0, 100.0), (1.0, 10.0)
 
 def _maps(d2, d4):
     """Fig. 2 and Fig. 4 Datasets holding the same classes as sf_class and full_class."""
-    f2 = xr.Dataset({k: (("Omega", "Kp", "Kv"), d2) for k in ("sf_class", "full_class")},
-                    coords={"Omega": list(maps.FIG2_OMEGAS), "Kp": list(KP), "Kv": list(KV)})
-    f4 = xr.Dataset({k: (("e", "Kp", "Kv"), d4) for k in ("sf_class", "full_class")},
-                    coords={"e": list(maps.FIG4_ES), "Kp": list(KP), "Kv": list(KV)})
+    f2 = xr.Dataset(
+        {k: (("Omega", "Kp", "Kv"), d2) for k in ("sf_class", "full_class")},
+        coords={"Omega": list(maps.FIG2_OMEGAS), "Kp": list(KP), "Kv": list(KV)},
+    )
+    f4 = xr.Dataset(
+        {k: (("e", "Kp", "Kv"), d4) for k in ("sf_class", "full_class")},
+        coords={"e": list(maps.FIG4_ES), "Kp": list(KP), "Kv": list(KV)},
+    )
     return maps.observations([("slow flow", f2, f4, "sf_class"), ("full equations", f2, f4, "full_class")])
 
 
 def test_panels_split_a_map_by_its_outer_axis():
     d = np.arange(6 * 3 * 2).reshape(6, 3, 2)
-    ds = xr.Dataset({"sf_class": (("Omega", "Kp", "Kv"), d)},
-                    coords={"Omega": list(maps.FIG2_OMEGAS), "Kp": list(KP), "Kv": list(KV)})
+    ds = xr.Dataset(
+        {"sf_class": (("Omega", "Kp", "Kv"), d)},
+        coords={"Omega": list(maps.FIG2_OMEGAS), "Kp": list(KP), "Kv": list(KV)},
+    )
     ps = maps.panels(ds)
     assert [t for t, _ in ps] == [f"Ω = {om:g}" for om in maps.FIG2_OMEGAS]
     assert all(np.array_equal(p["sf_class"], d[k]) for k, (_, p) in enumerate(ps))
@@ -45,20 +52,21 @@ def test_observations_follow_the_stated_boxes():
     d2 = np.full((6, 3, 2), RH)
     for a, om in enumerate(maps.FIG2_OMEGAS):
         if om <= 2.0:
-            d2[a, 1, 0] = CH              # Kp 50, Kv 1: inside the box
-    d2[0, 0, 1] = CH                      # Omega 0.2: also (Kp, Kv) = (10, 10), so the mean Kp falls with Omega
+            d2[a, 1, 0] = CH  # Kp 50, Kv 1: inside the box
+    d2[0, 0, 1] = CH  # Omega 0.2: also (Kp, Kv) = (10, 10), so the mean Kp falls with Omega
     d4 = np.full((4, 3, 2), RH)
-    d4[0, 1, 0] = d4[1, 1, 0] = CH        # e = -0.9, -0.8
+    d4[0, 1, 0] = d4[1, 1, 0] = CH  # e = -0.9, -0.8
     obs = _maps(d2, d4)
 
     def got(words, method="slow flow"):
         return [o["reproduced"] for o in obs if words in o["observation"] and o["method"] == method]
-    assert got("chaos for low Kv") == ["no"]    # Omega 0.2 has a chaotic point at Kv 10, outside the box
+
+    assert got("chaos for low Kv") == ["no"]  # Omega 0.2 has a chaotic point at Kv 10, outside the box
     assert got("no chaos at any gains", "full equations") == ["yes"]
     assert got("moves to lower Kp") == ["yes"]
     assert got("chaos only for e < -0.6") == ["yes"]
-    d4[3, 2, 1] = CH                      # chaos at e = -0.3 breaks the last observation
-    d2[5, 0, 0] = CH                      # and at Omega = 8 the second
+    d4[3, 2, 1] = CH  # chaos at e = -0.3 breaks the last observation
+    d2[5, 0, 0] = CH  # and at Omega = 8 the second
     d2[0, 0, :] = [CH, CH]
     obs = _maps(d2, d4)
     assert [o["reproduced"] for o in obs if "e < -0.6" in o["observation"]] == ["no", "no"]

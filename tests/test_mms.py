@@ -1,9 +1,10 @@
 """The multiple-scales engine against textbook results, linear algebra and bad input."""
+
 import numpy as np
 import pytest
 import sympy as sp
-
 from conftest import ROOT
+
 from robochaos.derive.load import load_problem_file
 from robochaos.derive.mms.engine import solve
 from robochaos.derive.mms.problem import FORCING, MMSError, MMSProblem, Ordering, Resonance, omega
@@ -47,7 +48,7 @@ def test_a_term_pushed_past_the_order_is_named_not_dropped_silently():
     res = solve(nayfeh)
     (eq,) = res.amplitude_equations
     A, Ab = res.amplitudes[0], res.conjugates[0]
-    assert sp.Poly(resolve(eq, res.intermediates), A, Ab).total_degree() == 1      # the cubic term is gone
+    assert sp.Poly(resolve(eq, res.intermediates), A, Ab).total_degree() == 1  # the cubic term is gone
     (warning,) = res.warnings
     assert "equation 1" in warning and "alpha*x**3 (at eps^4)" in warning and "Nayfeh" in warning
     assert solve(prob).warnings == []
@@ -64,13 +65,23 @@ def rotated_duffings(T=ROTATION):
     mu1, mu2, al1, al2 = sp.symbols("mu1 mu2 alpha1 alpha2", real=True)
     x, v, acc = sp.Matrix([x1, x2]), sp.Matrix([v1, v2]), sp.Matrix([a1, a2])
     z, zd = T.inv() * x, T.inv() * v
-    modal = sp.Matrix([2 * m * zd[k] + W[k] ** 2 * z[k] + al * z[k] ** 3
-                       for k, (m, al) in enumerate(((mu1, al1), (mu2, al2)))])
+    modal = sp.Matrix(
+        [2 * m * zd[k] + W[k] ** 2 * z[k] + al * z[k] ** 3 for k, (m, al) in enumerate(((mu1, al1), (mu2, al2)))]
+    )
     eqs = acc + T * modal
-    prob = MMSProblem(name="rotated", description="", time=t, coordinates=(x1, x2), velocities=(v1, v2),
-                      accelerations=(a1, a2), equations=tuple(sp.expand(e) for e in eqs),
-                      parameters=tuple(Parameter(s, 0.1) for s in (mu1, mu2, al1, al2)), derived=(),
-                      forcing_frequency=sp.Integer(1), ordering=Ordering("weak damping", {mu1: 2, mu2: 2}))
+    prob = MMSProblem(
+        name="rotated",
+        description="",
+        time=t,
+        coordinates=(x1, x2),
+        velocities=(v1, v2),
+        accelerations=(a1, a2),
+        equations=tuple(sp.expand(e) for e in eqs),
+        parameters=tuple(Parameter(s, 0.1) for s in (mu1, mu2, al1, al2)),
+        derived=(),
+        forcing_frequency=sp.Integer(1),
+        ordering=Ordering("weak damping", {mu1: 2, mu2: 2}),
+    )
     return prob, (mu1, mu2), (al1, al2)
 
 
@@ -98,8 +109,10 @@ def test_secular_terms_vanish_for_two_degrees_of_freedom_independent_sympy():
     As = [sp.Function(f"A{k + 1}")(T1, T2) for k in range(2)]
     Abs = [sp.Function(f"Ab{k + 1}")(T1, T2) for k in range(2)]
     phis = [ROTATION[:, k] / ROTATION[0, k] for k in range(2)]
-    q0 = sum((phis[k] * (As[k] * sp.exp(sp.I * W[k] * T0) + Abs[k] * sp.exp(-sp.I * W[k] * T0))
-              for k in range(2)), sp.zeros(2, 1))
+    q0 = sum(
+        (phis[k] * (As[k] * sp.exp(sp.I * W[k] * T0) + Abs[k] * sp.exp(-sp.I * W[k] * T0)) for k in range(2)),
+        sp.zeros(2, 1),
+    )
 
     def d(f):
         return f.diff(T0) + eps * f.diff(T1) + eps**2 * f.diff(T2)
@@ -108,8 +121,10 @@ def test_secular_terms_vanish_for_two_degrees_of_freedom_independent_sympy():
     subs = dict(zip(prob.coordinates, x)) | dict(zip(prob.velocities, d(x))) | dict(zip(prob.accelerations, d(d(x))))
     mu_scale = {m: eps**2 * m for m in prob.ordering.powers}
     table = {a: f for a, f in zip(res.amplitudes, As)} | {a: f for a, f in zip(res.conjugates, Abs)}
-    rates = {sp.Derivative(As[k], T2): resolve(res.amplitude_equations[k], res.intermediates).xreplace(table)
-             for k in range(2)}
+    rates = {
+        sp.Derivative(As[k], T2): resolve(res.amplitude_equations[k], res.intermediates).xreplace(table)
+        for k in range(2)
+    }
     rates |= {sp.Derivative(a, T1): 0 for a in As}
     for k in range(2):
         secular = sp.Integer(0)
@@ -124,8 +139,8 @@ def test_secular_terms_vanish_for_two_degrees_of_freedom_independent_sympy():
 def test_damping_coefficients_match_the_eigenvalues_of_the_damped_linear_robot(pd, tmp_path):
     """J121, J221 (no forcing, light damping) against -Re of the eigenvalues of the full PD
     equations linearised at rest (the compiled full-equation Jacobian)."""
-    from robochaos.derive.pipeline import write_slow_flow
     from robochaos.derive.models import pd_mms
+    from robochaos.derive.pipeline import write_slow_flow
     from robochaos.runtime.model import Model
 
     system, coeffs, res = pd_mms.slow_flow("consistent")
@@ -142,17 +157,30 @@ def test_damping_coefficients_match_the_eigenvalues_of_the_damped_linear_robot(p
         assert named["omega1"] == pytest.approx(fast.imag, rel=1e-2 * (kv / 0.02) ** 2)
 
 
-@pytest.mark.parametrize("change, match", [
-    (dict(equations=(sp.Symbol("ddx") + sp.Abs(sp.Symbol("x")),)), "no Taylor expansion"),
-    (dict(resonances=(Resonance(sp.Eq(FORCING, omega(2)), sp.Symbol("s")),)), "unknown frequency omega2"),
-    (dict(equations=(sp.Symbol("ddx") + sp.Symbol("x") + sp.Symbol("b"),)), "left unordered"),
-    (dict(ordering=Ordering("none", {})), "velocity terms"),
-])
+@pytest.mark.parametrize(
+    "change, match",
+    [
+        (dict(equations=(sp.Symbol("ddx") + sp.Abs(sp.Symbol("x")),)), "no Taylor expansion"),
+        (dict(resonances=(Resonance(sp.Eq(FORCING, omega(2)), sp.Symbol("s")),)), "unknown frequency omega2"),
+        (dict(equations=(sp.Symbol("ddx") + sp.Symbol("x") + sp.Symbol("b"),)), "left unordered"),
+        (dict(ordering=Ordering("none", {})), "velocity terms"),
+    ],
+)
 def test_unsupported_problems_are_refused_by_name(change, match):
     x, dx, ddx = sp.symbols("x dx ddx")
-    base = dict(name="bad", description="", time=t, coordinates=(x,), velocities=(dx,), accelerations=(ddx,),
-                equations=(ddx + sp.Symbol("c") * dx + x,), parameters=(), derived=(),
-                forcing_frequency=sp.Integer(1), ordering=Ordering("o", {sp.Symbol("c"): 2}))
+    base = dict(
+        name="bad",
+        description="",
+        time=t,
+        coordinates=(x,),
+        velocities=(dx,),
+        accelerations=(ddx,),
+        equations=(ddx + sp.Symbol("c") * dx + x,),
+        parameters=(),
+        derived=(),
+        forcing_frequency=sp.Integer(1),
+        ordering=Ordering("o", {sp.Symbol("c"): 2}),
+    )
     with pytest.raises(MMSError, match=match):
         solve(MMSProblem(**{**base, **change}))
 
@@ -161,6 +189,7 @@ def test_paper_resonances_cannot_hold_together_under_hard_forcing():
     """3 Omega = omega1 and 2 Omega = omega1 - omega2 together give omega2 = Omega: the consistent
     engine refuses them (E_f -> 0); the paper's variant keeps them with a warning."""
     from dataclasses import replace
+
     from robochaos.derive.models import pd_mms
 
     paper = pd_mms.problem("paper")
@@ -188,8 +217,8 @@ def _amplitudes(full, slow, eps, mu=0.5, F=1.0, sigma=0.3):
 def test_slow_flow_predicts_the_full_equations_with_the_expansion_error(user_model, tmp_path):
     """Near primary resonance the slow-flow amplitude matches the full Duffing equation, with a
     relative error that falls as eps^2 (first-order MMS, next terms O(eps^2) relative)."""
-    from robochaos.derive.pipeline import write_slow_flow
     from robochaos.derive.mms.forms import slow_flow_system
+    from robochaos.derive.pipeline import write_slow_flow
     from robochaos.runtime.model import Model
 
     prob = load_problem_file(ROOT / "examples" / "duffing.py")
@@ -212,12 +241,16 @@ def superharmonic_response(full, slow, values, settle):
     Y, status, *_ = slow.kernels.integrate(slow.constants(values), np.zeros(slow.n), [0.0, settle], 1e-11, 1e-14)
     assert status == 0
     times = settle + np.linspace(0, 20 * np.pi, 20000, endpoint=False)
-    Yf, status, *_ = full.kernels.integrate(full.constants(values), np.zeros(full.n),
-                                            np.concatenate([[0.0], times]), 1e-11, 1e-13)
+    Yf, status, *_ = full.kernels.integrate(
+        full.constants(values), np.zeros(full.n), np.concatenate([[0.0], times]), 1e-11, 1e-13
+    )
     assert status == 0
     theta1 = Yf[1:, 0]
-    return (abs(complex(Y[-1, 0], Y[-1, 1])), abs(np.mean(theta1 * np.exp(-3j * times))),
-            abs(np.mean(theta1 * np.exp(-1j * times))))
+    return (
+        abs(complex(Y[-1, 0], Y[-1, 1])),
+        abs(np.mean(theta1 * np.exp(-3j * times))),
+        abs(np.mean(theta1 * np.exp(-1j * times))),
+    )
 
 
 def test_robot_slow_flow_predicts_the_full_pd_equations():
@@ -228,18 +261,23 @@ def test_robot_slow_flow_predicts_the_full_pd_equations():
     from robochaos.runtime.model import load_model, load_slow_flow
 
     full, slow = load_model("pd"), load_slow_flow("pd", "consistent")
-    kp_at_3 = 54 * (3 / 3.2101127221272567) ** 2       # omega1 = 3.2101 at Kp = 54, Omega = 2; omega1 ~ sqrt(Kp)
+    kp_at_3 = 54 * (3 / 3.2101127221272567) ** 2  # omega1 = 3.2101 at Kp = 54, Omega = 2; omega1 ~ sqrt(Kp)
     errors3, errors1 = [], []
     for eps in (0.2, 0.1, 0.05):
-        values = {"Kp": kp_at_3 * (1 - 0.5 * eps**2 / 3) ** 2, "Kv": eps**2, "Omega": 2.0,
-                  "Af1": eps * np.pi / 2, "Af2": eps * np.pi / 4}
+        values = {
+            "Kp": kp_at_3 * (1 - 0.5 * eps**2 / 3) ** 2,
+            "Kv": eps**2,
+            "Omega": 2.0,
+            "Af1": eps * np.pi / 2,
+            "Af2": eps * np.pi / 4,
+        }
         named = dict(zip(slow.manifest["constants"], slow.constants(values)))
         a_slow, c3, c1 = superharmonic_response(full, slow, values, 30 / named["J121"])
         errors3.append(abs(c3 - a_slow) / c3)
         errors1.append(abs(c1 - abs(named["F1"] * named["E1"])) / c1)
     rates = np.log2(np.array(errors3[:-1]) / np.array(errors3[1:]))
     assert errors3[-1] < 5e-3 and np.all(rates > 1.5), (errors3, rates)
-    assert max(errors1) < 1e-2, errors1   # the first-order forced response (eq. 17)
+    assert max(errors1) < 1e-2, errors1  # the first-order forced response (eq. 17)
 
 
 def test_secular_terms_vanish_under_the_engine_slow_flow_independent_sympy():
@@ -288,7 +326,7 @@ def test_polar_form_of_duffing_is_the_textbook_one():
     w0p = sp.Symbol("w0", positive=True)
     got_a = resolve(da.xreplace(values), res.intermediates).xreplace({w0: w0p})
     got_b = resolve(db.xreplace(values), res.intermediates).xreplace({w0: w0p})
-    sigma = sp.Symbol("Omega", real=True) - w0p   # the engine's sigma = Omega - omega1
+    sigma = sp.Symbol("Omega", real=True) - w0p  # the engine's sigma = Omega - omega1
     assert sp.simplify(got_a - (-mu * a + F / (4 * w0p) * sp.sin(sigma * t - b))) == 0
     assert sp.simplify(got_b - (3 * alpha * a**2 / (2 * w0p) - F / (4 * w0p * a) * sp.cos(sigma * t - b))) == 0
 
@@ -299,9 +337,20 @@ def test_fifth_order_gives_the_second_order_duffing_backbone():
     (the Lindstedt-Poincare result; Nayfeh, Introduction to Perturbation Techniques, 1981, ch. 4)."""
     x, dx, ddx = sp.symbols("x dx ddx", real=True)
     w0, alpha = sp.Symbol("w0", positive=True), sp.Symbol("alpha", real=True)
-    prob = MMSProblem(name="free", description="", time=t, coordinates=(x,), velocities=(dx,), accelerations=(ddx,),
-                      equations=(ddx + w0**2 * x + alpha * x**3,), parameters=(), derived=(),
-                      forcing_frequency=sp.Integer(1), ordering=Ordering("free", {}), order=5)
+    prob = MMSProblem(
+        name="free",
+        description="",
+        time=t,
+        coordinates=(x,),
+        velocities=(dx,),
+        accelerations=(ddx,),
+        equations=(ddx + w0**2 * x + alpha * x**3,),
+        parameters=(),
+        derived=(),
+        forcing_frequency=sp.Integer(1),
+        ordering=Ordering("free", {}),
+        order=5,
+    )
     res = solve(prob)
     A, Ab = res.amplitudes[0], res.conjugates[0]
     expected = sp.I * (3 * alpha / (2 * w0) * A**2 * Ab - 15 * alpha**2 / (16 * w0**3) * A**3 * Ab**2)

@@ -6,13 +6,14 @@ examples/chain3.py against its modal closed form (the frequencies and shapes of 
 chain, the modal masses), and the chain's compiled slow flow against a direct integration of its
 full equations as eps shrinks.
 """
+
 import math
 
 import numpy as np
 import pytest
 import sympy as sp
-
 from conftest import ROOT, write_system_dir
+
 from robochaos.derive.load import load_problem_file
 from robochaos.derive.mms.engine import solve
 from robochaos.derive.mms.forms import slow_flow_system
@@ -38,10 +39,23 @@ def mixed_duffings(T):
     z, zd = T.inv() * sp.Matrix(x), T.inv() * sp.Matrix(v)
     modal = sp.Matrix([2 * mus[k] * zd[k] + W[k] ** 2 * z[k] + als[k] * z[k] ** 3 for k in range(3)])
     eqs = sp.Matrix(a) + T * modal
-    return MMSProblem(name="mixed3", description="", time=t, coordinates=x, velocities=v, accelerations=a,
-                      equations=tuple(sp.expand(e) for e in eqs),
-                      parameters=tuple(Parameter(s, 0.1) for s in (*mus, *als)), derived=(),
-                      forcing_frequency=sp.Integer(1), ordering=Ordering("weak damping", {m: 2 for m in mus})), mus, als
+    return (
+        MMSProblem(
+            name="mixed3",
+            description="",
+            time=t,
+            coordinates=x,
+            velocities=v,
+            accelerations=a,
+            equations=tuple(sp.expand(e) for e in eqs),
+            parameters=tuple(Parameter(s, 0.1) for s in (*mus, *als)),
+            derived=(),
+            forcing_frequency=sp.Integer(1),
+            ordering=Ordering("weak damping", {m: 2 for m in mus}),
+        ),
+        mus,
+        als,
+    )
 
 
 def test_three_mixed_duffing_oscillators_decouple():
@@ -50,7 +64,7 @@ def test_three_mixed_duffing_oscillators_decouple():
     prob, mus, als = mixed_duffings(MIX)
     res = solve(prob)
     names = {str(s) for s, _ in res.intermediates}
-    assert {"Lc0", "Lc3", "d21"} <= names and "Lq1" not in names   # roots, and left eigenvectors
+    assert {"Lc0", "Lc3", "d21"} <= names and "Lq1" not in names  # roots, and left eigenvectors
     A, Ab = res.amplitudes, res.conjugates
     for k in range(3):
         expected = -mus[k] * A[k] + 3 * sp.I * als[k] / (2 * W[k] * MIX[0, k] ** 2) * A[k] ** 2 * Ab[k]
@@ -67,15 +81,28 @@ def test_two_mixed_duffing_oscillators_to_fifth_order_give_each_backbone():
     als = sp.symbols("alpha1:3", real=True)
     z = T.inv() * sp.Matrix(x)
     eqs = sp.Matrix(a) + T * sp.Matrix([w[k] ** 2 * z[k] + als[k] * z[k] ** 3 for k in range(2)])
-    prob = MMSProblem(name="free2", description="", time=t, coordinates=x, velocities=v, accelerations=a,
-                      equations=tuple(sp.expand(e) for e in eqs), parameters=tuple(Parameter(s, 0.1) for s in als),
-                      derived=(), forcing_frequency=sp.Integer(1), ordering=Ordering("free", {}), order=5)
+    prob = MMSProblem(
+        name="free2",
+        description="",
+        time=t,
+        coordinates=x,
+        velocities=v,
+        accelerations=a,
+        equations=tuple(sp.expand(e) for e in eqs),
+        parameters=tuple(Parameter(s, 0.1) for s in als),
+        derived=(),
+        forcing_frequency=sp.Integer(1),
+        ordering=Ordering("free", {}),
+        order=5,
+    )
     res = solve(prob)
     A, Ab = res.amplitudes, res.conjugates
     for k in range(2):
         c = T[0, k]
-        expected = sp.I * (3 * als[k] / (2 * w[k] * c**2) * A[k] ** 2 * Ab[k]
-                           - 15 * als[k] ** 2 / (16 * w[k] ** 3 * c**4) * A[k] ** 3 * Ab[k] ** 2)
+        expected = sp.I * (
+            3 * als[k] / (2 * w[k] * c**2) * A[k] ** 2 * Ab[k]
+            - 15 * als[k] ** 2 / (16 * w[k] ** 3 * c**4) * A[k] ** 3 * Ab[k] ** 2
+        )
         assert sp.simplify(resolve(res.amplitude_equations[k], res.intermediates) - expected) == 0
 
 
@@ -123,7 +150,7 @@ def chain_closed_form(k, alpha, c, F, Omega):
         for j in range(3):
             out[f"J{i + 1}2{3 + j}"] = (3 if i == j else 6) * alpha / (2 * w[i] * m[i])
     out["J24"] = -F / (4 * w[1] * m[1])
-    out["sigma"] = Omega - w[1]   # the declared Omega = omega2 + sigma
+    out["sigma"] = Omega - w[1]  # the declared Omega = omega2 + sigma
     return out
 
 
@@ -131,8 +158,13 @@ def test_chain_coefficients_are_the_modal_closed_form(chain, rng):
     """The compiled `_derived` kernel (omega_k from its root finder) against the chain's closed form."""
     _, _, _, model = chain
     for _ in range(4):
-        values = {"k": rng.uniform(0.2, 5), "alpha": rng.uniform(-2, 2), "c": rng.uniform(0.01, 1),
-                  "F": rng.uniform(0.1, 2), "Omega": rng.uniform(0.5, 3)}
+        values = {
+            "k": rng.uniform(0.2, 5),
+            "alpha": rng.uniform(-2, 2),
+            "c": rng.uniform(0.01, 1),
+            "F": rng.uniform(0.1, 2),
+            "Omega": rng.uniform(0.5, 3),
+        }
         named = dict(zip(model.manifest["constants"], model.constants(values)))
         for name, value in chain_closed_form(**values).items():
             assert named[name] == pytest.approx(value, rel=1e-12, abs=1e-12), name
@@ -146,8 +178,13 @@ def test_chain_kernels_match_sympy(chain, rng):
     _, _, system, model = chain
     ref = sympy_functions(system)
     for _ in range(3):
-        values = {"k": rng.uniform(0.2, 5), "alpha": rng.uniform(-2, 2), "c": rng.uniform(0.01, 1),
-                  "F": rng.uniform(0.1, 2), "Omega": rng.uniform(0.5, 3)}
+        values = {
+            "k": rng.uniform(0.2, 5),
+            "alpha": rng.uniform(-2, 2),
+            "c": rng.uniform(0.01, 1),
+            "F": rng.uniform(0.1, 2),
+            "Omega": rng.uniform(0.5, 3),
+        }
         assert_matches_sympy(model, ref, values, rng)
 
 
@@ -182,8 +219,9 @@ def _chain_fourier(full, slows, eps, c=2.0, F=1.0, sigma=0.3):
         amplitudes.append(np.hypot(Y[-1, 2], Y[-1, 3]))
     period = 2 * np.pi / values["Omega"]
     times = settle + np.linspace(0, 10 * period, 4000, endpoint=False)
-    Y, status, *_ = full.kernels.integrate(full.constants(values), np.zeros(6),
-                                           np.concatenate([[0.0], times]), 1e-12, 1e-16)
+    Y, status, *_ = full.kernels.integrate(
+        full.constants(values), np.zeros(6), np.concatenate([[0.0], times]), 1e-12, 1e-16
+    )
     assert status == 0
     return abs(np.mean(Y[1:, 0] * np.exp(-1j * values["Omega"] * times))), amplitudes
 
@@ -213,24 +251,32 @@ def roots_model(tmp_path_factory):
     """A system whose derived constants are the five roots of its parameters' quintic."""
     cs = sp.symbols("p0:6", real=True)
     y = sp.Symbol("y", real=True)
-    system = System(name="quintic_roots", time=t, states=(y,), rhs=(sp.Integer(0),),
-                    parameters=tuple(Parameter(s, 1.0) for s in cs),
-                    derived=tuple((sp.Symbol(f"r{k}", real=True), RealRoot(k, *cs)) for k in range(1, 6)))
+    system = System(
+        name="quintic_roots",
+        time=t,
+        states=(y,),
+        rhs=(sp.Integer(0),),
+        parameters=tuple(Parameter(s, 1.0) for s in cs),
+        derived=tuple((sp.Symbol(f"r{k}", real=True), RealRoot(k, *cs)) for k in range(1, 6)),
+    )
     return Model(write_system_dir(system, tmp_path_factory.mktemp("roots")))
 
 
-@pytest.mark.parametrize("roots", [
-    (3.0, 1.0, -0.5, -2.0, -7.0),         # well separated, both signs
-    (1e3, 10.0, 1.0, 0.1, 1e-3),           # six decades
-    (2.0, 2.0, 1.0, 1.0 + 1e-6, -1.0),    # a double root and a close pair
-    (5.0, 5.0, 5.0, 0.0, -4.0),           # a triple root and a zero root
-])
+@pytest.mark.parametrize(
+    "roots",
+    [
+        (3.0, 1.0, -0.5, -2.0, -7.0),  # well separated, both signs
+        (1e3, 10.0, 1.0, 0.1, 1e-3),  # six decades
+        (2.0, 2.0, 1.0, 1.0 + 1e-6, -1.0),  # a double root and a close pair
+        (5.0, 5.0, 5.0, 0.0, -4.0),  # a triple root and a zero root
+    ],
+)
 def test_the_kernels_root_finder_against_the_roots(roots_model, roots):
     """The kernels' Laguerre root finder on polynomials built from known roots (times -2.5)."""
-    coefficients = (-2.5 * np.polynomial.polynomial.polyfromroots(roots))
+    coefficients = -2.5 * np.polynomial.polynomial.polyfromroots(roots)
     got = roots_model.constants(dict(zip([f"p{j}" for j in range(6)], coefficients)))[6:11]
     multiple = len(set(np.round(roots, 3))) < len(roots)
-    tol = 1e-4 if multiple else 1e-12   # a root of multiplicity m is only defined to eps^(1/m)
+    tol = 1e-4 if multiple else 1e-12  # a root of multiplicity m is only defined to eps^(1/m)
     np.testing.assert_allclose(got, sorted(roots, reverse=True), rtol=tol, atol=tol)
     assert [real_root(k, *coefficients) for k in range(1, 6)] == pytest.approx(got, rel=tol, abs=tol)
 
@@ -256,9 +302,14 @@ def test_a_real_root_over_scattered_constants_is_refused_at_generation(tmp_path)
     from robochaos.derive.codegen import derive_kernels
 
     a, b, c, y = sp.symbols("a b c y", real=True)
-    system = System(name="scattered", time=t, states=(y,), rhs=(-y,),
-                    parameters=tuple(Parameter(s, 1.0) for s in (a, b, c)),
-                    derived=((sp.Symbol("r", real=True), RealRoot(1, a, c, b)),))
+    system = System(
+        name="scattered",
+        time=t,
+        states=(y,),
+        rhs=(-y,),
+        parameters=tuple(Parameter(s, 1.0) for s in (a, b, c)),
+        derived=((sp.Symbol("r", real=True), RealRoot(1, a, c, b)),),
+    )
     with pytest.raises(ValueError, match="must be consecutive derived constants"):
         derive_kernels(system)
 
@@ -269,10 +320,19 @@ def test_a_double_natural_frequency_is_refused_as_such():
     x, v, a = (sp.symbols(f"{s}1:4", real=True) for s in ("x", "v", "a"))
     k, mu = sp.symbols("k mu", real=True)
     ring = [2 * x[i] - x[(i + 1) % 3] - x[(i - 1) % 3] for i in range(3)]
-    prob = MMSProblem(name="ring", description="", time=t, coordinates=x, velocities=v, accelerations=a,
-                      equations=tuple(a[i] + k * (x[i] + ring[i]) + 2 * mu * v[i] + x[i] ** 3 for i in range(3)),
-                      parameters=(Parameter(k, 1.0), Parameter(mu, 0.1)), derived=(),
-                      forcing_frequency=sp.Integer(1), ordering=Ordering("weak damping", {mu: 2}))
+    prob = MMSProblem(
+        name="ring",
+        description="",
+        time=t,
+        coordinates=x,
+        velocities=v,
+        accelerations=a,
+        equations=tuple(a[i] + k * (x[i] + ring[i]) + 2 * mu * v[i] + x[i] ** 3 for i in range(3)),
+        parameters=(Parameter(k, 1.0), Parameter(mu, 0.1)),
+        derived=(),
+        forcing_frequency=sp.Integer(1),
+        ordering=Ordering("weak damping", {mu: 2}),
+    )
     with pytest.raises(MMSError, match=r"omega1 is a multiple root .* 1:1 internal resonance"):
         solve(prob)
 
@@ -285,24 +345,36 @@ def test_one_to_one_internal_resonance_gives_the_textbook_amplitude_equations():
     x, v, a = (sp.symbols(f"{s}1:3", real=True) for s in ("x", "v", "a"))
     w1, w2, alpha, beta, mu = sp.symbols("w1 w2 alpha beta mu", positive=True)
     sigma = sp.Symbol("sigma", real=True)
-    eqs = (a[0] + 2 * mu * v[0] + w1**2 * x[0] + alpha * x[0] ** 3 + beta * x[0] * x[1] ** 2,
-           a[1] + 2 * mu * v[1] + w2**2 * x[1] + alpha * x[1] ** 3 + beta * x[1] * x[0] ** 2)
-    prob = MMSProblem(name="one_to_one", description="", time=t, coordinates=x, velocities=v, accelerations=a,
-                      equations=eqs, parameters=tuple(Parameter(s, d) for s, d in
-                                                      ((w1, 1.05), (w2, 1.0), (alpha, 1.0), (beta, 0.5), (mu, 0.1))),
-                      derived=(), forcing_frequency=sp.Integer(1), ordering=Ordering("weak damping", {mu: 2}),
-                      resonances=(Resonance(sp.Eq(omega(1), omega(2)), sigma),))
+    eqs = (
+        a[0] + 2 * mu * v[0] + w1**2 * x[0] + alpha * x[0] ** 3 + beta * x[0] * x[1] ** 2,
+        a[1] + 2 * mu * v[1] + w2**2 * x[1] + alpha * x[1] ** 3 + beta * x[1] * x[0] ** 2,
+    )
+    prob = MMSProblem(
+        name="one_to_one",
+        description="",
+        time=t,
+        coordinates=x,
+        velocities=v,
+        accelerations=a,
+        equations=eqs,
+        parameters=tuple(Parameter(s, d) for s, d in ((w1, 1.05), (w2, 1.0), (alpha, 1.0), (beta, 0.5), (mu, 0.1))),
+        derived=(),
+        forcing_frequency=sp.Integer(1),
+        ordering=Ordering("weak damping", {mu: 2}),
+        resonances=(Resonance(sp.Eq(omega(1), omega(2)), sigma),),
+    )
     res = solve(prob)
     A, Ab = res.amplitudes, res.conjugates
-    X, Xb, _ = res.detunings[0]     # X = e^{i sigma t}, sigma = omega1 - omega2
+    X, Xb, _ = res.detunings[0]  # X = e^{i sigma t}, sigma = omega1 - omega2
     w = {w1: sp.Symbol("W1", positive=True), w2: sp.Symbol("W2", positive=True)}
     frequencies = {sp.Symbol("omega1", positive=True): w[w1], sp.Symbol("omega2", positive=True): w[w2]}
     for k, (om, pair) in enumerate(((w1, Xb**2), (w2, X**2))):
         l = 1 - k
-        expected = -mu * A[k] + sp.I / (2 * w[om]) * (3 * alpha * A[k] ** 2 * Ab[k] + 2 * beta * A[l] * Ab[l] * A[k]
-                                                       + beta * A[l] ** 2 * Ab[k] * pair)
+        expected = -mu * A[k] + sp.I / (2 * w[om]) * (
+            3 * alpha * A[k] ** 2 * Ab[k] + 2 * beta * A[l] * Ab[l] * A[k] + beta * A[l] ** 2 * Ab[k] * pair
+        )
         got = res.amplitude_equations[k]
-        for sym, value in reversed(res.intermediates):   # mode shapes resolved; omega_k kept as w_k (w1 > w2)
+        for sym, value in reversed(res.intermediates):  # mode shapes resolved; omega_k kept as w_k (w1 > w2)
             if str(sym) not in ("omega1", "omega2"):
                 got = got.xreplace({sym: value})
         assert sp.simplify(got.xreplace(frequencies) - expected) == 0, k

@@ -1,21 +1,22 @@
 """Lyapunov numerics that cannot be fooled (issue 13): re-orthonormalisation that adapts to a
 strongly contracting direction, the divergence as an integrated component and the sum rule,
 block statistics and the transient_chaos verdict, one set of defaults."""
+
 import json
 import math
 
 import numpy as np
 import pytest
+from conftest import ROOT, SYSTEMS
 
 import robochaos
-from conftest import ROOT, SYSTEMS
 from robochaos.cli import main, parser
 from robochaos.runtime.lyapunov import DEFAULTS, SUM_RULE_RTOL, check_settings, lyapunov_spectrum, settling_block
 from robochaos.runtime.model import ParameterError
 from robochaos.runtime.sweep import MAP_DEFAULTS
 
-ROSSLER_HYPER = (0.112, 0.019, 0.0, -25.19)   # Sprott, Chaos and Time-Series Analysis (2003), table A.1
-LORENZ = (0.9056, 0.0, -14.5723)              # the same table
+ROSSLER_HYPER = (0.112, 0.019, 0.0, -25.19)  # Sprott, Chaos and Time-Series Analysis (2003), table A.1
+LORENZ = (0.9056, 0.0, -14.5723)  # the same table
 
 
 def _within(res, published):
@@ -38,8 +39,10 @@ def test_a_strongly_contracting_direction_at_default_settings():
 def test_lorenz_at_default_settings_and_its_exact_divergence(user_model):
     res = lyapunov_spectrum(user_model("lorenz"), start="off_origin")
     _within(res, LORENZ)
-    assert res.divergence_mean == pytest.approx(-(10 + 1 + 8 / 3), rel=1e-9)   # an integrated constant
-    assert res.sum_rule["ok"] and res.sum_rule["tolerance"] == pytest.approx(SUM_RULE_RTOL * sum(map(abs, res.exponents)))
+    assert res.divergence_mean == pytest.approx(-(10 + 1 + 8 / 3), rel=1e-9)  # an integrated constant
+    assert res.sum_rule["ok"] and res.sum_rule["tolerance"] == pytest.approx(
+        SUM_RULE_RTOL * sum(map(abs, res.exponents))
+    )
 
 
 def test_the_divergence_integral_is_exact_on_a_closed_form(user_model):
@@ -52,6 +55,7 @@ def test_the_divergence_integral_is_exact_on_a_closed_form(user_model):
 def test_the_sum_rule_check_flags_a_mismatch():
     """Lorenz-sized numbers: a sum 0.567 off the divergence fails, one 3e-5 off holds."""
     from robochaos.runtime.lyapunov import check_sum_rule
+
     bad = check_sum_rule(np.array([0.9, 0.0, -14.0]), -13.667)
     assert not bad["ok"] and bad["difference"] == pytest.approx(0.567, abs=1e-9)
     assert check_sum_rule(np.array([0.9, 0.0, -14.5667]), -13.6667)["ok"]
@@ -61,19 +65,22 @@ def test_a_chaotic_transient_that_settles_is_named_with_its_settling_time(user_m
     """The exponent is +0.5 until t = 300, then -0.2: ten blocks of 100 after a transient of 100."""
     res = lyapunov_spectrum(user_model("settles"), start="rest", t_end=1100.0, transient=100.0, blocks=10)
     assert res.blocks[0] == pytest.approx(0.5, abs=1e-3) and res.blocks[-1] == pytest.approx(-0.2, abs=1e-3)
-    assert res.verdict == "transient_chaos" and res.settling_time == pytest.approx(300.0)   # to a block
+    assert res.verdict == "transient_chaos" and res.settling_time == pytest.approx(300.0)  # to a block
     assert res.positive_block_fraction == pytest.approx(0.2)
     stable = lyapunov_spectrum(user_model("settles"), {"ts": -50.0}, start="rest", t_end=1100.0, transient=100.0)
     assert stable.verdict == "stable" and stable.settling_time is None
 
 
-@pytest.mark.parametrize("blocks, start", [
-    ([0.3, 0.2, -0.1, -0.1, -0.12, -0.1], 2),       # settles after two positive blocks
-    ([0.3, -0.1, 0.2, -0.1, -0.1, -0.1], 3),        # the last positive block decides
-    ([0.3, 0.2, 0.1, 0.1, 0.1, -0.1], None),        # one negative block is not settled
-    ([-0.1, -0.1, -0.1, -0.1], None),               # never positive: stable, not transient
-    ([0.01, -0.5, -0.1, -0.9, -0.2, -0.6], None),   # the positive block is within the tail's noise
-])
+@pytest.mark.parametrize(
+    "blocks, start",
+    [
+        ([0.3, 0.2, -0.1, -0.1, -0.12, -0.1], 2),  # settles after two positive blocks
+        ([0.3, -0.1, 0.2, -0.1, -0.1, -0.1], 3),  # the last positive block decides
+        ([0.3, 0.2, 0.1, 0.1, 0.1, -0.1], None),  # one negative block is not settled
+        ([-0.1, -0.1, -0.1, -0.1], None),  # never positive: stable, not transient
+        ([0.01, -0.5, -0.1, -0.9, -0.2, -0.6], None),  # the positive block is within the tail's noise
+    ],
+)
 def test_the_settling_rule(blocks, start):
     assert settling_block(blocks) == start
 
@@ -99,7 +106,9 @@ def test_the_robots_keep_their_closed_form_spectrum(mb):
 def test_one_default_per_setting():
     """Every setting has the Lyapunov default everywhere; the map-specific values are the early stops."""
     own = ("stop_min_blocks", "stop_orbit")
-    assert {k: v for k, v in MAP_DEFAULTS.items() if k not in own} == {k: DEFAULTS[k] for k in MAP_DEFAULTS if k not in own}
+    assert {k: v for k, v in MAP_DEFAULTS.items() if k not in own} == {
+        k: DEFAULTS[k] for k in MAP_DEFAULTS if k not in own
+    }
     assert DEFAULTS["stop_min_blocks"] == 0 and MAP_DEFAULTS["stop_min_blocks"] == 3
     assert DEFAULTS["stop_orbit"] == 0 and MAP_DEFAULTS["stop_orbit"] == 1 == parser().parse_args(["map"]).stop_orbit
     for command in ("lyap", "map"):
@@ -119,7 +128,7 @@ def test_a_run_settled_on_a_stable_orbit_takes_the_exact_floquet_exponents(mb, p
     np.testing.assert_allclose(res.exponents, -0.25, atol=1e-6)
     assert res.stderr == [0.0] * 4 and res.blocks == [] and res.verdict == "stable"
     assert res.t_stop == pytest.approx(DEFAULTS["transient"] + 2 * math.pi) and "Floquet" in res.settings["method"]
-    assert res.sum_rule["ok"] and res.divergence_mean == pytest.approx(-1.0, rel=1e-5)   # at rtol 1e-6
+    assert res.sum_rule["ok"] and res.divergence_mean == pytest.approx(-1.0, rel=1e-5)  # at rtol 1e-6
     duffing = user_model("duffing")
     linear = {"mu": 0.1, "w0": 1.3, "alpha": 0.0, "F": 0.7, "Omega": 0.8}
     np.testing.assert_allclose(lyapunov_spectrum(duffing, linear, stop_orbit=1).exponents, -0.1, atol=1e-6)
@@ -129,7 +138,7 @@ def test_a_run_settled_on_a_stable_orbit_takes_the_exact_floquet_exponents(mb, p
     window = lyapunov_spectrum(pd, point, exponents=1)
     assert settled.exponents[0] == pytest.approx(math.log(orb.moduli[0]) / orb.period, abs=1e-6)
     assert abs(settled.exponents[0] - window.exponents[0]) < 4 * window.stderr[0]
-    for name, err in window.tracking_error.items():   # over one period of the orbit against the window
+    for name, err in window.tracking_error.items():  # over one period of the orbit against the window
         assert settled.tracking_error[name] == pytest.approx(err, rel=1e-2)
 
 
@@ -140,8 +149,9 @@ def test_what_has_not_settled_on_a_stable_orbit_gets_benettins_window(pd, user_m
     a = lyapunov_spectrum(pd, {"Kp": 54.0, "Kv": 1.0, "Omega": 2.0}, stop_orbit=1, **short)
     b = lyapunov_spectrum(pd, {"Kp": 54.0, "Kv": 1.0, "Omega": 2.0}, **short)
     assert a.exponents == b.exponents and a.blocks == b.blocks and a.settings["method"].startswith("Benettin")
-    undamped = lyapunov_spectrum(user_model("duffing"), {"mu": 0.0, "w0": 1.3, "alpha": 0.0, "F": 0.7, "Omega": 0.8},
-                                 stop_orbit=1, **short)
+    undamped = lyapunov_spectrum(
+        user_model("duffing"), {"mu": 0.0, "w0": 1.3, "alpha": 0.0, "F": 0.7, "Omega": 0.8}, stop_orbit=1, **short
+    )
     assert undamped.settings["method"].startswith("Benettin") and len(undamped.blocks) == 10
     lorenz = lyapunov_spectrum(user_model("lorenz"), stop_orbit=1, **short)
     assert lorenz.settings["method"].startswith("Benettin")
@@ -161,8 +171,9 @@ def test_lyap_takes_a_step_budget_and_reports_block_statistics(capsys):
 
 
 def test_maps_carry_block_statistics_and_the_new_verdict(tmp_path):
-    ds = robochaos.chaos_map(str(SYSTEMS / "settles.py"), {"ts": [-50.0, 300.0]}, start="rest", t_end=1100.0,
-                             transient=100.0)
+    ds = robochaos.chaos_map(
+        str(SYSTEMS / "settles.py"), {"ts": [-50.0, 300.0]}, start="rest", t_end=1100.0, transient=100.0
+    )
     assert ds.full_class.attrs["flag_meanings"].split()[-1] == "transient_chaos"
     cls = [robochaos.CLASSES[c] for c in ds.full_class.values]
     assert cls == ["stable_lyapunov", "transient_chaos"]
@@ -180,15 +191,21 @@ def test_a_settled_verdict_stops_the_run_and_an_unsettled_one_runs_the_window(us
     assert stable.exponents[0] == pytest.approx(-0.2, abs=1e-6) and stable.verdict == "stable"
     zero = lyapunov_spectrum(model, {"a": 0.0, "b": 0.0}, t_end=1100.0, transient=100.0, stop_min_blocks=3)
     assert zero.stats["blocks_done"] == 10 and zero.t_stop == pytest.approx(1100.0)
-    late = lyapunov_spectrum(model, t_end=1100.0, transient=100.0, stop_min_blocks=3)   # +0.5 until 300: no stop
+    late = lyapunov_spectrum(model, t_end=1100.0, transient=100.0, stop_min_blocks=3)  # +0.5 until 300: no stop
     assert late.stats["blocks_done"] > 3 and late.verdict == "transient_chaos"
 
 
-@pytest.mark.parametrize("settings, match", [
-    (dict(stop_min_blocks=1), "`stop_min_blocks` must be 0"), (dict(stop_min_blocks=11), "from 2 to `blocks`"),
-    (dict(stop_k=0.0), "`stop_k` must be positive")])
+@pytest.mark.parametrize(
+    "settings, match",
+    [
+        (dict(stop_min_blocks=1), "`stop_min_blocks` must be 0"),
+        (dict(stop_min_blocks=11), "from 2 to `blocks`"),
+        (dict(stop_k=0.0), "`stop_k` must be positive"),
+    ],
+)
 def test_bad_stopping_settings_are_refused(pd, settings, match):
     from robochaos.runtime.model import ParameterError
+
     with pytest.raises(ParameterError, match=match):
         lyapunov_spectrum(pd, **settings)
 

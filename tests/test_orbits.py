@@ -1,6 +1,7 @@
 """Periodic orbits, Floquet multipliers and continuation (runtime/orbit.py, runtime/continuation.py),
 against closed forms (the forced linear oscillator, Nayfeh's Duffing frequency response), a second
 method (a long simulation, the Lyapunov exponent) and brackets found by plain shooting."""
+
 import json
 import math
 
@@ -61,10 +62,16 @@ def test_what_cannot_be_an_orbit_is_a_status(user_model):
 
 def test_a_wrong_declaration_is_refused():
     import sympy as sp
+
     t, x, v, w = sp.symbols("t x v w", real=True)
-    wrong = robochaos.System(name="wrong_period", time=t, states=(x, v),
-                             parameters=(robochaos.Parameter(w, 2.0, "frequency", 0),),
-                             rhs=(v, -x - 0.1 * v + sp.cos(w * t)), period=sp.pi / w)
+    wrong = robochaos.System(
+        name="wrong_period",
+        time=t,
+        states=(x, v),
+        parameters=(robochaos.Parameter(w, 2.0, "frequency", 0),),
+        rhs=(v, -x - 0.1 * v + sp.cos(w * t)),
+        period=sp.pi / w,
+    )
     with pytest.raises(ParameterError, match="forcing period"):
         robochaos.orbit(wrong)
 
@@ -97,8 +104,10 @@ def test_the_pd_robot_route_pitchfork_then_period_doubling():
     assert robochaos.orbit("pd", {"Kp": 54, "Kv": pd + 0.01}, transient_periods=200).verdict == "stable"
     period2 = robochaos.orbit("pd", {"Kp": 54, "Kv": pd - 0.01}, period_multiple=2, transient_periods=200)
     assert period2.verdict == "stable"
-    assert robochaos.orbit("pd", {"Kp": 54, "Kv": pd - 0.01}, transient_periods=200).status != "ok" or \
-        robochaos.orbit("pd", {"Kp": 54, "Kv": pd - 0.01}, transient_periods=200).verdict == "unstable"
+    assert (
+        robochaos.orbit("pd", {"Kp": 54, "Kv": pd - 0.01}, transient_periods=200).status != "ok"
+        or robochaos.orbit("pd", {"Kp": 54, "Kv": pd - 0.01}, transient_periods=200).verdict == "unstable"
+    )
     assert all(abs(e.accuracy) <= 1e-6 for _, e in events)
     assert branches[1].period_multiple == 1 and branches[2].period_multiple == 2
 
@@ -108,9 +117,11 @@ def _nayfeh_folds(mu, alpha, F):
     with u = sigma - 3 alpha a^2/8, a fold has u^2 - (3 alpha a^2/4) u + mu^2 = 0."""
     folds = []
     for sign in (1, -1):
+
         def u(a):
             b = 0.75 * alpha * a * a
             return (b + sign * math.sqrt(b * b - 4 * mu * mu)) / 2
+
         h = lambda a: a * a * (mu * mu + u(a) ** 2) - F * F / 4  # noqa: E731
         a0 = math.sqrt(2 * mu / (0.75 * alpha)) * (1 + 1e-12)
         grid = np.geomspace(a0, 10 * F / mu, 2000)
@@ -124,7 +135,7 @@ def _nayfeh_folds(mu, alpha, F):
 
 def test_duffing_slow_flow_folds_match_nayfeh():
     p = {"mu": 0.05, "alpha": 1.0, "F": 0.1}
-    branch, = robochaos.continuation(DUFFING, "Omega", (0.9, 1.5), p, kind="fixed_point")
+    (branch,) = robochaos.continuation(DUFFING, "Omega", (0.9, 1.5), p, kind="fixed_point")
     folds = sorted(e.value for e in branch.events if e.kind == "fold")
     np.testing.assert_allclose(folds, _nayfeh_folds(0.05, 1.0, 0.1), rtol=1e-7)
     assert branch.values[-1] >= 1.5 and branch.status == "ok"
@@ -137,11 +148,12 @@ def test_duffing_full_branch_through_two_folds_approaches_nayfeh_as_the_forcing_
     for s in (1.0, 0.7):
         mu, F = 0.01 * s**2, 0.008 * s**3
         p = {"mu": mu, "alpha": 1.0, "F": F}
-        branch = robochaos.continuation(DUFFING, "Omega", (1 - 0.03 * s**2, 1 + 0.08 * s**2), p,
-                                        ds=1e-3 * s**2, ds_max=5e-3 * s**2)[0]
+        branch = robochaos.continuation(
+            DUFFING, "Omega", (1 - 0.03 * s**2, 1 + 0.08 * s**2), p, ds=1e-3 * s**2, ds_max=5e-3 * s**2
+        )[0]
         folds = sorted(e.value for e in branch.events if e.kind == "fold")
         assert len(folds) == 2 and branch.values[-1] >= 1 + 0.08 * s**2, (folds, branch.message)  # through both
-        assert np.any(np.diff(branch.values) < 0)                       # it turned back between them
+        assert np.any(np.diff(branch.values) < 0)  # it turned back between them
         ref = _nayfeh_folds(mu, 1.0, F)
         errors.append(max(abs(f - r) / (r - 1) for f, r in zip(folds, ref)))
     assert errors[1] < errors[0] / 1.5 and errors[1] < 0.1, errors
@@ -152,17 +164,21 @@ def test_the_continue_command_writes_the_branch(tmp_path, capsys):
     assert main(["continue", "--param", "Kv=4:2.6", "--Kp", "54", "--no-switch", "--out", str(out)]) == 0
     text = capsys.readouterr().out
     import xarray as xr
+
     ds = xr.open_dataset(out, engine="scipy")
-    api, = robochaos.continuation("pd", "Kv", (4, 2.6), {"Kp": 54}, switch=False)
+    (api,) = robochaos.continuation("pd", "Kv", (4, 2.6), {"Kp": 54}, switch=False)
     assert [e.kind for e in api.events] == ["pitchfork"]
-    assert f"pitchfork at Kv = {api.events[0].value:.8g}" in text            # the CLI prints the API's event
+    assert f"pitchfork at Kv = {api.events[0].value:.8g}" in text  # the CLI prints the API's event
     np.testing.assert_allclose(ds.Kv.values, api.values, rtol=1e-12)
     assert list(ds.event_kind.values) == ["pitchfork"] and ds.Kv.attrs["units"] == "N m s/rad"
     rows = (tmp_path / "c.csv").read_text().splitlines()
     assert rows[0].startswith("branch,period_multiple,Kv,stable") and len(rows) == len(api.values) + 1
     assert (tmp_path / "c.events.csv").read_text().count("pitchfork") == 1 and (tmp_path / "c.png").stat().st_size > 0
-    for bad, msg in ((["--param", "Kv=4"], "exactly one"), (["--param", "Kv=4:2", "--Kp", "1:2"], "exactly one"),
-                     (["--param", "Kv=4:4"], "two different")):
+    for bad, msg in (
+        (["--param", "Kv=4"], "exactly one"),
+        (["--param", "Kv=4:2", "--Kp", "1:2"], "exactly one"),
+        (["--param", "Kv=4:4"], "two different"),
+    ):
         assert main(["continue", *bad, "--out", str(out)]) == 2
         assert msg in capsys.readouterr().err
     lorenz = tmp_path / "lorenz.nc"
@@ -177,6 +193,7 @@ def test_the_floquet_map_matches_single_orbits_and_the_thread_count():
     """Each point's largest multiplier equals the one `orbit` finds there (neighbour starts change the
     route to the orbit, not the orbit); one thread and two give the same numbers."""
     from robochaos.runtime.point import FLOQUET_CLASSES, FLOQUET_MAP_DEFAULTS
+
     ds = robochaos.chaos_map("pd", FL_GRID, method="floquet", threads=2)
     one = robochaos.chaos_map("pd", FL_GRID, method="floquet", threads=1)
     for v in ds.data_vars:
@@ -188,9 +205,15 @@ def test_the_floquet_map_matches_single_orbits_and_the_thread_count():
         for j, kv in enumerate(FL_GRID["Kv"]):
             orb = robochaos.orbit("pd", {"Kp": kp, "Kv": kv}, transient_periods=200, **settings)
             cls = FLOQUET_CLASSES[int(ds.fl_class.values[i, j])]
-            if orb.ok and cls != "not_found" and np.allclose(orb.state, [ds[f"fl_state_{s}"].values[i, j] for s in
-                                                                          ("theta1", "theta2", "dtheta1", "dtheta2")],
-                                                             atol=1e-5):
+            if (
+                orb.ok
+                and cls != "not_found"
+                and np.allclose(
+                    orb.state,
+                    [ds[f"fl_state_{s}"].values[i, j] for s in ("theta1", "theta2", "dtheta1", "dtheta2")],
+                    atol=1e-5,
+                )
+            ):
                 assert ds.fl_max_modulus.values[i, j] == pytest.approx(orb.moduli[0], abs=1e-6)
                 assert (cls == "stable") == (orb.verdict == "stable")
                 compared += 1
@@ -203,12 +226,13 @@ def test_an_interrupted_floquet_map_resumes_to_the_same_numbers(tmp_path):
     """A line cut in the middle resumes from its last journaled orbit: the same file as an
     uninterrupted run."""
     from robochaos.runtime.journal import journal_path
+
     full = robochaos.chaos_map("pd", FL_GRID, method="floquet", out=tmp_path / "a.nc")
     out = tmp_path / "b.nc"
     robochaos.chaos_map("pd", FL_GRID, method="floquet", out=out)
     journal = journal_path(out)
     lines = journal.read_text().splitlines()
-    keep = [lines[0]] + [ln for ln in lines[1:] if json.loads(ln)["i"] in (0, 1, 2, 5, 6)]   # lines cut mid-way
+    keep = [lines[0]] + [ln for ln in lines[1:] if json.loads(ln)["i"] in (0, 1, 2, 5, 6)]  # lines cut mid-way
     journal.write_text("\n".join(keep) + "\n")
     out.unlink()
     resumed = robochaos.chaos_map("pd", FL_GRID, method="floquet", out=out)
@@ -219,6 +243,7 @@ def test_an_interrupted_floquet_map_resumes_to_the_same_numbers(tmp_path):
 
 def test_a_floquet_map_needs_a_forced_system(user_model):
     from robochaos.runtime.sweep import SweepError
+
     with pytest.raises(SweepError, match="forcing period"):
         robochaos.chaos_map(user_model("lorenz"), {"rho": [20, 28]}, method="floquet")
 
@@ -228,15 +253,18 @@ def test_the_stroboscopic_samples_are_the_orbits_and_the_diagram_command(tmp_pat
     at t0; past the first period doubling they alternate between the period-2 orbit's two states."""
     ds = robochaos.bifurcation_diagram("pd", "Kv", [2.49, 4.0], {"Kp": 54})
     from robochaos.runtime.diagrams import strobe_samples
+
     S = {s: strobe_samples(ds, s) for s in ("theta1", "theta2", "dtheta1", "dtheta2")}
     one = robochaos.orbit("pd", {"Kp": 54, "Kv": 4.0})
-    np.testing.assert_allclose(np.stack([S[s][1] for s in S]).T, np.tile(one.state, (S["theta1"].shape[1], 1)),
-                               atol=1e-5)
+    np.testing.assert_allclose(
+        np.stack([S[s][1] for s in S]).T, np.tile(one.state, (S["theta1"].shape[1], 1)), atol=1e-5
+    )
     two = robochaos.orbit("pd", {"Kp": 54, "Kv": 2.49}, period_multiple=2, transient_periods=200)
     assert two.ok and two.verdict == "stable"
-    other = robochaos.trajectory("pd", [0.0, two.period / 2], {"Kp": 54, "Kv": 2.49}, two.state, rtol=1e-11,
-                                 atol=1e-13).y[-1]
-    samples = np.stack([S[s][0] for s in S]).T            # (periods, states)
+    other = robochaos.trajectory(
+        "pd", [0.0, two.period / 2], {"Kp": 54, "Kv": 2.49}, two.state, rtol=1e-11, atol=1e-13
+    ).y[-1]
+    samples = np.stack([S[s][0] for s in S]).T  # (periods, states)
     d = [min(np.max(np.abs(row - two.state)), np.max(np.abs(row - other))) for row in samples]
     assert max(d) < 1e-4 and np.max(np.abs(two.state - other)) > 1e-2
     out = tmp_path / "d.nc"
@@ -249,17 +277,52 @@ def test_the_stroboscopic_samples_are_the_orbits_and_the_diagram_command(tmp_pat
 def test_the_trajectory_command_plots_and_its_section_is_the_orbit(tmp_path, capsys, user_model):
     """At a stable period-1 point the stroboscopic section collapses onto the shooting orbit's state."""
     png = tmp_path / "t.png"
-    assert main(["trajectory", "--Kp", "54", "--Kv", "4", "--t-end", "1500", "--transient", "1000",
-                 "--samples", "301", "--json", "--plot", str(png)]) == 0
+    assert (
+        main(
+            [
+                "trajectory",
+                "--Kp",
+                "54",
+                "--Kv",
+                "4",
+                "--t-end",
+                "1500",
+                "--transient",
+                "1000",
+                "--samples",
+                "301",
+                "--json",
+                "--plot",
+                str(png),
+            ]
+        )
+        == 0
+    )
     out = json.loads(capsys.readouterr().out)
     section = np.array(out["strobe"])
     assert len(section) == math.floor(1500 / (2 * math.pi)) - math.ceil(1000 / (2 * math.pi)) + 1
-    np.testing.assert_allclose(section, np.tile(robochaos.orbit("pd", {"Kp": 54, "Kv": 4}).state, (len(section), 1)),
-                               atol=1e-5)
+    np.testing.assert_allclose(
+        section, np.tile(robochaos.orbit("pd", {"Kp": 54, "Kv": 4}).state, (len(section), 1)), atol=1e-5
+    )
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     lorenz = user_model("lorenz")
-    assert main(["trajectory", "--system", str(lorenz.directory), "--t-end", "10", "--transient", "1",
-                 "--samples", "11", "--json"]) == 0
+    assert (
+        main(
+            [
+                "trajectory",
+                "--system",
+                str(lorenz.directory),
+                "--t-end",
+                "10",
+                "--transient",
+                "1",
+                "--samples",
+                "11",
+                "--json",
+            ]
+        )
+        == 0
+    )
     assert json.loads(capsys.readouterr().out)["strobe"] is None
     assert main(["trajectory", "--t-end", "10", "--transient", "20"]) == 2
 
@@ -269,14 +332,16 @@ def test_the_validity_measure_is_small_where_the_expansion_holds():
     at Af scaled by eps = 0.2 and 0.1 with Kv = eps^2 (where the expansion is consistent; test_mms's
     point, omega1 near 3); more than 100 % off at the paper's Af and Kv = 4."""
     from robochaos.study.validity import first_order_response
+
     errors = []
     for eps in (0.2, 0.1):
         kp = 54 * (3 / 3.2101127221272567) ** 2 * (1 - 0.5 * eps**2 / 3) ** 2
         small = {"Kp": kp, "Kv": eps**2, "Omega": 2.0, "Af1": eps * np.pi / 2, "Af2": eps * np.pi / 4}
         orb = robochaos.orbit("pd", small, transient_periods=400)
         pred = first_order_response("consistent", small)
-        errors.append(max(abs(pred[j] - orb.harmonics[i, 1]) / orb.harmonics[i, 1]
-                          for i, j in enumerate(("theta1", "theta2"))))
+        errors.append(
+            max(abs(pred[j] - orb.harmonics[i, 1]) / orb.harmonics[i, 1] for i, j in enumerate(("theta1", "theta2")))
+        )
     assert max(errors) < 0.02, errors
     paper = robochaos.orbit("pd", {"Kp": 54, "Kv": 4})
     assert first_order_response("consistent", {"Kp": 54, "Kv": 4, "Omega": 2.0})["theta1"] > 2 * paper.harmonics[0, 1]
@@ -303,8 +368,9 @@ def test_fixed_point_continuation_finds_the_brusselator_hopf(user_model):
     """The Brusselator's fixed point (a, b/a) loses stability in a Hopf bifurcation at b = 1 + a^2."""
     model = user_model("brusselator")
     for a in (1.0, 1.5):
-        branch, = robochaos.continuation(model, "b", (1.2, 1.5 + a * a), {"a": a}, kind="fixed_point",
-                                         start=[a, 1.2 / a])
+        (branch,) = robochaos.continuation(
+            model, "b", (1.2, 1.5 + a * a), {"a": a}, kind="fixed_point", start=[a, 1.2 / a]
+        )
         events = [(e.kind, e.value) for e in branch.events]
         assert [k for k, _ in events] == ["hopf"], events
         assert events[0][1] == pytest.approx(1 + a * a, abs=1e-6)
@@ -317,12 +383,13 @@ def test_coexisting_orbits_are_listed_once_each():
     once. (PD just past the first period doubling: the asymmetric orbit's period-2 successor and its
     mirror image are two distinct orbits.)"""
     params = {"Kp": 54, "Kv": 2.49}
-    found = robochaos.orbits("pd", params, ("rest", "desired"), random=6, radius=1.0, period_multiple=2,
-                             transient_periods=200)
+    found = robochaos.orbits(
+        "pd", params, ("rest", "desired"), random=6, radius=1.0, period_multiple=2, transient_periods=200
+    )
     assert found and all(o.ok for o in found)
     for a in found:
         other_phase = robochaos.trajectory("pd", [0.0, a.period / 2], params, a.state, rtol=1e-11, atol=1e-13).y[-1]
-        assert np.max(np.abs(other_phase - a.state)) > 1e-3              # a true period-2 orbit
+        assert np.max(np.abs(other_phase - a.state)) > 1e-3  # a true period-2 orbit
         assert not any(np.max(np.abs(other_phase - b.state)) < 1e-5 for b in found), "listed at both phases"
 
 
@@ -333,7 +400,7 @@ def test_a_newton_step_never_leaves_the_state_scale():
     from robochaos.runtime import orbit
 
     A = np.diag([1.0 + 1e-9, 0.5])
-    b = np.array([1e-9 * 3.0, 1.0])          # fixed point (-3, 2): x = A x + b
+    b = np.array([1e-9 * 3.0, 1.0])  # fixed point (-3, 2): x = A x + b
     trials = []
 
     class Affine:

@@ -4,6 +4,7 @@ Eq. 8 and 9 agree exactly. Eq. 11 as printed differs in one term (docs/models.md
 row has alpha2 theta2 theta1'^2 where the estimated centripetal torque is alpha2 sin(theta2)
 theta1'^2. With e = 0 the computed torque cancels the dynamics (theta'' = Gamma_p) exactly.
 """
+
 import sympy as sp
 
 from robochaos.derive.appendix import equations as printed
@@ -26,6 +27,7 @@ def test_eq8_inertia_and_coriolis_as_printed():
 def test_model_equations_solve_eq8():
     """The first-order rhs really is theta'' = M^-1 (torque - C)."""
     from robochaos.derive.models import pd
+
     torque = sp.Matrix(sp.symbols("G1 G2"))
     f = r.first_order(torque)
     residual = ours_lhs_minus_rhs(torque).subs({ddq[0]: f[2], ddq[1]: f[3]})

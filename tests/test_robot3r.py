@@ -2,14 +2,15 @@
 
 Slow (`make test-all`): the two kernels take about 45 s to compile.
 """
+
 import numpy as np
 import pytest
 import sympy as sp
-
 from conftest import ROOT
-from robochaos.derive.load import load_problem_file
 from test_mms import superharmonic_response
 from test_mms_ndof import _compiled_slow_flow
+
+from robochaos.derive.load import load_problem_file
 
 pytestmark = pytest.mark.slow
 FILE = ROOT / "examples" / "robot3r.py"
@@ -42,7 +43,7 @@ def test_free_motion_conserves_the_kinetic_energy(robot):
     assert status == 0
     energy = [0.5 * y[3:] @ np.array(M(*p, *y[:3]), float) @ y[3:] for y in Y]
     assert np.ptp(energy) < 1e-9 * energy[0]
-    assert np.ptp(Y[:, 1]) > 0.5   # the joints really moved
+    assert np.ptp(Y[:, 1]) > 0.5  # the joints really moved
 
 
 def test_frequencies_and_damping_are_the_linearised_robot_eigenvalues(robot):
@@ -66,13 +67,19 @@ def test_slow_flow_follows_the_full_robot_near_the_superharmonic_resonance(robot
     is 1e-5 of the forced one here, so the asymptotic eps^2 sets in late), and the coefficient at
     Omega against the forced response |F1| (eq. 17) within 1e-4."""
     full, slow, _ = robot
-    w1 = dict(zip(slow.manifest["constants"], slow.constants({})))["omega1"]   # at Kp = 54; omega ~ sqrt(Kp)
+    w1 = dict(zip(slow.manifest["constants"], slow.constants({})))["omega1"]  # at Kp = 54; omega ~ sqrt(Kp)
     errors3, errors1 = [], []
     for eps in (0.2, 0.1, 0.05):
-        values = {"Kp": 54.0 * ((3 - 0.5 * eps**2) / w1) ** 2, "Kv": eps**2, "Omega": 1.0,
-                  "Af1": 0.5 * eps, "Af2": 0.3 * eps, "Af3": 0.2 * eps}
+        values = {
+            "Kp": 54.0 * ((3 - 0.5 * eps**2) / w1) ** 2,
+            "Kv": eps**2,
+            "Omega": 1.0,
+            "Af1": 0.5 * eps,
+            "Af2": 0.3 * eps,
+            "Af3": 0.2 * eps,
+        }
         named = dict(zip(slow.manifest["constants"], slow.constants(values)))
-        settle = 30 / min(named[f"J{k}21"] for k in (1, 2, 3))   # every free mode decayed
+        settle = 30 / min(named[f"J{k}21"] for k in (1, 2, 3))  # every free mode decayed
         a_slow, c3, c1 = superharmonic_response(full, slow, values, settle)
         errors3.append(abs(c3 - a_slow) / c3)
         errors1.append(abs(c1 - abs(complex(named["F1r"], named["F1i"]))) / c1)

@@ -1,10 +1,11 @@
 """The generated slow-flow kernels against plain sympy evaluation of the derived System."""
+
 import pytest
+from test_kernels import assert_matches_sympy, sympy_functions
 
 from robochaos.derive.codegen import derive_kernels
 from robochaos.derive.models import model_based_mms, pd_mms
 from robochaos.runtime.model import load_slow_flow
-from test_kernels import assert_matches_sympy, sympy_functions
 
 CASES = [("pd", "paper", pd_mms), ("pd", "consistent", pd_mms), ("model", "consistent", model_based_mms)]
 
@@ -23,8 +24,10 @@ def test_slow_flow_kernels_match_sympy(controller, variant, module, rng):
         assert_matches_sympy(model, ref, values, rng, atol=1e-10)
 
 
-@pytest.mark.parametrize("controller, params", [("pd", {"Kp": 54.0, "Kv": 1.0, "Omega": 2.0}),
-                                                ("model", {"Kp": 46.0, "Kv": 1.0, "Omega": 2.0, "e": -0.9})])
+@pytest.mark.parametrize(
+    "controller, params",
+    [("pd", {"Kp": 54.0, "Kv": 1.0, "Omega": 2.0}), ("model", {"Kp": 46.0, "Kv": 1.0, "Omega": 2.0, "e": -0.9})],
+)
 def test_the_appendix_intermediates_recombine_into_the_coefficients(controller, params, rng):
     """The paper's recipe J_k2j = L_k2j / (omega_k L_k1), with the engine's row terms (R, S / Q, R),
     gives back the coefficients the engine named from the projected equations."""

@@ -1,4 +1,5 @@
 """Fixed points and the Routh-Hurwitz verdict (eq. 29-35) against eigenvalues and re-evaluation."""
+
 import numpy as np
 import pytest
 
@@ -33,8 +34,12 @@ def test_the_paper_hurwitz_quantities_for_four_states(rng):
 
 def test_marginal_cases_are_indeterminate():
     """A purely imaginary pair makes h3 = Delta_3 = 0; a zero eigenvalue makes a0 = 0 (eq. 35)."""
-    oscillatory = np.block([[np.array([[0.0, 2.0], [-2.0, 0.0]]), np.zeros((2, 2))],
-                            [np.zeros((2, 2)), np.array([[-1.0, 0.5], [-0.5, -1.0]])]])
+    oscillatory = np.block(
+        [
+            [np.array([[0.0, 2.0], [-2.0, 0.0]]), np.zeros((2, 2))],
+            [np.zeros((2, 2)), np.array([[-1.0, 0.5], [-0.5, -1.0]])],
+        ]
+    )
     aperiodic = np.diag([0.0, -1.0, -2.0, -3.0])
     for J in (oscillatory, aperiodic):
         assert routh_hurwitz(J).verdict == "indeterminate"

@@ -1,5 +1,6 @@
 """Chaos-map sweeps: grids, per-point verdicts checked against eigenvalues and direct runs, thread
 count independence, resume after Ctrl-C and kill -9, and the files a researcher opens."""
+
 import csv
 import json
 import signal
@@ -35,35 +36,56 @@ def ran(tmp_path_factory):
     return job, out, sw.run(job, out, backend=Threads(2), progress=False)
 
 
-@pytest.mark.parametrize("text, values", [("0:100:5", (0, 25, 50, 75, 100)), ("2", (2,)), ("0.2,0.5,1", (0.2, 0.5, 1)),
-                                          ("3:3:1", (3,)), ("-0.9:-0.1:5", (-0.9, -0.7, -0.5, -0.3, -0.1)),
-                                          ("-0.9,-0.3", (-0.9, -0.3))])
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        ("0:100:5", (0, 25, 50, 75, 100)),
+        ("2", (2,)),
+        ("0.2,0.5,1", (0.2, 0.5, 1)),
+        ("3:3:1", (3,)),
+        ("-0.9:-0.1:5", (-0.9, -0.7, -0.5, -0.3, -0.1)),
+        ("-0.9,-0.3", (-0.9, -0.3)),
+    ],
+)
 def test_axes_parse(text, values):
     assert parse_axis(text, "Kp") == pytest.approx(values)
 
 
-@pytest.mark.parametrize("text, message", [
-    ("0:100", "start:stop:count"), ("0:100:-3", "at least 1, got -3"), ("10:0:5", "start 10 is greater than stop 0"),
-    ("0:100:2.5", "whole number, got '2.5'"), ("a,b", "not a number"), ("1,1", "repeat"), ("0:1:1", "start == stop"),
-    ("nan", "finite"), (f"0:1:{MAX_POINTS + 1}", "more than a map may have")])
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        ("0:100", "start:stop:count"),
+        ("0:100:-3", "at least 1, got -3"),
+        ("10:0:5", "start 10 is greater than stop 0"),
+        ("0:100:2.5", "whole number, got '2.5'"),
+        ("a,b", "not a number"),
+        ("1,1", "repeat"),
+        ("0:1:1", "start == stop"),
+        ("nan", "finite"),
+        (f"0:1:{MAX_POINTS + 1}", "more than a map may have"),
+    ],
+)
 def test_malformed_axes_are_refused_by_name(text, message):
     with pytest.raises(GridError, match=message) as info:
         parse_axis(text, "Kp")
     assert "axis Kp" in str(info.value)
 
 
-@pytest.mark.parametrize("axes, params, message", [
-    ({"Omega": (0.0,)}, {}, "Omega: 0 is outside its bound, Omega > 0"),
-    ({"m1": (1.0, -2.0)}, {}, "m1: -2 is outside its bound, m1 > 0 (a mass, length or inertia must be positive)"),
-    ({"e": (0.3,)}, {}, "e is not a parameter of `pd`"),
-    ({"Kpn": (1.0, 2.0)}, {}, "Kpn is a derived constant of `pd`"),
-    ({"Kp": (1.0,)}, {"mass": 3.0}, "fixed value mass is not a parameter"),
-    ({"Kp": (1.0,)}, {"Omega": -1.0}, "fixed value Omega: -1 is outside its bound"),
-    ({"Kp": (1.0,)}, {"Kp": 2.0}, "both an axis and a fixed value"),
-    ({n: (1.0,) for n in ("Kp", "Kv", "Omega", "Af1", "Af2")}, {}, "1 to 4 axes, got 5"),
-    ({}, {}, "1 to 4 axes, got 0"),
-    ({"Kp": tuple(range(1000)), "Kv": tuple(range(1000))}, {}, "1,000,000 points"),
-])
+@pytest.mark.parametrize(
+    "axes, params, message",
+    [
+        ({"Omega": (0.0,)}, {}, "Omega: 0 is outside its bound, Omega > 0"),
+        ({"m1": (1.0, -2.0)}, {}, "m1: -2 is outside its bound, m1 > 0 (a mass, length or inertia must be positive)"),
+        ({"e": (0.3,)}, {}, "e is not a parameter of `pd`"),
+        ({"Kpn": (1.0, 2.0)}, {}, "Kpn is a derived constant of `pd`"),
+        ({"Kp": (1.0,)}, {"mass": 3.0}, "fixed value mass is not a parameter"),
+        ({"Kp": (1.0,)}, {"Omega": -1.0}, "fixed value Omega: -1 is outside its bound"),
+        ({"Kp": (1.0,)}, {"Kp": 2.0}, "both an axis and a fixed value"),
+        ({n: (1.0,) for n in ("Kp", "Kv", "Omega", "Af1", "Af2")}, {}, "1 to 4 axes, got 5"),
+        ({}, {}, "1 to 4 axes, got 0"),
+        ({"Kp": tuple(range(1000)), "Kv": tuple(range(1000))}, {}, "1,000,000 points"),
+    ],
+)
 def test_grids_the_system_cannot_take_are_refused(axes, params, message):
     with pytest.raises(GridError) as info:
         robochaos.sweep("pd", axes, params, method="full")
@@ -192,7 +214,7 @@ def test_interrupted_sweeps_resume_and_lose_nothing(tmp_path):
     _interrupt_when(proc, journal, after_int + 3, signal.SIGKILL)
     assert proc.returncode == -signal.SIGKILL
     with open(journal, "a") as fh:
-        fh.write('{"i": 15, "full_cl')   # what a kill in the middle of a write leaves
+        fh.write('{"i": 15, "full_cl')  # what a kill in the middle of a write leaves
     before = _journal_points(journal) - 1
     proc = _cli_map(out, threads=2)
     _, err = proc.communicate(timeout=120)
@@ -206,21 +228,35 @@ def test_interrupted_sweeps_resume_and_lose_nothing(tmp_path):
     assert a == b
 
 
-@pytest.mark.parametrize("argv, message", [
-    (["--kp", "0:100"], "start:stop:count"), (["--kv", "0:20:-1"], "at least 1"),
-    (["--omega", "0"], "Omega: 0 is outside its bound, Omega > 0"),
-    (["--controller", "model", "--e", "-2"], "e: -2 is outside its bound, e > -1 (masses cannot be negative)"),
-    (["--controller", "model", "--e", "-1.5:-0.5:3"], "e: -1.5 is outside its bound"),
-    (["--e", "-0.5"], "e is not a parameter of `pd`"), (["--axis", "Kpn=1:2:3"], "derived constant"),
-    (["--axis", "Kp"], "NAME=VALUES"), (["--param", "Kp=3"], "both an axis and a fixed value"),
-    (["--kp", "0:100:1000", "--kv", "0:1:1000"], "more than a map may have"),
-    (["--system", "examples/lorenz.py"], "give the map's axes"),
-    (["--system", "examples/lorenz.py", "--axis", "rho=1,2", "--method", "slowflow"],
-     "must define `problem = MMSProblem(...)`"),
-    (["--system", "examples/lorenz.py", "--axis", "rho=1,2", "--variant", "paper"], "--variant is for the built-in"),
-    (["--system", "examples/lorenz.py", "--axis", "rho=1,2", "--start", "sideways"], "start must be one of"),
-    (["--rtol", "-1"], "rtol"), (["--max-steps", "0"], "`max_steps` must be a positive integer"),
-    (["--out", "/proc/nope/m.nc"], "cannot write"), (["--out", "m.txt"], "ending in .nc")])
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["--kp", "0:100"], "start:stop:count"),
+        (["--kv", "0:20:-1"], "at least 1"),
+        (["--omega", "0"], "Omega: 0 is outside its bound, Omega > 0"),
+        (["--controller", "model", "--e", "-2"], "e: -2 is outside its bound, e > -1 (masses cannot be negative)"),
+        (["--controller", "model", "--e", "-1.5:-0.5:3"], "e: -1.5 is outside its bound"),
+        (["--e", "-0.5"], "e is not a parameter of `pd`"),
+        (["--axis", "Kpn=1:2:3"], "derived constant"),
+        (["--axis", "Kp"], "NAME=VALUES"),
+        (["--param", "Kp=3"], "both an axis and a fixed value"),
+        (["--kp", "0:100:1000", "--kv", "0:1:1000"], "more than a map may have"),
+        (["--system", "examples/lorenz.py"], "give the map's axes"),
+        (
+            ["--system", "examples/lorenz.py", "--axis", "rho=1,2", "--method", "slowflow"],
+            "must define `problem = MMSProblem(...)`",
+        ),
+        (
+            ["--system", "examples/lorenz.py", "--axis", "rho=1,2", "--variant", "paper"],
+            "--variant is for the built-in",
+        ),
+        (["--system", "examples/lorenz.py", "--axis", "rho=1,2", "--start", "sideways"], "start must be one of"),
+        (["--rtol", "-1"], "rtol"),
+        (["--max-steps", "0"], "`max_steps` must be a positive integer"),
+        (["--out", "/proc/nope/m.nc"], "cannot write"),
+        (["--out", "m.txt"], "ending in .nc"),
+    ],
+)
 def test_map_refuses_bad_input_before_any_work(argv, message, capsys, tmp_path, monkeypatch):
     root = Path(__file__).resolve().parents[1]
     monkeypatch.chdir(tmp_path)

@@ -1,4 +1,5 @@
 """Tier 1-2: the System hand-off, the printer and the templates; no compiler needed."""
+
 import jinja2
 import pytest
 import sympy as sp
@@ -15,16 +16,19 @@ def make(**kw):
     return System(**{**base, **kw})
 
 
-@pytest.mark.parametrize("kw, match", [
-    (dict(rhs=(y,)), "1 expressions for 2 states"),
-    (dict(rhs=(y, -sp.Symbol("b") * x)), "uses b, which is not a state"),
-    (dict(parameters=(Parameter(a, 1.0), Parameter(a, 2.0))), "names used twice"),
-    (dict(rhs=(y, sp.Piecewise((x, x > 0), (0, True)))), "cannot be compiled"),
-    (dict(rhs=(y, sp.Function("g")(x))), "cannot be compiled"),
-    (dict(name="not a name"), "Python identifier"),
-    (dict(derived=((sp.Symbol("k"), a * x),)), "derived constant `k` uses x"),
-    (dict(starts={"s0": (1,)}), "start `s0` has 1 values for 2 states"),
-])
+@pytest.mark.parametrize(
+    "kw, match",
+    [
+        (dict(rhs=(y,)), "1 expressions for 2 states"),
+        (dict(rhs=(y, -sp.Symbol("b") * x)), "uses b, which is not a state"),
+        (dict(parameters=(Parameter(a, 1.0), Parameter(a, 2.0))), "names used twice"),
+        (dict(rhs=(y, sp.Piecewise((x, x > 0), (0, True)))), "cannot be compiled"),
+        (dict(rhs=(y, sp.Function("g")(x))), "cannot be compiled"),
+        (dict(name="not a name"), "Python identifier"),
+        (dict(derived=((sp.Symbol("k"), a * x),)), "derived constant `k` uses x"),
+        (dict(starts={"s0": (1,)}), "start `s0` has 1 values for 2 states"),
+    ],
+)
 def test_bad_systems_are_refused_by_name(kw, match):
     with pytest.raises(SystemDefinitionError, match=match):
         make(**kw)
@@ -53,6 +57,7 @@ def test_printed_expression_evaluates_like_sympy(rng):
     expr = sp.sin(x) ** 2 / (1 + x**4) - sp.Rational(3, 7) * sp.sqrt(x) + sp.pi
     code = KernelPrinter({x: "x"}).doprint(expr)
     import math
+
     env = {n: getattr(math, n) for n in ("sin", "sqrt", "cos")} | {"M_PI": math.pi}
     for v in rng.uniform(0.1, 3, 5):
         assert eval(code, env | {"x": v}) == pytest.approx(float(expr.subs(x, v)), rel=1e-14)

@@ -5,6 +5,7 @@ is the literal reading. Expressions use the paper's symbols (`sym`): the model's
 Kvn, Af1, Af2 and the names of the other printed terms, so that a recipe (J = L/(omega L11),
 L = R (...) + R (...)) can be evaluated from its printed parts.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -24,13 +25,13 @@ def sym(names: str):
 
 @dataclass(frozen=True)
 class Printed:
-    name: str                 # the paper's name: J121, R11, omega1, ...
-    where: str                # equation or appendix block
-    text: str                 # as printed (the paper's LaTeX, typos kept)
-    readings: dict            # reading -> expression; the first is the literal one
-    compare: str = ""         # what the derivation's counterpart is, when not the quantity of the same name
+    name: str  # the paper's name: J121, R11, omega1, ...
+    where: str  # equation or appendix block
+    text: str  # as printed (the paper's LaTeX, typos kept)
+    readings: dict  # reading -> expression; the first is the literal one
+    compare: str = ""  # what the derivation's counterpart is, when not the quantity of the same name
     note: str = ""
-    edits: dict = field(default_factory=dict)   # label -> expression: candidate corrections to test
+    edits: dict = field(default_factory=dict)  # label -> expression: candidate corrections to test
 
     @property
     def literal(self) -> sp.Expr:

@@ -8,6 +8,7 @@ solvability condition (projection on the left eigenvector of mode k), which fixe
 rest gives the particular solution carried to the next order. After the last order the
 amplitude equations are reconstituted (eps = 1): A_k' = sum_p D_p A_k.
 """
+
 from __future__ import annotations
 
 import itertools
@@ -19,8 +20,19 @@ import sympy as sp
 
 from ..realroot import RealRoot
 from .expand import Term, expand_problem
-from .harmonic import (J, SlowCalculus, Series, by_monomial, conjugate, real_imag, reduce_j, reset_symbols,
-                       split_j, to_engine, to_sympy)
+from .harmonic import (
+    J,
+    Series,
+    SlowCalculus,
+    by_monomial,
+    conjugate,
+    real_imag,
+    reduce_j,
+    reset_symbols,
+    split_j,
+    to_engine,
+    to_sympy,
+)
 from .problem import FORCING, MMSError, MMSProblem, omega
 
 
@@ -29,20 +41,20 @@ class OrderRecord:
     """What one order of the expansion found, for the derivation document."""
 
     order: int
-    rhs: list            # per equation: {nu: coefficient} of L q_{order-1} = rhs
-    secular: dict        # mode k -> per equation: coefficient of exp(i omega_k T0), detuning included
-    solvability: dict    # mode k -> expression = 0
-    solution: dict       # mode k -> D_{order-1} A_k
+    rhs: list  # per equation: {nu: coefficient} of L q_{order-1} = rhs
+    secular: dict  # mode k -> per equation: coefficient of exp(i omega_k T0), detuning included
+    solvability: dict  # mode k -> expression = 0
+    solution: dict  # mode k -> D_{order-1} A_k
 
 
 @dataclass
 class MMSResult:
     problem: MMSProblem
-    intermediates: list          # (symbol, expression) in evaluation order: omega, mode shapes, forced response
-    amplitudes: tuple            # A_k
-    conjugates: tuple            # Ab_k
-    detunings: list              # (X_j, Xb_j, frequency of X_j in tau)
-    amplitude_equations: tuple   # A_k' (reconstituted)
+    intermediates: list  # (symbol, expression) in evaluation order: omega, mode shapes, forced response
+    amplitudes: tuple  # A_k
+    conjugates: tuple  # Ab_k
+    detunings: list  # (X_j, Xb_j, frequency of X_j in tau)
+    amplitude_equations: tuple  # A_k' (reconstituted)
     records: list = field(default_factory=list)
     linear: dict = field(default_factory=dict)  # M0, K0 and the forcing vectors at order 1
     warnings: list = field(default_factory=list)
@@ -63,12 +75,16 @@ def _linear_part(terms, problem):
                 continue
             j = t.powers.index(1)
             if t.m != 0:
-                raise MMSError(f"equation {i + 1}: a time-varying linear term ({problem.states[j]} at harmonic {t.m}) "
-                               "is ordered at eps^1; parametric excitation must be ordered at a higher order")
+                raise MMSError(
+                    f"equation {i + 1}: a time-varying linear term ({problem.states[j]} at harmonic {t.m}) "
+                    "is ordered at eps^1; parametric excitation must be ordered at a higher order"
+                )
             (K0, C0, M0)[j // n][i, j % n] += t.coefficient
     if C0 != sp.zeros(n, n):
-        raise MMSError(f"velocity terms {list(C0)} are ordered at eps^1: the first order must be undamped; "
-                       "order the damping at eps^2 (eq. 15)")
+        raise MMSError(
+            f"velocity terms {list(C0)} are ordered at eps^1: the first order must be undamped; "
+            "order the damping at eps^2 (eq. 15)"
+        )
     if M0.det() == 0:
         raise MMSError("the inertia matrix at the origin is singular")
     return M0, K0, forcing
@@ -173,11 +189,13 @@ class _Engine:
                     self._pivots[key] = (p, rows)
                     break
             else:
-                raise MMSError(f"omega{k + 1} is a multiple root of det(K0 - omega^2 M0) = 0 (K0 - omega{k + 1}^2 "
-                               f"M0 = {D.tolist()} has rank below {n - 1} at the root): its modes are not "
-                               "separable. The engine needs distinct natural frequencies; near a double one the "
-                               "modes are in 1:1 internal resonance (declare it, Eq(omega(k), omega(l)), on a "
-                               "system whose frequencies differ)")
+                raise MMSError(
+                    f"omega{k + 1} is a multiple root of det(K0 - omega^2 M0) = 0 (K0 - omega{k + 1}^2 "
+                    f"M0 = {D.tolist()} has rank below {n - 1} at the root): its modes are not "
+                    "separable. The engine needs distinct natural frequencies; near a double one the "
+                    "modes are in 1:1 internal resonance (declare it, Eq(omega(k), omega(l)), on a "
+                    "system whose frequencies differ)"
+                )
         return self._pivots[key]
 
     def solve_kept(self, D, k, rhs, convert=lambda x: x):
@@ -186,11 +204,13 @@ class _Engine:
         p, rows = self.pivot(D, k)
         cols = [j for j in range(self.n) if j != p]
         minor = D.extract(rows, cols)
-        if self.n == 2:   # a 1 x 1 minor: no cofactor, so the 2R expressions keep the paper's -D_i0 / D_i1 form
+        if self.n == 2:  # a 1 x 1 minor: no cofactor, so the 2R expressions keep the paper's -D_i0 / D_i1 form
             return cols, [rhs[rows[0]]], minor[0, 0]
         adj = minor.adjugate().applyfunc(sp.expand)
-        num = [sum((convert(adj[j, i]) * rhs[r] for i, r in enumerate(rows)), convert(sp.Integer(0)))
-               for j in range(self.n - 1)]
+        num = [
+            sum((convert(adj[j, i]) * rhs[r] for i, r in enumerate(rows)), convert(sp.Integer(0)))
+            for j in range(self.n - 1)
+        ]
         return cols, [x.expand() for x in num], sp.expand(minor.det())
 
     def null_vector(self, D, letter, k):
@@ -212,7 +232,7 @@ class _Engine:
         w = sp.Symbol("w")
         if n == 1:
             self.define("omega1", sp.sqrt(K0[0, 0] / M0[0, 0]), positive=True)
-        elif n == 2:   # closed form, named as in the appendix
+        elif n == 2:  # closed form, named as in the appendix
             char = sp.Poly(sp.expand((K0 - w * M0).det()), w)
             a, b, c = (char.coeff_monomial(w**k) for k in (2, 1, 0))
             Lq3 = self.define("Lq3", a)
@@ -220,7 +240,7 @@ class _Engine:
             Lq1 = self.define("Lq1", sp.expand(b**2 - 4 * a * c))
             self.define("omega1", sp.sqrt((Lq2 + sp.sqrt(Lq1)) / (2 * Lq3)), positive=True)
             self.define("omega2", sp.sqrt((Lq2 - sp.sqrt(Lq1)) / (2 * Lq3)), positive=True)
-        else:          # no usable closed form: omega_k^2 is the k-th largest root, found by the kernels
+        else:  # no usable closed form: omega_k^2 is the k-th largest root, found by the kernels
             char = sp.Poly(sp.expand((K0 - w * M0).det()), w)
             chi = [self.define(f"Lc{j}", char.coeff_monomial(w**j)) for j in range(n + 1)]
             for k in range(n):
@@ -274,13 +294,15 @@ class _Engine:
                 self.warnings.append(
                     f"the resonance conditions together imply {m}*Omega_f = omega{k + 1} (primary resonance of "
                     f"mode {k + 1}) under forcing ordered at eps^1: the first-order response is singular there. "
-                    "Kept, because this problem does not combine its resonance conditions (the paper's choice).")
+                    "Kept, because this problem does not combine its resonance conditions (the paper's choice)."
+                )
             else:
                 raise MMSError(
                     f"the resonance conditions imply {m}*Omega_f = omega{k + 1} (primary resonance of mode {k + 1}) "
                     "while the forcing is ordered at eps^1 (hard excitation): the first-order response "
                     "(F, E_f -> 0) is singular. Order the forcing softer, or drop a condition "
-                    "(the paper's choice is available with combine_resonances=False)")
+                    "(the paper's choice is available with combine_resonances=False)"
+                )
 
     # ---------------------------------------------------------------- resonances
     def setup_resonances(self):
@@ -321,7 +343,7 @@ class _Engine:
     def detuning_factor(self, c):
         out = sp.Integer(1)
         for cj, X, Xb in zip(c, self.X, self.Xb):
-            out *= X**cj if cj >= 0 else Xb**(-cj)
+            out *= X**cj if cj >= 0 else Xb ** (-cj)
         return out
 
     # ---------------------------------------------------------------- higher orders
@@ -377,7 +399,7 @@ class _Engine:
     def solve(self) -> MMSResult:
         self.first_order()
         self.calc = SlowCalculus(self.freqs, self.K)
-        dA = {}   # (k, p) -> unknown symbols (D_p A_k, D_p Ab_k)
+        dA = {}  # (k, p) -> unknown symbols (D_p A_k, D_p Ab_k)
         for k in range(self.n):
             for p in range(1, self.K):
                 u, ub = sp.Symbol(f"D{p}A{k + 1}"), sp.Symbol(f"D{p}Ab{k + 1}")
@@ -388,7 +410,7 @@ class _Engine:
         self.setup_resonances()
         psi = [[to_engine(v) for v in self.psi[k]] for k in range(self.n)]
         qs = self.q0()
-        solved = {}   # symengine: D_p A_k -> its solution
+        solved = {}  # symengine: D_p A_k -> its solution
         records = []
         for order in range(2, self.K + 1):
             R = self.evaluate(qs, order, solved)
@@ -400,7 +422,7 @@ class _Engine:
                 for nu, c in eq.items():
                     hit = [(k, self.lattice(nu, k)) for k in range(self.n)]
                     hit = [(k, cvec) for k, cvec in hit if cvec is not None]
-                    for k, cvec in hit:   # in an internal resonance a harmonic is secular for several modes
+                    for k, cvec in hit:  # in an internal resonance a harmonic is secular for several modes
                         secular[k][i] += c * to_engine(self.detuning_factor(cvec))
                     if len(hit) > 1:
                         shared.add(nu)
@@ -417,7 +439,9 @@ class _Engine:
                 cond = se.expand(cond.subs(others_now)) if others_now else cond
                 a = cond.coeff(u)
                 if a == 0:
-                    raise MMSError(f"order {order}: the solvability condition of mode {k + 1} does not contain D{p}A{k + 1}")
+                    raise MMSError(
+                        f"order {order}: the solvability condition of mode {k + 1} does not contain D{p}A{k + 1}"
+                    )
                 others = se.expand(cond - a * u)
                 if others.has(u):
                     raise MMSError(f"order {order}: D{p}A{k + 1} enters the solvability condition non-linearly")
@@ -432,10 +456,21 @@ class _Engine:
             if order < self.K:
                 qs = self.add_particular(qs, rest, order)
                 qs = self.add_resonant_remainder(qs, secular, solved, order, shared)
-        eqs = tuple(to_sympy(se.expand(sum((solved[to_engine(dA[(k, p)][0])] for p in range(1, self.K)),
-                                           se.Integer(0)))) for k in range(self.n))
-        return MMSResult(self.p, self.intermediates, self.A, self.Ab, self.detunings, eqs, records,
-                         {"M0": self.M0, "K0": self.K0, "forcing": self.forcing}, self.warnings)
+        eqs = tuple(
+            to_sympy(se.expand(sum((solved[to_engine(dA[(k, p)][0])] for p in range(1, self.K)), se.Integer(0))))
+            for k in range(self.n)
+        )
+        return MMSResult(
+            self.p,
+            self.intermediates,
+            self.A,
+            self.Ab,
+            self.detunings,
+            eqs,
+            records,
+            {"M0": self.M0, "K0": self.K0, "forcing": self.forcing},
+            self.warnings,
+        )
 
     def namer(self, order):
         """name(prefix, re, im, scale): a new intermediate <prefix><order>_<n>r + J <...>i, as symengine."""
@@ -450,6 +485,7 @@ class _Engine:
             if im != 0:
                 out += J * to_engine(self.define(tag + "i", to_sympy(im) / scale))
             return out
+
         return name
 
     def named_by_monomial(self, expr, name, prefix):
@@ -482,17 +518,21 @@ class _Engine:
             if all(x == 0 for x in r):
                 continue
             if shared:
-                raise MMSError(f"order {order}: the harmonics {sorted(shared)} are secular for several modes (an "
-                               f"internal resonance) and leave a remainder for mode {k + 1}; carrying it to order "
-                               f"{order + 1} is not derived yet")
+                raise MMSError(
+                    f"order {order}: the harmonics {sorted(shared)} are secular for several modes (an "
+                    f"internal resonance) and leave a remainder for mode {k + 1}; carrying it to order "
+                    f"{order + 1} is not derived yet"
+                )
             D = self.K0 - self.omegas[k] ** 2 * self.M0
             cols, num, den = self.solve_kept(D, k, r, to_engine)
             for j, x in zip(cols, num):
                 value = self.named_by_monomial(se.expand(x) / to_engine(den), name, f"H{k + 1}_")
                 if value == 0:
                     continue
-                for key, v in (((order, self.unit(k)), value),
-                               ((order, tuple(-u for u in self.unit(k))), conjugate(value, swap))):
+                for key, v in (
+                    ((order, self.unit(k)), value),
+                    ((order, tuple(-u for u in self.unit(k))), conjugate(value, swap)),
+                ):
                     new[j][key] = new[j].get(key, se.Integer(0)) + v
         return [Series(t, self.K) for t in new]
 
@@ -512,15 +552,25 @@ class _Engine:
             D = self.K0 - w**2 * self.M0
             det = sp.expand(D.det())
             if det == 0:
-                raise MMSError(f"order {order}: the harmonic {nu} is resonant but not declared; add a resonance condition")
+                raise MMSError(
+                    f"order {order}: the harmonic {nu} is resonant but not declared; add a resonance condition"
+                )
             adj = D.adjugate().applyfunc(to_engine)
             # -R per equation, by amplitude monomial, with named coefficients
-            r = [{m: name("R", *split_j(-c)) for m, c in sorted(by_monomial(rest[i].get(nu, se.Integer(0)), gens).items())
-                  if c != 0} for i in range(self.n)]
+            r = [
+                {
+                    m: name("R", *split_j(-c))
+                    for m, c in sorted(by_monomial(rest[i].get(nu, se.Integer(0)), gens).items())
+                    if c != 0
+                }
+                for i in range(self.n)
+            ]
             for j in range(self.n):
                 value = se.Integer(0)
                 for monom in sorted(set().union(*r)):
-                    num = reduce_j(sum((adj[j, i] * r[i].get(monom, se.Integer(0)) for i in range(self.n)), se.Integer(0)))
+                    num = reduce_j(
+                        sum((adj[j, i] * r[i].get(monom, se.Integer(0)) for i in range(self.n)), se.Integer(0))
+                    )
                     if num == 0:
                         continue
                     mono = se.Integer(1)

@@ -5,6 +5,7 @@ The states are scaled by epsilon (q = eps q0 + ..., eq. 12) and the trigonometri
 the states expanded by Taylor series to the order of the expansion (which the paper does by
 hand in eq. 14: cos -> 1 - q^2/2, sin -> q); declared symbols get their powers of epsilon.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -14,7 +15,7 @@ import sympy as sp
 from .problem import MMSError, MMSProblem
 
 eps = sp.Symbol("epsilon", positive=True)
-Z = sp.Symbol("Z")   # exp(i Omega_f tau)
+Z = sp.Symbol("Z")  # exp(i Omega_f tau)
 Zi = sp.Symbol("Zi")  # exp(-i Omega_f tau)
 
 
@@ -29,7 +30,7 @@ class Term:
 
 
 def _scale(expr, powers, symbols):
-    return expr.xreplace({s: eps**powers[s] * s for s in symbols})
+    return expr.xreplace({s: eps ** powers[s] * s for s in symbols})
 
 
 def _exponential_form(expr, problem: MMSProblem, where: str):
@@ -41,15 +42,20 @@ def _exponential_form(expr, problem: MMSProblem, where: str):
             continue
         k = sp.simplify(f.args[0] / (problem.forcing_frequency * tau))
         if not (k.is_Integer):
-            raise MMSError(f"{where}: `{f}` is not a sine or cosine of an integer multiple of the forcing "
-                           f"frequency {problem.forcing_frequency} times {tau}")
+            raise MMSError(
+                f"{where}: `{f}` is not a sine or cosine of an integer multiple of the forcing "
+                f"frequency {problem.forcing_frequency} times {tau}"
+            )
         k = int(k)
         zk, zik = (Z**k, Zi**k) if k >= 0 else (Zi**-k, Z**-k)
         subs[f] = (zk - zik) / (2 * sp.I) if isinstance(f, sp.sin) else (zk + zik) / 2
     out = sp.expand(expr.xreplace(subs))
     if tau in out.free_symbols:
-        bad = [a for a in sp.preorder_traversal(out) if getattr(a, "free_symbols", set()) and tau in a.free_symbols
-               and not a.is_Add and not a.is_Mul]
+        bad = [
+            a
+            for a in sp.preorder_traversal(out)
+            if getattr(a, "free_symbols", set()) and tau in a.free_symbols and not a.is_Add and not a.is_Mul
+        ]
         raise MMSError(f"{where}: the time {tau} enters other than through sin/cos of the forcing, in `{bad[0]}`")
     return out
 
@@ -87,32 +93,40 @@ def expand_problem(problem: MMSProblem) -> tuple[list[list[Term]], list[str]]:
         where = f"equation {i}"
         bad = _non_polynomial_atom(E, states)
         if bad is not None:
-            raise MMSError(f"{where}: `{bad}` has no Taylor expansion in the states; the engine needs "
-                           "expressions analytic at the origin")
+            raise MMSError(
+                f"{where}: `{bad}` has no Taylor expansion in the states; the engine needs "
+                "expressions analytic at the origin"
+            )
         for s in ordering.powers:
             if not E.is_polynomial(s):
-                raise MMSError(f"{where}: the ordered symbol `{s}` enters non-polynomially; it cannot carry a power of epsilon")
+                raise MMSError(
+                    f"{where}: the ordered symbol `{s}` enters non-polynomially; it cannot carry a power of epsilon"
+                )
         free = E.xreplace(zero)
         state_part = E - free
         scaled = state_part.xreplace({s: eps * s for s in states})
         series = sp.series(scaled, eps, 0, K + 1).removeO()
-        total = sp.expand(_scale(sp.expand(series), ordering.powers, state_syms)
-                          + _scale(sp.expand(free), ordering.powers, free_syms))
+        total = sp.expand(
+            _scale(sp.expand(series), ordering.powers, state_syms) + _scale(sp.expand(free), ordering.powers, free_syms)
+        )
         total = _exponential_form(total, problem, where)
         poly = sp.Poly(total, eps, *states, Z, Zi, domain="EX")
         terms, pushed = [], []
         for monom, coeff in poly.terms():
             n, powers, a, b = monom[0], monom[1:-2], monom[-2], monom[-1]
             if n > K:
-                if sum(powers) <= K:   # within the expansion by its states: the ordering pushed it out
+                if sum(powers) <= K:  # within the expansion by its states: the ordering pushed it out
                     harmonic = f"*exp({a - b}*I*Omega_f*tau)" if a != b else ""
-                    pushed.append(f"{sp.sstr(coeff * sp.Mul(*[s**p for s, p in zip(states, powers)]))}{harmonic} "
-                                  f"(at eps^{n})")
+                    pushed.append(
+                        f"{sp.sstr(coeff * sp.Mul(*[s**p for s, p in zip(states, powers)]))}{harmonic} (at eps^{n})"
+                    )
                 continue
             if n == 0:
                 term = coeff * sp.Mul(*[s**p for s, p in zip(states, powers)])
-                raise MMSError(f"{where}: the term `{term}` is left unordered (order eps^0); give one of its symbols "
-                               f"a power of epsilon in the ordering (ordered: {', '.join(map(str, ordering.powers))})")
+                raise MMSError(
+                    f"{where}: the term `{term}` is left unordered (order eps^0); give one of its symbols "
+                    f"a power of epsilon in the ordering (ordered: {', '.join(map(str, ordering.powers))})"
+                )
             terms.append(Term(n, tuple(powers), a - b, sp.expand(coeff)))
         if any(not c.coefficient.is_polynomial(*states) for c in terms):
             raise MMSError(f"{where}: the expansion is not polynomial in the states")
@@ -122,5 +136,6 @@ def expand_problem(problem: MMSProblem) -> tuple[list[list[Term]], list[str]]:
                 f"{where}: {len(pushed)} term(s) left out of the expansion to eps^{K}, pushed past it by the "
                 f"ordering's powers of epsilon: {'; '.join(sorted(pushed))}. If that is not meant: the states "
                 "already carry eps here (q = eps q0 + ...), so an ordering taken over from Nayfeh's convention "
-                "(u = O(1), the cubic coefficient at eps) is too high (docs/mms.md has the translation)")
+                "(u = O(1), the cubic coefficient at eps) is too high (docs/mms.md has the translation)"
+            )
     return out, warnings

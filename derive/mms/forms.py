@@ -7,6 +7,7 @@ A_k = (x_k + i y_k) exp(i theta_k tau), with theta chosen so that every exponent
 slow flow is autonomous (eq. 27, 28); it is returned as a `System`, so the same templates,
 build and numerics serve it as the full equations.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -18,6 +19,7 @@ from .engine import MMSResult
 from .harmonic import by_monomial, real_imag, split_j, to_engine, to_sympy
 from .problem import FORCING, MMSError
 
+
 @dataclass(frozen=True)
 class Coefficient:
     """One named real coefficient: J = sign * Re or Im of the coefficient of `monomial` in mode k's equation."""
@@ -25,7 +27,7 @@ class Coefficient:
     name: str
     mode: int
     monomial: sp.Expr
-    part: str     # "re" or "im"
+    part: str  # "re" or "im"
     expression: sp.Expr
 
 
@@ -44,17 +46,19 @@ def _paper_index(k, monomial, res: MMSResult):
     A, Ab = res.amplitudes, res.conjugates
     n = len(A)
     if monomial == A[k]:
-        return "2", ("1", "2")          # A_k(-J_k21 + i J_k22)
-    for l in range(n):   # i J_k2(3+l) |A_(l+1)|^2 A_k: J123 |A1|^2, J124 |A2|^2 in A1' and J223 |A1|^2, J224 |A2|^2 in A2'
+        return "2", ("1", "2")  # A_k(-J_k21 + i J_k22)
+    for l in range(
+        n
+    ):  # i J_k2(3+l) |A_(l+1)|^2 A_k: J123 |A1|^2, J124 |A2|^2 in A1' and J223 |A1|^2, J224 |A2|^2 in A2'
         if monomial == A[k] * A[l] * Ab[l]:
             return "2", (None, str(3 + l))
     slow = [x for x, _, _ in res.detunings] + [xb for _, xb, _ in res.detunings]
     amp_free = monomial.free_symbols.isdisjoint(set(A) | set(Ab))
     if amp_free and monomial.free_symbols <= set(slow):
-        return "", ("4r", "4")          # the direct forcing term, i J_k4 (...)
+        return "", ("4r", "4")  # the direct forcing term, i J_k4 (...)
     for l in range(n):
         if l != k and sp.degree(monomial, A[l]) == 1 and (monomial / A[l]).free_symbols <= set(slow):
-            return "3", ("1", "2")      # A_l (-J_k31 + i J_k32) exp(...)
+            return "3", ("1", "2")  # A_l (-J_k31 + i J_k32) exp(...)
     return None
 
 
@@ -174,13 +178,13 @@ def polar_form(res: MMSResult, equations) -> list:
     for k, eq in enumerate(equations):
         rotated = sp.expand(sp.powsimp(sp.expand(eq.xreplace(sub) * sp.exp(-sp.I * b[k]))))
         re = im = sp.Integer(0)
-        for term in sp.Add.make_args(rotated):   # c e^{i phi}: Re = cr cos phi - ci sin phi, ...
+        for term in sp.Add.make_args(rotated):  # c e^{i phi}: Re = cr cos phi - ci sin phi, ...
             phases = [f for f in sp.Mul.make_args(term) if isinstance(f, sp.exp)]
             phi = sp.expand(sum((f.args[0] for f in phases), sp.Integer(0)) / sp.I)
             cr, ci = real_imag(sp.Mul(*[f for f in sp.Mul.make_args(term) if f not in phases]))
             re += cr * sp.cos(phi) - ci * sp.sin(phi)
             im += cr * sp.sin(phi) + ci * sp.cos(phi)
-        out.append((re, sp.expand(im / a[k])))   # a' + i a b' = exp(-i b) A'
+        out.append((re, sp.expand(im / a[k])))  # a' + i a b' = exp(-i b) A'
     return out
 
 
@@ -195,10 +199,13 @@ def frame_frequencies(res: MMSResult, equations) -> list:
     conditions = []
     for k, eq in enumerate(equations):
         for monom, _ in sp.Poly(eq, *gens, domain="EX").terms():
-            a, b = monom[:n], monom[n:2 * n]
-            c, d = monom[2 * n:2 * n + len(slow)], monom[2 * n + len(slow):]
-            conditions.append(sum((ai - bi) * t for ai, bi, t in zip(a, b, theta))
-                              + sum((ci - di) * r for ci, di, r in zip(c, d, rates)) - theta[k])
+            a, b = monom[:n], monom[n : 2 * n]
+            c, d = monom[2 * n : 2 * n + len(slow)], monom[2 * n + len(slow) :]
+            conditions.append(
+                sum((ai - bi) * t for ai, bi, t in zip(a, b, theta))
+                + sum((ci - di) * r for ci, di, r in zip(c, d, rates))
+                - theta[k]
+            )
     sol = sp.linsolve(conditions, theta)
     if sol == sp.S.EmptySet:
         raise MMSError("no rotating frame makes the slow flow autonomous: the resonance conditions are inconsistent")
@@ -224,10 +231,24 @@ def slow_flow_system(res: MMSResult, name: str, description: str) -> tuple[Syste
     for k, eq in enumerate(equations):  # (x_k + i y_k)' = exp(-i theta_k tau) A_k' - i theta_k (x_k + i y_k)
         rhs += list(real_imag(eq.xreplace(sub) - sp.I * theta_syms[k] * W[k]))
     states = tuple(v for pair in zip(xs, ys) for v in pair)  # (x1, y1, x2, y2): the paper's (x, y, z, w)
-    derived = tuple(p.derived) + tuple(res.intermediates) + tuple(zip(theta_syms, thetas)) \
-        + tuple((sp.Symbol(c.name, real=True), c.expression) for c in coeffs) + tuple(row_terms(res))
+    derived = (
+        tuple(p.derived)
+        + tuple(res.intermediates)
+        + tuple(zip(theta_syms, thetas))
+        + tuple((sp.Symbol(c.name, real=True), c.expression) for c in coeffs)
+        + tuple(row_terms(res))
+    )
     labels = ("x", "y", "z", "w") if n == 2 else tuple(map(str, states))
-    system = System(name=name, description=description, time=p.time, states=states, state_labels=labels,
-                    parameters=p.parameters, derived=derived, rhs=tuple(rhs), time_rate=p.time_rate,
-                    starts={"small": tuple(sp.Rational(1, 100) for _ in states)})
+    system = System(
+        name=name,
+        description=description,
+        time=p.time,
+        states=states,
+        state_labels=labels,
+        parameters=p.parameters,
+        derived=derived,
+        rhs=tuple(rhs),
+        time_rate=p.time_rate,
+        starts={"small": tuple(sp.Rational(1, 100) for _ in states)},
+    )
     return system, coeffs

@@ -10,6 +10,7 @@ The coefficients are symengine expressions: the expansion is the hot loop of `ma
 and symengine expands products far faster than sympy. Everything enters and leaves as sympy
 (`to_engine`, `to_sympy`), so no symengine object escapes this module.
 """
+
 from __future__ import annotations
 
 from collections import defaultdict
@@ -36,7 +37,9 @@ def to_engine(expr):
     for s in expr.free_symbols:
         old = _symbols.setdefault(s.name, s)
         if old != s:
-            raise SystemDefinitionError(f"two different symbols are named `{s.name}` ({old.assumptions0} and {s.assumptions0})")
+            raise SystemDefinitionError(
+                f"two different symbols are named `{s.name}` ({old.assumptions0} and {s.assumptions0})"
+            )
     return se.sympify(expr.xreplace({sp.I: _j}))
 
 
@@ -80,13 +83,13 @@ def by_monomial(e, gens):
     gens = list(gens)
     index = {g: i for i, g in enumerate(gens)}
     terms = se.expand(e)
-    for term in (terms.args if isinstance(terms, se.Add) else [terms]):
+    for term in terms.args if isinstance(terms, se.Add) else [terms]:
         if term == 0:
             continue
         exps = [0] * len(gens)
         coeff = se.Integer(1)
-        for f in (term.args if isinstance(term, se.Mul) else [term]):
-            base, ex = (f.args if isinstance(f, se.Pow) else (f, 1))
+        for f in term.args if isinstance(term, se.Mul) else [term]:
+            base, ex = f.args if isinstance(f, se.Pow) else (f, 1)
             if base in index and (isinstance(ex, int) or ex.is_Integer):
                 exps[index[base]] += int(ex)
             else:
@@ -161,7 +164,6 @@ class Series:
     def at_order(self, n):
         """{nu: coefficient} of the eps^n terms (symengine)."""
         return {nu: c for (m, nu), c in self.terms.items() if m == n}
-
 
 
 def real_imag(expr):

@@ -5,6 +5,7 @@ An `MMSProblem` is an N-degree-of-freedom system written as residuals E_i(q, q',
 N <= 2 and as roots of the characteristic polynomial above), plus the declared ordering of its terms in epsilon
 (eq. 15) and the resonance conditions that make terms near-secular (eq. 22).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -88,17 +89,22 @@ class MMSProblem:
         if n < 1:
             raise MMSError("a problem needs at least one degree of freedom")
         if self.order < 3:
-            raise MMSError(f"the expansion order must be at least 3 (the first order with cubic terms), got {self.order}")
-        object.__setattr__(self, "parameters", tuple(p if isinstance(p, Parameter) else Parameter(*p)
-                                                     for p in self.parameters))
+            raise MMSError(
+                f"the expansion order must be at least 3 (the first order with cubic terms), got {self.order}"
+            )
+        object.__setattr__(
+            self, "parameters", tuple(p if isinstance(p, Parameter) else Parameter(*p) for p in self.parameters)
+        )
         known = {omega(k + 1) for k in range(n)} | {FORCING}
         for r in self.resonances:
             if not isinstance(r.relation, sp.Equality):
                 raise MMSError(f"a resonance condition must be a sympy Eq, got {r.relation!r}")
             unknown = sorted(str(s) for s in r.relation.free_symbols - known)
             if unknown:
-                raise MMSError(f"resonance condition {r.relation} names unknown frequency {', '.join(unknown)}; "
-                               f"allowed: {', '.join(sorted(map(str, known)))}")
+                raise MMSError(
+                    f"resonance condition {r.relation} names unknown frequency {', '.join(unknown)}; "
+                    f"allowed: {', '.join(sorted(map(str, known)))}"
+                )
             if not (isinstance(r.order, int) and 1 <= r.order < self.order):
                 raise MMSError(f"resonance {r.relation}: detuning order must be in 1..{self.order - 1}, got {r.order}")
 

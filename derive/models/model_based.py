@@ -10,6 +10,7 @@ alpha3 + alpha2 cos(theta2), alpha3 with the alpha of eq. 10.
 Where eq. 11 as printed differs (docs/models.md has the term-by-term list): its second row
 has alpha2 theta2 theta1'^2 where the estimated centripetal term is alpha2 sin(theta2) theta1'^2.
 """
+
 import sympy as sp
 
 from ..system import Parameter
@@ -34,8 +35,7 @@ def alphas():
 def servo():
     """Gamma_p of eq. 2 in tau: theta_d'' + Kvn (theta_d' - theta') + Kpn (theta_d - theta)."""
     th, dth, ddth = r.desired()
-    return ddth + r.Kvn * (dth - sp.Matrix([r.dtheta1, r.dtheta2])) \
-        + r.Kpn * (th - sp.Matrix([r.theta1, r.theta2]))
+    return ddth + r.Kvn * (dth - sp.Matrix([r.dtheta1, r.dtheta2])) + r.Kpn * (th - sp.Matrix([r.theta1, r.theta2]))
 
 
 def torque():
@@ -45,13 +45,23 @@ def torque():
 
 
 system = r.robot_system(
-    "model_based", "2R planar robot under model-based computed-torque control (Reddy and Ghosal, eq. 4-5, 10-11)",
+    "model_based",
+    "2R planar robot under model-based computed-torque control (Reddy and Ghosal, eq. 4-5, 10-11)",
     torque(),
-    parameters=r.physical_parameters(r.COMPUTED_TORQUE_GAIN_UNITS) + (
-        Parameter(e, 0.0, "model mismatch: every estimated parameter is (1 + e) times the true one", -1,
-                  "masses cannot be negative", "1"),
+    parameters=r.physical_parameters(r.COMPUTED_TORQUE_GAIN_UNITS)
+    + (
+        Parameter(
+            e,
+            0.0,
+            "model mismatch: every estimated parameter is (1 + e) times the true one",
+            -1,
+            "masses cannot be negative",
+            "1",
+        ),
     ),
-    derived=r.nondimensional_groups() + alphas() + (
+    derived=r.nondimensional_groups()
+    + alphas()
+    + (
         (r.Kpn, r.Kp / r.Omega**2),
         (r.Kvn, r.Kv / r.Omega),
     ),

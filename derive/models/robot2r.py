@@ -7,6 +7,7 @@ tau = Omega t (eq. 6), so a prime is d/dtau. Departures from the printed paper:
   eq. 8, whose "1" is (m2 r2^2 + I2)/(m2 r2^2 + I2)) has it. We use the physics.
 - l2 (Table 1) does not enter the dynamics of eq. 1 and is not a parameter.
 """
+
 from __future__ import annotations
 
 import sympy as sp
@@ -49,8 +50,14 @@ def physical_parameters(gain_units):
         Parameter(Af2, sp.pi / 4, "amplitude of the desired joint-2 trajectory (rad)", units="rad"),
         Parameter(Kp, 54.0, "proportional gain", units=kp_units),
         Parameter(Kv, 1.0, "derivative gain", units=kv_units),
-        Parameter(Omega, 2.0, "frequency of the desired trajectory (rad/s)", 0,
-                  "the time scale tau = Omega t needs a positive frequency", "rad/s"),
+        Parameter(
+            Omega,
+            2.0,
+            "frequency of the desired trajectory (rad/s)",
+            0,
+            "the time scale tau = Omega t needs a positive frequency",
+            "rad/s",
+        ),
     )
 
 
@@ -119,8 +126,18 @@ def starts():
 def robot_system(name, description, torque, parameters, derived):
     """The 2R robot driven by `torque` (non-dimensional, a 2x1 matrix): four states, explicit in tau."""
     return System(
-        name=name, description=description, time=tau, states=STATES, state_labels=STATE_LABELS,
-        parameters=parameters, derived=derived, rhs=first_order(torque), errors=tracking_errors(),
-        starts=starts(), time_rate=Omega, period=2 * sp.pi, symmetry=Symmetry((-1,) * len(STATES), 0.5),
+        name=name,
+        description=description,
+        time=tau,
+        states=STATES,
+        state_labels=STATE_LABELS,
+        parameters=parameters,
+        derived=derived,
+        rhs=first_order(torque),
+        errors=tracking_errors(),
+        starts=starts(),
+        time_rate=Omega,
+        period=2 * sp.pi,
+        symmetry=Symmetry((-1,) * len(STATES), 0.5),
         units={"tau": "1", **{str(x): "rad" for x in STATES}, **{n: "rad" for n, _ in tracking_errors()}},
     )

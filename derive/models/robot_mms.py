@@ -13,6 +13,7 @@ Two variants (docs/mms.md):
 - `consistent`: Af at eps and Kvn at eps^2 in every term, only the superharmonic resonance
   3 Omega = omega1 + eps^2 sigma1, all combinations checked.
 """
+
 import sympy as sp
 
 from ..mms.engine import solve
@@ -29,26 +30,42 @@ def problem(name, description, torque, parameters, derived, E1_value, variant, r
     """The robot's MMS problem for `variant`; E1_value defines E1 (E2 = Kvn/2 for both controllers);
     row_letters name the appendix's per-row terms (PD: R, S; computed torque: Q, R)."""
     if variant == "paper":
-        ordering = Ordering("paper", {r.Af1: 1, r.Af2: 1, r.Kvn: 2}, state_only=frozenset({r.Kvn}),
-                            description="eq. 15: forcing amplitudes Af at eps wherever they appear, damping Kvn at "
-                                        "eps^2, Kvn kept at eps^0 in the forcing")
-        resonances = (Resonance(sp.Eq(3 * FORCING, omega(1)), sigma1, 3),
-                      Resonance(sp.Eq(2 * FORCING, omega(1) - omega(2)), sigma1, 2))
+        ordering = Ordering(
+            "paper",
+            {r.Af1: 1, r.Af2: 1, r.Kvn: 2},
+            state_only=frozenset({r.Kvn}),
+            description="eq. 15: forcing amplitudes Af at eps wherever they appear, damping Kvn at "
+            "eps^2, Kvn kept at eps^0 in the forcing",
+        )
+        resonances = (
+            Resonance(sp.Eq(3 * FORCING, omega(1)), sigma1, 3),
+            Resonance(sp.Eq(2 * FORCING, omega(1) - omega(2)), sigma1, 2),
+        )
         factor, combine = sp.I * E1 + E2, False
     elif variant == "consistent":
-        ordering = Ordering("consistent", {r.Af1: 1, r.Af2: 1, r.Kvn: 2},
-                            description="Af at eps and Kvn at eps^2 in every term")
+        ordering = Ordering(
+            "consistent", {r.Af1: 1, r.Af2: 1, r.Kvn: 2}, description="Af at eps and Kvn at eps^2 in every term"
+        )
         resonances = (Resonance(sp.Eq(3 * FORCING, omega(1)), sigma1),)
         factor, combine = sp.I * E1, True
     else:
         raise ValueError(f"unknown variant {variant!r}; allowed: {', '.join(VARIANTS)}")
     return MMSProblem(
-        name=f"{name}_slowflow_{variant}", description=f"{description} ({variant} variant)",
-        time=r.tau, coordinates=(r.theta1, r.theta2), velocities=(r.dtheta1, r.dtheta2),
-        accelerations=(r.ddtheta1, r.ddtheta2), equations=r.second_order(torque),
-        parameters=parameters, derived=derived + ((E1, E1_value), (E2, r.Kvn / 2)),
-        forcing_frequency=sp.Integer(1), ordering=ordering, resonances=resonances,
-        combine_resonances=combine, forcing_factor=factor, time_rate=r.Omega,
+        name=f"{name}_slowflow_{variant}",
+        description=f"{description} ({variant} variant)",
+        time=r.tau,
+        coordinates=(r.theta1, r.theta2),
+        velocities=(r.dtheta1, r.dtheta2),
+        accelerations=(r.ddtheta1, r.ddtheta2),
+        equations=r.second_order(torque),
+        parameters=parameters,
+        derived=derived + ((E1, E1_value), (E2, r.Kvn / 2)),
+        forcing_frequency=sp.Integer(1),
+        ordering=ordering,
+        resonances=resonances,
+        combine_resonances=combine,
+        forcing_factor=factor,
+        time_rate=r.Omega,
         row_letters=row_letters if variant == "paper" else (),
     )
 

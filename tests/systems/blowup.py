@@ -1,4 +1,5 @@
 """x' = x^2 from x(0) = 1: x = 1 / (1 - t) leaves every bound just before t = 1."""
+
 import sympy as sp
 
 from robochaos.derive.system import System

@@ -1,9 +1,11 @@
 """A system file that prints while it is loaded: --json output must stay clean."""
+
 import sympy as sp
 
 from robochaos import Parameter, System
 
 print("hello from a chatty system file")
 t, x, a = sp.symbols("t x a", real=True)
-system = System(name="chatty", time=t, states=(x,), parameters=(Parameter(a, -1.0, "rate"),), rhs=(a * x,),
-                starts={"one": (1,)})
+system = System(
+    name="chatty", time=t, states=(x,), parameters=(Parameter(a, -1.0, "rate"),), rhs=(a * x,), starts={"one": (1,)}
+)
