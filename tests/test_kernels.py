@@ -2,59 +2,12 @@
 
 import numpy as np
 import pytest
-import sympy as sp
+from references import sympy_functions
 
 from robochaos.derive.models import model_based
 from robochaos.derive.models import pd as pd_model
 
 MODELS = {"pd": pd_model.system, "model": model_based.system}
-
-
-def sympy_functions(system):
-    """Plain sympy/numpy evaluation of a System, constant by constant (no nested substitution)."""
-    params = [p.symbol for p in system.parameters]
-    names = list(params)
-    steps = []
-    for sym, expr in [
-        *system.derived,
-        (sp.Symbol("time_rate"), system.time_rate),
-        (sp.Symbol("forcing_period"), system.period or sp.Integer(0)),
-    ]:
-        steps.append(sp.lambdify(list(names), expr, "math"))
-        names.append(sym)
-    dyn = (system.time, system.states, names)
-    f = sp.Matrix(system.rhs)
-    rhs = sp.lambdify(dyn, list(f), "numpy")
-    jac = sp.lambdify(dyn, f.jacobian(system.states), "numpy")
-    err = sp.lambdify(dyn, [e for _, e in system.errors], "numpy")
-    starts = sp.lambdify([names], [list(s) for _, s in system.starts], "numpy")
-
-    def consts(p):
-        values = [float(v) for v in p]
-        for step in steps:
-            values.append(step(*values))
-        return values
-
-    return dict(
-        derived=lambda p: consts(p)[len(params) :],
-        rhs=lambda t, y, p: rhs(t, y, consts(p)),
-        jac=lambda t, y, p: jac(t, y, consts(p)),
-        errors=lambda t, y, p: err(t, y, consts(p)),
-        starts=lambda p: starts(consts(p)),
-    )
-
-
-def assert_matches_sympy(model, ref, values, rng, atol=1e-12):
-    """The compiled derived constants at `values`, and the rhs and Jacobian at a random state,
-    against `sympy_functions` (10^-9 relative)."""
-    p = model.parameter_vector(values)
-    c = model.kernels.derived(p)
-    np.testing.assert_allclose(c[len(p) :], ref["derived"](p), rtol=1e-9, atol=1e-12)
-    y = rng.uniform(-0.5, 0.5, model.n)
-    np.testing.assert_allclose(model.kernels.rhs(0.0, y, c), ref["rhs"](0.0, y, p), rtol=1e-9, atol=atol)
-    np.testing.assert_allclose(
-        model.kernels.jacobian(0.0, y, c), np.array(ref["jac"](0.0, y, p), float), rtol=1e-9, atol=atol
-    )
 
 
 def random_point(model, rng):

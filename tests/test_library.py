@@ -344,3 +344,22 @@ def test_no_module_imports_itself_through_a_cycle():
         if name not in state:
             visit(name, [name])
     assert graph["robochaos.runtime.distributed"] >= {"robochaos.runtime.sweep"}  # the check sees real edges
+
+
+def test_test_modules_share_code_through_references_not_each_other():
+    """A test module imports helpers from tests/references.py or conftest.py, never from another
+    test module (whose import would run its module-level fixtures and couple their edits)."""
+    import ast
+
+    tests = Path(__file__).resolve().parent
+    own = {p.stem for p in tests.glob("test_*.py")}
+    for path in tests.glob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text())):
+            names = (
+                [a.name for a in node.names]
+                if isinstance(node, ast.Import)
+                else [node.module]
+                if isinstance(node, ast.ImportFrom) and node.module
+                else []
+            )
+            assert not own & {n.split(".")[0] for n in names}, f"{path.name} imports a test module: {names}"

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 import sympy as sp
 from conftest import ROOT
+from references import superharmonic_response
 
 from robochaos.derive.load import load_problem_file
 from robochaos.derive.mms.engine import solve
@@ -232,25 +233,6 @@ def test_slow_flow_predicts_the_full_equations_with_the_expansion_error(user_mod
         errors.append(abs(a_full - a_slow) / a_full)
     rates = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
     assert errors[-1] < 0.01 and np.all(rates > 1.5), (errors, rates)
-
-
-def superharmonic_response(full, slow, values, settle):
-    """|x1 + i y1| of the slow flow at `settle`, and the full equations' |Fourier coefficients| of
-    theta1 at 3 and at 1 (times the forcing frequency, 1 in the robots' time) over the ten forcing
-    periods after it, both started at rest."""
-    Y, status, *_ = slow.kernels.integrate(slow.constants(values), np.zeros(slow.n), [0.0, settle], 1e-11, 1e-14)
-    assert status == 0
-    times = settle + np.linspace(0, 20 * np.pi, 20000, endpoint=False)
-    Yf, status, *_ = full.kernels.integrate(
-        full.constants(values), np.zeros(full.n), np.concatenate([[0.0], times]), 1e-11, 1e-13
-    )
-    assert status == 0
-    theta1 = Yf[1:, 0]
-    return (
-        abs(complex(Y[-1, 0], Y[-1, 1])),
-        abs(np.mean(theta1 * np.exp(-3j * times))),
-        abs(np.mean(theta1 * np.exp(-1j * times))),
-    )
 
 
 def test_robot_slow_flow_predicts_the_full_pd_equations():

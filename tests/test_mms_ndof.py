@@ -13,10 +13,10 @@ import numpy as np
 import pytest
 import sympy as sp
 from conftest import ROOT, write_system_dir
+from references import assert_matches_sympy, compiled_slow_flow, sympy_functions
 
 from robochaos.derive.load import load_problem_file
 from robochaos.derive.mms.engine import solve
-from robochaos.derive.mms.forms import slow_flow_system
 from robochaos.derive.mms.problem import MMSError, MMSProblem, Ordering, Resonance, omega
 from robochaos.derive.realroot import RealRoot, real_root
 from robochaos.derive.system import Parameter, System
@@ -120,20 +120,11 @@ def test_a_mode_that_leaves_the_first_coordinate_at_rest_is_normalised_on_the_ne
     assert sp.simplify(sp.expand(resolve(res.amplitude_equations[2], res.intermediates)) - expected) == 0
 
 
-def _compiled_slow_flow(prob, folder):
-    from robochaos.derive.pipeline import write_slow_flow
-
-    res = solve(prob)
-    system, coeffs = slow_flow_system(res, prob.name, prob.description)
-    write_slow_flow(system, coeffs, res, folder / system.name, "tests/test_mms_ndof.py")
-    return res, system, Model(folder / system.name)
-
-
 @pytest.fixture(scope="module")
 def chain(tmp_path_factory):
     """(problem, result, slow flow System, compiled slow flow) of examples/chain3.py."""
     prob = load_problem_file(ROOT / "examples" / "chain3.py")
-    return prob, *_compiled_slow_flow(prob, tmp_path_factory.mktemp("chain3"))
+    return prob, *compiled_slow_flow(prob, tmp_path_factory.mktemp("chain3"))
 
 
 def chain_closed_form(k, alpha, c, F, Omega):
@@ -173,7 +164,6 @@ def test_chain_coefficients_are_the_modal_closed_form(chain, rng):
 def test_chain_kernels_match_sympy(chain, rng):
     """Every constant, the rhs and the Jacobian of the compiled slow flow against plain sympy/numpy
     (RealRoot evaluated by numpy.roots through lambdify)."""
-    from test_kernels import assert_matches_sympy, sympy_functions
 
     _, _, system, model = chain
     ref = sympy_functions(system)
@@ -234,7 +224,7 @@ def test_chain_slow_flow_predicts_the_full_equations(chain, user_model, tmp_path
     from dataclasses import replace
 
     prob, _, _, slow3 = chain
-    _, _, slow5 = _compiled_slow_flow(replace(prob, name="chain3_slowflow_o5", order=5), tmp_path)
+    _, _, slow5 = compiled_slow_flow(replace(prob, name="chain3_slowflow_o5", order=5), tmp_path)
     full = user_model("chain3")
     errors = []
     for eps in (0.4, 0.2, 0.1):

@@ -7,8 +7,7 @@ import numpy as np
 import pytest
 import sympy as sp
 from conftest import ROOT
-from test_mms import superharmonic_response
-from test_mms_ndof import _compiled_slow_flow
+from references import compiled_slow_flow, superharmonic_response
 
 from robochaos.derive.load import load_problem_file
 
@@ -24,7 +23,7 @@ def robot(tmp_path_factory, user_model):
     spec = importlib.util.spec_from_file_location("robot3r_example", FILE)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
-    _, _, slow = _compiled_slow_flow(load_problem_file(FILE), tmp_path_factory.mktemp("robot3r"))
+    _, _, slow = compiled_slow_flow(load_problem_file(FILE), tmp_path_factory.mktemp("robot3r"))
     return user_model("robot3r"), slow, module
 
 

@@ -1,7 +1,7 @@
 """The generated slow-flow kernels against plain sympy evaluation of the derived System."""
 
 import pytest
-from test_kernels import assert_matches_sympy, sympy_functions
+from references import assert_matches_sympy, sympy_functions
 
 from robochaos.derive.codegen import derive_kernels
 from robochaos.derive.models import model_based_mms, pd_mms

@@ -1,0 +1,85 @@
+"""Independent references the test modules share: plain sympy/numpy evaluation of a System, the
+compiled kernels checked against it, a compiled slow flow of an MMSProblem, and the superharmonic
+response of the full equations against a slow flow's steady state."""
+
+import numpy as np
+import sympy as sp
+
+from robochaos.derive.mms.engine import solve
+from robochaos.derive.mms.forms import slow_flow_system
+from robochaos.runtime.model import Model
+
+
+def sympy_functions(system):
+    """Plain sympy/numpy evaluation of a System, constant by constant (no nested substitution)."""
+    params = [p.symbol for p in system.parameters]
+    names = list(params)
+    steps = []
+    for sym, expr in [
+        *system.derived,
+        (sp.Symbol("time_rate"), system.time_rate),
+        (sp.Symbol("forcing_period"), system.period or sp.Integer(0)),
+    ]:
+        steps.append(sp.lambdify(list(names), expr, "math"))
+        names.append(sym)
+    dyn = (system.time, system.states, names)
+    f = sp.Matrix(system.rhs)
+    rhs = sp.lambdify(dyn, list(f), "numpy")
+    jac = sp.lambdify(dyn, f.jacobian(system.states), "numpy")
+    err = sp.lambdify(dyn, [e for _, e in system.errors], "numpy")
+    starts = sp.lambdify([names], [list(s) for _, s in system.starts], "numpy")
+
+    def consts(p):
+        values = [float(v) for v in p]
+        for step in steps:
+            values.append(step(*values))
+        return values
+
+    return dict(
+        derived=lambda p: consts(p)[len(params) :],
+        rhs=lambda t, y, p: rhs(t, y, consts(p)),
+        jac=lambda t, y, p: jac(t, y, consts(p)),
+        errors=lambda t, y, p: err(t, y, consts(p)),
+        starts=lambda p: starts(consts(p)),
+    )
+
+
+def assert_matches_sympy(model, ref, values, rng, atol=1e-12):
+    """The compiled derived constants at `values`, and the rhs and Jacobian at a random state,
+    against `sympy_functions` (10^-9 relative)."""
+    p = model.parameter_vector(values)
+    c = model.kernels.derived(p)
+    np.testing.assert_allclose(c[len(p) :], ref["derived"](p), rtol=1e-9, atol=1e-12)
+    y = rng.uniform(-0.5, 0.5, model.n)
+    np.testing.assert_allclose(model.kernels.rhs(0.0, y, c), ref["rhs"](0.0, y, p), rtol=1e-9, atol=atol)
+    np.testing.assert_allclose(
+        model.kernels.jacobian(0.0, y, c), np.array(ref["jac"](0.0, y, p), float), rtol=1e-9, atol=atol
+    )
+
+
+def superharmonic_response(full, slow, values, settle):
+    """|x1 + i y1| of the slow flow at `settle`, and the full equations' |Fourier coefficients| of
+    theta1 at 3 and at 1 (times the forcing frequency, 1 in the robots' time) over the ten forcing
+    periods after it, both started at rest."""
+    Y, status, *_ = slow.kernels.integrate(slow.constants(values), np.zeros(slow.n), [0.0, settle], 1e-11, 1e-14)
+    assert status == 0
+    times = settle + np.linspace(0, 20 * np.pi, 20000, endpoint=False)
+    Yf, status, *_ = full.kernels.integrate(
+        full.constants(values), np.zeros(full.n), np.concatenate([[0.0], times]), 1e-11, 1e-13
+    )
+    assert status == 0
+    theta1 = Yf[1:, 0]
+    return (
+        abs(complex(Y[-1, 0], Y[-1, 1])),
+        abs(np.mean(theta1 * np.exp(-3j * times))),
+        abs(np.mean(theta1 * np.exp(-1j * times))),
+    )
+
+
+def compiled_slow_flow(prob, folder):
+    from robochaos.derive.pipeline import write_slow_flow
+
+    res = solve(prob)
+    system, coeffs = slow_flow_system(res, prob.name, prob.description)
+    write_slow_flow(system, coeffs, res, folder / system.name, "tests/references.py")
+    return res, system, Model(folder / system.name)
