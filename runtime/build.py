@@ -28,9 +28,11 @@ from pathlib import Path
 
 from ..base.errors import RobochaosError
 from ..base.paths import cache_root
+from .status import engine_enum
 
 ENGINE = Path(__file__).with_name("engine.pxi")
 KERNELS = "kernels.pxi"
+STATUS = "status.pxi"  # the engine's ST_* codes, written from runtime/status.py for each build
 
 # -O3 without -ffast-math: fast-math would drop the isfinite() checks that report divergence.
 # -fno-math-errno only lets gcc inline sqrt; it changes no result.
@@ -104,8 +106,8 @@ def _version_of(compiler: tuple) -> str:
 
 
 def engine_digest() -> str:
-    """The sha256 of the engine source (runtime/engine.pxi)."""
-    return hashlib.sha256(ENGINE.read_bytes()).hexdigest()
+    """The sha256 of the engine source (runtime/engine.pxi) and its status codes."""
+    return hashlib.sha256(ENGINE.read_bytes() + engine_enum().encode()).hexdigest()
 
 
 def build_key(kernels_text: str) -> str:
@@ -114,6 +116,7 @@ def build_key(kernels_text: str) -> str:
     h = hashlib.sha256()
     for part in (
         kernels_text,
+        engine_enum(),
         ENGINE.read_text(),
         DIRECTIVES,
         " ".join(CFLAGS),
@@ -159,7 +162,10 @@ def build(system_dir) -> Path:
     folder = Path(tempfile.mkdtemp(prefix=f"build-{name}-", dir=cache_dir()))
     (folder / KERNELS).write_text(kernels_text)
     shutil.copyfile(ENGINE, folder / ENGINE.name)
-    (folder / f"{name}.pyx").write_text(f'{DIRECTIVES}\ninclude "{KERNELS}"\ninclude "{ENGINE.name}"\n')
+    (folder / STATUS).write_text(engine_enum())
+    (folder / f"{name}.pyx").write_text(
+        f'{DIRECTIVES}\ninclude "{KERNELS}"\ninclude "{STATUS}"\ninclude "{ENGINE.name}"\n'
+    )
     _run("cythonizing", [sys.executable, "-m", "cython", "-3", f"{name}.pyx", "-o", f"{name}.c"], folder)
     include = sysconfig.get_paths()["include"]
     _run(

@@ -18,14 +18,8 @@ from libc.math cimport isfinite, fabs, fmax, fmin, sqrt, log, pow, INFINITY
 cdef enum:
     NV = N * (N + 1) + 1   # the state, at most N tangent vectors and the divergence integral
 
-# status codes; runtime/status.py holds the same table with the messages
-cdef enum:
-    ST_OK = 0
-    ST_NONFINITE = 1
-    ST_UNBOUNDED = 2
-    ST_STEP_TOO_SMALL = 3
-    ST_MAX_STEPS = 4
-    ST_TANGENT = 5
+# status codes ST_*: written from runtime/status.py (the one table, with the messages) into
+# status.pxi by runtime/build.py, included before this file
 
 # Dormand-Prince 5(4) tableau
 cdef double C2 = 1.0/5, C3 = 3.0/10, C4 = 4.0/5, C5 = 8.0/9
@@ -121,7 +115,7 @@ cdef void _dp_start(DP *s, const double *c) noexcept nogil:
 
 cdef inline int _nonfinite(bint state_bad) noexcept nogil:
     """The status of a step that cannot be made finite: the state's fault, or the tangent vectors'."""
-    return ST_NONFINITE if state_bad else ST_TANGENT
+    return ST_NONFINITE if state_bad else ST_TANGENT_COLLAPSE
 
 
 cdef inline bint _over_budget(DP *s) noexcept nogil:
@@ -249,7 +243,7 @@ cdef int _gram_schmidt(double *V, int m, double *logs) noexcept nogil:
             nrm += V[j * m + k] * V[j * m + k]
         nrm = sqrt(nrm)
         if not (nrm > 0.0 and isfinite(nrm)):
-            return ST_TANGENT
+            return ST_TANGENT_COLLAPSE
         logs[k] += log(nrm)
         for j in range(N):
             V[j * m + k] /= nrm

@@ -1,4 +1,5 @@
-"""Outcome codes of an integration, shared with the engine (engine.pxi, ST_*)."""
+"""Outcome codes of an integration: the one table. The engine gets them as a Cython enum
+(`ST_<NAME>`, `engine_enum`) that runtime/build.py writes beside engine.pxi for every build."""
 
 OK = 0
 CODES = {
@@ -23,3 +24,8 @@ def describe(code: int, t_stop: float) -> tuple[str, str]:
     """(status name, message with the time it happened)."""
     name, what = CODES[code]
     return name, ("finished" if code == OK else f"{what}, at t = {t_stop:.6g}")
+
+
+def engine_enum() -> str:
+    """The codes as the engine's Cython enum, ST_OK = 0, ST_NONFINITE = 1, ..."""
+    return "cdef enum:\n" + "".join(f"    ST_{name.upper()} = {code}\n" for code, (name, _) in sorted(CODES.items()))

@@ -97,3 +97,25 @@ def test_another_compiler_command_builds_a_working_module(private_cache, pd):
         [sys.executable, "-c", code, str(pd.directory)], env=env, capture_output=True, text=True, timeout=300
     )
     assert proc.returncode == 0 and proc.stdout.strip() == "4", proc.stderr
+
+
+def test_the_engine_takes_its_status_codes_from_the_one_table(pd, monkeypatch):
+    """engine.pxi defines no ST_* itself and uses only codes of runtime/status.py, whose enum is
+    written into every build (so a new code cannot be added to one side only); a changed table
+    changes the build key and the engine digest. The compiled module answers with those codes:
+    a step budget of 10 is `max_steps`."""
+    import re
+
+    from robochaos.runtime import status
+
+    engine = build.ENGINE.read_text()
+    assert not re.search(r"^\s*ST_\w+\s*=", engine, re.M)
+    assert set(re.findall(r"\bST_\w+\b", engine)) <= set(re.findall(r"\bST_\w+\b", status.engine_enum()))
+    text = (pd.directory / "kernels.pxi").read_text()
+    key, digest = build.build_key(text), build.engine_digest()
+    monkeypatch.setitem(status.CODES, 6, ("another", "a new outcome"))
+    assert build.build_key(text) != key and build.engine_digest() != digest
+    monkeypatch.delitem(status.CODES, 6)
+    c = pd.constants({"Kp": 54.0, "Kv": 1.0})
+    *_, code, _t, _n = pd.kernels.flow(c, pd.start("rest", c), 0.0, 100.0, 1e-8, 1e-10, 1e8, 10)
+    assert status.CODES[code][0] == "max_steps"
