@@ -80,17 +80,24 @@ _PART = {
     "24": "Re of the |A2|^2 A_k coefficient",
     "3": "the cross-mode coefficient / (i E1 + E2)^2 (mode 1) or (-i E1 + E2)^2 (mode 2)",
     "4": "the forcing coefficient / (i E1 + E2)^3",
+    "5": "the cross-mode coefficient's second part, as eq. 28 splits it: b / Ew^2 = (row)3 - i (row)5 / Ew, "
+    "Ew = i E1 + E2 (mode 2: its conjugate)",
+    "6": "the forcing coefficient's second part, as eq. 28 splits it: b / Ew^3 = (row)4 - i (row)6 / Ew",
 }
+# The appendix's letters for the row terms of mode 1 and mode 2: R and S under PD control, Q and R
+# under computed torque (derive/appendix/model.py).
+ROW_LETTERS = {"pd": ("R", "S"), "model": ("Q", "R")}
 
 
-def derived_form(name: str) -> str:
+def derived_form(name: str, controller: str = "pd") -> str:
     """What the derivation's counterpart of a printed intermediate name is, in words."""
-    m = re.fullmatch(r"([RS])([12])(\d+)", name)
+    first, second = ROW_LETTERS[controller]
+    m = re.fullmatch(rf"([{first}{second}])([12])(\d+)", name)
     if m:
-        mode = 1 if m.group(1) == "R" else 2
+        mode = 1 if m.group(1) == first else 2
         return f"row {m.group(2)} of mode {mode}'s secular terms at order eps^3: {_PART.get(m.group(3), m.group(3))}"
     m = re.fullmatch(r"L([12])(\d+)", name)
     if m:
-        k, letter = m.group(1), "R" if m.group(1) == "1" else "S"
+        k, letter = m.group(1), first if m.group(1) == "1" else second
         return f"D{k}1 ({letter}1{m.group(2)} + c2{k} {letter}2{m.group(2)}): the left-eigenvector projection"
     return ""

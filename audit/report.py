@@ -25,10 +25,12 @@ def _num(v):
     return f"{v.real:.6g}"
 
 
-def _derived_text(name, res_defs):
+def _derived_text(label, res_defs):
+    """The derivation's side of a verdict row, from its label ("R15" or "R15 (model)")."""
+    name, controller = label.split(" (")[0], "model" if label.endswith("(model)") else "pd"
     if name in res_defs:
         return "$" + sp.latex(res_defs[name]) + "$"
-    return derived.derived_form(name) or "the derivation's " + name
+    return derived.derived_form(name, controller) or "the derivation's " + name
 
 
 def build(out: Path) -> dict:
@@ -221,7 +223,7 @@ def _rows(verdicts, res_defs) -> list[str]:
         err = "-" if math.isnan(v.max_rel_error) else f"{v.max_rel_error:.2g}; {v.max_rel_error_best:.2g}"
         lines.append(
             f"| {v.name} | {v.where} | {_cell('$' + v.text + '$') if v.text else '-'} | "
-            f"{_cell(_derived_text(v.name.split(' (')[0], res_defs))} | {v.verdict} | {_cell(extra)} | {err} | "
+            f"{_cell(_derived_text(v.name, res_defs))} | {v.verdict} | {_cell(extra)} | {err} | "
             f"{_num(pv)}, {_num(dv)} |"
         )
     return lines

@@ -155,3 +155,24 @@ def test_the_computed_torque_recipe_cannot_even_give_real_frequencies(audit):
     stab = {(r["point"], r["coefficients"]): r["verdict at the smallest"] for r in c["stability"]}
     p = "Table 1, (Kp, Kv, Omega) = (54, 1, 2)"
     assert (stab[(p, "derived")], stab[(p, "printed recipe")]) == ("asymptotically stable", "unstable")
+
+
+@pytest.mark.parametrize("appendix, controller", [(printed_pd, "pd"), (printed_model, "model")])
+def test_the_row_terms_are_described_with_their_own_modes_and_parts(appendix, controller):
+    """The derivation side of each projection L_ki names the row terms the appendix's own
+    projection uses (computed torque: Q for mode 1, R for mode 2; PD: R and S), each row term the
+    mode of that letter, and no description ends on a bare part number (R15 read ": 5")."""
+    import re
+
+    from robochaos.audit import derived
+
+    first, second = derived.ROW_LETTERS[controller]
+    for f in appendix.FORMULAS:
+        text = derived.derived_form(f.name, controller)
+        if re.fullmatch(r"L[12]\d+", f.name):
+            used = sorted(str(s) for s in next(iter(f.readings.values())).free_symbols if str(s)[0] in "QRS")
+            assert all(u in text for u in used), (f.name, used, text)
+        m = re.fullmatch(rf"([{first}{second}])[12]\d+", f.name)
+        if m:
+            assert f"of mode {1 if m.group(1) == first else 2}'s" in text, (f.name, text)
+            assert not re.search(r": \d+$", text), (f.name, text)
