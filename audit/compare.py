@@ -91,18 +91,34 @@ def _rel(a, b):
     return abs(a - b) / max(abs(b), 1e-300)
 
 
-def printed_recipe(formulas, derived: dict) -> dict:
-    """Every printed quantity from the printed formulas alone (literal readings), base parameters from `derived`."""
+def printed_recipe(formulas, derived: dict, readings: dict | None = None) -> dict:
+    """Every printed quantity from the printed formulas alone, base parameters from `derived`: the
+    literal reading of each, or the one `readings` names (name -> reading label: the reading a
+    verdict found the text to mean, so the recipe and the verdict table read it alike)."""
+    readings = readings or {}
+    expr = {f.name: f.readings[readings[f.name]] if f.name in readings else f.literal for f in formulas}
     pending = {f.name: f for f in formulas}
     env = {k: v for k, v in derived.items() if k not in pending}
     while pending:
-        ready = [f for f in pending.values() if all(s.name in env for s in f.literal.free_symbols)]
+        ready = [f for f in pending.values() if all(s.name in env for s in expr[f.name].free_symbols)]
         if not ready:
             raise ValueError(f"printed formulas depend on unknown terms: {sorted(pending)}")
         for f in ready:
-            env[f.name] = _value(f.literal, env)
+            env[f.name] = _value(expr[f.name], env)
             del pending[f.name]
     return {k: env[k] for k in (f.name for f in formulas)}
+
+
+def stated_readings(formulas, verdicts) -> dict:
+    """name -> reading label, for each formula whose verdict is a match under one of its readings
+    (an ambiguous text, not a typo: L21 "S1j in the first term")."""
+    by_name = {f.name: f for f in formulas}
+    out = {}
+    for v in verdicts:
+        label = v.reading.split("; ")[0]
+        if v.verdict == "matches under a stated reading" and v.name in by_name and label in by_name[v.name].readings:
+            out[v.name] = label
+    return out
 
 
 def target(f, derived):

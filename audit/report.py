@@ -40,12 +40,18 @@ def build(out: Path) -> dict:
     verdicts = run.equation_verdicts() + run.verdicts(pts)
     model_pts = run.audit_points("model")
     model_verdicts = run.verdicts(model_pts, controller="model")
+    # the recipe reads an ambiguous formula as its verdict does (L21: S1j in the first term)
+    pts = run.with_stated_readings(pts, verdicts)
+    model_pts = run.with_stated_readings(model_pts, model_verdicts, "model")
     res, _ = derived.derivation("paper")
     res_defs = {s.name: e for s, e in res.intermediates}
     n = len(compare.TABLE1_GAINS)
     coeffs = consequences.coefficient_table(pts, n)
     stab = consequences.stability_table(pts, n)
-    opinions = {c: second_opinions(c, p[0]) for c, p in (("pd", pts), ("model", model_pts))}
+    opinions = {
+        c: second_opinions(c, p[0], compare.stated_readings(run.PRINTED[c].FORMULAS, v))
+        for c, p, v in (("pd", pts, verdicts), ("model", model_pts, model_verdicts))
+    }
     eq27 = run.slow_flow_check(pts[:n])
     eq26 = run.polar_check(pts[:n])
     data = {
@@ -79,15 +85,16 @@ def build(out: Path) -> dict:
     return data
 
 
-def second_opinions(controller: str, point) -> dict:
-    """Damping (at Kv = 0.1, Af = 0) and the frequency shift J123, measured at the first Table 1 point."""
+def second_opinions(controller: str, point, readings: dict) -> dict:
+    """Damping (at Kv = 0.1, Af = 0) and the frequency shift J123, measured at the first Table 1 point;
+    the recipe read as the verdicts read it (`readings`)."""
     from robochaos.runtime.model import load_model
 
     label, d, recipe, _ = point
     params = {k: d[k] for k in load_model(controller).parameter_names}
     light = {**params, "Kv": 0.1, "Af1": 0.0, "Af2": 0.0}
     d_light = derived.evaluate(controller, light)
-    recipe_light = compare.printed_recipe(run.PRINTED[controller].FORMULAS, d_light)
+    recipe_light = compare.printed_recipe(run.PRINTED[controller].FORMULAS, d_light, readings)
     return {
         "damping": second_opinion.damping(light, d_light, recipe_light, controller),
         "frequency": second_opinion.frequency_shift(params, d, recipe, controller),
@@ -249,8 +256,9 @@ def markdown(data, verdicts, res_defs, model_verdicts) -> str:
         "",
         "## What the typos change",
         "",
-        "A reader who follows the printed recipe end to end (every input from the printed formulas) gets these "
-        "slow-flow coefficients; the derivation's are beside them.",
+        "A reader who follows the printed recipe end to end (every input from the printed formulas, each read "
+        "literally, or as its verdict reads it where the text is ambiguous: L21, L23) gets these slow-flow "
+        "coefficients; the derivation's are beside them.",
         "",
         *_coefficient_rows(data["consequences"]["coefficients"], data["consequences"]["coefficients"][0]["point"]),
         "",

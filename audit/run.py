@@ -19,8 +19,9 @@ PRINTED = {"pd": printed_pd, "model": printed_model}
 MODEL_E = -0.9  # computed torque is audited at the paper's Fig. 4c mismatch (e = 0: a double frequency)
 
 
-def audit_points(controller: str = "pd"):
-    """(label, derived values, printed-recipe values, isolated environment) per audit point."""
+def audit_points(controller: str = "pd", readings: dict | None = None):
+    """(label, derived values, printed-recipe values, isolated environment) per audit point; the
+    recipe reads each formula literally or as `readings` names (compare.printed_recipe)."""
     printed = PRINTED[controller]
     full = load_model(controller)
     defaults = dict(zip(full.parameter_names, full.parameter_vector({"e": MODEL_E} if controller == "model" else {})))
@@ -30,7 +31,7 @@ def audit_points(controller: str = "pd"):
     out = []
     for label, params in compare.points(defaults, controller):
         d = derived.evaluate(controller, params)
-        recipe = compare.printed_recipe(printed.FORMULAS, d)
+        recipe = compare.printed_recipe(printed.FORMULAS, d, readings)
         isolated = {
             **d,
             **{f.name: compare.target(f, d) for f in renormalised},
@@ -64,6 +65,13 @@ def symbolic_first_order(controller: str = "pd") -> dict:
         else:
             out[f.name] = "equal" if diff == 0 else "not decided (radicals)"
     return out
+
+
+def with_stated_readings(pts, verdicts, controller: str = "pd"):
+    """The audit points with their recipe recomputed under the readings the verdicts state."""
+    formulas = PRINTED[controller].FORMULAS
+    readings = compare.stated_readings(formulas, verdicts)
+    return [(label, d, compare.printed_recipe(formulas, d, readings), iso) for label, d, _, iso in pts]
 
 
 def verdicts(pts=None, controller: str = "pd") -> list:

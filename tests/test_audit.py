@@ -176,3 +176,21 @@ def test_the_row_terms_are_described_with_their_own_modes_and_parts(appendix, co
         if m:
             assert f"of mode {1 if m.group(1) == first else 2}'s" in text, (f.name, text)
             assert not re.search(r": \d+$", text), (f.name, text)
+
+
+def test_the_typos_table_reads_l21_as_the_verdict_table_does(audit):
+    """L21 "matches under a stated reading" (S1j in the first term); the recipe behind "what the
+    typos change" uses that reading, not the literal S2j twice: its J221 is the recipe evaluated
+    with the reading, and differs from the literal one."""
+    from robochaos.audit import compare, run
+
+    _, data, by_name = audit
+    assert by_name["L21"]["verdict"] == "matches under a stated reading"
+    assert by_name["L21"]["reading"].startswith("S1j in the first term")
+    label, d, _, _ = run.audit_points()[0]
+    formulas = printed_pd.FORMULAS
+    stated = compare.printed_recipe(formulas, d, {"L21": "S1j in the first term", "L23": "S1j in the first term"})
+    literal = compare.printed_recipe(formulas, d)
+    row = next(r for r in data["consequences"]["coefficients"] if r["point"] == label and r["coefficient"] == "J221")
+    assert complex(row["printed recipe"]).real == pytest.approx(complex(stated["J221"]).real, rel=1e-12)
+    assert abs(complex(literal["J221"]) - complex(stated["J221"])) > 1e-3 * abs(complex(stated["J221"]))
