@@ -129,12 +129,27 @@ def target(f, derived):
     return complex(derived[f.name])
 
 
+def sign_flips(expr) -> list[tuple[str, sp.Expr]]:
+    """Every formula one printed sign away from expr: each term of each sum in it negated, with
+    the edit in words (a sign misprinted inside the formula, where AUTO_EDITS negates the whole)."""
+    out, seen = [], set()
+    for node in sp.preorder_traversal(expr):
+        if isinstance(node, sp.Add):
+            for term in node.args:
+                flipped = expr.xreplace({node: node - 2 * term})
+                if flipped not in seen and flipped != -expr:
+                    seen.add(flipped)
+                    out.append((f"the sign of the term {sp.sstr(term)}", flipped))
+    return out
+
+
 def judge(f, per_point: list[tuple[str, dict, dict]], symbolic: str = "") -> Verdict:
     """The verdict on one printed formula at every point: (label, derived values, isolated inputs)."""
     targets = [target(f, d) for _, d, _ in per_point]
     candidates = [(label, expr, "") for label, expr in f.readings.items()]
     candidates += [(next(iter(f.readings)), expr, label) for label, expr in f.edits.items()]
     candidates += [(next(iter(f.readings)), fn(f.literal), label) for label, fn in AUTO_EDITS.items()]
+    candidates += [(next(iter(f.readings)), expr, label) for label, expr in sign_flips(f.literal)]
     errors = []
     for label, expr, edit in candidates:
         errs = [_rel(_value(expr, env), t) for (_, _, env), t in zip(per_point, targets)]

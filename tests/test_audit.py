@@ -42,8 +42,8 @@ MODEL_DIFFERS = {
     "Q24": "the P2P3 terms",
     "R15": "a sign",
     "R25": "a sign",
-    "Q222": "no single edit found",
-    "R222": "no single edit found",
+    "Q222": "the sign of the term -2*F1*F2*c21",
+    "R222": "the sign of the term -2*F1*F2*c22",
     "Ja5": "the sign of the E1 term",
     "Ja6": "the sign of the E1 term",
 }
@@ -194,3 +194,32 @@ def test_the_typos_table_reads_l21_as_the_verdict_table_does(audit):
     row = next(r for r in data["consequences"]["coefficients"] if r["point"] == label and r["coefficient"] == "J221")
     assert complex(row["printed recipe"]).real == pytest.approx(complex(stated["J221"]).real, rel=1e-12)
     assert abs(complex(literal["J221"]) - complex(stated["J221"])) > 1e-3 * abs(complex(stated["J221"]))
+
+
+def test_a_sign_misprinted_inside_a_formula_is_found(audit):
+    """One sign flipped anywhere in a sum is a candidate edit: x - y + z (u - w) has five. Q222 and
+    R222 of computed torque, "no single edit found" before, differ by the sign of one term inside
+    the P2 P3 bracket, and the corrected formula equals the derivation at every audit point."""
+    import sympy as sp
+
+    from robochaos.audit import compare, run
+
+    x, y, z, u, w = sp.symbols("x y z u w")
+    flips = {e for _, e in compare.sign_flips(x - y + z * (u - w))}
+    assert flips == {
+        -x - y + z * (u - w),
+        x + y + z * (u - w),
+        x - y - z * (u - w),
+        x - y + z * (-u - w),
+        x - y + z * (u + w),
+    }
+    _, data, _ = audit
+    model = {v["name"]: v for v in data["verdicts_model"]}
+    pts = run.audit_points("model")
+    for name in ("Q222", "R222"):
+        v = model[f"{name} (model)"]
+        assert v["verdict"] == "differs" and v["edit"].startswith("the sign of the term"), v["edit"]
+        f = next(f for f in printed_model.FORMULAS if f.name == name)
+        fixed = sp.sympify(v["corrected"], locals={s.name: s for s in f.literal.free_symbols})
+        for _, d, _, iso in pts:
+            assert compare._value(fixed, iso) == pytest.approx(compare.target(f, d), rel=1e-9)
