@@ -149,11 +149,16 @@ def judge(f, per_point: list[tuple[str, dict, dict]], symbolic: str = "") -> Ver
     candidates = [(label, expr, "") for label, expr in f.readings.items()]
     candidates += [(next(iter(f.readings)), expr, label) for label, expr in f.edits.items()]
     candidates += [(next(iter(f.readings)), fn(f.literal), label) for label, fn in AUTO_EDITS.items()]
-    candidates += [(next(iter(f.readings)), expr, label) for label, expr in sign_flips(f.literal)]
-    errors = []
-    for label, expr, edit in candidates:
-        errs = [_rel(_value(expr, env), t) for (_, _, env), t in zip(per_point, targets)]
-        errors.append((max(errs), label, expr, edit))
+
+    def worst(candidates):
+        return [
+            (max(_rel(_value(expr, env), t) for (_, _, env), t in zip(per_point, targets)), label, expr, edit)
+            for label, expr, edit in candidates
+        ]
+
+    errors = worst(candidates)
+    if not any(e[0] < TOL for e in errors):  # a sign inside the formula, searched only where nothing else fits
+        errors += worst([(next(iter(f.readings)), expr, label) for label, expr in sign_flips(f.literal)])
     literal_err = errors[0][0]
     v = Verdict(
         f.name, f.where, f.text, "", max_rel_error=literal_err, note=f.note, compare=f.compare, symbolic=symbolic
