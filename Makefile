@@ -5,6 +5,9 @@ PY      ?= python3.11
 VENV    ?= .venv
 BIN     := $(VENV)/bin
 STAMP   := $(VENV)/.installed-$(subst /,_,$(PY))
+# the lint needs only ruff: a venv of its own, so `make lint` runs in seconds on a fresh clone
+LVENV   ?= .venv-lint
+LSTAMP  := $(LVENV)/.installed-$(subst /,_,$(PY))
 
 .PHONY: help venv derive lint test test-all figures audit bench clean
 
@@ -24,14 +27,20 @@ venv: $(STAMP)  ## create .venv with the pinned requirements and robochaos insta
 derive: $(STAMP)  ## regenerate generated/ from derive/ and templates/ (sympy)
 	$(BIN)/python -m robochaos.derive
 
-lint: $(STAMP)  ## ruff: the lint rules and the format check of pyproject.toml (part of `make test`)
-	$(BIN)/ruff check .
-	$(BIN)/ruff format --check .
+$(LSTAMP): requirements.txt
+	rm -rf $(LVENV)
+	$(PY) -m venv $(LVENV)
+	$(LVENV)/bin/pip install -q $$(grep -E '^ruff==' requirements.txt)
+	touch $@
 
-test: lint  ## lint, then the fast test set (what CI runs)
+lint: $(LSTAMP)  ## ruff: the lint rules and the format check of pyproject.toml (part of `make test`)
+	$(LVENV)/bin/ruff check .
+	$(LVENV)/bin/ruff format --check .
+
+test: lint $(STAMP)  ## lint, then the fast test set (what CI runs)
 	$(BIN)/python -m pytest -q
 
-test-all: lint  ## lint, then every test, the slow numerical checks included
+test-all: lint $(STAMP)  ## lint, then every test, the slow numerical checks included
 	$(BIN)/python -m pytest -q -m ''
 
 figures: $(STAMP)  ## the main job: the paper's figures, tables and report into out/
@@ -46,4 +55,4 @@ bench: $(STAMP)  ## speed against scipy and JiTCODE baselines, run in one proces
 	$(BIN)/python benchmarks/bench_orbits.py
 
 clean:  ## remove out/ and the kernel and derivation caches (ROBOCHAOS_CACHE, default ~/.cache/robochaos)
-	rm -rf out "$${ROBOCHAOS_CACHE:-$${XDG_CACHE_HOME:-$$HOME/.cache}/robochaos}"
+	rm -rf out $(LVENV) "$${ROBOCHAOS_CACHE:-$${XDG_CACHE_HOME:-$$HOME/.cache}/robochaos}"
