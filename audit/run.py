@@ -19,9 +19,9 @@ PRINTED = {"pd": printed_pd, "model": printed_model}
 MODEL_E = -0.9  # computed torque is audited at the paper's Fig. 4c mismatch (e = 0: a double frequency)
 
 
-def audit_points(controller: str = "pd", readings: dict | None = None):
+def audit_points(controller: str = "pd"):
     """(label, derived values, printed-recipe values, isolated environment) per audit point; the
-    recipe reads each formula literally or as `readings` names (compare.printed_recipe)."""
+    recipe reads each formula literally (`with_stated_readings` rereads it as the verdicts do)."""
     printed = PRINTED[controller]
     full = load_model(controller)
     defaults = dict(zip(full.parameter_names, full.parameter_vector({"e": MODEL_E} if controller == "model" else {})))
@@ -31,7 +31,7 @@ def audit_points(controller: str = "pd", readings: dict | None = None):
     out = []
     for label, params in compare.points(defaults, controller):
         d = derived.evaluate(controller, params)
-        recipe = compare.printed_recipe(printed.FORMULAS, d, readings)
+        recipe = compare.printed_recipe(printed.FORMULAS, d)
         isolated = {
             **d,
             **{f.name: compare.target(f, d) for f in renormalised},

@@ -416,7 +416,7 @@ def chaos_map(
         1 to 4 parameters of the system; values a sequence or text `start:stop:count` / `a,b,c`.
     params : dict, optional
         Fixed values of other parameters.
-    method : {"full", "slowflow", "both", "floquet"}
+    method : {"full", "slowflow", "both", "floquet", "strobe"}
         full: the largest Lyapunov exponent of the full equations from `start`; slowflow: the
         paper's rule (fixed points, Routh-Hurwitz, then the slow flow's exponent); both;
         floquet: the period-1 orbit by shooting and its Floquet multipliers (fl_* variables),
@@ -437,7 +437,8 @@ def chaos_map(
         A journal at `out` from a different sweep is kept as *.journal.stale and the map starts
         afresh (for a job that owns its folder); by default it is refused.
     **settings
-        t_end, transient, rtol, atol, qr_interval, blocks, max_steps (MAP_DEFAULTS, the Lyapunov defaults);
+        t_end, transient, rtol, atol, qr_interval, blocks, max_steps, and the early stops stop_min_blocks,
+        stop_k, stop_delta, stop_orbit (MAP_DEFAULTS: the Lyapunov defaults, but for the early stops);
         for floquet, ORBIT_DEFAULTS; strobe adds strobe_transient and strobe_periods (in forcing periods).
 
     Returns

@@ -27,7 +27,7 @@ import numpy as np
 
 from . import status as st
 from .model import Model, ParameterError
-from .orbit import Shooter, check_settings, half_period_map, harmonics, sorted_eigvals, symmetry_of
+from .orbit import Shooter, check_settings, half_period_map, harmonics, sorted_eigvals, state_scale, symmetry_of
 
 # max_unstable: a branch switched onto at a period doubling or pitchfork stops after this many
 # unstable points in a row (past its own next bifurcation it is of little use and, with
@@ -127,7 +127,7 @@ class OrbitProblem:
         return None if code != st.OK else Y[-1] - x
 
     def tol(self, x) -> float:
-        return float(self.s["tol"]) * max(1.0, float(np.max(np.abs(x))))
+        return float(self.s["tol"]) * state_scale(x)
 
     def describe(self, x, p) -> dict:
         sh = self.shooter(p)
@@ -218,7 +218,7 @@ class FixedPointProblem:
         return G if np.all(np.isfinite(G)) else None
 
     def tol(self, x) -> float:
-        return self.s["tol"] * max(1.0, float(np.max(np.abs(x))))
+        return self.s["tol"] * state_scale(x)
 
     def describe(self, x, p) -> dict:
         return {"amplitude": np.abs(x), "first_harmonic": np.full(len(x), np.nan), "symmetric": None}
@@ -499,7 +499,7 @@ def switch_branch(
     n = len(event.state)
     v = np.append(np.real(event.vector), 0.0)
     v /= np.linalg.norm(v)
-    h = amplitude * max(1.0, float(np.max(np.abs(event.state))))
+    h = amplitude * state_scale(event.state)
     z_event = np.append(event.state, event.value)
     base = problem_factory(branch.period_multiple)
     out = None

@@ -30,7 +30,7 @@ import numpy as np
 from ..base.provenance import __version__
 from . import status as st
 from .model import Model, ParameterError
-from .orbit import ORBIT_DEFAULTS, Shooter, newton, sorted_eigvals
+from .orbit import ORBIT_DEFAULTS, Shooter, newton, sorted_eigvals, state_scale
 
 # The one set of defaults, for `lyap`, `map`, trajectories and the paper's study (docs/runtime.md):
 # - rtol 1e-6, atol 1e-9: the paper's ode45 tolerances (sec. 5), which it checked for convergence
@@ -294,8 +294,9 @@ def benettin(model: Model, c, y0, s: dict, record: bool) -> dict:
 
 
 def settled_orbit(model: Model, c, y0, s: dict):
-    """(the orbit's state at the end of the transient, its monodromy matrix, steps taken) where the
-    run has settled on a stable period-1 orbit by then (DEFAULTS: stop_orbit), else None."""
+    """(the orbit's state at the end of the transient, ln|mu_k| / T of its multipliers largest
+    first, steps taken) where the run has settled on a stable period-1 orbit by
+    then (DEFAULTS: stop_orbit), else None."""
     T = model.period(c)
     if T is None or not (math.isfinite(T) and T > 0):
         return None
@@ -303,8 +304,7 @@ def settled_orbit(model: Model, c, y0, s: dict):
     Y, code, _, nsteps, *_ = model.kernels.integrate(
         c, y0, [0.0, ta, ta + T], float(s["rtol"]), float(s["atol"]), 0.0, float(s["max_norm"]), int(s["max_steps"])
     )
-    scale = max(1.0, float(np.max(np.abs(Y[1]))))
-    if code != st.OK or not np.max(np.abs(Y[2] - Y[1])) <= ORBIT_RETURN_TOL * scale:
+    if code != st.OK or not np.max(np.abs(Y[2] - Y[1])) <= ORBIT_RETURN_TOL * state_scale(Y[1]):
         return None
     sh = Shooter(
         model,
@@ -319,19 +319,20 @@ def settled_orbit(model: Model, c, y0, s: dict):
         ta,
     )
     x, Phi, r, _, code, _ = newton(sh, Y[1])
-    if code != st.OK or not r <= ORBIT_NEWTON_TOL * max(1.0, float(np.max(np.abs(x)))):
+    if code != st.OK or not r <= ORBIT_NEWTON_TOL * state_scale(x):
         return None
-    if not np.log(np.max(np.abs(np.linalg.eigvals(Phi)))) / T < -ORBIT_MARGIN:
-        return None
-    return x, Phi, nsteps + sh.nsteps
-
-
-def on_orbit(model: Model, c, s: dict, x, Phi, nsteps: int) -> dict:
-    """The exponents of a run settled on a stable period-1 orbit: ln|mu_k| / T of its multipliers
-    (exact for that attractor, so no standard error and no blocks), the mean divergence ln|det Phi| / T
-    (Liouville), and the errors over one period of the orbit."""
-    T, ta = model.period(c), float(s["transient"])
     lam = np.log(np.abs(sorted_eigvals(Phi))) / T
+    if not lam[0] < -ORBIT_MARGIN:
+        return None
+    return x, lam, nsteps + sh.nsteps
+
+
+def on_orbit(model: Model, c, s: dict, x, lam, nsteps: int) -> dict:
+    """The result of a run settled on a stable period-1 orbit: the exponents ln|mu_k| / T (exact for
+    that attractor, so no standard error and no blocks), the mean divergence ln|det Phi| / T =
+    sum ln|mu_k| / T (Liouville; as a sum of logs, since det Phi underflows on a strongly
+    contracting orbit) with the full spectrum, and the errors over one period of the orbit."""
+    T, ta = model.period(c), float(s["transient"])
     raw = model.kernels.lyapunov(
         c,
         x,
@@ -352,7 +353,7 @@ def on_orbit(model: Model, c, s: dict, x, Phi, nsteps: int) -> dict:
         err=np.zeros_like(lam),
         first=lam[0],
         last=lam[0],
-        div=float(np.log(abs(np.linalg.det(Phi))) / T) if int(s["exponents"]) == model.n else math.nan,
+        div=float(lam.sum()) if int(s["exponents"]) == model.n else math.nan,
         blocks=[],
         settling=None,
         status=raw["status"],

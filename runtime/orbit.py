@@ -182,7 +182,8 @@ class Shooter:
         return Y[-1], code, t_stop
 
 
-def _scale(x) -> float:
+def state_scale(x) -> float:
+    """max(1, max|x|): the scale of tolerances on a state (absolute below 1, relative above)."""
     return max(1.0, float(np.max(np.abs(x))))
 
 
@@ -198,13 +199,13 @@ def newton(sh: Shooter, x) -> tuple[np.ndarray, np.ndarray | None, float, int, i
     G = y1 - x
     r = float(np.max(np.abs(G)))
     for it in range(int(sh.s["max_iter"])):
-        if r <= tol * _scale(x):
+        if r <= tol * state_scale(x):
             return x, Phi, r, it, st.OK, t_stop
         try:
             dx = np.linalg.solve(Phi - np.eye(n), -G)
         except np.linalg.LinAlgError:
             return x, Phi, r, it, st.OK, t_stop
-        lam = min(1.0, _scale(x) / max(float(np.max(np.abs(dx))), 1e-300))  # no step beyond the state's size
+        lam = min(1.0, state_scale(x) / max(float(np.max(np.abs(dx))), 1e-300))  # no step beyond the state's size
         for _ in range(LINE_SEARCH_TRIES):
             xn = x + lam * dx
             yn, Pn, code, t_stop = sh.flow(xn)
@@ -234,7 +235,7 @@ def symmetry_of(sh: Shooter, x) -> tuple[bool | None, np.ndarray | None]:
     half = half_period_map(sh, x)
     if half is None:
         return None, None
-    symmetric = bool(np.max(np.abs(half[0])) <= SYMMETRY_TOL * _scale(x))
+    symmetric = bool(np.max(np.abs(half[0])) <= SYMMETRY_TOL * state_scale(x))
     return symmetric, half[1] if symmetric else None
 
 
@@ -326,14 +327,14 @@ def refine(sh: Shooter, x, base: dict) -> PeriodicOrbit:
         return PeriodicOrbit(
             **common, state=x, status="integration_failed", message=f"{msg} ({name})", nsteps=sh.nsteps
         )
-    if not r <= float(s["tol"]) * _scale(x):
+    if not r <= float(s["tol"]) * state_scale(x):
         return PeriodicOrbit(
             **common,
             state=x,
             status="not_converged",
             nsteps=sh.nsteps,
             message=f"Newton did not converge: residual {r:.3g} after {iters} iterations "
-            f"(tolerance {float(s['tol']) * _scale(x):.3g})",
+            f"(tolerance {float(s['tol']) * state_scale(x):.3g})",
         )
     mult = sorted_eigvals(Phi)
     symmetric, half = symmetry_of(sh, x)
@@ -374,7 +375,7 @@ def periodic_orbits(
     found, phases = [], []
     for start in all_starts:
         orb = periodic_orbit(model, params, start, period_multiple=period_multiple, **settings)
-        if orb.ok and not any(np.max(np.abs(orb.state - p)) <= 1e-6 * _scale(p) for ph in phases for p in ph):
+        if orb.ok and not any(np.max(np.abs(orb.state - p)) <= 1e-6 * state_scale(p) for ph in phases for p in ph):
             found.append(orb)
             phases.append(_phases(model, orb))
     return sorted(found, key=lambda o: (o.verdict != "stable", float(np.max(o.amplitude))))

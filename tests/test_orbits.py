@@ -104,10 +104,8 @@ def test_the_pd_robot_route_pitchfork_then_period_doubling():
     assert robochaos.orbit("pd", {"Kp": 54, "Kv": pd + 0.01}, transient_periods=200).verdict == "stable"
     period2 = robochaos.orbit("pd", {"Kp": 54, "Kv": pd - 0.01}, period_multiple=2, transient_periods=200)
     assert period2.verdict == "stable"
-    assert (
-        robochaos.orbit("pd", {"Kp": 54, "Kv": pd - 0.01}, transient_periods=200).status != "ok"
-        or robochaos.orbit("pd", {"Kp": 54, "Kv": pd - 0.01}, transient_periods=200).verdict == "unstable"
-    )
+    period1 = robochaos.orbit("pd", {"Kp": 54, "Kv": pd - 0.01}, transient_periods=200)
+    assert period1.status != "ok" or period1.verdict == "unstable"
     assert all(abs(e.accuracy) <= 1e-6 for _, e in events)
     assert branches[1].period_multiple == 1 and branches[2].period_multiple == 2
 
