@@ -80,11 +80,12 @@ def to_dataset(branches: list, model, settings: dict, command: str = "") -> xr.D
             take(lambda b, j: b.amplitude[j][i]),
             {"long_name": f"max |{lab}| over the orbit", "units": u},
         )
-        data[f"first_harmonic_{s}"] = (
-            "point",
-            take(lambda b, j: b.first_harmonic[j][i]),
-            {"long_name": f"amplitude of {lab} at the forcing frequency", "units": u},
-        )
+        for h in range(1, max((b.harmonics[0].shape[1] for b in branches if b.harmonics), default=0) + 1):
+            data[f"harmonic{h}_{s}"] = (
+                "point",
+                take(lambda b, j: b.harmonics[j][i, h - 1] if b.harmonics[j].shape[1] >= h else np.nan),
+                {"long_name": f"amplitude of {lab} at {h} x the forcing frequency", "units": u},
+            )
     events = [(i, e) for i, b in enumerate(branches) for e in b.events]
     data["event_kind"] = (
         "event",

@@ -80,10 +80,15 @@ class Branch:
     stable: list = field(default_factory=list)
     symmetric: list = field(default_factory=list)
     amplitude: list = field(default_factory=list)  # max |x_i| over the orbit (|x_i| for a fixed point)
-    first_harmonic: list = field(default_factory=list)  # amplitude at the forcing frequency (orbits)
+    harmonics: list = field(default_factory=list)  # (n, H): amplitude at j x the forcing frequency, j = 1..H
     events: list = field(default_factory=list)
     status: str = "ok"
     message: str = ""
+
+    @property
+    def first_harmonic(self) -> list:
+        """Each point's amplitudes at the forcing frequency (NaN for fixed points)."""
+        return [h[:, 0] if h.shape[1] else np.full(h.shape[0], np.nan) for h in self.harmonics]
 
 
 def _complex(z) -> np.ndarray:
@@ -132,8 +137,8 @@ class OrbitProblem:
     def describe(self, x, p) -> dict:
         sh = self.shooter(p)
         symmetric, _ = symmetry_of(sh, x)
-        H, amp = harmonics(sh, x, self.k, int(self.s["samples"]))
-        return {"amplitude": amp, "first_harmonic": H[:, self.k], "symmetric": symmetric}
+        H, amp = harmonics(sh, x, self.k * int(self.s["harmonics"]), int(self.s["samples"]))
+        return {"amplitude": amp, "harmonics": H[:, self.k :: self.k], "symmetric": symmetric}
 
     @staticmethod
     def is_stable(spectrum) -> bool:
@@ -221,7 +226,7 @@ class FixedPointProblem:
         return self.s["tol"] * state_scale(x)
 
     def describe(self, x, p) -> dict:
-        return {"amplitude": np.abs(x), "first_harmonic": np.full(len(x), np.nan), "symmetric": None}
+        return {"amplitude": np.abs(x), "harmonics": np.empty((len(x), 0)), "symmetric": None}
 
     @staticmethod
     def is_stable(spectrum) -> bool:
@@ -424,7 +429,7 @@ class Continuation:
         branch.stable.append(self.pb.is_stable(spec))
         branch.symmetric.append(info["symmetric"])
         branch.amplitude.append(info["amplitude"])
-        branch.first_harmonic.append(info["first_harmonic"])
+        branch.harmonics.append(info["harmonics"])
 
     def _events(self, branch, za, va, ds, spec_a, spec_b):
         ta, tb = self.pb.tests(spec_a), self.pb.tests(spec_b)

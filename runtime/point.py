@@ -225,8 +225,9 @@ def full_point(full, params, start, settings) -> dict:
     return rec
 
 
-def floquet_fields(full) -> list[Field]:
-    """The fl_* fields: the period-1 orbit, its multipliers and its stability class."""
+def floquet_fields(full, settings) -> list[Field]:
+    """The fl_* fields: the period-1 orbit, its multipliers, its stability class and the amplitudes of
+    its harmonics 1..`harmonics` (of the forcing frequency)."""
     units = full.units
     return [
         Field("fl_class", "o", "the period-1 orbit's Floquet class"),
@@ -246,7 +247,8 @@ def floquet_fields(full) -> list[Field]:
             for s, lab in zip(full.states, full.state_labels)
         ],
         *[
-            Field(f"fl_first_harmonic_{s}", "f", f"amplitude of {lab} at the forcing frequency", units.get(s, "1"))
+            Field(f"fl_harmonic{j}_{s}", "f", f"amplitude of {lab} at {j} x the forcing frequency", units.get(s, "1"))
+            for j in range(1, int(settings["harmonics"]) + 1)
             for s, lab in zip(full.states, full.state_labels)
         ],
     ]
@@ -297,7 +299,13 @@ def floquet_point(full, params, start, settings, previous=None) -> dict:
     for k, z in enumerate(orb.multipliers, 1):
         rec[f"fl_mult{k}_re"], rec[f"fl_mult{k}_im"] = float(z.real), float(z.imag)
     rec.update({f"fl_state_{s}": float(v) for s, v in zip(full.states, orb.state)})
-    rec.update({f"fl_first_harmonic_{s}": float(v) for s, v in zip(full.states, orb.harmonics[:, 1])})
+    rec.update(
+        {
+            f"fl_harmonic{j}_{s}": float(orb.harmonics[i, j])
+            for j in range(1, orb.harmonics.shape[1])
+            for i, s in enumerate(full.states)
+        }
+    )
     return rec
 
 

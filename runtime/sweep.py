@@ -128,7 +128,13 @@ class Sweep:
         self.start = start if isinstance(start, str) else [float(v) for v in start]
         self.fields = (
             (slow_fields(self.slow) if self.slow else [])
-            + (floquet_fields(self.full) if method == "floquet" else full_fields(self.full) if self.full else [])
+            + (
+                floquet_fields(self.full, self.settings)
+                if method == "floquet"
+                else full_fields(self.full)
+                if self.full
+                else []
+            )
             + (strobe_fields(self.full, self.settings) if method == "strobe" else [])
         )
 

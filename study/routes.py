@@ -144,7 +144,7 @@ def floquet_overlay(out: Path, quick: bool) -> list[str]:
     plt.close(fig)
     from . import validity
 
-    tail = validity.main(out, folder / "fig2_pd.nc", out / "floquet_pd.nc")
+    tail = validity.main(out, folder, out / "floquet_pd.nc")
     return tail + [
         "### The period-1 orbit's stability over the gains (`map --method floquet`)",
         "",
@@ -217,4 +217,6 @@ def main(out, quick: bool = False) -> list[str]:
             )
         )
         lines.append("")
-    return lines + floquet_overlay(out, quick)
+    from . import frequency_response
+
+    return lines + floquet_overlay(out, quick) + frequency_response.main(out, quick)

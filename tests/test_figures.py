@@ -73,6 +73,9 @@ def test_the_routes_to_chaos_follow_from_their_files(quick_out):
     assert (quick_out / "floquet_boundaries.png").exists()
     assert "Where the multiple-scales approximation holds" in report
     assert (quick_out / "validity_pd.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    folds = [r for r in csv.DictReader(open(quick_out / "frequency_response_full.events.csv")) if r["kind"] == "fold"]
+    section = report[report.index("### A frequency response") :]
+    assert folds and f"folds at Ω = {float(folds[0]['Omega']):.5g}" in section
 
 
 def test_the_report_opens_with_a_summary_read_back_from_the_files(quick_out):
@@ -119,6 +122,8 @@ def test_every_study_figure_is_a_300_dpi_png_with_a_pdf_beside_it(quick_out):
         "fig5_model_lyapunov",
         "floquet_boundaries",
         "validity_pd",
+        "validity_pd_kp",
+        "frequency_response",
     ):
         assert _png_dpi(quick_out / f"{stem}.png") == pytest.approx(plotting.DPI, abs=0.5), stem
         assert (quick_out / f"{stem}.pdf").read_bytes()[:5] == b"%PDF-", stem

@@ -108,6 +108,12 @@ def test_the_pd_robot_route_pitchfork_then_period_doubling():
     assert period1.status != "ok" or period1.verdict == "unstable"
     assert all(abs(e.accuracy) <= 1e-6 for _, e in events)
     assert branches[1].period_multiple == 1 and branches[2].period_multiple == 2
+    for b in branches[1:3]:  # each point's harmonics (of the forcing frequency) are its orbit's
+        k, i = b.period_multiple, len(b.values) // 2
+        orb = robochaos.orbit("pd", {"Kp": 54, "Kv": b.values[i]}, b.states[i], period_multiple=k, transient_periods=0)
+        h = orb.harmonics[:, k::k]
+        np.testing.assert_allclose(b.harmonics[i][:, : h.shape[1]], h, rtol=1e-6, atol=1e-9)
+        assert b.harmonics[i].shape == (4, 5) and np.all(b.first_harmonic[i] == b.harmonics[i][:, 0])
 
 
 def _nayfeh_folds(mu, alpha, F):
@@ -213,6 +219,10 @@ def test_the_floquet_map_matches_single_orbits_and_the_thread_count():
                 )
             ):
                 assert ds.fl_max_modulus.values[i, j] == pytest.approx(orb.moduli[0], abs=1e-6)
+                for h in (1, 3):
+                    assert [ds[f"fl_harmonic{h}_{s}"].values[i, j] for s in ("theta1", "theta2")] == pytest.approx(
+                        orb.harmonics[:2, h], rel=1e-4
+                    )
                 assert (cls == "stable") == (orb.verdict == "stable")
                 compared += 1
     assert compared >= 10
@@ -326,23 +336,33 @@ def test_the_trajectory_command_plots_and_its_section_is_the_orbit(tmp_path, cap
 
 
 def test_the_validity_measure_is_small_where_the_expansion_holds():
-    """study/validity.py's first-order response against the full orbit's first harmonic: within 2 %
-    at Af scaled by eps = 0.2 and 0.1 with Kv = eps^2 (where the expansion is consistent; test_mms's
-    point, omega1 near 3); more than 100 % off at the paper's Af and Kv = 4."""
+    """study/validity.py's first-order response at the slow flow's smallest stable fixed point against
+    the full orbit's harmonics, at Af scaled by eps = 0.2 and 0.1 with Kv = eps^2 (where the
+    expansion is consistent; test_mms's point, omega1 near 3). The consistent variant: the forced
+    response within 2 %, mode 1 at 3 tau within 5 % at eps = 0.1 and closer than at 0.2. The paper's
+    variant is off by more than 20 % at the forcing frequency even there: its second resonance
+    condition puts a free oscillation of mode 2 at the forcing frequency that the full orbit lacks.
+    And more than 100 % off at the paper's Af and Kv = 4."""
     from robochaos.study.validity import first_order_response
 
-    errors = []
+    errors = {}
     for eps in (0.2, 0.1):
         kp = 54 * (3 / 3.2101127221272567) ** 2 * (1 - 0.5 * eps**2 / 3) ** 2
         small = {"Kp": kp, "Kv": eps**2, "Omega": 2.0, "Af1": eps * np.pi / 2, "Af2": eps * np.pi / 4}
         orb = robochaos.orbit("pd", small, transient_periods=400)
-        pred = first_order_response("consistent", small)
-        errors.append(
-            max(abs(pred[j] - orb.harmonics[i, 1]) / orb.harmonics[i, 1] for i, j in enumerate(("theta1", "theta2")))
-        )
-    assert max(errors) < 0.02, errors
+        for variant in ("paper", "consistent"):
+            fps = robochaos.fixed_points("pd", small, variant)
+            stable = [f for f in fps if f.routh_hurwitz.verdict == "asymptotically stable"]
+            pred = first_order_response(variant, small, stable[0].state)
+            for h in (1, 3):
+                full = orb.harmonics[:2, h]
+                errors[variant, h, eps] = float(np.max(np.abs(pred[h] - full) / full))
+    assert max(errors["consistent", 1, eps] for eps in (0.2, 0.1)) < 0.02, errors
+    assert errors["consistent", 3, 0.1] < min(0.05, errors["consistent", 3, 0.2]), errors
+    assert min(errors["paper", 1, eps] for eps in (0.2, 0.1)) > 0.2, errors
     paper = robochaos.orbit("pd", {"Kp": 54, "Kv": 4})
-    assert first_order_response("consistent", {"Kp": 54, "Kv": 4, "Omega": 2.0})["theta1"] > 2 * paper.harmonics[0, 1]
+    big = first_order_response("consistent", {"Kp": 54, "Kv": 4, "Omega": 2.0}, [0.0, 0.0, 0.0, 0.0])
+    assert big[1][0] > 2 * paper.harmonics[0, 1]
 
 
 def test_the_driven_pendulum_cascade_against_baker_gollub_and_feigenbaum(user_model):
