@@ -87,6 +87,16 @@ def _value(expr, env: dict) -> complex:
         return complex(fn(*(env[n] for n in names)))
 
 
+def number_text(v) -> str:
+    """A number for a table: 6 significant digits, the imaginary part only where there is one."""
+    if v is None:
+        return "-"
+    v = complex(v)
+    if abs(v.imag) > 1e-12 * max(1.0, abs(v)):
+        return f"{v.real:.6g}{v.imag:+.6g}i"
+    return f"{v.real:.6g}"
+
+
 def _rel(a, b):
     return abs(a - b) / max(abs(b), 1e-300)
 

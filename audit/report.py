@@ -13,16 +13,7 @@ import sympy as sp
 
 from robochaos.base.provenance import __version__
 
-from . import compare, consequences, derived, run, second_opinion
-
-
-def _num(v):
-    if v is None:
-        return "-"
-    v = complex(v)
-    if abs(v.imag) > 1e-12 * max(1.0, abs(v)):
-        return f"{v.real:.6g}{v.imag:+.6g}i"
-    return f"{v.real:.6g}"
+from . import compare, consequences, derived, method, run, second_opinion
 
 
 def _derived_text(label, res_defs):
@@ -37,7 +28,8 @@ def build(out: Path) -> dict:
     """Run the whole audit and write audit.md and audit.json into `out`; return the JSON data."""
     out.mkdir(parents=True, exist_ok=True)
     pts = run.audit_points()
-    verdicts = run.equation_verdicts() + run.verdicts(pts)
+    kpn = second_opinion.kpn_readings()
+    verdicts = run.equation_verdicts() + [run.kpn_verdict(kpn)] + run.verdicts(pts)
     model_pts = run.audit_points("model")
     model_verdicts = run.verdicts(model_pts, controller="model")
     # the recipe reads an ambiguous formula as its verdict does (L21: S1j in the first term)
@@ -52,6 +44,7 @@ def build(out: Path) -> dict:
         c: second_opinions(c, p[0], compare.stated_readings(run.PRINTED[c].FORMULAS, v))
         for c, p, v in (("pd", pts, verdicts), ("model", model_pts, model_verdicts))
     }
+    method_lines, method_data = method.lines(pts[0][1], {p[0]: p[1] for p in pts[:n]})
     eq27 = run.slow_flow_check(pts[:n])
     eq26 = run.polar_check(pts[:n])
     data = {
@@ -77,11 +70,13 @@ def build(out: Path) -> dict:
             "omega_recipe": {p[0]: [p[2]["omega1"], p[2]["omega2"]] for p in model_pts[:n]},
             "omega_derived": {p[0]: [p[1]["omega1"], p[1]["omega2"]] for p in model_pts[:n]},
         },
+        "kpn_readings": kpn,
+        "method": method_data,
         "second_opinion": opinions["pd"],
         "second_opinion_model": opinions["model"],
     }
     (out / "audit.json").write_text(json.dumps(data, indent=1, default=_json_default) + "\n")
-    (out / "audit.md").write_text(markdown(data, verdicts, res_defs, model_verdicts))
+    (out / "audit.md").write_text(markdown(data, verdicts, res_defs, model_verdicts, method_lines))
     return data
 
 
@@ -192,7 +187,7 @@ def _model_consequences(c) -> list[str]:
     return [
         "### What the typos change (computed torque)",
         "",
-        f"At {point}, e = -0.9, the printed recipe gives omega1, omega2 = {_num(w1p)}, {_num(w2p)} "
+        f"At {point}, e = -0.9, the printed recipe gives omega1, omega2 = {compare.number_text(w1p)}, {compare.number_text(w2p)} "
         f"(derived {w1:.6g}, {w2:.6g})"
         + (
             ": its discriminant Lq2 is negative, the natural frequencies are "
@@ -231,12 +226,12 @@ def _rows(verdicts, res_defs) -> list[str]:
         lines.append(
             f"| {v.name} | {v.where} | {_cell('$' + v.text + '$') if v.text else '-'} | "
             f"{_cell(_derived_text(v.name, res_defs))} | {v.verdict} | {_cell(extra)} | {err} | "
-            f"{_num(pv)}, {_num(dv)} |"
+            f"{compare.number_text(pv)}, {compare.number_text(dv)} |"
         )
     return lines
 
 
-def markdown(data, verdicts, res_defs, model_verdicts) -> str:
+def markdown(data, verdicts, res_defs, model_verdicts, method_lines) -> str:
     m = data["meta"]
     lines = [
         "# Audit of the appendix and the printed equations (PD: eq. 17, 24-27; computed torque: eq. 28; eq. 1, 8, 11, 20)",
@@ -254,6 +249,7 @@ def markdown(data, verdicts, res_defs, model_verdicts) -> str:
         "",
         *summary_lines(verdicts),
         "",
+        *method_lines,
         "## What the typos change",
         "",
         "A reader who follows the printed recipe end to end (every input from the printed formulas, each read "

@@ -203,6 +203,7 @@ def equation_verdicts() -> list:
             note="the estimated centripetal torque of row 2",
         )
     )
+    out.append(eq19_verdict(derived.derivation("paper", "pd")[0]))
     for name, controller in (("PD", "pd"), ("model-based", "model")):
         res = derived.derivation("paper", controller)[0]
         zero = all(se.expand(res.records[0].solution[k]) == 0 for k in range(2))  # order 2: D1 A_k
@@ -217,6 +218,78 @@ def equation_verdicts() -> list:
             )
         )
     return out
+
+
+KPN_TEXT = (
+    r"K_{pn} = K_p/\Omega^2(m_2r_2^2 + I_2) \text{ (eq. 9)}; \quad K_{pn} = K_p/\Omega^2 \text{ (eq. 11, appendix)}"
+)
+
+
+def kpn_verdict(readings: dict) -> compare.Verdict:
+    """Kpn (and Kvn) are defined two ways; which one each controller's model uses, and what the full
+    PD equations say at the paper's chaotic point under each (second_opinion.kpn_readings)."""
+    a, b = readings["eq. 9"], readings["eq. 11, appendix"]
+    kp, kv = readings["point"]
+    alt = b["gains in eq. 9's terms"]
+    return compare.Verdict(
+        "Kpn, Kvn",
+        "eq. 9; eq. 11, appendix",
+        KPN_TEXT,
+        "matches under a stated reading",
+        reading="eq. 9's for PD, whose gains are torques (the PD model and maps use it), eq. 11's for computed "
+        "torque, whose gains are acceleration commands (the estimated inertia is in alpha_k)",
+        note=f"read with Kp/Omega^2, PD's (Kp, Kv) would be eq. 9's at {readings['m2 r2^2 + I2']:.5g} times the "
+        f"gains: the paper's chaotic ({kp:g}, {kv:g}) at Omega = {readings['Omega']:g} (Fig. 3a) would be "
+        f"({alt[0]:.4g}, {alt[1]:.4g}) in the maps' terms, outside Fig. 2's Kp range; the full equations give "
+        f"lambda1 = {a['lambda1']:.3g} +- {a['stderr']:.2g} there with eq. 9's (chaotic, as the paper reports) and "
+        f"{b['lambda1']:.3g} +- {b['stderr']:.2g} with the other (not chaotic)",
+    )
+
+
+def eq19_verdict(res) -> compare.Verdict:
+    """Eq. 19 against the engine's order-2 secular terms. The derived ones: at e^{i omega_k T0}, mode k
+    alone, i omega_k (M0 phi_k)_i D1 A_k up to a factor -2 (with phi_k = (1, c2k)); the printed rows
+    mix A1 and A2 through M0 with no i omega_k, which is the derived form read with A_k as the joints'
+    amplitudes (theta_k0 = A_k e^{i omega_k T0}) and the factor i omega_k of D0 dropped. Both
+    matrices are non-singular, so eq. 20 (D1 A_k = 0) follows from either."""
+    from robochaos.derive.appendix import equations as eqs
+    from robochaos.derive.mms.harmonic import to_sympy
+
+    rec = res.records[0]  # order 2
+    n = len(res.amplitudes)
+    secular = [[sp.expand(to_sympy(rec.secular[k][i])) for i in range(n)] for k in range(n)]
+    byname = {s.name: s for row in secular for e in row for s in e.free_symbols}
+    derived_m = sp.Matrix(n, n, lambda i, k: secular[k][i].coeff(byname[f"D1A{k + 1}"]))
+    printed = eqs.eq19_matrix()
+    M0 = res.linear["M0"]
+    modes = [sp.Matrix([1, byname[f"c2{k + 1}"]]) for k in range(n)]
+    factored = all(  # each mode's secular terms are 2 i omega_k M0 phi_k D1 A_k
+        sp.simplify(derived_m[:, k] - 2 * sp.I * byname[f"omega{k + 1}"] * M0 * modes[k]) == sp.zeros(n, 1)
+        for k in range(n)
+    )
+
+    def same_equations(a, b) -> bool:  # row by row proportional: each row is an equation "= 0"
+        return all(sp.simplify(a[i, 0] * b[i, k] - a[i, k] * b[i, 0]) == 0 for i in range(n) for k in range(n))
+
+    literal = same_equations(derived_m, printed)
+    as_read = same_equations(2 * M0, printed)  # phi_k -> e_k: 2 i omega_k M0[i, k]; then i omega_k dropped
+    return compare.Verdict(
+        "eq. 19",
+        "eq. 19",
+        eqs.EQ19_TEXT,
+        "matches" if literal else "differs",
+        edit=""
+        if literal
+        else (
+            "A1 and A2 mixed through M0 with no i omega_k: the derived secular terms read with A_k as the joints' "
+            "amplitudes (theta_k0 = A_k e^{i omega_k T0}, not the modes (1, c2k) A_k) and the factor i omega_k of "
+            "D0 dropped" + ("" if as_read else " (that reading does not reproduce it either)")
+        ),
+        symbolic="derived: at e^{i omega_k T0}, 2 i omega_k M0 (1, c2k)^T D1A_k, each mode alone"
+        + ("" if factored else " (not exactly: see the derivation document)"),
+        note="the engine's order-2 secular terms, paper variant; both forms are non-singular, so eq. 20 "
+        "(D1 A_k = 0) is unchanged",
+    )
 
 
 def polar_check(pts) -> list[dict]:

@@ -76,3 +76,24 @@ def frequency_shift(params: dict, derived: dict, recipe: dict, controller: str =
         "derived": derived["J123"],
         "printed recipe": complex(recipe["J123"]).real,
     }
+
+
+def kpn_readings(point=(54.0, 1.0), omega: float = 2.0) -> dict:
+    """The largest exponent of the full PD equations at the paper's chaotic point (Fig. 3a) under each
+    definition of Kpn, Kvn: eq. 9's Kp/(Omega^2 (m2 r2^2 + I2)) (the maps'), and eq. 11's and the
+    appendix's Kp/Omega^2, which is eq. 9's at gains (m2 r2^2 + I2) times larger."""
+    import robochaos
+
+    model = load_model("pd")
+    d = dict(zip(model.parameter_names, model.parameter_vector({}).tolist()))
+    inertia = d["m2"] * d["r2"] ** 2 + d["I2"]
+    out = {"point": list(point), "Omega": omega, "m2 r2^2 + I2": inertia}
+    for name, scale in (("eq. 9", 1.0), ("eq. 11, appendix", inertia)):
+        gains = {"Kp": point[0] * scale, "Kv": point[1] * scale, "Omega": omega}
+        res = robochaos.lyapunov(model, gains, exponents=1)
+        out[name] = {
+            "gains in eq. 9's terms": [gains["Kp"], gains["Kv"]],
+            "lambda1": res.exponents[0],
+            "stderr": res.stderr[0],
+        }
+    return out

@@ -17,6 +17,7 @@ DIFFERS = {
     "S11": "a misplaced bracket",
     "eq. 11": "a dropped sin",
     "eq. 1": "a dropped I2",
+    "eq. 19": "the joints' amplitudes",
 }
 READINGS = {
     "Lq1": "Lq1/Kpn**2",
@@ -28,6 +29,7 @@ READINGS = {
     "J13": "(-J131 + I*J132)",
     "J14": "(-J14r + I*J14)",
     "J23": "(-J231 + I*J232)",
+    "Kpn, Kvn": "eq. 9's for PD",
 }
 UNDEFINED = set(printed_pd.UNDEFINED)
 
@@ -70,7 +72,7 @@ def test_every_printed_formula_has_its_verdict(audit):
     names = (
         {f.name for f in printed_pd.FORMULAS}
         | UNDEFINED
-        | {"eq. 1", "eq. 8", "eq. 11", "eq. 20 (PD)", "eq. 20 (model-based)"}
+        | {"eq. 1", "eq. 8", "eq. 11", "eq. 19", "Kpn, Kvn", "eq. 20 (PD)", "eq. 20 (model-based)"}
     )
     assert set(by_name) == names
     for name, v in by_name.items():
@@ -99,6 +101,79 @@ def test_every_model_based_formula_has_its_verdict(audit):
             assert v["verdict"] == "used but never defined"
         else:
             assert v["verdict"] == "matches", (name, v)
+
+
+def test_eq19_as_printed_is_minus_twice_the_linear_inertia_and_the_derived_form_factors(audit):
+    """Independently of the engine: the printed eq. 19 is -2 M0 (M0 = eq. 8's inertia at theta2 = 0)
+    applied to (dA1/dT1, dA2/dT1), the joints read as the amplitudes; the derived secular terms
+    factor as 2 i omega_k M0 phi_k, mode by mode, which is what the row says."""
+    import sympy as sp
+
+    from robochaos.derive.appendix import equations as eqs
+
+    lhs = eqs.eq8_lhs().subs({eqs.th2: 0, eqs.d1: 0, eqs.d2: 0})
+    M0 = sp.Matrix(2, 2, lambda i, j: lhs[i].coeff(eqs.ddq[j]))
+    assert sp.simplify(eqs.eq19_matrix() + 2 * M0) == sp.zeros(2, 2)
+    v = audit[2]["eq. 19"]
+    assert "not exactly" not in v["symbolic"] and "2 i omega_k M0 (1, c2k)^T" in v["symbolic"]
+
+
+def test_the_kpn_row_says_which_definition_reproduces_the_papers_chaos(audit):
+    """Eq. 9's Kpn (the PD model's) against the models' own constants, and the full equations at the
+    paper's chaotic (54, 1): chaotic with eq. 9's, not with Kp/Omega^2 (the same equations at gains
+    m2 r2^2 + I2 times larger)."""
+    import robochaos
+
+    k = audit[1]["kpn_readings"]
+    pd, model = robochaos.load("pd"), robochaos.load("model")
+    d = {"Kp": 54.0, "Omega": 2.0}
+    c_pd, c_model = pd.constants(d), model.constants(d)
+    kpn = lambda m, c: c[m.manifest["constants"].index("Kpn")]  # noqa: E731
+    assert kpn(pd, c_pd) == pytest.approx(54 / (4 * k["m2 r2^2 + I2"]), rel=1e-12)
+    assert kpn(model, c_model) == pytest.approx(54 / 4, rel=1e-12)
+    assert k["eq. 9"]["lambda1"] > 3 * k["eq. 9"]["stderr"] > 0
+    assert k["eq. 11, appendix"]["lambda1"] < 0
+    assert "outside Fig. 2's Kp range" in audit[2]["Kpn, Kvn"]["note"]
+
+
+def test_the_method_findings_against_independent_numbers(audit):
+    """Eq. 22's ratio: omega1/omega2 from the eigenvalues of eq. 8's linear inertia (K0 = Kpn I), the
+    same at every Kpn and not 3; each term left out is resonant for its mode when omega1 = 3,
+    omega2 = Omega = 1 (the conditions combined) and not under either condition alone; E2 = Kv /
+    (2 Omega (m2 r2^2 + I2))."""
+    import numpy as np
+
+    import robochaos
+    from robochaos.derive.appendix import equations as eqs
+
+    m = audit[1]["method"]
+    pd = robochaos.load("pd")
+    d = dict(zip(pd.manifest["constants"], pd.constants({})))
+    lhs = eqs.eq8_lhs().subs({eqs.th2: 0, eqs.d1: 0, eqs.d2: 0})
+    M0 = np.array(
+        [
+            [
+                float(lhs[i].coeff(eqs.ddq[j]).subs({s: d[s.name] for s in lhs[i].free_symbols if s.name in d}))
+                for j in range(2)
+            ]
+            for i in range(2)
+        ]
+    )
+    lam = np.sort(np.linalg.eigvals(np.linalg.inv(M0)).real)
+    for row in m["resonance_ratio"]:
+        assert row["omega1/omega2"] == pytest.approx(np.sqrt(lam[1] / lam[0]), rel=1e-10)
+    assert abs(np.sqrt(lam[1] / lam[0]) - 3) > 0.2
+    combined = (3.0, 1.0, 1.0)  # (omega1, omega2, Omega) with both conditions exact
+    alone = ((3.0, 0.9137, 1.0), (3.1371, 1.1371, 1.0))  # only the first, only the second
+    left = m["left_out_pd"]
+    assert {(r["mode"], r["monomial"]) for r in left} >= {(1, "A2^3"), (2, "1")}
+    for r in left:
+        k = r["mode"] - 1
+        assert np.dot(r["nu"], combined) == pytest.approx(combined[k]), r
+        assert all(np.dot(r["nu"], f) != pytest.approx(f[k]) for f in alone), r
+    for row in m["kvn"]:
+        kv, om = (float(x) for x in row["point"].split("= (")[1].rstrip(")").split(", ")[1:])
+        assert row["E2"] == pytest.approx(kv / (2 * om * (d["m2"] * d["r2"] ** 2 + d["I2"])), rel=1e-12)
 
 
 def test_a_difference_is_real_and_its_edit_exact(audit):

@@ -1,4 +1,4 @@
-"""The paper's equations of motion as printed (eq. 8 and eq. 11), for the audit and the model tests."""
+"""The paper's equations as printed (eq. 1, 8, 11 and 19), for the audit and the model tests."""
 
 import sympy as sp
 
@@ -22,6 +22,17 @@ EQ11_TEXT = (
     r"row 2: \alpha_2(\cos\theta_2 u_1 + \theta_2\theta_1'^2) + \alpha_3(u_1 + u_2), "
     r"u_i = \theta_{di}'' + K_{pn}(\theta_{di} - \theta_i) + K_{vn}(\theta_{di}' - \theta_i')"
 )
+
+EQ19_TEXT = (
+    r"-2(P_1 + 1 + P_2 + 2P_2P_3) \partial A_1/\partial T_1 - 2(1 + P_2P_3) \partial A_2/\partial T_1 = 0, "
+    r"-2(1 + P_2P_3) \partial A_1/\partial T_1 - 2 \partial A_2/\partial T_1 = 0"
+)
+
+
+def eq19_matrix():
+    """Eq. 19 as printed: row i's coefficients of dA_1/dT_1 and dA_2/dT_1."""
+    P1, P2, P3 = r.P1, r.P2, r.P3
+    return sp.Matrix([[-2 * (P1 + 1 + P2 + 2 * P2 * P3), -2 * (1 + P2 * P3)], [-2 * (1 + P2 * P3), -2]])
 
 
 def eq1_lhs():

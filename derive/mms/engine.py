@@ -45,6 +45,9 @@ class OrderRecord:
     secular: dict  # mode k -> per equation: coefficient of exp(i omega_k T0), detuning included
     solvability: dict  # mode k -> expression = 0
     solution: dict  # mode k -> D_{order-1} A_k
+    # mode k -> {harmonic: its term in D_{order-1} A_k had it counted}: resonant only under the combined
+    # resonance conditions, left in the particular solution (combine_resonances=False, the paper's choice)
+    left_out: dict = field(default_factory=dict)
 
 
 @dataclass
@@ -417,6 +420,7 @@ class _Engine:
             p = order - 1
             secular = {k: [se.Integer(0)] * self.n for k in range(self.n)}
             rest = [dict() for _ in range(self.n)]
+            combined = {k: {} for k in range(self.n)}  # k -> {nu: [coefficient per equation]}
             shared = set()
             for i, eq in enumerate(R):
                 for nu, c in eq.items():
@@ -428,8 +432,11 @@ class _Engine:
                         shared.add(nu)
                     if not hit and not any(self.lattice(tuple(-x for x in nu), k) is not None for k in range(self.n)):
                         rest[i][nu] = c
+                        for k in range(self.n) if not self.p.combine_resonances else ():
+                            if self.lattice(nu, k, combine=True) is not None:
+                                combined[k].setdefault(nu, [se.Integer(0)] * self.n)[i] += c
             swap = self.engine_conj()
-            solvability, solution = {}, {}
+            solvability, solution, left_out = {}, {}, {}
             for k in range(self.n):
                 u, ub = (to_engine(x) for x in dA[(k, p)])
                 cond = se.expand(sum((psi[k][i] * secular[k][i] for i in range(self.n)), se.Integer(0)))
@@ -449,10 +456,14 @@ class _Engine:
                 if order < self.K:  # carried into the next orders: name its coefficients (S<order>_<n>)
                     sol = self.named_by_monomial(sol, self.namer(order), f"S{k + 1}_")
                 solvability[k], solution[k] = cond, sol
+                left_out[k] = {
+                    nu: self.divide(-se.expand(sum((psi[k][i] * cs[i] for i in range(self.n)), se.Integer(0))), a)
+                    for nu, cs in combined[k].items()
+                }
                 solved[u], solved[ub] = sol, conjugate(sol, swap)
                 self.calc.rules[to_engine(self.A[k])][p] = sol
                 self.calc.rules[to_engine(self.Ab[k])][p] = solved[ub]
-            records.append(OrderRecord(order, R, secular, solvability, solution))
+            records.append(OrderRecord(order, R, secular, solvability, solution, left_out))
             if order < self.K:
                 qs = self.add_particular(qs, rest, order)
                 qs = self.add_resonant_remainder(qs, secular, solved, order, shared)

@@ -7,7 +7,7 @@ import sympy as sp
 from ..realroot import RealRoot
 from .engine import MMSResult
 from .forms import name_coefficients, polar_form
-from .harmonic import to_sympy
+from .harmonic import by_monomial, to_engine, to_sympy
 
 _MAX_OPS = 300  # longer expressions are summarised (they are in system.json and the kernels)
 
@@ -18,6 +18,19 @@ def _tex(expr) -> str:
     if ops > _MAX_OPS:
         return f"\\text{{(an expression of {ops} operations; see system.json)}}"
     return sp.latex(expr)
+
+
+def _by_amplitudes(term, res: MMSResult) -> str:
+    """A term (symengine) as its monomials in the amplitudes, each with its coefficient (or its size, if long)."""
+    gens = [to_engine(g) for g in (*res.amplitudes, *res.conjugates)]
+    parts = []
+    for mono, coeff in sorted(by_monomial(term, gens).items()):
+        m = sp.Mul(*(to_sympy(g) ** e for g, e in zip(gens, mono)))
+        coeff = to_sympy(coeff)
+        ops = sp.count_ops(coeff)
+        c = f"\\left({sp.latex(coeff)}\\right)" if ops <= 40 else f"\\text{{(a coefficient of {ops} operations)}}"
+        parts.append(f"${c}" + ("" if m == 1 else f"\\,{sp.latex(m)}") + "$")
+    return " + ".join(parts)
 
 
 def _freq(nu, res: MMSResult) -> str:
@@ -102,6 +115,18 @@ def derivation_markdown(res: MMSResult, system, coeffs, source: str, input_hash:
                 "",
                 f"$$D_{{{rec.order - 1}}} A_{k + 1} = {_tex(to_sympy(rec.solution[k]))}$$",
             ]
+            if rec.left_out.get(k):
+                L += [
+                    "",
+                    f"Resonant for mode {k + 1} only when the resonance conditions are combined, so left in the "
+                    f"particular solution (the paper's choice); counted, they would add to $D_{{{rec.order - 1}}} "
+                    f"A_{k + 1}$:",
+                    "",
+                    *[
+                        f"- at ${_freq(nu, res)}$: {_by_amplitudes(term, res)}"
+                        for nu, term in sorted(rec.left_out[k].items())
+                    ],
+                ]
     L += [
         "",
         "## Amplitude equations (eq. 24-25)",
