@@ -292,6 +292,8 @@ def cmd_fixedpoints(args) -> int:
                         "h1": f.routh_hurwitz.h1,
                         "hurwitz": f.routh_hurwitz.hurwitz,
                         "verdict": f.routh_hurwitz.verdict,
+                        "images": f.images,
+                        "symmetry": f.symmetry,
                     }
                     for f in fps
                 ],
@@ -302,10 +304,16 @@ def cmd_fixedpoints(args) -> int:
             indent=1,
         )
         return 0
-    print(f"slow flow {model.name}: {len(fps)} fixed points from {args.starts} seeded Newton starts")
+    orbit_count = sum(len(f.images) for f in fps)
+    print(
+        f"slow flow {model.name}: {len(fps) + orbit_count} fixed points from {args.starts} seeded Newton starts"
+        + (f", {len(fps)} up to its symmetries" if orbit_count else "")
+    )
     for f in fps:
         rh = f.routh_hurwitz
         print(f"  ({', '.join(f'{v:.6g}' for v in f.state)})  residual {f.residual:.1e}")
+        if f.images:
+            print(f"    and {len(f.images)} more on its orbit under the slow flow's symmetry ({f.symmetry})")
         hurwitz = ", ".join(f"h{k + 2} {h:.4g}" for k, h in enumerate(rh.hurwitz))
         print(
             f"    a{len(rh.a) - 1}..a0 = {', '.join(f'{v:.6g}' for v in rh.a)}; h1 {rh.h1:.4g}"

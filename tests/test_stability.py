@@ -79,3 +79,32 @@ def test_compiled_newton_finds_the_closed_form_fixed_points_of_lorenz(user_model
     assert {int(np.argmin(np.abs(y - exact).max(axis=1))) for y in Y[ok]} == {0, 1, 2}
     with pytest.raises(ValueError, match=r"shape \(k, 3\)"):
         lorenz.kernels.newton(c, np.zeros((2, 4)), 1e-10)
+
+
+def test_symmetric_fixed_points_are_listed_once_with_their_symmetry(user_model):
+    """The 1/3 subharmonic's slow flow commutes with A -> e^{2 pi i/3} A: each nonzero fixed point is
+    listed once with its two images and the rotation named, and the amplitudes are the closed form's
+    roots of mu^2 + (sigma + alpha a^2)^2 = kappa^2 a^2."""
+    model = user_model("subharmonic")
+    p = dict(zip(model.parameter_names, model.constants({})))
+    fps = fixed_points(model)
+    b = 2 * p["sigma"] * p["alpha"] - p["kappa"] ** 2
+    disc = np.sqrt(b * b - 4 * p["alpha"] ** 2 * (p["sigma"] ** 2 + p["mu"] ** 2))
+    exact = sorted(np.sqrt([(-b - disc) / (2 * p["alpha"] ** 2), (-b + disc) / (2 * p["alpha"] ** 2)]))
+    assert [float(np.hypot(*f.state)) for f in fps] == pytest.approx([0.0, *exact], abs=1e-12)
+    assert [len(f.images) for f in fps] == [0, 2, 2]
+    for f in fps[1:]:
+        assert "rotation of x1 + i y1 by 2 pi 1/3" in f.symmetry
+        A = complex(*f.state)
+        turned = sorted(np.angle([complex(*z) / A for z in f.images]) % (2 * np.pi))
+        assert turned == pytest.approx([2 * np.pi / 3, 4 * np.pi / 3], abs=1e-9)
+
+
+def test_an_uncoupled_mode_comes_out_as_zero():
+    """The consistent PD slow flow's mode 2 is not forced: at every fixed point it is zero to
+    rounding of its own terms (the search's tolerance, relative to the largest constant, left
+    6.5e-9), and the residual is at rounding level."""
+    model = load_slow_flow("pd", "consistent")
+    for f in fixed_points(model, {"Kp": 54.0, "Kv": 1.0, "Omega": 2.0}):
+        assert max(abs(v) for v in f.state[2:]) < 1e-20
+        assert f.residual < 1e-12
