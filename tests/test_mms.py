@@ -55,6 +55,28 @@ def test_a_term_pushed_past_the_order_is_named_not_dropped_silently():
     assert solve(prob).warnings == []
 
 
+def test_an_order_one_detuning_and_an_undeclared_near_resonance_are_warned_with_the_numbers():
+    """Duffing's primary resonance declared where the defaults put the forcing at 3 w0 (sigma = 2,
+    of order one); the consistent PD variant, whose defaults put omega2 within 2.7 % of the forcing
+    that no declared condition covers (the paper's second condition would)."""
+    import dataclasses
+
+    from robochaos.derive.models import pd_mms
+
+    prob = load_problem_file(ROOT / "examples" / "duffing.py")
+    far = dataclasses.replace(
+        prob,
+        parameters=tuple(
+            dataclasses.replace(p, default=3.0) if p.symbol.name == "Omega" else p for p in prob.parameters
+        ),
+    )
+    (warning,) = solve(far).warnings
+    assert "far from holding" in warning and "= 2 against terms of 3" in warning and "numbering" in warning
+    near = [w for w in solve(pd_mms.problem("consistent")).warnings if "near resonance" in w]
+    assert len(near) == 1 and "-Omega_f + omega2 = -0.0265" in near[0] and "2.7%" in near[0], near
+    assert not any("near resonance" in w for w in solve(pd_mms.problem("paper")).warnings)
+
+
 ROTATION = sp.Matrix([[sp.Rational(3, 5), -sp.Rational(4, 5)], [sp.Rational(4, 5), sp.Rational(3, 5)]])
 SKEW = sp.Matrix([[1, 2], [1, -1]])  # not orthogonal: K0 = T diag(w^2) T^-1 is not symmetric
 W = (2, 1)  # natural frequencies of z1, z2; omega1 is the higher

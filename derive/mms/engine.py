@@ -103,6 +103,10 @@ def _regular(matrix) -> bool:
     return bool(bound > 0 and abs(np.linalg.det(m)) > 1e-8 * bound)
 
 
+FAR_FROM_RESONANCE = 0.25  # a declared relation off by more than this share of its largest term
+NEAR_RESONANCE = 0.05  # an undeclared relation within this share of its largest term
+
+
 class _Engine:
     def __init__(self, problem: MMSProblem):
         reset_symbols()
@@ -326,6 +330,52 @@ class _Engine:
             self.Xb.append(Xb)
             self.detunings.append((X, Xb, rate))
 
+    def at_defaults(self) -> dict | None:
+        """The natural frequencies, the forcing's and the detunings at the parameters' defaults, or
+        None where one is not a real number there."""
+        point = {par.symbol: sp.Float(par.default) for par in self.p.parameters}
+        for sym, expr in (*self.p.derived, *self.intermediates):
+            point[sym] = sp.sympify(expr).xreplace(point).evalf()
+        want = [*self.omegas, *(r.detuning for r in self.p.resonances)]
+        values = {s: point.get(s) for s in want}
+        values[FORCING] = sp.sympify(self.p.forcing_frequency).xreplace(point).evalf()
+        if not all(v is not None and v.is_number and v.is_real and v.is_finite for v in values.values()):
+            return None
+        return {s: float(v) for s, v in values.items()}
+
+    def check_frequencies(self):
+        """A warning, with the numbers at the parameters' defaults, for a declared resonance that is
+        far from holding: a detuning of order one (modes numbered the wrong way round gave
+        sigma = -8). Keeps the frequencies for `near_resonant`."""
+        v = self.at_defaults()
+        self.numeric_freqs = None if v is None else [v[w] for w in self.omegas] + [v[FORCING]]
+        if v is None:
+            return
+        f = self.numeric_freqs
+        for r, vec in zip(self.p.resonances, self.rvecs):
+            size = max(abs(c * x) for c, x in zip(vec, f))
+            miss = sum(c * x for c, x in zip(vec, f))
+            if size > 0 and abs(miss) > FAR_FROM_RESONANCE * size:
+                self.warnings.append(
+                    f"the declared resonance {r.relation} is far from holding at the parameters' defaults: "
+                    f"{self.relation_text(vec)} = {miss:.4g} against terms of {size:.4g} ({r.detuning} = "
+                    f"{v[r.detuning]:.4g}, a detuning of order one where the expansion assumes a small one). "
+                    "Modes are numbered by decreasing natural frequency (omega1 the largest): check the "
+                    "numbering and the relation"
+                )
+
+    def relation_text(self, vec) -> str:
+        return sp.sstr(sum((c * s for c, s in zip(vec, [*self.omegas, FORCING])), sp.Integer(0)))
+
+    def near_resonant(self, nu) -> list[int]:
+        """The modes whose frequency the non-secular harmonic nu comes within NEAR_RESONANCE of at the
+        defaults (a small divisor that no declared resonance accounts for)."""
+        if self.numeric_freqs is None:
+            return []
+        f = self.numeric_freqs
+        x = sum(c * w for c, w in zip(nu, f))
+        return [k for k in range(self.n) if abs(x - f[k]) <= NEAR_RESONANCE * f[k]]
+
     def lattice(self, nu, k, combine=None):
         """c with nu = e_k + sum_j c_j r_j (c = 0: exactly secular), or None."""
         combine = self.p.combine_resonances if combine is None else combine
@@ -411,10 +461,12 @@ class _Engine:
                 self.calc.set_rule(self.A[k], p, u)
                 self.calc.set_rule(self.Ab[k], p, ub)
         self.setup_resonances()
+        self.check_frequencies()
         psi = [[to_engine(v) for v in self.psi[k]] for k in range(self.n)]
         qs = self.q0()
         solved = {}  # symengine: D_p A_k -> its solution
         records = []
+        near = set()  # (harmonic, mode): near-resonant, but secular under no declared condition
         for order in range(2, self.K + 1):
             R = self.evaluate(qs, order, solved)
             p = order - 1
@@ -435,6 +487,7 @@ class _Engine:
                         for k in range(self.n) if not self.p.combine_resonances else ():
                             if self.lattice(nu, k, combine=True) is not None:
                                 combined[k].setdefault(nu, [se.Integer(0)] * self.n)[i] += c
+                        near.update((nu, k) for k in self.near_resonant(nu) if nu not in combined[k])
             swap = self.engine_conj()
             solvability, solution, left_out = {}, {}, {}
             for k in range(self.n):
@@ -467,6 +520,22 @@ class _Engine:
             if order < self.K:
                 qs = self.add_particular(qs, rest, order)
                 qs = self.add_resonant_remainder(qs, secular, solved, order, shared)
+        relations = {}  # one warning per near relation (nu - e_k, up to sign) with the harmonics it affects
+        for nu, k in sorted(near):
+            rel = tuple(a - b for a, b in zip(nu, self.unit(k)))
+            rel = max(rel, tuple(-a for a in rel))
+            relations.setdefault(rel, []).append((nu, k))
+        for rel, hits in relations.items():
+            f = self.numeric_freqs
+            size = max(abs(c * x) for c, x in zip(rel, f))
+            self.warnings.append(
+                f"a near resonance no declared condition covers: {self.relation_text(rel)} = "
+                f"{sum(c * x for c, x in zip(rel, f)):.3g} at the parameters' defaults "
+                f"({', '.join(f'{w} = {x:.4g}' for w, x in zip([*self.omegas, 'Omega_f'], f))}), "
+                f"{abs(sum(c * x for c, x in zip(rel, f))) / size:.1%} of its largest term. The expansion keeps "
+                + ", ".join(f"the harmonic {self.relation_text(nu)} (near omega{k + 1})" for nu, k in hits)
+                + " in the particular solution with a small divisor; declare the resonance if it is meant"
+            )
         eqs = tuple(
             to_sympy(se.expand(sum((solved[to_engine(dA[(k, p)][0])] for p in range(1, self.K)), se.Integer(0))))
             for k in range(self.n)
