@@ -23,7 +23,7 @@ def resolve(expr, intermediates):
 
 def test_duffing_primary_resonance_is_nayfeh_and_mook():
     """A' = -mu A + 3 i alpha/(2 w0) A^2 Ab - i F/(4 w0) e^{i sigma t}: Nayfeh and Mook (1979), eq. 4.1.14,
-    which in polar form A = a/2 e^{i beta} is a' = -mu a + F/(2 w0) sin g,
+    which in their polar form A = a/2 e^{i beta} (a = 2 a1 of the project's A = a1 e^{i b1}) is a' = -mu a + F/(2 w0) sin g,
     a g' = sigma a - 3 alpha a^3/(8 w0) + F/(2 w0) cos g, g = sigma t - beta."""
     prob = load_problem_file(ROOT / "examples" / "duffing.py")
     res = solve(prob)

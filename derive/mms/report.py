@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import sympy as sp
 
 from ..realroot import RealRoot
@@ -12,12 +14,33 @@ from .harmonic import by_monomial, to_engine, to_sympy
 _MAX_OPS = 300  # longer expressions are summarised (they are in system.json and the kernels)
 
 
+_NAMES = (  # the engine's symbol names and how the document writes them
+    (re.compile(r"Ab(\d+)"), r"\\bar{A}_{\1}"),
+    (re.compile(r"Xb(\d+)"), r"\\bar{X}_{\1}"),
+    (re.compile(r"D(\d+)A(\d+)"), r"D_{\1} A_{\2}"),
+    (re.compile(r"D(\d+)Ab(\d+)"), r"D_{\1} \\bar{A}_{\2}"),
+    (re.compile(r"([JRSQL])(\d+)([a-z]+)"), r"\1_{\2\3}"),
+)
+
+
+def latex(expr) -> str:
+    """sympy's LaTeX, with conjugates barred (Ab1 -> bar A_1) and the coefficients' names subscripted whole."""
+    expr = sp.sympify(expr)
+    names = {}
+    for sym in expr.free_symbols:
+        for pattern, repl in _NAMES:
+            if pattern.fullmatch(sym.name):
+                names[sym] = pattern.sub(repl, sym.name)
+                break
+    return sp.latex(expr, symbol_names=names)
+
+
 def _tex(expr) -> str:
     expr = sp.sympify(expr)
     ops = sp.count_ops(expr)
     if ops > _MAX_OPS:
         return f"\\text{{(an expression of {ops} operations; see system.json)}}"
-    return sp.latex(expr)
+    return latex(expr)
 
 
 def _by_amplitudes(term, res: MMSResult) -> str:
@@ -28,8 +51,8 @@ def _by_amplitudes(term, res: MMSResult) -> str:
         m = sp.Mul(*(to_sympy(g) ** e for g, e in zip(gens, mono)))
         coeff = to_sympy(coeff)
         ops = sp.count_ops(coeff)
-        c = f"\\left({sp.latex(coeff)}\\right)" if ops <= 40 else f"\\text{{(a coefficient of {ops} operations)}}"
-        parts.append(f"${c}" + ("" if m == 1 else f"\\,{sp.latex(m)}") + "$")
+        c = f"\\left({latex(coeff)}\\right)" if ops <= 40 else f"\\text{{(a coefficient of {ops} operations)}}"
+        parts.append(f"${c}" + ("" if m == 1 else f"\\,{latex(m)}") + "$")
     return " + ".join(parts)
 
 
@@ -64,13 +87,13 @@ def derivation_markdown(res: MMSResult, system, coeffs, source: str, input_hash:
             if s in p.ordering.state_only
             else ""
         )
-        L.append(f"- ${sp.latex(s)} \\to \\varepsilon^{{{k}}} {sp.latex(s)}${where}")
+        L.append(f"- ${latex(s)} \\to \\varepsilon^{{{k}}} {latex(s)}${where}")
     L += ["", "## Resonance conditions", ""]
     for r, (X, _, rate) in zip(p.resonances, res.detunings):
         L.append(
-            f"- ${sp.latex(r.relation.lhs)} = {sp.latex(r.relation.rhs)} + \\varepsilon^{{{r.order}}}\\,"
-            f"{sp.latex(r.scale * r.detuning)}$; "
-            f"${sp.latex(X)} = e^{{i {sp.latex(rate)} \\tau}}$"
+            f"- ${latex(r.relation.lhs)} = {latex(r.relation.rhs)} + \\varepsilon^{{{r.order}}}\\,"
+            f"{latex(r.scale * r.detuning)}$; "
+            f"${latex(X)} = e^{{i {latex(rate)} \\tau}}$"
         )
     L.append(f"- combined with each other: {'yes' if p.combine_resonances else 'no (the paper’s choice)'}")
     for w in res.warnings:
@@ -80,14 +103,14 @@ def derivation_markdown(res: MMSResult, system, coeffs, source: str, input_hash:
         "",
         "## Order $\\varepsilon$ (eq. 16-17)",
         "",
-        f"$$M_0 D_0^2 q_0 + K_0 q_0 = f, \\quad M_0 = {sp.latex(M0)}, \\quad K_0 = {sp.latex(K0)}$$",
+        f"$$M_0 D_0^2 q_0 + K_0 q_0 = f, \\quad M_0 = {latex(M0)}, \\quad K_0 = {latex(K0)}$$",
         "",
     ]
     for m, vec in sorted(res.linear["forcing"].items()):
         L.append(f"- forcing at $e^{{{m} i\\Omega_f \\tau}}$: $f = {_tex(-vec)}$")
     L += ["", "Intermediate quantities (evaluated in this order by the generated kernels):", ""]
     for s, e in res.intermediates:
-        L.append(f"- ${sp.latex(s)} = {_tex(e)}$")
+        L.append(f"- ${latex(s)} = {_tex(e)}$")
     if any(sp.sympify(e).has(RealRoot) for _, e in res.intermediates):
         L += [
             "",
@@ -138,23 +161,24 @@ def derivation_markdown(res: MMSResult, system, coeffs, source: str, input_hash:
         terms = [c for c in coeffs if c.mode == k + 1]
         monos = []
         for mono in dict.fromkeys(c.monomial for c in terms):
-            re = [c.name for c in terms if c.monomial == mono and c.part == "re"]
-            im = [c.name for c in terms if c.monomial == mono and c.part == "im"]
-            part = " + ".join([f"-{n}" for n in re] + [f"i {n}" for n in im])
-            monos.append(f"({part})\\,{sp.latex(mono)}")
+            real = [c.name for c in terms if c.monomial == mono and c.part == "re"]
+            imag = [c.name for c in terms if c.monomial == mono and c.part == "im"]
+            part = " + ".join([f"-{latex(sp.Symbol(n))}" for n in real] + [f"i {latex(sp.Symbol(n))}" for n in imag])
+            monos.append(f"({part})\\,{latex(mono)}")
         L.append(f"$$A_{k + 1}' = " + " + ".join(monos).replace("+ (-", "+ (-") + "$$")
     L += [
         "",
         "## Polar form (eq. 26)",
         "",
-        "$A_k = a_k e^{i b_k}$; the phases are the paper's δ, γ up to sign "
+        "$A_k = a_k e^{i b_k}$ (the paper's convention: mode k's first coordinate swings by $2 a_k$; Nayfeh "
+        "and Mook's $A = (a/2) e^{i\\beta}$ has $a = 2 a_k$); the phases are the paper's δ, γ up to sign "
         "(e.g. $3\\sigma_1\\tau - b_1 = \\delta$, $2\\sigma_1\\tau + b_2 - b_1 = \\gamma$):",
         "",
     ]
     _, named_equations = name_coefficients(res)
     for k, (da, db) in enumerate(polar_form(res, named_equations)):
-        L.append(f"$$a_{k + 1}' = {sp.latex(da)}$$")
-        L.append(f"$$b_{k + 1}' = {sp.latex(db)}$$")
+        L.append(f"$$a_{k + 1}' = {latex(da)}$$")
+        L.append(f"$$b_{k + 1}' = {latex(db)}$$")
     L += [
         "",
         "## Cartesian slow flow (eq. 27-28)",
@@ -165,11 +189,11 @@ def derivation_markdown(res: MMSResult, system, coeffs, source: str, input_hash:
     ]
     for s, e in system.derived:
         if str(s).startswith("theta"):
-            L.append(f"- ${sp.latex(s)} = {sp.latex(e)}$")
+            L.append(f"- ${latex(s)} = {latex(e)}$")
     L.append("")
     for s, e in zip(system.states, system.rhs):
-        L.append(f"$${sp.latex(s)}' = {sp.latex(e)}$$")
+        L.append(f"$${latex(s)}' = {latex(e)}$$")
     L += ["", "## Coefficients", ""]
     for c in coeffs:
-        L.append(f"- ${sp.latex(sp.Symbol(c.name))} = {_tex(c.expression)}$")
+        L.append(f"- ${latex(sp.Symbol(c.name))} = {_tex(c.expression)}$")
     return "\n".join(L) + "\n"
