@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import math
 import platform
+import re
 from dataclasses import asdict
 from pathlib import Path
 
@@ -20,7 +21,9 @@ def _derived_text(label, res_defs):
     """The derivation's side of a verdict row, from its label ("R15" or "R15 (model)")."""
     name, controller = label.split(" (")[0], "model" if label.endswith("(model)") else "pd"
     if name in res_defs:
-        return "$" + sp.latex(res_defs[name]) + "$"
+        from robochaos.derive.mms.report import latex
+
+        return "$" + latex(res_defs[name]) + "$"
     return derived.derived_form(name, controller) or "the derivation's " + name
 
 
@@ -216,7 +219,7 @@ def _rows(verdicts, res_defs) -> list[str]:
             for x in (
                 v.reading,
                 v.edit,
-                v.corrected and f"corrected `{v.corrected}`",
+                v.corrected and f"corrected {_tex(v.corrected)}",
                 v.note,
                 v.symbolic and f"symbolic: {v.symbolic}",
             )
@@ -228,6 +231,95 @@ def _rows(verdicts, res_defs) -> list[str]:
             f"{_cell(_derived_text(v.name, res_defs))} | {v.verdict} | {_cell(extra)} | {err} | "
             f"{compare.number_text(pv)}, {compare.number_text(dv)} |"
         )
+    return lines
+
+
+_FUNCTIONS = {"sqrt", "I", "sin", "cos", "exp", "pi"}
+
+
+def _tex(text: str) -> str:
+    """A corrected formula (sympy text) as LaTeX, every other name a symbol (E1 is not the
+    exponential integral here), or as it is where it does not parse."""
+    from robochaos.derive.mms.report import latex
+
+    names = {n: sp.Symbol(n) for n in re.findall(r"[A-Za-z_]\w*", text) if n not in _FUNCTIONS}
+    try:
+        return "$" + latex(sp.parse_expr(text, local_dict=names)) + "$"
+    except (sp.SympifyError, SyntaxError, TypeError):
+        return f"`{text}`"
+
+
+def _counts(verdicts) -> str:
+    from collections import Counter
+
+    n = Counter(v.verdict for v in verdicts)
+    return ", ".join(f"{n[k]} {k}" for k in VERDICT_ORDER if n[k])
+
+
+VERDICT_ORDER = ("matches", "matches under a stated reading", "differs", "used but never defined", "cannot be compared")
+
+
+def _flips(rows) -> list[str]:
+    """The points where the printed recipe's Routh-Hurwitz verdict at the smallest fixed point is not the derivation's."""
+    by = {}
+    for r in rows:
+        by.setdefault(r["point"], {})[r["coefficients"]] = r["verdict at the smallest"]
+    return [
+        f"{p.split('= ')[-1]}: {v['derived']} (derived) against {v['printed recipe']} (printed recipe)"
+        for p, v in by.items()
+        if v.get("derived") != v.get("printed recipe")
+    ]
+
+
+def glance(data, verdicts, model_verdicts) -> list[str]:
+    """One screen: the counts, every typo with its correction, the method findings' headlines,
+    what the typos change and what the full equations say."""
+    lines = ["## At a glance", ""]
+    for title, vs in (
+        ("PD (eq. 17, 24-27, the appendix; eq. 1, 8, 11, 19, 20)", verdicts),
+        ("Computed torque (eq. 28)", model_verdicts),
+    ):
+        wrong = [v for v in vs if v.verdict == "differs"]
+        lines += [
+            f"**{title}**: {_counts(vs)}. The ones that differ, with the smallest edit that makes them agree:",
+            "",
+            "| formula | the edit | corrected |",
+            "|---|---|---|",
+            *[
+                f"| {v.name.removesuffix(' (model)')} | {_cell(v.edit)} | {_cell(_tex(v.corrected)) if v.corrected else '-'} |"
+                for v in wrong
+            ],
+            "",
+        ]
+    m = data["method"]
+    ratio = m["resonance_ratio"][0]["omega1/omega2"]
+    left = m["left_out_pd"]
+    flips = _flips(data["consequences"]["stability"]) + [
+        f"{x} (computed torque)" for x in _flips(data["consequences_model"]["stability"])
+    ]
+    pd_opinion = data["second_opinion"]
+    sides = {_supports(r["measured"], r["derived"], r["printed recipe"]) for r in pd_opinion["damping"]}
+    sides.add(
+        _supports(
+            pd_opinion["frequency"]["measured"],
+            pd_opinion["frequency"]["derived"],
+            pd_opinion["frequency"]["printed recipe"],
+        )
+    )
+    lines += [
+        "**Method** (below): eq. 22's two resonance conditions need omega1/omega2 = 3, the robot has "
+        f"{ratio:.5g} at every Kpn; applied one at a time they leave out {len(left)} resonant terms "
+        f"(largest {max(r['size'] for r in left):.3g} in D2 A_k at (54, 1, 2)); the detuning is written at eps but "
+        "enters at eps^2; Kvn is ordered at eps^2 and at eps^0.",
+        "",
+        "**What the typos change**: the printed recipe, followed end to end, changes the Routh-Hurwitz verdict at "
+        "the smallest fixed point at " + (("; ".join(flips)) if flips else "no Table 1 point") + ".",
+        "",
+        "**The full equations** (measured damping and amplitude-dependent frequency) side with the "
+        + (" and ".join(sorted(sides)))
+        + ".",
+        "",
+    ]
     return lines
 
 
@@ -245,10 +337,7 @@ def markdown(data, verdicts, res_defs, model_verdicts, method_lines) -> str:
         "differs, the audit tries the smallest edits (a sign, a reciprocal, a factor 2, and the edits listed with "
         "the formula) and names the one that makes it agree.",
         "",
-        "## Summary",
-        "",
-        *summary_lines(verdicts),
-        "",
+        *glance(data, verdicts, model_verdicts),
         *method_lines,
         "## What the typos change",
         "",
@@ -282,9 +371,15 @@ def markdown(data, verdicts, res_defs, model_verdicts, method_lines) -> str:
             for r in data["slow_flow_eq27"]
         ],
         "",
-        "## Every formula (PD, and eq. 8, 11, 20)",
+        "## Every formula (PD, and eq. 1, 8, 11, 19, 20)",
+        "",
+        *summary_lines(verdicts),
+        "",
+        "<details><summary>The table: printed and derived forms, verdicts, readings, differences</summary>",
         "",
         *_rows(verdicts, res_defs),
+        "",
+        "</details>",
         "",
         "## Model-based control (terms in eq. 28)",
         "",
@@ -302,7 +397,11 @@ def markdown(data, verdicts, res_defs, model_verdicts, method_lines) -> str:
         "",
         *_opinion_rows(data["second_opinion_model"]),
         "",
+        "<details><summary>The table: printed and derived forms, verdicts, readings, differences</summary>",
+        "",
         *_rows(model_verdicts, {}),
+        "",
+        "</details>",
         "",
     ]
     return "\n".join(lines)

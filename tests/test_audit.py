@@ -212,9 +212,22 @@ def test_eq27_holds_in_the_papers_frame_and_the_typos_change_the_verdict(audit):
 
 
 def test_the_report_files(audit):
+    """audit.md opens with one screen: every formula that differs once in the glance, with its
+    LaTeX correction, the counts equal to audit.json's; the full tables collapsed below."""
+    from collections import Counter
+
     out, data, _ = audit
     md = (out / "audit.md").read_text()
-    assert "## Summary" in md and "| c21 |" in md and "a reciprocal" in md
+    glance = md[md.index("## At a glance") : md.index("## Method findings")]
+    assert len(glance.splitlines()) <= 45 and "| c21 | a reciprocal | $" in glance
+    for key, title in (("verdicts", "**PD"), ("verdicts_model", "**Computed torque")):
+        n = Counter(v["verdict"] for v in data[key])
+        line = next(x for x in glance.splitlines() if x.startswith(title))
+        assert f"{n['differs']} differs" in line and f"{n['matches']} matches," in line
+        for v in data[key]:
+            if v["verdict"] == "differs":
+                assert glance.count(f"| {v['name'].removesuffix(' (model)')} |") == 1, v["name"]
+    assert md.index("## At a glance") < md.index("<details>") and md.count("<details>") == md.count("</details>") == 2
     again = json.loads((out / "audit.json").read_text())
     assert len(again["verdicts"]) == len(data["verdicts"]) and again["meta"]["seed"]
 

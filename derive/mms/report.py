@@ -20,6 +20,8 @@ _NAMES = (  # the engine's symbol names and how the document writes them
     (re.compile(r"D(\d+)A(\d+)"), r"D_{\1} A_{\2}"),
     (re.compile(r"D(\d+)Ab(\d+)"), r"D_{\1} \\bar{A}_{\2}"),
     (re.compile(r"([JRSQL])(\d+)([a-z]+)"), r"\1_{\2\3}"),
+    (re.compile(r"K([pv])n"), r"K_{\1n}"),
+    (re.compile(r"Af(\d+)"), r"A_{f\1}"),
 )
 
 
