@@ -228,6 +228,26 @@ def cmd_coefficients(args) -> int:
     return 0
 
 
+PLOT_SAMPLES = 2001  # points per curve in `slowflow --plot`
+
+
+def slowflow_figure(model, traj):
+    """The slow flow's states against its time, labelled with their units where they have any."""
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    units = model.units
+    for k, (s, label) in enumerate(zip(model.states, model.state_labels)):
+        unit = units.get(s, "1")
+        ax.plot(traj.t, traj.y[:, k], label=label if unit == "1" else f"{label} ({unit})")
+    ax.set_xlabel(f"{model.manifest['time']} (slow-flow time)")
+    ax.set_ylabel("slow-flow state")
+    ax.set_title(f"{model.name}: {traj.status}")
+    ax.legend()
+    fig.tight_layout()
+    return fig
+
+
 def cmd_slowflow(args) -> int:
     """Integrate the slow flow from a start and print (or plot) the trajectory."""
     import numpy as np
@@ -253,16 +273,12 @@ def cmd_slowflow(args) -> int:
         import matplotlib
 
         matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
 
-        fig, ax = plt.subplots(figsize=(7, 4))
-        for k, label in enumerate(model.state_labels):
-            ax.plot(times, Y[:, k], label=label)
-        ax.set_xlabel(model.manifest["time"])
-        ax.set_title(f"{model.name}: {name}")
-        ax.legend()
-        fig.tight_layout()
-        fig.savefig(args.plot, dpi=120)
+        dense = np.linspace(0.0, args.t_end, max(args.samples, PLOT_SAMPLES))  # smooth curves whatever --samples
+        if len(dense) > len(times):
+            traj = api.trajectory(model, dense, _params(args), args.start, rtol=args.rtol, atol=args.atol)
+        fig = slowflow_figure(model, traj)
+        fig.savefig(args.plot, dpi=150)
         print(f"wrote {args.plot}", file=sys.stderr)
     return 1 if status else 0
 
@@ -951,7 +967,7 @@ def parser() -> argparse.ArgumentParser:
 
     f = sub.add_parser("figures", help="the paper's figures and tables into a folder (the main job)")
     f.add_argument("--out", type=Path, default=Path("out"), help="output folder; default %(default)s")
-    f.add_argument("--quick", action="store_true", help="coarse settings for a first look in about a minute")
+    f.add_argument("--quick", action="store_true", help="coarse settings for a first look (about 40 s on 2 cores)")
     f.set_defaults(func=cmd_figures)
     return ap
 

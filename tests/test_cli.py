@@ -187,3 +187,21 @@ def test_user_slow_flow_of_three_degrees_of_freedom(capsys):
 def test_bad_user_slow_flows_are_refused(capsys, args, message):
     code, out, err = run(capsys, "coefficients", *args)
     assert code == 2 and out == "" and message in err
+
+
+def test_slowflow_plot_draws_smooth_labelled_curves(tmp_path, monkeypatch):
+    """`slowflow --plot` draws PLOT_SAMPLES points per curve however few --samples it prints, with
+    both axes labelled."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from robochaos import cli
+
+    drawn = []
+    real = cli.slowflow_figure
+    monkeypatch.setattr(cli, "slowflow_figure", lambda model, traj: drawn.append(real(model, traj)) or drawn[-1])
+    out = tmp_path / "sf.png"
+    assert main(["slowflow", "--controller", "pd", "--t-end", "50", "--samples", "5", "--plot", str(out)]) == 0
+    ax = drawn[0].axes[0]
+    assert [len(line.get_xdata()) for line in ax.lines] == [cli.PLOT_SAMPLES] * 4
+    assert ax.get_xlabel().startswith("tau") and ax.get_ylabel() and out.stat().st_size > 0
