@@ -16,7 +16,7 @@ import numpy as np
 
 import robochaos
 
-from . import plotting
+from . import plotting, zoom
 
 CLASSES = robochaos.CLASSES
 FIG2_OMEGAS = (0.2, 0.5, 1.0, 2.0, 4.0, 8.0)
@@ -117,9 +117,11 @@ def _plane(ds, key, **sel):
     return ds[key].sel(sel).transpose("Kp", "Kv").values
 
 
-def observations(sources: list[tuple]) -> list[dict]:
+def observations(sources: list[tuple], zoomed: dict | None = None) -> list[dict]:
     """The paper's section-5 observations, each checked on each source (method, Fig. 2 Dataset,
-    Fig. 4 Dataset, class variable) with the evidence."""
+    Fig. 4 Dataset, class variable) with the evidence; "moves to lower Kp" also on the zoom windows
+    that follow the Omega = 2 band to lower Omega (study/zoom.py `evidence`), where the grid is too
+    coarse to see it."""
     rows = []
     for method, d2, d4, key in sources:
         kp, kv = d2.Kp.values, d2.Kv.values
@@ -152,12 +154,28 @@ def observations(sources: list[tuple]) -> list[dict]:
         )
         means = [(om, float(by_om[om][0].mean())) for om in sorted(by_om) if by_om[om][0].size]
         shifts = len(means) >= 2 and all(a[1] <= b[1] for a, b in zip(means, means[1:]))
+        grid = "; ".join(f"Ω={om:g}: mean Kp {m:.0f}" for om, m in means) or "no chaotic points"
+        z = (zoomed or {}).get(method)
+        if z:
+            found = [(om, r) for om, r in sorted(z.items()) if r[1] is not None]
+            lowest = min(z)
+            shifts = (
+                len(found) == len(z) >= 2
+                and all(a[1][1] < b[1][1] for a, b in zip(found, found[1:]))
+                and z[lowest][1] < kp[1]
+            )
+            grid = f"on the Fig. 2 grid {grid}; zoomed (the Ω = 2 window scaled to the same Kpn, Kvn): " + "; ".join(
+                f"Ω={om:g}: {n} chaotic"
+                + (f", mean Kp {m:.3g}" if m is not None else "")
+                + f", {same}/{size} as at Ω = 2"
+                for om, (n, m, same, size) in sorted(z.items())
+            )
         rows.append(
             dict(
                 observation="PD: the chaotic region moves to lower Kp as Ω falls (near the origin at Ω = 0.2)",
                 method=method,
                 reproduced="yes" if shifts else "no",
-                evidence="; ".join(f"Ω={om:g}: mean Kp {m:.0f}" for om, m in means) or "no chaotic points",
+                evidence=grid,
             )
         )
         es = d4.e.values.tolist()
@@ -299,12 +317,15 @@ def main(out: Path, quick: bool = False, threads: int | None = None) -> list[str
         w = csv.DictWriter(fh, fieldnames=cols)
         w.writeheader()
         w.writerows(table)
+    zooms = zoom.run(folder, FIG2_OMEGAS, RESOLUTIONS[resolution][2], resolution, threads)
+    zoom.plot(zooms, out / "zoom_pd.png", CHAOTIC)
     obs = observations(
         [
             ("slow flow (paper variant)", d2, d4, "sf_class"),
             ("full equations", d2, d4, "full_class"),
             ("slow flow (consistent variant)", c2, c4, "sf_class"),
-        ]
+        ],
+        zoom.evidence(zooms, CHAOTIC),
     )
     with open(out / "paper_observations.csv", "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(obs[0]))
@@ -324,7 +345,10 @@ def main(out: Path, quick: bool = False, threads: int | None = None) -> list[str
         "stable: below zero by 3 standard errors and in the last block; otherwise marginal). Full equations: "
         "the same test on the largest exponent of eq. 8 / eq. 11 from rest. Files: `fig2_pd_maps.png`, "
         f"`fig4_model_maps.png`, `{folder.name}/*.nc` (xarray: `xr.open_dataset(path, engine='scipy')`), "
-        f"`{folder.name}/*.csv`, `maps_agreement.csv`, `paper_observations.csv`.",
+        f"`{folder.name}/*.csv`, `maps_agreement.csv`, `paper_observations.csv`; `zoom_pd.png` and "
+        f"`{folder.name}/zoom_pd_omega*.nc`: the Ω = 2 chaotic band followed to lower Ω on windows scaled to the "
+        "same nondimensional gains (Kp by (Ω/2)², Kv by Ω/2; the PD equations in τ depend on the gains only "
+        "through Kpn, Kvn of eq. 9), where the grid's first step (Kp 2, Kv 1) is coarser than the band.",
         "",
         "### The paper's observations (section 5)",
         "",

@@ -78,6 +78,24 @@ def test_the_routes_to_chaos_follow_from_their_files(quick_out):
     assert folds and f"folds at Ω = {float(folds[0]['Omega']):.5g}" in section
 
 
+def test_the_band_followed_to_lower_omega_is_read_from_the_zoom_maps(quick_out):
+    """The 'moves to lower Kp' row counts the zoom windows' chaotic points (their NetCDF files), and
+    the full equations find the band at every Omega, its mean Kp scaling as Omega^2."""
+    import xarray as xr
+
+    rows = list(csv.DictReader(open(quick_out / "paper_observations.csv")))
+    (row,) = [r for r in rows if "lower Kp" in r["observation"] and r["method"] == "full equations"]
+    means = []
+    for om in (0.2, 0.5, 1.0, 2.0):
+        with xr.open_dataset(quick_out / "maps_quick" / f"zoom_pd_omega{om:g}_paper.nc", engine="scipy") as ds:
+            hit = ds.full_class.values == robochaos.CLASSES.index("chaotic")
+            kp = np.broadcast_to(ds.Kp.values[:, None] if ds.full_class.dims[0] == "Kp" else ds.Kp.values, hit.shape)
+            assert f"Ω={om:g}: {int(hit.sum())} chaotic" in row["evidence"]
+            means.append(float(kp[hit].mean()))
+    assert row["reproduced"] == "yes"
+    np.testing.assert_allclose(np.array(means) / np.array([0.01, 0.0625, 0.25, 1.0]), means[-1], rtol=1e-9)
+
+
 def test_the_report_opens_with_a_summary_read_back_from_the_files(quick_out):
     """The summary comes before every section, and its verdicts and counts are the files' own."""
     from collections import Counter
@@ -124,6 +142,7 @@ def test_every_study_figure_is_a_300_dpi_png_with_a_pdf_beside_it(quick_out):
         "validity_pd",
         "validity_pd_kp",
         "frequency_response",
+        "zoom_pd",
     ):
         assert _png_dpi(quick_out / f"{stem}.png") == pytest.approx(plotting.DPI, abs=0.5), stem
         assert (quick_out / f"{stem}.pdf").read_bytes()[:5] == b"%PDF-", stem

@@ -5,6 +5,7 @@ row has alpha2 theta2 theta1'^2 where the estimated centripetal torque is alpha2
 theta1'^2. With e = 0 the computed torque cancels the dynamics (theta'' = Gamma_p) exactly.
 """
 
+import numpy as np
 import sympy as sp
 
 from robochaos.derive.appendix import equations as printed
@@ -55,3 +56,21 @@ def test_perfect_model_cancels_the_dynamics():
     f = sp.Matrix(mbm.system.rhs).subs(e0)
     servo = mbm.servo()
     assert sp.simplify(f[2] - servo[0]) == 0 and sp.simplify(f[3] - servo[1]) == 0
+
+
+def test_pd_gains_enter_only_through_kpn_and_kvn():
+    """study/zoom.py follows the Omega = 2 chaotic band to lower Omega by scaling Kp by (Omega/2)^2 and
+    Kv by Omega/2: the PD equations in tau are then the same, so the same run gives the same
+    orbit and exponent (at Omega = 2 and at 0.2, a stable point: to 1e-9), and the zoom's windows
+    are those scalings of one window."""
+    import robochaos
+    from robochaos.study import zoom
+
+    a = robochaos.orbit("pd", {"Kp": 54.0, "Kv": 4.0, "Omega": 2.0})
+    b = robochaos.orbit("pd", {"Kp": 0.54, "Kv": 0.4, "Omega": 0.2})
+    np.testing.assert_allclose(a.state, b.state, atol=1e-9)
+    np.testing.assert_allclose(np.abs(a.multipliers), np.abs(b.multipliers), atol=1e-9)
+    kp2, kv2 = zoom.window(2.0, "default")
+    kp, kv = zoom.window(0.2, "default")
+    np.testing.assert_allclose(kp, kp2 * 0.01)
+    np.testing.assert_allclose(kv, kv2 * 0.1)
