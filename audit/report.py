@@ -74,6 +74,10 @@ def build(out: Path) -> dict:
             "omega_derived": {p[0]: [p[1]["omega1"], p[1]["omega2"]] for p in model_pts[:n]},
         },
         "kpn_readings": kpn,
+        "readings": {  # how each ambiguous printed text is read (the recipe, the printed-recipe maps)
+            c: compare.stated_readings(run.PRINTED[c].FORMULAS, v)
+            for c, v in (("pd", verdicts), ("model", model_verdicts))
+        },
         "method": method_data,
         "second_opinion": opinions["pd"],
         "second_opinion_model": opinions["model"],

@@ -77,6 +77,9 @@ def load(system) -> Model:
     return _resolve(system, "system", load_model)
 
 
+PRINTED = "printed"  # the variant built from the paper's printed formulas (robochaos.audit.recipe)
+
+
 def load_slow_flow(system, variant: str | None = None) -> Model:
     """The compiled slow flow (multiple scales) of `system`.
 
@@ -86,7 +89,9 @@ def load_slow_flow(system, variant: str | None = None) -> Model:
         A built-in name (its slow flow `variant`), a file defining `problem = MMSProblem(...)`, an
         `MMSProblem` object, a generated slow-flow folder, or a Model.
     variant : str, optional
-        A built-in's variant (`paper` or `consistent` for the robots; default: the registry's).
+        A built-in's variant (`paper` or `consistent` for the robots; default: the registry's), or
+        `printed` for the robots: the paper variant's slow flow with the coefficients of the paper's
+        printed formulas, typos included (robochaos.audit.recipe; imports sympy).
 
     Returns
     -------
@@ -99,6 +104,10 @@ def load_slow_flow(system, variant: str | None = None) -> Model:
             f"`variant` is for the built-in systems ({', '.join(registry.names())}); "
             f"a file or object has one slow flow, got variant {variant!r}"
         )
+    if variant == PRINTED:
+        from .audit.recipe import printed_slow_flow
+
+        return printed_slow_flow(system)
     return _resolve(system, "slowflow", lambda name: _builtin_slow_flow(name, variant))
 
 

@@ -705,10 +705,10 @@ def _add_variant(p):
 
     p.add_argument(
         "--variant",
-        choices=registry.variants(),
+        choices=[*registry.variants(), "printed"],
         default=None,
-        help="a built-in robot's slow flow: the paper's ordering and resonances, or the consistent ones "
-        "(docs/mms.md); default paper",
+        help="a built-in robot's slow flow: the paper's ordering and resonances, the consistent ones "
+        "(docs/mms.md), or the paper's printed formulas, typos included (docs/audit.md); default paper",
     )
 
 

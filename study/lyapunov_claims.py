@@ -186,7 +186,7 @@ def write_table(table, out: Path, starts: list[str]):
     return lines
 
 
-def main(out, quick=False) -> list[str]:
+def main(out, quick=False, readings: dict | None = None) -> list[str]:
     """Fig. 3 and 5, the chaos maps and their tables into `out`; returns the report's sections."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -239,7 +239,7 @@ def main(out, quick=False) -> list[str]:
         f"wrote {out}/fig3_pd_lyapunov.png, fig5_model_lyapunov.png, lyapunov_claims.(md|csv|json) in {elapsed:.0f} s",
         file=sys.stderr,
     )
-    map_lines = maps.main(out, quick=quick)
+    map_lines = maps.main(out, quick=quick, readings=readings)
     return map_lines + ["#" + line if line.startswith("#") else line for line in fig35]
 
 

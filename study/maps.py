@@ -43,16 +43,29 @@ CAPTION = (
 )
 
 
-def figure_maps(resolution: str, variant: str = "paper") -> dict:
+def figure_maps(resolution: str, variant: str = "paper", readings: dict | None = None) -> dict:
     """The two maps behind Fig. 2 and Fig. 4, as chaos_map arguments: both methods with the paper's
-    slow flow, or the consistent variant's slow flow alone (beyond the paper: does a consistent
-    expansion do better?)."""
+    slow flow, or another slow flow alone (beyond the paper): the consistent variant (does a
+    consistent expansion do better?) or the printed recipe, the paper's own formulas with their
+    typos (does its algebra reproduce its figures?), its ambiguous texts read as `readings` says
+    (controller -> the audit's readings)."""
     kp, kv, settings = RESOLUTIONS[resolution]
     method = "both" if variant == "paper" else "slowflow"
-    common = dict(method=method, variant=variant, **settings)
+    slow = {"pd": {}, "model": {}}
+    if variant == "printed":
+        from ..audit.recipe import PrintedSlowFlow
+
+        slow = {c: dict(slow_flow=PrintedSlowFlow(c, (readings or {}).get(c, {}))) for c in slow}
+    common = dict(method=method, **({} if variant == "printed" else {"variant": variant}), **settings)
     return {
-        "fig2": dict(system="pd", axes={"Omega": FIG2_OMEGAS, "Kp": kp, "Kv": kv}, **common),
-        "fig4": dict(system="model", axes={"e": FIG4_ES, "Kp": kp, "Kv": kv}, params={"Omega": FIG4_OMEGA}, **common),
+        "fig2": dict(system="pd", axes={"Omega": FIG2_OMEGAS, "Kp": kp, "Kv": kv}, **common, **slow["pd"]),
+        "fig4": dict(
+            system="model",
+            axes={"e": FIG4_ES, "Kp": kp, "Kv": kv},
+            params={"Omega": FIG4_OMEGA},
+            **common,
+            **slow["model"],
+        ),
     }
 
 
@@ -202,6 +215,53 @@ def observations(sources: list[tuple], zoomed: dict | None = None) -> list[dict]
     return rows
 
 
+def recipe_lines(obs: list[dict], p2, p4) -> list[str]:
+    """Does the paper's own algebra, typos included, reproduce its figures where the derived slow
+    flows do not? Counted from the observations and the printed recipe's maps."""
+    kp, kv = p2.Kp.values, p2.Kv.values
+    per_om = {
+        om: int(_positive_chaotic(kp, kv, _plane(p2, "sf_class", Omega=om)).sum()) for om in p2.Omega.values.tolist()
+    }
+    per_e = {
+        e: int(_positive_chaotic(p4.Kp.values, p4.Kv.values, _plane(p4, "sf_class", e=e)).sum())
+        for e in p4.e.values.tolist()
+    }
+    held = {}
+    for o in obs:
+        held.setdefault(o["method"], set()).update({o["observation"]} if o["reproduced"] == "yes" else set())
+    n = len({o["observation"] for o in obs})
+    only = (
+        held.get("slow flow (printed recipe)", set())
+        - held.get("slow flow (paper variant)", set())
+        - held.get("slow flow (consistent variant)", set())
+    )
+    return [
+        "**The printed recipe** (beyond the paper: the slow-flow method run on the paper's printed formulas end to "
+        "end, typos included, its ambiguous texts read as the audit reads them; `maps/fig*_printed.nc`): "
+        + ", ".join(
+            f"{m}: {len(held.get(m, ()))} of {n}"
+            for m in (
+                "slow flow (printed recipe)",
+                "slow flow (paper variant)",
+                "slow flow (consistent variant)",
+                "full equations",
+            )
+        )
+        + " observations reproduced"
+        + (
+            f"; only the printed recipe: {'; '.join(sorted(only))}"
+            if only
+            else "; none that a derived slow flow misses"
+        )
+        + ". Its chaotic points with positive gains, PD: "
+        + ", ".join(f"Ω = {om:g}: {k}" for om, k in per_om.items())
+        + "; model-based (Ω = 2): "
+        + ", ".join(f"e = {e:g}: {k}" for e, k in per_e.items())
+        + ".",
+        "",
+    ]
+
+
 def plot(ds, path: Path, title: str):
     """Row 1: the slow-flow map in the paper's markers; row 2: the full equations' largest exponent;
     row 3: the tracking error on the attractor (full equations, from rest)."""
@@ -280,17 +340,21 @@ def _md(rows: list[dict], cols: list[str]) -> list[str]:
     ]
 
 
-def main(out: Path, quick: bool = False, threads: int | None = None) -> list[str]:
-    """Run (or resume) both maps, draw Fig. 2 and Fig. 4, write the tables; return the report's lines."""
+VARIANTS = ("paper", "consistent", "printed")  # the slow flows mapped beside each other
+
+
+def main(out: Path, quick: bool = False, threads: int | None = None, readings: dict | None = None) -> list[str]:
+    """Run (or resume) the maps, draw Fig. 2 and Fig. 4, write the tables; return the report's lines.
+    `readings`: how the printed recipe reads the ambiguous texts (the audit's, audit.json "readings")."""
     out = Path(out)
     folder = out / ("maps_quick" if quick else "maps")
     resolution = "quick" if quick else "default"
     results = {}
-    for variant in ("paper", "consistent"):
-        for name, spec in figure_maps(resolution, variant).items():
+    for variant in VARIANTS:
+        for name, spec in figure_maps(resolution, variant, readings).items():
             spec = dict(spec)
             system = spec.pop("system")
-            tag = "" if variant == "paper" else "_consistent"
+            tag = "" if variant == "paper" else f"_{variant}"
             print(f"{name}: {system}, {spec['method']}, {variant} slow flow", file=sys.stderr)
             results[name + tag] = robochaos.chaos_map(
                 system,
@@ -302,14 +366,15 @@ def main(out: Path, quick: bool = False, threads: int | None = None) -> list[str
             )
     d2, d4 = results["fig2"], results["fig4"]
     c2, c4 = results["fig2_consistent"], results["fig4_consistent"]
+    p2, p4 = results["fig2_printed"], results["fig4_printed"]
     plot(d2, out / "fig2_pd_maps.png", "Fig. 2: chaos maps for PD control")
     plot(d4, out / "fig4_model_maps.png", f"Fig. 4: chaos maps for model-based control, Ω = {FIG4_OMEGA:g}")
     table = []
     for fig, key in (("Fig. 2 (PD)", "fig2"), ("Fig. 4 (model-based)", "fig4")):
         paper = results[key]
-        consistent = results[key + "_consistent"]
-        mixed = paper.assign({k: consistent[k] for k in consistent.data_vars if k.startswith("sf_")})
-        for variant, ds in (("paper", paper), ("consistent", mixed)):
+        for variant in VARIANTS:
+            other = results[key + ("" if variant == "paper" else f"_{variant}")]
+            ds = paper.assign({k: other[k] for k in other.data_vars if k.startswith("sf_")})
             for ptitle, p in panels(ds):
                 table.append({"figure": fig, "panel": ptitle, "slow flow": variant, **agreement(p)})
     cols = list(table[0])
@@ -324,6 +389,7 @@ def main(out: Path, quick: bool = False, threads: int | None = None) -> list[str
             ("slow flow (paper variant)", d2, d4, "sf_class"),
             ("full equations", d2, d4, "full_class"),
             ("slow flow (consistent variant)", c2, c4, "sf_class"),
+            ("slow flow (printed recipe)", p2, p4, "sf_class"),
         ],
         zoom.evidence(zooms, CHAOTIC),
     )
@@ -357,6 +423,7 @@ def main(out: Path, quick: bool = False, threads: int | None = None) -> list[str
         "",
         *_md(obs, ["observation", "method", "reproduced", "evidence"]),
         "",
+        *recipe_lines(obs, p2, p4),
         "### Agreement between the slow flow and the full equations",
         "",
         "Over every point of each panel, Kp = 0 and Kv = 0 included. `chaos_missed_by_slowflow`: the slow flow calls the point stable, the full equations chaotic; "

@@ -15,10 +15,10 @@ def main_job(out, quick: bool = False) -> int:
     from . import lyapunov_claims, routes, summary
 
     out = Path(out)
-    sections = lyapunov_claims.main(out, quick=quick)
-    sections += routes.main(out, quick=quick)
     print("the appendix audit", file=sys.stderr)
-    audit = build(out)
+    audit = build(out)  # first: the printed-recipe maps read the ambiguous texts as its verdicts do
+    sections = lyapunov_claims.main(out, quick=quick, readings=audit["readings"])
+    sections += routes.main(out, quick=quick)
     (out / "report.md").write_text(
         "\n".join(
             [

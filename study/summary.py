@@ -9,7 +9,12 @@ import json
 from collections import Counter
 from pathlib import Path
 
-METHODS = ("full equations", "slow flow (paper variant)", "slow flow (consistent variant)")
+METHODS = (
+    "full equations",
+    "slow flow (paper variant)",
+    "slow flow (consistent variant)",
+    "slow flow (printed recipe)",
+)
 ROUTES = (
     ("route_pd_Kv", "Kv", "PD, Kp = 54, Ω = 2, Kv from 4 down"),
     ("route_model_e", "e", "model-based, (Kp, Kv) = (46, 1), Ω = 2, e from 0 down"),

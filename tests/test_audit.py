@@ -176,6 +176,31 @@ def test_the_method_findings_against_independent_numbers(audit):
         assert row["E2"] == pytest.approx(kv / (2 * om * (d["m2"] * d["r2"] ** 2 + d["I2"])), rel=1e-12)
 
 
+def test_the_printed_recipe_slow_flow_is_the_audits_recipe(audit):
+    """audit/recipe.py's slow flow (double precision, for maps) gives the constants the audit's
+    30-digit recipe gives, substituted as its stability table does, at the Table 1 points and at
+    seeded random gains; the readings are the audit's (audit.json)."""
+    import numpy as np
+
+    from robochaos.audit import compare, consequences, derived, recipe, run
+    from robochaos.runtime.model import load_slow_flow
+
+    readings = audit[1]["readings"]
+    assert readings["pd"]["L21"] == "S1j in the first term"
+    rng = np.random.default_rng(7)
+    for controller, extra in (("pd", {}), ("model", {"e": -0.9})):
+        printed = recipe.PrintedSlowFlow(controller, readings[controller])
+        sf = load_slow_flow(controller, "paper")
+        names = sf.manifest["constants"]
+        for kp, kv, om in [(54, 1, 2), (46, 1, 2), *rng.uniform([10, 0.5, 0.5], [90, 10, 4], (3, 3))]:
+            p = {"Kp": float(kp), "Kv": float(kv), "Omega": float(om), **extra}
+            d = derived.evaluate(controller, dict(zip(sf.parameter_names, sf.parameter_vector(p).tolist())))
+            r = compare.printed_recipe(run.PRINTED[controller].FORMULAS, d, readings[controller])
+            want = {**dict(zip(names, sf.constants(p))), **consequences.printed_constants(controller, d, r)}
+            np.testing.assert_allclose(printed.constants(p), [want[n] for n in names], rtol=1e-10, atol=1e-12)
+    assert printed.digest != sf.digest and printed.name == "model_slowflow_printed"
+
+
 def test_a_difference_is_real_and_its_edit_exact(audit):
     """Differing formulas are far off as printed and agree to rounding once the named edit is applied."""
     _, _, by_name = audit

@@ -34,7 +34,7 @@ def test_maps_are_drawn_and_their_tables_follow_from_the_map_files(quick_out):
     for name in ("fig2_pd_maps.png", "fig4_model_maps.png"):
         assert (quick_out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     rows = list(csv.DictReader(open(quick_out / "maps_agreement.csv")))
-    assert len(rows) == 2 * (len(maps.FIG2_OMEGAS) + len(maps.FIG4_ES))  # paper and consistent slow flows
+    assert len(rows) == len(maps.VARIANTS) * (len(maps.FIG2_OMEGAS) + len(maps.FIG4_ES))  # each slow flow
     with xr.open_dataset(quick_out / "maps_quick" / "fig2_pd.nc", engine="scipy") as ds:
         assert list(ds.Omega.values) == list(maps.FIG2_OMEGAS)
         for row, om in zip([r for r in rows if r["slow flow"] == "paper"], maps.FIG2_OMEGAS):
@@ -44,11 +44,16 @@ def test_maps_are_drawn_and_their_tables_follow_from_the_map_files(quick_out):
             assert int(row["full_chaotic"]) == int((full == 2).sum())
             assert int(row["both_chaotic"]) == int(((sf == 2) & (full == 2)).sum())
             assert int(row["points"]) == sf.size
+    with xr.open_dataset(quick_out / "maps_quick" / "fig4_model_printed.nc", engine="scipy") as ds:
+        for row, e in zip([r for r in rows if r["slow flow"] == "printed" and "model" in r["figure"]], maps.FIG4_ES):
+            assert int(row["slowflow_chaotic"]) == int((ds.sf_class.sel(e=e).values == 2).sum())
+        assert "model_slowflow_printed" in ds.attrs["kernels"]
     obs = list(csv.DictReader(open(quick_out / "paper_observations.csv")))
     assert {o["method"] for o in obs} == {
         "slow flow (paper variant)",
         "full equations",
         "slow flow (consistent variant)",
+        "slow flow (printed recipe)",
     }
     assert all(o["reproduced"] in ("yes", "no") and o["evidence"] for o in obs)
     report = (quick_out / "report.md").read_text()
@@ -112,7 +117,12 @@ def test_the_report_opens_with_a_summary_read_back_from_the_files(quick_out):
             == f"| {obs} | "
             + " | ".join(
                 mine.get(m, "–")
-                for m in ("full equations", "slow flow (paper variant)", "slow flow (consistent variant)")
+                for m in (
+                    "full equations",
+                    "slow flow (paper variant)",
+                    "slow flow (consistent variant)",
+                    "slow flow (printed recipe)",
+                )
             )
             + " |"
         )
