@@ -181,8 +181,28 @@ def write_table(table, out: Path, starts: list[str]):
         w = csv.DictWriter(fh, fieldnames=cols)
         w.writeheader()
         w.writerows(table)
-    lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
-    lines += ["| " + " | ".join(_fmt(r[c]) for c in cols) + " |" for r in table]
+    return compact_table(table, starts)
+
+
+def compact_table(table, starts: list[str]) -> list[str]:
+    """The report's table, narrow enough for a page: the verdicts from every start in one cell and
+    lambda1 from rest with its error (every column is in lyapunov_claims.csv)."""
+
+    def verdicts(r):
+        v = [r[f"verdict_{s}"] for s in starts]
+        return f"{v[0]} x{len(v)}" if len(set(v)) == 1 else ", ".join(v)
+
+    lines = [
+        "| controller | Kp | Kv | Ω | e | claim | holds | verdicts (" + ", ".join(starts) + ") | λ1 from rest | "
+        "λ1 range | tracking error (rad) |",
+        "|" + "---|" * 11,
+    ]
+    lines += [
+        f"| {r['controller']} | {_fmt(r['Kp'])} | {_fmt(r['Kv'])} | {_fmt(r['Omega'])} | {_fmt(r['e'])} | {r['claim']} | "
+        f"{r['holds']} | {verdicts(r)} | {_fmt(r['lambda1_rest'])} ± {_fmt(r['stderr_rest'])} | "
+        f"{_fmt(r['lambda1_min'])} to {_fmt(r['lambda1_max'])} | {_fmt(r['tracking_error_rest'])} |"
+        for r in table
+    ]
     return lines
 
 

@@ -101,6 +101,15 @@ def test_the_band_followed_to_lower_omega_is_read_from_the_zoom_maps(quick_out):
     np.testing.assert_allclose(np.array(means) / np.array([0.01, 0.0625, 0.25, 1.0]), means[-1], rtol=1e-9)
 
 
+def test_the_report_tables_fit_a_page(quick_out):
+    """No table in report.md is wider than 11 columns or 200 characters a row (the full tables are the
+    CSV files beside it)."""
+    rows = [line for line in (quick_out / "report.md").read_text().splitlines() if line.startswith("|")]
+    assert rows
+    assert max(line.count("|") - 1 for line in rows) <= 11
+    assert max(len(line) for line in rows) <= 200, max(rows, key=len)
+
+
 def test_the_report_opens_with_a_summary_read_back_from_the_files(quick_out):
     """The summary comes before every section, and its verdicts and counts are the files' own."""
     from collections import Counter
