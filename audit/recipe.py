@@ -78,7 +78,13 @@ class PrintedSlowFlow(Model):
         return {"name": self.name, "digest": self.digest, "printed recipe": self.controller}
 
     def constants(self, values: dict | None = None) -> np.ndarray:
-        c = super().constants(values)
+        return self._printed(super().constants(values))
+
+    def constants_uncompiled(self, values: dict | None = None) -> np.ndarray:
+        return self._printed(super().constants_uncompiled(values))
+
+    def _printed(self, c: np.ndarray) -> np.ndarray:
+        """The derived vector with the printed recipe's coefficients in place of the derived ones."""
         d = dict(zip(self.names, c.tolist()))
         if self.controller == "model":  # eq. 28's names need the paper's split of the cross and forcing terms
             d.update(derived.paper_split(d))

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from .printer import KernelPrinter
+from .printer import KernelPrinter, PythonPrinter
 from .realroot import RealRoot
 from .system import System
 
@@ -32,6 +32,7 @@ class KernelSource:
     n_params: int
     n_consts: int
     derived: Block
+    derived_python: Block  # the same constants as plain Python (constants.py: no compiler needed)
     rhs: Block
     jacobian: Block
     variational: Block
@@ -94,8 +95,9 @@ def derive_kernels(system: System) -> KernelSource:
 
     # derived constants: evaluated in order, each from the parameters and earlier ones
     derived_exprs = [e for _, e in system.derived] + [system.time_rate, system.period or sp.Integer(0)]
-    derived = Block(
-        (), tuple((slots[s], const_printer.doprint(e)) for s, e in zip(list(slots)[n_params:], derived_exprs))
+    derived, derived_python = (
+        Block((), tuple((slots[s], p.doprint(e)) for s, e in zip(list(slots)[n_params:], derived_exprs)))
+        for p in (const_printer, PythonPrinter(slots))
     )
 
     f = sp.Matrix(system.rhs)
@@ -126,6 +128,7 @@ def derive_kernels(system: System) -> KernelSource:
         n_params=n_params,
         n_consts=len(slots),
         derived=derived,
+        derived_python=derived_python,
         rhs=rhs,
         jacobian=jacobian,
         variational=variational,

@@ -73,8 +73,8 @@ class KernelPrinter(C99CodePrinter):
                 )
         return super().doprint(expr, assign_to)
 
-    def _print_RealRoot(self, expr):
-        """_real_root(&c[first], degree, k) over consecutive constant slots (templates/roots.pxi.j2)."""
+    def _root_args(self, expr) -> tuple[int, int, int]:
+        """(first coefficient slot, degree, k) of a RealRoot over consecutive constant slots."""
         k, *coefficients = expr.args
         slots = [self._slots.get(c) if isinstance(c, sp.Symbol) else None for c in coefficients]
         index = [int(m.group(1)) if s and (m := re.fullmatch(r"c\[(\d+)\]", s)) else None for s in slots]
@@ -86,7 +86,12 @@ class KernelPrinter(C99CodePrinter):
             raise SystemDefinitionError(
                 f"`{expr}` has degree {len(index) - 1}; the kernels find roots up to degree {MAX_DEGREE}"
             )
-        return f"_real_root(&c[{index[0]}], {len(index) - 1}, {int(k)})"
+        return index[0], len(index) - 1, int(k)
+
+    def _print_RealRoot(self, expr):
+        """_real_root(&c[first], degree, k) over consecutive constant slots (templates/roots.pxi.j2)."""
+        first, degree, k = self._root_args(expr)
+        return f"_real_root(&c[{first}], {degree}, {k})"
 
     def _print_Pi(self, expr):
         return "M_PI"
@@ -99,3 +104,18 @@ class KernelPrinter(C99CodePrinter):
 
     def emptyPrinter(self, expr):
         raise SystemDefinitionError(f"`{expr}` ({type(expr).__name__}) cannot be printed as kernel code")
+
+
+class PythonPrinter(KernelPrinter):
+    """The same expressions as plain Python over the list c (templates/constants.py.j2): math's
+    functions, and the root finder of runtime/constants.py for RealRoot."""
+
+    def _print_RealRoot(self, expr):
+        first, degree, k = self._root_args(expr)
+        return f"real_root(c, {first}, {degree}, {k})"
+
+    def _print_Pi(self, expr):
+        return "pi"
+
+    def _print_Exp1(self, expr):
+        return "e"

@@ -15,6 +15,7 @@ from .realroot import MAX_DEGREE
 
 KERNELS_FILE = "kernels.pxi"
 MANIFEST_FILE = "system.json"
+CONSTANTS_FILE = "constants.py"
 
 
 def templates_dir() -> Path:
@@ -22,8 +23,9 @@ def templates_dir() -> Path:
 
 
 def templates_hash() -> str:
+    """The hash of the templates the kernels are made of (the .pxi ones and their macros)."""
     h = hashlib.sha256()
-    for path in sorted(templates_dir().glob("*.j2")):
+    for path in sorted([*templates_dir().glob("*.pxi.j2"), templates_dir() / "_block.j2"]):
         h.update(path.name.encode() + b"\0" + path.read_bytes())
     return h.hexdigest()
 
@@ -44,6 +46,11 @@ def render_kernels(k: KernelSource, source: str) -> str:
     return template.render(
         k=k, source=source, sympy_version=sp.__version__, templates_hash=templates_hash(), max_degree=MAX_DEGREE
     )
+
+
+def render_constants(k: KernelSource, source: str) -> str:
+    template = _environment().get_template("constants.py.j2")
+    return template.render(k=k, source=source, sympy_version=sp.__version__)
 
 
 def manifest(k: KernelSource, source: str) -> dict:
@@ -90,10 +97,11 @@ def _write_if_changed(path: Path, text: str) -> bool:
 
 
 def write_system(k: KernelSource, outdir: Path, source: str) -> list[Path]:
-    """Write kernels.pxi and system.json for one system; return the files that changed."""
+    """Write kernels.pxi, constants.py and system.json for one system; return the files that changed."""
     outdir.mkdir(parents=True, exist_ok=True)
     files = {
         outdir / KERNELS_FILE: render_kernels(k, source),
+        outdir / CONSTANTS_FILE: render_constants(k, source),
         outdir / MANIFEST_FILE: json.dumps(manifest(k, source), indent=2) + "\n",
     }
     return [p for p, text in files.items() if _write_if_changed(p, text)]

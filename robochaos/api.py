@@ -161,7 +161,9 @@ def trajectory(system, times, params: dict | None = None, start="rest", **settin
 
 
 def coefficients(system, params: dict | None = None, variant: str | None = None) -> dict:
-    """Every named constant of a slow flow (omega_k, c_jk, F, sigma, J121, ...) at `params`.
+    """Every named constant of a slow flow (omega_k, c_jk, F, sigma, J121, ...) at `params`, from
+    the generated constants.py (the kernels' expressions in plain Python: no compiler, so a first
+    look takes a second, not a build).
 
     Returns
     -------
@@ -169,7 +171,11 @@ def coefficients(system, params: dict | None = None, variant: str | None = None)
         name -> value, in the order of the kernels' constant vector (parameters first).
     """
     model = load_slow_flow(system, variant)
-    return dict(zip(model.manifest["constants"], model.constants(params).tolist()))
+    try:
+        values = model.constants_uncompiled(params)
+    except FileNotFoundError:  # a folder generated before constants.py existed: the kernels have them
+        values = model.constants(params)
+    return dict(zip(model.manifest["constants"], values.tolist()))
 
 
 def fixed_points(

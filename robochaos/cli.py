@@ -216,14 +216,15 @@ def _slow_model(args):
 
 def cmd_coefficients(args) -> int:
     """Every named quantity of the slow flow (omega, c2k, F, E_f, sigma, theta, J...) at one parameter set."""
+    from . import api
+
     model = _slow_model(args)
-    names = model.manifest["constants"]
-    values = model.constants(_params(args))
+    values = api.coefficients(model, _params(args))
     if args.json:
-        print_json({"system": model.name, "values": dict(zip(names, values.tolist()))})
+        print_json({"system": model.name, "values": values})
     else:
         print(f"slow flow {model.name} ({model.manifest['description']})")
-        for name, value in zip(names, values):
+        for name, value in values.items():
             print(f"  {name:>22} = {value: .10g}")
     return 0
 

@@ -19,7 +19,7 @@ import numpy as np
 
 from ..base.errors import RobochaosError
 from ..base.paths import cache_root
-from . import build, registry
+from . import build, constants, registry
 
 MANIFEST = "system.json"
 
@@ -50,7 +50,11 @@ class Model:
         self.error_names = self.manifest["errors"]
         self.start_names = ["rest"] + [s for s in self.manifest["starts"] if s != "rest"]
         self.units = self.manifest.get("units", {})
-        self.kernels = build.load(self.directory)
+
+    @cached_property
+    def kernels(self):
+        """The compiled kernels, built (or found in the cache) on first use."""
+        return build.load(self.directory)
 
     @property
     def n(self) -> int:
@@ -137,6 +141,10 @@ class Model:
     def constants(self, values: dict | None = None) -> np.ndarray:
         """The kernels' constant vector: parameters, then derived constants (P1, Kpn, ...)."""
         return self.kernels.derived(self.parameter_vector(values))
+
+    def constants_uncompiled(self, values: dict | None = None) -> np.ndarray:
+        """The same vector from the generated constants.py, without compiling the kernels."""
+        return constants.derived(self.directory, self.parameter_vector(values))
 
     def time_rate(self, c) -> float:
         return float(c[self.kernels.info()["TIME_RATE_SLOT"]])

@@ -68,3 +68,28 @@ def test_kernel_arguments_are_checked(pd):
         pd.kernels.rhs(0.0, np.zeros(3), pd.constants())
     with pytest.raises(ValueError, match="1 <= m <= 4"):
         pd.kernels.variational(0.0, np.zeros(4), np.zeros((4, 5)), pd.constants())
+
+
+def test_coefficients_need_no_compiler(monkeypatch):
+    """`coefficients` reads the generated constants.py: the same numbers as the compiled kernels'
+    (bit for bit here, and the RealRoot frequencies of a three-mode chain to 1e-12), with the
+    compiler unreachable."""
+    from conftest import ROOT
+
+    import robochaos
+    from robochaos.runtime import build
+
+    params = {"Kp": 37.0, "Kv": 2.5, "Omega": 1.3}
+    compiled = robochaos.load_slow_flow("pd", "paper").constants(params)
+    chain = robochaos.load_slow_flow(ROOT / "examples" / "chain3.py")
+    chain_compiled = chain.constants({})
+    assert any(n.startswith("Lc") for n in chain.manifest["constants"])  # omega_k from the root finder
+
+    def no_build(*a, **k):
+        raise AssertionError("the kernels were loaded")
+
+    monkeypatch.setattr(build, "load", no_build)
+    got = robochaos.coefficients("pd", params, variant="paper")
+    assert list(got.values()) == compiled.tolist()
+    fresh = robochaos.runtime.model.Model(chain.directory)
+    np.testing.assert_allclose(fresh.constants_uncompiled({}), chain_compiled, rtol=1e-12, atol=1e-14)

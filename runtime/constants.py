@@ -1,0 +1,43 @@
+"""A system's derived constants without compiling its kernels: the generated constants.py (the same
+expressions as the kernels' _derived, in plain Python), for reading coefficients at once
+(`robochaos coefficients`) where a first compile would take a minute."""
+
+from __future__ import annotations
+
+import importlib.util
+from functools import cache
+from pathlib import Path
+
+import numpy as np
+
+CONSTANTS_FILE = "constants.py"
+
+
+def real_root(c, first: int, degree: int, k: int) -> float:
+    """The k-th largest root of c[first] + c[first + 1] x + ... + c[first + degree] x^degree, NaN
+    unless every root is real (as the kernels' root finder, templates/roots.pxi.j2)."""
+    coefficients = np.asarray(c[first : first + degree + 1], dtype=float)[::-1]
+    if not np.all(np.isfinite(coefficients)) or coefficients[0] == 0:
+        return float("nan")
+    roots = np.roots(coefficients)
+    scale = max(1.0, float(np.max(np.abs(roots))))
+    if np.any(np.abs(roots.imag) > 1e-7 * scale):
+        return float("nan")
+    return float(np.sort(roots.real)[::-1][k - 1])
+
+
+@cache
+def _module(path: str):
+    spec = importlib.util.spec_from_file_location(f"robochaos_constants_{abs(hash(path))}", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def derived(directory, parameters) -> np.ndarray:
+    """The constant vector of the system generated into `directory` at the parameter vector."""
+    path = Path(directory) / CONSTANTS_FILE
+    if not path.is_file():
+        raise FileNotFoundError(f"{path} is missing: regenerate the system (make derive, or derive its file again)")
+    with np.errstate(all="ignore"):
+        return np.asarray(_module(str(path)).derived(parameters, real_root), dtype=float)
