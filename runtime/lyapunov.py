@@ -321,7 +321,8 @@ def settled_orbit(model: Model, c, y0, s: dict):
     x, Phi, r, _, code, _ = newton(sh, Y[1])
     if code != st.OK or not r <= ORBIT_NEWTON_TOL * state_scale(x):
         return None
-    lam = np.log(np.abs(sorted_eigvals(Phi))) / T
+    with np.errstate(divide="ignore"):  # a multiplier that underflows to 0: its exponent is -inf
+        lam = np.log(np.abs(sorted_eigvals(Phi))) / T
     if not lam[0] < -ORBIT_MARGIN:
         return None
     return x, lam, nsteps + sh.nsteps

@@ -262,9 +262,10 @@ def recipe_lines(obs: list[dict], p2, p4) -> list[str]:
     ]
 
 
-def plot(ds, path: Path, title: str):
-    """Row 1: the slow-flow map in the paper's markers; row 2: the full equations' largest exponent;
-    row 3: the tracking error on the attractor (full equations, from rest)."""
+def plot(ds, path: Path, title: str, others: dict | None = None):
+    """Row 1: the slow-flow map in the paper's markers; then one row per other slow flow (`others`:
+    label -> map Dataset on the same grid: the consistent variant, the printed recipe); then the full
+    equations' largest exponent and the tracking error on the attractor (full equations, from rest)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -274,9 +275,12 @@ def plot(ds, path: Path, title: str):
     kp, kv = ds.Kp.values, ds.Kv.values
     KP, KV = np.meshgrid(kp, kv, indexing="ij")
     ps = panels(ds)
-    fig = plt.figure(figsize=(3.0 * len(ps) + 1.6, 8.6), layout="constrained")
-    gs = fig.add_gridspec(3, len(ps) + 1, width_ratios=[1.0] * len(ps) + [0.22])
-    axes = np.array([[fig.add_subplot(gs[r, c]) for c in range(len(ps))] for r in range(3)])
+    slow = [("slow flow (paper variant)", ps), *((f"slow flow ({k})", panels(v)) for k, v in (others or {}).items())]
+    rows = len(slow) + 2
+    lam_row, track_row = rows - 2, rows - 1
+    fig = plt.figure(figsize=(3.0 * len(ps) + 1.6, 2.87 * rows), layout="constrained")
+    gs = fig.add_gridspec(rows, len(ps) + 1, width_ratios=[1.0] * len(ps) + [0.22])
+    axes = np.array([[fig.add_subplot(gs[r, c]) for c in range(len(ps))] for r in range(rows)])
     for ax in axes.ravel():
         ax.sharex(axes[0, 0])
         ax.sharey(axes[0, 0])
@@ -295,29 +299,31 @@ def plot(ds, path: Path, title: str):
         ("failed", dict(marker="+", s=14, c="tab:red", lw=0.8, label="failed")),
         ("transient_chaos", dict(marker="o", s=16, facecolors="none", edgecolors="k", lw=0.8, label="transient chaos")),
     ]
+    for row, (what, their) in enumerate(slow):
+        for col, (ptitle, p) in enumerate(their):
+            ax = axes[row, col]
+            for name, style in styles:
+                m = p["sf_class"] == CLASSES.index(name)
+                if m.any():
+                    ax.scatter(KP[m], KV[m], **style)
+            ax.set_title(f"{ptitle}: {what}", fontsize=8)
     for col, (ptitle, p) in enumerate(ps):
-        ax = axes[0, col]
-        for name, style in styles:
-            m = p["sf_class"] == CLASSES.index(name)
-            if m.any():
-                ax.scatter(KP[m], KV[m], **style)
-        ax.set_title(f"{ptitle}: slow flow")
-        ax = axes[1, col]
+        ax = axes[lam_row, col]
         im = ax.pcolormesh(kp, kv, p["full_lambda1"].T, cmap="RdBu_r", norm=lnorm, shading="nearest")
         m = p["full_class"] == CHAOTIC
         ax.scatter(KP[m], KV[m], marker="o", s=5, c="k")
         ax.set_title(f"{ptitle}: full, λ1")
-        ax = axes[2, col]
+        ax = axes[track_row, col]
         track = np.fmax(*[p[k] for k in p if k.startswith("full_track_")])
         im2 = ax.pcolormesh(kp, kv, track.T, cmap="viridis", norm=tnorm, shading="nearest")
         ax.set_title(f"{ptitle}: tracking error")
         ax.set_xlabel(f"Kp ({ds.Kp.attrs.get('units', '1')})")
-    for row in range(3):
+    for row in range(rows):
         axes[row, 0].set_ylabel(f"Kv ({ds.Kv.attrs.get('units', '1')})")
         for ax in axes[row, 1:]:
             ax.tick_params(labelleft=False)
     h, labels = axes[0, 0].get_legend_handles_labels()
-    for ax in axes[0, 1:]:
+    for ax in axes[: len(slow)].ravel()[1:]:
         for hh, ll in zip(*ax.get_legend_handles_labels()):
             if ll not in labels:
                 h.append(hh)
@@ -325,8 +331,8 @@ def plot(ds, path: Path, title: str):
     lax = fig.add_subplot(gs[0, -1])
     lax.axis("off")
     lax.legend(h, labels, loc="center left", fontsize=8, title="slow flow", title_fontsize=8)
-    fig.colorbar(im, cax=fig.add_subplot(gs[1, -1]), extend="both", label="λ1 (per unit τ)")
-    fig.colorbar(im2, cax=fig.add_subplot(gs[2, -1]), label="max |θd - θ| (rad)")
+    fig.colorbar(im, cax=fig.add_subplot(gs[lam_row, -1]), extend="both", label="λ1 (per unit τ)")
+    fig.colorbar(im2, cax=fig.add_subplot(gs[track_row, -1]), label="max |θd - θ| (rad)")
     fig.suptitle(title)
     fig.get_layout_engine().set(rect=(0, 0.05, 1, 0.95))
     fig.text(0.01, 0.005, CAPTION, fontsize=7, va="bottom", wrap=True)
@@ -367,8 +373,17 @@ def main(out: Path, quick: bool = False, threads: int | None = None, readings: d
     d2, d4 = results["fig2"], results["fig4"]
     c2, c4 = results["fig2_consistent"], results["fig4_consistent"]
     p2, p4 = results["fig2_printed"], results["fig4_printed"]
-    plot(d2, out / "fig2_pd_maps.png", "Fig. 2: chaos maps for PD control")
-    plot(d4, out / "fig4_model_maps.png", f"Fig. 4: chaos maps for model-based control, Ω = {FIG4_OMEGA:g}")
+    others = {
+        key: {"consistent variant": results[f"{key}_consistent"], "printed recipe": results[f"{key}_printed"]}
+        for key in ("fig2", "fig4")
+    }
+    plot(d2, out / "fig2_pd_maps.png", "Fig. 2: chaos maps for PD control", others["fig2"])
+    plot(
+        d4,
+        out / "fig4_model_maps.png",
+        f"Fig. 4: chaos maps for model-based control, Ω = {FIG4_OMEGA:g}",
+        others["fig4"],
+    )
     table = []
     for fig, key in (("Fig. 2 (PD)", "fig2"), ("Fig. 4 (model-based)", "fig4")):
         paper = results[key]
