@@ -6,6 +6,7 @@ import json
 import math
 import platform
 import re
+from collections import Counter
 from dataclasses import asdict
 from pathlib import Path
 
@@ -13,6 +14,7 @@ import numpy as np
 import sympy as sp
 
 from robochaos.base.provenance import __version__
+from robochaos.derive.mms.report import latex
 
 from . import compare, consequences, derived, method, run, second_opinion
 
@@ -21,8 +23,6 @@ def _derived_text(label, res_defs):
     """The derivation's side of a verdict row, from its label ("R15" or "R15 (model)")."""
     name, controller = label.split(" (")[0], "model" if label.endswith("(model)") else "pd"
     if name in res_defs:
-        from robochaos.derive.mms.report import latex
-
         return "$" + latex(res_defs[name]) + "$"
     return derived.derived_form(name, controller) or "the derivation's " + name
 
@@ -244,8 +244,6 @@ _FUNCTIONS = {"sqrt", "I", "sin", "cos", "exp", "pi"}
 def _tex(text: str) -> str:
     """A corrected formula (sympy text) as LaTeX, every other name a symbol (E1 is not the
     exponential integral here), or as it is where it does not parse."""
-    from robochaos.derive.mms.report import latex
-
     names = {n: sp.Symbol(n) for n in re.findall(r"[A-Za-z_]\w*", text) if n not in _FUNCTIONS}
     try:
         return "$" + latex(sp.parse_expr(text, local_dict=names)) + "$"
@@ -253,14 +251,12 @@ def _tex(text: str) -> str:
         return f"`{text}`"
 
 
-def _counts(verdicts) -> str:
-    from collections import Counter
+VERDICT_ORDER = ("matches", "matches under a stated reading", "differs", "used but never defined", "cannot be compared")
 
+
+def _counts(verdicts) -> str:
     n = Counter(v.verdict for v in verdicts)
     return ", ".join(f"{n[k]} {k}" for k in VERDICT_ORDER if n[k])
-
-
-VERDICT_ORDER = ("matches", "matches under a stated reading", "differs", "used but never defined", "cannot be compared")
 
 
 def _flips(rows) -> list[str]:

@@ -27,8 +27,9 @@ def real_root(c, first: int, degree: int, k: int) -> float:
 
 
 @cache
-def _module(path: str):
-    spec = importlib.util.spec_from_file_location(f"robochaos_constants_{abs(hash(path))}", path)
+def _module(path: str, mtime_ns: int):
+    """The generated module, loaded once per version of the file (a system derived again reloads)."""
+    spec = importlib.util.spec_from_file_location(f"robochaos_constants_{abs(hash((path, mtime_ns)))}", path)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
@@ -40,4 +41,4 @@ def derived(directory, parameters) -> np.ndarray:
     if not path.is_file():
         raise FileNotFoundError(f"{path} is missing: regenerate the system (make derive, or derive its file again)")
     with np.errstate(all="ignore"):
-        return np.asarray(_module(str(path)).derived(parameters, real_root), dtype=float)
+        return np.asarray(_module(str(path), path.stat().st_mtime_ns).derived(parameters, real_root), dtype=float)

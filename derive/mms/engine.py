@@ -173,8 +173,7 @@ class _Engine:
                 d = par.default * rng.uniform(0.98, 1.02) if par.default else rng.uniform(0.05, 0.2)
                 d = max(d, par.greater_than + 0.1) if par.greater_than is not None else d
                 point[par.symbol] = sp.Float(d)
-            for sym, expr in (*self.p.derived, *self.intermediates):
-                point[sym] = sp.sympify(expr).xreplace(point).evalf()
+            point = self.evaluate_at(point)
             if all(v.is_finite and v.is_real for v in point.values()):
                 points.append(point)
         return points
@@ -330,12 +329,17 @@ class _Engine:
             self.Xb.append(Xb)
             self.detunings.append((X, Xb, rate))
 
+    def evaluate_at(self, point: dict) -> dict:
+        """`point` (parameter -> number) with every derived quantity defined so far, in order."""
+        point = dict(point)
+        for sym, expr in (*self.p.derived, *self.intermediates):
+            point[sym] = sp.sympify(expr).xreplace(point).evalf()
+        return point
+
     def at_defaults(self) -> dict | None:
         """The natural frequencies, the forcing's and the detunings at the parameters' defaults, or
         None where one is not a real number there."""
-        point = {par.symbol: sp.Float(par.default) for par in self.p.parameters}
-        for sym, expr in (*self.p.derived, *self.intermediates):
-            point[sym] = sp.sympify(expr).xreplace(point).evalf()
+        point = self.evaluate_at({par.symbol: sp.Float(par.default) for par in self.p.parameters})
         want = [*self.omegas, *(r.detuning for r in self.p.resonances)]
         values = {s: point.get(s) for s in want}
         values[FORCING] = sp.sympify(self.p.forcing_frequency).xreplace(point).evalf()

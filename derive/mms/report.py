@@ -12,6 +12,7 @@ from .forms import name_coefficients, polar_form
 from .harmonic import by_monomial, to_engine, to_sympy
 
 _MAX_OPS = 300  # longer expressions are summarised (they are in system.json and the kernels)
+_MAX_OPS_LEFT_OUT = 40  # a left-out term's coefficient longer than this is given by its size
 
 
 _NAMES = (  # the engine's symbol names and how the document writes them
@@ -53,7 +54,11 @@ def _by_amplitudes(term, res: MMSResult) -> str:
         m = sp.Mul(*(to_sympy(g) ** e for g, e in zip(gens, mono)))
         coeff = to_sympy(coeff)
         ops = sp.count_ops(coeff)
-        c = f"\\left({latex(coeff)}\\right)" if ops <= 40 else f"\\text{{(a coefficient of {ops} operations)}}"
+        c = (
+            f"\\left({latex(coeff)}\\right)"
+            if ops <= _MAX_OPS_LEFT_OUT
+            else f"\\text{{(a coefficient of {ops} operations)}}"
+        )
         parts.append(f"${c}" + ("" if m == 1 else f"\\,{latex(m)}") + "$")
     return " + ".join(parts)
 
