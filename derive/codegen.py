@@ -1,6 +1,8 @@
 """Turn a `System` into the expressions of every kernel, common subexpressions eliminated.
 
-The result, `KernelSource`, is plain strings and names: the templates only loop over it.
+The result, `KernelSource`, is plain strings and names: the templates only loop over it. A
+constant is read by name (c[C_Kp], an enum of the kernels), the derived constants are CSE'd too,
+and long lines are wrapped, so a kernel reads against its derivation.
 Everything here is deterministic (canonical CSE order, names sorted where order is free), so
 `make derive` rewrites generated/ byte for byte.
 """
@@ -8,21 +10,21 @@ Everything here is deterministic (canonical CSE order, names sorted where order 
 from __future__ import annotations
 
 import hashlib
+import re
 from dataclasses import dataclass
 
 import sympy as sp
 
 from .printer import KernelPrinter, PythonPrinter
-from .realroot import RealRoot
 from .system import System
 
 
 @dataclass(frozen=True)
 class Block:
-    """Straight-line code: local temporaries, then assignments to outputs."""
+    """Straight-line code: one statement per entry (a declaration or an assignment, wrapped over
+    several lines where long), in the order they run."""
 
-    temps: tuple  # (name, code)
-    outputs: tuple  # (lhs, code)
+    lines: tuple[str, ...]
 
 
 @dataclass(frozen=True)
@@ -31,16 +33,16 @@ class KernelSource:
     input_hash: str
     n_params: int
     n_consts: int
+    const_names: tuple[str, ...]  # the index name of each slot of c, in order (C_Kp, ...)
     derived: Block
     derived_python: Block  # the same constants as plain Python (constants.py: no compiler needed)
     rhs: Block
     jacobian: Block
     variational: Block
-    var_rows: tuple  # (row index, code of sum_j J_ij V_j) for the tangent product
+    var_rows: tuple[str, ...]  # dV[i*m + k] = sum_j J_ij V_j, the tangent product row by row
     divergence: Block
     errors: Block
     starts: Block
-    real_roots: bool  # the derived constants call RealRoot: the kernels carry its root finder
 
 
 def input_hash(system: System) -> str:
@@ -61,43 +63,105 @@ def input_hash(system: System) -> str:
     return hashlib.sha256("\n".join(parts).encode()).hexdigest()
 
 
-def const_slots(system: System) -> dict:
+def const_symbols(system: System) -> list:
     """Parameters first, then derived constants, then time_rate and forcing_period (0 for an
     autonomous system): the layout of the constant vector."""
-    names = (
+    return (
         [p.symbol for p in system.parameters]
         + [s for s, _ in system.derived]
         + [sp.Symbol("time_rate"), sp.Symbol("forcing_period")]
     )
-    return {s: f"c[{i}]" for i, s in enumerate(names)}
 
 
-def _cse_block(printer, exprs, lhs, avoid, prefix="w"):
-    """CSE `exprs` (canonical order, numbered temporaries) and print them as a Block."""
-    symbols = sp.numbered_symbols(prefix, exclude=avoid)
-    temps, reduced = sp.cse(list(exprs), symbols=symbols, order="canonical")
-    slots = dict(printer._slots)
-    local = KernelPrinter({**slots, **{s: str(s) for s, _ in temps}})
-    temp_code = tuple((str(s), local.doprint(e)) for s, e in temps)
-    out_code = tuple((l, local.doprint(e)) for l, e in zip(lhs, reduced))
-    return Block(temp_code, out_code)
+def const_names(symbols) -> tuple:
+    """The index name of each constant, C_<its name> (non-identifier characters as _, a clash
+    numbered): kernels read c[C_Kp], so a new parameter renumbers the enum, not every line."""
+    names, seen = [], set()
+    for s in symbols:
+        base = "C_" + re.sub(r"\W", "_", str(s))
+        name, n = base, 1
+        while name in seen:
+            n += 1
+            name = f"{base}_{n}"
+        seen.add(name)
+        names.append(name)
+    return tuple(names)
+
+
+WIDTH = 100  # generated lines longer than this are wrapped inside parentheses
+
+
+def wrap(lhs: str, code: str, indent: int) -> str:
+    """`lhs = code`, wrapped at the spaces around + and - (and after commas) where the line would
+    pass WIDTH: the continuation lines inside parentheses, one indent deeper."""
+    if indent + len(lhs) + 3 + len(code) <= WIDTH:
+        return f"{lhs} = {code}"
+    pieces, tokens = [], code.split(" ")
+    for tok in tokens:  # an operator stays with the operand after it
+        if pieces and pieces[-1] in ("+", "-", "*", "/"):
+            pieces[-1] += " " + tok
+        else:
+            pieces.append(tok)
+    pad = " " * (indent + 4)
+    lines, line = [], ""
+    for piece in pieces:
+        if line and len(pad) + len(line) + 1 + len(piece) > WIDTH:
+            lines.append(line)
+            line = piece
+        else:
+            line = f"{line} {piece}" if line else piece
+    lines.append(line)
+    return f"{lhs} = (\n" + "".join(f"{pad}{x}\n" for x in lines) + " " * indent + ")"
+
+
+def _cse_block(printer, exprs, lhs, avoid, *, declare=frozenset(), interleave=False, indent=4):
+    """CSE `exprs` (canonical order, numbered temporaries) and print them as a Block: the
+    temporaries, the outputs named in `declare` (locals of the kernel), then the other outputs.
+    `interleave` places each temporary just before its first use instead (the derived constants:
+    assigned in order, a temporary may read one assigned before)."""
+    temps, reduced = sp.cse(list(exprs), symbols=sp.numbered_symbols("w", exclude=avoid), order="canonical")
+    p = printer.with_temporaries([s for s, _ in temps])
+    defs = dict(temps)
+    temp_line = {s: wrap(printer.declare(str(s)), p.doprint(e), indent) for s, e in temps}
+    outs = [wrap(printer.declare(l) if l in declare else l, p.doprint(e), indent) for l, e in zip(lhs, reduced)]
+    if not interleave:
+        first = [line for l, line in zip(lhs, outs) if l in declare]
+        return Block((*temp_line.values(), *first, *(line for l, line in zip(lhs, outs) if l not in declare)))
+    position = {s: i for i, s in enumerate(defs)}
+    done, lines = set(), []
+
+    def emit_needed(expr):
+        for s in sorted(expr.free_symbols & defs.keys() - done, key=position.get):
+            if s not in done:
+                emit_needed(defs[s])
+                done.add(s)
+                lines.append(temp_line[s])
+
+    for e, line in zip(reduced, outs):
+        emit_needed(e)
+        lines.append(line)
+    return Block(tuple(lines))
 
 
 def derive_kernels(system: System) -> KernelSource:
     """The expressions of every kernel kind for `system`."""
     n = len(system.states)
-    slots = const_slots(system)
+    symbols = const_symbols(system)
+    names = const_names(symbols)
+    slots = {s: f"c[{name}]" for s, name in zip(symbols, names)}
+    constants = {s: (i, name) for i, (s, name) in enumerate(zip(symbols, names))}
     dyn_slots = {**slots, system.time: "t", **{s: f"y[{i}]" for i, s in enumerate(system.states)}}
-    const_printer = KernelPrinter(slots)
-    printer = KernelPrinter(dyn_slots)
+    const_printer = KernelPrinter(slots, constants)
+    printer = KernelPrinter(dyn_slots, constants)
     avoid = set(slots) | set(dyn_slots)
     n_params = len(system.parameters)
 
     # derived constants: evaluated in order, each from the parameters and earlier ones
     derived_exprs = [e for _, e in system.derived] + [system.time_rate, system.period or sp.Integer(0)]
+    derived_lhs = [slots[s] for s in symbols[n_params:]]
     derived, derived_python = (
-        Block((), tuple((slots[s], p.doprint(e)) for s, e in zip(list(slots)[n_params:], derived_exprs)))
-        for p in (const_printer, PythonPrinter(slots))
+        _cse_block(p, derived_exprs, derived_lhs, avoid, interleave=True)
+        for p in (const_printer, PythonPrinter(slots, constants))
     )
 
     f = sp.Matrix(system.rhs)
@@ -105,17 +169,22 @@ def derive_kernels(system: System) -> KernelSource:
     rhs = _cse_block(printer, f, [f"dy[{i}]" for i in range(n)], avoid)
     jacobian = _cse_block(printer, J, [f"jac[{i * n + j}]" for i in range(n) for j in range(n)], avoid)
 
-    # f and the nonzero J entries together (shared work), then a sparse tangent product
+    # f and the nonzero J entries (locals of the kernel) together (shared work), then a sparse
+    # tangent product
     nonzero = [(i, j) for i in range(n) for j in range(n) if J[i, j] != 0]
-    var_exprs = list(f) + [J[i, j] for i, j in nonzero if J[i, j] != 1]
-    var_lhs = [f"dy[{i}]" for i in range(n)] + [f"J_{i}_{j}" for i, j in nonzero if J[i, j] != 1]
-    shared = _cse_block(printer, var_exprs, var_lhs, avoid)
-    # the J entries are locals of the kernel: declared after the shared temporaries
-    variational = Block(shared.temps + shared.outputs[n:], shared.outputs[:n])
+    entries = [(i, j) for i, j in nonzero if J[i, j] != 1]
+    locals_ = [f"J_{i}_{j}" for i, j in entries]
+    variational = _cse_block(
+        printer,
+        list(f) + [J[i, j] for i, j in entries],
+        [f"dy[{i}]" for i in range(n)] + locals_,
+        avoid,
+        declare=frozenset(locals_),
+    )
     rows = []
     for i in range(n):
         terms = [f"V[{j}*m + k]" if J[i, j] == 1 else f"J_{i}_{j}*V[{j}*m + k]" for ii, j in nonzero if ii == i]
-        rows.append((i, " + ".join(terms) if terms else "0.0"))
+        rows.append(wrap(f"dV[{i}*m + k]", " + ".join(terms) if terms else "0.0", 8))
 
     divergence = _cse_block(printer, [J.trace()], ["div"], avoid)
     errors = _cse_block(printer, [e for _, e in system.errors], [f"err[{i}]" for i in range(len(system.errors))], avoid)
@@ -127,6 +196,7 @@ def derive_kernels(system: System) -> KernelSource:
         input_hash=input_hash(system),
         n_params=n_params,
         n_consts=len(slots),
+        const_names=names,
         derived=derived,
         derived_python=derived_python,
         rhs=rhs,
@@ -136,5 +206,4 @@ def derive_kernels(system: System) -> KernelSource:
         divergence=divergence,
         errors=errors,
         starts=starts,
-        real_roots=any(e.has(RealRoot) for e in derived_exprs),
     )

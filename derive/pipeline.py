@@ -33,7 +33,7 @@ def sources_hash() -> str:
     """Everything the generated files depend on: the derive/ sources, the templates, the versions."""
     h = hashlib.sha256(f"sympy {sp.__version__} symengine {symengine.__version__}".encode())
     here = Path(__file__).resolve().parent
-    for path in sorted([*here.rglob("*.py"), *templates_dir().glob("*.j2")]):
+    for path in sorted([*here.rglob("*.py"), here.parent / "base" / "roots.py", *templates_dir().glob("*.j2")]):
         h.update(str(path.relative_to(path.parents[1])).encode() + b"\0" + path.read_bytes())
     return h.hexdigest()
 

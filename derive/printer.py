@@ -7,12 +7,11 @@ slow and gcc only rewrites pow(x, 2) without -ffast-math).
 
 from __future__ import annotations
 
-import re
-
 import sympy as sp
 from sympy.printing.c import C99CodePrinter
 
-from .realroot import MAX_DEGREE, RealRoot
+from ..base.roots import MAX_DEGREE
+from .realroot import RealRoot
 from .system import SystemDefinitionError
 
 # The math functions the kernels may call; each is cimported from libc.math by the template.
@@ -38,11 +37,25 @@ _MAX_UNROLLED_POWER = 4  # x**4 as three multiplications beats pow(); above that
 
 
 class KernelPrinter(C99CodePrinter):
-    """C99 printer whose symbols are slots of the kernel arrays."""
+    """C99 printer whose symbols are slots of the kernel arrays: `slots` maps a symbol to its code
+    (`c[C_Kp]`, `y[0]`, a temporary's name); `constants` maps a constant's symbol to (its index in c,
+    the index's name), for a RealRoot, whose coefficients must be consecutive."""
 
-    def __init__(self, slots: dict):
-        super().__init__({"full_prec": True})
+    def __init__(self, slots: dict, constants: dict | None = None):
+        # no math macros (M_SQRT1_2, M_PI_2, ...): the kernels cimport only M_PI and M_E, and the
+        # Python printer has neither
+        super().__init__({"full_prec": True, "math_macros": {}})
         self._slots = {sp.Symbol(str(k)) if not isinstance(k, sp.Symbol) else k: v for k, v in slots.items()}
+        self._constants = dict(constants or {})
+
+    def with_temporaries(self, names) -> KernelPrinter:
+        """The same printer with CSE temporaries printed as their names."""
+        return type(self)({**self._slots, **{s: str(s) for s in names}}, self._constants)
+
+    @staticmethod
+    def declare(name: str) -> str:
+        """A new local double."""
+        return f"cdef double {name}"
 
     def _print_Symbol(self, expr):
         try:
@@ -73,11 +86,10 @@ class KernelPrinter(C99CodePrinter):
                 )
         return super().doprint(expr, assign_to)
 
-    def _root_args(self, expr) -> tuple[int, int, int]:
-        """(first coefficient slot, degree, k) of a RealRoot over consecutive constant slots."""
+    def _root_args(self, expr) -> tuple[sp.Symbol, int, int]:
+        """(first coefficient, degree, k) of a RealRoot over consecutive constant slots."""
         k, *coefficients = expr.args
-        slots = [self._slots.get(c) if isinstance(c, sp.Symbol) else None for c in coefficients]
-        index = [int(m.group(1)) if s and (m := re.fullmatch(r"c\[(\d+)\]", s)) else None for s in slots]
+        index = [self._constants[c][0] if c in self._constants else None for c in coefficients]
         if None in index or index != list(range(index[0], index[0] + len(index))):
             raise SystemDefinitionError(
                 f"`{expr}`: the coefficients of a RealRoot must be consecutive derived constants"
@@ -86,12 +98,12 @@ class KernelPrinter(C99CodePrinter):
             raise SystemDefinitionError(
                 f"`{expr}` has degree {len(index) - 1}; the kernels find roots up to degree {MAX_DEGREE}"
             )
-        return index[0], len(index) - 1, int(k)
+        return coefficients[0], len(index) - 1, int(k)
 
     def _print_RealRoot(self, expr):
-        """_real_root(&c[first], degree, k) over consecutive constant slots (templates/roots.pxi.j2)."""
+        """_real_root(&c[first], degree, k) over consecutive constant slots (runtime/roots.pxi)."""
         first, degree, k = self._root_args(expr)
-        return f"_real_root(&c[{first}], {degree}, {k})"
+        return f"_real_root(&{self._print(first)}, {degree}, {k})"
 
     def _print_Pi(self, expr):
         return "M_PI"
@@ -110,9 +122,13 @@ class PythonPrinter(KernelPrinter):
     """The same expressions as plain Python over the list c (templates/constants.py.j2): math's
     functions, and the root finder of runtime/constants.py for RealRoot."""
 
+    @staticmethod
+    def declare(name: str) -> str:
+        return name
+
     def _print_RealRoot(self, expr):
         first, degree, k = self._root_args(expr)
-        return f"real_root(c, {first}, {degree}, {k})"
+        return f"real_root(c, {self._constants[first][1]}, {degree}, {k})"
 
     def _print_Pi(self, expr):
         return "pi"

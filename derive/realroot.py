@@ -2,7 +2,7 @@
 
 Natural frequencies of more than two degrees of freedom have no usable closed form: the engine
 names the characteristic polynomial's coefficients and leaves omega_k^2 as this root, which the
-kernels compute numerically (templates/roots.pxi.j2, Laguerre's method from above) and sympy
+kernels compute numerically (runtime/roots.pxi, Laguerre's method from above) and sympy
 evaluates with numpy (lambdify) or exactly for rational coefficients. NaN where the roots are not
 all real or the leading coefficient is zero.
 """
@@ -17,7 +17,6 @@ from mpmath.libmp import prec_to_dps
 
 from .system import SystemDefinitionError
 
-MAX_DEGREE = 32  # the kernels' buffer; a larger polynomial is refused at generation time
 _REAL = 1e-4  # |Im| / (1 + |root|) below this: a multiple real root split by rounding (eps^(1/3) if triple)
 
 

@@ -10,8 +10,7 @@ from pathlib import Path
 import jinja2
 import sympy as sp
 
-from .codegen import KernelSource, const_slots
-from .realroot import MAX_DEGREE
+from .codegen import KernelSource, const_symbols
 
 KERNELS_FILE = "kernels.pxi"
 MANIFEST_FILE = "system.json"
@@ -43,9 +42,7 @@ def _environment() -> jinja2.Environment:
 
 def render_kernels(k: KernelSource, source: str) -> str:
     template = _environment().get_template("kernels.pxi.j2")
-    return template.render(
-        k=k, source=source, sympy_version=sp.__version__, templates_hash=templates_hash(), max_degree=MAX_DEGREE
-    )
+    return template.render(k=k, source=source, sympy_version=sp.__version__, templates_hash=templates_hash())
 
 
 def render_constants(k: KernelSource, source: str) -> str:
@@ -77,7 +74,7 @@ def manifest(k: KernelSource, source: str) -> dict:
             }
             for p in s.parameters
         ],
-        "constants": [str(c) for c in const_slots(s)],
+        "constants": [str(c) for c in const_symbols(s)],
         "errors": [name for name, _ in s.errors],
         "starts": [name for name, _ in s.starts],
         "time_rate": str(s.time_rate),

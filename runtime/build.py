@@ -28,11 +28,13 @@ from pathlib import Path
 
 from ..base.errors import RobochaosError
 from ..base.paths import cache_root
+from ..base.roots import MAX_DEGREE
 from .status import engine_enum
 
 ENGINE = Path(__file__).with_name("engine.pxi")
+ROOTS = Path(__file__).with_name("roots.pxi")  # the kernels' RealRoot finder
 KERNELS = "kernels.pxi"
-STATUS = "status.pxi"  # the engine's ST_* codes, written from runtime/status.py for each build
+PRELUDE = "prelude.pxi"  # the engine's ST_* codes (runtime/status.py) and MAX_ROOT_DEGREE, for each build
 
 # -O3 without -ffast-math: fast-math would drop the isfinite() checks that report divergence.
 # -fno-math-errno only lets gcc inline sqrt; it changes no result.
@@ -105,9 +107,15 @@ def _version_of(compiler: tuple) -> str:
     return out.stdout.splitlines()[0] if out.stdout else ""
 
 
+def prelude() -> str:
+    """What the build writes before the root finder, the kernels and the engine: the status codes
+    and the root finder's buffer size, each from its one Python definition."""
+    return engine_enum() + f"cdef enum:\n    MAX_ROOT_DEGREE = {MAX_DEGREE}\n"
+
+
 def engine_digest() -> str:
-    """The sha256 of the engine source (runtime/engine.pxi) and its status codes."""
-    return hashlib.sha256(ENGINE.read_bytes() + engine_enum().encode()).hexdigest()
+    """The sha256 of the engine source (runtime/engine.pxi, runtime/roots.pxi) and its prelude."""
+    return hashlib.sha256(ENGINE.read_bytes() + ROOTS.read_bytes() + prelude().encode()).hexdigest()
 
 
 def build_key(kernels_text: str) -> str:
@@ -116,7 +124,8 @@ def build_key(kernels_text: str) -> str:
     h = hashlib.sha256()
     for part in (
         kernels_text,
-        engine_enum(),
+        prelude(),
+        ROOTS.read_text(),
         ENGINE.read_text(),
         DIRECTIVES,
         " ".join(CFLAGS),
@@ -162,10 +171,10 @@ def build(system_dir) -> Path:
     folder = Path(tempfile.mkdtemp(prefix=f"build-{name}-", dir=cache_dir()))
     (folder / KERNELS).write_text(kernels_text)
     shutil.copyfile(ENGINE, folder / ENGINE.name)
-    (folder / STATUS).write_text(engine_enum())
-    (folder / f"{name}.pyx").write_text(
-        f'{DIRECTIVES}\ninclude "{KERNELS}"\ninclude "{STATUS}"\ninclude "{ENGINE.name}"\n'
-    )
+    shutil.copyfile(ROOTS, folder / ROOTS.name)
+    (folder / PRELUDE).write_text(prelude())
+    includes = (PRELUDE, ROOTS.name, KERNELS, ENGINE.name)
+    (folder / f"{name}.pyx").write_text(DIRECTIVES + "\n" + "".join(f'include "{f}"\n' for f in includes))
     _run("cythonizing", [sys.executable, "-m", "cython", "-3", f"{name}.pyx", "-o", f"{name}.c"], folder)
     include = sysconfig.get_paths()["include"]
     _run(

@@ -15,7 +15,7 @@ CONSTANTS_FILE = "constants.py"
 
 def real_root(c, first: int, degree: int, k: int) -> float:
     """The k-th largest root of c[first] + c[first + 1] x + ... + c[first + degree] x^degree, NaN
-    unless every root is real (as the kernels' root finder, templates/roots.pxi.j2)."""
+    unless every root is real (as the kernels' root finder, runtime/roots.pxi)."""
     coefficients = np.asarray(c[first : first + degree + 1], dtype=float)[::-1]
     if not np.all(np.isfinite(coefficients)) or coefficients[0] == 0:
         return float("nan")

@@ -19,7 +19,7 @@ cdef enum:
     NV = N * (N + 1) + 1   # the state, at most N tangent vectors and the divergence integral
 
 # status codes ST_*: written from runtime/status.py (the one table, with the messages) into
-# status.pxi by runtime/build.py, included before this file
+# prelude.pxi by runtime/build.py, included before this file
 
 # Dormand-Prince 5(4) tableau
 cdef double C2 = 1.0/5, C3 = 3.0/10, C4 = 4.0/5, C5 = 8.0/9

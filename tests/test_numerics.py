@@ -86,9 +86,12 @@ def test_the_settling_rule(blocks, start):
 
 
 def test_model_based_at_46_1_is_a_transient_over_a_long_window(mb):
-    """The issue's case: chaotic over the default window, settled on a period-1 orbit by 5e4 tau."""
+    """The issue's case: chaotic over the default window, settled on a period-1 orbit by 5e4 tau. How
+    long the transient lasts is as sensitive as chaos makes it (rounding moves it between 1e4 and
+    2.2e4 tau); that it outlasts the default window and ends is not."""
     res = lyapunov_spectrum(mb, {"Kp": 46, "Kv": 1, "e": -0.9}, t_end=50200.0, blocks=25)
-    assert res.verdict == "transient_chaos" and res.settling_time < 10000
+    assert res.verdict == "transient_chaos" and DEFAULTS["t_end"] < res.settling_time < 50200.0
+    assert lyapunov_spectrum(mb, {"Kp": 46, "Kv": 1, "e": -0.9}).verdict == "chaotic"
 
 
 def test_a_tangent_failure_is_named_as_such(user_model):

@@ -1,6 +1,9 @@
 """Tier 1-2: the System hand-off, the printer and the templates; no compiler needed."""
 
+import re
+
 import jinja2
+import numpy as np
 import pytest
 import sympy as sp
 
@@ -67,3 +70,47 @@ def test_templates_fail_on_undefined_names():
     env = _environment()
     with pytest.raises(jinja2.UndefinedError):
         env.from_string("{{ k.misspelt }}").render(k={})
+
+
+def _derived_system(parameters):
+    """Derived constants that share subexpressions, one read by later ones (k1), and one long line."""
+    a, b = (p.symbol for p in parameters if p.name in ("a", "b"))
+    k1, k2, k3, k4 = sp.symbols("k1 k2 k3 k4", real=True)
+    derived = (
+        (k1, a + b),
+        (k2, (k1 * a + 1) ** 2 + sp.sin(k1 * a + 1)),
+        (k3, sp.cos(k1 * a + 1) / (k2 + 3)),
+        (k4, sp.expand((a + 2 * b + k1 + k2 + k3 + 1) ** 5)),
+    )
+    return make(parameters=parameters, derived=derived), derived
+
+
+def test_derived_constants_are_cse_d_in_order_named_and_wrapped(tmp_path, rng):
+    """The derived block (CSE'd, each temporary placed before its first use, lines wrapped) computes
+    what sympy computes, in the generated Python twin; every generated line fits WIDTH; constants
+    are read by name, so a new parameter renumbers the enum, not the kernels' lines."""
+    from robochaos.derive.codegen import WIDTH, derive_kernels
+    from robochaos.derive.render import render_kernels, write_system
+    from robochaos.runtime import constants
+
+    b = sp.Symbol("b", real=True)
+    system, derived = _derived_system((Parameter(a, 1.0), Parameter(b, 0.5)))
+    write_system(derive_kernels(system), tmp_path / "s", "test")
+    for v in rng.uniform(0.1, 1, (5, 2)):
+        values = {a: v[0], b: v[1]}
+        for sym, expr in derived:
+            values[sym] = float(expr.xreplace(values))
+        got = constants.derived(tmp_path / "s", v)
+        np.testing.assert_allclose(got[2:6], [values[s] for s, _ in derived], rtol=1e-12)
+    kernels = render_kernels(derive_kernels(system), "test")
+    assert max(len(line) for line in kernels.splitlines()[5:]) <= WIDTH  # below the banner
+    body = _function(kernels, "_derived")
+    assert "c[C_k1] = " in body and not re.search(r"c\[\d", body)
+
+    wider, _ = _derived_system((Parameter(a, 1.0), Parameter(sp.Symbol("z", real=True), 0.0), Parameter(b, 0.5)))
+    assert _function(render_kernels(derive_kernels(wider), "test"), "_derived") == body
+
+
+def _function(kernels: str, name: str) -> str:
+    start = kernels.index(f"cdef inline void {name}(")
+    return kernels[start : kernels.index("cdef inline", start + 1)]

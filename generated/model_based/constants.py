@@ -10,6 +10,31 @@ from numpy import power as pow  # noqa: F401
 
 NP = 13
 NC = 24
+# the slots of c: parameters 0..NP-1, then the derived constants
+C_m1 = 0
+C_m2 = 1
+C_l1 = 2
+C_r1 = 3
+C_r2 = 4
+C_I1 = 5
+C_I2 = 6
+C_Af1 = 7
+C_Af2 = 8
+C_Kp = 9
+C_Kv = 10
+C_Omega = 11
+C_e = 12
+C_P1 = 13
+C_P2 = 14
+C_P3 = 15
+C_Sn = 16
+C_alpha1 = 17
+C_alpha2 = 18
+C_alpha3 = 19
+C_Kpn = 20
+C_Kvn = 21
+C_time_rate = 22
+C_forcing_period = 23
 
 
 def derived(parameters, real_root=None):
@@ -17,15 +42,22 @@ def derived(parameters, real_root=None):
     finds the k-th largest real root of a polynomial whose coefficients are consecutive constants."""
     c = np.zeros(NC)
     c[:NP] = parameters
-    c[13] = (c[5] + c[0]*(c[3]*c[3]))/(c[6] + c[1]*(c[4]*c[4]))
-    c[14] = (c[2]*c[2])*c[1]/(c[6] + c[1]*(c[4]*c[4]))
-    c[15] = c[4]/c[2]
-    c[16] = 1.0/(c[6] + c[1]*(c[4]*c[4]))
-    c[17] = (c[5]*(c[12] + 1) + c[6]*(c[12] + 1) + (c[2]*c[2])*c[1]*((c[12] + 1)*(c[12] + 1)*(c[12] + 1)) + c[0]*(c[3]*c[3])*((c[12] + 1)*(c[12] + 1)*(c[12] + 1)) + c[1]*(c[4]*c[4])*((c[12] + 1)*(c[12] + 1)*(c[12] + 1)))/(c[6] + c[1]*(c[4]*c[4]))
-    c[18] = c[2]*c[1]*c[4]*((c[12] + 1)*(c[12] + 1)*(c[12] + 1))/(c[6] + c[1]*(c[4]*c[4]))
-    c[19] = (c[6]*(c[12] + 1) + c[1]*(c[4]*c[4])*((c[12] + 1)*(c[12] + 1)*(c[12] + 1)))/(c[6] + c[1]*(c[4]*c[4]))
-    c[20] = c[9]/(c[11]*c[11])
-    c[21] = c[10]/c[11]
-    c[22] = c[11]
-    c[23] = 2*pi
+    w0 = c[C_m1]*(c[C_r1]*c[C_r1])
+    w1 = c[C_m2]*(c[C_r2]*c[C_r2])
+    w2 = 1.0/(c[C_I2] + w1)
+    c[C_P1] = w2*(c[C_I1] + w0)
+    w3 = (c[C_l1]*c[C_l1])*c[C_m2]
+    c[C_P2] = w2*w3
+    c[C_P3] = c[C_r2]/c[C_l1]
+    c[C_Sn] = w2
+    w4 = c[C_e] + 1
+    w5 = (w4*w4*w4)
+    w6 = c[C_I2]*w4 + w1*w5
+    c[C_alpha1] = w2*(c[C_I1]*w4 + w0*w5 + w3*w5 + w6)
+    c[C_alpha2] = c[C_l1]*c[C_m2]*c[C_r2]*w2*w5
+    c[C_alpha3] = w2*w6
+    c[C_Kpn] = c[C_Kp]/(c[C_Omega]*c[C_Omega])
+    c[C_Kvn] = c[C_Kv]/c[C_Omega]
+    c[C_time_rate] = c[C_Omega]
+    c[C_forcing_period] = 2*pi
     return c

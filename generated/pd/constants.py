@@ -10,6 +10,27 @@ from numpy import power as pow  # noqa: F401
 
 NP = 12
 NC = 20
+# the slots of c: parameters 0..NP-1, then the derived constants
+C_m1 = 0
+C_m2 = 1
+C_l1 = 2
+C_r1 = 3
+C_r2 = 4
+C_I1 = 5
+C_I2 = 6
+C_Af1 = 7
+C_Af2 = 8
+C_Kp = 9
+C_Kv = 10
+C_Omega = 11
+C_P1 = 12
+C_P2 = 13
+C_P3 = 14
+C_Sn = 15
+C_Kpn = 16
+C_Kvn = 17
+C_time_rate = 18
+C_forcing_period = 19
 
 
 def derived(parameters, real_root=None):
@@ -17,12 +38,13 @@ def derived(parameters, real_root=None):
     finds the k-th largest real root of a polynomial whose coefficients are consecutive constants."""
     c = np.zeros(NC)
     c[:NP] = parameters
-    c[12] = (c[5] + c[0]*(c[3]*c[3]))/(c[6] + c[1]*(c[4]*c[4]))
-    c[13] = (c[2]*c[2])*c[1]/(c[6] + c[1]*(c[4]*c[4]))
-    c[14] = c[4]/c[2]
-    c[15] = 1.0/(c[6] + c[1]*(c[4]*c[4]))
-    c[16] = c[9]/((c[11]*c[11])*(c[6] + c[1]*(c[4]*c[4])))
-    c[17] = c[10]/(c[11]*(c[6] + c[1]*(c[4]*c[4])))
-    c[18] = c[11]
-    c[19] = 2*pi
+    w0 = 1.0/(c[C_I2] + c[C_m2]*(c[C_r2]*c[C_r2]))
+    c[C_P1] = w0*(c[C_I1] + c[C_m1]*(c[C_r1]*c[C_r1]))
+    c[C_P2] = (c[C_l1]*c[C_l1])*c[C_m2]*w0
+    c[C_P3] = c[C_r2]/c[C_l1]
+    c[C_Sn] = w0
+    c[C_Kpn] = c[C_Kp]*w0/(c[C_Omega]*c[C_Omega])
+    c[C_Kvn] = c[C_Kv]*w0/c[C_Omega]
+    c[C_time_rate] = c[C_Omega]
+    c[C_forcing_period] = 2*pi
     return c

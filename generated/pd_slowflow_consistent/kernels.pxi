@@ -2,14 +2,15 @@
 # system: pd_slowflow_consistent - slow flow of the PD-controlled 2R robot (consistent variant)
 # source: derive/models/pd_mms.py (variant consistent)
 # inputs sha256: 81c671594a5b8acedb70057bab001b8e28ca4745392c55b9a9ba4a61c63d13c1
-# sympy 1.14.0, templates sha256: ffadd7fdaaf223d66f09ffa95d09e8623d34aeb98b61178710023fa1d1189cbb
+# sympy 1.14.0, templates sha256: 414e6b7e8a4ca8ecbe010e53fbe9967bfef6b7e904b5c95a6d3497dcae670edc
 #
 # Kernels over slots: t the time, y[0..N-1] the states (x1, y1, x2, y2),
-# c[0..NC-1] the constants: NP parameters (m1, m2, l1, r1, r2, I1, I2, Af1, Af2, Kp, Kv, Omega),
-# then the derived constants, time_rate and forcing_period (0: autonomous). Included by the
-# runtime's engine.
+# c[0..NC-1] the constants, read by name (c[C_<name>], the enum below): NP parameters, then the
+# derived constants, time_rate and forcing_period (0: autonomous). Included by the runtime's
+# engine, after its root finder (runtime/roots.pxi: _real_root).
 
-from libc.math cimport sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, exp, log, sqrt, pow, fabs, M_PI, M_E
+from libc.math cimport sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, exp, log, sqrt, pow
+from libc.math cimport fabs, M_PI, M_E
 
 cdef enum:
     N = 4
@@ -20,142 +21,274 @@ cdef enum:
     TIME_RATE_SLOT = 42
     PERIOD_SLOT = 43
 
+# the slots of c: parameters 0..NP-1, then the derived constants
+cdef enum:
+    C_m1 = 0
+    C_m2 = 1
+    C_l1 = 2
+    C_r1 = 3
+    C_r2 = 4
+    C_I1 = 5
+    C_I2 = 6
+    C_Af1 = 7
+    C_Af2 = 8
+    C_Kp = 9
+    C_Kv = 10
+    C_Omega = 11
+    C_P1 = 12
+    C_P2 = 13
+    C_P3 = 14
+    C_Sn = 15
+    C_Kpn = 16
+    C_Kvn = 17
+    C_E1 = 18
+    C_E2 = 19
+    C_Lq3 = 20
+    C_Lq2 = 21
+    C_Lq1 = 22
+    C_omega1 = 23
+    C_omega2 = 24
+    C_c21 = 25
+    C_c22 = 26
+    C_E_f = 27
+    C_F1 = 28
+    C_F2 = 29
+    C_sigma1 = 30
+    C_theta1 = 31
+    C_theta2 = 32
+    C_J14r = 33
+    C_J121 = 34
+    C_J122 = 35
+    C_J124 = 36
+    C_J123 = 37
+    C_J221 = 38
+    C_J222 = 39
+    C_J224 = 40
+    C_J223 = 41
+    C_time_rate = 42
+    C_forcing_period = 43
+
 cdef inline void _derived(double *c) noexcept nogil:
     """Fill the derived constants c[NP:] from the parameters c[:NP]."""
-    c[12] = (c[5] + c[0]*(c[3]*c[3]))/(c[6] + c[1]*(c[4]*c[4]))
-    c[13] = (c[2]*c[2])*c[1]/(c[6] + c[1]*(c[4]*c[4]))
-    c[14] = c[4]/c[2]
-    c[15] = 1.0/(c[6] + c[1]*(c[4]*c[4]))
-    c[16] = c[9]/((c[11]*c[11])*(c[6] + c[1]*(c[4]*c[4])))
-    c[17] = c[10]/(c[11]*(c[6] + c[1]*(c[4]*c[4])))
-    c[18] = -1.0/2.0*c[16] + (1.0/2.0)*c[15]
-    c[19] = (1.0/2.0)*c[17]
-    c[20] = c[12] - (c[13]*c[13])*(c[14]*c[14]) + c[13]
-    c[21] = c[16]*c[12] + 2*c[16]*c[13]*c[14] + c[16]*c[13] + 2*c[16]
-    c[22] = (c[16]*c[16])*(c[12]*c[12]) + 4*(c[16]*c[16])*c[12]*c[13]*c[14] + 2*(c[16]*c[16])*c[12]*c[13] + 8*(c[16]*c[16])*(c[13]*c[13])*(c[14]*c[14]) + 4*(c[16]*c[16])*(c[13]*c[13])*c[14] + (c[16]*c[16])*(c[13]*c[13]) + 8*(c[16]*c[16])*c[13]*c[14] + 4*(c[16]*c[16])
-    c[23] = (1.0/2.0)*sqrt(2)*sqrt((sqrt(c[22]) + c[21])/c[20])
-    c[24] = (1.0/2.0)*sqrt(2)*sqrt((-sqrt(c[22]) + c[21])/c[20])
-    c[25] = -(-c[16] + (c[23]*c[23])*(c[12] + 2*c[13]*c[14] + c[13] + 1))/((c[23]*c[23])*(c[13]*c[14] + 1))
-    c[26] = -(-c[16] + (c[24]*c[24])*(c[12] + 2*c[13]*c[14] + c[13] + 1))/((c[24]*c[24])*(c[13]*c[14] + 1))
-    c[27] = (c[16]*c[16]) - c[16]*c[12] - 2*c[16]*c[13]*c[14] - c[16]*c[13] - 2*c[16] + c[12] - (c[13]*c[13])*(c[14]*c[14]) + c[13]
-    c[28] = (c[7]*c[16] - c[7] + c[8]*c[13]*c[14] + c[8])/c[27]
-    c[29] = (c[7]*c[13]*c[14] + c[7] + c[8]*c[16] - c[8]*c[12] - 2*c[8]*c[13]*c[14] - c[8]*c[13] - c[8])/c[27]
-    c[30] = 3 - c[23]
-    c[31] = c[30]
-    c[32] = 0
-    c[33] = (c[18]*c[18]*c[18])*(c[28]*c[28])*c[29]*c[13]*c[14]*c[25]/(2*c[12]*c[23] + 4*c[13]*c[14]*c[25]*c[23] + 4*c[13]*c[14]*c[23] + 2*c[13]*c[23] + 2*(c[25]*c[25])*c[23] + 4*c[25]*c[23] + 2*c[23]) - 1.0/2.0*(c[18]*c[18]*c[18])*c[28]*(c[29]*c[29])*c[13]*c[14]*c[25]/(2*c[12]*c[23] + 4*c[13]*c[14]*c[25]*c[23] + 4*c[13]*c[14]*c[23] + 2*c[13]*c[23] + 2*(c[25]*c[25])*c[23] + 4*c[25]*c[23] + 2*c[23]) - 3*(c[18]*c[18]*c[18])*c[28]*(c[29]*c[29])*c[13]*c[14]/(2*c[12]*c[23] + 4*c[13]*c[14]*c[25]*c[23] + 4*c[13]*c[14]*c[23] + 2*c[13]*c[23] + 2*(c[25]*c[25])*c[23] + 4*c[25]*c[23] + 2*c[23]) - 3.0/2.0*(c[18]*c[18]*c[18])*(c[29]*c[29]*c[29])*c[13]*c[14]/(2*c[12]*c[23] + 4*c[13]*c[14]*c[25]*c[23] + 4*c[13]*c[14]*c[23] + 2*c[13]*c[23] + 2*(c[25]*c[25])*c[23] + 4*c[25]*c[23] + 2*c[23])
-    c[34] = c[17]*(c[25]*c[25])*c[23]/(2*c[12]*c[23] + 4*c[13]*c[14]*c[25]*c[23] + 4*c[13]*c[14]*c[23] + 2*c[13]*c[23] + 2*(c[25]*c[25])*c[23] + 4*c[25]*c[23] + 2*c[23]) + c[17]*c[23]/(2*c[12]*c[23] + 4*c[13]*c[14]*c[25]*c[23] + 4*c[13]*c[14]*c[23] + 2*c[13]*c[23] + 2*(c[25]*c[25])*c[23] + 4*c[25]*c[23] + 2*c[23])
-    c[35] = 2*(c[18]*c[18])*(c[28]*c[28])*c[13]*c[14]*(c[25]*c[25])/(2*c[12]*c[23] + 4*c[13]*c[14]*c[25]*c[23] + 4*c[13]*c[14]*c[23] + 2*c[13]*c[23] + 2*(c[25]*c[25])*c[23] + 4*c[25]*c[23] + 2*c[23]) + 2*(c[18]*c[18])*c[28]*c[29]*c[13]*c[14]*(c[25]*c[25])/(2*c[12]*c[23] + 4*c[13]*c[14]*c[25]*c[23] + 4*c[13]*c[14]*c[23] + 2*c[13]*c[23] + 2*(c[25]*c[25])*c[23] + 4*c[25]*c[23] + 2*c[23]) + 2*(c[18]*c[18])*(c[29]*c[29])*c[13]*c[14]*c[25]*(c[23]*c[23])/(2*c[12]*c[23] + 4*c[13]*c[14]*c[25]*c[23] + 4*c[13]*c[14]*c[23] + 2*c[13]*c[23] + 2*(c[25]*c[25])*c[23] + 4*c[25]*c[23] + 2*c[23]) + 2*(c[18]*c[18])*(c[29]*c[29])*c[13]*c[14]*(c[23]*c[23])/(2*c[12]*c[23] + 4*c[13]*c[14]*c[25]*c[23] + 4*c[13]*c[14]*c[23] + 2*c[13]*c[23] + 2*(c[25]*c[25])*c[23] + 4*c[25]*c[23] + 2*c[23])
-    c[36] = 2*c[13]*c[14]*(c[25]*c[25])*c[26]*(c[24]*c[24])/(2*c[12]*c[23] + 4*c[13]*c[14]*c[25]*c[23] + 4*c[13]*c[14]*c[23] + 2*c[13]*c[23] + 2*(c[25]*c[25])*c[23] + 4*c[25]*c[23] + 2*c[23]) + 2*c[13]*c[14]*(c[25]*c[25])*(c[24]*c[24])/(2*c[12]*c[23] + 4*c[13]*c[14]*c[25]*c[23] + 4*c[13]*c[14]*c[23] + 2*c[13]*c[23] + 2*(c[25]*c[25])*c[23] + 4*c[25]*c[23] + 2*c[23]) + 2*c[13]*c[14]*c[25]*(c[26]*c[26])*(c[23]*c[23])/(2*c[12]*c[23] + 4*c[13]*c[14]*c[25]*c[23] + 4*c[13]*c[14]*c[23] + 2*c[13]*c[23] + 2*(c[25]*c[25])*c[23] + 4*c[25]*c[23] + 2*c[23]) + 2*c[13]*c[14]*(c[26]*c[26])*(c[23]*c[23])/(2*c[12]*c[23] + 4*c[13]*c[14]*c[25]*c[23] + 4*c[13]*c[14]*c[23] + 2*c[13]*c[23] + 2*(c[25]*c[25])*c[23] + 4*c[25]*c[23] + 2*c[23])
-    c[37] = 2*c[13]*c[14]*(c[25]*c[25]*c[25])*(c[23]*c[23])/(2*c[12]*c[23] + 4*c[13]*c[14]*c[25]*c[23] + 4*c[13]*c[14]*c[23] + 2*c[13]*c[23] + 2*(c[25]*c[25])*c[23] + 4*c[25]*c[23] + 2*c[23]) + 2*c[13]*c[14]*(c[25]*c[25])*(c[23]*c[23])/(2*c[12]*c[23] + 4*c[13]*c[14]*c[25]*c[23] + 4*c[13]*c[14]*c[23] + 2*c[13]*c[23] + 2*(c[25]*c[25])*c[23] + 4*c[25]*c[23] + 2*c[23])
-    c[38] = c[17]*(c[26]*c[26])*c[24]/(2*c[12]*c[24] + 4*c[13]*c[14]*c[26]*c[24] + 4*c[13]*c[14]*c[24] + 2*c[13]*c[24] + 2*(c[26]*c[26])*c[24] + 4*c[26]*c[24] + 2*c[24]) + c[17]*c[24]/(2*c[12]*c[24] + 4*c[13]*c[14]*c[26]*c[24] + 4*c[13]*c[14]*c[24] + 2*c[13]*c[24] + 2*(c[26]*c[26])*c[24] + 4*c[26]*c[24] + 2*c[24])
-    c[39] = 2*(c[18]*c[18])*(c[28]*c[28])*c[13]*c[14]*(c[26]*c[26])/(2*c[12]*c[24] + 4*c[13]*c[14]*c[26]*c[24] + 4*c[13]*c[14]*c[24] + 2*c[13]*c[24] + 2*(c[26]*c[26])*c[24] + 4*c[26]*c[24] + 2*c[24]) + 2*(c[18]*c[18])*c[28]*c[29]*c[13]*c[14]*(c[26]*c[26])/(2*c[12]*c[24] + 4*c[13]*c[14]*c[26]*c[24] + 4*c[13]*c[14]*c[24] + 2*c[13]*c[24] + 2*(c[26]*c[26])*c[24] + 4*c[26]*c[24] + 2*c[24]) + 2*(c[18]*c[18])*(c[29]*c[29])*c[13]*c[14]*c[26]*(c[24]*c[24])/(2*c[12]*c[24] + 4*c[13]*c[14]*c[26]*c[24] + 4*c[13]*c[14]*c[24] + 2*c[13]*c[24] + 2*(c[26]*c[26])*c[24] + 4*c[26]*c[24] + 2*c[24]) + 2*(c[18]*c[18])*(c[29]*c[29])*c[13]*c[14]*(c[24]*c[24])/(2*c[12]*c[24] + 4*c[13]*c[14]*c[26]*c[24] + 4*c[13]*c[14]*c[24] + 2*c[13]*c[24] + 2*(c[26]*c[26])*c[24] + 4*c[26]*c[24] + 2*c[24])
-    c[40] = 2*c[13]*c[14]*(c[26]*c[26]*c[26])*(c[24]*c[24])/(2*c[12]*c[24] + 4*c[13]*c[14]*c[26]*c[24] + 4*c[13]*c[14]*c[24] + 2*c[13]*c[24] + 2*(c[26]*c[26])*c[24] + 4*c[26]*c[24] + 2*c[24]) + 2*c[13]*c[14]*(c[26]*c[26])*(c[24]*c[24])/(2*c[12]*c[24] + 4*c[13]*c[14]*c[26]*c[24] + 4*c[13]*c[14]*c[24] + 2*c[13]*c[24] + 2*(c[26]*c[26])*c[24] + 4*c[26]*c[24] + 2*c[24])
-    c[41] = 2*c[13]*c[14]*(c[25]*c[25])*c[26]*(c[24]*c[24])/(2*c[12]*c[24] + 4*c[13]*c[14]*c[26]*c[24] + 4*c[13]*c[14]*c[24] + 2*c[13]*c[24] + 2*(c[26]*c[26])*c[24] + 4*c[26]*c[24] + 2*c[24]) + 2*c[13]*c[14]*(c[25]*c[25])*(c[24]*c[24])/(2*c[12]*c[24] + 4*c[13]*c[14]*c[26]*c[24] + 4*c[13]*c[14]*c[24] + 2*c[13]*c[24] + 2*(c[26]*c[26])*c[24] + 4*c[26]*c[24] + 2*c[24]) + 2*c[13]*c[14]*c[25]*(c[26]*c[26])*(c[23]*c[23])/(2*c[12]*c[24] + 4*c[13]*c[14]*c[26]*c[24] + 4*c[13]*c[14]*c[24] + 2*c[13]*c[24] + 2*(c[26]*c[26])*c[24] + 4*c[26]*c[24] + 2*c[24]) + 2*c[13]*c[14]*(c[26]*c[26])*(c[23]*c[23])/(2*c[12]*c[24] + 4*c[13]*c[14]*c[26]*c[24] + 4*c[13]*c[14]*c[24] + 2*c[13]*c[24] + 2*(c[26]*c[26])*c[24] + 4*c[26]*c[24] + 2*c[24])
-    c[42] = c[11]
-    c[43] = 0
+    cdef double w0 = 1.0/(c[C_I2] + c[C_m2]*(c[C_r2]*c[C_r2]))
+    c[C_P1] = w0*(c[C_I1] + c[C_m1]*(c[C_r1]*c[C_r1]))
+    c[C_P2] = (c[C_l1]*c[C_l1])*c[C_m2]*w0
+    c[C_P3] = c[C_r2]/c[C_l1]
+    c[C_Sn] = w0
+    c[C_Kpn] = c[C_Kp]*w0/(c[C_Omega]*c[C_Omega])
+    c[C_Kvn] = c[C_Kv]*w0/c[C_Omega]
+    c[C_E1] = -1.0/2.0*c[C_Kpn] + (1.0/2.0)*c[C_Sn]
+    c[C_E2] = (1.0/2.0)*c[C_Kvn]
+    cdef double w1 = (c[C_P2]*c[C_P2])
+    cdef double w2 = (c[C_P3]*c[C_P3])*w1
+    cdef double w3 = c[C_P1] + c[C_P2]
+    c[C_Lq3] = -w2 + w3
+    cdef double w4 = 2*c[C_Kpn]
+    cdef double w5 = c[C_P2]*c[C_P3]
+    cdef double w6 = c[C_Kpn]*c[C_P1] + c[C_Kpn]*c[C_P2] + w4*w5 + w4
+    c[C_Lq2] = w6
+    cdef double w7 = (c[C_Kpn]*c[C_Kpn])
+    cdef double w8 = 4*w7
+    cdef double w9 = 8*w7
+    c[C_Lq1] = (
+        (c[C_P1]*c[C_P1])*w7 + 2*c[C_P1]*c[C_P2]*w7 + c[C_P1]*w5*w8 + c[C_P3]*w1*w8 + w1*w7 + w2*w9
+        + w5*w9 + w8
+    )
+    cdef double w10 = 1.0/c[C_Lq3]
+    cdef double w11 = sqrt(c[C_Lq1])
+    cdef double w12 = (1.0/2.0)*sqrt(2)
+    c[C_omega1] = w12*sqrt(w10*(c[C_Lq2] + w11))
+    c[C_omega2] = w12*sqrt(w10*(c[C_Lq2] - w11))
+    cdef double w13 = (c[C_omega1]*c[C_omega1])
+    cdef double w14 = 1.0/(w5 + 1)
+    cdef double w15 = 2*w5
+    cdef double w16 = w15 + w3 + 1
+    c[C_c21] = -w14*(-c[C_Kpn] + w13*w16)/w13
+    cdef double w17 = (c[C_omega2]*c[C_omega2])
+    c[C_c22] = -w14*(-c[C_Kpn] + w16*w17)/w17
+    c[C_E_f] = c[C_P1] + c[C_P2] - w2 - w6 + w7
+    cdef double w18 = 1.0/c[C_E_f]
+    cdef double w19 = -c[C_Af1] + c[C_Af2]
+    c[C_F1] = w18*(c[C_Af1]*c[C_Kpn] + c[C_Af2]*w5 + w19)
+    c[C_F2] = (
+        w18*(c[C_Af1]*c[C_P2]*c[C_P3] + c[C_Af2]*c[C_Kpn] - c[C_Af2]*c[C_P1] - c[C_Af2]*c[C_P2]
+        - c[C_Af2]*w15 - w19)
+    )
+    c[C_sigma1] = 3 - c[C_omega1]
+    c[C_theta1] = c[C_sigma1]
+    c[C_theta2] = 0
+    cdef double w20 = 2*c[C_omega1]
+    cdef double w21 = 4*c[C_omega1]
+    cdef double w22 = c[C_c21]*w21
+    cdef double w23 = (c[C_c21]*c[C_c21])
+    cdef double w24 = 1.0/(c[C_P1]*w20 + c[C_P2]*w20 + w20*w23 + w20 + w21*w5 + w22*w5 + w22)
+    cdef double w25 = (c[C_E1]*c[C_E1]*c[C_E1])
+    cdef double w26 = w24*w25*w5
+    cdef double w27 = (c[C_F2]*c[C_F2])
+    cdef double w28 = c[C_F1]*w26*w27
+    cdef double w29 = (c[C_F1]*c[C_F1])
+    c[C_J14r] = (
+        -3.0/2.0*(c[C_F2]*c[C_F2]*c[C_F2])*w26 + c[C_F2]*c[C_P2]*c[C_P3]*c[C_c21]*w24*w25*w29
+        - 1.0/2.0*c[C_c21]*w28 - 3*w28
+    )
+    cdef double w30 = c[C_Kvn]*c[C_omega1]*w24
+    c[C_J121] = w23*w30 + w30
+    cdef double w31 = w15*w24
+    cdef double w32 = w23*w31
+    cdef double w33 = (c[C_E1]*c[C_E1])
+    cdef double w34 = c[C_F1]*c[C_F2]*w33
+    cdef double w35 = w29*w33
+    cdef double w36 = w13*w31
+    cdef double w37 = w27*w33
+    cdef double w38 = w36*w37
+    c[C_J122] = c[C_c21]*w38 + w32*w34 + w32*w35 + w38
+    cdef double w39 = w17*w32
+    cdef double w40 = (c[C_c22]*c[C_c22])
+    cdef double w41 = w36*w40
+    c[C_J124] = c[C_c21]*w41 + c[C_c22]*w39 + w39 + w41
+    c[C_J123] = (c[C_c21]*c[C_c21]*c[C_c21])*w36 + w13*w32
+    cdef double w42 = 2*c[C_omega2]
+    cdef double w43 = 4*c[C_omega2]
+    cdef double w44 = c[C_c22]*w43
+    cdef double w45 = 1.0/(c[C_P1]*w42 + c[C_P2]*w42 + w40*w42 + w42 + w43*w5 + w44*w5 + w44)
+    cdef double w46 = c[C_Kvn]*c[C_omega2]*w45
+    c[C_J221] = w40*w46 + w46
+    cdef double w47 = w15*w40*w45
+    cdef double w48 = w15*w17*w45
+    cdef double w49 = w37*w48
+    c[C_J222] = c[C_c22]*w49 + w34*w47 + w35*w47 + w49
+    c[C_J224] = (c[C_c22]*c[C_c22]*c[C_c22])*w48 + w40*w48
+    cdef double w50 = w23*w48
+    cdef double w51 = w13*w47
+    c[C_J223] = c[C_c21]*w51 + c[C_c22]*w50 + w50 + w51
+    c[C_time_rate] = c[C_Omega]
+    c[C_forcing_period] = 0
 
 
 cdef inline void _rhs(double t, const double *y, const double *c, double *dy) noexcept nogil:
     """dy = f(t, y)."""
     cdef double w0 = (y[0]*y[0])
     cdef double w1 = (y[2]*y[2])
-    cdef double w2 = c[36]*y[1]
+    cdef double w2 = c[C_J124]*y[1]
     cdef double w3 = (y[3]*y[3])
     cdef double w4 = (y[1]*y[1])
-    cdef double w5 = c[36]*y[0]
-    cdef double w6 = c[41]*y[3]
-    cdef double w7 = c[41]*y[2]
-    dy[0] = -c[34]*y[0] - c[35]*y[1] - c[37]*w0*y[1] - c[37]*(y[1]*y[1]*y[1]) - c[33] + c[31]*y[1] - w1*w2 - w2*w3
-    dy[1] = -c[34]*y[1] + c[35]*y[0] + c[37]*w4*y[0] + c[37]*(y[0]*y[0]*y[0]) - c[31]*y[0] + w1*w5 + w3*w5
-    dy[2] = -c[38]*y[2] - c[39]*y[3] - c[40]*w1*y[3] - c[40]*(y[3]*y[3]*y[3]) + c[32]*y[3] - w0*w6 - w4*w6
-    dy[3] = -c[38]*y[3] + c[39]*y[2] + c[40]*w3*y[2] + c[40]*(y[2]*y[2]*y[2]) - c[32]*y[2] + w0*w7 + w4*w7
+    cdef double w5 = c[C_J124]*y[0]
+    cdef double w6 = c[C_J223]*y[3]
+    cdef double w7 = c[C_J223]*y[2]
+    dy[0] = (
+        -c[C_J121]*y[0] - c[C_J122]*y[1] - c[C_J123]*w0*y[1] - c[C_J123]*(y[1]*y[1]*y[1])
+        - c[C_J14r] + c[C_theta1]*y[1] - w1*w2 - w2*w3
+    )
+    dy[1] = (
+        -c[C_J121]*y[1] + c[C_J122]*y[0] + c[C_J123]*w4*y[0] + c[C_J123]*(y[0]*y[0]*y[0])
+        - c[C_theta1]*y[0] + w1*w5 + w3*w5
+    )
+    dy[2] = (
+        -c[C_J221]*y[2] - c[C_J222]*y[3] - c[C_J224]*w1*y[3] - c[C_J224]*(y[3]*y[3]*y[3])
+        + c[C_theta2]*y[3] - w0*w6 - w4*w6
+    )
+    dy[3] = (
+        -c[C_J221]*y[3] + c[C_J222]*y[2] + c[C_J224]*w3*y[2] + c[C_J224]*(y[2]*y[2]*y[2])
+        - c[C_theta2]*y[2] + w0*w7 + w4*w7
+    )
 
 
 cdef inline void _jacobian(double t, const double *y, const double *c, double *jac) noexcept nogil:
     """jac[i*N + j] = d f_i / d y_j."""
     cdef double w0 = 2*y[1]
-    cdef double w1 = c[37]*w0*y[0]
+    cdef double w1 = c[C_J123]*w0*y[0]
     cdef double w2 = (y[0]*y[0])
-    cdef double w3 = c[37]*w2
+    cdef double w3 = c[C_J123]*w2
     cdef double w4 = (y[1]*y[1])
-    cdef double w5 = c[37]*w4
+    cdef double w5 = c[C_J123]*w4
     cdef double w6 = (y[2]*y[2])
     cdef double w7 = (y[3]*y[3])
-    cdef double w8 = c[35] + c[36]*w6 + c[36]*w7 - c[31]
-    cdef double w9 = c[36]*w0
+    cdef double w8 = c[C_J122] + c[C_J124]*w6 + c[C_J124]*w7 - c[C_theta1]
+    cdef double w9 = c[C_J124]*w0
     cdef double w10 = 2*y[0]
-    cdef double w11 = c[36]*w10
-    cdef double w12 = c[41]*y[3]
-    cdef double w13 = 2*c[40]*y[2]*y[3]
-    cdef double w14 = c[40]*w6
-    cdef double w15 = c[40]*w7
-    cdef double w16 = c[39] + c[41]*w2 + c[41]*w4 - c[32]
-    cdef double w17 = c[41]*y[2]
-    jac[0] = -c[34] - w1
+    cdef double w11 = c[C_J124]*w10
+    cdef double w12 = c[C_J223]*y[3]
+    cdef double w13 = 2*c[C_J224]*y[2]*y[3]
+    cdef double w14 = c[C_J224]*w6
+    cdef double w15 = c[C_J224]*w7
+    cdef double w16 = c[C_J222] + c[C_J223]*w2 + c[C_J223]*w4 - c[C_theta2]
+    cdef double w17 = c[C_J223]*y[2]
+    jac[0] = -c[C_J121] - w1
     jac[1] = -w3 - 3*w5 - w8
     jac[2] = -w9*y[2]
     jac[3] = -w9*y[3]
     jac[4] = 3*w3 + w5 + w8
-    jac[5] = -c[34] + w1
+    jac[5] = -c[C_J121] + w1
     jac[6] = w11*y[2]
     jac[7] = w11*y[3]
     jac[8] = -w10*w12
     jac[9] = -w0*w12
-    jac[10] = -c[38] - w13
+    jac[10] = -c[C_J221] - w13
     jac[11] = -w14 - 3*w15 - w16
     jac[12] = w10*w17
     jac[13] = w0*w17
     jac[14] = 3*w14 + w15 + w16
-    jac[15] = -c[38] + w13
+    jac[15] = -c[C_J221] + w13
 
 
 cdef inline void _variational(double t, const double *y, const double *V, int m, const double *c,
                               double *dy, double *dV) noexcept nogil:
-    """dy = f(t, y) and dV = J(t, y) V for m tangent vectors, V[j*m + k] = component j of vector k."""
+    """dy = f(t, y) and dV = J(t, y) V for m tangent vectors, V[j*m + k] component j of vector k."""
     cdef int k
     cdef double w0 = (y[0]*y[0])
-    cdef double w1 = c[37]*w0
+    cdef double w1 = c[C_J123]*w0
     cdef double w2 = (y[2]*y[2])
-    cdef double w3 = c[36]*w2
+    cdef double w3 = c[C_J124]*w2
     cdef double w4 = (y[3]*y[3])
-    cdef double w5 = c[36]*w4
+    cdef double w5 = c[C_J124]*w4
     cdef double w6 = (y[1]*y[1])
-    cdef double w7 = c[37]*w6
-    cdef double w8 = c[41]*w0
-    cdef double w9 = c[41]*w6
-    cdef double w10 = c[40]*w2
-    cdef double w11 = c[40]*w4
+    cdef double w7 = c[C_J123]*w6
+    cdef double w8 = c[C_J223]*w0
+    cdef double w9 = c[C_J223]*w6
+    cdef double w10 = c[C_J224]*w2
+    cdef double w11 = c[C_J224]*w4
     cdef double w12 = 2*y[1]
-    cdef double w13 = c[37]*w12*y[0]
-    cdef double w14 = c[35] - c[31] + w3 + w5
-    cdef double w15 = c[36]*w12
+    cdef double w13 = c[C_J123]*w12*y[0]
+    cdef double w14 = c[C_J122] - c[C_theta1] + w3 + w5
+    cdef double w15 = c[C_J124]*w12
     cdef double w16 = 2*y[0]
-    cdef double w17 = c[36]*w16
-    cdef double w18 = c[41]*y[3]
-    cdef double w19 = 2*c[40]*y[2]*y[3]
-    cdef double w20 = c[39] - c[32] + w8 + w9
-    cdef double w21 = c[41]*y[2]
-    cdef double J_0_0 = -c[34] - w13
+    cdef double w17 = c[C_J124]*w16
+    cdef double w18 = c[C_J223]*y[3]
+    cdef double w19 = 2*c[C_J224]*y[2]*y[3]
+    cdef double w20 = c[C_J222] - c[C_theta2] + w8 + w9
+    cdef double w21 = c[C_J223]*y[2]
+    cdef double J_0_0 = -c[C_J121] - w13
     cdef double J_0_1 = -w1 - w14 - 3*w7
     cdef double J_0_2 = -w15*y[2]
     cdef double J_0_3 = -w15*y[3]
     cdef double J_1_0 = 3*w1 + w14 + w7
-    cdef double J_1_1 = -c[34] + w13
+    cdef double J_1_1 = -c[C_J121] + w13
     cdef double J_1_2 = w17*y[2]
     cdef double J_1_3 = w17*y[3]
     cdef double J_2_0 = -w16*w18
     cdef double J_2_1 = -w12*w18
-    cdef double J_2_2 = -c[38] - w19
+    cdef double J_2_2 = -c[C_J221] - w19
     cdef double J_2_3 = -w10 - 3*w11 - w20
     cdef double J_3_0 = w16*w21
     cdef double J_3_1 = w12*w21
     cdef double J_3_2 = 3*w10 + w11 + w20
-    cdef double J_3_3 = -c[38] + w19
-    dy[0] = -c[34]*y[0] - c[35]*y[1] - c[37]*(y[1]*y[1]*y[1]) - c[33] + c[31]*y[1] - w1*y[1] - w3*y[1] - w5*y[1]
-    dy[1] = -c[34]*y[1] + c[35]*y[0] + c[37]*(y[0]*y[0]*y[0]) - c[31]*y[0] + w3*y[0] + w5*y[0] + w7*y[0]
-    dy[2] = -c[38]*y[2] - c[39]*y[3] - c[40]*(y[3]*y[3]*y[3]) + c[32]*y[3] - w10*y[3] - w8*y[3] - w9*y[3]
-    dy[3] = -c[38]*y[3] + c[39]*y[2] + c[40]*(y[2]*y[2]*y[2]) - c[32]*y[2] + w11*y[2] + w8*y[2] + w9*y[2]
+    cdef double J_3_3 = -c[C_J221] + w19
+    dy[0] = (
+        -c[C_J121]*y[0] - c[C_J122]*y[1] - c[C_J123]*(y[1]*y[1]*y[1]) - c[C_J14r] + c[C_theta1]*y[1]
+        - w1*y[1] - w3*y[1] - w5*y[1]
+    )
+    dy[1] = (
+        -c[C_J121]*y[1] + c[C_J122]*y[0] + c[C_J123]*(y[0]*y[0]*y[0]) - c[C_theta1]*y[0] + w3*y[0]
+        + w5*y[0] + w7*y[0]
+    )
+    dy[2] = (
+        -c[C_J221]*y[2] - c[C_J222]*y[3] - c[C_J224]*(y[3]*y[3]*y[3]) + c[C_theta2]*y[3] - w10*y[3]
+        - w8*y[3] - w9*y[3]
+    )
+    dy[3] = (
+        -c[C_J221]*y[3] + c[C_J222]*y[2] + c[C_J224]*(y[2]*y[2]*y[2]) - c[C_theta2]*y[2] + w11*y[2]
+        + w8*y[2] + w9*y[2]
+    )
 
     for k in range(m):
         dV[0*m + k] = J_0_0*V[0*m + k] + J_0_1*V[1*m + k] + J_0_2*V[2*m + k] + J_0_3*V[3*m + k]
@@ -166,7 +299,7 @@ cdef inline void _variational(double t, const double *y, const double *V, int m,
 cdef inline double _divergence(double t, const double *y, const double *c) noexcept nogil:
     """The trace of the Jacobian: the local rate of phase-space volume change."""
     cdef double div
-    div = -2*c[34] - 2*c[38]
+    div = -2*c[C_J121] - 2*c[C_J221]
 
     return div
 

@@ -1,4 +1,9 @@
-from libc.math cimport NAN
+# The root finder the generated kernels call for RealRoot (derive/realroot.py): the k-th largest
+# root of a real-rooted polynomial whose coefficients are consecutive constants. Hand-written, so it
+# lives in the runtime; the build includes it before the kernels, with MAX_ROOT_DEGREE
+# (base/roots.py) in its prelude.
+
+from libc.math cimport NAN, sqrt, fabs
 
 
 cdef double _laguerre(const double *a, int m, double x) noexcept nogil:
@@ -59,12 +64,12 @@ cdef double _real_root(const double *c, int n, int k) noexcept nogil:
     deflated polynomial without a real root is caught before its iterate is polished onto a root
     found before.
     """
-    cdef double a[{{ max_degree + 1 }}]
-    cdef double full[{{ max_degree + 1 }}]
-    cdef double roots[{{ max_degree }}]
+    cdef double a[MAX_ROOT_DEGREE + 1]
+    cdef double full[MAX_ROOT_DEGREE + 1]
+    cdef double roots[MAX_ROOT_DEGREE]
     cdef double x, y, b, t, bound
     cdef int m, i, j, r
-    if n < 1 or k < 1 or k > n or n > {{ max_degree }} or c[n] == 0.0:
+    if n < 1 or k < 1 or k > n or n > MAX_ROOT_DEGREE or c[n] == 0.0:
         return NAN
     bound = 0.0
     for i in range(n + 1):
