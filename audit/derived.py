@@ -3,7 +3,7 @@
 Everything comes from the multiple-scales engine's paper variant (derive/models/pd_mms.py): the
 first-order terms, the named coefficients J, and the appendix's intermediate terms R, S (each
 equation row's secular coefficients before the projection), L (the projections) and D (the
-weights of the left eigenvector), named by derive/mms/forms.py `row_terms`.
+weights of the left eigenvector), named by derive/models/appendix_rows.py (the robots' `naming`).
 """
 
 from __future__ import annotations
@@ -55,9 +55,8 @@ def paper_split(d: dict) -> dict:
 @lru_cache(maxsize=2)
 def symbolic_terms(controller: str) -> dict:
     """name -> the derivation's expression of each appendix row term (R, S, Q, L, D), for corrections."""
-    from robochaos.derive.mms.forms import row_terms
-
-    return {s.name: sp.factor(sp.expand(e)) for s, e in row_terms(derivation("paper", controller)[0])}
+    res = derivation("paper", controller)[0]
+    return {s.name: sp.factor(sp.expand(e)) for s, e in res.problem.naming.extra_terms(res)}
 
 
 def evaluate(controller: str, params: dict) -> dict:

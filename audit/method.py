@@ -4,7 +4,7 @@ consistent multiple-scales derivation, each with its evidence (docs/mms.md has t
 from __future__ import annotations
 
 import robochaos
-from robochaos.derive.mms.harmonic import by_monomial, to_engine, to_sympy
+from robochaos.derive.mms.harmonic import by_monomial
 
 from . import compare, derived
 
@@ -39,13 +39,13 @@ def left_out_terms(d: dict, controller: str = "pd") -> list[dict]:
     D2 A_k at the point `d` (derived values by name), beside the largest kept coefficient of that mode."""
     res = derived.derivation("paper", controller)[0]
     rec = res.records[-1]  # order 3, where solvability is imposed
-    gens = [to_engine(g) for g in (*res.amplitudes, *res.conjugates)]
+    gens = [res.symbols.to_engine(g) for g in (*res.amplitudes, *res.conjugates)]
     names = [g.name for g in (*res.amplitudes, *res.conjugates)]
     rows = []
     for k, terms in rec.left_out.items():
         for nu, term in sorted(terms.items()):
             for mono, coeff in sorted(by_monomial(term, gens).items()):
-                value = compare._value(to_sympy(coeff), d)
+                value = compare._value(res.symbols.to_sympy(coeff), d)
                 rows.append(
                     {
                         "mode": k + 1,

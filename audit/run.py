@@ -253,11 +253,10 @@ def eq19_verdict(res) -> compare.Verdict:
     amplitudes (theta_k0 = A_k e^{i omega_k T0}) and the factor i omega_k of D0 dropped. Both
     matrices are non-singular, so eq. 20 (D1 A_k = 0) follows from either."""
     from robochaos.derive.appendix import equations as eqs
-    from robochaos.derive.mms.harmonic import to_sympy
 
     rec = res.records[0]  # order 2
     n = len(res.amplitudes)
-    secular = [[sp.expand(to_sympy(rec.secular[k][i])) for i in range(n)] for k in range(n)]
+    secular = [[sp.expand(res.symbols.to_sympy(rec.secular[k][i])) for i in range(n)] for k in range(n)]
     byname = {s.name: s for row in secular for e in row for s in e.free_symbols}
     derived_m = sp.Matrix(n, n, lambda i, k: secular[k][i].coeff(byname[f"D1A{k + 1}"]))
     printed = eqs.eq19_matrix()

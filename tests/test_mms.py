@@ -1,5 +1,7 @@
 """The multiple-scales engine against textbook results, linear algebra and bad input."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 import sympy as sp
@@ -359,3 +361,68 @@ def test_fifth_order_gives_the_second_order_duffing_backbone():
     A, Ab = res.amplitudes[0], res.conjugates[0]
     expected = sp.I * (3 * alpha / (2 * w0) * A**2 * Ab - 15 * alpha**2 / (16 * w0**3) * A**3 * Ab**2)
     assert sp.simplify(resolve(res.amplitude_equations[0], res.intermediates) - expected) == 0
+
+
+def _renamed(prob, name, assumptions):
+    """`prob` with its cubic coefficient alpha replaced by a symbol of the same name and other
+    assumptions (two problems that share a name but not a symbol)."""
+    old = next(p.symbol for p in prob.parameters if p.name == "alpha")
+    new = sp.Symbol("alpha", **assumptions)
+    return dataclasses.replace(
+        prob,
+        name=name,
+        equations=tuple(e.xreplace({old: new}) for e in prob.equations),
+        parameters=tuple(dataclasses.replace(p, symbol=new) if p.symbol == old else p for p in prob.parameters),
+    )
+
+
+def test_two_derivations_run_side_by_side():
+    """Each derivation has its own symbol table: two at once, in threads, whose problems give one name
+    (alpha) different assumptions, give what each gives alone (a module-global table, reset by
+    every derivation, mixed them up)."""
+    import sys
+    import threading
+
+    base = load_problem_file(ROOT / "examples" / "duffing.py")
+    probs = [_renamed(base, "a", {"real": True}), _renamed(base, "b", {"positive": True})]
+    alone = [sp.srepr(solve(p).amplitude_equations) for p in probs]
+    together, errors = [None, None], []
+    start = threading.Barrier(2)
+
+    def run(i):
+        try:
+            start.wait()
+            for _ in range(3):
+                together[i] = sp.srepr(solve(probs[i]).amplitude_equations)
+        except Exception as exc:  # reported below
+            errors.append(exc)
+
+    old = sys.getswitchinterval()
+    sys.setswitchinterval(1e-6)
+    try:
+        threads = [threading.Thread(target=run, args=(i,)) for i in range(2)]
+        for th in threads:
+            th.start()
+        for th in threads:
+            th.join()
+    finally:
+        sys.setswitchinterval(old)
+    assert not errors and together == alone and alone[0] != alone[1]
+
+
+def test_a_naming_hook_names_the_coefficients():
+    """MMSProblem.naming renames a system's coefficients (the default is the paper's J convention)."""
+    from robochaos.derive.mms.forms import slow_flow_system
+    from robochaos.derive.mms.naming import Naming
+
+    class Mine(Naming):
+        def names(self, k, monomial, res):
+            re, im = super().names(k, monomial, res)
+            return "my_" + re, "my_" + im
+
+    prob = load_problem_file(ROOT / "examples" / "duffing.py")
+    _, default = slow_flow_system(solve(prob), "d", "d")
+    _, mine = slow_flow_system(solve(dataclasses.replace(prob, naming=Mine())), "d", "d")
+    assert {c.name for c in default} >= {"J121", "J123"}
+    assert [c.name for c in mine] == ["my_" + c.name for c in default]
+    assert [c.expression for c in mine] == [c.expression for c in default]

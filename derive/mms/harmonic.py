@@ -7,8 +7,8 @@ exponentials X_j = exp(i sigma_j T_p). d/dtau = D0 + eps D1 + eps^2 D2 + ... (eq
 through a `SlowCalculus`, which knows D0 (multiply by i nu.f) and the chain rule for D_p.
 
 The coefficients are symengine expressions: the expansion is the hot loop of `make derive`
-and symengine expands products far faster than sympy. Everything enters and leaves as sympy
-(`to_engine`, `to_sympy`), so no symengine object escapes this module.
+and symengine expands products far faster than sympy. They enter and leave as sympy through the
+derivation's `SymbolTable` (symengine keeps a symbol's name, not its assumptions).
 """
 
 from __future__ import annotations
@@ -20,35 +20,41 @@ import sympy as sp
 
 from ..system import SystemDefinitionError
 
-_symbols: dict = {}  # name -> the sympy Symbol (with its assumptions) it came from
 _j = sp.Symbol("imaginary_unit", real=True)
 J = se.Symbol("imaginary_unit")  # i, as a symbol: symengine cannot substitute I -> -I
 _J_POWERS = 7  # products of three factors linear in J, times D0's J, stay below J^7
 
 
-def reset_symbols():
-    """Start a new problem: its symbols may reuse names of an earlier problem's (other assumptions)."""
-    _symbols.clear()
+class SymbolTable:
+    """The sympy symbols of one derivation by name, with their assumptions: symengine keeps names
+    only, so every conversion back goes through the table of the derivation it belongs to (one per
+    derivation, so two can run side by side)."""
 
+    def __init__(self):
+        self._by_name: dict = {}
 
-def to_engine(expr):
-    """sympy -> symengine, with i as the symbol J."""
-    expr = sp.sympify(expr)
-    for s in expr.free_symbols:
-        old = _symbols.setdefault(s.name, s)
-        if old != s:
-            raise SystemDefinitionError(
-                f"two different symbols are named `{s.name}` ({old.assumptions0} and {s.assumptions0})"
-            )
-    return se.sympify(expr.xreplace({sp.I: _j}))
+    def to_engine(self, expr):
+        """sympy -> symengine, with i as the symbol J."""
+        expr = sp.sympify(expr)
+        for s in expr.free_symbols:
+            old = self._by_name.setdefault(s.name, s)
+            if old != s:
+                raise SystemDefinitionError(
+                    f"two different symbols are named `{s.name}` ({old.assumptions0} and {s.assumptions0})"
+                )
+        return se.sympify(expr.xreplace({sp.I: _j}))
 
+    def to_sympy(self, expr):
+        """symengine -> sympy, J back to I and every symbol with its assumptions."""
+        out = sp.sympify(expr._sympy_() if hasattr(expr, "_sympy_") else expr)
+        table = {s: self._by_name.get(s.name, s) for s in out.free_symbols}
+        table[sp.Symbol("imaginary_unit")] = sp.I
+        return out.xreplace(table)
 
-def to_sympy(expr):
-    """symengine -> sympy, J back to I and every symbol with its assumptions."""
-    out = sp.sympify(expr._sympy_() if hasattr(expr, "_sympy_") else expr)
-    table = {s: _symbols.get(s.name, s) for s in out.free_symbols}
-    table[sp.Symbol("imaginary_unit")] = sp.I
-    return out.xreplace(table)
+    def real_imag(self, expr):
+        """(Re, Im) of a sympy expression polynomial in I over real symbols."""
+        re, im = split_j(self.to_engine(expr))
+        return self.to_sympy(re), self.to_sympy(im)
 
 
 def split_j(e):
@@ -100,15 +106,17 @@ def by_monomial(e, gens):
 
 
 class SlowCalculus:
-    """The derivative rules: fast frequencies and D_p of each slow symbol."""
+    """The derivative rules: fast frequencies and D_p of each slow symbol (symengine)."""
 
-    def __init__(self, frequencies, order):
+    def __init__(self, frequencies, order, symbols: SymbolTable):
         self.frequencies = tuple(frequencies)
         self.order = order
         self.rules = {}  # symbol -> {p: D_p symbol}
+        self._engine_omega = {}
+        self._symbols = symbols
 
     def set_rule(self, symbol, p, value):
-        self.rules.setdefault(to_engine(symbol), {})[p] = to_engine(value)
+        self.rules.setdefault(self._symbols.to_engine(symbol), {})[p] = self._symbols.to_engine(value)
 
     def slow_derivative(self, c, p):
         """D_p c by the chain rule over the slow symbols in c (symengine in and out)."""
@@ -123,7 +131,9 @@ class SlowCalculus:
         return sum((k * f for k, f in zip(nu, self.frequencies)), sp.Integer(0))
 
     def engine_omega(self, nu):
-        return to_engine(self.omega(nu))
+        if nu not in self._engine_omega:
+            self._engine_omega[nu] = self._symbols.to_engine(self.omega(nu))
+        return self._engine_omega[nu]
 
 
 class Series:
@@ -134,13 +144,9 @@ class Series:
         self.terms = {k: v for k, v in (terms or {}).items() if v != 0 and k[0] <= order}
 
     @classmethod
-    def from_sympy(cls, terms, order):
-        return cls({k: to_engine(v) for k, v in terms.items()}, order)
-
-    @classmethod
     def constant(cls, value, order, n, nu):
-        """value * eps^n * exp(i nu.f T0)."""
-        return cls({(n, tuple(nu)): to_engine(value)}, order)
+        """value (symengine) * eps^n * exp(i nu.f T0)."""
+        return cls({(n, tuple(nu)): value}, order)
 
     def __mul__(self, other):
         out = defaultdict(lambda: se.Integer(0))
@@ -164,9 +170,3 @@ class Series:
     def at_order(self, n):
         """{nu: coefficient} of the eps^n terms (symengine)."""
         return {nu: c for (m, nu), c in self.terms.items() if m == n}
-
-
-def real_imag(expr):
-    """(Re, Im) of a sympy expression polynomial in I over real symbols."""
-    re, im = split_j(to_engine(expr))
-    return to_sympy(re), to_sympy(im)

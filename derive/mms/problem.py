@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from ..system import Parameter, SystemDefinitionError
+from .naming import Naming
 
 FORCING = sp.Symbol("Omega_f", positive=True)  # the forcing frequency, in resonance relations
 
@@ -78,9 +79,9 @@ class MMSProblem:
     forcing_factor: sp.Expr | None = None  # a complex scalar the order-1 forcing is a real vector times
     time_rate: sp.Expr = sp.Integer(1)
     notes: str = field(default="")
-    # letters naming each mode's per-row secular coefficients as the paper does (PD: R, S;
-    # computed torque: Q, R), with the projections L and weights D; empty: not named
-    row_letters: tuple = ()
+    # how the slow flow's coefficients are named (derive/mms/naming.py): the paper's J convention by
+    # default; the robots' paper variants add the appendix's per-row terms (derive/models/appendix_rows.py)
+    naming: Naming = field(default_factory=Naming)
 
     def __post_init__(self):
         n = len(self.coordinates)

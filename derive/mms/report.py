@@ -9,7 +9,7 @@ import sympy as sp
 from ..realroot import RealRoot
 from .engine import MMSResult
 from .forms import name_coefficients, polar_form
-from .harmonic import by_monomial, to_engine, to_sympy
+from .harmonic import by_monomial
 
 _MAX_OPS = 300  # longer expressions are summarised (they are in system.json and the kernels)
 _MAX_OPS_LEFT_OUT = 40  # a left-out term's coefficient longer than this is given by its size
@@ -48,11 +48,11 @@ def _tex(expr) -> str:
 
 def _by_amplitudes(term, res: MMSResult) -> str:
     """A term (symengine) as its monomials in the amplitudes, each with its coefficient (or its size, if long)."""
-    gens = [to_engine(g) for g in (*res.amplitudes, *res.conjugates)]
+    gens = [res.symbols.to_engine(g) for g in (*res.amplitudes, *res.conjugates)]
     parts = []
     for mono, coeff in sorted(by_monomial(term, gens).items()):
-        m = sp.Mul(*(to_sympy(g) ** e for g, e in zip(gens, mono)))
-        coeff = to_sympy(coeff)
+        m = sp.Mul(*(res.symbols.to_sympy(g) ** e for g, e in zip(gens, mono)))
+        coeff = res.symbols.to_sympy(coeff)
         ops = sp.count_ops(coeff)
         c = (
             f"\\left({latex(coeff)}\\right)"
@@ -143,7 +143,7 @@ def derivation_markdown(res: MMSResult, system, coeffs, source: str, input_hash:
                 f"projected on its left eigenvector give the solvability condition, solved for "
                 f"$D_{{{rec.order - 1}}} A_{k + 1}$:",
                 "",
-                f"$$D_{{{rec.order - 1}}} A_{k + 1} = {_tex(to_sympy(rec.solution[k]))}$$",
+                f"$$D_{{{rec.order - 1}}} A_{k + 1} = {_tex(res.symbols.to_sympy(rec.solution[k]))}$$",
             ]
             if rec.left_out.get(k):
                 L += [

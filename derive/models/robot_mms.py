@@ -18,8 +18,10 @@ import sympy as sp
 
 from ..mms.engine import solve
 from ..mms.forms import slow_flow_system
+from ..mms.naming import Naming
 from ..mms.problem import FORCING, MMSProblem, Ordering, Resonance, omega
 from . import robot2r as r
+from .appendix_rows import AppendixRows
 
 VARIANTS = ("paper", "consistent")
 E1, E2 = sp.symbols("E1 E2", real=True)  # the forcing is Af (i E1 + E2) e^{i tau} + c.c. (eq. 15, the paper's Ew1)
@@ -28,7 +30,7 @@ sigma1 = sp.Symbol("sigma1", real=True)
 
 def problem(name, description, torque, parameters, derived, E1_value, variant, row_letters=()) -> MMSProblem:
     """The robot's MMS problem for `variant`; E1_value defines E1 (E2 = Kvn/2 for both controllers);
-    row_letters name the appendix's per-row terms (PD: R, S; computed torque: Q, R)."""
+    row_letters name the appendix's per-row terms of the paper variant (PD: R, S; computed torque: Q, R)."""
     if variant == "paper":
         ordering = Ordering(
             "paper",
@@ -66,7 +68,7 @@ def problem(name, description, torque, parameters, derived, E1_value, variant, r
         combine_resonances=combine,
         forcing_factor=factor,
         time_rate=r.Omega,
-        row_letters=row_letters if variant == "paper" else (),
+        naming=AppendixRows(row_letters) if variant == "paper" and row_letters else Naming(),
     )
 
 
