@@ -35,6 +35,7 @@ from .api import (
     continuation,
     fixed_points,
     grid,
+    keys,
     load,
     load_slow_flow,
     lyapunov,
@@ -94,5 +95,6 @@ __all__ = [
     "CLASSES",
     "FLOQUET_CLASSES",
     "STATUSES",
+    "keys",
     *_SYMBOLIC,
 ]

@@ -9,11 +9,13 @@ by content; the built-in systems need no sympy at all. docs/api.md is a worked s
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from .runtime import registry
+from .runtime import keys, registry
 from .runtime.backends import make_backend
 from .runtime.continuation import Branch, Event, continue_fixed_points, continue_orbits
 from .runtime.grid import Grid, parse_axis
@@ -30,13 +32,24 @@ from .runtime.sweep import MAP_DEFAULTS, Sweep, run
 from .runtime.trajectory import Trajectory
 from .runtime.trajectory import trajectory as _trajectory
 
+if TYPE_CHECKING:
+    import xarray
+
+# What the calls accept: a system is a built-in name, a system file (.py), a generated folder, a Model,
+# or a System / MMSProblem object (derived on first use); a start a start's name or a state vector;
+# an axis a sequence of values or the text `start:stop:count` / `a,b,c`.
+SystemLike = str | Path | Model | Any
+Start = str | Sequence[float] | np.ndarray
+Values = str | Sequence[float] | np.ndarray
+Axes = Mapping[str, Values]
+
 
 def builtin_systems() -> list[str]:
     """The names and aliases of the built-in systems (from generated/index.json)."""
     return registry.names()
 
 
-def _resolve(system, kind: str, builtin) -> Model:
+def _resolve(system: SystemLike, kind: str, builtin) -> Model:
     """A Model as it is; a built-in name through `builtin(name)`; a system file (a path ending in
     .py, or any existing file: derive refuses what is not Python) derived as `kind` (its `system`
     or the slow flow of its `problem`); a generated folder; else an object to derive."""
@@ -54,7 +67,7 @@ def _resolve(system, kind: str, builtin) -> Model:
     return Model((pipeline.derived_system if kind == "system" else pipeline.derived_problem)(system))
 
 
-def load(system) -> Model:
+def load(system: SystemLike) -> Model:
     """The compiled full equations of `system`.
 
     Parameters
@@ -80,7 +93,7 @@ def load(system) -> Model:
 PRINTED = "printed"  # the variant built from the paper's printed formulas (robochaos.audit.recipe)
 
 
-def load_slow_flow(system, variant: str | None = None) -> Model:
+def load_slow_flow(system: SystemLike, variant: str | None = None) -> Model:
     """The compiled slow flow (multiple scales) of `system`.
 
     Parameters
@@ -112,7 +125,13 @@ def load_slow_flow(system, variant: str | None = None) -> Model:
 
 
 def lyapunov(
-    system, params: dict | None = None, start="rest", *, exponents: int | None = None, record: bool = False, **settings
+    system: SystemLike,
+    params: dict | None = None,
+    start: Start = "rest",
+    *,
+    exponents: int | None = None,
+    record: bool = False,
+    **settings: Any,
 ) -> LyapunovResult:
     """The Lyapunov spectrum of the full equations (Benettin's method on the variational equations).
 
@@ -140,7 +159,13 @@ def lyapunov(
     return lyapunov_spectrum(load(system), params, start, exponents=exponents, record=record, **settings)
 
 
-def trajectory(system, times, params: dict | None = None, start="rest", **settings) -> Trajectory:
+def trajectory(
+    system: SystemLike,
+    times: Sequence[float] | np.ndarray,
+    params: dict | None = None,
+    start: Start = "rest",
+    **settings: Any,
+) -> Trajectory:
     """The states sampled at `times` by the compiled integrator.
 
     Parameters
@@ -160,7 +185,7 @@ def trajectory(system, times, params: dict | None = None, start="rest", **settin
     return _trajectory(load(system), times, params, start, **settings)
 
 
-def coefficients(system, params: dict | None = None, variant: str | None = None) -> dict:
+def coefficients(system: SystemLike, params: dict | None = None, variant: str | None = None) -> dict:
     """Every named constant of a slow flow (omega_k, c_jk, F, sigma, J121, ...) at `params`, from
     the generated constants.py (the kernels' expressions in plain Python: no compiler, so a first
     look takes a second, not a build).
@@ -179,7 +204,7 @@ def coefficients(system, params: dict | None = None, variant: str | None = None)
 
 
 def fixed_points(
-    system,
+    system: SystemLike,
     params: dict | None = None,
     variant: str | None = None,
     *,
@@ -198,7 +223,9 @@ def fixed_points(
     return _fixed_points(load_slow_flow(system, variant), params, starts=starts, seed=seed, rh_rtol=rh_rtol)
 
 
-def orbit(system, params: dict | None = None, start="rest", *, period_multiple: int = 1, **settings) -> PeriodicOrbit:
+def orbit(
+    system: SystemLike, params: dict | None = None, start: Start = "rest", *, period_multiple: int = 1, **settings: Any
+) -> PeriodicOrbit:
     """The period-k orbit of a periodically forced system (System.period) reached from `start`:
     shooting on x(t0 + kT) - x(t0) after `transient_periods` forcing periods, with the monodromy
     matrix from the compiled variational equations.
@@ -225,15 +252,15 @@ def orbit(system, params: dict | None = None, start="rest", *, period_multiple: 
 
 
 def orbits(
-    system,
+    system: SystemLike,
     params: dict | None = None,
-    starts=("rest",),
+    starts: Sequence[Start] = ("rest",),
     *,
     random: int = 0,
     radius: float = 1.0,
     seed: int = SEED,
     period_multiple: int = 1,
-    **settings,
+    **settings: Any,
 ) -> list[PeriodicOrbit]:
     """Coexisting period-k orbits: `orbit` from each of `starts` and from `random` seeded states
     uniform in [-radius, radius]^n; the distinct ones found, stable first."""
@@ -250,19 +277,19 @@ def orbits(
 
 
 def continuation(
-    system,
+    system: SystemLike,
     parameter: str,
-    span,
+    span: tuple[float, float],
     params: dict | None = None,
     *,
     kind: str = "orbit",
-    start="rest",
+    start: Start = "rest",
     variant: str | None = None,
     period_multiple: int = 1,
     switch: bool = True,
-    out=None,
+    out: str | Path | None = None,
     command: str = "",
-    **settings,
+    **settings: Any,
 ) -> list[Branch]:
     """Pseudo-arclength continuation in one parameter, with bifurcations detected and located.
 
@@ -325,20 +352,20 @@ def continuation(
 
 
 def bifurcation_diagram(
-    system,
+    system: SystemLike,
     parameter: str,
-    values,
+    values: Values,
     params: dict | None = None,
     *,
-    start="rest",
-    out=None,
-    branches=None,
+    start: Start = "rest",
+    out: str | Path | None = None,
+    branches: Sequence[Branch] | None = None,
     state: str | None = None,
     threads: int | None = None,
     scheduler: str | None = None,
     progress: bool = False,
-    **settings,
-):
+    **settings: Any,
+) -> xarray.Dataset:
     """The stroboscopic bifurcation diagram over one parameter: `chaos_map(..., method="strobe")`
     (the state once per forcing period after `strobe_transient` periods, for `strobe_periods`
     periods, and the largest Lyapunov exponent), in parallel on the map backends, resumable.
@@ -371,7 +398,7 @@ def bifurcation_diagram(
     return ds
 
 
-def grid(axes, params: dict | None = None) -> Grid:
+def grid(axes: Axes, params: dict | None = None) -> Grid:
     """A map's grid: `axes` name -> values (a sequence, or text `start:stop:count` / `a,b,c`), in order
     (the last varies fastest), and fixed parameter values `params`."""
     if not hasattr(axes, "items"):
@@ -386,16 +413,16 @@ def grid(axes, params: dict | None = None) -> Grid:
 
 
 def sweep(
-    system,
-    axes,
+    system: SystemLike,
+    axes: Axes,
     params: dict | None = None,
     *,
     method: str = "full",
     variant: str | None = None,
-    slow_flow=None,
-    start="rest",
+    slow_flow: SystemLike | None = None,
+    start: Start = "rest",
     rh_rtol: float = RH_RTOL,
-    **settings,
+    **settings: Any,
 ) -> Sweep:
     """The sweep `chaos_map` runs (for `describe()`, `key`, or running it on a backend of your own)."""
     full = load(system) if method in ("full", "both", "floquet", "strobe") else None
@@ -406,22 +433,22 @@ def sweep(
 
 
 def chaos_map(
-    system,
-    axes,
+    system: SystemLike,
+    axes: Axes,
     params: dict | None = None,
     *,
     method: str = "full",
     variant: str | None = None,
-    slow_flow=None,
-    start="rest",
+    slow_flow: SystemLike | None = None,
+    start: Start = "rest",
     rh_rtol: float = RH_RTOL,
-    out=None,
+    out: str | Path | None = None,
     threads: int | None = None,
     scheduler: str | None = None,
     progress: bool = False,
     replace_stale: bool = False,
-    **settings,
-):
+    **settings: Any,
+) -> xarray.Dataset:
     """A chaos map: every point of a grid over the system's own parameters, as an `xarray.Dataset`.
 
     Parameters
@@ -514,6 +541,7 @@ __all__ = [
     "continuation",
     "fixed_points",
     "grid",
+    "keys",
     "load",
     "load_slow_flow",
     "lyapunov",

@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from . import keys
 from .point import FLAGS
 
 
@@ -29,10 +30,10 @@ def assemble(sweep, done: dict) -> dict:
         arr = np.array([done[i][f.name] for i in range(sweep.grid.size)], dtype=float if f.kind == "f" else np.int32)
         data[f.name] = arr.reshape(shape)
     for prefix in sweep.prefixes:
-        texts = [done[i].get(f"{prefix}_reason", "") for i in range(sweep.grid.size)]
+        texts = [done[i].get(keys.field(prefix, "reason"), "") for i in range(sweep.grid.size)]
         table = sorted(set(texts))
-        data[f"{prefix}_reason"] = np.array([table.index(t) for t in texts], dtype=np.int32).reshape(shape)
-        data[f"{prefix}_reasons"] = table
+        data[keys.field(prefix, "reason")] = np.array([table.index(t) for t in texts], dtype=np.int32).reshape(shape)
+        data[keys.field(prefix, "reasons")] = table
     return data
 
 
@@ -67,13 +68,13 @@ def to_dataset(sweep, data: dict, meta: dict) -> xr.Dataset:
             attrs.update(flag_values=np.arange(len(names), dtype=np.int32), flag_meanings=" ".join(names))
         variables[f.name] = (dims, data[f.name], attrs)
     for prefix in sweep.prefixes:
-        variables[f"{prefix}_reason"] = (
+        variables[keys.field(prefix, "reason")] = (
             dims,
-            data[f"{prefix}_reason"],
+            data[keys.field(prefix, "reason")],
             {
                 "long_name": "why the point failed: index into the attribute `reasons` (0 = none)",
                 "units": "1",
-                "reasons": json.dumps(data[f"{prefix}_reasons"]),
+                "reasons": json.dumps(data[keys.field(prefix, "reasons")]),
             },
         )
     attrs = {

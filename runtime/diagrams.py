@@ -9,13 +9,14 @@ from pathlib import Path
 
 import numpy as np
 
+from . import keys
 from .branches import MARKERS
 
 
 def strobe_samples(ds, state: str) -> np.ndarray:
     """(points, periods) array of one state's stroboscopic samples from a strobe map Dataset."""
-    keys = sorted((v for v in ds.data_vars if v.startswith(f"st_{state}_")), key=lambda v: int(v.rsplit("_", 1)[1]))
-    return np.stack([ds[k].values for k in keys], axis=-1)
+    samples = keys.strobe_samples(ds.data_vars, state)
+    return np.stack([ds[k].values for k in samples], axis=-1)
 
 
 def plot(ds, model, path: Path, state: str | None = None, branches=None):

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..base.seeds import SEED
+from . import keys
 from .lyapunov import lyapunov_spectrum
 from .orbit import ORBIT_DEFAULTS, periodic_orbit, stability
 from .stability import fixed_points
@@ -78,7 +79,7 @@ def slow_fields(slow) -> list[Field]:
         Field("sf_status", "s", "slow-flow outcome"),
         *[
             Field(
-                f"sf_{w}",
+                keys.frequency(w),
                 "f",
                 f"natural frequency {w} of the slow flow's linear part (per unit "
                 f"{slow.manifest['time']}; 1 is the forcing frequency)",
@@ -90,15 +91,21 @@ def slow_fields(slow) -> list[Field]:
         Field("sf_n_stable", "i", "of them asymptotically stable (Routh-Hurwitz)"),
         *[
             Field(
-                f"sf_fp_{lab}", "f", f"slow-flow fixed point nearest the desired motion: {lab}", slow.units.get(s, "1")
+                keys.fixed_point(lab),
+                "f",
+                f"slow-flow fixed point nearest the desired motion: {lab}",
+                slow.units.get(s, "1"),
             )
             for s, lab in zip(slow.states, slow.state_labels)
         ],
         Field("sf_fp_residual", "f", "max |rhs| at that fixed point", t),
-        *[Field(f"sf_a{k}", "f", f"characteristic polynomial coefficient a{k} (eq. 30-31)") for k in range(n, -1, -1)],
+        *[
+            Field(keys.characteristic(k), "f", f"characteristic polynomial coefficient a{k} (eq. 30-31)")
+            for k in range(n, -1, -1)
+        ],
         Field("sf_h1", "f", "h1 = min a_i (eq. 35)"),
         *[
-            Field(f"sf_h{k}", "f", f"Hurwitz determinant Delta_{k} (eq. 35's h{k} for four states)")
+            Field(keys.hurwitz(k), "f", f"Hurwitz determinant Delta_{k} (eq. 35's h{k} for four states)")
             for k in range(2, n)
         ],
         Field("sf_lambda1", "f", "largest Lyapunov exponent of the slow flow (NaN where Routh-Hurwitz decided)", t),
@@ -115,7 +122,7 @@ def full_fields(full) -> list[Field]:
         *_block_fields("full", full),
         *[
             Field(
-                f"full_track_{n}",
+                keys.tracking(n),
                 "f",
                 f"largest |{n}| after the transient (the tracking error of a robot: {n}_d - {n})",
                 full.units.get(n, "1"),
@@ -129,18 +136,18 @@ def _block_fields(prefix: str, model) -> list[Field]:
     """The error and block statistics of the largest exponent (runtime/lyapunov.py)."""
     t = _per_time(model)
     return [
-        Field(f"{prefix}_stderr", "f", "its standard error over blocks", t),
-        Field(f"{prefix}_first_block", "f", "its estimate over the first block", t),
-        Field(f"{prefix}_last_block", "f", "its estimate over the last block", t),
-        Field(f"{prefix}_positive_fraction", "f", "the fraction of blocks where it is positive"),
+        Field(keys.field(prefix, "stderr"), "f", "its standard error over blocks", t),
+        Field(keys.field(prefix, "first_block"), "f", "its estimate over the first block", t),
+        Field(keys.field(prefix, "last_block"), "f", "its estimate over the last block", t),
+        Field(keys.field(prefix, "positive_fraction"), "f", "the fraction of blocks where it is positive"),
         Field(
-            f"{prefix}_settling_time",
+            keys.field(prefix, "settling_time"),
             "f",
             "transient_chaos: the model time where it settles (NaN otherwise)",
             model.units.get(model.manifest["time"], "1"),
         ),
         Field(
-            f"{prefix}_stop_time",
+            keys.field(prefix, "stop_time"),
             "f",
             "the model time where the run ended (t_end; earlier where the "
             "sequential rule settled the verdict; transient + one forcing period "
@@ -155,22 +162,28 @@ def blank(fields) -> dict:
 
 
 def failed(rec: dict, prefix: str, reason: str) -> dict:
-    rec[f"{prefix}_class"] = FLOQUET_CLASSES.index("not_found") if prefix == "fl" else CLASSES.index("failed")
-    rec[f"{prefix}_status"] = STATUSES.index("failed")
-    rec[f"{prefix}_reason"] = reason
+    k = lambda name: keys.field(prefix, name)  # noqa: E731
+    rec[k("class")] = FLOQUET_CLASSES.index("not_found") if prefix == "fl" else CLASSES.index("failed")
+    rec[k("status")] = STATUSES.index("failed")
+    rec[k("reason")] = reason
     return rec
 
 
 def _lyapunov_into(rec: dict, prefix: str, model, params, start, settings):
     res = lyapunov_spectrum(model, params, start, exponents=1, **settings)
-    rec[f"{prefix}_status"] = _STATUS_OF[res.status]
-    rec[f"{prefix}_reason"] = "" if res.status == "ok" else res.message
-    rec[f"{prefix}_class"] = _CLASS_OF.get(res.verdict, CLASSES.index("failed"))
-    rec[f"{prefix}_lambda1"], rec[f"{prefix}_stderr"] = res.exponents[0], res.stderr[0]
-    rec[f"{prefix}_first_block"], rec[f"{prefix}_last_block"] = res.largest_first_block, res.largest_last_block
-    rec[f"{prefix}_positive_fraction"] = res.positive_block_fraction
-    rec[f"{prefix}_settling_time"] = math.nan if res.settling_time is None else res.settling_time
-    rec[f"{prefix}_stop_time"] = res.t_stop
+    values = {
+        "status": _STATUS_OF[res.status],
+        "reason": "" if res.status == "ok" else res.message,
+        "class": _CLASS_OF.get(res.verdict, CLASSES.index("failed")),
+        "lambda1": res.exponents[0],
+        "stderr": res.stderr[0],
+        "first_block": res.largest_first_block,
+        "last_block": res.largest_last_block,
+        "positive_fraction": res.positive_block_fraction,
+        "settling_time": math.nan if res.settling_time is None else res.settling_time,
+        "stop_time": res.t_stop,
+    }
+    rec.update({keys.field(prefix, name): v for name, v in values.items()})
     return res
 
 
@@ -189,7 +202,7 @@ def slowflow_point(slow, params, settings, rh_rtol, fps=None) -> dict:
     flow's largest Lyapunov exponent (a record of sf_* fields). `fps`: fixed points already found
     (default: FP_STARTS seeded Newton starts)."""
     c = slow.constants(params)
-    rec = {f"sf_{n}": v for n, v in zip(slow.manifest["constants"], c) if _OMEGA.fullmatch(n)}
+    rec = {keys.frequency(n): v for n, v in zip(slow.manifest["constants"], c) if _OMEGA.fullmatch(n)}
     if not np.all(np.isfinite(c)):
         bad = [n for n, v in zip(slow.manifest["constants"], c) if not math.isfinite(v)]
         return failed(
@@ -205,11 +218,11 @@ def slowflow_point(slow, params, settings, rh_rtol, fps=None) -> dict:
     if fps:
         f = fps[0]  # sorted by amplitude: the response nearest the desired motion
         rh = f.routh_hurwitz
-        rec.update({f"sf_fp_{n}": v for n, v in zip(slow.state_labels, f.state)})
+        rec.update({keys.fixed_point(n): v for n, v in zip(slow.state_labels, f.state)})
         rec["sf_fp_residual"] = f.residual
-        rec.update({f"sf_a{k}": v for k, v in zip(range(len(rh.a) - 1, -1, -1), rh.a)})
+        rec.update({keys.characteristic(k): v for k, v in zip(range(len(rh.a) - 1, -1, -1), rh.a)})
         rec["sf_h1"] = rh.h1
-        rec.update({f"sf_h{k}": h for k, h in enumerate(rh.hurwitz, 2)})
+        rec.update({keys.hurwitz(k): h for k, h in enumerate(rh.hurwitz, 2)})
         if rh.verdict == "asymptotically stable":
             rec.update(sf_class=CLASSES.index("stable_routh_hurwitz"), sf_status=0, sf_reason="")
             return rec
@@ -221,7 +234,7 @@ def full_point(full, params, start, settings) -> dict:
     """The full equations' largest exponent from `start` and the errors on the attractor (full_* fields)."""
     rec = {}
     res = _lyapunov_into(rec, "full", full, params, start, settings)
-    rec.update({f"full_track_{n}": v for n, v in res.tracking_error.items()} if res.status == "ok" else {})
+    rec.update({keys.tracking(n): v for n, v in res.tracking_error.items()} if res.status == "ok" else {})
     return rec
 
 
@@ -234,7 +247,7 @@ def floquet_fields(full, settings) -> list[Field]:
         Field("fl_status", "s", "shooting outcome"),
         Field("fl_max_modulus", "f", "largest Floquet multiplier modulus"),
         *[
-            Field(f"fl_mult{k}_{part}", "f", f"Floquet multiplier {k} (largest modulus first), {name} part")
+            Field(keys.multiplier(k, part), "f", f"Floquet multiplier {k} (largest modulus first), {name} part")
             for k in range(1, full.n + 1)
             for part, name in (("re", "real"), ("im", "imaginary"))
         ],
@@ -243,11 +256,11 @@ def floquet_fields(full, settings) -> list[Field]:
         Field("fl_iterations", "i", "Newton iterations"),
         Field("fl_from_neighbour", "i", "1: Newton started from the previous point's orbit, 0: from a transient"),
         *[
-            Field(f"fl_state_{s}", "f", f"the orbit's {lab} at t0 = 0", units.get(s, "1"))
+            Field(keys.orbit_state(s), "f", f"the orbit's {lab} at t0 = 0", units.get(s, "1"))
             for s, lab in zip(full.states, full.state_labels)
         ],
         *[
-            Field(f"fl_harmonic{j}_{s}", "f", f"amplitude of {lab} at {j} x the forcing frequency", units.get(s, "1"))
+            Field(keys.harmonic(j, s), "f", f"amplitude of {lab} at {j} x the forcing frequency", units.get(s, "1"))
             for j in range(1, int(settings["harmonics"]) + 1)
             for s, lab in zip(full.states, full.state_labels)
         ],
@@ -297,11 +310,11 @@ def floquet_point(full, params, start, settings, previous=None) -> dict:
         fl_symmetric=-1 if orb.symmetric is None else int(orb.symmetric),
     )
     for k, z in enumerate(orb.multipliers, 1):
-        rec[f"fl_mult{k}_re"], rec[f"fl_mult{k}_im"] = float(z.real), float(z.imag)
-    rec.update({f"fl_state_{s}": float(v) for s, v in zip(full.states, orb.state)})
+        rec[keys.multiplier(k, "re")], rec[keys.multiplier(k, "im")] = float(z.real), float(z.imag)
+    rec.update({keys.orbit_state(s): float(v) for s, v in zip(full.states, orb.state)})
     rec.update(
         {
-            f"fl_harmonic{j}_{s}": float(orb.harmonics[i, j])
+            keys.harmonic(j, s): float(orb.harmonics[i, j])
             for j in range(1, orb.harmonics.shape[1])
             for i, s in enumerate(full.states)
         }
@@ -317,7 +330,7 @@ STROBE_DEFAULTS = {"strobe_transient": 150, "strobe_periods": 48}
 def strobe_fields(full, settings) -> list[Field]:
     units = full.units
     return [
-        Field(f"st_{s}_{k}", "f", f"{lab} at t = (strobe_transient + {k}) forcing periods", units.get(s, "1"))
+        Field(keys.strobe(s, k), "f", f"{lab} at t = (strobe_transient + {k}) forcing periods", units.get(s, "1"))
         for s, lab in zip(full.states, full.state_labels)
         for k in range(int(settings["strobe_periods"]))
     ]
@@ -339,4 +352,4 @@ def strobe_point(full, params, start, settings) -> dict:
         float(settings.get("max_norm", 1e8)),
         int(settings["max_steps"]),
     )
-    return {f"st_{s}_{k}": float(Y[1 + k, i]) for i, s in enumerate(full.states) for k in range(n)}
+    return {keys.strobe(s, k): float(Y[1 + k, i]) for i, s in enumerate(full.states) for k in range(n)}

@@ -19,7 +19,7 @@ import xarray as xr
 
 from ..base.errors import RobochaosError
 from ..base.provenance import __version__, versions
-from . import build, dataset
+from . import build, dataset, keys
 from .backends import Threads
 from .grid import Grid
 from .journal import JournalError, OutputLock, journal_path, open_journal
@@ -233,7 +233,7 @@ class Sweep:
     def _orbit_state(self, rec):
         if rec is None or rec.get("fl_status") != 0:
             return None
-        return [rec[f"fl_state_{s}"] for s in self.full.states]
+        return [rec[keys.orbit_state(s)] for s in self.full.states]
 
     def compute(self, unit: dict) -> list[dict]:
         """The records of one unit (see `units`), in order."""

@@ -285,7 +285,7 @@ def plot(ds, path: Path, title: str, others: dict | None = None):
         ax.sharex(axes[0, 0])
         ax.sharey(axes[0, 0])
     lnorm = plotting.lambda_norm(np.concatenate([p["full_lambda1"].ravel() for _, p in ps]))
-    track_all = np.concatenate([np.fmax(*[p[k] for k in p if k.startswith("full_track_")]).ravel() for _, p in ps])
+    track_all = np.concatenate([np.fmax(*[p[k] for k in robochaos.keys.trackings(p)]).ravel() for _, p in ps])
     tpos = track_all[np.isfinite(track_all) & (track_all > 0)]
     tnorm = LogNorm(max(tpos.min(), 1e-6), tpos.max()) if tpos.size else None
     styles = [
@@ -314,7 +314,7 @@ def plot(ds, path: Path, title: str, others: dict | None = None):
         ax.scatter(KP[m], KV[m], marker="o", s=5, c="k")
         ax.set_title(f"{ptitle}: full, λ1")
         ax = axes[track_row, col]
-        track = np.fmax(*[p[k] for k in p if k.startswith("full_track_")])
+        track = np.fmax(*[p[k] for k in robochaos.keys.trackings(p)])
         im2 = ax.pcolormesh(kp, kv, track.T, cmap="viridis", norm=tnorm, shading="nearest")
         ax.set_title(f"{ptitle}: tracking error")
         ax.set_xlabel(f"Kp ({ds.Kp.attrs.get('units', '1')})")

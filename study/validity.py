@@ -49,7 +49,7 @@ def _slow_flow(variant: str):
 def fixed_point_array(sf, fl) -> np.ndarray:
     """The slow-flow map's fixed points (x1, y1, x2, y2) on the Floquet map's (Kp, Kv) grid."""
     at = sf.sel(Kp=fl.Kp.values, Kv=fl.Kv.values).transpose("Kp", "Kv")
-    return np.stack([at[f"sf_fp_{lab}"].values for lab in "xyzw"], axis=-1)
+    return np.stack([at[robochaos.keys.fixed_point(lab)].values for lab in "xyzw"], axis=-1)
 
 
 def relative_errors(fl, sf, variant: str) -> dict[int, np.ndarray]:
@@ -67,7 +67,7 @@ def relative_errors(fl, sf, variant: str) -> dict[int, np.ndarray]:
                 continue
             pred = first_order_response(variant, {**fixed, "Kp": float(kp), "Kv": float(kv)}, fp)
             for h in HARMONICS:
-                full = np.array([fl[f"fl_harmonic{h}_{s}"].values[i, j] for s in JOINTS])
+                full = np.array([fl[robochaos.keys.harmonic(h, s)].values[i, j] for s in JOINTS])
                 if np.all(full > 0):
                     err[h][i, j] = float(np.max(np.abs(pred[h] - full) / full))
     return err
@@ -172,7 +172,7 @@ def along_kp(out: Path, fl, maps) -> None:
     for r, h in enumerate(HARMONICS):
         for j, s in enumerate(JOINTS):
             ax = axes[r, j]
-            full = np.where(line.fl_status.values == 0, line[f"fl_harmonic{h}_{s}"].values, np.nan)
+            full = np.where(line.fl_status.values == 0, line[robochaos.keys.harmonic(h, s)].values, np.nan)
             ax.semilogy(kp, full, "k.-", label="full equations (period-1 orbit)")
             for v, style in zip(VARIANTS, ("C0--", "C1-.")):
                 fps = fixed_point_array(maps[v], line.expand_dims(Kv=[kv0]))[:, 0]

@@ -25,3 +25,18 @@ def test_the_api_session_in_the_docs_runs():
         [sys.executable, "-c", "\n".join(blocks)], cwd=ROOT, capture_output=True, text=True, timeout=600
     )
     assert proc.returncode == 0, proc.stderr[-3000:]
+
+
+def test_every_public_call_is_annotated():
+    """Each function robochaos exports has a type on every parameter and on its return."""
+    import inspect
+
+    import robochaos
+
+    for name in robochaos.__all__:
+        fn = getattr(robochaos, name)
+        if not inspect.isfunction(fn):
+            continue
+        sig = inspect.signature(fn)
+        bare = [p.name for p in sig.parameters.values() if p.annotation is inspect.Parameter.empty]
+        assert not bare and sig.return_annotation is not inspect.Signature.empty, (name, bare)
