@@ -630,7 +630,7 @@ def _map_axes(args, builtin: bool) -> list[tuple[str, str]]:
 def cmd_map(args) -> int:
     """A chaos map over 1 to 4 parameters of any system: slow flow, full equations or both."""
     from . import api
-    from .runtime import journal, point
+    from .runtime import journal, keys, point
     from .runtime.backends import make_backend
     from .runtime.sweep import MAP_DEFAULTS, run
 
@@ -675,8 +675,8 @@ def cmd_map(args) -> int:
         ("full", "full equations", point.CLASSES),
         ("fl", "period-1 orbit", point.FLOQUET_CLASSES),
     ):
-        if f"{prefix}_class" in ds:
-            cls = ds[f"{prefix}_class"].values
+        if keys.field(prefix, "class") in ds:
+            cls = ds[keys.field(prefix, "class")].values
             counts = {name: int((cls == k).sum()) for k, name in enumerate(names)}
             print(f"{what}: " + ", ".join(f"{n} {v}" for n, v in counts.items() if v))
     print(f"wrote {out}, {out.with_suffix('.csv')}, {out.with_suffix('.meta.json')}")
@@ -968,7 +968,11 @@ def parser() -> argparse.ArgumentParser:
 
     f = sub.add_parser("figures", help="the paper's figures and tables into a folder (the main job)")
     f.add_argument("--out", type=Path, default=Path("out"), help="output folder; default %(default)s")
-    f.add_argument("--quick", action="store_true", help="coarse settings for a first look (about 40 s on 2 cores)")
+    f.add_argument(
+        "--quick",
+        action="store_true",
+        help="coarse settings and draft figures (100 dpi PNG, no PDF) for a first look (about 40 s on 2 cores)",
+    )
     f.set_defaults(func=cmd_figures)
     return ap
 

@@ -3,19 +3,34 @@ Lyapunov exponent."""
 
 from __future__ import annotations
 
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
 
 DPI = 300  # print resolution; a PDF (vector) is written beside every PNG
+DRAFT_DPI = 100  # the quick job's figures (`figures --quick`): a draft PNG, no PDF
+_draft = [False]
 LAMBDA_MIN_SCALE = 0.05  # the exponent's colour scale never ends below this (per unit tau)
 
 
 def save(fig, path: Path) -> None:
-    """The figure as `path` (PNG, 300 dpi) and the same name with .pdf."""
+    """The figure as `path` (PNG, 300 dpi) and the same name with .pdf; inside `drafts()`, the PNG
+    alone at DRAFT_DPI (print quality costs a third of the quick job)."""
     path = Path(path)
-    fig.savefig(path, dpi=DPI)
-    fig.savefig(path.with_suffix(".pdf"))
+    fig.savefig(path, dpi=DRAFT_DPI if _draft[0] else DPI)
+    if not _draft[0]:
+        fig.savefig(path.with_suffix(".pdf"))
+
+
+@contextmanager
+def drafts(on: bool = True):
+    """Figures saved inside are drafts (where `on`)."""
+    before, _draft[0] = _draft[0], on
+    try:
+        yield
+    finally:
+        _draft[0] = before
 
 
 def lambda_norm(values):

@@ -336,3 +336,29 @@ def test_a_sign_misprinted_inside_a_formula_is_found(audit):
         fixed = sp.sympify(v["corrected"], locals={s.name: s for s in f.literal.free_symbols})
         for _, d, _, iso in pts:
             assert compare._value(fixed, iso) == pytest.approx(compare.target(f, d), rel=1e-9)
+
+
+def test_the_mode_shapes_as_printed_are_reciprocals_by_numpy_alone(audit):
+    """The 'a reciprocal' verdict on c21, c22 without the engine: the printed formulas, at eq. 8's
+    linear part (M0 at theta2 = 0, K0 = Kpn I) and numpy's eigenpairs, give theta1/theta2 of each
+    mode where the note says theta2/theta1."""
+    import numpy as np
+    import sympy as sp
+
+    import robochaos
+    from robochaos.derive.appendix import equations as eqs
+
+    lhs = eqs.eq8_lhs().subs({eqs.th2: 0, eqs.d1: 0, eqs.d2: 0})
+    M0 = sp.Matrix(2, 2, lambda i, j: lhs[i].coeff(eqs.ddq[j]))
+    formulas = {f.name: f.readings["as printed"] for f in printed_pd.FORMULAS if f.name in ("c21", "c22")}
+    pd = robochaos.load("pd")
+    for point in ({"Kp": 54.0, "Kv": 1.0, "Omega": 2.0}, {"Kp": 20.0, "Kv": 4.0, "Omega": 1.0}):
+        c = dict(zip(pd.manifest["constants"], pd.constants(point)))
+        M = np.array(M0.subs({s: c[s.name] for s in M0.free_symbols}).tolist(), dtype=float)
+        w2, V = np.linalg.eig(np.linalg.solve(M, c["Kpn"] * np.eye(2)))
+        for k, i in enumerate(np.argsort(-w2), 1):  # omega1 the larger
+            printed = formulas[f"c2{k}"]
+            env = {s: np.sqrt(w2[i]) if s.name == f"omega{k}" else c[s.name] for s in printed.free_symbols}
+            assert float(printed.subs(env)) == pytest.approx(V[0, i] / V[1, i], rel=1e-10)
+            assert abs(V[1, i] / V[0, i] - V[0, i] / V[1, i]) > 0.5
+    assert audit[2]["c21"]["verdict"] == "differs" and "reciprocal" in audit[2]["c21"]["edit"]

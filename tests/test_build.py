@@ -13,7 +13,10 @@ from robochaos.runtime import build
 
 @pytest.fixture
 def private_cache(tmp_path, monkeypatch):
+    """An empty kernel cache, and -O0 (the flags are part of the key): the build machinery's tests
+    compile in half the time, and nothing they build is loaded by a test that needs its speed."""
     monkeypatch.setenv("ROBOCHAOS_CACHE", str(tmp_path / "cache"))
+    monkeypatch.setenv("ROBOCHAOS_CFLAGS", "-O0")
     return tmp_path / "cache"
 
 

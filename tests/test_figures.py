@@ -151,7 +151,29 @@ def _png_dpi(path) -> float:
     return int.from_bytes(data[i + 4 : i + 8], "big") * 0.0254
 
 
-def test_every_study_figure_is_a_300_dpi_png_with_a_pdf_beside_it(quick_out):
+def test_a_study_figure_is_a_300_dpi_png_with_a_pdf_beside_it_and_a_draft_in_the_quick_job(tmp_path):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from robochaos.study import plotting
+
+    fig, ax = plt.subplots(figsize=(2, 1.5))
+    ax.plot([0, 1], [1, 0])
+    plotting.save(fig, tmp_path / "print.png")
+    with plotting.drafts():
+        plotting.save(fig, tmp_path / "draft.png")
+    plt.close(fig)
+    assert _png_dpi(tmp_path / "print.png") == pytest.approx(plotting.DPI, abs=0.5)
+    assert (tmp_path / "print.pdf").read_bytes()[:5] == b"%PDF-"
+    assert _png_dpi(tmp_path / "draft.png") == pytest.approx(plotting.DRAFT_DPI, abs=0.5)
+    assert not (tmp_path / "draft.pdf").exists()
+
+
+def test_every_study_figure_is_saved_by_the_study_s_save(quick_out):
+    """Each figure of the quick job went through plotting.save (a draft there; print quality in the
+    main job, the test above)."""
     from robochaos.study import plotting
 
     for stem in (
@@ -165,8 +187,8 @@ def test_every_study_figure_is_a_300_dpi_png_with_a_pdf_beside_it(quick_out):
         "frequency_response",
         "zoom_pd",
     ):
-        assert _png_dpi(quick_out / f"{stem}.png") == pytest.approx(plotting.DPI, abs=0.5), stem
-        assert (quick_out / f"{stem}.pdf").read_bytes()[:5] == b"%PDF-", stem
+        assert _png_dpi(quick_out / f"{stem}.png") == pytest.approx(plotting.DRAFT_DPI, abs=0.5), stem
+        assert not (quick_out / f"{stem}.pdf").exists(), stem
 
 
 def test_the_exponent_scale_is_centred_at_zero_and_clipped_at_the_chaotic_range():

@@ -3,6 +3,7 @@
 import os
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 from conftest import ROOT
@@ -18,28 +19,35 @@ def _derive_into(out, seed):
 
 
 @pytest.fixture(scope="module")
-def derived_twice(tmp_path_factory):
-    return [_derive_into(tmp_path_factory.mktemp(f"seed{s}") / "out", s) for s in (0, 4242)]
+def derived(tmp_path_factory):
+    """A full derivation under PYTHONHASHSEED=4242 (the committed files were written under another)."""
+    return _derive_into(tmp_path_factory.mktemp("seed4242") / "out", 4242)
 
 
-def test_rerun_is_byte_identical_under_different_hash_seeds(derived_twice):
-    first, second = derived_twice
-    assert first.keys() == second.keys() and len(first) >= 4
-    for name in first:
-        assert first[name] == second[name], f"{name} differs between PYTHONHASHSEED=0 and 4242"
-
-
-def test_committed_generated_files_are_up_to_date(derived_twice):
-    for name, data in derived_twice[0].items():
+def test_committed_generated_files_are_up_to_date(derived):
+    """A rerun is byte-identical to what is committed, under a hash seed of its own."""
+    assert len(derived) >= 4
+    for name, data in derived.items():
         committed = ROOT / "generated" / name
         assert committed.read_bytes() == data, f"generated/{name} is stale: run `make derive`"
+    committed = {p.relative_to(ROOT / "generated") for p in (ROOT / "generated").rglob("*") if p.is_file()}
+    assert committed - {Path("__init__.py")} <= set(derived), "generated/ holds files derive does not write"
 
 
-def test_every_generated_file_carries_a_banner(derived_twice):
+@pytest.mark.slow
+def test_rerun_is_byte_identical_under_different_hash_seeds(derived, tmp_path):
+    """Two derivations under two set hash seeds (the fast test compares one with the committed files)."""
+    again = _derive_into(tmp_path / "out", 0)
+    assert again.keys() == derived.keys()
+    for name in again:
+        assert again[name] == derived[name], f"{name} differs between PYTHONHASHSEED=0 and 4242"
+
+
+def test_every_generated_file_carries_a_banner(derived):
     """The banner opens the file: the first line of a kernel or document, the first key of a manifest."""
     import json
 
-    for name, data in derived_twice[0].items():
+    for name, data in derived.items():
         text = data.decode()
         if name.suffix == ".json":
             first_key, banner = next(iter(json.loads(text).items()))

@@ -216,11 +216,24 @@ def _chain_fourier(full, slows, eps, c=2.0, F=1.0, sigma=0.3):
     return abs(np.mean(Y[1:, 0] * np.exp(-1j * values["Omega"] * times))), amplitudes
 
 
-def test_chain_slow_flow_predicts_the_full_equations(chain, user_model, tmp_path):
+def test_chain_slow_flow_predicts_the_full_equations(chain, user_model):
     """Near the middle mode's primary resonance the slow flow's amplitude matches the full chain's
-    with a relative error falling as eps^2 at order 3 (3.2e-2, 7.9e-3, 1.9e-3 at eps = 0.4, 0.2,
-    0.1) and as eps^4 with the expansion carried to order 5 (1.1e-3, 2.0e-4, 1.3e-5): the order-5
-    terms, the resonant remainders of three coupled modes included, are right."""
+    with a relative error falling as eps^2 at order 3 (7.9e-3, 1.9e-3 at eps = 0.2, 0.1)."""
+    prob, _, _, slow3 = chain
+    full = user_model("chain3")
+    errors = []
+    for eps in (0.2, 0.1):
+        a_full, (a3,) = _chain_fourier(full, (slow3,), eps)
+        errors.append(abs(a3 - a_full) / a_full)
+    assert errors[-1] < 3e-3 and np.log2(errors[0] / errors[1]) > 1.8, errors
+
+
+@pytest.mark.slow
+def test_chain_slow_flow_to_fifth_order_predicts_the_full_equations(chain, user_model, tmp_path):
+    """The same with the expansion carried to order 5: the error falls as eps^4 (1.1e-3, 2.0e-4,
+    1.3e-5 at eps = 0.4, 0.2, 0.1; order 3: 3.2e-2, 7.9e-3, 1.9e-3): the order-5 terms, the resonant
+    remainders of three coupled modes included, are right. (The fast set has order 5 exact on two
+    mixed Duffing oscillators.)"""
     from dataclasses import replace
 
     prob, _, _, slow3 = chain
