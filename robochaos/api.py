@@ -224,7 +224,13 @@ def fixed_points(
 
 
 def orbit(
-    system: SystemLike, params: dict | None = None, start: Start = "rest", *, period_multiple: int = 1, **settings: Any
+    system: SystemLike,
+    params: dict | None = None,
+    start: Start = "rest",
+    *,
+    period_multiple: int = 1,
+    symmetric: bool = False,
+    **settings: Any,
 ) -> PeriodicOrbit:
     """The period-k orbit of a periodically forced system (System.period) reached from `start`:
     shooting on x(t0 + kT) - x(t0) after `transient_periods` forcing periods, with the monodromy
@@ -236,6 +242,9 @@ def orbit(
     params, start : as for `lyapunov`
     period_multiple : int
         k, for an orbit of k forcing periods (k >= 1).
+    symmetric : bool
+        Seek a symmetric orbit first, by Newton on the half-period map (half the integration; the
+        full period where none converges, k is even or the system declares no such symmetry).
     **settings
         rtol, atol, tol, max_iter, transient_periods, boundary_tol, harmonics, samples, max_norm,
         max_steps (ORBIT_DEFAULTS).
@@ -248,7 +257,7 @@ def orbit(
         (largest modulus first), `moduli`, `verdict` (stable, unstable, boundary within
         `boundary_tol`), `symmetric` and `half_multipliers`, `harmonics`, `amplitude`.
     """
-    return periodic_orbit(load(system), params, start, period_multiple=period_multiple, **settings)
+    return periodic_orbit(load(system), params, start, period_multiple=period_multiple, symmetric=symmetric, **settings)
 
 
 def orbits(

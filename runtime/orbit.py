@@ -190,10 +190,20 @@ def state_scale(x) -> float:
 LINE_SEARCH_TRIES = 4  # Newton's step, then halved: 1, 1/2, 1/4, 1/8 of it
 
 
-def newton(sh: Shooter, x) -> tuple[np.ndarray, np.ndarray | None, float, int, int, float]:
-    """Damped Newton on phi(x) - x: (x, Phi at x, residual, iterations, status code, t_stop)."""
+def newton(sh: Shooter, x, half: bool = False) -> tuple[np.ndarray, np.ndarray | None, float, int, int, float]:
+    """Damped Newton on P(x) - x, P the flow map over kT or, where `half`, the half-period map
+    H(x) = S phi(t0, t0 + kT/2, x) of a symmetric system (its fixed points are the symmetric
+    orbits, at half the cost of a step): (x, DP at x, residual, iterations, status code, t_stop)."""
     tol, n = float(sh.s["tol"]), len(x)
-    y1, Phi, code, t_stop = sh.flow(x)
+    S = np.diag(np.asarray(sh.model.symmetry["signs"], dtype=float)) if half else None
+
+    def image(x):
+        if not half:
+            return sh.flow(x)
+        y, Phi, code, t_stop = sh.flow(x, sh.k * sh.T / 2)
+        return (S @ y, S @ Phi, code, t_stop) if code == st.OK else (y, Phi, code, t_stop)
+
+    y1, Phi, code, t_stop = image(x)
     if code != st.OK:
         return x, None, math.inf, 0, code, t_stop
     G = y1 - x
@@ -208,7 +218,7 @@ def newton(sh: Shooter, x) -> tuple[np.ndarray, np.ndarray | None, float, int, i
         lam = min(1.0, state_scale(x) / max(float(np.max(np.abs(dx))), 1e-300))  # no step beyond the state's size
         for _ in range(LINE_SEARCH_TRIES):
             xn = x + lam * dx
-            yn, Pn, code, t_stop = sh.flow(xn)
+            yn, Pn, code, t_stop = image(xn)
             rn = float(np.max(np.abs(yn - xn))) if code == st.OK else math.inf
             if rn < r:
                 break
@@ -225,8 +235,17 @@ def stability(multipliers, boundary_tol: float) -> str:
 
 
 def sorted_eigvals(M) -> np.ndarray:
-    w = np.linalg.eigvals(M)
+    return _largest_first(np.linalg.eigvals(M))
+
+
+def _largest_first(w) -> np.ndarray:
     return w[np.lexsort((-w.imag, -np.abs(w)))]
+
+
+def halves(sh: Shooter) -> bool:
+    """Whether the system's symmetry gives a half-period map at this period multiple (odd k)."""
+    sym = sh.model.symmetry
+    return sym is not None and sym["shift"] == 0.5 and sh.k % 2 == 1
 
 
 def symmetry_of(sh: Shooter, x) -> tuple[bool | None, np.ndarray | None]:
@@ -241,21 +260,26 @@ def symmetry_of(sh: Shooter, x) -> tuple[bool | None, np.ndarray | None]:
 
 def half_period_map(sh: Shooter, x):
     """(H(x) - x, multipliers of DH) for a symmetric system and odd k, else None."""
-    sym = sh.model.symmetry
-    if sym is None or sym["shift"] != 0.5 or sh.k % 2 == 0:
+    if not halves(sh):
         return None
-    S = np.diag(np.asarray(sym["signs"], dtype=float))
+    S = np.diag(np.asarray(sh.model.symmetry["signs"], dtype=float))
     y, Phi, code, _ = sh.flow(x, sh.k * sh.T / 2)
     if code != st.OK:
         return None
     return S @ y - x, sorted_eigvals(S @ Phi)
 
 
-def harmonics(sh: Shooter, x, n_harmonics: int, samples: int):
-    """Amplitudes of harmonics 0..n_harmonics (of 1/(kT)) and max |x_i| over one orbit."""
+def harmonics(sh: Shooter, x, n_harmonics: int, samples: int, symmetric: bool = False):
+    """Amplitudes of harmonics 0..n_harmonics (of 1/(kT)) and max |x_i| over one orbit; a
+    symmetric orbit's second half is S times its first (half the integration)."""
     m = samples * sh.k
-    times = sh.t0 + sh.k * sh.T * np.arange(m + 1) / m
-    Y = sh.states(x, times)[0][:-1]
+    if symmetric and m % 2 == 0:
+        times = sh.t0 + sh.k * sh.T * np.arange(m // 2 + 1) / m
+        first = sh.states(x, times)[0][:-1]
+        Y = np.vstack([first, first * np.asarray(sh.model.symmetry["signs"], dtype=float)])
+    else:
+        times = sh.t0 + sh.k * sh.T * np.arange(m + 1) / m
+        Y = sh.states(x, times)[0][:-1]
     F = np.abs(np.fft.rfft(Y, axis=0)) / m
     F[1:] *= 2
     return F[: n_harmonics + 1].T.copy(), np.max(np.abs(Y), axis=0)
@@ -288,10 +312,19 @@ def check_declarations(model: Model, c, seed: int = SEED):
 
 
 def periodic_orbit(
-    model: Model, params: dict | None = None, start="rest", *, period_multiple: int = 1, t0: float = 0.0, **settings
+    model: Model,
+    params: dict | None = None,
+    start="rest",
+    *,
+    period_multiple: int = 1,
+    t0: float = 0.0,
+    symmetric: bool = False,
+    **settings,
 ) -> PeriodicOrbit:
     """The period-k orbit reached from `start` (a name or a state) after transient_periods forcing
-    periods, refined by shooting; a PeriodicOrbit whose status says whether it was found."""
+    periods, refined by shooting; a PeriodicOrbit whose status says whether it was found.
+    `symmetric`: seek a symmetric orbit first, on the half-period map (half the cost; the full
+    period where none converges or the system has no such symmetry)."""
     s = check_settings(settings)
     c = model.constants(params)
     base = dict(
@@ -312,13 +345,18 @@ def periodic_orbit(
         return PeriodicOrbit(
             **base, status="integration_failed", message=f"the transient: {msg} ({name})", nsteps=sh.nsteps
         )
+    if symmetric and halves(sh):
+        orb = refine(sh, x, base, half=True)
+        if orb.ok:
+            return orb
     return refine(sh, x, base)
 
 
-def refine(sh: Shooter, x, base: dict) -> PeriodicOrbit:
-    """Shooting from x, and the orbit's multipliers, symmetry and harmonics."""
+def refine(sh: Shooter, x, base: dict, half: bool = False) -> PeriodicOrbit:
+    """Shooting from x (on the half-period map where `half`: a symmetric orbit, whose monodromy
+    matrix is DH^2 and residual H's), and the orbit's multipliers, symmetry and harmonics."""
     s = sh.s
-    x, Phi, r, iters, code, t_stop = newton(sh, np.asarray(x, dtype=float))
+    x, Phi, r, iters, code, t_stop = newton(sh, np.asarray(x, dtype=float), half)
     common = dict(
         base, t0=sh.t0, period=sh.k * sh.T, residual=r, iterations=iters, boundary_tol=float(s["boundary_tol"])
     )
@@ -336,9 +374,13 @@ def refine(sh: Shooter, x, base: dict) -> PeriodicOrbit:
             message=f"Newton did not converge: residual {r:.3g} after {iters} iterations "
             f"(tolerance {float(s['tol']) * state_scale(x):.3g})",
         )
-    mult = sorted_eigvals(Phi)
-    symmetric, half = symmetry_of(sh, x)
-    H, amp = harmonics(sh, x, int(s["harmonics"]), int(s["samples"]))
+    if half:
+        w = np.linalg.eigvals(Phi)
+        mult, symmetric, half_mult, Phi = _largest_first(w**2), True, _largest_first(w), Phi @ Phi
+    else:
+        mult = sorted_eigvals(Phi)
+        symmetric, half_mult = symmetry_of(sh, x)
+    H, amp = harmonics(sh, x, int(s["harmonics"]), int(s["samples"]), bool(symmetric))
     return PeriodicOrbit(
         **common,
         state=x,
@@ -347,7 +389,7 @@ def refine(sh: Shooter, x, base: dict) -> PeriodicOrbit:
         multipliers=mult,
         verdict=stability(mult, float(s["boundary_tol"])),
         symmetric=symmetric,
-        half_multipliers=half,
+        half_multipliers=half_mult,
         harmonics=H,
         amplitude=amp,
         monodromy=Phi,

@@ -278,14 +278,16 @@ def floquet_class(multipliers, boundary_tol: float) -> int:
 
 
 def floquet_point(full, params, start, settings, previous=None) -> dict:
-    """The period-1 orbit at one point: Newton from `previous` (the neighbour's orbit) where given
-    and converging, else from `start` after the transient (fl_* fields)."""
+    """The period-1 orbit at one point: Newton from `previous` (the neighbour's orbit: its state,
+    and on the half-period map where it was symmetric) where given and converging, else from
+    `start` after the transient (fl_* fields)."""
     orb = None
     if previous is not None:  # shooting straight from the neighbour's orbit: no transient
         orb = periodic_orbit(
             full,
             params,
-            previous,
+            previous["state"],
+            symmetric=previous["symmetric"],
             **{**settings, "transient_periods": 0, "max_iter": min(NEIGHBOUR_ITER, int(settings["max_iter"]))},
         )
         if not orb.ok:

@@ -214,26 +214,29 @@ class Sweep:
 
     def units(self, todo: list[int], done: dict) -> list[dict]:
         """The work in independent units: one point each, but for the Floquet method one line along
-        the last axis (the points left to do, in order), each point started from its predecessor's
-        orbit; a line resumed after an interruption starts from its last journaled point's orbit,
-        so the numbers do not depend on interruptions, threads or backends."""
+        the last axis, walked from its last value to its first (for a gain map the most damped end,
+        where a transient settles and Newton converges, so the branch is followed into the
+        unstable region instead of sought from a transient there), each point started from its
+        predecessor's orbit; a line resumed after an interruption starts from its last journaled
+        point's orbit, so the numbers do not depend on interruptions, threads or backends."""
         if self.method != "floquet":
             return [{"indices": [i]} for i in todo]
         n_last = self.grid.shape[-1]
         lines: dict = {}
-        for i in sorted(todo):
+        for i in sorted(todo, reverse=True):
             lines.setdefault(i // n_last, []).append(i)
         units = []
-        for indices in lines.values():
+        for _, indices in sorted(lines.items()):
             first = indices[0]
-            prev = done.get(first - 1) if first % n_last else None
+            prev = done.get(first + 1) if (first + 1) % n_last else None
             units.append({"indices": indices, "previous": self._orbit_state(prev)})
         return units
 
     def _orbit_state(self, rec):
+        """The orbit a line's next point starts from: its state, and whether it is symmetric."""
         if rec is None or rec.get("fl_status") != 0:
             return None
-        return [rec[keys.orbit_state(s)] for s in self.full.states]
+        return {"state": [rec[keys.orbit_state(s)] for s in self.full.states], "symmetric": rec["fl_symmetric"] == 1}
 
     def compute(self, unit: dict) -> list[dict]:
         """The records of one unit (see `units`), in order."""

@@ -434,3 +434,21 @@ def test_a_newton_step_never_leaves_the_state_scale():
     assert max(steps) <= max(1.0, max(np.max(np.abs(t)) for t in trials)) + 1e-12
     assert code == 0 and r <= 1e-12 * max(1.0, np.max(np.abs(x)))
     assert np.allclose(x, [-3.0, 2.0], atol=1e-9)
+
+
+def test_a_symmetric_orbit_on_the_half_period_map_is_the_full_periods():
+    """symmetric=True: Newton on H(x) = S phi(T/2, x) finds the orbit full-period shooting finds, with
+    the multipliers the squares of H's (against the monodromy matrix's own eigenvalues) and fewer
+    integration steps; without the symmetry it is the full-period search."""
+    p = {"Kp": 54.0, "Kv": 4.0}
+    start = robochaos.orbit("pd", p, tol=1e-4).state  # a start that needs Newton's steps
+    full = robochaos.orbit("pd", p, start, transient_periods=0)
+    half = robochaos.orbit("pd", p, start, transient_periods=0, symmetric=True)
+    assert full.ok and half.ok and full.symmetric and half.symmetric
+    np.testing.assert_allclose(half.state, full.state, atol=1e-8)
+    np.testing.assert_allclose(half.multipliers, full.multipliers, atol=1e-8)
+    np.testing.assert_allclose(half.half_multipliers**2, half.multipliers, atol=1e-12)
+    np.testing.assert_allclose(half.harmonics, full.harmonics, atol=1e-8)
+    assert half.nsteps < 0.8 * full.nsteps
+    two = robochaos.orbit("pd", p, period_multiple=2, symmetric=True)  # k even: no half-period map
+    assert two.ok and two.nsteps == robochaos.orbit("pd", p, period_multiple=2).nsteps
