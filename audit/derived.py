@@ -55,8 +55,12 @@ def paper_split(d: dict) -> dict:
 @lru_cache(maxsize=2)
 def symbolic_terms(controller: str) -> dict:
     """name -> the derivation's expression of each appendix row term (R, S, Q, L, D), for corrections."""
-    res = derivation("paper", controller)[0]
-    return {s.name: sp.factor(sp.expand(e)) for s, e in res.problem.naming.extra_terms(res)}
+    res, derived = derivation("paper", controller)
+    # the slow flow's constants already hold them (AppendixRows.extra_terms, computed once): what the
+    # naming added to the problem's quantities, the engine's, the frame frequencies and the J's
+    before = {s for s, _ in (*res.problem.derived, *res.intermediates)}
+    rows = [(s, e) for s, e in derived if s not in before and not s.name.startswith(("J", "theta"))]
+    return {s.name: sp.factor(sp.expand(e)) for s, e in rows}
 
 
 def evaluate(controller: str, params: dict) -> dict:

@@ -362,3 +362,13 @@ def test_the_mode_shapes_as_printed_are_reciprocals_by_numpy_alone(audit):
             assert float(printed.subs(env)) == pytest.approx(V[0, i] / V[1, i], rel=1e-10)
             assert abs(V[1, i] / V[0, i] - V[0, i] / V[1, i]) > 0.5
     assert audit[2]["c21"]["verdict"] == "differs" and "reciprocal" in audit[2]["c21"]["edit"]
+
+
+@pytest.mark.parametrize("controller", ["pd", "model"])
+def test_the_corrections_read_the_row_terms_the_naming_added(controller):
+    """symbolic_terms takes the row terms from the slow flow's constants instead of computing them
+    again: the same names, in the same order, as AppendixRows.extra_terms."""
+    from robochaos.audit import derived
+
+    res, _ = derived.derivation("paper", controller)
+    assert list(derived.symbolic_terms(controller)) == [s.name for s, _ in res.problem.naming.extra_terms(res)]
