@@ -92,13 +92,14 @@ WIDTH = 100  # generated lines longer than this are wrapped inside parentheses
 
 
 def wrap(lhs: str, code: str, indent: int) -> str:
-    """`lhs = code`, wrapped at the spaces around + and - (and after commas) where the line would
-    pass WIDTH: the continuation lines inside parentheses, one indent deeper."""
+    """`lhs = code`, wrapped at the spaces where the line would pass WIDTH (the printers put spaces
+    only around binary + and - and after commas): the continuation lines inside parentheses, one
+    indent deeper."""
     if indent + len(lhs) + 3 + len(code) <= WIDTH:
         return f"{lhs} = {code}"
-    pieces, tokens = [], code.split(" ")
-    for tok in tokens:  # an operator stays with the operand after it
-        if pieces and pieces[-1] in ("+", "-", "*", "/"):
+    pieces = []
+    for tok in code.split(" "):  # an operator stays with the operand after it
+        if pieces and pieces[-1] in ("+", "-"):
             pieces[-1] += " " + tok
         else:
             pieces.append(tok)

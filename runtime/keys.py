@@ -52,12 +52,16 @@ def harmonic(j: int, state: str) -> str:
 
 def strobe(state: str, k: int) -> str:
     """`state` at the k-th stroboscopic sample after the transient: st_theta1_0."""
-    return f"st_{state}_{k}"
+    return f"{_strobe_head(state)}{k}"
+
+
+def _strobe_head(state: str) -> str:
+    return f"st_{state}_"
 
 
 def strobe_samples(names, state: str) -> list[str]:
     """The stroboscopic samples of `state` among `names` (a dataset's variables), in time order."""
-    head = strobe(state, 0)[:-1]
+    head = _strobe_head(state)
     return sorted(
         (v for v in names if v.startswith(head) and v[len(head) :].isdigit()), key=lambda v: int(v[len(head) :])
     )

@@ -158,6 +158,17 @@ class Shooter:
         self.nsteps += nsteps
         return y1, Phi, code, t_stop
 
+    def signs(self) -> np.ndarray:
+        """The diagonal of the declared symmetry's S, (y, t) -> (S y, t + T/2)."""
+        return np.asarray(self.model.symmetry["signs"], dtype=float)
+
+    def half_map(self, x):
+        """(H(x), DH, status code, t_stop) of the half-period map H(x) = S phi(t0, t0 + kT/2, x),
+        whose fixed points are the symmetric orbits (a symmetric system and odd k: `halves`)."""
+        y, Phi, code, t_stop = self.flow(x, self.k * self.T / 2)
+        S = self.signs()[:, None]
+        return (S[:, 0] * y, S * Phi, code, t_stop) if code == st.OK else (y, Phi, code, t_stop)
+
     def states(self, x, times):
         """The state alone from x at t0, sampled at `times` (from t0): (Y, status code, t_stop)."""
         Y, code, t_stop, nsteps, *_ = self.model.kernels.integrate(
@@ -195,14 +206,7 @@ def newton(sh: Shooter, x, half: bool = False) -> tuple[np.ndarray, np.ndarray |
     H(x) = S phi(t0, t0 + kT/2, x) of a symmetric system (its fixed points are the symmetric
     orbits, at half the cost of a step): (x, DP at x, residual, iterations, status code, t_stop)."""
     tol, n = float(sh.s["tol"]), len(x)
-    S = np.diag(np.asarray(sh.model.symmetry["signs"], dtype=float)) if half else None
-
-    def image(x):
-        if not half:
-            return sh.flow(x)
-        y, Phi, code, t_stop = sh.flow(x, sh.k * sh.T / 2)
-        return (S @ y, S @ Phi, code, t_stop) if code == st.OK else (y, Phi, code, t_stop)
-
+    image = sh.half_map if half else sh.flow
     y1, Phi, code, t_stop = image(x)
     if code != st.OK:
         return x, None, math.inf, 0, code, t_stop
@@ -262,11 +266,10 @@ def half_period_map(sh: Shooter, x):
     """(H(x) - x, multipliers of DH) for a symmetric system and odd k, else None."""
     if not halves(sh):
         return None
-    S = np.diag(np.asarray(sh.model.symmetry["signs"], dtype=float))
-    y, Phi, code, _ = sh.flow(x, sh.k * sh.T / 2)
+    y, DH, code, _ = sh.half_map(x)
     if code != st.OK:
         return None
-    return S @ y - x, sorted_eigvals(S @ Phi)
+    return y - x, sorted_eigvals(DH)
 
 
 def harmonics(sh: Shooter, x, n_harmonics: int, samples: int, symmetric: bool = False):
@@ -276,7 +279,7 @@ def harmonics(sh: Shooter, x, n_harmonics: int, samples: int, symmetric: bool = 
     if symmetric and m % 2 == 0:
         times = sh.t0 + sh.k * sh.T * np.arange(m // 2 + 1) / m
         first = sh.states(x, times)[0][:-1]
-        Y = np.vstack([first, first * np.asarray(sh.model.symmetry["signs"], dtype=float)])
+        Y = np.vstack([first, first * sh.signs()])
     else:
         times = sh.t0 + sh.k * sh.T * np.arange(m + 1) / m
         Y = sh.states(x, times)[0][:-1]

@@ -15,6 +15,7 @@ from __future__ import annotations
 import math
 import re
 from dataclasses import dataclass
+from functools import partial
 
 import numpy as np
 
@@ -162,7 +163,7 @@ def blank(fields) -> dict:
 
 
 def failed(rec: dict, prefix: str, reason: str) -> dict:
-    k = lambda name: keys.field(prefix, name)  # noqa: E731
+    k = partial(keys.field, prefix)
     rec[k("class")] = FLOQUET_CLASSES.index("not_found") if prefix == "fl" else CLASSES.index("failed")
     rec[k("status")] = STATUSES.index("failed")
     rec[k("reason")] = reason
