@@ -4,7 +4,7 @@ defaults, run in this process; and the 51 x 21 Floquet map (`map --method floque
 full-equation Lyapunov map of the same grid (issue 12 asks for 5x), on all cores: at the map
 defaults (the early stop, and the exponent from the orbit's multipliers where a run has settled on
 a stable period-1 orbit: there the Lyapunov map does what the Floquet map does), with Benettin at
-every point, and over whole windows.
+every point, and over whole windows; each map the median of MAP_REPEATS runs.
 
 The solve: 40 forcing periods of transient from rest, then damped Newton with the monodromy matrix
 from the compiled variational equations, the multipliers, the symmetry check and the harmonics
@@ -19,6 +19,7 @@ import time
 import robochaos
 
 POINT = {"Kp": 54.0, "Kv": 4.0, "Omega": 2.0}
+MAP_REPEATS = 3
 
 
 def best_of(fn, repeat: int) -> float:
@@ -53,13 +54,12 @@ def main():
         ("the Lyapunov map, Benettin at every point (stop_orbit 0)", dict(method="full", stop_orbit=0)),
         ("the Lyapunov map over whole windows", dict(method="full", stop_min_blocks=0, stop_orbit=0)),
     )
-    timed = {}
-    for name, kw in runs:
-        t0 = time.perf_counter()
-        robochaos.chaos_map("pd", grid, {"Omega": 2.0}, **kw)
-        timed[name] = time.perf_counter() - t0
+    timed = {
+        name: best_of(lambda kw=kw: robochaos.chaos_map("pd", grid, {"Omega": 2.0}, **kw), MAP_REPEATS)
+        for name, kw in runs
+    }
     base = timed[runs[0][0]]
-    print("PD 51 x 21 map at Omega = 2, all cores:")
+    print(f"PD 51 x 21 map at Omega = 2, all cores (median of {MAP_REPEATS}):")
     for name, _ in runs:
         print(f"  {name}: {timed[name]:.2f} s ({timed[name] / base:.1f}x the Floquet map)")
 

@@ -246,8 +246,8 @@ def orbit(
         Seek a symmetric orbit first, by Newton on the half-period map (half the integration; the
         full period where none converges, k is even or the system declares no such symmetry).
     **settings
-        rtol, atol, tol, max_iter, transient_periods, boundary_tol, harmonics, samples, max_norm,
-        max_steps (ORBIT_DEFAULTS).
+        rtol, atol, tol, max_iter, transient_periods, transient_rtol, transient_atol,
+        max_start_residual, boundary_tol, harmonics, samples, max_norm, max_steps (ORBIT_DEFAULTS).
 
     Returns
     -------

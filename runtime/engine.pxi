@@ -13,7 +13,7 @@
 #   rule's reference).
 
 import numpy as np
-from libc.math cimport isfinite, fabs, fmax, fmin, sqrt, log, pow, INFINITY
+from libc.math cimport isfinite, fabs, fmax, fmin, sqrt, log, pow, cos, sin, hypot, INFINITY, M_PI
 
 cdef enum:
     NV = N * (N + 1) + 1   # the state, at most N tangent vectors and the divergence integral
@@ -483,6 +483,249 @@ cdef bint _newton(const double *c, double *y, double tol, int max_iter, double *
     return r < tol
 
 
+# ---------------------------------------------------------------- shooting
+
+# Newton's line search: the step, then halved: 1, 1/2, 1/4, 1/8 of it
+cdef int LINE_SEARCH_TRIES = 4
+
+
+cdef int _tangent_flow(const double *c, const double *x, double t0, double t1, double rtol, double atol,
+                       double max_norm, long max_steps, const double *signs, double *y1, double *Phi,
+                       double *t_stop, long *nsteps) noexcept nogil:
+    """The flow map from t0 to t1 and its derivative (N x N, row-major) into y1 and Phi; with
+    `signs` (not NULL) both times S = diag(signs), the half-period map. Returns the status."""
+    cdef DP s
+    cdef int status, i, j
+    cdef double sg
+    _dp_init(&s, x, t0, t1, rtol, atol, 0.0, max_norm, max_steps)
+    s.m = N
+    s.n = N + N * N
+    for i in range(N):
+        for j in range(N):
+            s.y[N + i * N + j] = 1.0 if i == j else 0.0
+    _dp_start(&s, c)
+    status = _integrate_to(&s, c, t1)
+    t_stop[0] = s.t
+    nsteps[0] += s.nsteps
+    if status == ST_OK:
+        for i in range(N):
+            sg = 1.0 if signs == NULL else signs[i]
+            y1[i] = sg * s.y[i]
+            for j in range(N):
+                Phi[i * N + j] = sg * s.y[N + i * N + j]
+    return status
+
+
+cdef inline double _scale(const double *x) noexcept nogil:
+    """max(1, max|x|): the scale of tolerances on a state (absolute below 1, relative above)."""
+    return fmax(1.0, _maxabs(x))
+
+
+cdef struct ShootOut:
+    double residual
+    int iterations
+    int status
+    double t_stop
+    long nsteps
+
+
+cdef void _shoot(const double *c, double *x, double t0, double duration, const double *signs,
+                 double rtol, double atol, double max_norm, long max_steps, double tol, int max_iter,
+                 double max_start, double *Phi, ShootOut *out) noexcept nogil:
+    """Damped Newton on P(x) - x, P the flow map over `duration` (the half-period map with
+    `signs`), from x (overwritten with the last iterate, Phi with DP there); not tried where
+    max_start > 0 and the start's residual exceeds max_start * max(1, max|x|). A step is never
+    longer than the state's scale, and is halved until the residual falls (LINE_SEARCH_TRIES)."""
+    cdef double y[N]
+    cdef double yn[N]
+    cdef double xn[N]
+    cdef double G[N]
+    cdef double dx[N]
+    cdef double A[N * N]
+    cdef double Pn[N * N]
+    cdef double r, rn, lam
+    cdef int it, i, j, tries, code
+    out.nsteps = 0
+    out.iterations = 0
+    out.residual = INFINITY
+    out.status = _tangent_flow(c, x, t0, t0 + duration, rtol, atol, max_norm, max_steps, signs, y, Phi,
+                               &out.t_stop, &out.nsteps)
+    if out.status != ST_OK:
+        return
+    for i in range(N):
+        G[i] = y[i] - x[i]
+    r = _maxabs(G)
+    if max_start > 0 and r > max_start * _scale(x):
+        out.residual = r
+        return
+    for it in range(max_iter):
+        out.iterations = it
+        out.residual = r
+        if r <= tol * _scale(x):
+            return
+        for i in range(N):
+            dx[i] = -G[i]
+            for j in range(N):
+                A[i * N + j] = Phi[i * N + j] - (1.0 if i == j else 0.0)
+        if _lu_solve(A, dx):
+            return
+        lam = fmin(1.0, _scale(x) / fmax(_maxabs(dx), 1e-300))
+        rn = INFINITY
+        for tries in range(LINE_SEARCH_TRIES):
+            for i in range(N):
+                xn[i] = x[i] + lam * dx[i]
+            code = _tangent_flow(c, xn, t0, t0 + duration, rtol, atol, max_norm, max_steps, signs, yn, Pn,
+                                 &out.t_stop, &out.nsteps)
+            rn = INFINITY
+            if code == ST_OK:
+                for i in range(N):
+                    G[i] = yn[i] - xn[i]
+                rn = _maxabs(G)
+            if rn < r:
+                break
+            lam /= 2
+        if not rn < r:
+            out.iterations = it + 1
+            return
+        r = rn
+        for i in range(N):
+            x[i] = xn[i]
+            for j in range(N):
+                Phi[i * N + j] = Pn[i * N + j]
+    out.iterations = max_iter
+    out.residual = r
+
+
+cdef int _harmonics(const double *c, const double *x, double t0, double duration, int m, int nh,
+                    const double *signs, double rtol, double atol, double max_norm, long max_steps,
+                    double *Y, double *twiddle, double *F, double *amp, long *nsteps) noexcept nogil:
+    """The orbit through x sampled m times over `duration` into Y (m x N; with `signs`, m/2 samples
+    over the first half and S times them for the second, a symmetric orbit), the amplitudes of its
+    harmonics 0..nh by a DFT (`twiddle`: 2m doubles of room) into F (N x (nh + 1): the mean, then
+    twice the modulus) and max|x_i| into amp; the steps taken into nsteps. Returns the integration's status."""
+    cdef DP s
+    cdef int status = ST_OK, i, j, q, half = m // 2 if signs != NULL else m
+    cdef double re, im
+    cdef long w
+    _dp_init(&s, x, t0, t0 + duration * (half - 1) / m, rtol, atol, 0.0, max_norm, max_steps)
+    _dp_start(&s, c)
+    for j in range(half):
+        if j > 0:
+            status = _integrate_to(&s, c, t0 + duration * j / m)
+            nsteps[0] = s.nsteps
+            if status != ST_OK:
+                return status
+        for i in range(N):
+            Y[j * N + i] = s.y[i]
+            if signs != NULL:
+                Y[(j + half) * N + i] = signs[i] * s.y[i]
+    for j in range(m):
+        twiddle[2 * j] = cos(2.0 * M_PI * j / m)
+        twiddle[2 * j + 1] = sin(2.0 * M_PI * j / m)
+    for i in range(N):
+        amp[i] = 0.0
+        for j in range(m):
+            amp[i] = fmax(amp[i], fabs(Y[j * N + i]))
+        for q in range(nh + 1):
+            re = 0.0
+            im = 0.0
+            for j in range(m):
+                w = (<long>q * j) % m
+                re += Y[j * N + i] * twiddle[2 * w]
+                im -= Y[j * N + i] * twiddle[2 * w + 1]
+            F[i * (nh + 1) + q] = hypot(re, im) / m * (2.0 if q > 0 else 1.0)
+    return ST_OK
+
+
+cdef enum:
+    HISTORY = 3   # the predictor's orbits: quadratic extrapolation from the last three
+
+
+cdef void _predict(const double *hist, const double *hp, int nhist, double p, double *x) noexcept nogil:
+    """The state at parameter p extrapolated from the last nhist orbits (hist, at parameters hp,
+    nearest first) by the Lagrange polynomial through them: constant, linear, quadratic."""
+    cdef int a, b, i
+    cdef double w
+    for i in range(N):
+        x[i] = 0.0
+    for a in range(nhist):
+        w = 1.0
+        for b in range(nhist):
+            if b != a:
+                w *= (p - hp[b]) / (hp[a] - hp[b])
+        for i in range(N):
+            x[i] += w * hist[a * N + i]
+
+
+cdef int _continue_line(const double *C, const double *pv, int nrows, double *hist, double *hp, int nhist,
+                        double t0, int k, const double *signs, bint half, double rtol, double atol,
+                        double tol, int max_iter, int m, int nh, double sym_tol, double max_norm,
+                        long max_steps, double *X, double *P, double *DH, double *R, int *IT, long *NS,
+                        unsigned char *SYM, double *F, double *A, double *Y, double *W,
+                        bint *failed) noexcept nogil:
+    """A periodic orbit continued along a line of parameter points (row j of C: its constants, pv[j]
+    its value of the line's parameter). Newton at each row from the state extrapolated from the
+    last orbits (`hist`, at `hp`, nearest first; then from the nearest itself where that fails),
+    on the half-period map where `half`, else over the period kT; then the orbit's harmonics.
+    With `signs` and not `half`, the half-period map at the orbit tells whether it is symmetric
+    (SYM 1, 0, or 2 where its flow failed; DH), and a symmetric orbit ends the run (the next row
+    continues it on the half-period map). Row j's outcome into X, P (DP), R, IT, NS, F, A.
+    Returns the number of rows that converged; `failed`: the row after them did not."""
+    cdef ShootOut out
+    cdef int j, i, attempt
+    cdef long hsteps
+    cdef double T, t_stop, d, y[N]
+    cdef double x[N]
+    cdef const double *hsigns
+    failed[0] = False
+    for j in range(nrows):
+        T = k * C[j * NC + PERIOD_SLOT]
+        NS[j] = 0
+        for attempt in range(2 if nhist > 1 else 1):   # the prediction, then the nearest orbit
+            if attempt == 0:
+                _predict(hist, hp, nhist, pv[j], x)
+            else:
+                for i in range(N):
+                    x[i] = hist[i]
+            _shoot(C + j * NC, x, t0, T / 2 if half else T, signs if half else NULL, rtol, atol, max_norm,
+                   max_steps, tol, max_iter, 0.0, P + j * N * N, &out)
+            NS[j] += out.nsteps
+            if out.status == ST_OK and out.residual <= tol * _scale(x):
+                break
+        R[j] = out.residual
+        IT[j] = out.iterations
+        for i in range(N):
+            X[j * N + i] = x[i]
+        if out.status != ST_OK or not out.residual <= tol * _scale(x):
+            failed[0] = True
+            return j
+        SYM[j] = half
+        if signs != NULL and not half:
+            SYM[j] = 2   # unknown, unless the half-period flow succeeds
+            if _tangent_flow(C + j * NC, x, t0, t0 + T / 2, rtol, atol, max_norm, max_steps, signs, y,
+                             DH + j * N * N, &t_stop, &NS[j]) == ST_OK:
+                d = 0.0
+                for i in range(N):
+                    d = fmax(d, fabs(y[i] - x[i]))
+                SYM[j] = d <= sym_tol * _scale(x)
+        hsigns = signs if SYM[j] == 1 and m % 2 == 0 else NULL
+        hsteps = 0
+        _harmonics(C + j * NC, x, t0, T, m, nh, hsigns, rtol, atol, max_norm, max_steps, Y, W,
+                   F + j * N * (nh + 1), A + j * N, &hsteps)   # NaN (as set) where it fails
+        NS[j] += hsteps
+        if SYM[j] == 1 and not half:
+            return j + 1
+        for i in range(N * (HISTORY - 1) - 1, -1, -1):   # the new orbit first
+            hist[i + N] = hist[i]
+        for i in range(HISTORY - 1, 0, -1):
+            hp[i] = hp[i - 1]
+        for i in range(N):
+            hist[i] = x[i]
+        hp[0] = pv[j]
+        nhist = min(nhist + 1, <int>HISTORY)
+    return nrows
+
+
 # ---------------------------------------------------------------- Python wrappers
 
 def _vec(x, int n, name):
@@ -594,27 +837,170 @@ def flow(c, y0, double t0, double t1, double rtol, double atol, double max_norm=
     over a period), status, t_stop, nsteps). Phi integrates the variational equations from the
     identity under the same error control as the state, never re-orthonormalised."""
     cdef double[::1] cv = _vec(c, NC, "c"), yv = _vec(y0, N, "y0")
-    cdef DP s
-    cdef int status, i, j
+    cdef int status
+    cdef double t_stop
+    cdef long nsteps = 0
     y1 = np.full(N, np.nan)
     Phi = np.full((N, N), np.nan)
     cdef double[::1] y1v = y1
     cdef double[:, ::1] Pv = Phi
     with nogil:
-        _dp_init(&s, &yv[0], t0, t1, rtol, atol, 0.0, max_norm, max_steps)
-        s.m = N
-        s.n = N + N * N
+        status = _tangent_flow(&cv[0], &yv[0], t0, t1, rtol, atol, max_norm, max_steps, NULL, &y1v[0],
+                               &Pv[0, 0], &t_stop, &nsteps)
+    return y1, Phi, status, t_stop, nsteps
+
+
+def shoot(c, x0, double t0, double duration, signs, double rtol, double atol, double tol, int max_iter,
+          double max_start=0.0, double max_norm=1e8, long max_steps=4_000_000):
+    """Damped Newton on P(x) - x for a periodic orbit, P the flow map from t0 over `duration`, or
+    with `signs` (the diagonal of a symmetry's S; None for none) the half-period map S P:
+    (x, DP at x or None where the first flow failed, residual max|P(x) - x|, iterations, status of
+    the first flow, t_stop, nsteps). Converged where residual <= tol * max(1, max|x|); not tried
+    (0 iterations) where max_start > 0 and the start's residual exceeds max_start * max(1, max|x|)."""
+    cdef double[::1] cv = _vec(c, NC, "c")
+    x = np.array(_vec(x0, N, "x0"))
+    cdef double[::1] xv = x
+    cdef double[::1] sv
+    cdef const double *sp = NULL
+    if signs is not None:
+        sv = _vec(signs, N, "signs")
+        sp = &sv[0]
+    Phi = np.full((N, N), np.nan)
+    cdef double[:, ::1] Pv = Phi
+    cdef ShootOut out
+    with nogil:
+        _shoot(&cv[0], &xv[0], t0, duration, sp, rtol, atol, max_norm, max_steps, tol, max_iter, max_start,
+               &Pv[0, 0], &out)
+    return x, (Phi if out.status == ST_OK else None), out.residual, out.iterations, out.status, out.t_stop, out.nsteps
+
+
+def harmonics(c, x0, double t0, double duration, int m, int nh, signs, double rtol, double atol,
+              double max_norm=1e8, long max_steps=4_000_000):
+    """Amplitudes of harmonics 0..nh (of 1 / duration) of the orbit through x0 from m samples over
+    one `duration`; with `signs` (a symmetric orbit, m even) the second half is S times the first
+    (half the integration): (F (N x (nh + 1)), max|x_i| over the samples, status, nsteps); NaN
+    past a failure. Harmonics above m / 2 alias: nh is cut to m // 2, as numpy's rfft would."""
+    if m < 2 or (signs is not None and m % 2):
+        raise ValueError(f"harmonics need m >= 2 samples (even for a symmetric orbit), got {m}")
+    nh = min(nh, m // 2)
+    cdef double[::1] cv = _vec(c, NC, "c"), xv = _vec(x0, N, "x0")
+    cdef double[::1] sv
+    cdef const double *sp = NULL
+    if signs is not None:
+        sv = _vec(signs, N, "signs")
+        sp = &sv[0]
+    Y = np.empty(m * N)
+    twiddle = np.empty(2 * m)
+    F = np.full((N, nh + 1), np.nan)
+    amp = np.full(N, np.nan)
+    cdef double[::1] Yv = Y, Av = amp, Wv = twiddle
+    cdef double[:, ::1] Fv = F
+    cdef int status
+    cdef long nsteps = 0
+    with nogil:
+        status = _harmonics(&cv[0], &xv[0], t0, duration, m, nh, sp, rtol, atol, max_norm, max_steps, &Yv[0],
+                            &Wv[0], &Fv[0, 0], &Av[0], &nsteps)
+    if status != ST_OK:
+        F[:] = np.nan
+        amp[:] = np.nan
+    return F, amp, status, nsteps
+
+
+def mismatches(c, times, states, double T, double shift, signs):
+    """How far the rhs is from the declared period T and symmetry (y, t) -> (S y, t + shift T) at
+    each (times[k], states[k]): rows of max|f(t + T, y) - f(t, y)| and max|f(t + shift T, S y) -
+    S f(t, y)| (0 without `signs`), each over 1 + max|f(t, y)|."""
+    cdef double[::1] cv = _vec(c, NC, "c"), tv = np.ascontiguousarray(times, dtype=np.float64)
+    cdef double[:, ::1] Yv = np.ascontiguousarray(states, dtype=np.float64)
+    if Yv.shape[0] != tv.shape[0] or Yv.shape[1] != N:
+        raise ValueError(f"`states` must have shape ({tv.shape[0]}, {N})")
+    cdef double[::1] sv
+    if signs is not None:
+        sv = _vec(signs, N, "signs")
+    out = np.zeros((tv.shape[0], 2))
+    cdef double[:, ::1] ov = out
+    cdef double f0[N]
+    cdef double f1[N]
+    cdef double ys[N]
+    cdef double ref
+    cdef int k, i
+    for k in range(tv.shape[0]):
+        _rhs(tv[k], &Yv[k, 0], &cv[0], f0)
+        _rhs(tv[k] + T, &Yv[k, 0], &cv[0], f1)
+        ref = 1.0 + _maxabs(f0)
         for i in range(N):
-            for j in range(N):
-                s.y[N + i * N + j] = 1.0 if i == j else 0.0
-        _dp_start(&s, &cv[0])
-        status = _integrate_to(&s, &cv[0], t1)
-        if status == ST_OK:
+            ov[k, 0] = fmax(ov[k, 0], fabs(f1[i] - f0[i]) / ref)
+        if signs is not None:
             for i in range(N):
-                y1v[i] = s.y[i]
-                for j in range(N):
-                    Pv[i, j] = s.y[N + i * N + j]
-    return y1, Phi, status, s.t, s.nsteps
+                ys[i] = sv[i] * Yv[k, i]
+            _rhs(tv[k] + shift * T, ys, &cv[0], f1)
+            for i in range(N):
+                ov[k, 1] = fmax(ov[k, 1], fabs(f1[i] - sv[i] * f0[i]) / ref)
+    return out
+
+
+def continue_line(C, pv, history, hp, double t0, int k, signs, bint half, double rtol, double atol, double tol,
+                  int max_iter, int m, int nh, double sym_tol, double max_norm=1e8, long max_steps=4_000_000):
+    """A period-k orbit continued along the rows of C (constants; pv: each row's value of the line's
+    parameter): each row's Newton from the state extrapolated from the last orbits (`history`, up
+    to three states at parameters `hp`, nearest first; quadratic through three), then from the
+    nearest where that fails, on the half-period map where `half` (with `signs`), else over kT;
+    where `signs` is given and not `half`, whether each orbit is symmetric ("symmetric": 1, 0, 2
+    where the half-period flow failed; "DH" its derivative), a symmetric one ending the run. A
+    dict of per-row arrays: "n" the rows that converged, "failed" whether the next did not (its
+    residual and iterations are set; rows after are not)."""
+    if PERIOD_SLOT < 0:
+        raise ValueError("this system declares no forcing period")
+    if half and signs is None:
+        raise ValueError("the half-period map needs the symmetry's signs")
+    if m < 2:
+        raise ValueError(f"harmonics need m >= 2 samples, got {m}")
+    nh = min(nh, m // 2)
+    Cm = np.ascontiguousarray(C, dtype=np.float64)
+    if Cm.ndim != 2 or Cm.shape[1] != NC:
+        raise ValueError(f"`C` must have shape (rows, {NC}), got {Cm.shape}")
+    cdef int rows = Cm.shape[0]
+    cdef double[:, ::1] Cv = Cm
+    cdef double[::1] Pv_ = _vec(pv, rows, "pv")
+    H = np.zeros((HISTORY, N))
+    Hp = np.zeros(HISTORY)
+    cdef int nhist = len(history)
+    if not 1 <= nhist <= HISTORY or len(hp) != nhist:
+        raise ValueError(f"`history` must hold 1 to {HISTORY} states, with as many parameter values")
+    H[:nhist] = np.asarray(history, dtype=np.float64).reshape(nhist, N)
+    Hp[:nhist] = np.asarray(hp, dtype=np.float64)
+    cdef double[:, ::1] Hv = H
+    cdef double[::1] Hpv = Hp
+    cdef double[::1] sv
+    cdef const double *sp = NULL
+    if signs is not None:
+        sv = _vec(signs, N, "signs")
+        sp = &sv[0]
+    out = {
+        "state": np.full((rows, N), np.nan), "Phi": np.full((rows, N, N), np.nan),
+        "DH": np.full((rows, N, N), np.nan), "residual": np.full(rows, np.nan),
+        "iterations": np.zeros(rows, dtype=np.intc), "nsteps": np.zeros(rows, dtype="l"),
+        "symmetric": np.zeros(rows, dtype=np.uint8), "harmonics": np.full((rows, N, nh + 1), np.nan),
+        "amplitude": np.full((rows, N), np.nan),
+    }
+    Y = np.empty(m * N)
+    twiddle = np.empty(2 * m)
+    cdef double[:, ::1] Xv = out["state"], Av = out["amplitude"]
+    cdef double[:, :, ::1] Pv = out["Phi"], Dv = out["DH"], Fv = out["harmonics"]
+    cdef double[::1] Rv = out["residual"], Yv = Y, Wv = twiddle
+    cdef int[::1] Iv = out["iterations"]
+    cdef long[::1] Nv = out["nsteps"]
+    cdef unsigned char[::1] Sv = out["symmetric"]
+    cdef int n = 0
+    cdef bint failed = False
+    if rows:
+        with nogil:
+            n = _continue_line(&Cv[0, 0], &Pv_[0], rows, &Hv[0, 0], &Hpv[0], nhist, t0, k, sp, half, rtol, atol, tol,
+                               max_iter, m, nh, sym_tol, max_norm, max_steps, &Xv[0, 0], &Pv[0, 0, 0], &Dv[0, 0, 0],
+                               &Rv[0], &Iv[0], &Nv[0], &Sv[0], &Fv[0, 0, 0], &Av[0, 0], &Yv[0], &Wv[0], &failed)
+    out["n"] = n
+    out["failed"] = bool(failed)
+    return out
 
 
 def lyapunov(c, y0, double t0, double transient, double t_end, int m, double rtol, double atol,

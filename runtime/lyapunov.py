@@ -30,7 +30,7 @@ import numpy as np
 from ..base.provenance import __version__
 from . import status as st
 from .model import Model, ParameterError
-from .orbit import ORBIT_DEFAULTS, Shooter, newton, sorted_eigvals, state_scale
+from .orbit import ORBIT_DEFAULTS, Shooter, sorted_eigvals, state_scale
 
 # The one set of defaults, for `lyap`, `map`, trajectories and the paper's study (docs/runtime.md):
 # - rtol 1e-6, atol 1e-9: the paper's ode45 tolerances (sec. 5), which it checked for convergence
@@ -318,7 +318,7 @@ def settled_orbit(model: Model, c, y0, s: dict):
         },
         ta,
     )
-    x, Phi, r, _, code, _ = newton(sh, Y[1])
+    x, Phi, r, _, code, _ = sh.shoot(Y[1])
     if code != st.OK or not r <= ORBIT_NEWTON_TOL * state_scale(x):
         return None
     with np.errstate(divide="ignore"):  # a multiplier that underflows to 0: its exponent is -inf

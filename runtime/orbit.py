@@ -13,6 +13,7 @@ An orbit that cannot be found is a status with its reason, never an exception.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 
@@ -23,13 +24,19 @@ from . import status as st
 from .model import Model, ParameterError
 
 # Shooting needs the flow map to many more digits than the Newton tolerance: rtol 1e-10 and
-# atol 1e-12 give residuals near 1e-11 on the robots; tol is on max|G| / max(1, max|x|).
+# atol 1e-12 give residuals near 1e-11 on the robots; tol is on max|G| / max(1, max|x|). The
+# transient only brings the state near the attractor: it is integrated to the Lyapunov maps'
+# accuracy (transient_rtol, transient_atol), a fifth of the steps at 1e-10. max_start_residual > 0:
+# Newton is not tried from a start whose residual exceeds it (relative, as tol): 0, always tried.
 ORBIT_DEFAULTS = dict(
     rtol=1e-10,
     atol=1e-12,
     tol=1e-9,
     max_iter=40,
     transient_periods=40,
+    transient_rtol=1e-6,
+    transient_atol=1e-9,
+    max_start_residual=0.0,
     boundary_tol=1e-6,
     harmonics=5,
     samples=64,
@@ -112,9 +119,12 @@ def check_settings(settings: dict) -> dict:
     if unknown:
         raise ParameterError(f"unknown orbit setting {', '.join(unknown)}; allowed: {', '.join(ORBIT_DEFAULTS)}")
     s = {**ORBIT_DEFAULTS, **settings}
-    for key in ("rtol", "atol", "tol", "boundary_tol", "max_norm"):
+    for key in ("rtol", "atol", "tol", "transient_rtol", "transient_atol", "boundary_tol", "max_norm"):
         if not (isinstance(s[key], (int, float)) and math.isfinite(s[key]) and s[key] > 0):
             raise ParameterError(f"`{key}` must be a positive finite number, got {s[key]!r}")
+    v = s["max_start_residual"]
+    if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
+        raise ParameterError(f"`max_start_residual` must be a finite number >= 0 (0: no limit), got {v!r}")
     for key, lo in (("max_iter", 1), ("transient_periods", 0), ("harmonics", 0), ("samples", 8), ("max_steps", 1)):
         if not (isinstance(s[key], (int, float)) and int(s[key]) == s[key] and s[key] >= lo):
             raise ParameterError(f"`{key}` must be an integer >= {lo}, got {s[key]!r}")
@@ -141,6 +151,31 @@ class Shooter:
         if not (math.isfinite(self.T) and self.T > 0):
             return "no_period", f"the forcing period must be positive and finite, got {self.T}"
         return None
+
+    def shoot(self, x, half: bool = False):
+        """Damped Newton on P(x) - x, P the flow map over kT or, where `half`, the half-period map
+        H(x) = S phi(t0, t0 + kT/2, x) of a symmetric system (its fixed points are the symmetric
+        orbits, at half the cost of a step): (x, DP at x, residual, iterations, status code,
+        t_stop). Compiled, without the GIL (engine.pxi `shoot`): no step longer than
+        max(1, max|x|), each halved up to three times until the residual falls; it stops where
+        Phi - I is singular."""
+        s = self.s
+        x, Phi, r, iters, code, t_stop, nsteps = self.model.kernels.shoot(
+            self.c,
+            x,
+            self.t0,
+            self.k * self.T / 2 if half else self.k * self.T,
+            self.signs() if half else None,
+            float(s["rtol"]),
+            float(s["atol"]),
+            float(s["tol"]),
+            int(s["max_iter"]),
+            float(s["max_start_residual"]),
+            float(s["max_norm"]),
+            int(s["max_steps"]),
+        )
+        self.nsteps += nsteps
+        return x, Phi, r, iters, code, t_stop
 
     def flow(self, x, duration=None):
         """(y(t0 + duration), Phi, status code, t_stop); duration defaults to kT."""
@@ -169,17 +204,19 @@ class Shooter:
         S = self.signs()[:, None]
         return (S[:, 0] * y, S * Phi, code, t_stop) if code == st.OK else (y, Phi, code, t_stop)
 
-    def states(self, x, times):
-        """The state alone from x at t0, sampled at `times` (from t0): (Y, status code, t_stop)."""
+    def states(self, x, times, transient: bool = False):
+        """The state alone from x at t0, sampled at `times` (from t0), to the shooting accuracy or
+        the transient's: (Y, status code, t_stop)."""
+        s = self.s
         Y, code, t_stop, nsteps, *_ = self.model.kernels.integrate(
             self.c,
             x,
             times,
-            float(self.s["rtol"]),
-            float(self.s["atol"]),
+            float(s["transient_rtol" if transient else "rtol"]),
+            float(s["transient_atol" if transient else "atol"]),
             0.0,
-            float(self.s["max_norm"]),
-            int(self.s["max_steps"]),
+            float(s["max_norm"]),
+            int(s["max_steps"]),
         )
         self.nsteps += nsteps
         return Y, code, t_stop
@@ -189,48 +226,13 @@ class Shooter:
         n = int(self.s["transient_periods"])
         if n == 0:
             return x, st.OK, self.t0
-        Y, code, t_stop = self.states(x, [self.t0, self.t0 + n * self.T])
+        Y, code, t_stop = self.states(x, [self.t0, self.t0 + n * self.T], transient=True)
         return Y[-1], code, t_stop
 
 
 def state_scale(x) -> float:
     """max(1, max|x|): the scale of tolerances on a state (absolute below 1, relative above)."""
     return max(1.0, float(np.max(np.abs(x))))
-
-
-LINE_SEARCH_TRIES = 4  # Newton's step, then halved: 1, 1/2, 1/4, 1/8 of it
-
-
-def newton(sh: Shooter, x, half: bool = False) -> tuple[np.ndarray, np.ndarray | None, float, int, int, float]:
-    """Damped Newton on P(x) - x, P the flow map over kT or, where `half`, the half-period map
-    H(x) = S phi(t0, t0 + kT/2, x) of a symmetric system (its fixed points are the symmetric
-    orbits, at half the cost of a step): (x, DP at x, residual, iterations, status code, t_stop)."""
-    tol, n = float(sh.s["tol"]), len(x)
-    image = sh.half_map if half else sh.flow
-    y1, Phi, code, t_stop = image(x)
-    if code != st.OK:
-        return x, None, math.inf, 0, code, t_stop
-    G = y1 - x
-    r = float(np.max(np.abs(G)))
-    for it in range(int(sh.s["max_iter"])):
-        if r <= tol * state_scale(x):
-            return x, Phi, r, it, st.OK, t_stop
-        try:
-            dx = np.linalg.solve(Phi - np.eye(n), -G)
-        except np.linalg.LinAlgError:
-            return x, Phi, r, it, st.OK, t_stop
-        lam = min(1.0, state_scale(x) / max(float(np.max(np.abs(dx))), 1e-300))  # no step beyond the state's size
-        for _ in range(LINE_SEARCH_TRIES):
-            xn = x + lam * dx
-            yn, Pn, code, t_stop = image(xn)
-            rn = float(np.max(np.abs(yn - xn))) if code == st.OK else math.inf
-            if rn < r:
-                break
-            lam /= 2
-        if not rn < r:
-            return x, Phi, r, it + 1, st.OK, t_stop
-        x, Phi, G, r = xn, Pn, yn - xn, rn
-    return x, Phi, r, int(sh.s["max_iter"]), st.OK, t_stop
 
 
 def stability(multipliers, boundary_tol: float) -> str:
@@ -273,19 +275,25 @@ def half_period_map(sh: Shooter, x):
 
 
 def harmonics(sh: Shooter, x, n_harmonics: int, samples: int, symmetric: bool = False):
-    """Amplitudes of harmonics 0..n_harmonics (of 1/(kT)) and max |x_i| over one orbit; a
-    symmetric orbit's second half is S times its first (half the integration)."""
-    m = samples * sh.k
-    if symmetric and m % 2 == 0:
-        times = sh.t0 + sh.k * sh.T * np.arange(m // 2 + 1) / m
-        first = sh.states(x, times)[0][:-1]
-        Y = np.vstack([first, first * sh.signs()])
-    else:
-        times = sh.t0 + sh.k * sh.T * np.arange(m + 1) / m
-        Y = sh.states(x, times)[0][:-1]
-    F = np.abs(np.fft.rfft(Y, axis=0)) / m
-    F[1:] *= 2
-    return F[: n_harmonics + 1].T.copy(), np.max(np.abs(Y), axis=0)
+    """Amplitudes of harmonics 0..n_harmonics (of 1/(kT)) and max |x_i| over one orbit, from
+    `samples` per forcing period (compiled, engine.pxi `harmonics`); a symmetric orbit's second
+    half is S times its first (half the integration)."""
+    m, s = samples * sh.k, sh.s
+    F, amp, _, nsteps = sh.model.kernels.harmonics(
+        sh.c,
+        x,
+        sh.t0,
+        sh.k * sh.T,
+        m,
+        n_harmonics,
+        sh.signs() if symmetric and m % 2 == 0 else None,
+        float(s["rtol"]),
+        float(s["atol"]),
+        float(s["max_norm"]),
+        int(s["max_steps"]),
+    )
+    sh.nsteps += nsteps
+    return F, amp
 
 
 def check_declarations(model: Model, c, seed: int = SEED):
@@ -294,24 +302,37 @@ def check_declarations(model: Model, c, seed: int = SEED):
     T = model.period(c)
     if T is None:
         return
-    rng = np.random.default_rng(seed)
-    f = model.kernels.rhs
     sym = model.symmetry
-    S = None if sym is None else np.asarray(sym["signs"], dtype=float)
-    for _ in range(3):
-        t, y = rng.uniform(0, T), rng.uniform(-1, 1, model.n)
-        ref = f(t, y, c)
-        scale = 1e-9 * (1 + np.max(np.abs(ref)))
-        if np.max(np.abs(f(t + T, y, c) - ref)) > scale:
+    u, Y = _declaration_samples(model.n, seed)
+    bad = (
+        model.kernels.mismatches(
+            c, u * T, Y, T, 0.0 if sym is None else sym["shift"], None if sym is None else sym["signs"]
+        )
+        > DECLARATION_TOL
+    )
+    if bad.any():
+        k, what = np.argwhere(bad)[0]
+        if what == 0:
             raise ParameterError(
                 f"system `{model.name}` declares the forcing period {T:g}, but its rhs at "
-                f"t + {T:g} differs from the rhs at t = {t:.6g}"
+                f"t + {T:g} differs from the rhs at t = {u[k] * T:.6g}"
             )
-        if S is not None and np.max(np.abs(f(t + sym["shift"] * T, S * y, c) - S * ref)) > scale:
-            raise ParameterError(
-                f"system `{model.name}` declares the symmetry (y, t) -> (S y, t + "
-                f"{sym['shift']:g} T) with S = diag{tuple(sym['signs'])}, which its rhs does not have"
-            )
+        raise ParameterError(
+            f"system `{model.name}` declares the symmetry (y, t) -> (S y, t + "
+            f"{sym['shift']:g} T) with S = diag{tuple(sym['signs'])}, which its rhs does not have"
+        )
+
+
+DECLARATION_TOL = 1e-9  # the rhs's mismatch, relative to 1 + max|rhs|, that a declaration may leave
+
+
+@functools.cache
+def _declaration_samples(n: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
+    """Three seeded times u T (u in [0, 1)) and states uniform in [-1, 1]^n, drawn once (a map
+    checks every point)."""
+    rng = np.random.default_rng(seed)
+    draws = [(rng.uniform(0, 1), rng.uniform(-1, 1, n)) for _ in range(3)]
+    return np.array([d[0] for d in draws]), np.array([d[1] for d in draws])
 
 
 def periodic_orbit(
@@ -329,10 +350,11 @@ def periodic_orbit(
     `symmetric`: seek a symmetric orbit first, on the half-period map (half the cost; the full
     period where none converges or the system has no such symmetry)."""
     s = check_settings(settings)
-    c = model.constants(params)
+    p = model.parameter_vector(params)
+    c = model.kernels.derived(p)
     base = dict(
         system=model.name,
-        parameters=dict(zip(model.parameter_names, model.parameter_vector(params).tolist())),
+        parameters=dict(zip(model.parameter_names, p.tolist())),
         period_multiple=period_multiple,
         state_labels=tuple(model.state_labels),
     )
@@ -359,7 +381,7 @@ def refine(sh: Shooter, x, base: dict, half: bool = False) -> PeriodicOrbit:
     """Shooting from x (on the half-period map where `half`: a symmetric orbit, whose monodromy
     matrix is DH^2 and residual H's), and the orbit's multipliers, symmetry and harmonics."""
     s = sh.s
-    x, Phi, r, iters, code, t_stop = newton(sh, np.asarray(x, dtype=float), half)
+    x, Phi, r, iters, code, t_stop = sh.shoot(np.asarray(x, dtype=float), half)
     common = dict(
         base, t0=sh.t0, period=sh.k * sh.T, residual=r, iterations=iters, boundary_tol=float(s["boundary_tol"])
     )
@@ -369,34 +391,45 @@ def refine(sh: Shooter, x, base: dict, half: bool = False) -> PeriodicOrbit:
             **common, state=x, status="integration_failed", message=f"{msg} ({name})", nsteps=sh.nsteps
         )
     if not r <= float(s["tol"]) * state_scale(x):
+        far = iters == 0 and 0 < float(s["max_start_residual"]) * state_scale(x) < r
         return PeriodicOrbit(
             **common,
             state=x,
             status="not_converged",
             nsteps=sh.nsteps,
-            message=f"Newton did not converge: residual {r:.3g} after {iters} iterations "
+            message=f"Newton not tried: the start's residual {r:.3g} exceeds max_start_residual "
+            f"({float(s['max_start_residual']) * state_scale(x):.3g})"
+            if far
+            else f"Newton did not converge: residual {r:.3g} after {iters} iterations "
             f"(tolerance {float(s['tol']) * state_scale(x):.3g})",
         )
+    symmetric, half_mult = (True, None) if half else symmetry_of(sh, x)
+    H, amp = harmonics(sh, x, int(s["harmonics"]), int(s["samples"]), bool(symmetric))
+    return converged(common, x, Phi, half, symmetric, half_mult, H, amp, sh.nsteps)
+
+
+def converged(common: dict, x, Phi, half: bool, symmetric, half_mult, H, amp, nsteps: int) -> PeriodicOrbit:
+    """The orbit through x that Newton converged to: Phi is DP there, of the half-period map
+    where `half` (a symmetric orbit: its multipliers are the squares of DH's, its monodromy
+    matrix DH^2); else the symmetry and the half-period map's multipliers are given."""
     if half:
         w = np.linalg.eigvals(Phi)
         mult, symmetric, half_mult, Phi = _largest_first(w**2), True, _largest_first(w), Phi @ Phi
     else:
         mult = sorted_eigvals(Phi)
-        symmetric, half_mult = symmetry_of(sh, x)
-    H, amp = harmonics(sh, x, int(s["harmonics"]), int(s["samples"]), bool(symmetric))
     return PeriodicOrbit(
         **common,
         state=x,
         status="ok",
         message="converged",
         multipliers=mult,
-        verdict=stability(mult, float(s["boundary_tol"])),
+        verdict=stability(mult, common["boundary_tol"]),
         symmetric=symmetric,
         half_multipliers=half_mult,
         harmonics=H,
         amplitude=amp,
         monodromy=Phi,
-        nsteps=sh.nsteps,
+        nsteps=nsteps,
     )
 
 

@@ -22,7 +22,15 @@ import numpy as np
 from ..base.seeds import SEED
 from . import keys
 from .lyapunov import lyapunov_spectrum
-from .orbit import ORBIT_DEFAULTS, periodic_orbit, stability
+from .orbit import (
+    ORBIT_DEFAULTS,
+    SYMMETRY_TOL,
+    check_declarations,
+    converged,
+    periodic_orbit,
+    sorted_eigvals,
+    stability,
+)
 from .stability import fixed_points
 
 # Map classes, in the paper's marker scheme (Fig. 2, 4): small dots, circles, black dots.
@@ -43,7 +51,14 @@ FLAGS = {"c": CLASSES, "s": STATUSES, "o": FLOQUET_CLASSES}  # the categorical f
 # A Floquet map's settings: the orbit defaults with the flow map to 1e-8 (multipliers to ~1e-7, well
 # inside boundary_tol 1e-6; 2.5x fewer steps than the single orbit's 1e-10) and fewer Newton
 # iterations; a start from the neighbour's orbit gets NEIGHBOUR_ITER before the transient is tried.
-FLOQUET_MAP_DEFAULTS = {**ORBIT_DEFAULTS, "rtol": 1e-8, "atol": 1e-10, "tol": 1e-7, "max_iter": 8}
+FLOQUET_MAP_DEFAULTS = {
+    **ORBIT_DEFAULTS,
+    "rtol": 1e-7,
+    "atol": 1e-9,
+    "tol": 1e-7,
+    "max_iter": 8,
+    "max_start_residual": 1.0,
+}
 NEIGHBOUR_ITER = 5
 _STATUS_OF = {"ok": 0, "nonfinite": 1, "unbounded": 1, "step_too_small": 2, "max_steps": 2, "tangent_collapse": 2}
 _CLASS_OF = {"stable": 1, "chaotic": 2, "marginal": 3, "transient_chaos": 5}
@@ -278,24 +293,113 @@ def floquet_class(multipliers, boundary_tol: float) -> int:
     return FLOQUET_CLASSES.index("unstable_real_positive" if mu.real > 0 else "unstable_real_negative")
 
 
-def floquet_point(full, params, start, settings, previous=None) -> dict:
-    """The period-1 orbit at one point: Newton from `previous` (the neighbour's orbit: its state,
-    and on the half-period map where it was symmetric) where given and converging, else from
-    `start` after the transient (fl_* fields)."""
-    orb = None
-    if previous is not None:  # shooting straight from the neighbour's orbit: no transient
-        orb = periodic_orbit(
-            full,
-            params,
-            previous["state"],
-            symmetric=previous["symmetric"],
-            **{**settings, "transient_periods": 0, "max_iter": min(NEIGHBOUR_ITER, int(settings["max_iter"]))},
+def neighbour_settings(settings: dict) -> dict:
+    """The settings of Newton from the neighbour's orbit: no transient, NEIGHBOUR_ITER iterations."""
+    return {
+        **settings,
+        "transient_periods": 0,
+        "max_iter": min(NEIGHBOUR_ITER, int(settings["max_iter"])),
+        "max_start_residual": 0.0,
+    }
+
+
+PREDICTOR_ORBITS = 3  # continuation's predictor: the quadratic through the last three orbits
+
+
+def continued_run(full, params_list, history, axis: str, settings) -> tuple[list[dict], bool]:
+    """The leading points of a line that the orbits before them continue to, compiled (engine.pxi
+    `continue_line`, one call without the GIL). `history`: up to PREDICTOR_ORBITS orbits (their
+    parameters, state and symmetry), nearest first, each continued from the next; a point's Newton
+    starts from the state the polynomial through them predicts at its value of `axis`, and from
+    the nearest orbit where that fails; on the half-period map where that orbit is symmetric.
+    Their fl_* fields, and whether the next point was tried (its Newton failed: `floquet_point`
+    takes it on)."""
+    sym = full.symmetry
+    halves = sym is not None and sym["shift"] == 0.5
+    half = bool(history[0]["symmetric"]) and halves
+    rows, commons = [], []
+    for params in params_list:  # a point whose constants or declarations fail is left to floquet_point
+        try:
+            p = full.parameter_vector(params)
+            c = full.kernels.derived(p)
+            check_declarations(full, c)
+        except Exception:
+            break
+        rows.append(c)
+        commons.append(dict(zip(full.parameter_names, p.tolist())))
+    if not rows:
+        return [], False
+    s = neighbour_settings(settings)
+    out = full.kernels.continue_line(
+        np.array(rows),
+        [float(params[axis]) for params in params_list[: len(rows)]],
+        [h["state"] for h in history],
+        [float(h["params"][axis]) for h in history],
+        0.0,
+        1,
+        sym["signs"] if halves else None,
+        half,
+        float(s["rtol"]),
+        float(s["atol"]),
+        float(s["tol"]),
+        int(s["max_iter"]),
+        int(s["samples"]),
+        int(s["harmonics"]),
+        SYMMETRY_TOL,
+        float(s["max_norm"]),
+        int(s["max_steps"]),
+    )
+    records = []
+    for j in range(out["n"]):
+        if half:
+            symmetric, half_mult = True, None
+        elif halves:
+            symmetric = {0: False, 1: True}.get(int(out["symmetric"][j]))
+            half_mult = sorted_eigvals(out["DH"][j]) if symmetric else None
+        else:
+            symmetric, half_mult = None, None
+        common = dict(
+            system=full.name,
+            parameters=commons[j],
+            period_multiple=1,
+            state_labels=tuple(full.state_labels),
+            t0=0.0,
+            period=full.period(rows[j]),
+            residual=float(out["residual"][j]),
+            iterations=int(out["iterations"][j]),
+            boundary_tol=float(s["boundary_tol"]),
         )
-        if not orb.ok:
-            orb = None
-    from_neighbour = orb is not None
-    if orb is None:
+        orb = converged(
+            common,
+            out["state"][j],
+            out["Phi"][j],
+            half,
+            symmetric,
+            half_mult,
+            out["harmonics"][j],
+            out["amplitude"][j],
+            int(out["nsteps"][j]),
+        )
+        records.append(floquet_record(full, orb, True))
+    return records, out["failed"]
+
+
+def floquet_point(full, params, start, settings, failed_neighbour=None) -> dict:
+    """The period-1 orbit at a point that continuation (`continued_run`) did not reach: where the
+    neighbour's orbit (`failed_neighbour`) was symmetric, so that Newton from it failed on the
+    half-period map, Newton from it over the whole period; then from `start` after the transient
+    (fl_* fields)."""
+    orb = None
+    if failed_neighbour is not None and failed_neighbour["symmetric"]:
+        orb = periodic_orbit(full, params, failed_neighbour["state"], **neighbour_settings(settings))
+    from_neighbour = orb is not None and orb.ok
+    if not from_neighbour:
         orb = periodic_orbit(full, params, start, **settings)
+    return floquet_record(full, orb, from_neighbour)
+
+
+def floquet_record(full, orb, from_neighbour: bool) -> dict:
+    """The fl_* fields of a PeriodicOrbit."""
     rec = {"fl_from_neighbour": int(from_neighbour), "fl_residual": orb.residual, "fl_iterations": orb.iterations}
     if not orb.ok:
         rec.update(

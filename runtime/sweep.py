@@ -15,6 +15,7 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import xarray as xr
 
 from ..base.errors import RobochaosError
@@ -31,8 +32,10 @@ from .point import (
     FLOQUET_MAP_DEFAULTS,
     FP_SEED,
     FP_STARTS,
+    PREDICTOR_ORBITS,
     STROBE_DEFAULTS,
     blank,
+    continued_run,
     failed,
     floquet_fields,
     floquet_point,
@@ -212,49 +215,99 @@ class Sweep:
                 return False
         return all(isinstance(rec.get(f"{p}_reason", ""), str) for p in self.prefixes)
 
-    def units(self, todo: list[int], done: dict) -> list[dict]:
+    def phases(self, todo: list[int]) -> list[tuple[int, list[int]]]:
+        """`todo` as (axis, points) in the order they can be computed. One phase for a map by
+        points; for the Floquet method, a point whose index is at the last value on every axis
+        after axis q is continued along axis q from its neighbour there (the corner point starts
+        from a transient), so phase q needs phase q - 1: first the line along axis 0 at the last
+        values of the others (for a gain map: Kp at the most damped Kv), ..., last the lines along
+        the last axis, which hold all but 1 / n_last of the points."""
+        if self.method != "floquet":
+            return [(-1, list(todo))]
+        shape = self.grid.shape
+        by_phase: list[list[int]] = [[] for _ in shape]
+        for i in todo:
+            idx = np.unravel_index(i, shape)
+            by_phase[max((r for r, (k, n) in enumerate(zip(idx, shape)) if k < n - 1), default=0)].append(i)
+        return list(enumerate(by_phase))
+
+    def units(self, todo: list[int], done: dict, axis: int = -1) -> list[dict]:
         """The work in independent units: one point each, but for the Floquet method one line along
-        the last axis, walked from its last value to its first (for a gain map the most damped end,
+        `axis`, walked from its last value to its first (for a gain map the most damped end,
         where a transient settles and Newton converges, so the branch is followed into the
-        unstable region instead of sought from a transient there), each point started from its
-        predecessor's orbit; a line resumed after an interruption starts from its last journaled
-        point's orbit, so the numbers do not depend on interruptions, threads or backends."""
+        unstable region instead of sought from a transient there), each point continued from the
+        orbits before it (`history`); a line resumed after an interruption starts from its
+        journaled points' orbits, so the numbers do not depend on interruptions, threads or
+        backends."""
         if self.method != "floquet":
             return [{"indices": [i]} for i in todo]
-        n_last = self.grid.shape[-1]
+        shape = self.grid.shape
+        axis %= len(shape)
+        stride = int(np.prod(shape[axis + 1 :]))
         lines: dict = {}
-        for i in sorted(todo, reverse=True):
-            lines.setdefault(i // n_last, []).append(i)
+        for i in todo:
+            idx = np.unravel_index(i, shape)
+            lines.setdefault(idx[:axis] + idx[axis + 1 :], []).append((int(idx[axis]), i))
         units = []
-        for _, indices in sorted(lines.items()):
-            first = indices[0]
-            prev = done.get(first + 1) if (first + 1) % n_last else None
-            units.append({"indices": indices, "previous": self._orbit_state(prev)})
+        for _, members in sorted(lines.items()):
+            members.sort(reverse=True)
+            k, first = members[0]
+            before = [done.get(first + h * stride) for h in range(1, PREDICTOR_ORBITS + 1) if k + h < shape[axis]]
+            units.append({"indices": [i for _, i in members], "axis": self.grid.names[axis], "before": before})
         return units
 
-    def _orbit_state(self, rec):
-        """The orbit a line's next point starts from: its state, and whether it is symmetric."""
-        if rec is None or rec.get("fl_status") != 0:
-            return None
-        return {"state": [rec[keys.orbit_state(s)] for s in self.full.states], "symmetric": rec["fl_symmetric"] == 1}
+    def _history(self, recs) -> list[dict]:
+        """The orbits a point is continued from, nearest first (see `continued_run`): the records
+        before it on its line while each was found, continued from the next (not reached from a
+        transient) and of the same symmetry, at most PREDICTOR_ORBITS."""
+        history = []
+        for rec in recs:
+            if rec is None or rec.get("fl_status") != 0 or len(history) == PREDICTOR_ORBITS:
+                break
+            orbit = {
+                "params": self.grid.params(rec["i"]),
+                "state": [rec[keys.orbit_state(s)] for s in self.full.states],
+                "symmetric": rec["fl_symmetric"] == 1,
+            }
+            if history and orbit["symmetric"] != history[0]["symmetric"]:
+                break
+            history.append(orbit)
+            if rec["fl_from_neighbour"] != 1:
+                break
+        return history
 
     def compute(self, unit: dict) -> list[dict]:
         """The records of one unit (see `units`), in order."""
         if self.method != "floquet":
             return [self.point(i) for i in unit["indices"]]
-        out, previous = [], unit.get("previous")
-        for i in unit["indices"]:
-            rec = self.point(i, previous)
-            out.append(rec)
-            previous = self._orbit_state(rec)
+        out, todo = [], list(unit["indices"])
+        while todo:
+            history = self._history([*reversed(out), *unit["before"]])
+            tried = False
+            if history:  # the points the orbits before continue to, compiled
+                params = [self.grid.params(i) for i in todo]
+                run, tried = continued_run(self.full, params, history, unit["axis"], self.settings)
+                out += [{"i": i, **blank(self.fields), **fl} for i, fl in zip(todo, run)]
+                todo = todo[len(run) :]
+                if run and not tried:  # a symmetric orbit ended the run, or a point to fail alone
+                    continue
+            if todo:
+                out.append(self.point(todo.pop(0), history[0] if tried else None))
         return out
 
-    def point(self, i: int, previous=None) -> dict:
-        """Everything computed at flat point i; never raises (a failure is a status with a reason)."""
+    def point(self, i: int, failed_neighbour=None) -> dict:
+        """Everything computed at flat point i; never raises (a failure is a status with a reason).
+        Floquet: `failed_neighbour` is the orbit continuation did not reach this point from."""
         params = self.grid.params(i)
         rec = {"i": i, **blank(self.fields)}
         if self.method == "floquet":
-            jobs = (("fl", self.full, lambda: floquet_point(self.full, params, self.start, self.settings, previous)),)
+            jobs = (
+                (
+                    "fl",
+                    self.full,
+                    lambda: floquet_point(self.full, params, self.start, self.settings, failed_neighbour),
+                ),
+            )
         else:
             lyap = self.lyapunov_settings
             jobs = (
@@ -311,13 +364,22 @@ def _compute(sweep, done, fh, out, backend, progress, command) -> xr.Dataset:
         )
     bar = Progress(sweep.grid.size, len(done), label, progress and bool(todo))
     t0 = time.perf_counter()
+
+    def keep(rec):
+        if fh is not None:
+            fh.write(json.dumps(rec) + "\n")
+            fh.flush()
+        done[rec["i"]] = rec
+        bar.step()
+
     try:
-        for rec in backend.records(sweep, sweep.units(todo, done), progress):
-            if fh is not None:
-                fh.write(json.dumps(rec) + "\n")
-                fh.flush()
-            done[rec["i"]] = rec
-            bar.step()
+        *seeds, (axis, rest) = sweep.phases(todo)
+        for q, points in seeds:  # the Floquet map's seed lines, in this process (a small share)
+            for unit in sweep.units(points, done, q):
+                for rec in sweep.compute(unit):
+                    keep(rec)
+        for rec in backend.records(sweep, sweep.units(rest, done, axis), progress):
+            keep(rec)
     except OSError as exc:
         raise JournalError(
             f"cannot append to {journal_path(out)}: {exc.strerror or exc}; the points finished "

@@ -204,7 +204,7 @@ def test_the_floquet_map_matches_single_orbits_and_the_thread_count():
         np.testing.assert_array_equal(ds[v].values, one[v].values)
     settings = {k: FLOQUET_MAP_DEFAULTS[k] for k in ("rtol", "atol", "tol")}
     assert ds.fl_from_neighbour.values.sum() > 0
-    compared = 0
+    compared = set()
     for i, kp in enumerate(FL_GRID["Kp"]):
         for j, kv in enumerate(FL_GRID["Kv"]):
             orb = robochaos.orbit("pd", {"Kp": kp, "Kv": kv}, transient_periods=200, **settings)
@@ -224,8 +224,10 @@ def test_the_floquet_map_matches_single_orbits_and_the_thread_count():
                         orb.harmonics[:2, h], rel=1e-4
                     )
                 assert (cls == "stable") == (orb.verdict == "stable")
-                compared += 1
-    assert compared >= 10
+                compared.add((kp, kv))
+    # every point of the stable region; in the chaotic band (Kv <= 2) which orbit a transient
+    # reaches, if any, depends on its length
+    assert compared >= {(kp, kv) for kp in FL_GRID["Kp"] for kv in FL_GRID["Kv"] if kv >= 3}
     assert FLOQUET_CLASSES[int(ds.fl_class.sel(Kp=54.0, Kv=4.0))] == "stable"
     assert ds.fl_class.attrs["flag_meanings"].split() == list(FLOQUET_CLASSES)
 
@@ -411,29 +413,24 @@ def test_coexisting_orbits_are_listed_once_each():
         assert not any(np.max(np.abs(other_phase - b.state)) < 1e-5 for b in found), "listed at both phases"
 
 
-def test_a_newton_step_never_leaves_the_state_scale():
-    """A nearly singular Phi - I gives a huge Newton step; the trial states stay within
-    max(1, max|x|) of x (an unbounded step threw the robot's flow far out, 0.2 s a trial), and
-    Newton still converges on the affine map x -> A x + b, whose fixed point is known."""
-    from robochaos.runtime import orbit
-
-    A = np.diag([1.0 + 1e-9, 0.5])
-    b = np.array([1e-9 * 3.0, 1.0])  # fixed point (-3, 2): x = A x + b
-    trials = []
-
-    class Affine:
-        s = {"tol": 1e-12, "max_iter": 60}
-
-        def flow(self, x, duration=None):
-            trials.append(np.array(x))
-            return A @ x + b, A, 0, 0.0
-
-    x0 = np.array([0.5, 0.0])
-    x, _, r, iters, code, _ = orbit.newton(Affine(), x0)
-    steps = [np.max(np.abs(u - v)) for u, v in zip(trials[1:], trials[:-1])]
-    assert max(steps) <= max(1.0, max(np.max(np.abs(t)) for t in trials)) + 1e-12
-    assert code == 0 and r <= 1e-12 * max(1.0, np.max(np.abs(x)))
-    assert np.allclose(x, [-3.0, 2.0], atol=1e-9)
+def test_a_newton_step_never_leaves_the_state_scale(duffing):
+    """A nearly singular Phi - I gives a huge Newton step (an unbounded one threw the robot's flow far
+    out, 0.2 s a trial); the compiled Newton bounds each step by max(1, max|x|). On the linear
+    oscillator at resonance, x'' + 2 mu x' + x = F cos t with mu = 1e-3, the flow map is affine and
+    an unbounded Newton step lands on the orbit (0, F / (2 mu)) = (0, 20) from rest at once; the
+    bounded steps walk there in the number of steps the rule predicts, and end on the closed form."""
+    mu, F = 1e-3, 0.04
+    exact = np.array([0.0, F / (2 * mu)])
+    x, predicted = np.zeros(2), 0
+    while np.max(np.abs(exact - x)) > 1e-12:  # the rule on the exact affine map: x + lam (x* - x)
+        dx = exact - x
+        x = x + min(1.0, max(1.0, np.max(np.abs(x))) / np.max(np.abs(dx))) * dx
+        predicted += 1
+    orb = robochaos.orbit(
+        duffing, {"mu": mu, "w0": 1.0, "alpha": 0.0, "F": F, "Omega": 1.0}, [0.0, 0.0], transient_periods=0
+    )
+    assert orb.ok and orb.iterations == predicted == 6
+    np.testing.assert_allclose(orb.state, exact, atol=1e-6)  # tol 1e-9 on G = (Phi - I)(x - x*), |Phi - I| ~ 2 pi mu
 
 
 def test_a_symmetric_orbit_on_the_half_period_map_is_the_full_periods():
