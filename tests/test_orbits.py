@@ -449,3 +449,100 @@ def test_a_symmetric_orbit_on_the_half_period_map_is_the_full_periods():
     assert half.nsteps < 0.8 * full.nsteps
     two = robochaos.orbit("pd", p, period_multiple=2, symmetric=True)  # k even: no half-period map
     assert two.ok and two.nsteps == robochaos.orbit("pd", p, period_multiple=2).nsteps
+
+
+LINE_KV = [10.0, 9.0, 8.0, 7.0, 6.0, 5.0]
+TIGHT = {"rtol": 1e-10, "atol": 1e-12, "tol": 1e-9}
+
+
+def _continue(pd, history, hp, signs, half, kvs=LINE_KV):
+    """engine `continue_line` over PD at Kp = 54 along `kvs`, at the orbit defaults' accuracy."""
+    C = np.array([pd.constants({"Kp": 54.0, "Kv": kv}) for kv in kvs])
+    return pd.kernels.continue_line(C, kvs, history, hp, 0.0, 1, signs, half, 1e-10, 1e-12, 1e-9, 8, 64, 5, 1e-7)
+
+
+def test_the_compiled_continuation_is_shooting_point_by_point():
+    """engine `continue_line` on the half-period map, over the whole period with no symmetry, and
+    over the whole period with the symmetry checked, gives at each point the orbit, multipliers and
+    harmonics that `orbit` finds there from its own transient; in the last mode a symmetric orbit
+    ends the run (the next point goes on the half-period map)."""
+    pd = robochaos.load("pd")
+    start = robochaos.orbit(pd, {"Kp": 54.0, "Kv": 11.0})
+    signs = pd.symmetry["signs"]
+    half = _continue(pd, [start.state], [11.0], signs, True)
+    plain = _continue(pd, [start.state], [11.0], None, False)
+    checked = _continue(pd, [start.state], [11.0], signs, False)
+    assert half["n"] == plain["n"] == len(LINE_KV) and not half["failed"] and not plain["failed"]
+    assert checked["n"] == 1 and not checked["failed"] and checked["symmetric"][0] == 1
+    for j, kv in enumerate(LINE_KV):
+        ref = robochaos.orbit(pd, {"Kp": 54.0, "Kv": kv})
+        assert ref.ok and ref.symmetric
+        for out, mult in (
+            (half, np.linalg.eigvals(half["Phi"][j]) ** 2),
+            (plain, np.linalg.eigvals(plain["Phi"][j])),
+        ):
+            np.testing.assert_allclose(out["state"][j], ref.state, atol=1e-8)
+            np.testing.assert_allclose(np.sort(np.abs(mult))[::-1], ref.moduli, atol=1e-8)
+            np.testing.assert_allclose(out["harmonics"][j], ref.harmonics, atol=1e-8)
+            np.testing.assert_allclose(out["amplitude"][j], ref.amplitude, atol=1e-8)
+    np.testing.assert_allclose(checked["state"][0], half["state"][0], atol=1e-8)
+    dh = [np.sort(np.abs(np.linalg.eigvals(out[key][0]))) for out, key in ((checked, "DH"), (half, "Phi"))]
+    np.testing.assert_allclose(dh[0], dh[1], atol=1e-8)  # the half-period map's multipliers, both ways
+
+
+def test_the_continuation_predictor_saves_newton_iterations():
+    """Newton from the polynomial through the last three orbits (quadratic) takes fewer iterations
+    along a line than Newton from the nearest orbit, to the same orbits."""
+    pd = robochaos.load("pd")
+    history = [robochaos.orbit(pd, {"Kp": 54.0, "Kv": kv}, **TIGHT) for kv in (11.0, 12.0, 13.0)]
+    predicted = _continue(pd, [h.state for h in history], [11.0, 12.0, 13.0], pd.symmetry["signs"], True)
+    nearest, x = [], history[0].state
+    for kv in LINE_KV:  # one row at a time: the nearest orbit alone, no extrapolation
+        one = _continue(pd, [x], [kv + 1.0], pd.symmetry["signs"], True, [kv])
+        nearest.append(int(one["iterations"][0]))
+        x = one["state"][0]
+        np.testing.assert_allclose(x, predicted["state"][len(nearest) - 1], atol=1e-8)
+    assert predicted["n"] == len(LINE_KV)
+    assert predicted["iterations"].sum() < sum(nearest)
+
+
+def test_the_transient_accuracy_does_not_move_the_orbit():
+    """The transient runs to transient_rtol (1e-6), not the shooting's 1e-10: far fewer steps, the
+    same orbit and multipliers."""
+    params = {"Kp": 54, "Kv": 4}
+    quick = robochaos.orbit("pd", params)
+    exact = robochaos.orbit("pd", params, transient_rtol=1e-10, transient_atol=1e-12)
+    assert quick.ok and exact.ok and exact.nsteps > 2 * quick.nsteps
+    np.testing.assert_allclose(quick.state, exact.state, atol=1e-9)
+    np.testing.assert_allclose(quick.moduli, exact.moduli, atol=1e-9)
+
+
+def test_newton_is_not_tried_from_a_start_too_far_from_an_orbit():
+    """max_start_residual: a chaotic transient's end (PD at (54, 1)) is refused with a message
+    saying so and no iteration; a settled one (54, 4) is tried and converges; 0 always tries."""
+    far = robochaos.orbit("pd", {"Kp": 54, "Kv": 1}, max_start_residual=1e-3)
+    assert far.status == "not_converged" and far.iterations == 0 and "not tried" in far.message
+    assert robochaos.orbit("pd", {"Kp": 54, "Kv": 1}, max_iter=2).iterations > 0
+    assert robochaos.orbit("pd", {"Kp": 54, "Kv": 4}, max_start_residual=1e-3).ok
+    with pytest.raises(ParameterError, match="max_start_residual"):
+        robochaos.orbit("pd", max_start_residual=-1)
+
+
+def test_floquet_phases_continue_every_point_from_one_computed_before():
+    """On a 3-d grid the phases and their lines reach every point once, each from its neighbour one
+    step up the axis it is continued along, computed earlier; only the corner (every axis at its
+    last value) starts from a transient."""
+    sw = robochaos.api.sweep("pd", {"Kp": [40.0, 50.0], "Kv": [1.0, 2.0, 3.0], "Omega": [1.5, 2.0]}, method="floquet")
+    shape, order = sw.grid.shape, {}
+    for q, points in sw.phases(list(range(sw.grid.size))):
+        for unit in sw.units(points, {i: {"i": i} for i in order}, q):
+            assert unit["axis"] == sw.grid.names[q]
+            for i in unit["indices"]:
+                idx = np.unravel_index(i, shape)
+                assert all(k == n - 1 for k, n in zip(idx[q + 1 :], shape[q + 1 :]))
+                if idx[q] + 1 < shape[q]:
+                    assert np.ravel_multi_index(idx[:q] + (idx[q] + 1,) + idx[q + 1 :], shape) in order
+                else:
+                    assert all(k == n - 1 for k, n in zip(idx, shape))
+                order[i] = len(order)
+    assert sorted(order) == list(range(sw.grid.size))
