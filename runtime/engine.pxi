@@ -5,7 +5,11 @@
 #
 # - An adaptive Dormand-Prince 5(4) integrator (Dormand and Prince 1980; step control and
 #   starting step as in Hairer, Norsett and Wanner, Solving ODEs I, sec. II.4), FSAL, error
-#   control on every integrated component (state and tangent vectors), RMS norm.
+#   control on every integrated component (state and tangent vectors), RMS norm; samples of the
+#   state between steps from its continuous extension of order 4 (sec. II.6), at no step's cost.
+# - Periodic orbits: damped Newton on the flow map or the half-period map (`shoot`), continued
+#   along a line of parameter points with a polynomial predictor (`continue_line`), harmonics by
+#   a DFT of the orbit's samples.
 # - The Lyapunov spectrum by Benettin's method: tangent vectors of the variational equations,
 #   re-orthonormalised by modified Gram-Schmidt whenever their growth or conditioning passes
 #   QR_BOUND (and at least every qr_interval), log |R_kk| summed per block of the window; with the
@@ -31,6 +35,10 @@ cdef double A61 = 9017.0/3168, A62 = -355.0/33, A63 = 46732.0/5247, A64 = 49.0/1
 cdef double A71 = 35.0/384, A73 = 500.0/1113, A74 = 125.0/192, A75 = -2187.0/6784, A76 = 11.0/84
 cdef double E1 = 71.0/57600, E3 = -71.0/16695, E4 = 71.0/1920, E5 = -17253.0/339200
 cdef double E6 = 22.0/525, E7 = -1.0/40
+# its continuous extension of order 4 (Hairer, Norsett and Wanner, sec. II.6; DOPRI5's CONTD5)
+cdef double D1 = -12715105075.0/11282082432, D3 = 87487479700.0/32700410799
+cdef double D4 = -10690763975.0/1880347072, D5 = 701980252875.0/199316789632
+cdef double D6 = -1453857185.0/822651844, D7 = 69997945.0/29380423
 
 # step-size control (Hairer's DOPRI5 defaults): safety factor, and the bounds on the change
 cdef double SAFETY = 0.9, FAC_MIN = 0.2, FAC_MAX = 10.0
@@ -51,6 +59,9 @@ cdef struct DP:
     int n             # integrated components: N, or N + N*m with tangent vectors (+1 with the divergence)
     int m             # tangent vectors (0: state only)
     int div           # 1: the last component integrates the divergence
+    bint dense        # keep each accepted step's interpolant of the state (cont, t_prev, h_prev)
+    double t_prev, h_prev
+    double cont[5 * N]
     double t, h       # time and the next step to try
     double t_first, t_last   # the run's span, for the step budget's pace
     double rtol, atol, max_norm, h_fixed
@@ -187,6 +198,8 @@ cdef int _dp_step(DP *s, const double *c, double t_stop) noexcept nogil:
             if rejected:
                 fac = fmin(fac, 1.0)
             s.h = fmax(s.h, h * fac) if clamped else h * fac
+        if s.dense:
+            _keep_interpolant(s, h)
         s.t = t_stop if clamped else s.t + h
         for i in range(n):
             s.y[i] = s.ynew[i]
@@ -197,12 +210,52 @@ cdef int _dp_step(DP *s, const double *c, double t_stop) noexcept nogil:
         return ST_OK
 
 
+cdef inline void _keep_interpolant(DP *s, double h) noexcept nogil:
+    """The accepted step's continuous extension of the state (from y, ynew, k1..k7), as CONTD5."""
+    cdef int i
+    cdef double ydiff, bspl
+    for i in range(N):
+        ydiff = s.ynew[i] - s.y[i]
+        bspl = h * s.k1[i] - ydiff
+        s.cont[i] = s.y[i]
+        s.cont[N + i] = ydiff
+        s.cont[2 * N + i] = bspl
+        s.cont[3 * N + i] = ydiff - h * s.k7[i] - bspl
+        s.cont[4 * N + i] = h * (D1 * s.k1[i] + D3 * s.k3[i] + D4 * s.k4[i] + D5 * s.k5[i] + D6 * s.k6[i]
+                                 + D7 * s.k7[i])
+    s.t_prev = s.t
+    s.h_prev = h
+
+
+cdef int _integrate_sampled(DP *s, const double *c, double t_stop, double dt, int ns, double *Y) noexcept nogil:
+    """Integrate to t_stop, the state at t + j dt (j = 0..ns-1, before t_stop; t the start) into Y
+    from the steps' interpolants: the samples cost no steps. Returns the status."""
+    cdef int i, j = 1, status
+    cdef double t0 = s.t, th, th1
+    for i in range(N):
+        Y[i] = s.y[i]
+    s.dense = True
+    while s.t < t_stop:
+        status = _dp_step(s, c, t_stop)
+        if status != ST_OK:
+            return status
+        while j < ns and t0 + dt * j <= s.t:
+            th = (t0 + dt * j - s.t_prev) / s.h_prev
+            th1 = 1.0 - th
+            for i in range(N):
+                Y[j * N + i] = s.cont[i] + th * (s.cont[N + i] + th1 * (s.cont[2 * N + i] + th * (
+                    s.cont[3 * N + i] + th1 * s.cont[4 * N + i])))
+            j += 1
+    return ST_OK
+
+
 cdef void _dp_init(DP *s, const double *y0, double t0, double t_last, double rtol, double atol,
                    double h_fixed, double max_norm, long max_steps) noexcept nogil:
     cdef int i
     s.n = N
     s.m = 0
     s.div = 0
+    s.dense = False
     s.t = t0
     s.t_first = t0
     s.t_last = t_last
@@ -491,9 +544,10 @@ cdef int LINE_SEARCH_TRIES = 4
 
 cdef int _tangent_flow(const double *c, const double *x, double t0, double t1, double rtol, double atol,
                        double max_norm, long max_steps, const double *signs, double *y1, double *Phi,
-                       double *t_stop, long *nsteps) noexcept nogil:
+                       double *t_stop, long *nsteps, int ns=0, double *Y=NULL) noexcept nogil:
     """The flow map from t0 to t1 and its derivative (N x N, row-major) into y1 and Phi; with
-    `signs` (not NULL) both times S = diag(signs), the half-period map. Returns the status."""
+    `signs` (not NULL) both times S = diag(signs), the half-period map; with ns > 0 the state at
+    ns equally spaced times from t0 into Y (`_integrate_sampled`). Returns the status."""
     cdef DP s
     cdef int status, i, j
     cdef double sg
@@ -504,7 +558,10 @@ cdef int _tangent_flow(const double *c, const double *x, double t0, double t1, d
         for j in range(N):
             s.y[N + i * N + j] = 1.0 if i == j else 0.0
     _dp_start(&s, c)
-    status = _integrate_to(&s, c, t1)
+    if ns > 0:
+        status = _integrate_sampled(&s, c, t1, (t1 - t0) / ns, ns, Y)
+    else:
+        status = _integrate_to(&s, c, t1)
     t_stop[0] = s.t
     nsteps[0] += s.nsteps
     if status == ST_OK:
@@ -531,10 +588,11 @@ cdef struct ShootOut:
 
 cdef void _shoot(const double *c, double *x, double t0, double duration, const double *signs,
                  double rtol, double atol, double max_norm, long max_steps, double tol, int max_iter,
-                 double max_start, double *Phi, ShootOut *out) noexcept nogil:
+                 double max_start, double *Phi, ShootOut *out, int ns=0, double *Ys=NULL) noexcept nogil:
     """Damped Newton on P(x) - x, P the flow map over `duration` (the half-period map with
     `signs`), from x (overwritten with the last iterate, Phi with DP there); not tried where
-    max_start > 0 and the start's residual exceeds max_start * max(1, max|x|). A step is never
+    max_start > 0 and the start's residual exceeds max_start * max(1, max|x|); with ns > 0, the last
+    iterate's flow sampled ns times into Ys (room for 2 ns states). A step is never
     longer than the state's scale, and is halved until the residual falls (LINE_SEARCH_TRIES)."""
     cdef double y[N]
     cdef double yn[N]
@@ -549,7 +607,7 @@ cdef void _shoot(const double *c, double *x, double t0, double duration, const d
     out.iterations = 0
     out.residual = INFINITY
     out.status = _tangent_flow(c, x, t0, t0 + duration, rtol, atol, max_norm, max_steps, signs, y, Phi,
-                               &out.t_stop, &out.nsteps)
+                               &out.t_stop, &out.nsteps, ns, Ys)
     if out.status != ST_OK:
         return
     for i in range(N):
@@ -575,7 +633,7 @@ cdef void _shoot(const double *c, double *x, double t0, double duration, const d
             for i in range(N):
                 xn[i] = x[i] + lam * dx[i]
             code = _tangent_flow(c, xn, t0, t0 + duration, rtol, atol, max_norm, max_steps, signs, yn, Pn,
-                                 &out.t_stop, &out.nsteps)
+                                 &out.t_stop, &out.nsteps, ns, Ys + ns * N)
             rn = INFINITY
             if code == ST_OK:
                 for i in range(N):
@@ -592,33 +650,25 @@ cdef void _shoot(const double *c, double *x, double t0, double duration, const d
             x[i] = xn[i]
             for j in range(N):
                 Phi[i * N + j] = Pn[i * N + j]
+        for i in range(ns * N):
+            Ys[i] = Ys[ns * N + i]
     out.iterations = max_iter
     out.residual = r
 
 
-cdef int _harmonics(const double *c, const double *x, double t0, double duration, int m, int nh,
-                    const double *signs, double rtol, double atol, double max_norm, long max_steps,
-                    double *Y, double *twiddle, double *F, double *amp, long *nsteps) noexcept nogil:
-    """The orbit through x sampled m times over `duration` into Y (m x N; with `signs`, m/2 samples
-    over the first half and S times them for the second, a symmetric orbit), the amplitudes of its
-    harmonics 0..nh by a DFT (`twiddle`: 2m doubles of room) into F (N x (nh + 1): the mean, then
-    twice the modulus) and max|x_i| into amp; the steps taken into nsteps. Returns the integration's status."""
-    cdef DP s
-    cdef int status = ST_OK, i, j, q, half = m // 2 if signs != NULL else m
+cdef void _dft(double *Y, int m, int nh, const double *signs, double *twiddle, double *F,
+               double *amp) noexcept nogil:
+    """From the orbit's m samples over its period in Y (m x N; with `signs`, only the first m/2,
+    the second half being S times them: a symmetric orbit) the amplitudes of its harmonics 0..nh
+    by a DFT (`twiddle`: 2m doubles of room) into F (N x (nh + 1): the mean, then twice the
+    modulus) and max|x_i| into amp."""
+    cdef int i, j, q
     cdef double re, im
     cdef long w
-    _dp_init(&s, x, t0, t0 + duration * (half - 1) / m, rtol, atol, 0.0, max_norm, max_steps)
-    _dp_start(&s, c)
-    for j in range(half):
-        if j > 0:
-            status = _integrate_to(&s, c, t0 + duration * j / m)
-            nsteps[0] = s.nsteps
-            if status != ST_OK:
-                return status
-        for i in range(N):
-            Y[j * N + i] = s.y[i]
-            if signs != NULL:
-                Y[(j + half) * N + i] = signs[i] * s.y[i]
+    if signs != NULL:
+        for j in range(m // 2):
+            for i in range(N):
+                Y[(j + m // 2) * N + i] = signs[i] * Y[j * N + i]
     for j in range(m):
         twiddle[2 * j] = cos(2.0 * M_PI * j / m)
         twiddle[2 * j + 1] = sin(2.0 * M_PI * j / m)
@@ -634,6 +684,23 @@ cdef int _harmonics(const double *c, const double *x, double t0, double duration
                 re += Y[j * N + i] * twiddle[2 * w]
                 im -= Y[j * N + i] * twiddle[2 * w + 1]
             F[i * (nh + 1) + q] = hypot(re, im) / m * (2.0 if q > 0 else 1.0)
+
+
+cdef int _harmonics(const double *c, const double *x, double t0, double duration, int m, int nh,
+                    const double *signs, double rtol, double atol, double max_norm, long max_steps,
+                    double *Y, double *twiddle, double *F, double *amp, long *nsteps) noexcept nogil:
+    """The orbit through x sampled m times over `duration` (its period) into Y, from the steps'
+    interpolants (with `signs` and m even, m/2 over the first half: a symmetric orbit), and its
+    harmonics 0..nh and max|x_i| (`_dft`); the steps taken into nsteps. Returns the status."""
+    cdef DP s
+    cdef int status, ns = m // 2 if signs != NULL else m
+    _dp_init(&s, x, t0, t0 + duration * ns / m, rtol, atol, 0.0, max_norm, max_steps)
+    _dp_start(&s, c)
+    status = _integrate_sampled(&s, c, t0 + duration * ns / m, duration / m, ns, Y)
+    nsteps[0] = s.nsteps
+    if status != ST_OK:
+        return status
+    _dft(Y, m, nh, signs, twiddle, F, amp)
     return ST_OK
 
 
@@ -666,13 +733,15 @@ cdef int _continue_line(const double *C, const double *pv, int nrows, double *hi
     """A periodic orbit continued along a line of parameter points (row j of C: its constants, pv[j]
     its value of the line's parameter). Newton at each row from the state extrapolated from the
     last orbits (`hist`, at `hp`, nearest first; then from the nearest itself where that fails),
-    on the half-period map where `half`, else over the period kT; then the orbit's harmonics.
+    on the half-period map where `half`, else over the period kT; the orbit's harmonics from the
+    samples of Newton's last flow (`Y`: room for 2m states).
     With `signs` and not `half`, the half-period map at the orbit tells whether it is symmetric
     (SYM 1, 0, or 2 where its flow failed; DH), and a symmetric orbit ends the run (the next row
     continues it on the half-period map). Row j's outcome into X, P (DP), R, IT, NS, F, A.
     Returns the number of rows that converged; `failed`: the row after them did not."""
     cdef ShootOut out
     cdef int j, i, attempt
+    cdef int ns = (m // 2 if m % 2 == 0 else 0) if half else m   # samples of each Newton flow
     cdef long hsteps
     cdef double T, t_stop, d, y[N]
     cdef double x[N]
@@ -688,7 +757,7 @@ cdef int _continue_line(const double *C, const double *pv, int nrows, double *hi
                 for i in range(N):
                     x[i] = hist[i]
             _shoot(C + j * NC, x, t0, T / 2 if half else T, signs if half else NULL, rtol, atol, max_norm,
-                   max_steps, tol, max_iter, 0.0, P + j * N * N, &out)
+                   max_steps, tol, max_iter, 0.0, P + j * N * N, &out, ns, Y)
             NS[j] += out.nsteps
             if out.status == ST_OK and out.residual <= tol * _scale(x):
                 break
@@ -708,11 +777,13 @@ cdef int _continue_line(const double *C, const double *pv, int nrows, double *hi
                 for i in range(N):
                     d = fmax(d, fabs(y[i] - x[i]))
                 SYM[j] = d <= sym_tol * _scale(x)
-        hsigns = signs if SYM[j] == 1 and m % 2 == 0 else NULL
-        hsteps = 0
-        _harmonics(C + j * NC, x, t0, T, m, nh, hsigns, rtol, atol, max_norm, max_steps, Y, W,
-                   F + j * N * (nh + 1), A + j * N, &hsteps)   # NaN (as set) where it fails
-        NS[j] += hsteps
+        if ns > 0:   # the harmonics from the samples of Newton's last flow
+            _dft(Y, m, nh, signs if half else NULL, W, F + j * N * (nh + 1), A + j * N)
+        else:
+            hsteps = 0
+            _harmonics(C + j * NC, x, t0, T, m, nh, NULL, rtol, atol, max_norm, max_steps, Y, W,
+                       F + j * N * (nh + 1), A + j * N, &hsteps)   # NaN (as set) where it fails
+            NS[j] += hsteps
         if SYM[j] == 1 and not half:
             return j + 1
         for i in range(N * (HISTORY - 1) - 1, -1, -1):   # the new orbit first
@@ -983,7 +1054,7 @@ def continue_line(C, pv, history, hp, double t0, int k, signs, bint half, double
         "symmetric": np.zeros(rows, dtype=np.uint8), "harmonics": np.full((rows, N, nh + 1), np.nan),
         "amplitude": np.full((rows, N), np.nan),
     }
-    Y = np.empty(m * N)
+    Y = np.empty(2 * m * N)
     twiddle = np.empty(2 * m)
     cdef double[:, ::1] Xv = out["state"], Av = out["amplitude"]
     cdef double[:, :, ::1] Pv = out["Phi"], Dv = out["DH"], Fv = out["harmonics"]
