@@ -48,9 +48,10 @@ FLOQUET_CLASSES = (
     "not_found",
 )
 FLAGS = {"c": CLASSES, "s": STATUSES, "o": FLOQUET_CLASSES}  # the categorical field kinds and their names
-# A Floquet map's settings: the orbit defaults with the flow map to 1e-8 (multipliers to ~1e-7, well
-# inside boundary_tol 1e-6; 2.5x fewer steps than the single orbit's 1e-10) and fewer Newton
-# iterations; a start from the neighbour's orbit gets NEIGHBOUR_ITER before the transient is tried.
+# A Floquet map's settings: the orbit defaults with the flow map to 1e-7 (the multipliers within 8e-8
+# of rtol 1e-10's on PD, 12x inside boundary_tol 1e-6; 4x fewer steps than the single orbit's
+# 1e-10), fewer Newton iterations, and Newton from a transient only where its residual is below the
+# state's size (max_start_residual); continuation from the neighbours' orbits gets NEIGHBOUR_ITER.
 FLOQUET_MAP_DEFAULTS = {
     **ORBIT_DEFAULTS,
     "rtol": 1e-7,
