@@ -114,3 +114,15 @@ def test_without_a_scheduler_the_dask_backend_is_not_loaded(tmp_path):
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip().splitlines()[-1] == "False False"
+
+
+def test_a_floquet_map_on_workers_gives_the_threads_numbers(tmp_path):
+    """The Floquet map's lines travel as units carrying the orbits they continue from (the first
+    line is computed here): two worker processes give the threads' numbers."""
+    grid = {"Kp": (50.0, 54.0, 58.0), "Kv": (1.0, 2.0, 3.0, 4.0, 6.0)}
+    here = robochaos.chaos_map("pd", grid, method="floquet", threads=2)
+    out = tmp_path / "fl.nc"
+    there = robochaos.chaos_map("pd", grid, method="floquet", scheduler="local:2", out=out)
+    assert json.loads(out.with_suffix(".meta.json").read_text())["backend"] == "dask"
+    for v in here.data_vars:
+        np.testing.assert_array_equal(here[v].values, there[v].values)
