@@ -1,9 +1,9 @@
 """Periodic orbits of a periodically forced system by shooting, and their Floquet multipliers.
 
 Newton on G(x) = phi(t0, t0 + kT, x) - x, where T is the system's forcing period (System.period)
-and k the period multiple; the Jacobian Phi - I comes from the compiled variational equations
-(engine `flow`), and Phi at the converged orbit is the monodromy matrix, whose eigenvalues are the
-Floquet multipliers. Where the system declares a symmetry (y, t) -> (S y, t + T/2) and k is odd, an
+and k the period multiple, compiled (engine `shoot`); the Jacobian Phi - I comes from the
+compiled variational equations, and Phi at the converged orbit is the monodromy matrix, whose
+eigenvalues are the Floquet multipliers. Where the system declares a symmetry (y, t) -> (S y, t + T/2) and k is odd, an
 orbit with S x(t0 + kT/2) = x(t0) is symmetric; its half-period map H(x) = S phi(t0, t0 + kT/2, x)
 has multipliers whose squares are the orbit's, and which tell a symmetry-breaking pitchfork
 (H's multiplier -1) from a fold (+1) (Swift and Wiesenfeld 1984).

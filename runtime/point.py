@@ -5,7 +5,8 @@ Routh-Hurwitz verdict (eq. 29-35, any n) at the one nearest the desired motion (
 amplitude); where that verdict is not "asymptotically stable", the largest Lyapunov exponent of
 the slow flow from its `small` start decides. full: the largest Lyapunov exponent of the full
 equations from the chosen start (rest by default, as `lyap`), and the system's errors (the
-tracking error of a robot) on the attractor.
+tracking error of a robot) on the attractor. floquet: the period-1 orbit, continued along a line
+of points from the orbits before (`continued_run`), else from a transient (`floquet_point`).
 
 A point never raises: a failure is a status with a reason.
 """
