@@ -656,6 +656,23 @@ cdef void _shoot(const double *c, double *x, double t0, double duration, const d
     out.residual = r
 
 
+cdef unsigned char _symmetry(const double *c, const double *x, double t0, double half_duration,
+                            const double *signs, double rtol, double atol, double max_norm, long max_steps,
+                            double sym_tol, double *DH, long *nsteps) noexcept nogil:
+    """Whether the orbit through x is symmetric: 1 where its half-period map S phi(t0, t0 +
+    half_duration, .) returns x within sym_tol * max(1, max|x|), 0 where it does not, 2 where the
+    flow fails; the map's derivative into DH, its steps added to nsteps."""
+    cdef double y[N]
+    cdef double t_stop, d = 0.0
+    cdef int i
+    if _tangent_flow(c, x, t0, t0 + half_duration, rtol, atol, max_norm, max_steps, signs, y, DH, &t_stop,
+                     nsteps) != ST_OK:
+        return 2
+    for i in range(N):
+        d = fmax(d, fabs(y[i] - x[i]))
+    return d <= sym_tol * _scale(x)
+
+
 cdef void _dft(double *Y, int m, int nh, const double *signs, double *twiddle, double *F,
                double *amp) noexcept nogil:
     """From the orbit's m samples over its period in Y (m x N; with `signs`, only the first m/2,
@@ -743,7 +760,7 @@ cdef int _continue_line(const double *C, const double *pv, int nrows, double *hi
     cdef int j, i, attempt
     cdef int ns = (m // 2 if m % 2 == 0 else 0) if half else m   # samples of each Newton flow
     cdef long hsteps
-    cdef double T, t_stop, d, y[N]
+    cdef double T
     cdef double x[N]
     cdef const double *hsigns
     failed[0] = False
@@ -770,13 +787,8 @@ cdef int _continue_line(const double *C, const double *pv, int nrows, double *hi
             return j
         SYM[j] = half
         if signs != NULL and not half:
-            SYM[j] = 2   # unknown, unless the half-period flow succeeds
-            if _tangent_flow(C + j * NC, x, t0, t0 + T / 2, rtol, atol, max_norm, max_steps, signs, y,
-                             DH + j * N * N, &t_stop, &NS[j]) == ST_OK:
-                d = 0.0
-                for i in range(N):
-                    d = fmax(d, fabs(y[i] - x[i]))
-                SYM[j] = d <= sym_tol * _scale(x)
+            SYM[j] = _symmetry(C + j * NC, x, t0, T / 2, signs, rtol, atol, max_norm, max_steps, sym_tol,
+                               DH + j * N * N, &NS[j])
         if ns > 0:   # the harmonics from the samples of Newton's last flow
             _dft(Y, m, nh, signs if half else NULL, W, F + j * N * (nh + 1), A + j * N)
         else:
@@ -1008,6 +1020,22 @@ def mismatches(c, times, states, double T, double shift, signs):
             for i in range(N):
                 ov[k, 1] = fmax(ov[k, 1], fabs(f1[i] - sv[i] * f0[i]) / ref)
     return out
+
+
+def symmetry(c, x0, double t0, double half_duration, signs, double rtol, double atol, double sym_tol,
+             double max_norm=1e8, long max_steps=4_000_000):
+    """Whether the orbit through x0 is symmetric under the symmetry with diagonal `signs`: (1 where
+    its half-period map returns it within sym_tol * max(1, max|x|), 0 where not, 2 where the flow
+    fails; the half-period map's derivative DH; nsteps)."""
+    cdef double[::1] cv = _vec(c, NC, "c"), xv = _vec(x0, N, "x0"), sv = _vec(signs, N, "signs")
+    DH = np.full((N, N), np.nan)
+    cdef double[:, ::1] Dv = DH
+    cdef long nsteps = 0
+    cdef unsigned char flag
+    with nogil:
+        flag = _symmetry(&cv[0], &xv[0], t0, half_duration, &sv[0], rtol, atol, max_norm, max_steps, sym_tol,
+                         &Dv[0, 0], &nsteps)
+    return flag, DH, nsteps
 
 
 def continue_line(C, pv, history, hp, double t0, int k, signs, bint half, double rtol, double atol, double tol,

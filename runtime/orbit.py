@@ -256,12 +256,31 @@ def halves(sh: Shooter) -> bool:
 
 def symmetry_of(sh: Shooter, x) -> tuple[bool | None, np.ndarray | None]:
     """(whether the orbit through x is symmetric, its half-period map's multipliers if it is);
-    (None, None) where no symmetry applies."""
-    half = half_period_map(sh, x)
-    if half is None:
+    (None, None) where no symmetry applies (compiled, engine.pxi `symmetry`)."""
+    if not halves(sh):
         return None, None
-    symmetric = bool(np.max(np.abs(half[0])) <= SYMMETRY_TOL * state_scale(x))
-    return symmetric, half[1] if symmetric else None
+    s = sh.s
+    flag, DH, nsteps = sh.model.kernels.symmetry(
+        sh.c,
+        x,
+        sh.t0,
+        sh.k * sh.T / 2,
+        sh.signs(),
+        float(s["rtol"]),
+        float(s["atol"]),
+        SYMMETRY_TOL,
+        float(s["max_norm"]),
+        int(s["max_steps"]),
+    )
+    sh.nsteps += nsteps
+    return symmetry_verdict(flag, DH)
+
+
+def symmetry_verdict(flag: int, DH) -> tuple[bool | None, np.ndarray | None]:
+    """The engine's symmetry flag (1 symmetric, 0 not, 2 its flow failed) as (symmetric or None,
+    the half-period map's multipliers where symmetric)."""
+    symmetric = {0: False, 1: True}.get(int(flag))
+    return symmetric, sorted_eigvals(DH) if symmetric else None
 
 
 def half_period_map(sh: Shooter, x):
@@ -352,12 +371,7 @@ def periodic_orbit(
     s = check_settings(settings)
     p = model.parameter_vector(params)
     c = model.kernels.derived(p)
-    base = dict(
-        system=model.name,
-        parameters=dict(zip(model.parameter_names, p.tolist())),
-        period_multiple=period_multiple,
-        state_labels=tuple(model.state_labels),
-    )
+    base = orbit_base(model, p, period_multiple)
     sh = Shooter(model, c, period_multiple, s, t0)
     bad = sh.problem()
     if bad:
@@ -375,6 +389,17 @@ def periodic_orbit(
         if orb.ok:
             return orb
     return refine(sh, x, base)
+
+
+def orbit_base(model: Model, p, period_multiple: int) -> dict:
+    """The PeriodicOrbit fields that say which orbit is sought: the system, its parameters (the
+    vector p), the period multiple and the state labels."""
+    return dict(
+        system=model.name,
+        parameters=dict(zip(model.parameter_names, p.tolist())),
+        period_multiple=period_multiple,
+        state_labels=tuple(model.state_labels),
+    )
 
 
 def refine(sh: Shooter, x, base: dict, half: bool = False) -> PeriodicOrbit:

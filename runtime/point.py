@@ -28,9 +28,10 @@ from .orbit import (
     SYMMETRY_TOL,
     check_declarations,
     converged,
+    orbit_base,
     periodic_orbit,
-    sorted_eigvals,
     stability,
+    symmetry_verdict,
 )
 from .stability import fixed_points
 
@@ -319,7 +320,7 @@ def continued_run(full, params_list, history, axis: str, settings) -> tuple[list
     sym = full.symmetry
     halves = sym is not None and sym["shift"] == 0.5
     half = bool(history[0]["symmetric"]) and halves
-    rows, commons = [], []
+    rows, bases = [], []
     for params in params_list:  # a point whose constants or declarations fail is left to floquet_point
         try:
             p = full.parameter_vector(params)
@@ -328,7 +329,7 @@ def continued_run(full, params_list, history, axis: str, settings) -> tuple[list
         except Exception:
             break
         rows.append(c)
-        commons.append(dict(zip(full.parameter_names, p.tolist())))
+        bases.append(orbit_base(full, p, 1))
     if not rows:
         return [], False
     s = neighbour_settings(settings)
@@ -356,15 +357,11 @@ def continued_run(full, params_list, history, axis: str, settings) -> tuple[list
         if half:
             symmetric, half_mult = True, None
         elif halves:
-            symmetric = {0: False, 1: True}.get(int(out["symmetric"][j]))
-            half_mult = sorted_eigvals(out["DH"][j]) if symmetric else None
+            symmetric, half_mult = symmetry_verdict(out["symmetric"][j], out["DH"][j])
         else:
             symmetric, half_mult = None, None
         common = dict(
-            system=full.name,
-            parameters=commons[j],
-            period_multiple=1,
-            state_labels=tuple(full.state_labels),
+            bases[j],
             t0=0.0,
             period=full.period(rows[j]),
             residual=float(out["residual"][j]),
