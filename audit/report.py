@@ -6,6 +6,7 @@ import json
 import math
 import platform
 import re
+import sys
 from collections import Counter
 from dataclasses import asdict
 from pathlib import Path
@@ -13,6 +14,7 @@ from pathlib import Path
 import numpy as np
 import sympy as sp
 
+from robochaos.base.paths import output_folder
 from robochaos.base.provenance import __version__
 from robochaos.derive.mms.report import latex
 
@@ -28,8 +30,10 @@ def _derived_text(label, res_defs):
 
 
 def build(out: Path) -> dict:
-    """Run the whole audit and write audit.md and audit.json into `out`; return the JSON data."""
-    out.mkdir(parents=True, exist_ok=True)
+    """Run the whole audit and write audit.md and audit.json into `out` (made if missing, and
+    checked before any work); return the JSON data."""
+    out = output_folder(out)
+    print("the appendix audit", file=sys.stderr)
     pts = run.audit_points()
     kpn = second_opinion.kpn_readings()
     verdicts = run.equation_verdicts() + [run.kpn_verdict(kpn)] + run.verdicts(pts)

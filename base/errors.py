@@ -8,3 +8,8 @@ that catch ValueError keep working.
 
 class RobochaosError(ValueError):
     """An expected failure whose message names the thing and what is allowed."""
+
+
+class OutputError(RobochaosError):
+    """An output that cannot be written (a folder that cannot be made or written, a wrong suffix);
+    raised before any work starts."""

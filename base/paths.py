@@ -20,3 +20,32 @@ def cache_root() -> Path:
 def generated_dir() -> Path:
     """The committed generated/ folder (package data robochaos.generated)."""
     return Path(str(resources.files("robochaos.generated")))
+
+
+def output_folder(path) -> Path:
+    """`path` as a folder that exists and can be written (made if it is missing), checked before any
+    work by writing a file there; an OutputError naming it otherwise."""
+    import tempfile
+
+    from .errors import OutputError
+
+    path = Path(path)
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryFile(dir=path):
+            pass
+    except OSError as exc:
+        raise OutputError(f"cannot write the output folder {path}: {exc.strerror or exc}") from None
+    return path
+
+
+def output_file(path, suffix: str) -> Path:
+    """`path` as an output file ending in `suffix` whose folder can be written (made if missing)."""
+    from .errors import OutputError
+
+    path = Path(path)
+    if path.suffix != suffix:
+        kind = {".nc": "a NetCDF file"}.get(suffix, "a file")
+        raise OutputError(f"the output must be {kind} ending in {suffix}, got {path}")
+    output_folder(path.parent)
+    return path

@@ -3,8 +3,8 @@
 
 A system file is Python and is run, as an import would run it: only files ending in `.py` are
 loaded, always as source (a compiled extension is never loaded as a system), with what the file
-prints sent to stderr (so `--json` output stays clean), and a `sys.exit()` in the file reported as
-an error, not obeyed.
+prints sent to stderr, at the file-descriptor level too (so `--json` output stays clean), and a
+`sys.exit()` in the file reported as an error, not obeyed.
 """
 
 from __future__ import annotations
@@ -13,6 +13,7 @@ import contextlib
 import hashlib
 import importlib.machinery
 import importlib.util
+import os
 import sys
 from pathlib import Path
 
@@ -43,6 +44,22 @@ def require_file(path) -> Path:
     return path
 
 
+@contextlib.contextmanager
+def _stdout_to_stderr():
+    """What runs inside goes to stderr, Python's print and the file descriptor alike (os.write(1, ...)
+    or a C library's printf), so that `--json` output stays clean."""
+    sys.stdout.flush()
+    saved = os.dup(1)
+    try:
+        os.dup2(2, 1)
+        with contextlib.redirect_stdout(sys.stderr):
+            yield
+    finally:
+        sys.stdout.flush()
+        os.dup2(saved, 1)
+        os.close(saved)
+
+
 def _load(path, attr, kind, example, how):
     path = require_file(path)
     name = "robochaos_user_system_" + hashlib.sha256(path.read_bytes()).hexdigest()[:16]
@@ -50,7 +67,7 @@ def _load(path, attr, kind, example, how):
     spec = importlib.util.spec_from_loader(name, loader)
     module = importlib.util.module_from_spec(spec)
     try:
-        with contextlib.redirect_stdout(sys.stderr):
+        with _stdout_to_stderr():
             loader.exec_module(module)
     except SystemDefinitionError:
         raise

@@ -7,6 +7,7 @@ copies.
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import os
@@ -38,14 +39,42 @@ def sources_hash() -> str:
     return h.hexdigest()
 
 
+DIGESTS = ".digests.json"  # in each cache folder: every file's sha256, checked before the folder is used
+
+
+def _digests(folder: Path) -> dict:
+    files = [f for f in sorted(folder.iterdir()) if f.is_file() and f.name != DIGESTS]  # not a __pycache__
+    return {f.name: hashlib.sha256(f.read_bytes()).hexdigest() for f in files}
+
+
+def _intact(folder: Path) -> bool:
+    """Whether a cache folder holds exactly the files its digests name, with those bytes."""
+    try:
+        return json.loads((folder / DIGESTS).read_text()) == _digests(folder)
+    except (OSError, ValueError):
+        return False
+
+
 def _cached(key: str, build, label: str) -> Path:
-    """The cache folder for `key`, filled by `build(folder)` first if it is not there."""
+    """The cache folder for `key`, filled by `build(folder)` first if it is not there or is damaged
+    (a file truncated, emptied or removed since it was written: derived again, with a line saying so)."""
     cached = cache_root() / "derive" / hashlib.sha256(key.encode()).hexdigest()[:32]
+    if cached.is_dir() and not _intact(cached):
+        print(
+            f"robochaos: the cached derivation of {label} ({cached}) is damaged or incomplete; deriving it again",
+            file=sys.stderr,
+            flush=True,
+        )
+        dead = cached.with_name(cached.name + f".damaged{os.getpid()}")
+        with contextlib.suppress(OSError):
+            os.replace(cached, dead)
+        shutil.rmtree(dead, ignore_errors=True)
     if not cached.is_dir():
         print(f"robochaos: deriving {label} (sympy; cached in {cached.parent})", file=sys.stderr, flush=True)
         tmp = cached.with_name(cached.name + f".tmp{os.getpid()}")
         shutil.rmtree(tmp, ignore_errors=True)
         build(tmp)
+        (tmp / DIGESTS).write_text(json.dumps(_digests(tmp), indent=1) + "\n")
         try:
             os.replace(tmp, cached)
         except OSError:  # another process filled the cache first: same bytes
@@ -58,6 +87,8 @@ def copy_into(cached: Path, outdir: Path) -> list[Path]:
     outdir.mkdir(parents=True, exist_ok=True)
     changed = []
     for f in sorted(cached.iterdir()):
+        if f.name == DIGESTS or not f.is_file():
+            continue
         target = outdir / f.name
         if not target.exists() or target.read_bytes() != f.read_bytes():
             shutil.copyfile(f, target)

@@ -207,6 +207,11 @@ class System:
                 f"{where} uses {', '.join(unknown)}, which is not a state, the time, a parameter "
                 "or an earlier derived constant"
             )
+        if expr.has(sp.zoo, sp.oo, -sp.oo, sp.nan):
+            raise SystemDefinitionError(
+                f"{where} is `{expr}`: it holds an infinite or undefined value (zoo, oo or nan: a division "
+                "by zero such as 1/0?), which cannot be computed"
+            )
         bad = [a for a in sp.preorder_traversal(expr) if isinstance(a, (sp.Derivative, sp.Integral, sp.Piecewise))]
         bad += [a for a in sp.preorder_traversal(expr) if isinstance(a, sp.core.function.AppliedUndef)]
         if bad:

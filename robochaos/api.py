@@ -9,22 +9,27 @@ by content; the built-in systems need no sympy at all. docs/api.md is a worked s
 
 from __future__ import annotations
 
+import contextlib
+import math
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .base.paths import output_file
 from .runtime import keys, registry
 from .runtime.backends import make_backend
 from .runtime.continuation import Branch, Event, continue_fixed_points, continue_orbits
+from .runtime.continuation import check as check_continuation
 from .runtime.grid import Grid, parse_axis
+from .runtime.journal import OutputLock
 from .runtime.lyapunov import DEFAULTS as LYAPUNOV_DEFAULTS
 from .runtime.lyapunov import LyapunovResult, lyapunov_spectrum
 from .runtime.model import Model, ParameterError, load_model
 from .runtime.model import load_slow_flow as _builtin_slow_flow
 from .runtime.orbit import ORBIT_DEFAULTS, PeriodicOrbit, periodic_orbit, periodic_orbits
-from .runtime.point import CLASSES, FLOQUET_CLASSES, STATUSES
+from .runtime.point import CLASSES, FLOQUET_CLASSES, FLOQUET_MAP_DEFAULTS, STATUSES
 from .runtime.progress import Progress
 from .runtime.stability import N_STARTS, RH_RTOL, SEED, FixedPoint
 from .runtime.stability import fixed_points as _fixed_points
@@ -329,35 +334,51 @@ def continuation(
         `values`, `states`, `spectra`, `stable`, `amplitude`, `first_harmonic`, `events` (each
         an Event: `kind`, `value`, `state`, `spectrum`, `accuracy`), `status`, `message`.
     """
-    a, b = (float(v) for v in span)
-    if kind == "orbit":
-        model = load(system)
-        branches = continue_orbits(
-            model, parameter, a, b, params, start, period_multiple=period_multiple, switch=switch, **settings
-        )
-    elif kind == "fixed_point":
-        model = load_slow_flow(system, variant)
-        state = None if isinstance(start, str) and start == "rest" else model.start(start, model.constants(params))
-        branches = continue_fixed_points(model, parameter, a, b, params, state, **settings)
-    else:
+    a, b = _span(span)
+    if kind not in ("orbit", "fixed_point"):
         raise ParameterError(f"kind must be 'orbit' or 'fixed_point', got {kind!r}")
-    if out is not None:
-        from .runtime import branches as files
+    check_continuation(settings, kind)
+    out = None if out is None else output_file(out, ".nc")
+    with OutputLock(out) if out is not None else contextlib.nullcontext():
+        if kind == "orbit":
+            model = load(system)
+            branches = continue_orbits(
+                model, parameter, a, b, params, start, period_multiple=period_multiple, switch=switch, **settings
+            )
+        else:
+            model = load_slow_flow(system, variant)
+            state = None if isinstance(start, str) and start == "rest" else model.start(start, model.constants(params))
+            branches = continue_fixed_points(model, parameter, a, b, params, state, **settings)
+        if out is not None:
+            from .runtime import branches as files
 
-        files.write(
-            branches,
-            model,
-            {
-                "kind": kind,
-                "span": [a, b],
-                "period_multiple": period_multiple,
-                "start": start if isinstance(start, str) else list(start),
-                **settings,
-            },
-            Path(out),
-            command,
-        )
+            files.write(
+                branches,
+                model,
+                {
+                    "kind": kind,
+                    "span": [a, b],
+                    "period_multiple": period_multiple,
+                    "start": start if isinstance(start, str) else list(start),
+                    **settings,
+                },
+                out,
+                command,
+            )
     return branches
+
+
+def _span(span) -> tuple[float, float]:
+    """(from, to) as two different finite numbers, or a ParameterError naming `span`."""
+    try:
+        if isinstance(span, str):
+            raise TypeError
+        a, b = (float(v) for v in span)
+    except (TypeError, ValueError):
+        raise ParameterError(f"`span` must be a pair of numbers (from, to), such as (4, 0.5), got {span!r}") from None
+    if not (math.isfinite(a) and math.isfinite(b) and a != b):
+        raise ParameterError(f"`span` must be two different finite numbers (from, to), got ({a!r}, {b!r})")
+    return a, b
 
 
 def bifurcation_diagram(
@@ -373,38 +394,47 @@ def bifurcation_diagram(
     threads: int | None = None,
     scheduler: str | None = None,
     progress: bool = False,
+    replace_stale: bool = False,
+    fresh: bool = False,
+    command: str = "robochaos.bifurcation_diagram",
     **settings: Any,
 ) -> xarray.Dataset:
     """The stroboscopic bifurcation diagram over one parameter: `chaos_map(..., method="strobe")`
     (the state once per forcing period after `strobe_transient` periods, for `strobe_periods`
     periods, and the largest Lyapunov exponent), in parallel on the map backends, resumable.
 
+    `values` are the parameter's values (a sequence, or text FROM:TO:COUNT in either direction);
+    `replace_stale`, `fresh`, `threads`, `scheduler`, `progress` as for `chaos_map`.
     With `out` (.nc) the map's files and a PNG (out.png: the samples of `state`, default the first,
-    over the parameter, lambda1 beneath, and `branches` from `continuation` laid over) are written.
-    Returns the map's Dataset.
+    over the parameter, lambda1 beneath, and `branches` from `continuation` laid over) are written,
+    as one set. Returns the map's Dataset.
     """
     model = load(system)
     if isinstance(values, str) and values.count(":") == 2:  # FROM:TO:N in either direction
         a, b, n = values.split(":")
-        values = ":".join(sorted((a, b), key=float) + [n])
-    vals = np.sort(np.atleast_1d(parse_axis(values, parameter) if isinstance(values, str) else values).astype(float))
-    ds = chaos_map(
-        model,
-        {parameter: vals},
-        params,
-        method="strobe",
-        start=start,
-        out=out,
-        threads=threads,
-        scheduler=scheduler,
-        progress=progress,
-        **settings,
-    )
+        with contextlib.suppress(ValueError):  # the grid names a value that is not a number
+            if float(a) > float(b):
+                values = f"{b}:{a}:{n}"
+    vals = np.sort(grid({parameter: values}).values(parameter))
     if out is not None:
+        out = output_file(out, ".nc")
+    job = sweep(model, {parameter: vals}, params, method="strobe", start=start, **settings)
+
+    def plot(ds, files):
         from .runtime import diagrams
 
-        diagrams.plot(ds, model, Path(out).with_suffix(".png"), state, branches)
-    return ds
+        files.add(out.with_suffix(".png"), lambda tmp: diagrams.plot(ds, model, tmp, state, branches or None))
+
+    return run(
+        job,
+        out,
+        backend=make_backend(threads, scheduler),
+        progress=progress,
+        replace_stale=replace_stale,
+        fresh=fresh,
+        command=command,
+        also=plot,
+    )
 
 
 def grid(axes: Axes, params: dict | None = None) -> Grid:
@@ -456,6 +486,8 @@ def chaos_map(
     scheduler: str | None = None,
     progress: bool = False,
     replace_stale: bool = False,
+    fresh: bool = False,
+    command: str = "robochaos.chaos_map",
     **settings: Any,
 ) -> xarray.Dataset:
     """A chaos map: every point of a grid over the system's own parameters, as an `xarray.Dataset`.
@@ -487,6 +519,8 @@ def chaos_map(
     replace_stale : bool
         A journal at `out` from a different sweep is kept as *.journal.stale and the map starts
         afresh (for a job that owns its folder); by default it is refused.
+    fresh : bool
+        Discard the finished points of an earlier run at `out` (after every check) and start afresh.
     **settings
         t_end, transient, rtol, atol, qr_interval, blocks, max_steps, and the early stops stop_min_blocks,
         stop_k, stop_delta, stop_orbit (MAP_DEFAULTS: the Lyapunov defaults, but for the early stops);
@@ -518,22 +552,51 @@ def chaos_map(
         rh_rtol=rh_rtol,
         **settings,
     )
+    return run_sweep(
+        job,
+        out,
+        threads=threads,
+        scheduler=scheduler,
+        progress=progress,
+        replace_stale=replace_stale,
+        fresh=fresh,
+        command=command,
+    )
+
+
+def run_sweep(
+    job: Sweep,
+    out: str | Path | None = None,
+    *,
+    threads: int | None = None,
+    scheduler: str | None = None,
+    progress: bool = False,
+    replace_stale: bool = False,
+    fresh: bool = False,
+    command: str = "robochaos.chaos_map",
+) -> xarray.Dataset:
+    """Run a Sweep built by `sweep` (what `chaos_map` does after building it): the same arguments
+    and the same Dataset."""
     return run(
         job,
         out,
         backend=make_backend(threads, scheduler),
         progress=progress,
         replace_stale=replace_stale,
-        command="robochaos.chaos_map",
+        fresh=fresh,
+        command=command,
     )
 
 
 __all__ = [
     "CLASSES",
     "FLOQUET_CLASSES",
+    "FLOQUET_MAP_DEFAULTS",
     "LYAPUNOV_DEFAULTS",
     "MAP_DEFAULTS",
+    "N_STARTS",
     "ORBIT_DEFAULTS",
+    "RH_RTOL",
     "STATUSES",
     "Branch",
     "Event",
@@ -556,6 +619,7 @@ __all__ = [
     "lyapunov",
     "orbit",
     "orbits",
+    "run_sweep",
     "sweep",
     "trajectory",
 ]

@@ -27,7 +27,26 @@ BUG = 70  # EX_SOFTWARE: an unexpected error, reported with its traceback
 
 
 class UsageError(RobochaosError):
-    """Options that do not go together."""
+    """Options that do not go together, or a value the parser refused; `prog` names the command."""
+
+    def __init__(self, message: str, prog: str = "robochaos"):
+        super().__init__(message)
+        self.prog = prog
+
+
+class Parser(argparse.ArgumentParser):
+    """argparse whose refusals are UsageErrors, printed as one line like every other error."""
+
+    def error(self, message):
+        raise UsageError(f"{message} (`{self.prog} --help` lists the options)", self.prog)
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM: stop as Ctrl-C does (a map keeps its finished points)."""
+
+
+def _terminated(signum, frame):
+    raise Terminated()
 
 
 def _finite(value):
@@ -232,6 +251,22 @@ def cmd_coefficients(args) -> int:
 PLOT_SAMPLES = 2001  # points per curve in `slowflow --plot`
 
 
+def _check_plot(path: Path | None):
+    """A --plot path whose folder exists and whose suffix names a format matplotlib writes, before any work."""
+    if path is None:
+        return
+    if not path.parent.is_dir():
+        raise UsageError(f"--plot {path}: the folder {path.parent} does not exist")
+    from matplotlib.backend_bases import FigureCanvasBase
+
+    formats = FigureCanvasBase.get_supported_filetypes()
+    if path.suffix[1:].lower() not in formats:
+        raise UsageError(
+            f"--plot {path}: the format {path.suffix[1:]!r} is not one matplotlib writes; end the name in "
+            + ", ".join(f".{f}" for f in sorted(formats))
+        )
+
+
 def slowflow_figure(model, traj):
     """The slow flow's states against its time, labelled with their units where they have any."""
     import matplotlib.pyplot as plt
@@ -255,8 +290,7 @@ def cmd_slowflow(args) -> int:
 
     from . import api
 
-    if args.plot is not None and not args.plot.parent.is_dir():
-        raise UsageError(f"--plot {args.plot}: the folder {args.plot.parent} does not exist")
+    _check_plot(args.plot)
     model = _slow_model(args)
     if not (args.t_end > 0 and args.samples >= 2):
         raise UsageError(f"--t-end must be positive and --samples at least 2, got {args.t_end}, {args.samples}")
@@ -355,25 +389,27 @@ def cmd_trajectory(args) -> int:
 
     from . import api
 
-    if args.plot is not None and not args.plot.parent.is_dir():
-        raise UsageError(f"--plot {args.plot}: the folder {args.plot.parent} does not exist")
+    _check_plot(args.plot)
     if not (args.t_end > 0 and args.samples >= 2 and 0 <= args.transient < args.t_end):
         raise UsageError(
             f"need --t-end > 0, --samples >= 2 and 0 <= --transient < --t-end, got {args.t_end}, "
             f"{args.samples}, {args.transient}"
         )
     model = _model(args)
+    for s in args.phase or ():
+        if s not in model.states:
+            raise UsageError(f"--phase: {s!r} is not a state of `{model.name}`; its states: {', '.join(model.states)}")
     params = _params(args)
     times = np.linspace(0.0, args.t_end, args.samples)
     traj = api.trajectory(model, times, params, args.start, rtol=args.rtol, atol=args.atol)
     T = model.period(model.constants(params))
     strobe = None
     if T is not None:
-        k0 = int(np.ceil(args.transient / T))
-        kt = T * np.arange(k0, int(args.t_end / T) + 1)
-        if kt.size >= 1:
-            st = api.trajectory(model, np.concatenate([[0.0], kt]), params, args.start, rtol=args.rtol, atol=args.atol)
-            strobe = st.y[1:]
+        kt = T * np.arange(int(np.ceil(args.transient / T)), int(args.t_end / T) + 1)
+        if kt.size >= 1:  # the section's times after the start (the start itself where it is one of them)
+            at = kt if kt[0] == 0 else np.concatenate([[0.0], kt])
+            st = api.trajectory(model, at, params, args.start, rtol=args.rtol, atol=args.atol)
+            strobe = st.y[len(at) - len(kt) :]
     if args.json:
         d = traj.to_dict()
         d["strobe"] = None if strobe is None else strobe.tolist()
@@ -516,8 +552,6 @@ def cmd_continue(args) -> int:
     settings = {k: getattr(args, k) for k in ("ds", "ds_max", "max_points") if getattr(args, k) is not None}
     stem = Path(system).stem if args.system else system
     out = args.out or Path("out") / f"continue_{stem}_{args.kind}_{name}.nc"
-    if not out.parent.is_dir():
-        raise UsageError(f"--out {out}: the folder {out.parent} does not exist")
     branches = api.continuation(
         system,
         name,
@@ -556,10 +590,7 @@ def cmd_continue(args) -> int:
             print(f"branch {i}: {what}, {len(b.values)} points, {name} {rng}: {b.status} ({b.message})")
             for e in b.events:
                 print(f"  {e.kind} at {name} = {e.value:.8g} (located to {e.accuracy:.1g})")
-        print(
-            f"wrote {out}, {out.with_suffix('.csv')}, {out.with_suffix('.events.csv')}, {out.with_suffix('.png')}",
-            file=sys.stderr,
-        )
+        print(f"wrote {out} (.csv, .events.csv, .png, .meta.json)", file=sys.stderr)
     return 0 if branches[0].status in ("ok", "max_points", "unstable") else 1
 
 
@@ -580,13 +611,13 @@ def cmd_diagram(args) -> int:
     system = _system(args)
     stem = Path(system).stem if args.system else system
     out = args.out or Path("out") / f"diagram_{stem}_{name}.nc"
-    if not out.parent.is_dir():
-        raise UsageError(f"--out {out}: the folder {out.parent} does not exist")
+    args.journal = f"{out}.journal"
     branches = None
-    if args.branches:
-        a, b = (_number(v) for v in text.split(":")[:2])
+    if args.branches:  # the values checked first: the continuation is work
+        a, b, _ = text.split(":")
+        api.grid({name: f"{min(a, b, key=float)}:{max(a, b, key=float)}:{_}" if _numeric(a, b) else text})
         branches = api.continuation(
-            system, name, (a, b), fixed, start=args.start, out=out.with_name(out.stem + "_branches.nc")
+            system, name, (float(a), float(b)), fixed, start=args.start, out=out.with_name(out.stem + "_branches.nc")
         )
     ds = api.bifurcation_diagram(
         system,
@@ -598,6 +629,8 @@ def cmd_diagram(args) -> int:
         branches=branches,
         threads=args.threads,
         progress=not args.quiet,
+        fresh=args.fresh,
+        command=" ".join(["robochaos", *args.argv]),
     )
     for b in branches or []:
         for e in b.events:
@@ -606,12 +639,12 @@ def cmd_diagram(args) -> int:
     return 0 if ds.sizes[name] else 1
 
 
-class Terminated(KeyboardInterrupt):
-    """SIGTERM during a sweep: stop as Ctrl-C does, keeping the finished points."""
-
-
-def _terminated(signum, frame):
-    raise Terminated()
+def _numeric(*texts) -> bool:
+    try:
+        [float(t) for t in texts]
+    except ValueError:
+        return False
+    return True
 
 
 def _map_axes(args, builtin: bool) -> list[tuple[str, str]]:
@@ -630,14 +663,11 @@ def _map_axes(args, builtin: bool) -> list[tuple[str, str]]:
 def cmd_map(args) -> int:
     """A chaos map over 1 to 4 parameters of any system: slow flow, full equations or both."""
     from . import api
-    from .runtime import journal, keys, point
-    from .runtime.backends import make_backend
-    from .runtime.sweep import MAP_DEFAULTS, run
 
     system = _system(args)
     builtin = args.system is None
     method = args.method or ("both" if builtin else "full")
-    settings = {} if method == "floquet" else {k: getattr(args, k) for k in MAP_DEFAULTS}
+    settings = {k: getattr(args, k) for k in MAP_OPTIONS if getattr(args, k) is not None}  # only those given
     job = api.sweep(
         system,
         dict(_map_axes(args, builtin)),
@@ -648,39 +678,45 @@ def cmd_map(args) -> int:
         rh_rtol=args.rh_rtol,
         **settings,
     )
-    backend = make_backend(args.threads, args.scheduler)
     out = args.out or Path("out") / f"map_{job.system_name}.nc"
-    previous = signal.signal(signal.SIGTERM, _terminated)
-    try:
-        ds = run(
-            job,
-            out,
-            backend=backend,
-            progress=not args.quiet,
-            fresh=args.fresh,
-            command=" ".join(["robochaos", *args.argv]),
-        )
-    except KeyboardInterrupt as exc:
-        how, code = ("terminated (SIGTERM)", 143) if isinstance(exc, Terminated) else ("interrupted", 130)
-        print(
-            f"\nrobochaos: {how}; finished points are kept in {journal.journal_path(out)}: "
-            f"run the same command again to resume",
-            file=sys.stderr,
-        )
-        return code
-    finally:
-        signal.signal(signal.SIGTERM, previous)
+    args.journal = f"{out}.journal"
+    ds = api.run_sweep(
+        job,
+        out,
+        threads=args.threads,
+        scheduler=args.scheduler,
+        progress=not args.quiet,
+        fresh=args.fresh,
+        command=" ".join(["robochaos", *args.argv]),
+    )
     for prefix, what, names in (
-        ("sf", "slow flow", point.CLASSES),
-        ("full", "full equations", point.CLASSES),
-        ("fl", "period-1 orbit", point.FLOQUET_CLASSES),
+        ("sf", "slow flow", api.CLASSES),
+        ("full", "full equations", api.CLASSES),
+        ("fl", "period-1 orbit", api.FLOQUET_CLASSES),
     ):
-        if keys.field(prefix, "class") in ds:
-            cls = ds[keys.field(prefix, "class")].values
+        if api.keys.field(prefix, "class") in ds:
+            cls = ds[api.keys.field(prefix, "class")].values
             counts = {name: int((cls == k).sum()) for k, name in enumerate(names)}
             print(f"{what}: " + ", ".join(f"{n} {v}" for n, v in counts.items() if v))
     print(f"wrote {out}, {out.with_suffix('.csv')}, {out.with_suffix('.meta.json')}")
     return 0
+
+
+# the map's integration options: the settings of the Lyapunov methods (MAP_DEFAULTS), of which the
+# Floquet method takes rtol, atol and max_steps (FLOQUET_MAP_DEFAULTS); only those given are passed
+MAP_OPTIONS = (
+    "t_end",
+    "transient",
+    "rtol",
+    "atol",
+    "qr_interval",
+    "blocks",
+    "max_steps",
+    "stop_min_blocks",
+    "stop_k",
+    "stop_delta",
+    "stop_orbit",
+)
 
 
 def cmd_figures(args) -> int:
@@ -714,7 +750,7 @@ def _add_variant(p):
 
 
 def parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(prog="robochaos", description="Chaos and tracking in feedback-controlled robots.")
+    ap = Parser(prog="robochaos", description="Chaos and tracking in feedback-controlled robots.")
     ap.add_argument("--version", action="version", version=f"robochaos {__version__}")
     sub = ap.add_subparsers(dest="command", required=True)
     p = sub.add_parser("lyap", help="Lyapunov spectrum of the full equations at one set of parameters")
@@ -788,12 +824,14 @@ def parser() -> argparse.ArgumentParser:
     fp = sub.add_parser("fixedpoints", help="fixed points of the slow flow and their Routh-Hurwitz verdict")
     _add_system_options(fp, slow=True)
     _add_variant(fp)
-    fp.add_argument("--starts", type=int, default=400, help="seeded Newton starts; default 400")
+    from .api import N_STARTS, RH_RTOL
+
+    fp.add_argument("--starts", type=int, default=N_STARTS, help="seeded Newton starts; default %(default)s")
     fp.add_argument(
         "--rh-rtol",
         type=_number,
-        default=1e-9,
-        help="a Hurwitz quantity below this times its terms' size counts as zero (indeterminate); default 1e-9",
+        default=RH_RTOL,
+        help="a Hurwitz quantity below this times its terms' size counts as zero (indeterminate); default %(default)s",
     )
     fp.add_argument("--json", action="store_true", help="print as JSON")
     fp.set_defaults(func=cmd_fixedpoints)
@@ -829,8 +867,15 @@ def parser() -> argparse.ArgumentParser:
     )
     mp.add_argument("--fresh", action="store_true", help="discard finished points of an earlier run of this output")
     mp.add_argument("--quiet", action="store_true", help="no progress line")
-    g = mp.add_argument_group("integration (both methods)")
-    from .runtime.sweep import MAP_DEFAULTS
+    from .api import FLOQUET_MAP_DEFAULTS, MAP_DEFAULTS, RH_RTOL
+
+    g = mp.add_argument_group(
+        "integration (the Lyapunov methods; floquet takes --rtol, --atol and --max-steps, and refuses the others)"
+    )
+
+    def default(key):
+        floquet = f" (floquet: {FLOQUET_MAP_DEFAULTS[key]})" if key in FLOQUET_MAP_DEFAULTS else ""
+        return f"default {MAP_DEFAULTS[key]}{floquet}"
 
     for key, conv in (
         ("t_end", _number),
@@ -841,26 +886,26 @@ def parser() -> argparse.ArgumentParser:
         ("blocks", int),
         ("max_steps", int),
     ):
-        g.add_argument("--" + key.replace("_", "-"), type=conv, default=MAP_DEFAULTS[key], help="default %(default)s")
+        g.add_argument("--" + key.replace("_", "-"), type=conv, default=None, help=default(key))
     g.add_argument(
         "--stop-min-blocks",
         type=int,
-        default=MAP_DEFAULTS["stop_min_blocks"],
+        default=None,
         help="stop a point's run after any block from this one on where its verdict is settled (the "
         "largest exponent beyond +-stop-delta by stop-k standard errors, its last block on the same "
-        "side); 0: the whole window; default %(default)s",
+        f"side); 0: the whole window; {default('stop_min_blocks')}",
     )
-    g.add_argument("--stop-k", type=_number, default=MAP_DEFAULTS["stop_k"], help="default %(default)s")
-    g.add_argument("--stop-delta", type=_number, default=MAP_DEFAULTS["stop_delta"], help="default %(default)s")
+    g.add_argument("--stop-k", type=_number, default=None, help=default("stop_k"))
+    g.add_argument("--stop-delta", type=_number, default=None, help=default("stop_delta"))
     g.add_argument(
         "--stop-orbit",
         type=int,
         choices=(0, 1),
-        default=MAP_DEFAULTS["stop_orbit"],
+        default=None,
         help="1: a forced run settled on a stable period-1 orbit after its transient takes its exponent "
-        "from the orbit's Floquet multipliers; 0: always Benettin's window; default %(default)s",
+        f"from the orbit's Floquet multipliers; 0: always Benettin's window; {default('stop_orbit')}",
     )
-    g.add_argument("--rh-rtol", type=_number, default=1e-9, help="Routh-Hurwitz zero tolerance; default 1e-9")
+    g.add_argument("--rh-rtol", type=_number, default=RH_RTOL, help="Routh-Hurwitz zero tolerance; default %(default)s")
     mp.set_defaults(func=cmd_map)
 
     tr = sub.add_parser(
@@ -959,6 +1004,7 @@ def parser() -> argparse.ArgumentParser:
     )
     dg.add_argument("--out", type=Path, help="NetCDF output (.nc); default out/diagram_<system>_<parameter>.nc")
     dg.add_argument("--threads", type=int, default=None, help="worker threads; default all cores")
+    dg.add_argument("--fresh", action="store_true", help="discard finished points of an earlier run of this output")
     dg.add_argument("--quiet", action="store_true", help="no progress line")
     dg.set_defaults(func=cmd_diagram)
 
@@ -993,12 +1039,31 @@ def _join_negative_values(argv: list[str]) -> list[str]:
 
 def main(argv=None) -> int:
     argv = _join_negative_values(list(sys.argv[1:] if argv is None else argv))
-    args = parser().parse_args(argv)
-    args.argv = argv
+    previous = signal.signal(signal.SIGTERM, _terminated) if _main_thread() else None
+    args = None
     try:
+        ap = parser()
+        args, extra = ap.parse_known_args(argv)
+        if extra:
+            prog = f"robochaos {args.command}"
+            raise UsageError(f"unrecognized arguments: {' '.join(extra)} (`{prog} --help` lists the options)", prog)
+        args.argv = argv
         return args.func(args)
+    except KeyboardInterrupt as exc:  # Ctrl-C or SIGTERM
+        how, code = ("terminated (SIGTERM)", 143) if isinstance(exc, Terminated) else ("interrupted", 130)
+        kept = getattr(args, "journal", None)
+        print(
+            f"robochaos: {how}; "
+            + (
+                f"finished points are kept in {kept}: run the same command again to resume"
+                if kept
+                else "nothing was written"
+            ),
+            file=sys.stderr,
+        )
+        return code
     except RobochaosError as exc:  # bad input, outputs, scheduler, build: the message says what
-        print(f"robochaos: error: {exc}", file=sys.stderr)
+        print(f"{getattr(exc, 'prog', 'robochaos')}: error: {exc}", file=sys.stderr)
         return 2
     except OSError as exc:
         where = f"{exc.filename}: " if exc.filename else ""
@@ -1012,6 +1077,15 @@ def main(argv=None) -> int:
             file=sys.stderr,
         )
         return BUG
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
+
+
+def _main_thread() -> bool:
+    import threading
+
+    return threading.current_thread() is threading.main_thread()
 
 
 if __name__ == "__main__":

@@ -1,4 +1,6 @@
-"""Where a sweep's points run. A backend has `describe()` (recorded beside the results) and
+"""Where a sweep's points run. A backend has `describe()` (recorded beside the results),
+`connect()`, a context manager inside which it can run (a cluster's client is connected before the
+output is touched, so a scheduler that cannot be reached costs no finished work), and
 `records(sweep, units, progress)`, which yields each point's record as its unit (Sweep.units: a
 point, or a line of the Floquet map) finishes, in any order of units.
 Threads here; Dask in runtime/distributed.py, with the same interface."""
@@ -8,6 +10,7 @@ from __future__ import annotations
 import itertools
 import os
 from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
+from contextlib import contextmanager
 
 from ..base.errors import RobochaosError
 
@@ -36,6 +39,10 @@ class Threads:
 
     def describe(self) -> dict:
         return {"backend": "threads", "threads": self.workers}
+
+    @contextmanager
+    def connect(self):
+        yield self
 
     def records(self, sweep, units: list[dict], progress: bool = True):
         """Finished records as their units finish; 2 units per thread in flight, so an interrupt loses few."""

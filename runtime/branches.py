@@ -4,7 +4,6 @@ the bifurcations marked), with the settings and versions beside them."""
 
 from __future__ import annotations
 
-import csv
 import json
 from pathlib import Path
 
@@ -12,7 +11,8 @@ import numpy as np
 import xarray as xr
 
 from ..base.provenance import versions
-from .dataset import _atomic, write_netcdf
+from .dataset import csv_rows, netcdf
+from .fileset import FileSet
 
 MARKERS = {
     "fold": ("o", "fold (LP)"),
@@ -131,15 +131,12 @@ def i_of(branches, b) -> int:
 
 
 def write(branches: list, model, settings: dict, out: Path, command: str = "", plot_state: str | None = None) -> list:
-    """`out` (.nc), out.csv (points), out.events.csv, out.png; returns the paths written."""
+    """`out` (.nc), out.csv (points), out.events.csv, out.png and out.meta.json (the settings,
+    versions and each file's sha256), written as one set (runtime/fileset.py); the paths."""
     out = Path(out)
     ds = to_dataset(branches, model, settings, command)
-    write_netcdf(out, ds)
-    points = out.with_suffix(".csv")
     names = [v for v in ds.data_vars if ds[v].dims == ("point",)]
     rows = [names] + [[_cell(ds[v].values[j]) for v in names] for j in range(ds.sizes["point"])]
-    _atomic(points, lambda tmp: _csv(tmp, rows))
-    events = out.with_suffix(".events.csv")
     ev = [["branch", "kind", ds.attrs["parameter"], "accuracy"]] + [
         [
             int(ds.event_branch[i]),
@@ -149,19 +146,26 @@ def write(branches: list, model, settings: dict, out: Path, command: str = "", p
         ]
         for i in range(ds.sizes["event"])
     ]
-    _atomic(events, lambda tmp: _csv(tmp, ev))
-    png = out.with_suffix(".png")
-    plot(branches, model, png, plot_state)
-    return [out, points, events, png]
+    meta = {
+        "system": model.name,
+        "parameter": ds.attrs["parameter"],
+        "fixed": branches[0].fixed,
+        "settings": settings,
+        "versions": versions(),
+        "command": command or "robochaos.continuation",
+        "branch_status": [[b.status, b.message] for b in branches],
+    }
+    with FileSet() as files:
+        files.add(out, netcdf(ds))
+        files.add(out.with_suffix(".csv"), csv_rows(rows))
+        files.add(out.with_suffix(".events.csv"), csv_rows(ev))
+        files.add(out.with_suffix(".png"), lambda tmp: plot(branches, model, tmp, plot_state))
+        files.record(out.with_suffix(".meta.json"), meta)
+    return files.paths
 
 
 def _cell(v):
     return repr(float(v)) if isinstance(v, (float, np.floating)) else int(v) if isinstance(v, (np.integer, int)) else v
-
-
-def _csv(tmp, rows):
-    with open(tmp, "w", newline="") as fh:
-        csv.writer(fh).writerows(rows)
 
 
 def plot(branches: list, model, path: Path, state: str | None = None):
@@ -204,5 +208,5 @@ def plot(branches: list, model, path: Path, state: str | None = None):
     if ax.get_legend_handles_labels()[0]:
         ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=150)
+    fig.savefig(path, dpi=150, format="png")
     plt.close(fig)

@@ -48,11 +48,19 @@ _loaded: dict = {}
 
 
 class BuildError(RobochaosError, RuntimeError):
-    """A failed compile: carries the command, the compiler's output and the kept build folder."""
+    """A failed compile: carries the command, the compiler's output and the kept build folder; its
+    message is one line, the first error, with the whole output in the folder's build.log."""
 
     def __init__(self, step, command, output, folder):
         self.command, self.output, self.folder = command, output, folder
-        super().__init__(f"{step} failed; build folder kept at {folder}\n$ {shlex.join(command)}\n{output}")
+        lines = [line.strip() for line in output.splitlines() if line.strip()]
+        first = next((line for line in lines if "error" in line.lower()), lines[0] if lines else "no output")
+        where = f"build folder kept at {folder}"
+        if Path(folder).is_dir():
+            log = Path(folder) / "build.log"
+            log.write_text(f"$ {shlex.join(command)}\n{output}\n")
+            where += f"; the command and its whole output are in {log}"
+        super().__init__(f"{step} failed: {first} ({where})")
 
 
 def cache_dir() -> Path:

@@ -540,6 +540,22 @@ def split_settings(settings: dict) -> tuple[dict, dict]:
     )
 
 
+def check(settings: dict, kind: str = "orbit"):
+    """Raise ParameterError naming the first setting not allowed for a continuation of `kind`
+    (orbit: the orbit and continuation settings and `max_branches`; fixed_point: the continuation's
+    and `tol`)."""
+    if kind == "orbit":
+        settings = dict(settings)
+        k = settings.pop("max_branches", 1)
+        if isinstance(k, bool) or not isinstance(k, int) or k < 1:
+            raise ParameterError(f"`max_branches` must be an integer >= 1, got {k!r}")
+        orbit_s, cont_s = split_settings(settings)
+        check_settings(orbit_s)
+        _check(cont_s)
+    else:
+        _check({k: v for k, v in settings.items() if k != "tol"})
+
+
 def _failed(model, name, kind, fixed, k, message) -> Branch:
     return Branch(
         model.name, name, kind, tuple(model.state_labels), fixed, period_multiple=k, status="failed", message=message
@@ -564,6 +580,7 @@ def continue_orbits(
     too (and theirs), up to max_branches in all. Branch 0 is the first."""
     from .orbit import periodic_orbit
 
+    check(settings, "orbit")
     orbit_s, cont_s = split_settings(settings)
     model.parameter(name)
     fixed = {k: v for k, v in (params or {}).items() if k != name}
@@ -604,6 +621,7 @@ def continue_fixed_points(
 
     model.parameter(name)
     fixed = {k: v for k, v in (params or {}).items() if k != name}
+    check(settings, "fixed_point")
     tol = {k: settings.pop(k) for k in ("tol",) if k in settings}
     if state is None:
         fps = fixed_points(model, {**fixed, name: start_value})

@@ -11,9 +11,7 @@ from __future__ import annotations
 
 import csv
 import json
-import os
 from datetime import UTC, datetime
-from pathlib import Path
 
 import numpy as np
 import xarray as xr
@@ -99,22 +97,24 @@ def to_dataset(sweep, data: dict, meta: dict) -> xr.Dataset:
     return xr.Dataset(variables, coords=coords, attrs=attrs)
 
 
-def _atomic(path: Path, write):
-    """write(tmp) to a private temporary beside `path`, then move it into place (or remove it)."""
-    tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
-    try:
-        write(tmp)
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
+def netcdf(ds: xr.Dataset):
+    """A writer of `ds` as NetCDF-3 (64-bit offset), for FileSet.add."""
+    return lambda tmp: ds.to_netcdf(tmp, engine="scipy", format="NETCDF3_64BIT")
 
 
-def write_netcdf(out: Path, ds: xr.Dataset):
-    _atomic(out, lambda tmp: ds.to_netcdf(tmp, engine="scipy", format="NETCDF3_64BIT"))
+def csv_rows(rows):
+    """A writer of `rows` as CSV, for FileSet.add."""
+
+    def write(tmp):
+        with open(tmp, "w", newline="") as fh:
+            csv.writer(fh).writerows(rows)
+
+    return write
 
 
-def write_csv(path: Path, ds: xr.Dataset, sweep):
-    """One row per point: the axes, every field (classes and statuses by name) and the reasons."""
+def map_rows(ds: xr.Dataset, sweep) -> list[list]:
+    """The map's CSV: one row per point with the axes, every field (classes and statuses by name)
+    and the reasons."""
     kinds = {f.name: f.kind for f in sweep.fields}
     reasons = {p: json.loads(ds[f"{p}_reason"].attrs["reasons"]) for p in sweep.prefixes}
     arrays = {n: ds[n].values for n in kinds}
@@ -127,13 +127,4 @@ def write_csv(path: Path, ds: xr.Dataset, sweep):
             v = arrays[n][idx]
             row.append(FLAGS[kind][v] if kind in FLAGS else int(v) if kind == "i" else repr(float(v)))
         rows.append(row + [reasons[p][codes[p][idx]] for p in reasons])
-
-    def write(tmp):
-        with open(tmp, "w", newline="") as fh:
-            csv.writer(fh).writerows(rows)
-
-    _atomic(path, write)
-
-
-def write_meta(path: Path, meta: dict):
-    _atomic(path, lambda tmp: tmp.write_text(json.dumps(meta, indent=1) + "\n"))
+    return rows

@@ -75,5 +75,5 @@ def plot(ds, model, path: Path, state: str | None = None, branches=None):
     fixed = ", ".join(f"{k} = {float(ds[k]):g}" for k in ds.coords if ds[k].ndim == 0)
     top.set_title(f"{model.name}: stroboscopic bifurcation diagram{', ' + fixed if fixed else ''}", fontsize=10)
     fig.tight_layout()
-    fig.savefig(path, dpi=150)
+    fig.savefig(path, dpi=150, format="png")
     plt.close(fig)

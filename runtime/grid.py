@@ -19,6 +19,9 @@ MAX_AXES = 4
 # Every finished point is held as a record (~4 kB) while the files are written, and the journal
 # holds about 1 kB a point: 200,000 points (a 450 x 450 map, or 21^4) stay within a few GB.
 MAX_POINTS = 200_000
+# The values a map holds (points x fields: about 45 a point for both methods on a robot, 200 for a
+# stroboscopic map of 48 periods): 1e7 keep the records within about 1 GB and the journal 200 MB.
+MAX_VALUES = 10_000_000
 
 
 class GridError(RobochaosError):
@@ -70,6 +73,16 @@ def parse_assignment(text: str) -> tuple[str, str]:
     return name.strip(), value.strip()
 
 
+def _numbers(values, what: str) -> tuple:
+    """`values` as a tuple of floats, or a GridError naming `what`."""
+    try:
+        return tuple(float(v) for v in np.atleast_1d(np.asarray(values, dtype=object)).tolist())
+    except (TypeError, ValueError):
+        raise GridError(
+            f"{what}: the values must be numbers (a sequence, or text start:stop:count), got {values!r}"
+        ) from None
+
+
 @dataclass(frozen=True)
 class Grid:
     """Axes (name, values), outermost first (C order: the last axis varies fastest), and fixed
@@ -80,11 +93,12 @@ class Grid:
 
     def __post_init__(self):
         axes = tuple(
-            (str(n), tuple(float(v) for v in vals))
+            (str(n), _numbers(vals, f"axis {n}"))
             for n, vals in (self.axes.items() if isinstance(self.axes, dict) else self.axes)
         )
         fixed = tuple(
-            (str(n), float(v)) for n, v in (self.fixed.items() if isinstance(self.fixed, dict) else self.fixed)
+            (str(n), _numbers([v], f"fixed value {n}")[0])
+            for n, v in (self.fixed.items() if isinstance(self.fixed, dict) else self.fixed)
         )
         object.__setattr__(self, "axes", axes)
         object.__setattr__(self, "fixed", fixed)

@@ -1,14 +1,16 @@
 """The journal of a sweep and the lock on its output.
 
 The journal is one JSON line per finished point after a header with the sweep's key, so that an
-interrupted sweep resumes where it stopped and a different sweep is never mixed in. The lock is
-an advisory lock (flock) on `<out>.lock`, held for the whole run: a second run on the same
-output is refused with the PID that holds it.
+interrupted sweep resumes where it stopped and a different sweep is never mixed in. A run holds
+two OS locks (flock, or msvcrt's on Windows) for its whole length, each on an open file and
+released by the OS when the process ends, however it ends: on `<out>.lock`, which holds its PID,
+and on the journal itself. A second run on the same output needs both, so deleting the lock file
+(or the journal) while a run holds it does not let a second run in.
 """
 
 from __future__ import annotations
 
-import fcntl
+import contextlib
 import json
 import os
 import sys
@@ -35,8 +37,43 @@ def _cannot_write(path: Path, exc: OSError) -> JournalError:
     return JournalError(f"cannot write the output {path}: {exc.strerror or exc}")
 
 
+def _in_use(out: Path, holder: str) -> JournalError:
+    return JournalError(
+        f"{out.name} is being written by another robochaos run (PID {holder}); wait for it to finish, "
+        "or choose another --out"
+    )
+
+
+def try_lock(fh) -> bool:
+    """An exclusive lock on the open file `fh` without waiting; False where another process holds it."""
+    try:
+        import fcntl
+    except ImportError:  # Windows: a lock on the first byte
+        import msvcrt
+
+        try:
+            fh.seek(0)
+            msvcrt.locking(fh.fileno(), msvcrt.LK_NBLCK, 1)
+            return True
+        except OSError:
+            return False
+    try:
+        fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        return True
+    except BlockingIOError:
+        return False
+
+
+def _same_file(fh, path: Path) -> bool:
+    try:
+        a, b = os.fstat(fh.fileno()), os.stat(path)
+    except OSError:
+        return False
+    return (a.st_dev, a.st_ino) == (b.st_dev, b.st_ino)
+
+
 class OutputLock:
-    """An exclusive advisory lock on an output, released on exit (or when the process dies)."""
+    """The lock on `<out>.lock` (with this run's PID in it), held until exit or the process's end."""
 
     def __init__(self, out: Path):
         self.out, self.path = out, lock_path(out)
@@ -45,29 +82,27 @@ class OutputLock:
     def __enter__(self):
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
-            fh = open(self.path, "a+")
+            while True:  # the file locked must still be the one at the path (a racing delete)
+                fh = open(self.path, "a+")
+                if not try_lock(fh):
+                    fh.seek(0)
+                    holder = fh.read().strip() or "unknown"
+                    fh.close()
+                    raise _in_use(self.out, holder)
+                if _same_file(fh, self.path):
+                    break
+                fh.close()
+            fh.seek(0)
+            fh.truncate()
+            fh.write(f"{os.getpid()}\n")
+            fh.flush()
         except OSError as exc:
             raise _cannot_write(self.out, exc) from None
-        try:
-            fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            fh.seek(0)
-            holder = fh.read().strip() or "unknown"
-            fh.close()
-            raise JournalError(
-                f"{self.out.name} is being written by another robochaos run "
-                f"(PID {holder}); wait for it to finish, or choose another --out"
-            ) from None
-        fh.seek(0)
-        fh.truncate()
-        fh.write(f"{os.getpid()}\n")
-        fh.flush()
         self.fh = fh
         return self
 
     def __exit__(self, *exc):
-        fcntl.flock(self.fh, fcntl.LOCK_UN)
-        self.fh.close()
+        self.fh.close()  # closing the file releases its lock
 
 
 def _records(lines: list[bytes], valid) -> tuple[dict, int]:
@@ -76,7 +111,7 @@ def _records(lines: list[bytes], valid) -> tuple[dict, int]:
     for line in lines:
         try:
             rec = json.loads(line.decode("utf-8"))
-        except (UnicodeDecodeError, json.JSONDecodeError):
+        except (UnicodeDecodeError, json.JSONDecodeError, RecursionError):
             dropped += 1
             continue
         if valid(rec):
@@ -86,60 +121,79 @@ def _records(lines: list[bytes], valid) -> tuple[dict, int]:
     return done, dropped
 
 
+def _write_locked(path: Path, lines: list[str]):
+    """`lines` as the file at `path`, written to a temporary that is locked before it is moved into
+    place, so the journal is never unlocked while this run holds it; the open file, for appending."""
+    tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
+    fh = None
+    try:
+        fh = open(tmp, "a")
+        try_lock(fh)  # a file of this run's own: nobody else can hold it
+        fh.write("".join(line + "\n" for line in lines))
+        fh.flush()
+        os.replace(tmp, path)
+        return fh
+    except BaseException:
+        if fh is not None:
+            with contextlib.suppress(OSError):  # a full disk fails the close's flush too
+                fh.close()
+        tmp.unlink(missing_ok=True)
+        raise
+
+
 def open_journal(description: dict, key: str, out: Path, replace_stale: bool, valid, fresh: bool = False):
-    """Finished points from an earlier run of the same sweep, and the journal opened for appending.
+    """Finished points from an earlier run of the same sweep, and the journal opened (and locked)
+    for appending.
 
     `valid(record)` tells a usable record; others (a torn last line, corrupt bytes, a malformed or
     foreign record) are dropped with one warning, and their points computed again. A journal of a
     different sweep is refused, naming what differs, or with replace_stale (the figures job, which
     owns its folder) kept as *.journal.stale. `fresh` discards an earlier journal (called with the
-    output locked, after every check).
+    output locked, after every check). A journal locked by another run is refused.
     """
     path = journal_path(out)
     header = json.loads(json.dumps({"robochaos_map_journal": VERSION, "key": key, **description}))
-    done = {}
+    old_fh = None
     try:
-        if fresh:
-            path.unlink(missing_ok=True)
         if path.exists():
-            lines = path.read_bytes().splitlines()
-            try:
-                old = json.loads(lines[0].decode("utf-8"))
-            except (IndexError, UnicodeDecodeError, json.JSONDecodeError):
+            old_fh = open(path, "rb")
+            if not try_lock(old_fh):
+                raise _in_use(out, "unknown: its lock file was removed")
+        if old_fh is None or fresh:
+            return {}, _write_locked(path, [json.dumps(header)])
+        lines = old_fh.read().splitlines()
+        try:
+            old = json.loads(lines[0].decode("utf-8"))
+        except (IndexError, UnicodeDecodeError, json.JSONDecodeError):
+            raise JournalError(
+                f"{path} is not a robochaos map journal; delete it, run with --fresh, or choose another --out"
+            ) from None
+        if not isinstance(old, dict) or old.get("key") != key:
+            old = old if isinstance(old, dict) else {}
+            diff = [k for k in description if old.get(k) != header[k]]
+            if not replace_stale:
                 raise JournalError(
-                    f"{path} is not a robochaos map journal; delete it, run with --fresh, or choose another --out"
-                ) from None
-            if not isinstance(old, dict) or old.get("key") != key:
-                old = old if isinstance(old, dict) else {}
-                diff = [k for k in description if old.get(k) != header[k]]
-                if not replace_stale:
-                    raise JournalError(
-                        f"{path} holds a different sweep (its {', '.join(diff) or 'version'} differ); "
-                        f"run with --fresh to discard it, or choose another --out"
-                    )
-                print(
-                    f"{path}: an earlier sweep with other {', '.join(diff) or 'versions'}; kept as "
-                    f"{path.name}.stale, starting afresh",
-                    file=sys.stderr,
+                    f"{path} holds a different sweep (its {', '.join(diff) or 'version'} differ); "
+                    f"run with --fresh to discard it, or choose another --out"
                 )
-                os.replace(path, path.with_name(path.name + ".stale"))
-                return open_journal(description, key, out, False, valid)
-            done, dropped = _records(lines[1:], valid)
-            if dropped:
-                print(
-                    f"{path}: {dropped} unreadable or malformed record{'s' if dropped > 1 else ''} dropped "
-                    "(a run killed mid-write leaves one); those points are computed again",
-                    file=sys.stderr,
-                )
-            # rewrite without the dropped lines, so that appends start on a fresh line
-            tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
-            tmp.write_text("\n".join([json.dumps(old)] + [json.dumps(done[i]) for i in sorted(done)]) + "\n")
-            os.replace(tmp, path)
-            fh = open(path, "a")
-        else:
-            fh = open(path, "w")
-            fh.write(json.dumps(header) + "\n")
-            fh.flush()
+            print(
+                f"{path}: an earlier sweep with other {', '.join(diff) or 'versions'}; kept as "
+                f"{path.name}.stale, starting afresh",
+                file=sys.stderr,
+            )
+            os.replace(path, path.with_name(path.name + ".stale"))
+            return {}, _write_locked(path, [json.dumps(header)])
+        done, dropped = _records(lines[1:], valid)
+        if dropped:
+            print(
+                f"{path}: {dropped} unreadable or malformed record{'s' if dropped > 1 else ''} dropped "
+                "(a run killed mid-write leaves one); those points are computed again",
+                file=sys.stderr,
+            )
+        # rewritten without the dropped lines, so that appends start on a fresh line
+        return done, _write_locked(path, [json.dumps(old)] + [json.dumps(done[i]) for i in sorted(done)])
     except OSError as exc:
         raise _cannot_write(out, exc) from None
-    return done, fh
+    finally:
+        if old_fh is not None:
+            old_fh.close()

@@ -473,6 +473,8 @@ def periodic_orbits(
     uniform in [-radius, radius]^n; the distinct converged orbits, stable first, then by amplitude."""
     if not (isinstance(random, int) and random >= 0):
         raise ParameterError(f"`random` must be an integer >= 0, got {random!r}")
+    if not (isinstance(radius, (int, float)) and math.isfinite(radius) and radius > 0):
+        raise ParameterError(f"`radius` must be a positive finite number, got {radius!r}")
     rng = np.random.default_rng(seed)
     all_starts = list(starts) + [rng.uniform(-radius, radius, model.n) for _ in range(random)]
     found, phases = [], []

@@ -9,20 +9,23 @@ depend on the backend, the number of threads or the order in which points finish
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import sys
 import time
-from pathlib import Path
 
 import numpy as np
 import xarray as xr
 
 from ..base.errors import RobochaosError
+from ..base.paths import output_file
 from ..base.provenance import __version__, versions
 from . import build, dataset, keys
 from .backends import Threads
-from .grid import Grid
+from .digest import source_digest
+from .fileset import FileSet
+from .grid import MAX_VALUES, Grid
 from .journal import JournalError, OutputLock, journal_path, open_journal
 from .lyapunov import DEFAULTS, check_settings
 from .model import Model
@@ -49,6 +52,10 @@ from .point import (
 from .progress import Progress
 from .stability import RH_RTOL
 
+# the modules whose code computes a map's points (with every robochaos module they import): their
+# sources are part of the journal's key
+POINT_MODULES = ("robochaos.runtime.point", "robochaos.runtime.sweep")
+
 METHODS = ("slowflow", "full", "both", "floquet", "strobe")
 # A map's settings: the Lyapunov defaults (runtime/lyapunov.py), defined there once, but for two,
 # where a single `lyap` run keeps the whole window it was asked for: a map point stops once its
@@ -65,6 +72,17 @@ MAP_DEFAULTS = {
     "stop_min_blocks": MAP_STOP_MIN_BLOCKS,
     "stop_orbit": 1,
 }
+
+
+def _is_float(v) -> bool:
+    """A JSON number that is a double (an integer too large for one is not)."""
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        return False
+    try:
+        float(v)
+    except OverflowError:
+        return False
+    return True
 
 
 class SweepError(RobochaosError):
@@ -140,6 +158,14 @@ class Sweep:
             )
             + (strobe_fields(self.full, self.settings) if method == "strobe" else [])
         )
+        values = grid.size * len(self.fields)
+        if values > MAX_VALUES:
+            raise SweepError(
+                f"the map would hold {values:,} values ({grid.size:,} points x {len(self.fields)} fields), more "
+                f"than a map may have ({MAX_VALUES:,}: every finished point is held in memory while the files "
+                "are written); split it into several maps, or ask for fewer values a point"
+                + (" (strobe_periods)" if method == "strobe" else "")
+            )
 
     @property
     def models(self) -> dict:
@@ -163,7 +189,8 @@ class Sweep:
     def describe(self, portable: bool = False) -> dict:
         """Everything that can change a number (the journal's key): the grid, method, start and
         settings, each system's generated files, and how they are computed (robochaos version,
-        engine source, and the build key of each kernel: compiler, flags, Cython, Python).
+        engine source, the sources of the Python modules that compute a point, numpy's and
+        scipy's versions, and the build key of each kernel: compiler, flags, Cython, Python).
         `portable` adds a user system's generated files, for a Dask worker that has not derived it."""
         return {
             "grid": self.grid.to_dict(),
@@ -177,6 +204,8 @@ class Sweep:
             "engine": {
                 "robochaos": __version__,
                 "engine_sha256": build.engine_digest(),
+                "runtime_sha256": source_digest(*POINT_MODULES),
+                "numerics": {k: v for k, v in versions().items() if k in ("numpy", "scipy")},
                 "builds": {
                     m.name: build.build_key((m.directory / build.KERNELS).read_text()) for m in self.models.values()
                 },
@@ -208,7 +237,7 @@ class Sweep:
         for f in self.fields:
             v = rec.get(f.name)
             if f.kind == "f":
-                ok = isinstance(v, (int, float)) and not isinstance(v, bool)
+                ok = _is_float(v)
             else:
                 ok = type(v) is int and (0 <= v < len(FLAGS[f.kind]) if f.kind in FLAGS else -(2**31) <= v < 2**31)
             if not ok:
@@ -236,9 +265,10 @@ class Sweep:
         `axis`, walked from its last value to its first (for a gain map the most damped end,
         where a transient settles and Newton converges, so the branch is followed into the
         unstable region instead of sought from a transient there), each point continued from the
-        orbits before it (`history`); a line resumed after an interruption starts from its
-        journaled points' orbits, so the numbers do not depend on interruptions, threads or
-        backends."""
+        orbits before it. A line resumed after an interruption carries its journaled points
+        (`steps`: each point from its first point to do to its last, with its record where it is
+        done) and the records after it (`before`), so that each point is continued from what an
+        uninterrupted run continues it from, whatever the gaps, threads or backends."""
         if self.method != "floquet":
             return [{"indices": [i]} for i in todo]
         shape = self.grid.shape
@@ -251,9 +281,17 @@ class Sweep:
         units = []
         for _, members in sorted(lines.items()):
             members.sort(reverse=True)
-            k, first = members[0]
+            (k, first), (k_last, _) = members[0], members[-1]
+            steps = [first - h * stride for h in range(k - k_last + 1)]
             before = [done.get(first + h * stride) for h in range(1, PREDICTOR_ORBITS + 1) if k + h < shape[axis]]
-            units.append({"indices": [i for _, i in members], "axis": self.grid.names[axis], "before": before})
+            units.append(
+                {
+                    "indices": [i for _, i in members],
+                    "steps": [[i, done.get(i)] for i in steps],
+                    "axis": self.grid.names[axis],
+                    "before": before,
+                }
+            )
         return units
 
     def _history(self, recs) -> list[dict]:
@@ -280,13 +318,31 @@ class Sweep:
         """The records of one unit (see `units`), in order."""
         if self.method != "floquet":
             return [self.point(i) for i in unit["indices"]]
-        out, todo = [], list(unit["indices"])
+        chain = [*reversed(unit["before"])]  # the line's records so far, in walking order
+        out: list[dict] = []
+        steps = unit["steps"]
+        j = 0
+        while j < len(steps):
+            if steps[j][1] is not None:  # journaled: continued from, not computed again
+                chain.append(steps[j][1])
+                j += 1
+                continue
+            m = next((q for q in range(j, len(steps)) if steps[q][1] is not None), len(steps))
+            stretch = self._stretch([i for i, _ in steps[j:m]], chain, unit["axis"])
+            chain += stretch
+            out += stretch
+            j = m
+        return out
+
+    def _stretch(self, todo: list[int], chain: list, axis: str) -> list[dict]:
+        """The records of consecutive points of a line, continued from the line's records before them."""
+        out: list[dict] = []
         while todo:
-            history = self._history([*reversed(out), *unit["before"]])
+            history = self._history([*reversed(out), *reversed(chain)])
             tried = False
             if history:  # the points the orbits before continue to, compiled
                 params = [self.grid.params(i) for i in todo]
-                run, tried = continued_run(self.full, params, history, unit["axis"], self.settings)
+                run, tried = continued_run(self.full, params, history, axis, self.settings)
                 out += [{"i": i, **blank(self.fields), **fl} for i, fl in zip(todo, run)]
                 todo = todo[len(run) :]
                 if run and not tried:  # a symmetric orbit ended the run, or a point to fail alone
@@ -335,26 +391,32 @@ def run(
     replace_stale: bool = False,
     fresh: bool = False,
     command: str | None = None,
+    also=None,
 ) -> xr.Dataset:
     """Compute every point and return the map as an `xarray.Dataset`.
 
     With `out` (a .nc path) the output is locked for the run, finished points are journaled beside
     it and an earlier run of the same sweep resumes (`fresh` discards it instead, after every
-    check); the NetCDF file, a CSV and the settings (.meta.json) are written at the end.
+    check, the backend's connection included); the NetCDF file, a CSV and the settings
+    (.meta.json) are written at the end, as one set (runtime/fileset.py), with whatever
+    `also(ds, files)` adds to it (a diagram's plot).
     `backend`: runtime.backends.Threads (the default, all cores) or runtime.distributed.Dask.
     """
     backend = backend or Threads()
     if out is None:
-        return _compute(sweep, {}, None, None, backend, progress, command)
-    out = Path(out)
-    if out.suffix != ".nc":
-        raise SweepError(f"the output must be a NetCDF file ending in .nc, got {out}")
-    with OutputLock(out):
+        with backend.connect():
+            return _compute(sweep, {}, None, None, backend, progress, command, also)
+    out = output_file(out, ".nc")
+    with backend.connect(), OutputLock(out):
         done, fh = open_journal(sweep.describe(), sweep.key, out, replace_stale, sweep.valid_record, fresh)
-        return _compute(sweep, done, fh, out, backend, progress, command)
+        try:
+            return _compute(sweep, done, fh, out, backend, progress, command, also)
+        finally:
+            with contextlib.suppress(OSError):  # what could not be written was said where it happened
+                fh.close()
 
 
-def _compute(sweep, done, fh, out, backend, progress, command) -> xr.Dataset:
+def _compute(sweep, done, fh, out, backend, progress, command, also) -> xr.Dataset:
     todo = [i for i in range(sweep.grid.size) if i not in done]
     label = f"map {sweep.system_name} ({sweep.method})"
     if done and progress:
@@ -385,9 +447,6 @@ def _compute(sweep, done, fh, out, backend, progress, command) -> xr.Dataset:
             f"cannot append to {journal_path(out)}: {exc.strerror or exc}; the points finished "
             "before it are kept: free the disk or the folder and run the same command again"
         ) from None
-    finally:
-        if fh is not None:
-            fh.close()
     ref = sweep.reference_model
     meta = {
         **sweep.describe(),
@@ -408,9 +467,12 @@ def _compute(sweep, done, fh, out, backend, progress, command) -> xr.Dataset:
     ds = dataset.to_dataset(sweep, dataset.assemble(sweep, done), meta)
     if out is not None:
         try:
-            dataset.write_netcdf(out, ds)
-            dataset.write_csv(out.with_suffix(".csv"), ds, sweep)
-            dataset.write_meta(out.with_suffix(".meta.json"), meta)
+            with FileSet() as files:
+                files.add(out, dataset.netcdf(ds))
+                files.add(out.with_suffix(".csv"), dataset.csv_rows(dataset.map_rows(ds, sweep)))
+                if also is not None:
+                    also(ds, files)
+                files.record(out.with_suffix(".meta.json"), meta)
         except OSError as exc:
             raise JournalError(
                 f"cannot write {exc.filename or out}: {exc.strerror or exc}; all {sweep.grid.size} "

@@ -15,7 +15,6 @@ def main_job(out, quick: bool = False) -> int:
     from . import lyapunov_claims, plotting, routes, summary
 
     out = Path(out)
-    print("the appendix audit", file=sys.stderr)
     audit = build(out)  # first: the printed-recipe maps read the ambiguous texts as its verdicts do
     with plotting.drafts(quick):
         sections = lyapunov_claims.main(out, quick=quick, readings=audit["readings"])

@@ -16,8 +16,7 @@ from conftest import SYSTEMS
 
 import robochaos
 from robochaos.cli import main
-from robochaos.runtime import build, journal
-from robochaos.runtime import dataset as ds_files
+from robochaos.runtime import build, fileset, journal
 from robochaos.runtime import distributed as dist
 
 MAP = [
@@ -180,7 +179,11 @@ def test_a_read_only_output_folder_is_a_message_at_every_stage(tmp_path, capsys,
     assert code == 2 and "cannot write the output" in err
     out = tmp_path / "m.nc"
     with monkeypatch.context() as m:
-        _fail_replace(m, ds_files)
+
+        def refuse(files, path, write):
+            raise PermissionError(13, "Permission denied", str(path))
+
+        m.setattr(fileset.FileSet, "add", refuse)
         code, _, err = _run(capsys, *MAP, "--out", str(out))
     assert code == 2 and "all 4 points are kept in" in err and "nothing is computed again" in err
     assert _points(journal.journal_path(out)) == 4 and not out.exists()
@@ -245,14 +248,15 @@ def test_json_stays_strict_and_clean(capsys):
     assert code == 1 and res["exponents"] == [None] * 4 and res["status"] != "ok"
 
 
-def test_a_file_that_prints_sends_it_to_stderr(capsys):
-    """(Run by the derivation, the first time a file's content is seen; later runs hit the cache.)"""
+def test_a_file_that_prints_sends_it_to_stderr(capfd):
+    """print() and os.write(1, ...) alike (run by the derivation, the first time a file's content is
+    seen; later runs hit the cache)."""
     from robochaos.derive.load import load_system_file
 
-    capsys.readouterr()
+    capfd.readouterr()
     assert load_system_file(SYSTEMS / "chatty.py").name == "chatty"
-    out, err = capsys.readouterr()
-    assert "hello from a chatty system file" in err and out == ""
+    out, err = capfd.readouterr()
+    assert "hello from a chatty system file" in err and "straight to the file descriptor" in err and out == ""
 
 
 def test_an_unexpected_error_is_a_traceback_asking_for_a_report(capsys, monkeypatch):
@@ -301,3 +305,159 @@ def test_zero_threads_and_overflow_are_named(tmp_path, capsys):
     ds = robochaos.chaos_map("pd", {"Kp": [1e300]}, method="slowflow", t_end=60.0, transient=10.0)
     reasons = json.loads(ds.sf_reason.attrs["reasons"])
     assert "overflow" in reasons[ds.sf_reason.values[0]]
+
+
+# ---- issue 25: the rest of the faults, each reproduced first
+
+
+def test_a_journal_record_with_an_integer_too_large_for_a_float_is_dropped(tmp_path, capsys):
+    out, ref = tmp_path / "m.nc", tmp_path / "ref.nc"
+    assert _run(capsys, *MAP, "--out", str(ref))[0] == 0
+    lines = journal.journal_path(ref).read_text().splitlines()
+    huge = {**json.loads(lines[2]), "full_lambda1": 10**400}
+    journal.journal_path(out).write_text("\n".join([lines[0], lines[1], json.dumps(huge), *lines[3:]]) + "\n")
+    code, _, err = _run(capsys, *MAP, "--out", str(out))
+    assert code == 0 and "1 unreadable or malformed record dropped" in err, err
+    assert out.with_suffix(".csv").read_text() == ref.with_suffix(".csv").read_text()
+    code, _, err = _run(capsys, *MAP, "--out", str(out))  # the rerun reads the rewritten journal
+    assert code == 0 and "dropped" not in err
+
+
+class FullDisk:
+    """A file whose writes fail with ENOSPC after `room` of them, flushing on close too (as a
+    buffered file on a full disk does)."""
+
+    def __init__(self, fh, room):
+        self.fh, self.room = fh, room
+
+    def _full(self):
+        import errno
+
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    def write(self, text):
+        if self.room <= 0:
+            self._full()
+        self.room -= 1
+        return self.fh.write(text)
+
+    def flush(self):
+        return self.fh.flush()
+
+    def close(self):
+        self.fh.close()
+        if self.room <= 0:
+            self._full()
+
+    def __getattr__(self, name):
+        return getattr(self.fh, name)
+
+
+def _full_disk(monkeypatch, room):
+    real = open
+
+    def opened(path, mode="r", *args, **kwargs):
+        fh = real(path, mode, *args, **kwargs)
+        return FullDisk(fh, room) if str(path).endswith(".tmp") and "a" in mode else fh
+
+    monkeypatch.setattr(journal, "open", opened, raising=False)
+
+
+def test_a_full_disk_mid_run_is_said_with_its_hint_and_keeps_the_points(tmp_path, capsys, monkeypatch):
+    out = tmp_path / "m.nc"
+    with monkeypatch.context() as m:
+        _full_disk(m, room=3)  # the header and two records
+        code, _, err = _run(capsys, *MAP, "--out", str(out))
+    assert code == 2 and "No space left on device" in err and "free the disk" in err, err
+    assert _points(journal.journal_path(out)) == 2
+    with monkeypatch.context() as m:  # a resume on the full disk: refused, the journal as it was
+        _full_disk(m, room=0)
+        code, _, err = _run(capsys, *MAP, "--out", str(out))
+    assert code == 2 and "No space left on device" in err and _points(journal.journal_path(out)) == 2
+    assert not list(tmp_path.glob("*.tmp")), list(tmp_path.iterdir())
+    code, _, err = _run(capsys, *MAP, "--out", str(out))
+    assert code == 0 and json.loads(out.with_suffix(".meta.json").read_text())["computed_this_run"] == 2
+
+
+@pytest.mark.parametrize("damage", ["empty system.json", "truncated kernels.pxi", "missing constants.py"])
+def test_a_damaged_cached_derivation_is_derived_again(tmp_path, monkeypatch, capsys, damage):
+    from robochaos.derive import pipeline
+
+    monkeypatch.setenv("ROBOCHAOS_CACHE", str(tmp_path / "cache"))
+    path = SYSTEMS / "settles.py"
+    folder = pipeline.derived_file(path, "system")
+    before = {f.name: f.read_bytes() for f in folder.iterdir()}
+    name = damage.split()[-1]
+    if damage.startswith("empty"):
+        (folder / name).write_text("")
+    elif damage.startswith("truncated"):
+        (folder / name).write_bytes(before[name][: len(before[name]) // 2])
+    else:
+        (folder / name).unlink()
+    capsys.readouterr()
+    again = pipeline.derived_file(path, "system")
+    assert "damaged or incomplete; deriving it again" in capsys.readouterr().err
+    assert {f.name: f.read_bytes() for f in again.iterdir()} == before
+
+
+def test_fresh_is_a_choice_of_the_diagram_and_the_api(tmp_path, capsys):
+    out = tmp_path / "d.nc"
+    argv = ["diagram", "--quiet", "--param", "Kv=4:3:3", "--Kp", "54", "--out", str(out)]
+    assert _run(capsys, *argv)[0] == 0
+    assert _run(capsys, *argv, "--fresh")[0] == 0
+    assert json.loads(out.with_suffix(".meta.json").read_text())["computed_this_run"] == 3
+    m = tmp_path / "m.nc"
+    for fresh in (False, True):
+        robochaos.chaos_map("pd", {"Kp": [40, 54]}, t_end=300.0, transient=50.0, out=m, fresh=fresh)
+    assert json.loads(m.with_suffix(".meta.json").read_text())["computed_this_run"] == 2
+
+
+def test_a_strobe_map_is_bounded_by_its_output(tmp_path):
+    import numpy as np
+
+    from robochaos.base.errors import RobochaosError
+
+    with pytest.raises(RobochaosError, match="values"):
+        robochaos.sweep("pd", {"Kv": np.linspace(0.5, 4, 200000)}, {"Kp": 54}, method="strobe", strobe_periods=5000)
+    robochaos.sweep("pd", {"Kv": np.linspace(0.5, 4, 20000)}, {"Kp": 54}, method="strobe")  # 4e6 values: allowed
+
+
+def _file_set(out):
+    return {p.name: p.read_bytes() for p in sorted(out.parent.iterdir()) if not p.name.endswith((".lock", ".journal"))}
+
+
+def test_a_continuation_writes_its_files_as_one_set(tmp_path, monkeypatch):
+    from robochaos.runtime import branches as files
+
+    out = tmp_path / "new" / "folder" / "c.nc"  # made before the work
+    robochaos.continuation("pd", "Kv", (4.0, 3.9), {"Kp": 54}, out=out)
+    first = _file_set(out)
+    meta = json.loads(first["c.meta.json"])
+    assert set(meta["files"]) == {"c.nc", "c.csv", "c.events.csv", "c.png"}
+    assert all(meta["files"][n] == __import__("hashlib").sha256(first[n]).hexdigest() for n in meta["files"])
+
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(files, "plot", interrupted)  # an interruption while the set is written
+    with pytest.raises(KeyboardInterrupt):
+        robochaos.continuation("pd", "Kv", (4.0, 3.8), {"Kp": 54}, out=out)
+    assert _file_set(out) == first  # the earlier set whole, no temporary left
+
+
+def test_a_diagram_writes_its_plot_in_the_maps_set(tmp_path, monkeypatch):
+    from robochaos.runtime import diagrams
+
+    out = tmp_path / "d.nc"
+    robochaos.bifurcation_diagram("pd", "Kv", "4:3:3", {"Kp": 54}, out=out)
+    first = _file_set(out)
+    assert {"d.nc", "d.csv", "d.meta.json", "d.png"} <= set(first)
+    assert "d.png" in json.loads(first["d.meta.json"])["files"]
+
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(diagrams, "plot", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        robochaos.bifurcation_diagram("pd", "Kv", "4:3:3", {"Kp": 54}, out=out, fresh=True)
+    assert _file_set(out) == first

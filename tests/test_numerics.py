@@ -113,12 +113,13 @@ def test_one_default_per_setting():
         k: DEFAULTS[k] for k in MAP_DEFAULTS if k not in own
     }
     assert DEFAULTS["stop_min_blocks"] == 0 and MAP_DEFAULTS["stop_min_blocks"] == 3
-    assert DEFAULTS["stop_orbit"] == 0 and MAP_DEFAULTS["stop_orbit"] == 1 == parser().parse_args(["map"]).stop_orbit
-    for command in ("lyap", "map"):
-        args = parser().parse_args([command])
-        for key in ("t_end", "transient", "rtol", "atol", "qr_interval", "blocks", "max_steps"):
-            assert getattr(args, key) == DEFAULTS[key], (command, key)
-    assert parser().parse_args(["map"]).stop_min_blocks == 3
+    assert DEFAULTS["stop_orbit"] == 0 and MAP_DEFAULTS["stop_orbit"] == 1
+    lyap, mapped = parser().parse_args(["lyap"]), parser().parse_args(["map"])
+    for key in ("t_end", "transient", "rtol", "atol", "qr_interval", "blocks", "max_steps"):
+        assert getattr(lyap, key) == DEFAULTS[key], key
+    # map passes only the options given: the sweep's own defaults (MAP_DEFAULTS) fill the rest
+    assert all(getattr(mapped, key) is None for key in MAP_DEFAULTS)
+    assert robochaos.sweep("pd", {"Kp": [1.0]}).settings == MAP_DEFAULTS
     check_settings({**DEFAULTS, "exponents": 1}, 1)
 
 
