@@ -13,3 +13,7 @@ class RobochaosError(ValueError):
 class OutputError(RobochaosError):
     """An output that cannot be written (a folder that cannot be made or written, a wrong suffix);
     raised before any work starts."""
+
+
+class ParameterError(RobochaosError):
+    """A parameter, start or setting that is not allowed."""

@@ -29,7 +29,7 @@ from bench_lyapunov import TOL, TRANSIENT, WINDOW, bench_scipy, numeric_system
 
 import robochaos
 from robochaos import MAP_DEFAULTS
-from robochaos.runtime import point
+from robochaos.runtime import methods
 
 # issue 5's problem: whole windows at rtol = atol = 1e-8, as the scipy baseline runs (Benettin at
 # every point: no early stop, no exponent from a settled orbit)
@@ -57,8 +57,8 @@ def timed_bare(method: str, threads: int, kp: str, kv: str) -> tuple[float, dict
     def one(i):
         params = job.grid.params(i)
         if method == "full":
-            return point.full_point(job.full, params, "rest", settings)
-        return point.slowflow_point(job.slow, params, settings, job.rh_rtol)
+            return methods.full_point(job.full, params, "rest", settings)
+        return methods.slowflow_point(job.slow, params, settings)
 
     t0 = time.perf_counter()
     with ThreadPoolExecutor(threads) as pool:

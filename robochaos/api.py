@@ -17,20 +17,23 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .base.errors import RobochaosError
 from .base.paths import output_file
-from .runtime import keys, registry
+from .base.provenance import __version__
+from .runtime import keys, methods, registry
 from .runtime.backends import make_backend
-from .runtime.continuation import Branch, Event, continue_fixed_points, continue_orbits
+from .runtime.continuation import Branch, ContinuationSettings, Event, continue_fixed_points, continue_orbits
 from .runtime.continuation import check as check_continuation
-from .runtime.grid import Grid, parse_axis
+from .runtime.grid import Grid, parse_assignment, parse_axis
 from .runtime.journal import OutputLock
 from .runtime.lyapunov import DEFAULTS as LYAPUNOV_DEFAULTS
-from .runtime.lyapunov import LyapunovResult, lyapunov_spectrum
+from .runtime.lyapunov import LyapunovResult, LyapunovSettings, lyapunov_spectrum
+from .runtime.methods import CLASSES, FLOQUET_CLASSES, STATUSES, MapMethod, slow_start, slowflow_point
 from .runtime.model import Model, ParameterError, load_model
 from .runtime.model import load_slow_flow as _builtin_slow_flow
-from .runtime.orbit import ORBIT_DEFAULTS, PeriodicOrbit, periodic_orbit, periodic_orbits
-from .runtime.point import CLASSES, FLOQUET_CLASSES, FLOQUET_MAP_DEFAULTS, STATUSES
+from .runtime.orbit import ORBIT_DEFAULTS, OrbitSettings, PeriodicOrbit, periodic_orbit, periodic_orbits
 from .runtime.progress import Progress
+from .runtime.settings import IntegrationSettings
 from .runtime.stability import N_STARTS, RH_RTOL, SEED, FixedPoint
 from .runtime.stability import fixed_points as _fixed_points
 from .runtime.sweep import MAP_DEFAULTS, Sweep, run
@@ -39,6 +42,8 @@ from .runtime.trajectory import trajectory as _trajectory
 
 if TYPE_CHECKING:
     import xarray
+
+FLOQUET_MAP_DEFAULTS = methods.FloquetMapSettings.defaults()
 
 # What the calls accept: a system is a built-in name, a system file (.py), a generated folder, a Model,
 # or a System / MMSProblem object (derived on first use); a start a start's name or a state vector;
@@ -52,6 +57,11 @@ Axes = Mapping[str, Values]
 def builtin_systems() -> list[str]:
     """The names and aliases of the built-in systems (from generated/index.json)."""
     return registry.names()
+
+
+def builtin_variants() -> list[str]:
+    """The slow-flow variants of the built-in systems, and `printed` (the paper's printed formulas)."""
+    return [*registry.variants(), PRINTED]
 
 
 def _resolve(system: SystemLike, kind: str, builtin) -> Model:
@@ -437,6 +447,48 @@ def bifurcation_diagram(
     )
 
 
+METHOD_ALIASES = methods.ALIASES  # names for methods run together: both = slowflow and full
+
+
+def method_parts(name: str) -> tuple[MapMethod, ...]:
+    """The methods a map named `name` runs (an alias's, each after its companions: strobe runs full)."""
+    try:
+        return methods.parts(name)
+    except methods.MethodError as exc:
+        raise ParameterError(str(exc)) from None
+
+
+def map_methods() -> dict[str, MapMethod]:
+    """The registered map methods by name (runtime/methods/), each with its `settings` class,
+    `description` and fields; the aliases (`both`) are not in it."""
+    return dict(methods.METHODS)
+
+
+def register_method(method: MapMethod) -> MapMethod:
+    """Add a map method (an object implementing runtime/methods/base.py's MapMethod: name, prefix,
+    model, settings, fields, check, point, ...): `chaos_map`, `sweep` and `robochaos map --method`
+    take it at once (docs/architecture.md works one through). On Dask, each worker must register
+    it too (import the module that does it)."""
+    try:
+        return methods.register(method)
+    except methods.MethodError as exc:
+        raise ParameterError(str(exc)) from None
+
+
+def slowflow_decision(
+    system: SystemLike,
+    params: dict | None = None,
+    variant: str | None = None,
+    *,
+    fixed_points: Sequence[FixedPoint] | None = None,
+    **settings: Any,
+) -> dict:
+    """The slow-flow map's decision at one point (its sf_* record: the class, the fixed point,
+    a_n..a_0, the Hurwitz determinants and, where Routh-Hurwitz does not decide, the slow flow's
+    exponent), from `fixed_points` already found (default: the map's own search)."""
+    return slowflow_point(load_slow_flow(system, variant), params, settings, fixed_points)
+
+
 def grid(axes: Axes, params: dict | None = None) -> Grid:
     """A map's grid: `axes` name -> values (a sequence, or text `start:stop:count` / `a,b,c`), in order
     (the last varies fastest), and fixed parameter values `params`."""
@@ -460,13 +512,14 @@ def sweep(
     variant: str | None = None,
     slow_flow: SystemLike | None = None,
     start: Start = "rest",
-    rh_rtol: float = RH_RTOL,
+    rh_rtol: float | None = None,
     **settings: Any,
 ) -> Sweep:
     """The sweep `chaos_map` runs (for `describe()`, `key`, or running it on a backend of your own)."""
-    full = load(system) if method in ("full", "both", "floquet", "strobe") else None
+    roles = {m.model for m in method_parts(method)}
+    full = load(system) if "full" in roles else None
     slow = None
-    if method in ("slowflow", "both"):
+    if "slow" in roles:
         slow = load_slow_flow(slow_flow if slow_flow is not None else system, variant if slow_flow is None else None)
     return Sweep(grid(axes, params), method, full=full, slow=slow, settings=settings, rh_rtol=rh_rtol, start=start)
 
@@ -480,7 +533,7 @@ def chaos_map(
     variant: str | None = None,
     slow_flow: SystemLike | None = None,
     start: Start = "rest",
-    rh_rtol: float = RH_RTOL,
+    rh_rtol: float | None = None,
     out: str | Path | None = None,
     threads: int | None = None,
     scheduler: str | None = None,
@@ -499,7 +552,8 @@ def chaos_map(
         1 to 4 parameters of the system; values a sequence or text `start:stop:count` / `a,b,c`.
     params : dict, optional
         Fixed values of other parameters.
-    method : {"full", "slowflow", "both", "floquet", "strobe"}
+    method : str
+        A registered map method (`map_methods()`; `register_method` adds one) or an alias:
         full: the largest Lyapunov exponent of the full equations from `start`; slowflow: the
         paper's rule (fixed points, Routh-Hurwitz, then the slow flow's exponent); both;
         floquet: the period-1 orbit by shooting and its Floquet multipliers (fl_* variables),
@@ -521,10 +575,15 @@ def chaos_map(
         afresh (for a job that owns its folder); by default it is refused.
     fresh : bool
         Discard the finished points of an earlier run at `out` (after every check) and start afresh.
+    rh_rtol : float, optional
+        The slow-flow method's Routh-Hurwitz tolerance (a setting; default RH_RTOL).
     **settings
-        t_end, transient, rtol, atol, qr_interval, blocks, max_steps, and the early stops stop_min_blocks,
-        stop_k, stop_delta, stop_orbit (MAP_DEFAULTS: the Lyapunov defaults, but for the early stops);
-        for floquet, ORBIT_DEFAULTS; strobe adds strobe_transient and strobe_periods (in forcing periods).
+        The settings of the method's parts (`map_methods()[name].settings`, each a frozen dataclass
+        whose fields carry default, unit, bounds and help): for full and slowflow t_end, transient,
+        rtol, atol, qr_interval, blocks, max_norm, max_steps and the early stops stop_min_blocks,
+        stop_k, stop_delta, stop_orbit (MAP_DEFAULTS: the Lyapunov defaults, but for the early
+        stops), slowflow adds rh_rtol and fp_starts; floquet FLOQUET_MAP_DEFAULTS; strobe adds
+        strobe_transient and strobe_periods (in forcing periods). A name no part takes is refused.
 
     Returns
     -------
@@ -589,7 +648,17 @@ def run_sweep(
 
 
 __all__ = [
+    "METHOD_ALIASES",
     "CLASSES",
+    "ContinuationSettings",
+    "IntegrationSettings",
+    "LyapunovSettings",
+    "OrbitSettings",
+    "RobochaosError",
+    "__version__",
+    "builtin_variants",
+    "method_parts",
+    "parse_assignment",
     "FLOQUET_CLASSES",
     "FLOQUET_MAP_DEFAULTS",
     "LYAPUNOV_DEFAULTS",
@@ -617,6 +686,10 @@ __all__ = [
     "load",
     "load_slow_flow",
     "lyapunov",
+    "map_methods",
+    "register_method",
+    "slow_start",
+    "slowflow_decision",
     "orbit",
     "orbits",
     "run_sweep",

@@ -11,6 +11,7 @@ sympy is imported only for `--system` (to derive a user's file), never for the b
 from __future__ import annotations
 
 import argparse
+import inspect
 import json
 import math
 import re
@@ -19,9 +20,7 @@ import sys
 import traceback
 from pathlib import Path
 
-from .base.errors import RobochaosError
-from .base.provenance import __version__
-from .runtime.lyapunov import DEFAULTS
+from .api import RobochaosError, __version__
 
 BUG = 70  # EX_SOFTWARE: an unexpected error, reported with its traceback
 
@@ -96,12 +95,12 @@ PAPER_GRID = (("Kp", "0:100:51"), ("Kv", "0:20:21"))  # the paper's maps (Fig. 2
 def _add_system_options(p: argparse.ArgumentParser, slow=False, axes=False, ranges=False):
     """--controller/--system, the robots' parameter spellings and --param; on `map` the spellings are
     axes, on `continue` one of them (or one --param) is the range continued."""
-    from .runtime import registry
+    from . import api
 
     g = p.add_argument_group("system and parameters")
     g.add_argument(
         "--controller",
-        choices=registry.names(),
+        choices=api.builtin_systems(),
         default=None,
         help="a built-in system (generated/index.json): pd (eq. 8-9) or model (computed torque, eq. 11); default pd",
     )
@@ -178,9 +177,7 @@ def cmd_lyap(args) -> int:
     from . import api
 
     model = _model(args)
-    settings = {
-        k: getattr(args, k) for k in ("t_end", "transient", "rtol", "atol", "qr_interval", "blocks", "max_steps")
-    }
+    settings = _given(args, args.settings)
     res = api.lyapunov(model, _params(args), args.start, exponents=args.exponents, **settings)
     if args.json:
         print_json(res.to_dict())
@@ -295,7 +292,7 @@ def cmd_slowflow(args) -> int:
     if not (args.t_end > 0 and args.samples >= 2):
         raise UsageError(f"--t-end must be positive and --samples at least 2, got {args.t_end}, {args.samples}")
     times = np.linspace(0.0, args.t_end, args.samples)
-    traj = api.trajectory(model, times, _params(args), args.start, rtol=args.rtol, atol=args.atol)
+    traj = api.trajectory(model, times, _params(args), args.start, **_given(args, args.settings))
     Y, name, message, status = traj.y, traj.status, traj.message, traj.status != "ok"
     if args.json:
         print_json(traj.to_dict(), indent=1)
@@ -311,7 +308,7 @@ def cmd_slowflow(args) -> int:
 
         dense = np.linspace(0.0, args.t_end, max(args.samples, PLOT_SAMPLES))  # smooth curves whatever --samples
         if len(dense) > len(times):
-            traj = api.trajectory(model, dense, _params(args), args.start, rtol=args.rtol, atol=args.atol)
+            traj = api.trajectory(model, dense, _params(args), args.start, **_given(args, args.settings))
         fig = slowflow_figure(model, traj)
         fig.savefig(args.plot, dpi=150)
         print(f"wrote {args.plot}", file=sys.stderr)
@@ -321,14 +318,13 @@ def cmd_slowflow(args) -> int:
 def cmd_fixedpoints(args) -> int:
     """Fixed points of the slow flow with their Routh-Hurwitz verdict (eq. 29-35), and the map's decision."""
     from . import api
-    from .runtime import point
-    from .runtime.sweep import MAP_DEFAULTS
 
     model = _slow_model(args)
     params = _params(args)
-    fps = api.fixed_points(model, params, starts=args.starts, rh_rtol=args.rh_rtol)
-    decision = point.slowflow_point(model, params, MAP_DEFAULTS, args.rh_rtol, fps)
-    verdict = point.CLASSES[decision["sf_class"]]
+    search = _given(args, ("starts", "rh_rtol"))
+    fps = api.fixed_points(model, params, **search)
+    decision = api.slowflow_decision(model, params, fixed_points=fps, **_given(args, ("rh_rtol",)))
+    verdict = api.CLASSES[decision["sf_class"]]
     if args.json:
         print_json(
             {
@@ -357,7 +353,8 @@ def cmd_fixedpoints(args) -> int:
         return 0
     orbit_count = sum(len(f.images) for f in fps)
     print(
-        f"slow flow {model.name}: {len(fps) + orbit_count} fixed points from {args.starts} seeded Newton starts"
+        f"slow flow {model.name}: {len(fps) + orbit_count} fixed points from "
+        f"{search.get('starts', _default(api.fixed_points, 'starts'))} seeded Newton starts"
         + (f", {len(fps)} up to its symmetries" if orbit_count else "")
     )
     for f in fps:
@@ -376,7 +373,7 @@ def cmd_fixedpoints(args) -> int:
         "Routh-Hurwitz at the smallest fixed point"
         if verdict == "stable_routh_hurwitz"
         else f"the slow flow's largest Lyapunov exponent {lam:.4g} +- {decision.get('sf_stderr', math.nan):.2g} "
-        f"from the `{point.slow_start(model)}` start (Routh-Hurwitz does not find the smallest fixed point asymptotically stable)"
+        f"from the `{api.slow_start(model)}` start (Routh-Hurwitz does not find the smallest fixed point asymptotically stable)"
     )
     print(f"map verdict (docs/maps.md): {verdict}, by {how}")
     return 0
@@ -401,14 +398,14 @@ def cmd_trajectory(args) -> int:
             raise UsageError(f"--phase: {s!r} is not a state of `{model.name}`; its states: {', '.join(model.states)}")
     params = _params(args)
     times = np.linspace(0.0, args.t_end, args.samples)
-    traj = api.trajectory(model, times, params, args.start, rtol=args.rtol, atol=args.atol)
+    traj = api.trajectory(model, times, params, args.start, **_given(args, args.settings))
     T = model.period(model.constants(params))
     strobe = None
     if T is not None:
         kt = T * np.arange(int(np.ceil(args.transient / T)), int(args.t_end / T) + 1)
         if kt.size >= 1:  # the section's times after the start (the start itself where it is one of them)
             at = kt if kt[0] == 0 else np.concatenate([[0.0], kt])
-            st = api.trajectory(model, at, params, args.start, rtol=args.rtol, atol=args.atol)
+            st = api.trajectory(model, at, params, args.start, **_given(args, args.settings))
             strobe = st.y[len(at) - len(kt) :]
     if args.json:
         d = traj.to_dict()
@@ -496,25 +493,20 @@ def cmd_orbit(args) -> int:
     from . import api
 
     model = _model(args)
-    settings = {k: getattr(args, k) for k in ("rtol", "atol", "tol", "transient_periods")}
-    if args.random:
-        found = api.orbits(
-            model,
-            _params(args),
-            (args.start,),
-            random=args.random,
-            radius=args.radius,
-            period_multiple=args.period_multiple,
-            **settings,
-        )
+    settings = {**_given(args, args.settings), **_given(args, ("period_multiple",))}
+    search = _given(args, ("random", "radius"))
+    if search:
+        found = api.orbits(model, _params(args), (args.start,), **search, **settings)
         if args.json:
             print_json({"orbits": [o.to_dict() for o in found]})
         else:
-            print(f"{len(found)} distinct period-{args.period_multiple} orbits from {1 + args.random} starts")
+            k = settings.get("period_multiple", _default(api.orbits, "period_multiple"))
+            starts = 1 + search.get("random", _default(api.orbits, "random"))
+            print(f"{len(found)} distinct period-{k} orbits from {starts} starts")
             for o in found:
                 print(format_orbit(o))
         return 0 if found else 1
-    o = api.orbit(model, _params(args), args.start, period_multiple=args.period_multiple, **settings)
+    o = api.orbit(model, _params(args), args.start, **settings)
     if args.json:
         print_json(o.to_dict())
     else:
@@ -549,7 +541,7 @@ def cmd_continue(args) -> int:
 
     name, span, fixed = _continued(args)
     system = _system(args)
-    settings = {k: getattr(args, k) for k in ("ds", "ds_max", "max_points") if getattr(args, k) is not None}
+    settings = {**_given(args, args.settings), **_given(args, ("period_multiple",))}
     stem = Path(system).stem if args.system else system
     out = args.out or Path("out") / f"continue_{stem}_{args.kind}_{name}.nc"
     branches = api.continuation(
@@ -560,7 +552,6 @@ def cmd_continue(args) -> int:
         kind=args.kind,
         start=args.start,
         variant=args.variant,
-        period_multiple=args.period_multiple,
         switch=not args.no_switch,
         out=out,
         command=" ".join(["robochaos", *args.argv]),
@@ -631,6 +622,7 @@ def cmd_diagram(args) -> int:
         progress=not args.quiet,
         fresh=args.fresh,
         command=" ".join(["robochaos", *args.argv]),
+        **_given(args, args.settings),
     )
     for b in branches or []:
         for e in b.events:
@@ -649,10 +641,10 @@ def _numeric(*texts) -> bool:
 
 def _map_axes(args, builtin: bool) -> list[tuple[str, str]]:
     """(name, values text): the robots' spellings in the paper's order, then every --axis in order."""
-    from .runtime.grid import parse_assignment
+    from . import api
 
     axes = [(name, getattr(args, flag)) for flag, name in SPELLINGS if getattr(args, flag) is not None]
-    axes += [parse_assignment(a) for a in args.axis]
+    axes += [api.parse_assignment(a) for a in args.axis]
     if not axes:
         if not builtin:
             raise UsageError("give the map's axes: --axis NAME=start:stop:count (1 to 4 parameters of the system)")
@@ -667,7 +659,7 @@ def cmd_map(args) -> int:
     system = _system(args)
     builtin = args.system is None
     method = args.method or ("both" if builtin else "full")
-    settings = {k: getattr(args, k) for k in MAP_OPTIONS if getattr(args, k) is not None}  # only those given
+    settings = _given(args, args.settings)
     job = api.sweep(
         system,
         dict(_map_axes(args, builtin)),
@@ -675,7 +667,6 @@ def cmd_map(args) -> int:
         method=method,
         variant=args.variant,
         start=args.start,
-        rh_rtol=args.rh_rtol,
         **settings,
     )
     out = args.out or Path("out") / f"map_{job.system_name}.nc"
@@ -702,23 +693,6 @@ def cmd_map(args) -> int:
     return 0
 
 
-# the map's integration options: the settings of the Lyapunov methods (MAP_DEFAULTS), of which the
-# Floquet method takes rtol, atol and max_steps (FLOQUET_MAP_DEFAULTS); only those given are passed
-MAP_OPTIONS = (
-    "t_end",
-    "transient",
-    "rtol",
-    "atol",
-    "qr_interval",
-    "blocks",
-    "max_steps",
-    "stop_min_blocks",
-    "stop_k",
-    "stop_delta",
-    "stop_orbit",
-)
-
-
 def cmd_figures(args) -> int:
     from .study.report import main_job
 
@@ -738,59 +712,74 @@ def cmd_audit(args) -> int:
 
 
 def _add_variant(p):
-    from .runtime import registry
+    from . import api
 
     p.add_argument(
         "--variant",
-        choices=[*registry.variants(), "printed"],
+        choices=api.builtin_variants(),
         default=None,
         help="a built-in robot's slow flow: the paper's ordering and resonances, the consistent ones "
         "(docs/mms.md), or the paper's printed formulas, typos included (docs/audit.md); default paper",
     )
 
 
+def _settings_group(p, title: str, classes: dict):
+    """One option per setting of the settings classes (label -> class: a method's name, or "" for a
+    command's own), made from their fields (type, choices, help, unit, bounds, default): the
+    default is None, so that only the options given are passed and the API's defaults apply; the
+    help names each label's default where they differ."""
+    g = p.add_argument_group(title)
+    seen: dict = {}
+    for label, cls in classes.items():
+        for o in cls.options():
+            seen.setdefault(o.name, (o, {}))[1][label] = o.default
+    for name, (o, defaults) in seen.items():
+        first = next(iter(defaults.values()))
+        others = ", ".join(f"{lab}: {_show(v)}" for lab, v in defaults.items() if v != first and lab)
+        owners = "" if len(defaults) == len(classes) else f"[{', '.join(defaults)}] "
+        g.add_argument(
+            o.flag,
+            dest=name,
+            type=_number if o.type is float else int,
+            choices=o.choices,
+            default=None,
+            help=owners
+            + o.describe().replace(f"; default {_show(first)}", "")
+            + f"; default {_show(first)}"
+            + (f" ({others})" if others else ""),
+        )
+    return list(seen)
+
+
+def _show(value) -> str:
+    return f"{value:g}" if isinstance(value, float) else str(value)
+
+
+def _given(args, names) -> dict:
+    """The settings among `names` given on the command line."""
+    return {n: getattr(args, n) for n in names if getattr(args, n, None) is not None}
+
+
+def _default(function, name):
+    """The API's default of a keyword of `function`, for a help text (typed once, in the API)."""
+    return inspect.signature(function).parameters[name].default
+
+
 def parser() -> argparse.ArgumentParser:
+    from . import api
+
     ap = Parser(prog="robochaos", description="Chaos and tracking in feedback-controlled robots.")
-    ap.add_argument("--version", action="version", version=f"robochaos {__version__}")
+    ap.add_argument("--version", action="version", version=f"robochaos {api.__version__}")
     sub = ap.add_subparsers(dest="command", required=True)
     p = sub.add_parser("lyap", help="Lyapunov spectrum of the full equations at one set of parameters")
     _add_system_options(p)
-    g = p.add_argument_group("integration")
-    g.add_argument(
-        "--t-end",
-        type=_number,
-        default=DEFAULTS["t_end"],
-        help="end of the run in the model's time (tau); default %(default)s",
+    p.set_defaults(
+        settings=_settings_group(
+            p, "integration (times in the model's time, tau for the robots)", {"": api.LyapunovSettings}
+        )
     )
-    g.add_argument(
-        "--transient",
-        type=_number,
-        default=DEFAULTS["transient"],
-        help="time discarded before averaging; default %(default)s",
-    )
-    g.add_argument("--rtol", type=_number, default=DEFAULTS["rtol"], help="relative tolerance; default %(default)s")
-    g.add_argument("--atol", type=_number, default=DEFAULTS["atol"], help="absolute tolerance; default %(default)s")
-    g.add_argument(
-        "--qr-interval",
-        type=_number,
-        default=DEFAULTS["qr_interval"],
-        help="the longest time between re-orthonormalisations (sooner where the tangent vectors' growth "
-        "or conditioning needs it); default %(default)s",
-    )
-    g.add_argument(
-        "--max-steps",
-        type=int,
-        default=DEFAULTS["max_steps"],
-        help="step budget of the run (status max_steps when it runs out); default %(default)s",
-    )
-    g.add_argument(
-        "--blocks",
-        type=int,
-        default=DEFAULTS["blocks"],
-        help="blocks of the window for the standard error; default %(default)s",
-    )
-    g.add_argument("--exponents", type=int, default=None, help="how many exponents (default: all)")
-    g.add_argument(
+    p.add_argument("--exponents", type=int, default=None, help="how many exponents (default: all)")
+    p.add_argument(
         "--start",
         default="rest",
         help="starting state: rest (all zeros), desired (on the desired trajectory), "
@@ -813,10 +802,9 @@ def parser() -> argparse.ArgumentParser:
         default="small",
         help="values of the states (x,y,z,w for the robot), rest or small (all 0.01); default small",
     )
-    s.add_argument("--t-end", type=_number, default=200.0, help="end time (tau); default 200")
-    s.add_argument("--samples", type=int, default=21, help="output times; default 21")
-    s.add_argument("--rtol", type=_number, default=DEFAULTS["rtol"], help="default %(default)s")
-    s.add_argument("--atol", type=_number, default=DEFAULTS["atol"], help="default %(default)s")
+    s.add_argument("--t-end", type=_number, default=200.0, help="end time (tau); default %(default)s")
+    s.add_argument("--samples", type=int, default=21, help="output times; default %(default)s")
+    s.set_defaults(settings=_settings_group(s, "integration", {"": api.IntegrationSettings}))
     s.add_argument("--plot", type=Path, help="write a PNG of the trajectory")
     s.add_argument("--json", action="store_true", help="print as JSON")
     s.set_defaults(func=cmd_slowflow)
@@ -824,19 +812,20 @@ def parser() -> argparse.ArgumentParser:
     fp = sub.add_parser("fixedpoints", help="fixed points of the slow flow and their Routh-Hurwitz verdict")
     _add_system_options(fp, slow=True)
     _add_variant(fp)
-    from .api import N_STARTS, RH_RTOL
-
-    fp.add_argument("--starts", type=int, default=N_STARTS, help="seeded Newton starts; default %(default)s")
+    fp.add_argument(
+        "--starts", type=int, default=None, help=f"seeded Newton starts; default {_default(api.fixed_points, 'starts')}"
+    )
     fp.add_argument(
         "--rh-rtol",
         type=_number,
-        default=RH_RTOL,
-        help="a Hurwitz quantity below this times its terms' size counts as zero (indeterminate); default %(default)s",
+        default=None,
+        help="a Hurwitz quantity below this times its terms' size counts as zero (indeterminate); "
+        f"default {_default(api.fixed_points, 'rh_rtol')}",
     )
     fp.add_argument("--json", action="store_true", help="print as JSON")
     fp.set_defaults(func=cmd_fixedpoints)
 
-    mp = sub.add_parser("map", help="chaos map over 1 to 4 parameters of any system: slow flow, full equations or both")
+    mp = sub.add_parser("map", help="chaos map over 1 to 4 parameters of any system, by any map method")
     _add_system_options(mp, axes=True)
     mp.add_argument(
         "--start",
@@ -844,15 +833,15 @@ def parser() -> argparse.ArgumentParser:
         help="the full equations' start, as for lyap: rest, a start the system names, or comma-separated "
         "values; default %(default)s (the slow flow starts from its `small` state)",
     )
+    registered = api.map_methods()
     mp.add_argument(
         "--method",
-        choices=("slowflow", "full", "both", "floquet"),
+        choices=[*registered, *api.METHOD_ALIASES],
         default=None,
-        help="slowflow: fixed points, Routh-Hurwitz, then slow-flow Lyapunov (the paper's method); "
-        "full: the largest Lyapunov exponent of the full equations; floquet: the period-1 orbit's "
-        "Floquet multipliers by shooting, each point from its neighbour's orbit (docs/orbits.md; "
-        "the integration options below are the Lyapunov method's and do not apply); "
-        "default both for a built-in robot, full for a system file",
+        help="; ".join(f"{n}: {m.description}" for n, m in registered.items())
+        + "; "
+        + "; ".join(f"{n}: {' and '.join(parts)}" for n, parts in api.METHOD_ALIASES.items())
+        + "; default both for a built-in robot, full for a system file",
     )
     _add_variant(mp)
     mp.add_argument(
@@ -867,45 +856,13 @@ def parser() -> argparse.ArgumentParser:
     )
     mp.add_argument("--fresh", action="store_true", help="discard finished points of an earlier run of this output")
     mp.add_argument("--quiet", action="store_true", help="no progress line")
-    from .api import FLOQUET_MAP_DEFAULTS, MAP_DEFAULTS, RH_RTOL
-
-    g = mp.add_argument_group(
-        "integration (the Lyapunov methods; floquet takes --rtol, --atol and --max-steps, and refuses the others)"
+    mp.set_defaults(
+        settings=_settings_group(
+            mp,
+            "the methods' settings (each method takes its own and refuses the others)",
+            {n: m.settings for n, m in registered.items()},
+        )
     )
-
-    def default(key):
-        floquet = f" (floquet: {FLOQUET_MAP_DEFAULTS[key]})" if key in FLOQUET_MAP_DEFAULTS else ""
-        return f"default {MAP_DEFAULTS[key]}{floquet}"
-
-    for key, conv in (
-        ("t_end", _number),
-        ("transient", _number),
-        ("rtol", _number),
-        ("atol", _number),
-        ("qr_interval", _number),
-        ("blocks", int),
-        ("max_steps", int),
-    ):
-        g.add_argument("--" + key.replace("_", "-"), type=conv, default=None, help=default(key))
-    g.add_argument(
-        "--stop-min-blocks",
-        type=int,
-        default=None,
-        help="stop a point's run after any block from this one on where its verdict is settled (the "
-        "largest exponent beyond +-stop-delta by stop-k standard errors, its last block on the same "
-        f"side); 0: the whole window; {default('stop_min_blocks')}",
-    )
-    g.add_argument("--stop-k", type=_number, default=None, help=default("stop_k"))
-    g.add_argument("--stop-delta", type=_number, default=None, help=default("stop_delta"))
-    g.add_argument(
-        "--stop-orbit",
-        type=int,
-        choices=(0, 1),
-        default=None,
-        help="1: a forced run settled on a stable period-1 orbit after its transient takes its exponent "
-        f"from the orbit's Floquet multipliers; 0: always Benettin's window; {default('stop_orbit')}",
-    )
-    g.add_argument("--rh-rtol", type=_number, default=RH_RTOL, help="Routh-Hurwitz zero tolerance; default %(default)s")
     mp.set_defaults(func=cmd_map)
 
     tr = sub.add_parser(
@@ -919,12 +876,11 @@ def parser() -> argparse.ArgumentParser:
     tr.add_argument(
         "--transient",
         type=_number,
-        default=200.0,
-        help="time left out of the phase portrait and the section; default %(default)s",
+        default=api.LYAPUNOV_DEFAULTS["transient"],
+        help="time left out of the phase portrait and the section (the Lyapunov transient); default %(default)s",
     )
     tr.add_argument("--samples", type=int, default=6001, help="output times; default %(default)s")
-    tr.add_argument("--rtol", type=_number, default=DEFAULTS["rtol"], help="default %(default)s")
-    tr.add_argument("--atol", type=_number, default=DEFAULTS["atol"], help="default %(default)s")
+    tr.set_defaults(settings=_settings_group(tr, "integration", {"": api.IntegrationSettings}))
     tr.add_argument(
         "--phase",
         nargs=2,
@@ -937,22 +893,28 @@ def parser() -> argparse.ArgumentParser:
 
     o = sub.add_parser("orbit", help="periodic orbit by shooting, with its Floquet multipliers (forced systems)")
     _add_system_options(o)
-    from .runtime.orbit import ORBIT_DEFAULTS
-
     o.add_argument(
         "--start", default="rest", help="start of the transient before shooting, as for lyap; default %(default)s"
     )
-    o.add_argument("--period-multiple", type=int, default=1, help="k: an orbit of k forcing periods; default 1")
-    o.add_argument("--random", type=int, default=0, help="also search from N seeded random states (coexisting orbits)")
-    o.add_argument("--radius", type=_number, default=1.0, help="random states in [-radius, radius]; default 1")
     o.add_argument(
-        "--transient-periods",
+        "--period-multiple",
         type=int,
-        default=ORBIT_DEFAULTS["transient_periods"],
-        help="forcing periods integrated before Newton; default %(default)s",
+        default=None,
+        help=f"k: an orbit of k forcing periods; default {_default(api.orbit, 'period_multiple')}",
     )
-    for key in ("rtol", "atol", "tol"):
-        o.add_argument("--" + key, type=_number, default=ORBIT_DEFAULTS[key], help="default %(default)s")
+    o.add_argument(
+        "--random",
+        type=int,
+        default=None,
+        help=f"also search from N seeded random states (coexisting orbits); default {_default(api.orbits, 'random')}",
+    )
+    o.add_argument(
+        "--radius",
+        type=_number,
+        default=None,
+        help=f"random states in [-radius, radius]; default {_default(api.orbits, 'radius')}",
+    )
+    o.set_defaults(settings=_settings_group(o, "shooting", {"": api.OrbitSettings}))
     o.add_argument("--json", action="store_true", help="print as JSON")
     o.set_defaults(func=cmd_orbit)
 
@@ -976,17 +938,20 @@ def parser() -> argparse.ArgumentParser:
         help="orbit: start of the transient for the first orbit; fixed_point: "
         "the first fixed point's state (default the smallest found)",
     )
-    ct.add_argument("--period-multiple", type=int, default=1, help="orbits of k forcing periods; default 1")
+    ct.add_argument(
+        "--period-multiple",
+        type=int,
+        default=None,
+        help=f"orbits of k forcing periods; default {_default(api.continuation, 'period_multiple')}",
+    )
     ct.add_argument(
         "--no-switch", action="store_true", help="do not follow the branches born at period doublings and pitchforks"
     )
-    ct.add_argument("--ds", type=_number, default=None, help="first arclength step; default 0.01")
-    ct.add_argument("--ds-max", type=_number, default=None, help="largest arclength step; default 0.05")
-    ct.add_argument("--max-points", type=int, default=None, help="points per branch at most; default 400")
+    ct.set_defaults(settings=_settings_group(ct, "continuation", {"": api.ContinuationSettings}))
     ct.add_argument(
         "--out",
         type=Path,
-        help="NetCDF output (.nc); .csv, .events.csv and .png beside it; default "
+        help="NetCDF output (.nc); .csv, .events.csv, .png and .meta.json beside it; default "
         "out/continue_<system>_<kind>_<parameter>.nc",
     )
     ct.add_argument("--json", action="store_true", help="print the branches as JSON")
@@ -1006,6 +971,11 @@ def parser() -> argparse.ArgumentParser:
     dg.add_argument("--threads", type=int, default=None, help="worker threads; default all cores")
     dg.add_argument("--fresh", action="store_true", help="discard finished points of an earlier run of this output")
     dg.add_argument("--quiet", action="store_true", help="no progress line")
+    dg.set_defaults(
+        settings=_settings_group(
+            dg, "the samples and the exponent", {m.name: m.settings for m in api.method_parts("strobe")}
+        )
+    )
     dg.set_defaults(func=cmd_diagram)
 
     a = sub.add_parser("audit", help="audit the paper's appendix formulas against the derivation (out/audit.md)")

@@ -22,20 +22,40 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import ClassVar
 
 import numpy as np
 
 from . import status as st
 from .model import Model, ParameterError
 from .orbit import Shooter, check_settings, half_period_map, harmonics, sorted_eigvals, state_scale, symmetry_of
+from .settings import Settings, setting
+
 
 # max_unstable: a branch switched onto at a period doubling or pitchfork stops after this many
 # unstable points in a row (past its own next bifurcation it is of little use and, with
 # multipliers in the hundreds and k periods per flow, costs the most). The first branch runs on
 # (its unstable parts, the middle of a fold's S, are part of the picture).
-CONTINUATION_DEFAULTS = dict(
-    ds=0.01, ds_min=1e-6, ds_max=0.05, max_points=400, max_unstable=25, corrector_iter=8, locate_tol=1e-6, fd_step=1e-7
-)
+@dataclass(frozen=True)
+class ContinuationSettings(Settings):
+    """The pseudo-arclength stepper's settings (`continue`, `robochaos.continuation`)."""
+
+    kind: ClassVar[str] = "continuation setting"
+    ds: float = setting(0.01, "first arclength step", gt=0)
+    ds_min: float = setting(1e-6, "smallest arclength step (the branch stops below it)", gt=0)
+    ds_max: float = setting(0.05, "largest arclength step", gt=0)
+    max_points: int = setting(400, "points per branch at most", ge=2)
+    max_unstable: int = setting(25, "a switched branch stops after this many unstable points in a row", ge=2)
+    corrector_iter: int = setting(8, "Newton iterations of the corrector at most", ge=2)
+    locate_tol: float = setting(1e-6, "an event is located until its test function is below it", gt=0)
+    fd_step: float = setting(1e-7, "finite-difference step of the parameter derivative", gt=0)
+
+    def check(self):
+        if not self.ds_min <= self.ds <= self.ds_max:
+            raise ParameterError(f"need ds_min <= ds <= ds_max, got {self.ds_min}, {self.ds}, {self.ds_max}")
+
+
+CONTINUATION_DEFAULTS = ContinuationSettings.defaults()
 EVENTS = ("fold", "period_doubling", "neimark_sacker", "pitchfork", "hopf")
 
 
@@ -266,21 +286,7 @@ def sorted_eigvals_flow(J) -> np.ndarray:
 
 
 def _check(s: dict) -> dict:
-    unknown = sorted(set(s) - set(CONTINUATION_DEFAULTS))
-    if unknown:
-        raise ParameterError(
-            f"unknown continuation setting {', '.join(unknown)}; allowed: {', '.join(CONTINUATION_DEFAULTS)}"
-        )
-    s = {**CONTINUATION_DEFAULTS, **s}
-    for key in ("ds", "ds_min", "ds_max", "locate_tol", "fd_step"):
-        if not (isinstance(s[key], (int, float)) and math.isfinite(s[key]) and s[key] > 0):
-            raise ParameterError(f"`{key}` must be a positive finite number, got {s[key]!r}")
-    if not s["ds_min"] <= s["ds"] <= s["ds_max"]:
-        raise ParameterError(f"need ds_min <= ds <= ds_max, got {s['ds_min']}, {s['ds']}, {s['ds_max']}")
-    for key in ("max_points", "corrector_iter", "max_unstable"):
-        if not (isinstance(s[key], int) and s[key] >= 2):
-            raise ParameterError(f"`{key}` must be an integer >= 2, got {s[key]!r}")
-    return s
+    return ContinuationSettings.of(s).as_dict()
 
 
 class Continuation:

@@ -17,7 +17,7 @@ import numpy as np
 import xarray as xr
 
 from . import keys
-from .point import FLAGS
+from .methods import FLAGS
 
 
 def assemble(sweep, done: dict) -> dict:
@@ -91,8 +91,7 @@ def to_dataset(sweep, data: dict, meta: dict) -> xr.Dataset:
         "settings": json.dumps(meta["settings"]),
         "versions": json.dumps(meta["versions"]),
         "kernels": json.dumps(meta["kernels"]),
-        "rh_rtol": sweep.rh_rtol,
-        "fixed_point_starts": meta["fp_starts"],
+        **{k: meta["settings"][k] for k in ("rh_rtol", "fp_starts") if k in meta["settings"]},
     }
     return xr.Dataset(variables, coords=coords, attrs=attrs)
 

@@ -1,5 +1,5 @@
 """The names of a map's per-point fields (the NetCDF variables and CSV columns), one function per
-family: the fields' definitions (runtime/point.py), the records that fill them and the readers
+family: the fields' definitions (runtime/methods/), the records that fill them and the readers
 (the study, the plots) spell a name in one place. Public as `robochaos.keys`."""
 
 from __future__ import annotations

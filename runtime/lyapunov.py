@@ -31,44 +31,66 @@ from ..base.provenance import __version__
 from . import status as st
 from .model import Model, ParameterError
 from .orbit import ORBIT_DEFAULTS, Shooter, sorted_eigvals, state_scale
+from .settings import IntegrationSettings, setting
 
-# The one set of defaults, for `lyap`, `map`, trajectories and the paper's study (docs/runtime.md):
-# - rtol 1e-6, atol 1e-9: the paper's ode45 tolerances (sec. 5), which it checked for convergence
-#   against smaller ones; at the paper's points 1e-8 moves the exponents by less than their error.
-# - a transient of 200 and a window of 2000 in tau (about 320 forcing periods for the robots), in
-#   ten blocks for a usable standard error;
-# - a re-orthonormalisation at least once per unit of time, sooner wherever the tangent vectors'
-#   growth or conditioning needs it (engine.pxi QR_BOUND);
-# - max_norm 1e8: a state beyond it diverges; max_steps 4e6: a regular run needs at most ~1e6 steps
-#   (robots ~1e5, Rossler's hyperchaos with four vectors ~2e5 per 2000 time units); near the paper
-#   variant's singular first order (omega2 -> Omega) the slow flow turns so stiff that an
-#   unbounded budget would take minutes per point, and there the run is `max_steps`.
-# - stop_min_blocks 0: the whole window; from 2 on, the run stops after any block from that one on
-#   where the largest exponent's mean over the blocks so far is beyond +-stop_delta by stop_k
-#   standard errors with its last block on the same side (a sequential rule: 4 standard errors,
-#   not 3, for the repeated looks).
-# - stop_orbit 0: Benettin over the window; 1: a periodically forced run that has settled on a
-#   stable period-1 orbit by the end of its transient is not integrated further (settled_orbit).
-DEFAULTS = dict(
-    t_end=2200.0,
-    transient=200.0,
-    rtol=1e-6,
-    atol=1e-9,
-    qr_interval=1.0,
-    blocks=10,
-    max_norm=1e8,
-    max_steps=4_000_000,
-    stop_min_blocks=0,
-    stop_k=4.0,
-    stop_delta=0.0,
-    stop_orbit=0,
-)
+
+# Benettin's settings, with the integrator's (runtime/settings.py): a transient of 200 and a window
+# of 2000 in tau (about 320 forcing periods for the robots), in ten blocks for a usable standard
+# error; a re-orthonormalisation at least once per unit of time, sooner wherever the tangent
+# vectors' growth or conditioning needs it (engine.pxi QR_BOUND); stop_min_blocks 0, the whole
+# window (from 2 on, the run stops after any block from that one on where the largest exponent's
+# mean over the blocks so far is beyond +-stop_delta by stop_k standard errors with its last block
+# on the same side: a sequential rule, 4 standard errors, not 3, for the repeated looks);
+# stop_orbit 0, Benettin over the window (1: a periodically forced run that has settled on a stable
+# period-1 orbit by the end of its transient is not integrated further, settled_orbit).
+@dataclass(frozen=True)
+class LyapunovSettings(IntegrationSettings):
+    """The settings of a Lyapunov spectrum (`lyap`, `robochaos.lyapunov`); times in the model's time."""
+
+    t_end: float = setting(2200.0, "end of the run", unit="the model's time")
+    transient: float = setting(200.0, "time discarded before averaging", unit="the model's time", ge=0)
+    qr_interval: float = setting(
+        1.0,
+        "the longest time between re-orthonormalisations (sooner where the tangent vectors' growth or "
+        "conditioning needs it)",
+        unit="the model's time",
+        gt=0,
+    )
+    blocks: int = setting(10, "blocks of the window, for the standard error", ge=2)
+    stop_min_blocks: int = setting(
+        0,
+        "stop a run after any block from this one on where its verdict is settled (the largest exponent "
+        "beyond +-stop_delta by stop_k standard errors, its last block on the same side); 0: the whole window",
+        ge=0,
+    )
+    stop_k: float = setting(4.0, "standard errors of the early stop's rule", gt=0)
+    stop_delta: float = setting(0.0, "margin about zero of the early stop's rule", unit="1/the model's time", ge=0)
+    stop_orbit: int = setting(
+        0,
+        "1: a forced run settled on a stable period-1 orbit after its transient takes its exponents from the "
+        "orbit's Floquet multipliers; 0: always Benettin's window",
+        choices=(0, 1),
+    )
+
+    def check(self):
+        if not self.t_end > self.transient:
+            raise ParameterError(f"`t_end` must be greater than `transient` ({self.transient}), got {self.t_end}")
+        if not (self.stop_min_blocks == 0 or 2 <= self.stop_min_blocks <= self.blocks):
+            raise ParameterError(
+                "`stop_min_blocks` must be 0 (never stop early) or an integer from 2 to `blocks`, "
+                f"got {self.stop_min_blocks}"
+            )
+
+
+DEFAULTS = LyapunovSettings.defaults()
 # stop_orbit: the state after the transient must come back within ORBIT_RETURN_TOL (relative to
-# max(1, |x|)) after one forcing period, Newton must refine it to ORBIT_NEWTON_TOL, and every
+# max(1, |x|)) after one forcing period, Newton must refine it to ORBIT_NEWTON_TOL (in at most
+# ORBIT_NEWTON_ITER iterations), and every
 # multiplier must lie inside exp(-ORBIT_MARGIN T): an exponent within ORBIT_MARGIN of zero (an
 # undamped or a neutral orbit) gets Benettin's window.
 ORBIT_RETURN_TOL = 1e-3
 ORBIT_NEWTON_TOL = 1e-7
+ORBIT_NEWTON_ITER = 8
 ORBIT_MARGIN = 1e-3
 # The sum rule: both sides integrate the same trajectory at the same tolerance, so they differ by
 # integration error only (measured: <= 4e-5 of sum |lambda_k| on the robots, Lorenz and Rossler's
@@ -133,50 +155,20 @@ class LyapunovResult:
 
 
 def check_settings(s: dict, n: int):
-    """Raise ParameterError naming the first setting that is not allowed."""
-
-    def need(ok, msg):
-        if not ok:
-            raise ParameterError(msg)
-
-    for key in ("t_end", "transient", "rtol", "atol", "qr_interval", "max_norm", "stop_k", "stop_delta"):
-        need(
-            isinstance(s[key], (int, float)) and math.isfinite(s[key]),
-            f"`{key}` must be a finite number, got {s[key]!r}",
-        )
-    need(s["transient"] >= 0, f"`transient` must be >= 0, got {s['transient']}")
-    need(s["t_end"] > s["transient"], f"`t_end` must be greater than `transient` ({s['transient']}), got {s['t_end']}")
-    need(s["rtol"] > 0 and s["atol"] > 0, f"`rtol` and `atol` must be positive, got {s['rtol']}, {s['atol']}")
-    need(s["qr_interval"] > 0, f"`qr_interval` must be positive, got {s['qr_interval']}")
-    need(int(s["blocks"]) == s["blocks"] and s["blocks"] >= 2, f"`blocks` must be an integer >= 2, got {s['blocks']}")
-    need(
-        int(s["max_steps"]) == s["max_steps"] and s["max_steps"] >= 1,
-        f"`max_steps` must be a positive integer, got {s['max_steps']}",
-    )
-    need(
-        int(s["stop_min_blocks"]) == s["stop_min_blocks"]
-        and (s["stop_min_blocks"] == 0 or 2 <= s["stop_min_blocks"] <= s["blocks"]),
-        f"`stop_min_blocks` must be 0 (never stop early) or an integer from 2 to `blocks`, got {s['stop_min_blocks']}",
-    )
-    need(
-        s["stop_k"] > 0 and s["stop_delta"] >= 0,
-        f"`stop_k` must be positive and `stop_delta` >= 0, got {s['stop_k']}, {s['stop_delta']}",
-    )
-    need(s["stop_orbit"] in (0, 1), f"`stop_orbit` must be 0 or 1, got {s['stop_orbit']!r}")
-    need(
-        int(s["exponents"]) == s["exponents"] and 1 <= s["exponents"] <= n,
-        f"`exponents` must be an integer from 1 to {n}, got {s['exponents']}",
-    )
+    """Raise ParameterError naming the first setting that is not allowed (LyapunovSettings), or an
+    `exponents` outside 1..n."""
+    s = dict(s)
+    k = s.pop("exponents", n)
+    LyapunovSettings.of(s)
+    if isinstance(k, bool) or not (isinstance(k, (int, float)) and int(k) == k and 1 <= k <= n):
+        raise ParameterError(f"`exponents` must be an integer from 1 to {n}, got {k}")
 
 
 def lyapunov_spectrum(
     model: Model, params: dict | None = None, start="rest", *, exponents=None, record=False, **settings
 ) -> LyapunovResult:
-    """Benettin's method on the compiled variational equations; see DEFAULTS for the settings."""
-    unknown = sorted(set(settings) - set(DEFAULTS))
-    if unknown:
-        raise ParameterError(f"unknown setting {', '.join(unknown)}; allowed: {', '.join(DEFAULTS)}")
-    s = {**DEFAULTS, **settings, "exponents": model.n if exponents is None else exponents}
+    """Benettin's method on the compiled variational equations; LyapunovSettings are the settings."""
+    s = {**LyapunovSettings.of(settings).as_dict(), "exponents": model.n if exponents is None else exponents}
     check_settings(s, model.n)
     c = model.constants(params)
     y0 = model.start(start, c)
@@ -314,7 +306,7 @@ def settled_orbit(model: Model, c, y0, s: dict):
             **ORBIT_DEFAULTS,
             **{k: s[k] for k in ("rtol", "atol", "max_norm", "max_steps")},
             "tol": ORBIT_NEWTON_TOL,
-            "max_iter": 8,
+            "max_iter": ORBIT_NEWTON_ITER,
         },
         ta,
     )

@@ -17,15 +17,11 @@ from pathlib import Path
 
 import numpy as np
 
-from ..base.errors import RobochaosError
+from ..base.errors import ParameterError
 from ..base.paths import cache_root
 from . import build, constants, registry
 
 MANIFEST = "system.json"
-
-
-class ParameterError(RobochaosError):
-    """A parameter, start or setting that is not allowed."""
 
 
 class Model:

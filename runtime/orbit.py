@@ -16,33 +16,44 @@ from __future__ import annotations
 import functools
 import math
 from dataclasses import dataclass, field
+from typing import ClassVar
 
 import numpy as np
 
 from ..base.seeds import SEED
 from . import status as st
 from .model import Model, ParameterError
+from .settings import ATOL, MAX_NORM, MAX_STEPS, RTOL, Settings, setting
+
 
 # Shooting needs the flow map to many more digits than the Newton tolerance: rtol 1e-10 and
 # atol 1e-12 give residuals near 1e-11 on the robots; tol is on max|G| / max(1, max|x|). The
 # transient only brings the state near the attractor: it is integrated to the Lyapunov maps'
 # accuracy (transient_rtol, transient_atol), a fifth of the steps at 1e-10. max_start_residual > 0:
 # Newton is not tried from a start whose residual exceeds it (relative, as tol): 0, always tried.
-ORBIT_DEFAULTS = dict(
-    rtol=1e-10,
-    atol=1e-12,
-    tol=1e-9,
-    max_iter=40,
-    transient_periods=40,
-    transient_rtol=1e-6,
-    transient_atol=1e-9,
-    max_start_residual=0.0,
-    boundary_tol=1e-6,
-    harmonics=5,
-    samples=64,
-    max_norm=1e8,
-    max_steps=4_000_000,
-)
+@dataclass(frozen=True)
+class OrbitSettings(Settings):
+    """The settings of a periodic orbit by shooting (`orbit`, `robochaos.orbit`)."""
+
+    kind: ClassVar[str] = "orbit setting"
+    rtol: float = setting(1e-10, "relative tolerance of the flow map", gt=0)
+    atol: float = setting(1e-12, "absolute tolerance of the flow map", gt=0)
+    tol: float = setting(1e-9, "Newton's tolerance on max|x(t0 + kT) - x(t0)| / max(1, max|x|)", gt=0)
+    max_iter: int = setting(40, "Newton iterations at most", ge=1)
+    transient_periods: int = setting(40, "forcing periods integrated before Newton", ge=0)
+    transient_rtol: float = setting(RTOL, "relative tolerance of the transient", gt=0)
+    transient_atol: float = setting(ATOL, "absolute tolerance of the transient", gt=0)
+    max_start_residual: float = setting(
+        0.0, "Newton is not tried from a start whose residual exceeds it (relative, as tol); 0: always", ge=0
+    )
+    boundary_tol: float = setting(1e-6, "a multiplier within it of modulus 1 is on the boundary", gt=0)
+    harmonics: int = setting(5, "harmonics 1..H of the forcing frequency reported", ge=0)
+    samples: int = setting(64, "samples over the orbit for its harmonics", ge=8)
+    max_norm: float = setting(MAX_NORM, "a state with a component beyond it diverges", gt=0)
+    max_steps: int = setting(MAX_STEPS, "step budget of each flow", ge=1)
+
+
+ORBIT_DEFAULTS = OrbitSettings.defaults()
 STATUSES = ("ok", "not_converged", "no_period", "invalid_multiple", "integration_failed")
 VERDICTS = ("stable", "unstable", "boundary")
 SYMMETRY_TOL = 1e-7  # |S x(t0 + kT/2) - x(t0)| / max(1, |x|) below it: a symmetric orbit
@@ -115,20 +126,8 @@ class PeriodicOrbit:
 
 
 def check_settings(settings: dict) -> dict:
-    unknown = sorted(set(settings) - set(ORBIT_DEFAULTS))
-    if unknown:
-        raise ParameterError(f"unknown orbit setting {', '.join(unknown)}; allowed: {', '.join(ORBIT_DEFAULTS)}")
-    s = {**ORBIT_DEFAULTS, **settings}
-    for key in ("rtol", "atol", "tol", "transient_rtol", "transient_atol", "boundary_tol", "max_norm"):
-        if not (isinstance(s[key], (int, float)) and math.isfinite(s[key]) and s[key] > 0):
-            raise ParameterError(f"`{key}` must be a positive finite number, got {s[key]!r}")
-    v = s["max_start_residual"]
-    if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
-        raise ParameterError(f"`max_start_residual` must be a finite number >= 0 (0: no limit), got {v!r}")
-    for key, lo in (("max_iter", 1), ("transient_periods", 0), ("harmonics", 0), ("samples", 8), ("max_steps", 1)):
-        if not (isinstance(s[key], (int, float)) and int(s[key]) == s[key] and s[key] >= lo):
-            raise ParameterError(f"`{key}` must be an integer >= {lo}, got {s[key]!r}")
-    return s
+    """The orbit settings with their defaults, every value checked (OrbitSettings)."""
+    return OrbitSettings.of(settings).as_dict()
 
 
 class Shooter:

@@ -1,7 +1,8 @@
-"""Chaos maps of any system: every point of a grid over its own parameters analysed by its slow
-flow and/or its full equations, journaled as points finish so that an interrupted sweep resumes.
+"""Chaos maps of any system: every point of a grid over its own parameters analysed by one or more
+map methods, journaled as points finish so that an interrupted sweep resumes.
 
-The per-point rules are in runtime/point.py, the grid in runtime/grid.py, where the points run
+The methods (what a point computes, its fields and settings) are in runtime/methods/, one module
+each; the sweep only loops over them. The grid is in runtime/grid.py, where the points run
 in runtime/backends.py (threads) and runtime/distributed.py (Dask), the files in
 runtime/dataset.py. Each point is computed on its own with fixed seeds, so the numbers do not
 depend on the backend, the number of threads or the order in which points finish.
@@ -15,63 +16,22 @@ import json
 import sys
 import time
 
-import numpy as np
 import xarray as xr
 
 from ..base.errors import RobochaosError
 from ..base.paths import output_file
 from ..base.provenance import __version__, versions
-from . import build, dataset, keys
+from . import build, dataset, methods
 from .backends import Threads
 from .digest import source_digest
 from .fileset import FileSet
 from .grid import MAX_VALUES, Grid
 from .journal import JournalError, OutputLock, journal_path, open_journal
-from .lyapunov import DEFAULTS, check_settings
+from .methods import FLAGS, MapLyapunovSettings, blank, failed
 from .model import Model
-from .orbit import check_settings as check_orbit_settings
-from .point import (
-    FLAGS,
-    FLOQUET_MAP_DEFAULTS,
-    FP_SEED,
-    FP_STARTS,
-    PREDICTOR_ORBITS,
-    STROBE_DEFAULTS,
-    blank,
-    continued_run,
-    failed,
-    floquet_fields,
-    floquet_point,
-    full_fields,
-    full_point,
-    slow_fields,
-    slowflow_point,
-    strobe_fields,
-    strobe_point,
-)
 from .progress import Progress
-from .stability import RH_RTOL
 
-# the modules whose code computes a map's points (with every robochaos module they import): their
-# sources are part of the journal's key
-POINT_MODULES = ("robochaos.runtime.point", "robochaos.runtime.sweep")
-
-METHODS = ("slowflow", "full", "both", "floquet", "strobe")
-# A map's settings: the Lyapunov defaults (runtime/lyapunov.py), defined there once, but for two,
-# where a single `lyap` run keeps the whole window it was asked for: a map point stops once its
-# verdict is settled, from the third of its ten blocks on (600 of 2000 tau after the transient),
-# and a forced run that has settled on a stable period-1 orbit by the end of its transient takes
-# its exponent from the orbit's multipliers (stop_orbit). docs/maps.md has the agreement with whole
-# windows on the Fig. 2/4 grids, every disagreement by kind, and the speed.
-MAP_STOP_MIN_BLOCKS = 3
-MAP_DEFAULTS = {
-    **{
-        k: DEFAULTS[k]
-        for k in ("t_end", "transient", "rtol", "atol", "qr_interval", "blocks", "max_steps", "stop_k", "stop_delta")
-    },
-    "stop_min_blocks": MAP_STOP_MIN_BLOCKS,
-    "stop_orbit": 1,
-}
+MAP_DEFAULTS = MapLyapunovSettings.defaults()
 
 
 def _is_float(v) -> bool:
@@ -90,82 +50,95 @@ class SweepError(RobochaosError):
 
 
 class Sweep:
-    """What a sweep computes: a grid over a system's parameters, the method and its settings.
+    """What a sweep computes: a grid over a system's parameters, the method (runtime/methods/: a
+    registered method or an alias of several) and its settings.
 
-    `full` (the full equations) is needed by the methods full and both, `slow` (its slow flow) by
-    slowflow and both; `start` is the full equations' starting state (a name or numbers).
+    `full` (the full equations) and `slow` (its slow flow) are the models the methods run on;
+    `start` is the full equations' starting state (a name or numbers); `rh_rtol`, where given, is
+    the slow-flow method's setting of that name.
     """
 
     def __init__(
         self,
         grid: Grid,
-        method: str = "both",
+        method: str,
         *,
         full: Model | None = None,
         slow: Model | None = None,
         settings: dict | None = None,
-        rh_rtol: float = RH_RTOL,
+        rh_rtol: float | None = None,
         start="rest",
     ):
-        if method not in METHODS:
-            raise SweepError(f"unknown method {method!r}; allowed: {', '.join(METHODS)}")
-        if method in ("full", "both", "floquet", "strobe") and full is None:
-            raise SweepError(f"method {method} needs the full equations of the system")
-        if method in ("slowflow", "both") and slow is None:
-            raise SweepError(
-                f"method {method} needs a slow flow; this system has none (a system file "
-                "gets one by defining `problem = MMSProblem(...)`)"
-            )
-        allowed = {"floquet": FLOQUET_MAP_DEFAULTS, "strobe": {**MAP_DEFAULTS, **STROBE_DEFAULTS}}.get(
-            method, MAP_DEFAULTS
-        )
-        unknown = sorted(set(settings or {}) - set(allowed))
-        if unknown:
-            raise SweepError(f"unknown setting {', '.join(unknown)} for method {method}; allowed: {', '.join(allowed)}")
-        if not rh_rtol >= 0:
-            raise SweepError(f"the Routh-Hurwitz tolerance must be >= 0, got {rh_rtol}")
-        self.grid, self.method, self.rh_rtol = grid, method, float(rh_rtol)
-        self.full = full if method in ("full", "both", "floquet", "strobe") else None
-        self.slow = slow if method in ("slowflow", "both") else None
-        self.settings = {**allowed, **(settings or {})}
-        self.lyapunov_settings = {k: v for k, v in self.settings.items() if k not in STROBE_DEFAULTS}
+        try:
+            self.parts = methods.parts(method)
+        except RobochaosError as exc:
+            raise SweepError(str(exc)) from None
+        models = {"full": full, "slow": slow}
+        for m in self.parts:
+            if models[m.model] is None:
+                raise SweepError(
+                    f"method {method} needs the full equations of the system"
+                    if m.model == "full"
+                    else f"method {method} needs a slow flow; this system has none (a system file "
+                    "gets one by defining `problem = MMSProblem(...)`)"
+                )
+        self.grid, self.method = grid, method
+        self.full = full if any(m.model == "full" for m in self.parts) else None
+        self.slow = slow if any(m.model == "slow" for m in self.parts) else None
+        given = {**(settings or {}), **({} if rh_rtol is None else {"rh_rtol": rh_rtol})}
+        self.method_settings, self.settings = self._settings(given)
+        lines = [m for m in self.parts if m.lines]
+        if lines and len(self.parts) > 1:
+            raise SweepError(f"method {lines[0].name} walks the grid along lines and runs alone, not with others")
+        self.walker = lines[0] if lines else None
         for model in (m for m in (self.full, self.slow) if m is not None):  # the full equations name it first
             grid.check(model)
-            if method in ("floquet", "strobe") and model.period(model.constants(grid.params(0))) is None:
+        for m in self.parts:
+            model = self.model_of(m)
+            if m.forced and model.period(model.constants(grid.params(0))) is None:
                 raise SweepError(
                     f"method {method} needs a periodically forced system; `{model.name}` declares "
                     "no forcing period (System.period)"
                 )
-            if method == "floquet":
-                check_orbit_settings(self.settings)
-            else:
-                check_settings({**DEFAULTS, **self.lyapunov_settings, "exponents": 1}, model.n)  # before any work
-            for key in STROBE_DEFAULTS if method == "strobe" else ():
-                v = self.settings[key]
-                if not (isinstance(v, int) and not isinstance(v, bool) and v >= (1 if key == "strobe_periods" else 0)):
-                    raise SweepError(f"`{key}` must be an integer >= {1 if key == 'strobe_periods' else 0}, got {v!r}")
+            m.check(model, self.method_settings[m.name])
         if self.full is not None:
             self.full.start(start, self.full.constants(grid.params(0)))
         self.start = start if isinstance(start, str) else [float(v) for v in start]
-        self.fields = (
-            (slow_fields(self.slow) if self.slow else [])
-            + (
-                floquet_fields(self.full, self.settings)
-                if method == "floquet"
-                else full_fields(self.full)
-                if self.full
-                else []
-            )
-            + (strobe_fields(self.full, self.settings) if method == "strobe" else [])
-        )
+        per_method = {m.name: m.fields(self.model_of(m), self.method_settings[m.name]) for m in self.parts}
+        self.fields = [f for fs in per_method.values() for f in fs]
         values = grid.size * len(self.fields)
         if values > MAX_VALUES:
             raise SweepError(
-                f"the map would hold {values:,} values ({grid.size:,} points x {len(self.fields)} fields), more "
-                f"than a map may have ({MAX_VALUES:,}: every finished point is held in memory while the files "
-                "are written); split it into several maps, or ask for fewer values a point"
-                + (" (strobe_periods)" if method == "strobe" else "")
+                f"the map would hold {values:,} values ({grid.size:,} points x {len(self.fields)} fields: "
+                + ", ".join(f"{n} {len(fs)}" for n, fs in per_method.items())
+                + f"), more than a map may have ({MAX_VALUES:,}: every finished point is held in memory while the "
+                "files are written); split it into several maps, or ask for fewer values a point"
             )
+
+    def _settings(self, given: dict) -> tuple[dict, dict]:
+        """Each method's settings from `given` (a name taken by every method that declares it), and
+        their union; an unknown name or a bad value is refused naming the method."""
+        allowed = list(dict.fromkeys(n for m in self.parts for n in m.settings.names()))
+        unknown = sorted(set(given) - set(allowed))
+        if unknown:
+            raise SweepError(
+                f"unknown setting {', '.join(unknown)} for method {self.method}; allowed: {', '.join(allowed)}"
+            )
+        each, union = {}, {}
+        for m in self.parts:
+            try:
+                values = m.settings.of({k: v for k, v in given.items() if k in m.settings.names()}).as_dict()
+            except RobochaosError as exc:
+                raise SweepError(f"{exc} (method {self.method})") from None
+            clash = [k for k, v in values.items() if k in union and union[k] != v]
+            if clash:
+                raise SweepError(f"methods of {self.method} disagree on the defaults of {', '.join(clash)}")
+            each[m.name] = values
+            union.update(values)
+        return each, union
+
+    def model_of(self, method) -> Model:
+        return self.full if method.model == "full" else self.slow
 
     @property
     def models(self) -> dict:
@@ -173,9 +146,11 @@ class Sweep:
 
     @property
     def prefixes(self) -> list[str]:
-        if self.method == "floquet":
-            return ["fl"]
-        return [p for p, m in (("sf", self.slow), ("full", self.full)) if m is not None]
+        return list(dict.fromkeys(m.prefix for m in self.parts))
+
+    @property
+    def rh_rtol(self) -> float | None:
+        return self.settings.get("rh_rtol")
 
     @property
     def reference_model(self) -> Model:
@@ -192,19 +167,18 @@ class Sweep:
         engine source, the sources of the Python modules that compute a point, numpy's and
         scipy's versions, and the build key of each kernel: compiler, flags, Cython, Python).
         `portable` adds a user system's generated files, for a Dask worker that has not derived it."""
+        code = (__name__, methods.__name__, *(type(m).__module__ for m in self.parts))
         return {
             "grid": self.grid.to_dict(),
             "method": self.method,
             "start": self.start,
             "settings": self.settings,
-            "rh_rtol": self.rh_rtol,
-            "fp_starts": FP_STARTS,
-            "fp_seed": FP_SEED,
+            "fp_seed": methods.FP_SEED,
             "systems": {role: m.spec(portable) for role, m in self.models.items()},
             "engine": {
                 "robochaos": __version__,
                 "engine_sha256": build.engine_digest(),
-                "runtime_sha256": source_digest(*POINT_MODULES),
+                "runtime_sha256": source_digest(*dict.fromkeys(code)),
                 "numerics": {k: v for k, v in versions().items() if k in ("numpy", "scipy")},
                 "builds": {
                     m.name: build.build_key((m.directory / build.KERNELS).read_text()) for m in self.models.values()
@@ -226,7 +200,6 @@ class Sweep:
             full=models.get("full"),
             slow=models.get("slow"),
             settings=dict(d["settings"]),
-            rh_rtol=d["rh_rtol"],
             start=d["start"],
         )
 
@@ -245,140 +218,28 @@ class Sweep:
         return all(isinstance(rec.get(f"{p}_reason", ""), str) for p in self.prefixes)
 
     def phases(self, todo: list[int]) -> list[tuple[int, list[int]]]:
-        """`todo` as (axis, points) in the order they can be computed. One phase for a map by
-        points; for the Floquet method, a point whose index is at the last value on every axis
-        after axis q is continued along axis q from its neighbour there (the corner point starts
-        from a transient), so phase q needs phase q - 1: first the line along axis 0 at the last
-        values of the others (for a gain map: Kp at the most damped Kv), ..., last the lines along
-        the last axis, which hold all but 1 / n_last of the points."""
-        if self.method != "floquet":
-            return [(-1, list(todo))]
-        shape = self.grid.shape
-        by_phase: list[list[int]] = [[] for _ in shape]
-        for i in todo:
-            idx = np.unravel_index(i, shape)
-            by_phase[max((r for r, (k, n) in enumerate(zip(idx, shape)) if k < n - 1), default=0)].append(i)
-        return list(enumerate(by_phase))
+        """`todo` as (axis, points) in the order they can be computed: one phase for a map by points;
+        a method that walks lines says its own (the Floquet map's seed lines first)."""
+        return self.walker.phases(self, todo) if self.walker else [(-1, list(todo))]
 
     def units(self, todo: list[int], done: dict, axis: int = -1) -> list[dict]:
-        """The work in independent units: one point each, but for the Floquet method one line along
-        `axis`, walked from its last value to its first (for a gain map the most damped end,
-        where a transient settles and Newton converges, so the branch is followed into the
-        unstable region instead of sought from a transient there), each point continued from the
-        orbits before it. A line resumed after an interruption carries its journaled points
-        (`steps`: each point from its first point to do to its last, with its record where it is
-        done) and the records after it (`before`), so that each point is continued from what an
-        uninterrupted run continues it from, whatever the gaps, threads or backends."""
-        if self.method != "floquet":
-            return [{"indices": [i]} for i in todo]
-        shape = self.grid.shape
-        axis %= len(shape)
-        stride = int(np.prod(shape[axis + 1 :]))
-        lines: dict = {}
-        for i in todo:
-            idx = np.unravel_index(i, shape)
-            lines.setdefault(idx[:axis] + idx[axis + 1 :], []).append((int(idx[axis]), i))
-        units = []
-        for _, members in sorted(lines.items()):
-            members.sort(reverse=True)
-            (k, first), (k_last, _) = members[0], members[-1]
-            steps = [first - h * stride for h in range(k - k_last + 1)]
-            before = [done.get(first + h * stride) for h in range(1, PREDICTOR_ORBITS + 1) if k + h < shape[axis]]
-            units.append(
-                {
-                    "indices": [i for _, i in members],
-                    "steps": [[i, done.get(i)] for i in steps],
-                    "axis": self.grid.names[axis],
-                    "before": before,
-                }
-            )
-        return units
-
-    def _history(self, recs) -> list[dict]:
-        """The orbits a point is continued from, nearest first (see `continued_run`): the records
-        before it on its line while each was found, continued from the next (not reached from a
-        transient) and of the same symmetry, at most PREDICTOR_ORBITS."""
-        history = []
-        for rec in recs:
-            if rec is None or rec.get("fl_status") != 0 or len(history) == PREDICTOR_ORBITS:
-                break
-            orbit = {
-                "params": self.grid.params(rec["i"]),
-                "state": [rec[keys.orbit_state(s)] for s in self.full.states],
-                "symmetric": rec["fl_symmetric"] == 1,
-            }
-            if history and orbit["symmetric"] != history[0]["symmetric"]:
-                break
-            history.append(orbit)
-            if rec["fl_from_neighbour"] != 1:
-                break
-        return history
+        """The work in independent units: one point each, or a method's lines along `axis`."""
+        return self.walker.units(self, todo, done, axis) if self.walker else [{"indices": [i]} for i in todo]
 
     def compute(self, unit: dict) -> list[dict]:
         """The records of one unit (see `units`), in order."""
-        if self.method != "floquet":
-            return [self.point(i) for i in unit["indices"]]
-        chain = [*reversed(unit["before"])]  # the line's records so far, in walking order
-        out: list[dict] = []
-        steps = unit["steps"]
-        j = 0
-        while j < len(steps):
-            if steps[j][1] is not None:  # journaled: continued from, not computed again
-                chain.append(steps[j][1])
-                j += 1
-                continue
-            m = next((q for q in range(j, len(steps)) if steps[q][1] is not None), len(steps))
-            stretch = self._stretch([i for i, _ in steps[j:m]], chain, unit["axis"])
-            chain += stretch
-            out += stretch
-            j = m
-        return out
+        return self.walker.compute(self, unit) if self.walker else [self.point(i) for i in unit["indices"]]
 
-    def _stretch(self, todo: list[int], chain: list, axis: str) -> list[dict]:
-        """The records of consecutive points of a line, continued from the line's records before them."""
-        out: list[dict] = []
-        while todo:
-            history = self._history([*reversed(out), *reversed(chain)])
-            tried = False
-            if history:  # the points the orbits before continue to, compiled
-                params = [self.grid.params(i) for i in todo]
-                run, tried = continued_run(self.full, params, history, axis, self.settings)
-                out += [{"i": i, **blank(self.fields), **fl} for i, fl in zip(todo, run)]
-                todo = todo[len(run) :]
-                if run and not tried:  # a symmetric orbit ended the run, or a point to fail alone
-                    continue
-            if todo:
-                out.append(self.point(todo.pop(0), history[0] if tried else None))
-        return out
-
-    def point(self, i: int, failed_neighbour=None) -> dict:
+    def point(self, i: int, **context) -> dict:
         """Everything computed at flat point i; never raises (a failure is a status with a reason).
-        Floquet: `failed_neighbour` is the orbit continuation did not reach this point from."""
+        `context` goes to the methods' point functions (the Floquet map's failed neighbour)."""
         params = self.grid.params(i)
         rec = {"i": i, **blank(self.fields)}
-        if self.method == "floquet":
-            jobs = (
-                (
-                    "fl",
-                    self.full,
-                    lambda: floquet_point(self.full, params, self.start, self.settings, failed_neighbour),
-                ),
-            )
-        else:
-            lyap = self.lyapunov_settings
-            jobs = (
-                ("sf", self.slow, lambda: slowflow_point(self.slow, params, lyap, self.rh_rtol)),
-                ("full", self.full, lambda: full_point(self.full, params, self.start, lyap)),
-            )
-            if self.method == "strobe":
-                jobs += (("full", self.full, lambda: strobe_point(self.full, params, self.start, self.settings)),)
-        for prefix, model, job in jobs:
-            if model is None:
-                continue
+        for m in self.parts:
             try:
-                rec.update(job())
+                rec.update(m.point(self.model_of(m), params, self.start, self.method_settings[m.name], **context))
             except Exception as exc:  # a bad point never stops the sweep
-                failed(rec, prefix, f"{type(exc).__name__}: {exc}")
+                failed(rec, m, f"{type(exc).__name__}: {exc}")
         return rec
 
 

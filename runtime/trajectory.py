@@ -3,16 +3,13 @@
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from . import status as st
-from .lyapunov import DEFAULTS
 from .model import Model, ParameterError
-
-TRAJECTORY_DEFAULTS = {k: DEFAULTS[k] for k in ("rtol", "atol", "max_norm", "max_steps")}
+from .settings import IntegrationSettings
 
 
 @dataclass(frozen=True)
@@ -42,15 +39,7 @@ class Trajectory:
 
 def trajectory(model: Model, times, params: dict | None = None, start="rest", **settings) -> Trajectory:
     """Integrate from `start` at times[0] and sample at every entry of `times` (increasing)."""
-    unknown = sorted(set(settings) - set(TRAJECTORY_DEFAULTS))
-    if unknown:
-        raise ParameterError(f"unknown setting {', '.join(unknown)}; allowed: {', '.join(TRAJECTORY_DEFAULTS)}")
-    s = {**TRAJECTORY_DEFAULTS, **settings}
-    for key in ("rtol", "atol", "max_norm"):
-        if not (isinstance(s[key], (int, float)) and math.isfinite(s[key]) and s[key] > 0):
-            raise ParameterError(f"`{key}` must be a positive finite number, got {s[key]!r}")
-    if not (int(s["max_steps"]) == s["max_steps"] and s["max_steps"] >= 1):
-        raise ParameterError(f"`max_steps` must be a positive integer, got {s['max_steps']!r}")
+    s = IntegrationSettings.of(settings).as_dict()
     t = np.asarray(times, dtype=float)
     if t.ndim != 1 or t.size < 2 or not np.all(np.isfinite(t)) or np.any(np.diff(t) <= 0):
         raise ParameterError(f"`times` must be at least 2 finite, increasing values, got shape {t.shape}")

@@ -114,10 +114,14 @@ def test_every_command_refuses_a_bad_value_in_one_line(capsys, tmp_path, monkeyp
 
 @pytest.mark.parametrize("command", ["continue", "diagram", "lyap"])
 def test_an_interruption_is_one_line(capsys, monkeypatch, command):
-    def interrupted(*args, **kwargs):
-        raise KeyboardInterrupt
+    import functools
 
     for name in ("continuation", "bifurcation_diagram", "lyapunov"):
+
+        @functools.wraps(getattr(robochaos.api, name))  # its signature, for the help texts
+        def interrupted(*args, **kwargs):
+            raise KeyboardInterrupt
+
         monkeypatch.setattr(robochaos.api, name, interrupted)
     argv = {"continue": ["--param", "Kv=4:3.9"], "diagram": ["--param", "Kv=4:3.9:3"], "lyap": []}[command]
     capsys.readouterr()

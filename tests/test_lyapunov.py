@@ -70,7 +70,7 @@ def test_a_diverging_run_reports_status_not_nan(user_model):
     "settings, match",
     [
         (dict(t_end=100, transient=200), "`t_end` must be greater than `transient`"),
-        (dict(rtol=0), "`rtol` and `atol` must be positive"),
+        (dict(rtol=0), "`rtol` must be a finite number > 0"),
         (dict(blocks=1), "`blocks` must be an integer >= 2"),
         (dict(exponents=5), "`exponents` must be an integer from 1 to 4"),
         (dict(step=3), "unknown setting step"),

@@ -114,11 +114,11 @@ def test_one_default_per_setting():
     }
     assert DEFAULTS["stop_min_blocks"] == 0 and MAP_DEFAULTS["stop_min_blocks"] == 3
     assert DEFAULTS["stop_orbit"] == 0 and MAP_DEFAULTS["stop_orbit"] == 1
-    lyap, mapped = parser().parse_args(["lyap"]), parser().parse_args(["map"])
-    for key in ("t_end", "transient", "rtol", "atol", "qr_interval", "blocks", "max_steps"):
-        assert getattr(lyap, key) == DEFAULTS[key], key
-    # map passes only the options given: the sweep's own defaults (MAP_DEFAULTS) fill the rest
-    assert all(getattr(mapped, key) is None for key in MAP_DEFAULTS)
+    # the commands pass only the options given: the API's own defaults fill the rest
+    for command in ("lyap", "map", "orbit", "continue", "diagram", "trajectory", "slowflow"):
+        args = parser().parse_args([command])
+        assert args.settings and all(getattr(args, k) is None for k in args.settings), command
+    assert set(DEFAULTS) <= set(parser().parse_args(["lyap"]).settings)
     assert robochaos.sweep("pd", {"Kp": [1.0]}).settings == MAP_DEFAULTS
     check_settings({**DEFAULTS, "exponents": 1}, 1)
 
@@ -204,7 +204,7 @@ def test_a_settled_verdict_stops_the_run_and_an_unsettled_one_runs_the_window(us
     [
         (dict(stop_min_blocks=1), "`stop_min_blocks` must be 0"),
         (dict(stop_min_blocks=11), "from 2 to `blocks`"),
-        (dict(stop_k=0.0), "`stop_k` must be positive"),
+        (dict(stop_k=0.0), "`stop_k` must be a finite number > 0"),
     ],
 )
 def test_bad_stopping_settings_are_refused(pd, settings, match):

@@ -196,7 +196,7 @@ FL_GRID = {"Kp": [50.0, 54.0, 58.0], "Kv": [1.0, 2.0, 3.0, 4.0, 6.0]}
 def test_the_floquet_map_matches_single_orbits_and_the_thread_count():
     """Each point's largest multiplier equals the one `orbit` finds there (neighbour starts change the
     route to the orbit, not the orbit); one thread and two give the same numbers."""
-    from robochaos.runtime.point import FLOQUET_CLASSES, FLOQUET_MAP_DEFAULTS
+    from robochaos import FLOQUET_CLASSES, FLOQUET_MAP_DEFAULTS
 
     ds = robochaos.chaos_map("pd", FL_GRID, method="floquet", threads=2)
     one = robochaos.chaos_map("pd", FL_GRID, method="floquet", threads=1)

@@ -14,7 +14,7 @@ import pytest
 
 import robochaos
 from robochaos.cli import main
-from robochaos.runtime import point
+from robochaos.runtime import methods
 from robochaos.runtime import sweep as sw
 from robochaos.runtime.backends import Threads
 from robochaos.runtime.grid import MAX_POINTS, GridError, parse_axis
@@ -97,7 +97,7 @@ def test_each_verdict_follows_from_an_independent_check(ran):
     parts; Lyapunov points: the exponent equals a direct run and the class follows its threshold."""
     job, _, ds = ran
     d = {k: ds[k].values for k in ds.data_vars}
-    c_stable = point.CLASSES.index("stable_routh_hurwitz")
+    c_stable = methods.CLASSES.index("stable_routh_hurwitz")
     checked = set()
     for i in range(job.grid.size):
         idx = np.unravel_index(i, job.grid.shape)
@@ -113,8 +113,8 @@ def test_each_verdict_follows_from_an_independent_check(ran):
         elif d["sf_status"][idx] == 0:
             direct = lyapunov_spectrum(job.slow, p, "small", exponents=1, **{**sw.MAP_DEFAULTS, **SHORT})
             assert d["sf_lambda1"][idx] == direct.exponents[0]
-            assert point.CLASSES[cls] == {"stable": "stable_lyapunov"}.get(direct.verdict, direct.verdict)
-            fps = fixed_points(job.slow, p, starts=point.FP_STARTS, seed=point.FP_SEED)
+            assert methods.CLASSES[cls] == {"stable": "stable_lyapunov"}.get(direct.verdict, direct.verdict)
+            fps = fixed_points(job.slow, p, starts=methods.FP_STARTS, seed=methods.FP_SEED)
             assert not fps or fps[0].routh_hurwitz.verdict != "asymptotically stable"
             checked.add("lyapunov")
         full = lyapunov_spectrum(job.full, p, "rest", exponents=1, **{**sw.MAP_DEFAULTS, **SHORT})
@@ -128,7 +128,7 @@ def test_a_bad_point_is_a_status_with_a_reason_not_a_stop(ran):
     job, _, ds = ran
     sf = ds.sf_status.sel(Omega=2.0)
     kp0 = ds.Kp.values == 0.0
-    assert (sf.values[kp0] == point.STATUSES.index("failed")).all()
+    assert (sf.values[kp0] == methods.STATUSES.index("failed")).all()
     reasons = json.loads(ds.sf_reason.attrs["reasons"])
     assert "natural frequency" in reasons[ds.sf_reason.sel(Omega=2.0, Kp=0.0).values[0]]
     assert (sf.values[~kp0] == 0).all() and (ds.full_status.values == 0).all()
@@ -149,7 +149,7 @@ def test_files_open_in_xarray_and_agree_with_the_csv_and_the_returned_dataset(ra
         assert list(ds.Kp.values) == list(job.grid.values("Kp"))
         assert json.loads(ds.attrs["settings"])["t_end"] == SHORT["t_end"]
         assert json.loads(ds.attrs["versions"])["numpy"] == np.__version__
-        assert ds.sf_class.attrs["flag_meanings"].split() == list(point.CLASSES)
+        assert ds.sf_class.attrs["flag_meanings"].split() == list(methods.CLASSES)
         lam = ds.full_lambda1.sel(Omega=2.0, Kp=54.0, Kv=1.0).item()
         for k in returned.data_vars:
             assert np.array_equal(ds[k].values, returned[k].values, equal_nan=True), k
@@ -157,7 +157,7 @@ def test_files_open_in_xarray_and_agree_with_the_csv_and_the_returned_dataset(ra
     assert len(rows) == job.grid.size
     row = next(r for r in rows if float(r["Kp"]) == 54.0 and float(r["Kv"]) == 1.0)
     assert float(row["full_lambda1"]) == lam
-    assert row["sf_class"] in point.CLASSES and row["full_status"] == "ok"
+    assert row["sf_class"] in methods.CLASSES and row["full_status"] == "ok"
     meta = json.loads(out.with_suffix(".meta.json").read_text())
     assert meta["key"] == job.key and meta["versions"]["robochaos"]
 
@@ -252,7 +252,7 @@ def test_interrupted_sweeps_resume_and_lose_nothing(tmp_path):
         ),
         (["--system", "examples/lorenz.py", "--axis", "rho=1,2", "--start", "sideways"], "start must be one of"),
         (["--rtol", "-1"], "rtol"),
-        (["--max-steps", "0"], "`max_steps` must be a positive integer"),
+        (["--max-steps", "0"], "`max_steps` must be an integer >= 1"),
         (["--out", "/proc/nope/m.nc"], "cannot write"),
         (["--out", "m.txt"], "ending in .nc"),
     ],

@@ -1,0 +1,97 @@
+"""What a map method is: the protocol every method implements, the fields a point's record holds
+and the tables of its categorical values.
+
+A method (one module of runtime/methods/) has a name (`map --method NAME`), the prefix of its
+fields, the model it runs on (the full equations or the slow flow), a frozen settings class
+(runtime/settings.py), the methods that run with it, whether it needs a periodic forcing, and
+three functions: `fields` (what it writes: names, kinds, units), `check` (before any work) and
+`point` (the record at one parameter point; it may raise: the sweep turns an exception into a
+`failed` status with the reason). A method whose points are continued along lines (the Floquet
+map) also walks the grid itself (`lines = True`: phases, units, compute).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import partial
+from typing import Any, ClassVar, Protocol
+
+from .. import keys
+from ..settings import Settings
+
+# Map classes, in the paper's marker scheme (Fig. 2, 4): small dots, circles, black dots.
+CLASSES = ("stable_routh_hurwitz", "stable_lyapunov", "chaotic", "marginal", "failed", "transient_chaos")
+STATUSES = ("ok", "unbounded", "not_converged", "failed")
+# The Floquet map's classes (map --method floquet): the period-1 orbit's stability and, where it is
+# unstable, how its largest multiplier left the unit circle (through +1: a fold or a pitchfork;
+# through -1: a period doubling; a complex pair: a torus, Neimark-Sacker), or no orbit found.
+FLOQUET_CLASSES = (
+    "stable",
+    "unstable_real_positive",
+    "unstable_real_negative",
+    "unstable_complex",
+    "boundary",
+    "not_found",
+)
+FLAGS = {"c": CLASSES, "s": STATUSES, "o": FLOQUET_CLASSES}  # the categorical field kinds and their names
+
+
+@dataclass(frozen=True)
+class Field:
+    """One per-point result: kind f (float), i (int), c (class), s (status), o (Floquet class)."""
+
+    name: str
+    kind: str
+    description: str
+    units: str = "1"
+
+
+class MapMethod(Protocol):
+    """The protocol of a map method (module docstring)."""
+
+    name: ClassVar[str]
+    prefix: ClassVar[str]
+    model: ClassVar[str]  # "full" or "slow"
+    settings: ClassVar[type[Settings]]
+    description: ClassVar[str]
+    companions: ClassVar[tuple[str, ...]]
+    forced: ClassVar[bool]
+    lines: ClassVar[bool]
+    failed_class: ClassVar[int]
+
+    def fields(self, model, settings: dict) -> list[Field]: ...
+
+    def check(self, model, settings: dict) -> None: ...
+
+    def point(self, model, params: dict, start, settings: dict, **context: Any) -> dict: ...
+
+
+class PointMethod:
+    """Defaults for a method computed point by point: no companions, no forcing needed, a failure in
+    the `failed` class."""
+
+    companions: ClassVar[tuple[str, ...]] = ()
+    forced: ClassVar[bool] = False
+    lines: ClassVar[bool] = False
+    failed_class: ClassVar[int] = CLASSES.index("failed")
+
+    def check(self, model, settings: dict) -> None:
+        """Checks of the settings against the model, beyond the settings class's own (none here)."""
+
+
+def blank(fields) -> dict:
+    return {f.name: (math.nan if f.kind == "f" else 0) for f in fields}
+
+
+def failed(rec: dict, method, reason: str) -> dict:
+    """`rec` with `method`'s class, status and reason set to a failure."""
+    k = partial(keys.field, method.prefix)
+    rec[k("class")] = method.failed_class
+    rec[k("status")] = STATUSES.index("failed")
+    rec[k("reason")] = reason
+    return rec
+
+
+def per_time(model) -> str:
+    return f"1/{model.manifest['time']}"
