@@ -40,3 +40,17 @@ def test_every_public_call_is_annotated():
         sig = inspect.signature(fn)
         bare = [p.name for p in sig.parameters.values() if p.annotation is inspect.Parameter.empty]
         assert not bare and sig.return_annotation is not inspect.Signature.empty, (name, bare)
+
+
+def test_the_architecture_pages_method_example_runs():
+    """docs/architecture.md's worked method: registered, mapped, and its values the closed form."""
+    text = (ROOT / "docs" / "architecture.md").read_text()
+    (block,) = [b for b in re.findall(r"```python\n(.*?)```", text, flags=re.S) if "register_method" in b]
+    check = (
+        "\nfor kp, v in zip((10, 20), ds.speed_value.values):\n"
+        "    m = robochaos.load('pd'); c = m.constants({'Kp': kp}); y = m.start('desired', c)\n"
+        "    assert abs(v - 2 * np.linalg.norm(m.kernels.rhs(0.0, y, c))) < 1e-12 * v\n"
+        "print('ok')\n"
+    )
+    proc = subprocess.run([sys.executable, "-c", block + check], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0 and proc.stdout.strip() == "ok", proc.stderr[-3000:]
