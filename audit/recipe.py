@@ -13,6 +13,7 @@ from functools import cached_property
 import numpy as np
 import sympy as sp
 
+from robochaos.base.errors import ParameterError
 from robochaos.runtime.model import Model, load_slow_flow
 
 from . import compare, consequences, derived, run
@@ -110,6 +111,6 @@ def printed_slow_flow(name: str, readings: dict | None = None) -> PrintedSlowFlo
 
     entry = registry.entry(name)["name"]
     if entry not in CONTROLLERS:
-        raise ValueError(f"the printed recipe is transcribed for {', '.join(CONTROLLERS)} only, got {name!r}")
+        raise ParameterError(f"the printed recipe is transcribed for {', '.join(CONTROLLERS)} only, got {name!r}")
     controller = CONTROLLERS[entry]
     return PrintedSlowFlow(controller, audit_readings(controller) if readings is None else readings)

@@ -120,6 +120,17 @@ def _cell(text):
     return str(text).replace("|", "\\|").replace("\n", " ")
 
 
+def main(out) -> int:
+    """The whole audit into `out`, its verdicts summarised on stdout (`robochaos audit`, `make audit`)."""
+    from .compare import Verdict
+
+    data = build(Path(out))
+    print("PD and the equations:\n" + "\n".join(summary_lines([Verdict(**v) for v in data["verdicts"]])))
+    print("model-based control:\n" + "\n".join(summary_lines([Verdict(**v) for v in data["verdicts_model"]])))
+    print(f"wrote {out}/audit.md and {out}/audit.json", file=sys.stderr)
+    return 0
+
+
 def summary_lines(verdicts) -> list[str]:
     wrong = [v for v in verdicts if v.verdict == "differs"]
     unjudged = [v for v in verdicts if v.verdict == "cannot be compared"]

@@ -60,8 +60,9 @@ def builtin_systems() -> list[str]:
 
 
 def builtin_variants() -> list[str]:
-    """The slow-flow variants of the built-in systems, and `printed` (the paper's printed formulas)."""
-    return [*registry.variants(), PRINTED]
+    """The slow-flow variants of the built-in systems, and those other packages provide (the audit's
+    `printed`: the paper's printed formulas)."""
+    return list(dict.fromkeys([*registry.variants(), *_variant_plugins()]))
 
 
 def _resolve(system: SystemLike, kind: str, builtin) -> Model:
@@ -105,7 +106,15 @@ def load(system: SystemLike) -> Model:
     return _resolve(system, "system", load_model)
 
 
-PRINTED = "printed"  # the variant built from the paper's printed formulas (robochaos.audit.recipe)
+VARIANT_PLUGINS = "robochaos.slow_flow_variants"  # the entry-point group of slow-flow variants from outside
+
+
+def _variant_plugins() -> dict:
+    """Slow-flow variants that other packages provide (the audit's `printed`: the paper's printed
+    formulas), by name: entry points of VARIANT_PLUGINS, loaded only when one is asked for."""
+    from importlib.metadata import entry_points
+
+    return {ep.name: ep for ep in entry_points(group=VARIANT_PLUGINS)}
 
 
 def load_slow_flow(system: SystemLike, variant: str | None = None) -> Model:
@@ -118,8 +127,9 @@ def load_slow_flow(system: SystemLike, variant: str | None = None) -> Model:
         `MMSProblem` object, a generated slow-flow folder, or a Model.
     variant : str, optional
         A built-in's variant (`paper` or `consistent` for the robots; default: the registry's), or
-        `printed` for the robots: the paper variant's slow flow with the coefficients of the paper's
-        printed formulas, typos included (robochaos.audit.recipe; imports sympy).
+        one another package provides through the entry points `robochaos.slow_flow_variants`: the
+        audit's `printed` for the robots, the paper variant's slow flow with the coefficients of the
+        paper's printed formulas, typos included (robochaos.audit.recipe; imports sympy).
 
     Returns
     -------
@@ -132,10 +142,9 @@ def load_slow_flow(system: SystemLike, variant: str | None = None) -> Model:
             f"`variant` is for the built-in systems ({', '.join(registry.names())}); "
             f"a file or object has one slow flow, got variant {variant!r}"
         )
-    if variant == PRINTED:
-        from .audit.recipe import printed_slow_flow
-
-        return printed_slow_flow(system)
+    plugins = _variant_plugins()
+    if variant in plugins and variant not in registry.variants():
+        return plugins[variant].load()(system)
     return _resolve(system, "slowflow", lambda name: _builtin_slow_flow(name, variant))
 
 

@@ -701,14 +701,9 @@ def cmd_figures(args) -> int:
 
 def cmd_audit(args) -> int:
     """The appendix audit (sympy and the kernels): out/audit.md and out/audit.json."""
-    from .audit.compare import Verdict
-    from .audit.report import build, summary_lines
+    from .audit.report import main as audit
 
-    data = build(args.out)
-    print("PD and the equations:\n" + "\n".join(summary_lines([Verdict(**v) for v in data["verdicts"]])))
-    print("model-based control:\n" + "\n".join(summary_lines([Verdict(**v) for v in data["verdicts_model"]])))
-    print(f"wrote {args.out}/audit.md and {args.out}/audit.json", file=sys.stderr)
-    return 0
+    return audit(args.out)
 
 
 def _add_variant(p):

@@ -497,9 +497,15 @@ def _is_new(kind, base, x, p) -> bool:
     return base.describe(x, p)["symmetric"] is False
 
 
-def switch_branch(
-    problem_factory, branch: Branch, event: Event, end_value: float, amplitude: float = 1e-2, **settings
-) -> Branch:
+# A switched branch starts from the bifurcation point offset by SWITCH_FIRST x the state's size along
+# the critical eigenvector, doubled until Newton converges onto the new branch (SWITCH_TRIES times):
+# the new branch's parameter moves by about the square of the offset, so its first point lies within
+# ~1e-8 of its birth and no bifurcation between them is missed (a period-8 orbit's stable interval
+# in the PD robot's cascade is 2e-3 wide; an offset of 1e-2 started the branch past it).
+SWITCH_FIRST, SWITCH_TRIES = 1e-4, 14
+
+
+def switch_branch(problem_factory, branch: Branch, event: Event, end_value: float, **settings) -> Branch:
     """Continue the branch born at a period doubling (period 2k) or a pitchfork (the asymmetric
     branch) from `event`: the new branch leaves the event point along the critical eigenvector."""
     if event.kind not in ("period_doubling", "pitchfork"):
@@ -510,11 +516,11 @@ def switch_branch(
     n = len(event.state)
     v = np.append(np.real(event.vector), 0.0)
     v /= np.linalg.norm(v)
-    h = amplitude * state_scale(event.state)
+    h = SWITCH_FIRST * state_scale(event.state)
     z_event = np.append(event.state, event.value)
     base = problem_factory(branch.period_multiple)
     out = None
-    for _ in range(6):
+    for _ in range(SWITCH_TRIES):
         out = cont.correct(z_event + h * v, v)
         if out is not None and _is_new(event.kind, base, out[0][:n], out[0][n]):
             break

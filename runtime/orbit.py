@@ -54,7 +54,7 @@ class OrbitSettings(Settings):
 
 
 ORBIT_DEFAULTS = OrbitSettings.defaults()
-STATUSES = ("ok", "not_converged", "no_period", "invalid_multiple", "integration_failed")
+STATUSES = st.of(st.ORBIT)  # runtime/status.py
 VERDICTS = ("stable", "unstable", "boundary")
 SYMMETRY_TOL = 1e-7  # |S x(t0 + kT/2) - x(t0)| / max(1, |x|) below it: a symmetric orbit
 

@@ -295,6 +295,11 @@ def test_layers_import_one_way_and_the_study_uses_only_the_public_api():
     for path in (ROOT / "study").glob("*.py"):
         text = path.read_text()
         assert "robochaos.runtime" not in text and "from ..runtime" not in text, path
+    # the library never imports the study or the audit (the audit's slow-flow variant is an entry
+    # point), and the audit's command does not go through the CLI
+    for name in ("api.py", "__init__.py"):
+        assert not _imports(ROOT / "robochaos" / name, "robochaos") & {"audit", "study"}, name
+    assert "robochaos.cli" not in (ROOT / "audit" / "__main__.py").read_text()
 
 
 def _module_files() -> dict:
@@ -363,3 +368,27 @@ def test_test_modules_share_code_through_references_not_each_other():
                 else []
             )
             assert not own & {n.split(".")[0] for n in names}, f"{path.name} imports a test module: {names}"
+
+
+def test_every_status_is_in_the_one_table_for_its_kind():
+    """The statuses written in runtime/ (status="...", .status = "...") are runtime/status.py's, for
+    the kind of result that carries them; a map point's, an orbit's and the engine's codes come from it."""
+    from robochaos.runtime import methods, orbit, status
+
+    assert methods.STATUSES == status.of(status.POINT) == ("ok", "unbounded", "not_converged", "failed")
+    assert orbit.STATUSES == status.of(status.ORBIT)
+    assert [name for _, (name, _) in sorted(status.CODES.items())] == list(status.of(status.INTEGRATION))
+    written = set()
+    for path in (ROOT / "runtime").rglob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text())):
+            targets = []
+            if isinstance(node, ast.keyword) and node.arg == "status":
+                targets = [node.value]
+            elif isinstance(node, ast.Assign) and any(getattr(t, "attr", None) == "status" for t in node.targets):
+                targets = [node.value.elts[0] if isinstance(node.value, ast.Tuple) else node.value]
+            elif isinstance(node, ast.Assign) and isinstance(node.targets[0], ast.Tuple):
+                names = [getattr(t, "attr", None) for t in node.targets[0].elts]
+                if "status" in names and isinstance(node.value, ast.Tuple):
+                    targets = [node.value.elts[names.index("status")]]
+            written |= {t.value for t in targets if isinstance(t, ast.Constant) and isinstance(t.value, str)}
+    assert written and written <= set(status.TABLE), written - set(status.TABLE)

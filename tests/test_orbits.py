@@ -371,14 +371,20 @@ def test_the_driven_pendulum_cascade_against_baker_gollub_and_feigenbaum(user_mo
     """Baker and Gollub's pendulum (q = 2, omega_D = 2/3): the symmetric period-1 orbit first breaks
     its symmetry in a pitchfork (a symmetric orbit cannot period-double: Swift and Wiesenfeld 1984),
     then period doublings follow, the first below g = 1.07 (period two there, Baker and Gollub) and
-    the next above it, with gaps whose ratio is near Feigenbaum's delta = 4.669."""
+    the next above it, with gaps whose ratio is near Feigenbaum's delta = 4.669. Each switched
+    branch starts at its birth, stable, and reports its own doubling: the period-8 orbit's, 6e-4
+    past its birth, too (issue 24: switched branches used to start past it)."""
     pendulum = user_model("pendulum")
-    branches = robochaos.continuation(pendulum, "g", (0.9, 1.09), start=[0.1, 0.0], max_branches=4)
+    branches = robochaos.continuation(pendulum, "g", (0.9, 1.09), start=[0.1, 0.0], max_branches=5)
     assert [e.kind for e in branches[0].events] == ["pitchfork"]
+    births = [e for b in branches for e in b.events if e.kind in ("pitchfork", "period_doubling")]
+    for parent_event, child in zip(births, branches[1:]):
+        assert abs(child.values[0] - parent_event.value) < 1e-5 and child.stable[0], (parent_event, child.values[:2])
+    assert [b.period_multiple for b in branches] == [1, 1, 2, 4, 8]
     pds = sorted(e.value for b in branches for e in b.events if e.kind == "period_doubling")
-    assert len(pds) >= 3 and pds[0] < 1.07 < pds[1], pds
-    delta = (pds[1] - pds[0]) / (pds[2] - pds[1])
-    assert delta == pytest.approx(4.669, rel=0.15), (pds, delta)
+    assert len(pds) == 4 and pds[0] < 1.07 < pds[1], pds
+    for a, b, c in zip(pds, pds[1:], pds[2:]):
+        assert (b - a) / (c - b) == pytest.approx(4.669, rel=0.05), pds
     two = robochaos.orbit(pendulum, {"g": 1.07}, [0.1, 0.0], period_multiple=2, transient_periods=300)
     assert two.verdict == "stable"
     assert robochaos.orbit(pendulum, {"g": 1.07}, [0.1, 0.0], transient_periods=300).verdict == "unstable"
