@@ -20,6 +20,7 @@ from pathlib import Path
 import symengine
 import sympy as sp
 
+from ..base.locks import exclusive
 from ..base.paths import INDEX_FILE, cache_root
 from . import builtin
 from .codegen import derive_kernels, input_hash
@@ -59,26 +60,26 @@ def _cached(key: str, build, label: str) -> Path:
     """The cache folder for `key`, filled by `build(folder)` first if it is not there or is damaged
     (a file truncated, emptied or removed since it was written: derived again, with a line saying so)."""
     cached = cache_root() / "derive" / hashlib.sha256(key.encode()).hexdigest()[:32]
-    if cached.is_dir() and not _intact(cached):
-        print(
-            f"robochaos: the cached derivation of {label} ({cached}) is damaged or incomplete; deriving it again",
-            file=sys.stderr,
-            flush=True,
-        )
-        dead = cached.with_name(cached.name + f".damaged{os.getpid()}")
-        with contextlib.suppress(OSError):
-            os.replace(cached, dead)
-        shutil.rmtree(dead, ignore_errors=True)
-    if not cached.is_dir():
-        print(f"robochaos: deriving {label} (sympy; cached in {cached.parent})", file=sys.stderr, flush=True)
-        tmp = cached.with_name(cached.name + f".tmp{os.getpid()}")
-        shutil.rmtree(tmp, ignore_errors=True)
-        build(tmp)
-        (tmp / DIGESTS).write_text(json.dumps(_digests(tmp), indent=1) + "\n")
-        try:
-            os.replace(tmp, cached)
-        except OSError:  # another process filled the cache first: same bytes
+    if cached.is_dir() and _intact(cached):
+        return cached
+    with exclusive(cached.with_name(cached.name + ".lock")):  # another process deriving it: wait for it
+        if cached.is_dir() and not _intact(cached):
+            print(
+                f"robochaos: the cached derivation of {label} ({cached}) is damaged or incomplete; deriving it again",
+                file=sys.stderr,
+                flush=True,
+            )
+            dead = cached.with_name(cached.name + f".damaged{os.getpid()}")
+            with contextlib.suppress(OSError):
+                os.replace(cached, dead)
+            shutil.rmtree(dead, ignore_errors=True)
+        if not cached.is_dir():
+            print(f"robochaos: deriving {label} (sympy; cached in {cached.parent})", file=sys.stderr, flush=True)
+            tmp = cached.with_name(cached.name + f".tmp{os.getpid()}")
             shutil.rmtree(tmp, ignore_errors=True)
+            build(tmp)
+            (tmp / DIGESTS).write_text(json.dumps(_digests(tmp), indent=1) + "\n")
+            os.replace(tmp, cached)
     return cached
 
 

@@ -5,8 +5,9 @@ CCSHARED and LDSHARED, as setuptools uses them; $CC and $LDSHARED override them 
 so another C compiler or Python build works. The cache key is a content hash of everything the
 binary depends on (the kernels, the engine, the compiler and its flags, the Cython and Python
 versions). A build happens in a private
-temporary folder inside the cache and is moved into place with os.replace, so two processes
-building at once cannot corrupt the cache; modules are loaded by path under a name that
+temporary folder inside the cache and is moved into place with os.replace, under a lock on
+`<module>.building`: a second process asking for a module being built waits for it instead of
+building it again, and none can corrupt the cache; modules are loaded by path under a name that
 contains the hash, so a rebuilt module is never confused with an old one. A digest written
 beside each module is checked before it is loaded; a module that does not match is rebuilt.
 """
@@ -27,6 +28,7 @@ from functools import cache
 from pathlib import Path
 
 from ..base.errors import RobochaosError
+from ..base.locks import exclusive
 from ..base.paths import cache_root
 from ..base.roots import MAX_DEGREE
 from .status import engine_enum
@@ -36,9 +38,14 @@ ROOTS = Path(__file__).with_name("roots.pxi")  # the kernels' RealRoot finder
 KERNELS = "kernels.pxi"
 PRELUDE = "prelude.pxi"  # the engine's ST_* codes (runtime/status.py) and MAX_ROOT_DEGREE, for each build
 
-# -O3 without -ffast-math: fast-math would drop the isfinite() checks that report divergence.
-# -fno-math-errno only lets gcc inline sqrt; it changes no result.
-CFLAGS = ("-O3", "-fno-math-errno", "-Wno-unused-function")
+# -O1: measured on this engine, -O3 compiles in twice the time (13 s a module against 7 s, Cython
+# included) for no speed (the PD Lyapunov spectrum 0.099 s against 0.100 s, the 51 x 21 full map
+# 2.42 s against 2.13 s, the Floquet map 0.44 s against 0.40 s), with the same bits.
+# -ffp-contract=off: no fused multiply-add, so no optimisation level and no -march changes a
+# number (tests/test_build.py compares -O0, the default and -O3 bit for bit). Without -ffast-math:
+# fast-math would drop the isfinite() checks that report divergence. -fno-math-errno only lets gcc
+# inline sqrt; it changes no result.
+CFLAGS = ("-O1", "-ffp-contract=off", "-fno-math-errno", "-Wno-unused-function")
 DIRECTIVES = (
     "# cython: language_level=3, boundscheck=False, wraparound=False, cdivision=True, "
     "initializedcheck=False, nonecheck=False"
@@ -166,6 +173,15 @@ def build(system_dir) -> Path:
     target = cache_dir() / (name + suffix)
     if _verified(target):
         return target
+    with exclusive(target.with_name(target.name + ".building")):  # another process building it: wait for it
+        if not _verified(target):
+            _compile(system_dir, kernels_text, name, target)
+    return target
+
+
+def _compile(system_dir: Path, kernels_text: str, name: str, target: Path):
+    """Cythonize, compile and link the module `name` in a private folder, then move it into place."""
+    suffix = sysconfig.get_config_var("EXT_SUFFIX") or ".so"
     if target.exists():
         why = (
             "does not match its digest (truncated or corrupt)"
@@ -197,7 +213,6 @@ def build(system_dir) -> Path:
     os.replace(digest, _digest_path(target))  # the digest first: a module is never trusted without one
     os.replace(built, target)  # atomic: a racing build writes the same bytes
     shutil.rmtree(folder, ignore_errors=True)
-    return target
 
 
 def _digest_path(target: Path) -> Path:

@@ -3,8 +3,8 @@
 The journal is one JSON line per finished point after a header with the sweep's key, so that an
 interrupted sweep resumes where it stopped and a different sweep is never mixed in. A run holds
 two OS locks (flock, or msvcrt's on Windows) for its whole length, each on an open file and
-released by the OS when the process ends, however it ends: on `<out>.lock`, which holds its PID,
-and on the journal itself. A second run on the same output needs both, so deleting the lock file
+released by the OS when the process ends, however it ends: on `<out>.lock`, which holds its PID
+(removed when the run ends), and on the journal itself. A second run on the same output needs both, so deleting the lock file
 (or the journal) while a run holds it does not let a second run in.
 """
 
@@ -17,6 +17,7 @@ import sys
 from pathlib import Path
 
 from ..base.errors import RobochaosError
+from ..base.locks import try_lock
 
 VERSION = 2
 
@@ -42,26 +43,6 @@ def _in_use(out: Path, holder: str) -> JournalError:
         f"{out.name} is being written by another robochaos run (PID {holder}); wait for it to finish, "
         "or choose another --out"
     )
-
-
-def try_lock(fh) -> bool:
-    """An exclusive lock on the open file `fh` without waiting; False where another process holds it."""
-    try:
-        import fcntl
-    except ImportError:  # Windows: a lock on the first byte
-        import msvcrt
-
-        try:
-            fh.seek(0)
-            msvcrt.locking(fh.fileno(), msvcrt.LK_NBLCK, 1)
-            return True
-        except OSError:
-            return False
-    try:
-        fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        return True
-    except BlockingIOError:
-        return False
 
 
 def _same_file(fh, path: Path) -> bool:
@@ -102,7 +83,12 @@ class OutputLock:
         return self
 
     def __exit__(self, *exc):
-        self.fh.close()  # closing the file releases its lock
+        """The lock file removed (a run waiting on its old inode finds the path gone and starts over),
+        then closed, which releases the lock."""
+        if _same_file(self.fh, self.path):
+            with contextlib.suppress(OSError):
+                self.path.unlink()
+        self.fh.close()
 
 
 def _records(lines: list[bytes], valid) -> tuple[dict, int]:

@@ -9,9 +9,8 @@ import pytest
 
 from robochaos.base.seeds import SEED
 from robochaos.derive.codegen import derive_kernels
-from robochaos.derive.load import load_system_file
 from robochaos.derive.render import write_system
-from robochaos.runtime.model import Model, load_model
+from robochaos.runtime.model import load_model
 
 ROOT = Path(__file__).resolve().parents[1]
 SYSTEMS = Path(__file__).with_name("systems")
@@ -27,31 +26,49 @@ def mb():
     return load_model("model")
 
 
-def derive_file(path, outdir) -> Model:
-    system = load_system_file(path)
-    return Model(write_system_dir(system, outdir))
-
-
 def write_system_dir(system, outdir):
     out = Path(outdir) / system.name
     write_system(derive_kernels(system), out, str(system.name))
     return out
 
 
+def system_file(name: str) -> Path:
+    """A system file of examples/ or tests/systems/ by name."""
+    path = ROOT / "examples" / f"{name}.py"
+    return path if path.exists() else SYSTEMS / f"{name}.py"
+
+
 @pytest.fixture(scope="session")
-def user_model(tmp_path_factory):
-    """Derive and compile a system file from examples/ or tests/systems/ by name."""
-    cache = {}
+def user_model():
+    """A system file from examples/ or tests/systems/ by name, derived and compiled through the
+    caches as a user's file is (robochaos.load), so tests/prebuild.py can have it ready."""
+    import robochaos
 
-    def get(name):
-        if name not in cache:
-            path = ROOT / "examples" / f"{name}.py"
-            if not path.exists():
-                path = SYSTEMS / f"{name}.py"
-            cache[name] = derive_file(path, tmp_path_factory.mktemp(name))
-        return cache[name]
+    return lambda name: robochaos.load(system_file(name))
 
-    return get
+
+PREBUILD_FROM = 100  # tests collected: a run of the suite, not of one file, prebuilds
+
+
+@pytest.fixture(scope="session", autouse=True)
+def prebuild(request):
+    """Derive and compile the systems the suite loads, one process per core, beside the first tests
+    (tests/prebuild.py); a test that needs a module being built waits on the cache's lock for it.
+    Only for a run of the suite (a run of a few tests builds what they need)."""
+    import subprocess
+    import sys
+
+    if len(request.session.items) < PREBUILD_FROM:
+        yield None
+        return
+    proc = subprocess.Popen(
+        [sys.executable, str(Path(__file__).with_name("prebuild.py"))],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    yield proc
+    proc.terminate()  # it finishes the modules in progress
+    proc.wait(timeout=300)
 
 
 @pytest.fixture

@@ -43,6 +43,7 @@ def test_key_is_stable_and_covers_the_engine_and_the_opt_in_flags(pd, tmp_path, 
 
 
 def test_two_processes_building_at_once_both_succeed(private_cache, tmp_path):
+    """Both load the module; one builds it, the other waits for it (one compile, not two)."""
     src = tmp_path / "pd"
     shutil.copytree(ROOT / "generated" / "pd", src)
     code = "import sys; from robochaos.runtime import build; m = build.load(sys.argv[1]); print(m.info()['N'])"
@@ -56,7 +57,8 @@ def test_two_processes_building_at_once_both_succeed(private_cache, tmp_path):
     outs = [p.communicate(timeout=300) for p in procs]
     assert [p.returncode for p in procs] == [0, 0], outs
     assert [o[0].strip() for o in outs] == ["4", "4"]
-    modules = [p for p in (private_cache / "kernels").glob("rc_pd_*") if p.suffix != ".sha256"]
+    assert sum(o[1].count("compiling the kernels") for o in outs) == 1, outs
+    modules = [p for p in (private_cache / "kernels").glob("rc_pd_*") if p.suffix not in (".sha256", ".building")]
     assert len(modules) == 1 and not list((private_cache / "kernels").glob("build-*"))
     assert build._verified(modules[0])
 
@@ -122,3 +124,21 @@ def test_the_engine_takes_its_status_codes_from_the_one_table(pd, monkeypatch):
     c = pd.constants({"Kp": 54.0, "Kv": 1.0})
     *_, code, _t, _n = pd.kernels.flow(c, pd.start("rest", c), 0.0, 100.0, 1e-8, 1e-10, 1e8, 10)
     assert status.CODES[code][0] == "max_steps"
+
+
+@pytest.mark.parametrize("flags", ["-O0", "-O3"])
+def test_the_numbers_do_not_depend_on_how_the_kernels_were_built(flags, monkeypatch):
+    """A spectrum and an orbit at -O0 and -O3 are the default build's, bit for bit (no contraction
+    into fused multiply-adds, no fast-math). Each build sits in the normal cache under its own key."""
+    import robochaos
+
+    def run():
+        model = robochaos.Model(robochaos.load("pd").directory)  # a fresh Model: its kernels loaded anew
+        res = robochaos.lyapunov(model, {"Kp": 54, "Kv": 1}, t_end=300.0, transient=50.0)
+        orb = robochaos.orbit(model, {"Kp": 54, "Kv": 4})
+        return res.exponents, orb.state.tolist(), [complex(z) for z in orb.multipliers]
+
+    default, module = run(), build.build(robochaos.load("pd").directory)
+    monkeypatch.setenv("ROBOCHAOS_CFLAGS", flags)
+    assert build.build(robochaos.load("pd").directory) != module  # another build
+    assert run() == default

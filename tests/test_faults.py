@@ -77,6 +77,7 @@ def test_a_second_run_on_a_locked_output_is_refused_with_the_pid(tmp_path, capsy
     assert code == 2 and f"being written by another robochaos run (PID {os.getpid()})" in err
     assert not journal.journal_path(out).exists()
     assert _run(capsys, *MAP, "--out", str(out))[0] == 0  # released
+    assert not journal.lock_path(out).exists()  # and its file removed with the run
 
 
 def test_twin_runs_at_once_one_refused_and_no_point_lost(tmp_path):
@@ -431,6 +432,7 @@ def test_a_continuation_writes_its_files_as_one_set(tmp_path, monkeypatch):
 
     out = tmp_path / "new" / "folder" / "c.nc"  # made before the work
     robochaos.continuation("pd", "Kv", (4.0, 3.9), {"Kp": 54}, out=out)
+    assert not journal.lock_path(out).exists()
     first = _file_set(out)
     meta = json.loads(first["c.meta.json"])
     assert set(meta["files"]) == {"c.nc", "c.csv", "c.events.csv", "c.png"}
