@@ -5,6 +5,8 @@ PY      ?= python3.11
 VENV    ?= .venv
 BIN     := $(VENV)/bin
 STAMP   := $(VENV)/.installed-$(subst /,_,$(PY))
+# the tests run on every core, up to 4 (pytest-xdist; `make test TEST_JOBS=0` runs them in this process)
+TEST_JOBS ?= $(shell $(PY) -c "import os; print(min(4, os.cpu_count() or 1))")
 # the lint needs only ruff: a venv of its own, so `make lint` runs in seconds on a fresh clone
 LVENV   ?= .venv-lint
 LSTAMP  := $(LVENV)/.installed-$(subst /,_,$(PY))
@@ -38,10 +40,10 @@ lint: $(LSTAMP)  ## ruff: the lint rules and the format check of pyproject.toml 
 	$(LVENV)/bin/ruff format --check .
 
 test: lint $(STAMP)  ## lint, then the fast test set (what CI runs)
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q -n $(TEST_JOBS)
 
 test-all: lint $(STAMP)  ## lint, then every test, the slow numerical checks included
-	$(BIN)/python -m pytest -q -m ''
+	$(BIN)/python -m pytest -q -n $(TEST_JOBS) -m ''
 
 figures: $(STAMP)  ## the main job: the paper's figures, tables and report into out/
 	$(BIN)/robochaos figures --out out

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import numpy as np
@@ -54,11 +55,13 @@ PREBUILD_FROM = 100  # tests collected: a run of the suite, not of one file, pre
 def prebuild(request):
     """Derive and compile the systems the suite loads, one process per core, beside the first tests
     (tests/prebuild.py); a test that needs a module being built waits on the cache's lock for it.
-    Only for a run of the suite (a run of a few tests builds what they need)."""
+    Only for a run of the suite (a run of a few tests builds what they need), and once for all of
+    pytest-xdist's workers."""
     import subprocess
     import sys
 
-    if len(request.session.items) < PREBUILD_FROM:
+    worker = os.environ.get("PYTEST_XDIST_WORKER", "gw0")  # one prebuild for all of xdist's workers
+    if len(request.session.items) < PREBUILD_FROM or worker != "gw0":
         yield None
         return
     proc = subprocess.Popen(

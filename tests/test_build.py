@@ -126,7 +126,7 @@ def test_the_engine_takes_its_status_codes_from_the_one_table(pd, monkeypatch):
     assert status.CODES[code][0] == "max_steps"
 
 
-@pytest.mark.parametrize("flags", ["-O0", "-O3"])
+@pytest.mark.parametrize("flags", ["-O0", pytest.param("-O3", marks=pytest.mark.slow)])
 def test_the_numbers_do_not_depend_on_how_the_kernels_were_built(flags, monkeypatch):
     """A spectrum and an orbit at -O0 and -O3 are the default build's, bit for bit (no contraction
     into fused multiply-adds, no fast-math). Each build sits in the normal cache under its own key."""
