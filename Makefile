@@ -40,10 +40,10 @@ lint: $(LSTAMP)  ## ruff: the lint rules and the format check of pyproject.toml 
 	$(LVENV)/bin/ruff format --check .
 
 test: lint $(STAMP)  ## lint, then the fast test set (what CI runs)
-	$(BIN)/python -m pytest -q -n $(TEST_JOBS)
+	$(BIN)/python -m pytest -q -n $(TEST_JOBS) --dist loadfile
 
 test-all: lint $(STAMP)  ## lint, then every test, the slow numerical checks included
-	$(BIN)/python -m pytest -q -n $(TEST_JOBS) -m ''
+	$(BIN)/python -m pytest -q -n $(TEST_JOBS) --dist loadfile -m ''
 
 figures: $(STAMP)  ## the main job: the paper's figures, tables and report into out/
 	$(BIN)/robochaos figures --out out

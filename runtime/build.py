@@ -31,9 +31,12 @@ from ..base.errors import RobochaosError
 from ..base.locks import exclusive
 from ..base.paths import cache_root
 from ..base.roots import MAX_DEGREE
+from .settings import MAX_NORM, MAX_STEPS
 from .status import engine_enum
 
-ENGINE = Path(__file__).with_name("engine.pxi")
+# the engine, in parts by job, included in this order after the kernels (runtime/engine/*.pxi)
+ENGINE_DIR = Path(__file__).with_name("engine")
+ENGINE_PARTS = ("integrator.pxi", "tangent.pxi", "linalg.pxi", "orbits.pxi", "continuation.pxi", "wrappers.pxi")
 ROOTS = Path(__file__).with_name("roots.pxi")  # the kernels' RealRoot finder
 KERNELS = "kernels.pxi"
 PRELUDE = "prelude.pxi"  # the engine's ST_* codes (runtime/status.py) and MAX_ROOT_DEGREE, for each build
@@ -123,14 +126,24 @@ def _version_of(compiler: tuple) -> str:
 
 
 def prelude() -> str:
-    """What the build writes before the root finder, the kernels and the engine: the status codes
-    and the root finder's buffer size, each from its one Python definition."""
-    return engine_enum() + f"cdef enum:\n    MAX_ROOT_DEGREE = {MAX_DEGREE}\n"
+    """What the build writes before the root finder, the kernels and the engine: the status codes,
+    the root finder's buffer size and the integrator's limits (the wrappers' defaults), each from
+    its one Python definition."""
+    return (
+        engine_enum()
+        + f"cdef enum:\n    MAX_ROOT_DEGREE = {MAX_DEGREE}\n"
+        + f"MAX_NORM = {MAX_NORM!r}\nMAX_STEPS = {MAX_STEPS!r}\n"
+    )
 
 
 def engine_digest() -> str:
-    """The sha256 of the engine source (runtime/engine.pxi, runtime/roots.pxi) and its prelude."""
-    return hashlib.sha256(ENGINE.read_bytes() + ROOTS.read_bytes() + prelude().encode()).hexdigest()
+    """The sha256 of the engine source (runtime/engine/*.pxi, runtime/roots.pxi) and its prelude."""
+    return hashlib.sha256(engine_source().encode() + ROOTS.read_bytes() + prelude().encode()).hexdigest()
+
+
+def engine_source() -> str:
+    """The engine's parts, in their order."""
+    return "".join((ENGINE_DIR / part).read_text() for part in ENGINE_PARTS)
 
 
 def build_key(kernels_text: str) -> str:
@@ -141,7 +154,7 @@ def build_key(kernels_text: str) -> str:
         kernels_text,
         prelude(),
         ROOTS.read_text(),
-        ENGINE.read_text(),
+        engine_source(),
         DIRECTIVES,
         " ".join(CFLAGS),
         " ".join(_extra_flags()),
@@ -194,10 +207,11 @@ def _compile(system_dir: Path, kernels_text: str, name: str, target: Path):
     print(f"robochaos: compiling the kernels of {label} (once; cached in {cache_dir()})", file=sys.stderr, flush=True)
     folder = Path(tempfile.mkdtemp(prefix=f"build-{name}-", dir=cache_dir()))
     (folder / KERNELS).write_text(kernels_text)
-    shutil.copyfile(ENGINE, folder / ENGINE.name)
+    for part in ENGINE_PARTS:
+        shutil.copyfile(ENGINE_DIR / part, folder / part)
     shutil.copyfile(ROOTS, folder / ROOTS.name)
     (folder / PRELUDE).write_text(prelude())
-    includes = (PRELUDE, ROOTS.name, KERNELS, ENGINE.name)
+    includes = (PRELUDE, ROOTS.name, KERNELS, *ENGINE_PARTS)
     (folder / f"{name}.pyx").write_text(DIRECTIVES + "\n" + "".join(f'include "{f}"\n' for f in includes))
     _run("cythonizing", [sys.executable, "-m", "cython", "-3", f"{name}.pyx", "-o", f"{name}.c"], folder)
     include = sysconfig.get_paths()["include"]

@@ -37,7 +37,7 @@ from .settings import IntegrationSettings, setting
 # Benettin's settings, with the integrator's (runtime/settings.py): a transient of 200 and a window
 # of 2000 in tau (about 320 forcing periods for the robots), in ten blocks for a usable standard
 # error; a re-orthonormalisation at least once per unit of time, sooner wherever the tangent
-# vectors' growth or conditioning needs it (engine.pxi QR_BOUND); stop_min_blocks 0, the whole
+# vectors' growth or conditioning needs it (runtime/engine/tangent.pxi QR_BOUND); stop_min_blocks 0, the whole
 # window (from 2 on, the run stops after any block from that one on where the largest exponent's
 # mean over the blocks so far is beyond +-stop_delta by stop_k standard errors with its last block
 # on the same side: a sequential rule, 4 standard errors, not 3, for the repeated looks);
@@ -227,6 +227,11 @@ def lyapunov_spectrum(
     )
 
 
+def _integration(s: dict) -> dict:
+    """The integrator's settings (rtol, atol, max_norm, max_steps) of settings `s`, as keywords."""
+    return {k: s[k] for k in IntegrationSettings.names()}
+
+
 def benettin(model: Model, c, y0, s: dict, record: bool) -> dict:
     """Benettin's run over the window: the exponents, their errors and the block statistics."""
     m, nblocks = int(s["exponents"]), int(s["blocks"])
@@ -234,20 +239,15 @@ def benettin(model: Model, c, y0, s: dict, record: bool) -> dict:
     raw = model.kernels.lyapunov(
         c,
         y0,
-        0.0,
-        float(s["transient"]),
-        float(s["t_end"]),
-        m,
-        float(s["rtol"]),
-        float(s["atol"]),
-        float(s["qr_interval"]),
-        nblocks,
-        float(s["max_norm"]),
-        int(s["max_steps"]),
-        cap,
-        int(s["stop_min_blocks"]),
-        float(s["stop_k"]),
-        float(s["stop_delta"]),
+        t0=0.0,
+        transient=s["transient"],
+        t_end=s["t_end"],
+        m=m,
+        nblocks=nblocks,
+        record=cap,
+        stop_min=s["stop_min_blocks"],
+        **_integration(s),
+        **{k: s[k] for k in ("qr_interval", "stop_k", "stop_delta")},
     )
     window = s["t_end"] - s["transient"]
     settling, blocks = None, []
@@ -293,9 +293,7 @@ def settled_orbit(model: Model, c, y0, s: dict):
     if T is None or not (math.isfinite(T) and T > 0):
         return None
     ta = float(s["transient"])
-    Y, code, _, nsteps, *_ = model.kernels.integrate(
-        c, y0, [0.0, ta, ta + T], float(s["rtol"]), float(s["atol"]), 0.0, float(s["max_norm"]), int(s["max_steps"])
-    )
+    Y, code, _, nsteps, *_ = model.kernels.integrate(c, y0, [0.0, ta, ta + T], **_integration(s))
     if code != st.OK or not np.max(np.abs(Y[2] - Y[1])) <= ORBIT_RETURN_TOL * state_scale(Y[1]):
         return None
     sh = Shooter(
@@ -329,17 +327,17 @@ def on_orbit(model: Model, c, s: dict, x, lam, nsteps: int) -> dict:
     raw = model.kernels.lyapunov(
         c,
         x,
-        ta,
-        0.0,
-        ta + T,
-        1,
-        float(s["rtol"]),
-        float(s["atol"]),
-        float(s["qr_interval"]),
-        2,
-        float(s["max_norm"]),
-        int(s["max_steps"]),
-        0,
+        t0=ta,
+        transient=0.0,
+        t_end=ta + T,
+        m=1,
+        nblocks=2,
+        record=0,
+        stop_min=0,
+        qr_interval=s["qr_interval"],
+        stop_k=s["stop_k"],
+        stop_delta=s["stop_delta"],
+        **_integration(s),
     )
     return dict(
         lam=lam,

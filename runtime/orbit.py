@@ -125,6 +125,11 @@ class PeriodicOrbit:
         }
 
 
+def limits(s: dict) -> dict:
+    """The flow's tolerances and limits of orbit settings `s`, as the engine's keywords."""
+    return {k: s[k] for k in ("rtol", "atol", "max_norm", "max_steps")}
+
+
 def check_settings(settings: dict) -> dict:
     """The orbit settings with their defaults, every value checked (OrbitSettings)."""
     return OrbitSettings.of(settings).as_dict()
@@ -155,7 +160,7 @@ class Shooter:
         """Damped Newton on P(x) - x, P the flow map over kT or, where `half`, the half-period map
         H(x) = S phi(t0, t0 + kT/2, x) of a symmetric system (its fixed points are the symmetric
         orbits, at half the cost of a step): (x, DP at x, residual, iterations, status code,
-        t_stop). Compiled, without the GIL (engine.pxi `shoot`): no step longer than
+        t_stop). Compiled, without the GIL (runtime/engine/orbits.pxi `_shoot`): no step longer than
         max(1, max|x|), each halved up to three times until the residual falls; it stops where
         Phi - I is singular."""
         s = self.s
@@ -165,13 +170,8 @@ class Shooter:
             self.t0,
             self.k * self.T / 2 if half else self.k * self.T,
             self.signs() if half else None,
-            float(s["rtol"]),
-            float(s["atol"]),
-            float(s["tol"]),
-            int(s["max_iter"]),
-            float(s["max_start_residual"]),
-            float(s["max_norm"]),
-            int(s["max_steps"]),
+            max_start=s["max_start_residual"],
+            **{k: s[k] for k in ("rtol", "atol", "tol", "max_iter", "max_norm", "max_steps")},
         )
         self.nsteps += nsteps
         return x, Phi, r, iters, code, t_stop
@@ -184,10 +184,7 @@ class Shooter:
             x,
             self.t0,
             self.t0 + (self.k * self.T if duration is None else duration),
-            float(s["rtol"]),
-            float(s["atol"]),
-            float(s["max_norm"]),
-            int(s["max_steps"]),
+            **limits(s),
         )
         self.nsteps += nsteps
         return y1, Phi, code, t_stop
@@ -211,11 +208,10 @@ class Shooter:
             self.c,
             x,
             times,
-            float(s["transient_rtol" if transient else "rtol"]),
-            float(s["transient_atol" if transient else "atol"]),
-            0.0,
-            float(s["max_norm"]),
-            int(s["max_steps"]),
+            s["transient_rtol" if transient else "rtol"],
+            s["transient_atol" if transient else "atol"],
+            max_norm=s["max_norm"],
+            max_steps=s["max_steps"],
         )
         self.nsteps += nsteps
         return Y, code, t_stop
@@ -255,7 +251,7 @@ def halves(sh: Shooter) -> bool:
 
 def symmetry_of(sh: Shooter, x) -> tuple[bool | None, np.ndarray | None]:
     """(whether the orbit through x is symmetric, its half-period map's multipliers if it is);
-    (None, None) where no symmetry applies (compiled, engine.pxi `symmetry`)."""
+    (None, None) where no symmetry applies (compiled, runtime/engine/orbits.pxi `_symmetry`)."""
     if not halves(sh):
         return None, None
     s = sh.s
@@ -265,11 +261,8 @@ def symmetry_of(sh: Shooter, x) -> tuple[bool | None, np.ndarray | None]:
         sh.t0,
         sh.k * sh.T / 2,
         sh.signs(),
-        float(s["rtol"]),
-        float(s["atol"]),
-        SYMMETRY_TOL,
-        float(s["max_norm"]),
-        int(s["max_steps"]),
+        sym_tol=SYMMETRY_TOL,
+        **limits(s),
     )
     sh.nsteps += nsteps
     return symmetry_verdict(flag, DH)
@@ -294,7 +287,7 @@ def half_period_map(sh: Shooter, x):
 
 def harmonics(sh: Shooter, x, n_harmonics: int, samples: int, symmetric: bool = False):
     """Amplitudes of harmonics 0..n_harmonics (of 1/(kT)) and max |x_i| over one orbit, from
-    `samples` per forcing period (compiled, engine.pxi `harmonics`); a symmetric orbit's second
+    `samples` per forcing period (compiled, runtime/engine/orbits.pxi `_harmonics`); a symmetric orbit's second
     half is S times its first (half the integration)."""
     m, s = samples * sh.k, sh.s
     F, amp, _, nsteps = sh.model.kernels.harmonics(
@@ -305,10 +298,7 @@ def harmonics(sh: Shooter, x, n_harmonics: int, samples: int, symmetric: bool = 
         m,
         n_harmonics,
         sh.signs() if symmetric and m % 2 == 0 else None,
-        float(s["rtol"]),
-        float(s["atol"]),
-        float(s["max_norm"]),
-        int(s["max_steps"]),
+        **limits(s),
     )
     sh.nsteps += nsteps
     return F, amp

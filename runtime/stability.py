@@ -1,6 +1,6 @@
 """Fixed points of an autonomous slow flow and their Routh-Hurwitz verdict (paper eq. 29-35).
 
-Fixed points: damped Newton iterations, compiled and without the GIL (engine.pxi `newton`), from
+Fixed points: damped Newton iterations, compiled and without the GIL (runtime/engine/wrappers.pxi `newton`), from
 seeded random starts (radii log-uniform, so both small and large amplitudes are tried), deduplicated, each
 reported with its residual. Stability: the characteristic polynomial det(lambda I - J) =
 a4 lambda^4 + ... + a0 (eq. 30-31), the Hurwitz determinants and h1, h2, h3 (eq. 33-35); for a

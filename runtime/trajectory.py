@@ -46,7 +46,7 @@ def trajectory(model: Model, times, params: dict | None = None, start="rest", **
     c = model.constants(params)
     y0 = model.start(start, c)
     Y, code, t_stop, *_ = model.kernels.integrate(
-        c, y0, t, float(s["rtol"]), float(s["atol"]), 0.0, float(s["max_norm"]), int(s["max_steps"])
+        c, y0, t, s["rtol"], s["atol"], max_norm=s["max_norm"], max_steps=s["max_steps"]
     )
     name, message = st.describe(code, t_stop)
     return Trajectory(

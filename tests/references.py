@@ -9,6 +9,10 @@ from robochaos.derive.mms.engine import solve
 from robochaos.derive.mms.forms import slow_flow_system
 from robochaos.runtime.model import Model
 
+# the step budget of the long reference runs, a guard only: at rtol 1e-11 over 6e4 tau the PD robot
+# takes about 1e7 steps, past the maps' MAX_STEPS (4e6), which the engine's integrate defaults to
+LONG_RUN = 100_000_000
+
 
 def sympy_functions(system):
     """Plain sympy/numpy evaluation of a System, constant by constant (no nested substitution)."""
@@ -61,11 +65,13 @@ def superharmonic_response(full, slow, values, settle):
     """|x1 + i y1| of the slow flow at `settle`, and the full equations' |Fourier coefficients| of
     theta1 at 3 and at 1 (times the forcing frequency, 1 in the robots' time) over the ten forcing
     periods after it, both started at rest."""
-    Y, status, *_ = slow.kernels.integrate(slow.constants(values), np.zeros(slow.n), [0.0, settle], 1e-11, 1e-14)
+    Y, status, *_ = slow.kernels.integrate(
+        slow.constants(values), np.zeros(slow.n), [0.0, settle], 1e-11, 1e-14, max_steps=LONG_RUN
+    )
     assert status == 0
     times = settle + np.linspace(0, 20 * np.pi, 20000, endpoint=False)
     Yf, status, *_ = full.kernels.integrate(
-        full.constants(values), np.zeros(full.n), np.concatenate([[0.0], times]), 1e-11, 1e-13
+        full.constants(values), np.zeros(full.n), np.concatenate([[0.0], times]), 1e-11, 1e-13, max_steps=LONG_RUN
     )
     assert status == 0
     theta1 = Yf[1:, 0]

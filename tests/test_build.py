@@ -36,9 +36,11 @@ def test_key_is_stable_and_covers_the_engine_and_the_opt_in_flags(pd, tmp_path, 
     monkeypatch.setenv("ROBOCHAOS_CFLAGS", "-march=native")
     assert build.build_key(text) != key
     monkeypatch.delenv("ROBOCHAOS_CFLAGS")
-    engine = tmp_path / "engine.pxi"
-    engine.write_text(build.ENGINE.read_text() + "\n# another engine\n")
-    monkeypatch.setattr(build, "ENGINE", engine)
+    engine = tmp_path / "engine"
+    shutil.copytree(build.ENGINE_DIR, engine)
+    with open(engine / build.ENGINE_PARTS[-1], "a") as fh:
+        fh.write("\n# another engine\n")
+    monkeypatch.setattr(build, "ENGINE_DIR", engine)
     assert build.build_key(text) != key
 
 
@@ -105,7 +107,7 @@ def test_another_compiler_command_builds_a_working_module(private_cache, pd):
 
 
 def test_the_engine_takes_its_status_codes_from_the_one_table(pd, monkeypatch):
-    """engine.pxi defines no ST_* itself and uses only codes of runtime/status.py, whose enum is
+    """The engine defines no ST_* itself and uses only codes of runtime/status.py, whose enum is
     written into every build (so a new code cannot be added to one side only); a changed table
     changes the build key and the engine digest. The compiled module answers with those codes:
     a step budget of 10 is `max_steps`."""
@@ -113,7 +115,7 @@ def test_the_engine_takes_its_status_codes_from_the_one_table(pd, monkeypatch):
 
     from robochaos.runtime import status
 
-    engine = build.ENGINE.read_text()
+    engine = build.engine_source()
     assert not re.search(r"^\s*ST_\w+\s*=", engine, re.M)
     assert set(re.findall(r"\bST_\w+\b", engine)) <= set(re.findall(r"\bST_\w+\b", status.engine_enum()))
     text = (pd.directory / "kernels.pxi").read_text()
@@ -122,8 +124,15 @@ def test_the_engine_takes_its_status_codes_from_the_one_table(pd, monkeypatch):
     assert build.build_key(text) != key and build.engine_digest() != digest
     monkeypatch.delitem(status.CODES, 6)
     c = pd.constants({"Kp": 54.0, "Kv": 1.0})
-    *_, code, _t, _n = pd.kernels.flow(c, pd.start("rest", c), 0.0, 100.0, 1e-8, 1e-10, 1e8, 10)
+    *_, code, _t, _n = pd.kernels.flow(c, pd.start("rest", c), 0.0, 100.0, rtol=1e-8, atol=1e-10, max_steps=10)
     assert status.CODES[code][0] == "max_steps"
+
+
+def test_the_engine_is_in_parts_each_under_400_lines():
+    """runtime/engine/ holds the engine's parts by job, each under 400 lines, every one included."""
+    parts = sorted(p.name for p in build.ENGINE_DIR.glob("*.pxi"))
+    assert parts == sorted(build.ENGINE_PARTS)
+    assert all(len((build.ENGINE_DIR / p).read_text().splitlines()) < 400 for p in parts)
 
 
 @pytest.mark.parametrize("flags", ["-O0", pytest.param("-O3", marks=pytest.mark.slow)])

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import sympy as sp
 from conftest import ROOT
-from references import superharmonic_response
+from references import LONG_RUN, superharmonic_response
 
 from robochaos.derive.load import load_problem_file
 from robochaos.derive.mms.engine import solve
@@ -228,13 +228,15 @@ def _amplitudes(full, slow, eps, mu=0.5, F=1.0, sigma=0.3):
     values = {"w0": 1.0, "alpha": 1.0, "mu": mu * eps**2, "F": F * eps**3, "Omega": 1.0 + sigma * eps**2}
     settle = 25.0 / (mu * eps**2)
     c = slow.constants(values)
-    Y, status, *_ = slow.kernels.integrate(c, np.zeros(2), [0.0, settle], 1e-10, 1e-14)
+    Y, status, *_ = slow.kernels.integrate(c, np.zeros(2), [0.0, settle], 1e-10, 1e-14, max_steps=LONG_RUN)
     assert status == 0
     a_slow = 2 * np.hypot(*Y[-1])
     c = full.constants(values)
     period = 2 * np.pi / values["Omega"]
     times = settle + np.linspace(0, 5 * period, 2001)
-    Y, status, *_ = full.kernels.integrate(c, np.zeros(2), np.concatenate([[0.0], times]), 1e-11, 1e-14)
+    Y, status, *_ = full.kernels.integrate(
+        c, np.zeros(2), np.concatenate([[0.0], times]), 1e-11, 1e-14, max_steps=LONG_RUN
+    )
     assert status == 0
     return np.abs(Y[1:, 0]).max(), a_slow
 

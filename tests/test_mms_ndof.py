@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 import sympy as sp
 from conftest import ROOT, write_system_dir
-from references import assert_matches_sympy, compiled_slow_flow, sympy_functions
+from references import LONG_RUN, assert_matches_sympy, compiled_slow_flow, sympy_functions
 
 from robochaos.derive.load import load_problem_file
 from robochaos.derive.mms.engine import solve
@@ -204,13 +204,15 @@ def _chain_fourier(full, slows, eps, c=2.0, F=1.0, sigma=0.3):
     settle = 30.0 / (c * eps**2 / 4)
     amplitudes = []
     for slow in slows:
-        Y, status, *_ = slow.kernels.integrate(slow.constants(values), np.zeros(6), [0.0, settle], 1e-12, 1e-16)
+        Y, status, *_ = slow.kernels.integrate(
+            slow.constants(values), np.zeros(6), [0.0, settle], 1e-12, 1e-16, max_steps=LONG_RUN
+        )
         assert status == 0
         amplitudes.append(np.hypot(Y[-1, 2], Y[-1, 3]))
     period = 2 * np.pi / values["Omega"]
     times = settle + np.linspace(0, 10 * period, 4000, endpoint=False)
     Y, status, *_ = full.kernels.integrate(
-        full.constants(values), np.zeros(6), np.concatenate([[0.0], times]), 1e-12, 1e-16
+        full.constants(values), np.zeros(6), np.concatenate([[0.0], times]), 1e-12, 1e-16, max_steps=LONG_RUN
     )
     assert status == 0
     return abs(np.mean(Y[1:, 0] * np.exp(-1j * values["Omega"] * times))), amplitudes

@@ -464,7 +464,23 @@ TIGHT = {"rtol": 1e-10, "atol": 1e-12, "tol": 1e-9}
 def _continue(pd, history, hp, signs, half, kvs=LINE_KV):
     """engine `continue_line` over PD at Kp = 54 along `kvs`, at the orbit defaults' accuracy."""
     C = np.array([pd.constants({"Kp": 54.0, "Kv": kv}) for kv in kvs])
-    return pd.kernels.continue_line(C, kvs, history, hp, 0.0, 1, signs, half, 1e-10, 1e-12, 1e-9, 8, 64, 5, 1e-7)
+    return pd.kernels.continue_line(
+        C,
+        kvs,
+        history,
+        hp,
+        t0=0.0,
+        k=1,
+        signs=signs,
+        half=half,
+        rtol=1e-10,
+        atol=1e-12,
+        tol=1e-9,
+        max_iter=8,
+        m=64,
+        nh=5,
+        sym_tol=1e-7,
+    )
 
 
 def test_the_compiled_continuation_is_shooting_point_by_point():

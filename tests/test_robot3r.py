@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 import sympy as sp
 from conftest import ROOT
-from references import compiled_slow_flow, superharmonic_response
+from references import LONG_RUN, compiled_slow_flow, superharmonic_response
 
 from robochaos.derive.load import load_problem_file
 
@@ -38,7 +38,7 @@ def test_free_motion_conserves_the_kinetic_energy(robot):
     p = full.parameter_vector(values)
     y0 = np.array([0.3, -0.7, 1.1, 1.5, -2.0, 2.5])
     times = np.linspace(0.0, 20.0, 201)
-    Y, status, *_ = full.kernels.integrate(c, y0, times, 1e-12, 1e-14)
+    Y, status, *_ = full.kernels.integrate(c, y0, times, 1e-12, 1e-14, max_steps=LONG_RUN)
     assert status == 0
     energy = [0.5 * y[3:] @ np.array(M(*p, *y[:3]), float) @ y[3:] for y in Y]
     assert np.ptp(energy) < 1e-9 * energy[0]

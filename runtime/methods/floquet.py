@@ -212,8 +212,8 @@ def neighbour_settings(settings: dict) -> dict:
 
 
 def continued_run(full, params_list, history, axis: str, settings) -> tuple[list[dict], bool]:
-    """The leading points of a line that the orbits before them continue to, compiled (engine.pxi
-    `continue_line`, one call without the GIL). `history`: up to PREDICTOR_ORBITS orbits (their
+    """The leading points of a line that the orbits before them continue to, compiled
+    (runtime/engine/continuation.pxi, one call without the GIL). `history`: up to PREDICTOR_ORBITS orbits (their
     parameters, state and symmetry), nearest first, each continued from the next; a point's Newton
     starts from the state the polynomial through them predicts at its value of `axis`, and from
     the nearest orbit where that fails; on the half-period map where that orbit is symmetric.
@@ -240,19 +240,14 @@ def continued_run(full, params_list, history, axis: str, settings) -> tuple[list
         [float(params[axis]) for params in params_list[: len(rows)]],
         [h["state"] for h in history],
         [float(h["params"][axis]) for h in history],
-        0.0,
-        1,
-        sym["signs"] if halves else None,
-        half,
-        float(s["rtol"]),
-        float(s["atol"]),
-        float(s["tol"]),
-        int(s["max_iter"]),
-        int(s["samples"]),
-        int(s["harmonics"]),
-        SYMMETRY_TOL,
-        float(s["max_norm"]),
-        int(s["max_steps"]),
+        t0=0.0,
+        k=1,
+        signs=sym["signs"] if halves else None,
+        half=half,
+        m=s["samples"],
+        nh=s["harmonics"],
+        sym_tol=SYMMETRY_TOL,
+        **{key: s[key] for key in ("rtol", "atol", "tol", "max_iter", "max_norm", "max_steps")},
     )
     records = []
     for j in range(out["n"]):

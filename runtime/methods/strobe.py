@@ -50,8 +50,7 @@ class Strobe(PointMethod):
             times,
             settings["rtol"],
             settings["atol"],
-            0.0,
-            settings["max_norm"],
-            settings["max_steps"],
+            max_norm=settings["max_norm"],
+            max_steps=settings["max_steps"],
         )
         return {keys.strobe(s, k): float(Y[1 + k, i]) for i, s in enumerate(model.states) for k in range(n)}
