@@ -3,7 +3,11 @@
 Problem (issue 2): PD at (Kp, Kv) = (54, 1), Omega = 2, start at rest, transient tau = 200, then
 tau = 2000 of averaging, rtol = atol = 1e-8, re-orthonormalisation every unit of tau.
 
-- robochaos: the generated kernels and the compiled Dormand-Prince 5(4) engine.
+- robochaos: the generated kernels and the compiled Dormand-Prince 5(4) engine, one thread.
+- a plain loop (benchmarks/plain_loop.pxi): the same algorithm (Dormand-Prince 5(4) with the
+  variational equations of the same kernels, the same step control, Gram-Schmidt every unit of
+  tau) with none of the engine's extras, compiled with the same flags: the engine's overhead is
+  the ratio (issue 24: at most 1.2).
 - scipy: solve_ivp(DOP853) on a sympy-lambdified right-hand side with its variational
   equations, one call per re-orthonormalisation interval (what a plain user writes).
 - JiTCODE: jitcode_lyap, module built with simplify=False, its `dopri5` integrator.
@@ -47,6 +51,22 @@ def bench_robochaos(model, repeats=5):
         )
         times.append(time.perf_counter() - t0)
     return min(times), res
+
+
+def bench_plain_loop(model, repeats=5):
+    """The plain loop's spectrum and steps, the best of `repeats`, built with the engine's flags."""
+    from pathlib import Path
+
+    from robochaos.runtime import build
+
+    loop = build.load(model.directory, [Path(__file__).with_name("plain_loop.pxi")])
+    c = model.constants(PARAMS)
+    times, out = [], None
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        out = loop.plain_spectrum(c, TRANSIENT, WINDOW, QR, TOL, TOL)
+        times.append(time.perf_counter() - t0)
+    return min(times), out
 
 
 def bench_scipy(tau, states, rhs, window):
@@ -131,6 +151,12 @@ def main():
         f"evaluations {nfev}, {1e9 * t_rc / nfev:.0f} ns per evaluation "
         f"(~{ops} operations, {trig} sin/cos, per evaluation of f and J V)"
     )
+
+    t_pl, (lam_pl, steps_pl) = bench_plain_loop(model)
+    print(
+        f"plain loop: {t_pl:8.3f} s  exponents {np.round(lam_pl, 4)}  steps {steps_pl} (the same algorithm, no extras)"
+    )
+    print(f"ratio robochaos / plain loop: {t_rc / t_pl:6.2f}x (aim: at most 1.2)")
 
     t_jc, t_build, lam_jc = bench_jitcode(tau, states, rhs)
     print(f"JiTCODE   : {t_jc:8.3f} s  exponents {np.round(lam_jc, 4)}  (module build {t_build:.1f} s, not counted)")

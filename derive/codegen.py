@@ -40,7 +40,7 @@ class KernelSource:
     jacobian: Block
     variational: Block
     var_rows: tuple[str, ...]  # dV[i*m + k] = sum_j J_ij V_j, the tangent product row by row
-    divergence: Block
+    var_div: str  # div[0] = the trace of J, from the same locals
     errors: Block
     starts: Block
 
@@ -187,7 +187,10 @@ def derive_kernels(system: System) -> KernelSource:
         terms = [f"V[{j}*m + k]" if J[i, j] == 1 else f"J_{i}_{j}*V[{j}*m + k]" for ii, j in nonzero if ii == i]
         rows.append(wrap(f"dV[{i}*m + k]", " + ".join(terms) if terms else "0.0", 8))
 
-    divergence = _cse_block(printer, [J.trace()], ["div"], avoid)
+    # the trace of J from the same locals, for the divergence integral of a full spectrum (written
+    # where the engine asks for it: no second kernel recomputes the Jacobian)
+    diagonal = ["1.0" if J[i, i] == 1 else f"J_{i}_{i}" for i in range(n) if J[i, i] != 0]
+    var_div = wrap("div[0]", " + ".join(diagonal) if diagonal else "0.0", 8)
     errors = _cse_block(printer, [e for _, e in system.errors], [f"err[{i}]" for i in range(len(system.errors))], avoid)
     start_exprs = [v for _, s in system.starts for v in s]
     starts = _cse_block(const_printer, start_exprs, [f"out[{i}]" for i in range(len(start_exprs))], avoid)
@@ -204,7 +207,7 @@ def derive_kernels(system: System) -> KernelSource:
         jacobian=jacobian,
         variational=variational,
         var_rows=tuple(rows),
-        divergence=divergence,
+        var_div=var_div,
         errors=errors,
         starts=starts,
     )

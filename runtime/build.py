@@ -141,12 +141,16 @@ def engine_digest() -> str:
     return hashlib.sha256(engine_source().encode() + ROOTS.read_bytes() + prelude().encode()).hexdigest()
 
 
-def engine_source() -> str:
-    """The engine's parts, in their order."""
-    return "".join((ENGINE_DIR / part).read_text() for part in ENGINE_PARTS)
+def engine_source(parts=None) -> str:
+    """The engine's parts (or other sources compiled after the kernels), in their order."""
+    return "".join(Path(p).read_text() for p in (parts or engine_parts()))
 
 
-def build_key(kernels_text: str) -> str:
+def engine_parts() -> list[Path]:
+    return [ENGINE_DIR / part for part in ENGINE_PARTS]
+
+
+def build_key(kernels_text: str, parts=None) -> str:
     import Cython
 
     h = hashlib.sha256()
@@ -154,7 +158,7 @@ def build_key(kernels_text: str) -> str:
         kernels_text,
         prelude(),
         ROOTS.read_text(),
-        engine_source(),
+        engine_source(parts),
         DIRECTIVES,
         " ".join(CFLAGS),
         " ".join(_extra_flags()),
@@ -176,23 +180,27 @@ def _run(step, command, cwd):
         raise BuildError(step, command, (proc.stdout + proc.stderr).strip(), cwd)
 
 
-def build(system_dir) -> Path:
-    """The path of the compiled module for the kernels in `system_dir`, building it if needed."""
+def build(system_dir, parts=None) -> Path:
+    """The path of the compiled module for the kernels in `system_dir`, building it if needed.
+    `parts`: the sources compiled after the kernels, the engine's by default (a benchmark's
+    baseline compiles its own loop with the same kernels, flags and cache)."""
     system_dir = Path(system_dir)
+    parts = [Path(p) for p in (parts or engine_parts())]
     kernels_text = (system_dir / KERNELS).read_text()
-    key = build_key(kernels_text)
-    name = f"rc_{system_dir.name}_{key[:20]}"
+    key = build_key(kernels_text, parts)
+    tag = "" if parts == engine_parts() else "_" + parts[-1].stem
+    name = f"rc_{system_dir.name}{tag}_{key[:20]}"
     suffix = sysconfig.get_config_var("EXT_SUFFIX") or ".so"
     target = cache_dir() / (name + suffix)
     if _verified(target):
         return target
     with exclusive(target.with_name(target.name + ".building")):  # another process building it: wait for it
         if not _verified(target):
-            _compile(system_dir, kernels_text, name, target)
+            _compile(system_dir, kernels_text, parts, name, target)
     return target
 
 
-def _compile(system_dir: Path, kernels_text: str, name: str, target: Path):
+def _compile(system_dir: Path, kernels_text: str, parts: list[Path], name: str, target: Path):
     """Cythonize, compile and link the module `name` in a private folder, then move it into place."""
     suffix = sysconfig.get_config_var("EXT_SUFFIX") or ".so"
     if target.exists():
@@ -207,11 +215,11 @@ def _compile(system_dir: Path, kernels_text: str, name: str, target: Path):
     print(f"robochaos: compiling the kernels of {label} (once; cached in {cache_dir()})", file=sys.stderr, flush=True)
     folder = Path(tempfile.mkdtemp(prefix=f"build-{name}-", dir=cache_dir()))
     (folder / KERNELS).write_text(kernels_text)
-    for part in ENGINE_PARTS:
-        shutil.copyfile(ENGINE_DIR / part, folder / part)
+    for part in parts:
+        shutil.copyfile(part, folder / part.name)
     shutil.copyfile(ROOTS, folder / ROOTS.name)
     (folder / PRELUDE).write_text(prelude())
-    includes = (PRELUDE, ROOTS.name, KERNELS, *ENGINE_PARTS)
+    includes = (PRELUDE, ROOTS.name, KERNELS, *(p.name for p in parts))
     (folder / f"{name}.pyx").write_text(DIRECTIVES + "\n" + "".join(f'include "{f}"\n' for f in includes))
     _run("cythonizing", [sys.executable, "-m", "cython", "-3", f"{name}.pyx", "-o", f"{name}.c"], folder)
     include = sysconfig.get_paths()["include"]
@@ -246,9 +254,9 @@ def _verified(target: Path) -> bool:
         return False
 
 
-def load(system_dir):
-    """Build (if needed) and import the kernels of `system_dir`, by path."""
-    path = build(system_dir)
+def load(system_dir, parts=None):
+    """Build (if needed) and import the kernels of `system_dir` (with `parts`, as `build`), by path."""
+    path = build(system_dir, parts)
     if path not in _loaded:
         name = path.name.split(".")[0]
         spec = importlib.util.spec_from_file_location(name, path)

@@ -2,7 +2,7 @@
 # system: model_based - 2R planar robot under model-based computed-torque control (Reddy and Ghosal, eq. 4-5, 10-11)
 # source: derive/models/model_based.py
 # inputs sha256: ff7cb08e6010b9a9c11dfc46f23b8b43401578658d4baf654bb6057a82095fcb
-# sympy 1.14.0, templates sha256: 414e6b7e8a4ca8ecbe010e53fbe9967bfef6b7e904b5c95a6d3497dcae670edc
+# sympy 1.14.0, templates sha256: 4c57de5ef22959e8ac1014f0fea4a8b57eb2a832e953c390f789aa66f4dee873
 #
 # Kernels over slots: t the time, y[0..N-1] the states (theta1, theta2, dtheta1, dtheta2),
 # c[0..NC-1] the constants, read by name (c[C_<name>], the enum below): NP parameters, then the
@@ -157,8 +157,9 @@ cdef inline void _jacobian(double t, const double *y, const double *c, double *j
 
 
 cdef inline void _variational(double t, const double *y, const double *V, int m, const double *c,
-                              double *dy, double *dV) noexcept nogil:
-    """dy = f(t, y) and dV = J(t, y) V for m tangent vectors, V[j*m + k] component j of vector k."""
+                              double *dy, double *dV, double *div) noexcept nogil:
+    """dy = f(t, y) and dV = J(t, y) V for m tangent vectors, V[j*m + k] component j of vector k;
+    where div is not NULL, div[0] = the trace of J (the local rate of phase-space volume change)."""
     cdef int k
     cdef double w0 = cos(y[1])
     cdef double w1 = (c[C_P2]*c[C_P2])*(c[C_P3]*c[C_P3])
@@ -219,30 +220,8 @@ cdef inline void _variational(double t, const double *y, const double *V, int m,
         dV[1*m + k] = V[3*m + k]
         dV[2*m + k] = J_2_0*V[0*m + k] + J_2_1*V[1*m + k] + J_2_2*V[2*m + k] + J_2_3*V[3*m + k]
         dV[3*m + k] = J_3_0*V[0*m + k] + J_3_1*V[1*m + k] + J_3_2*V[2*m + k] + J_3_3*V[3*m + k]
-
-cdef inline double _divergence(double t, const double *y, const double *c) noexcept nogil:
-    """The trace of the Jacobian: the local rate of phase-space volume change."""
-    cdef double div
-    cdef double w0 = cos(y[1])
-    cdef double w1 = c[C_P1] + c[C_P2]
-    cdef double w2 = 1.0/(-(c[C_P2]*c[C_P2])*(c[C_P3]*c[C_P3])*(w0*w0) + w1)
-    cdef double w3 = sin(y[1])
-    cdef double w4 = c[C_alpha2]*w3
-    cdef double w5 = y[3]*w4
-    cdef double w6 = c[C_alpha2]*w0
-    cdef double w7 = c[C_P2]*c[C_P3]
-    cdef double w8 = w0*w7
-    cdef double w9 = -w8 - 1
-    cdef double w10 = 2*y[2]
-    cdef double w11 = c[C_Kvn]*(c[C_alpha3] + w6)
-    cdef double w12 = y[3] + w10
-    div = (
-        w2*(-c[C_Kvn]*c[C_alpha3]*(w1 + 2*w8 + 1) + w9*(c[C_P2]*c[C_P3]*y[3]*w3
-        + c[C_P2]*c[C_P3]*w12*w3 - w11 - w12*w4 - w5)) + w2*(-c[C_Kvn]*(c[C_alpha1] + 2*w6)
-        + 2*c[C_P2]*c[C_P3]*y[3]*w3 - 2*w5 + w9*(2*c[C_alpha2]*y[2]*w3 - w10*w3*w7 - w11))
-    )
-
-    return div
+    if div != NULL:
+        div[0] = J_2_2 + J_3_3
 
 cdef inline void _errors(double t, const double *y, const double *c, double *err) noexcept nogil:
     """The tracking errors (theta1, theta2)."""

@@ -2,7 +2,7 @@
 # system: model_slowflow_paper - slow flow of the computed-torque 2R robot (paper variant)
 # source: derive/models/model_based_mms.py (variant paper)
 # inputs sha256: fe9a3e8d65e85dc0517c9210cc1742d16978ec019b3bfc6aeb600ddbced330af
-# sympy 1.14.0, templates sha256: 414e6b7e8a4ca8ecbe010e53fbe9967bfef6b7e904b5c95a6d3497dcae670edc
+# sympy 1.14.0, templates sha256: 4c57de5ef22959e8ac1014f0fea4a8b57eb2a832e953c390f789aa66f4dee873
 #
 # Kernels over slots: t the time, y[0..N-1] the states (x1, y1, x2, y2),
 # c[0..NC-1] the constants, read by name (c[C_<name>], the enum below): NP parameters, then the
@@ -971,8 +971,9 @@ cdef inline void _jacobian(double t, const double *y, const double *c, double *j
 
 
 cdef inline void _variational(double t, const double *y, const double *V, int m, const double *c,
-                              double *dy, double *dV) noexcept nogil:
-    """dy = f(t, y) and dV = J(t, y) V for m tangent vectors, V[j*m + k] component j of vector k."""
+                              double *dy, double *dV, double *div) noexcept nogil:
+    """dy = f(t, y) and dV = J(t, y) V for m tangent vectors, V[j*m + k] component j of vector k;
+    where div is not NULL, div[0] = the trace of J (the local rate of phase-space volume change)."""
     cdef int k
     cdef double w0 = (y[0]*y[0])
     cdef double w1 = c[C_J123]*w0
@@ -1034,13 +1035,8 @@ cdef inline void _variational(double t, const double *y, const double *V, int m,
         dV[1*m + k] = J_1_0*V[0*m + k] + J_1_1*V[1*m + k] + J_1_2*V[2*m + k] + J_1_3*V[3*m + k]
         dV[2*m + k] = J_2_0*V[0*m + k] + J_2_1*V[1*m + k] + J_2_2*V[2*m + k] + J_2_3*V[3*m + k]
         dV[3*m + k] = J_3_0*V[0*m + k] + J_3_1*V[1*m + k] + J_3_2*V[2*m + k] + J_3_3*V[3*m + k]
-
-cdef inline double _divergence(double t, const double *y, const double *c) noexcept nogil:
-    """The trace of the Jacobian: the local rate of phase-space volume change."""
-    cdef double div
-    div = -2*c[C_J121] - 2*c[C_J221]
-
-    return div
+    if div != NULL:
+        div[0] = J_0_0 + J_1_1 + J_2_2 + J_3_3
 
 cdef inline void _errors(double t, const double *y, const double *c, double *err) noexcept nogil:
     """The tracking errors (none)."""

@@ -2,7 +2,7 @@
 # system: pd - 2R planar robot under PD control (Reddy and Ghosal, eq. 8-9)
 # source: derive/models/pd.py
 # inputs sha256: 252b503390cf612455f81188a9282a25b9b4b18682161c2f18dc731d05ab7b3c
-# sympy 1.14.0, templates sha256: 414e6b7e8a4ca8ecbe010e53fbe9967bfef6b7e904b5c95a6d3497dcae670edc
+# sympy 1.14.0, templates sha256: 4c57de5ef22959e8ac1014f0fea4a8b57eb2a832e953c390f789aa66f4dee873
 #
 # Kernels over slots: t the time, y[0..N-1] the states (theta1, theta2, dtheta1, dtheta2),
 # c[0..NC-1] the constants, read by name (c[C_<name>], the enum below): NP parameters, then the
@@ -135,8 +135,9 @@ cdef inline void _jacobian(double t, const double *y, const double *c, double *j
 
 
 cdef inline void _variational(double t, const double *y, const double *V, int m, const double *c,
-                              double *dy, double *dV) noexcept nogil:
-    """dy = f(t, y) and dV = J(t, y) V for m tangent vectors, V[j*m + k] component j of vector k."""
+                              double *dy, double *dV, double *div) noexcept nogil:
+    """dy = f(t, y) and dV = J(t, y) V for m tangent vectors, V[j*m + k] component j of vector k;
+    where div is not NULL, div[0] = the trace of J (the local rate of phase-space volume change)."""
     cdef int k
     cdef double w0 = cos(y[1])
     cdef double w1 = (c[C_P2]*c[C_P2])*(c[C_P3]*c[C_P3])
@@ -189,25 +190,8 @@ cdef inline void _variational(double t, const double *y, const double *V, int m,
         dV[1*m + k] = V[3*m + k]
         dV[2*m + k] = J_2_0*V[0*m + k] + J_2_1*V[1*m + k] + J_2_2*V[2*m + k] + J_2_3*V[3*m + k]
         dV[3*m + k] = J_3_0*V[0*m + k] + J_3_1*V[1*m + k] + J_3_2*V[2*m + k] + J_3_3*V[3*m + k]
-
-cdef inline double _divergence(double t, const double *y, const double *c) noexcept nogil:
-    """The trace of the Jacobian: the local rate of phase-space volume change."""
-    cdef double div
-    cdef double w0 = cos(y[1])
-    cdef double w1 = c[C_P1] + c[C_P2]
-    cdef double w2 = 1.0/(-(c[C_P2]*c[C_P2])*(c[C_P3]*c[C_P3])*(w0*w0) + w1)
-    cdef double w3 = sin(y[1])
-    cdef double w4 = c[C_P2]*c[C_P3]
-    cdef double w5 = w0*w4
-    cdef double w6 = -w5 - 1
-    cdef double w7 = 2*y[2]
-    cdef double w8 = w3*w4
-    div = (
-        w2*(-c[C_Kvn]*(w1 + 2*w5 + 1) + w6*(y[3]*w8 + w8*(y[3] + w7))) + w2*(-c[C_Kvn]
-        + 2*c[C_P2]*c[C_P3]*y[3]*w3 - w6*w7*w8)
-    )
-
-    return div
+    if div != NULL:
+        div[0] = J_2_2 + J_3_3
 
 cdef inline void _errors(double t, const double *y, const double *c, double *err) noexcept nogil:
     """The tracking errors (theta1, theta2)."""

@@ -1,6 +1,6 @@
 # The numerical engine, part 1 of 6: the integrator. The engine is compiled together with one
 # system's generated kernels.pxi (which defines N, NP, NC, NERR, NSTART, TIME_RATE_SLOT,
-# PERIOD_SLOT and the _rhs, _jacobian, _variational, _divergence, _errors, _starts, _derived
+# PERIOD_SLOT and the _rhs, _jacobian, _variational (with the divergence), _errors, _starts, _derived
 # kernels), its parts included in order by runtime/build.py (ENGINE_PARTS): integrator,
 # tangent space (QR, Lyapunov), small dense linear algebra (LU, Newton), orbits (shooting,
 # symmetry, harmonics), continuation along a line, and the Python wrappers. Everything below the
@@ -75,10 +75,10 @@ cdef struct DP:
 cdef inline void _f(DP *s, double t, const double *Y, const double *c, double *dY) noexcept nogil:
     if s.m == 0:
         _rhs(t, Y, c, dY)
+    elif s.div:   # the divergence, the trace of J, from the variational kernel's own entries
+        _variational(t, Y, Y + N, s.m, c, dY, dY + N, dY + s.n - 1)
     else:
-        _variational(t, Y, Y + N, s.m, c, dY, dY + N)
-    if s.div:
-        dY[s.n - 1] = _divergence(t, Y, c)
+        _variational(t, Y, Y + N, s.m, c, dY, dY + N, NULL)
     s.nfev += 1
 
 

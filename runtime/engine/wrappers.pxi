@@ -50,13 +50,17 @@ def variational(double t, y, V, c):
     dy = np.empty(N)
     dV = np.empty(N * m)
     cdef double[::1] dyv = dy, dVv = dV
-    _variational(t, &yv[0], &Vv[0], m, &cv[0], &dyv[0], &dVv[0])
+    _variational(t, &yv[0], &Vv[0], m, &cv[0], &dyv[0], &dVv[0], NULL)
     return dy, dV.reshape(N, m)
 
 
 def divergence(double t, y, c):
+    """The trace of the Jacobian at (t, y), as the engine integrates it (the variational kernel's)."""
     cdef double[::1] yv = _vec(y, N, "y"), cv = _vec(c, NC, "c")
-    return _divergence(t, &yv[0], &cv[0])
+    cdef double dy[N]
+    cdef double div
+    _variational(t, &yv[0], &yv[0], 0, &cv[0], dy, dy, &div)
+    return div
 
 
 def errors(double t, y, c):
