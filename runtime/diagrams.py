@@ -1,6 +1,6 @@
 """The stroboscopic bifurcation diagram: a one-parameter `map --method strobe` (the state once per
 forcing period after a transient) drawn against the parameter, the largest Lyapunov exponent
-beneath it on the same axis, and continued branches (runtime/continuation.py) with their
+beneath it on the same axis, and continued branches (runtime/continuation/) with their
 bifurcation points laid over it."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Periodic orbits, Floquet multipliers and continuation (runtime/orbit.py, runtime/continuation.py),
+"""Periodic orbits, Floquet multipliers and continuation (runtime/orbit.py, runtime/continuation/),
 against closed forms (the forced linear oscillator, Nayfeh's Duffing frequency response), a second
 method (a long simulation, the Lyapunov exponent) and brackets found by plain shooting."""
 

@@ -10,17 +10,9 @@ from __future__ import annotations
 import numpy as np
 
 from .. import keys
-from ..orbit import (
-    ORBIT_DEFAULTS,
-    SYMMETRY_TOL,
-    OrbitSettings,
-    check_declarations,
-    converged,
-    orbit_base,
-    periodic_orbit,
-    stability,
-    symmetry_verdict,
-)
+from ..continuation import STEPPERS
+from ..continuation.line import HISTORY
+from ..orbit import ORBIT_DEFAULTS, OrbitSettings, periodic_orbit, stability
 from ..settings import ATOL, with_defaults
 from .base import FLOQUET_CLASSES, STATUSES, Field, PointMethod, blank
 
@@ -39,7 +31,7 @@ FloquetMapSettings = with_defaults(
     max_start_residual=1.0,
 )
 NEIGHBOUR_ITER = 5
-PREDICTOR_ORBITS = 3  # continuation's predictor: the quadratic through the last three orbits
+PREDICTOR_ORBITS = HISTORY  # the line stepper's predictor: the quadratic through the last three orbits
 
 
 class Floquet(PointMethod):
@@ -212,72 +204,11 @@ def neighbour_settings(settings: dict) -> dict:
 
 
 def continued_run(full, params_list, history, axis: str, settings) -> tuple[list[dict], bool]:
-    """The leading points of a line that the orbits before them continue to, compiled
-    (runtime/engine/continuation.pxi, one call without the GIL). `history`: up to PREDICTOR_ORBITS orbits (their
-    parameters, state and symmetry), nearest first, each continued from the next; a point's Newton
-    starts from the state the polynomial through them predicts at its value of `axis`, and from
-    the nearest orbit where that fails; on the half-period map where that orbit is symmetric.
-    Their fl_* fields, and whether the next point was tried (its Newton failed: `floquet_point`
-    takes it on)."""
-    sym = full.symmetry
-    halves = sym is not None and sym["shift"] == 0.5
-    half = bool(history[0]["symmetric"]) and halves
-    rows, bases = [], []
-    for params in params_list:  # a point whose constants or declarations fail is left to floquet_point
-        try:
-            p = full.parameter_vector(params)
-            c = full.kernels.derived(p)
-            check_declarations(full, c)
-        except Exception:
-            break
-        rows.append(c)
-        bases.append(orbit_base(full, p, 1))
-    if not rows:
-        return [], False
-    s = neighbour_settings(settings)
-    out = full.kernels.continue_line(
-        np.array(rows),
-        [float(params[axis]) for params in params_list[: len(rows)]],
-        [h["state"] for h in history],
-        [float(h["params"][axis]) for h in history],
-        t0=0.0,
-        k=1,
-        signs=sym["signs"] if halves else None,
-        half=half,
-        m=s["samples"],
-        nh=s["harmonics"],
-        sym_tol=SYMMETRY_TOL,
-        **{key: s[key] for key in ("rtol", "atol", "tol", "max_iter", "max_norm", "max_steps")},
-    )
-    records = []
-    for j in range(out["n"]):
-        if half:
-            symmetric, half_mult = True, None
-        elif halves:
-            symmetric, half_mult = symmetry_verdict(out["symmetric"][j], out["DH"][j])
-        else:
-            symmetric, half_mult = None, None
-        common = dict(
-            bases[j],
-            t0=0.0,
-            period=full.period(rows[j]),
-            residual=float(out["residual"][j]),
-            iterations=int(out["iterations"][j]),
-            boundary_tol=float(s["boundary_tol"]),
-        )
-        orb = converged(
-            common,
-            out["state"][j],
-            out["Phi"][j],
-            half,
-            symmetric,
-            half_mult,
-            out["harmonics"][j],
-            out["amplitude"][j],
-            int(out["nsteps"][j]),
-        )
-        records.append(floquet_record(full, orb, True))
-    return records, out["failed"]
+    """The fl_* fields of the leading points of a line that the orbits before them continue to
+    (runtime/continuation/line.py, the `line` stepper, compiled), and whether the next point was
+    tried (its Newton failed: `floquet_point` takes it on)."""
+    orbits, tried = STEPPERS["line"](full, neighbour_settings(settings)).run(params_list, history, axis)
+    return [floquet_record(full, orb, True) for orb in orbits], tried
 
 
 def floquet_point(full, params, start, settings, failed_neighbour=None) -> dict:

@@ -1,0 +1,152 @@
+"""Continuation of a branch of solutions in one parameter, with the bifurcations on it detected
+and located, for any problem that meets one contract.
+
+- problem.py: the contract, `BranchProblem` (residual, Jacobian, stability spectrum, test
+  functions, critical eigenvalue, classification, description), and what continuation makes of
+  it: a `Branch` with its `Event`s. Implemented by periodic orbits (orbits.py) and by fixed points
+  of an autonomous system such as a slow flow (fixed_points.py).
+- the steppers, in one registry (STEPPERS): `arclength` (arclength.py, pseudo-arclength with
+  events located by events.py: `continue`, `diagram`) and `line` (line.py, natural-parameter
+  continuation along given parameter values with a polynomial predictor, compiled for orbits:
+  the Floquet map's lines).
+- switching.py: the branches born at period doublings and pitchforks.
+
+A new problem (an augmented system for a bifurcation curve in two parameters, say) implements
+BranchProblem; a new stepper goes in a module of its own and a line of STEPPERS.
+"""
+
+from __future__ import annotations
+
+from .. import stability
+from ..model import Model, ParameterError
+from ..orbit import ORBIT_DEFAULTS, check_settings, periodic_orbit
+from .arclength import CONTINUATION_DEFAULTS, ContinuationSettings, PseudoArclength, _check, continue_branch
+from .fixed_points import FixedPointProblem
+from .line import LineStepper
+from .orbits import OrbitProblem
+from .problem import EVENTS, Branch, BranchProblem, Event
+from .switching import switch_branch
+
+STEPPERS = {stepper.name: stepper for stepper in (PseudoArclength, LineStepper)}
+
+
+def split_settings(settings: dict) -> tuple[dict, dict]:
+    """(orbit settings, continuation settings) from one dict; anything else is an error."""
+    unknown = sorted(set(settings) - set(ORBIT_DEFAULTS) - set(CONTINUATION_DEFAULTS))
+    if unknown:
+        raise ParameterError(
+            f"unknown setting {', '.join(unknown)}; allowed: {', '.join([*ORBIT_DEFAULTS, *CONTINUATION_DEFAULTS])}"
+        )
+    return (
+        {k: v for k, v in settings.items() if k in ORBIT_DEFAULTS},
+        {k: v for k, v in settings.items() if k in CONTINUATION_DEFAULTS},
+    )
+
+
+def check(settings: dict, kind: str = "orbit"):
+    """Raise ParameterError naming the first setting not allowed for a continuation of `kind`
+    (orbit: the orbit and continuation settings and `max_branches`; fixed_point: the continuation's
+    and `tol`)."""
+    if kind == "orbit":
+        settings = dict(settings)
+        k = settings.pop("max_branches", 1)
+        if isinstance(k, bool) or not isinstance(k, int) or k < 1:
+            raise ParameterError(f"`max_branches` must be an integer >= 1, got {k!r}")
+        orbit_s, cont_s = split_settings(settings)
+        check_settings(orbit_s)
+        _check(cont_s)
+    else:
+        _check({k: v for k, v in settings.items() if k != "tol"})
+
+
+def _failed(model, name, kind, fixed, k, message) -> Branch:
+    return Branch(
+        model.name, name, kind, tuple(model.state_labels), fixed, period_multiple=k, status="failed", message=message
+    )
+
+
+def continue_orbits(
+    model: Model,
+    name: str,
+    start_value: float,
+    end_value: float,
+    params: dict | None = None,
+    start="rest",
+    *,
+    period_multiple: int = 1,
+    switch: bool = True,
+    max_branches: int = 6,
+    **settings,
+) -> list[Branch]:
+    """The branch of period-k orbits through the one reached from `start` at name = start_value,
+    continued to end_value; with `switch`, the branches born at its period doublings and pitchforks
+    too (and theirs), up to max_branches in all. Branch 0 is the first."""
+    check(settings, "orbit")
+    orbit_s, cont_s = split_settings(settings)
+    model.parameter(name)
+    fixed = {k: v for k, v in (params or {}).items() if k != name}
+    orb = periodic_orbit(model, {**fixed, name: start_value}, start, period_multiple=period_multiple, **orbit_s)
+    if orb.status in ("no_period", "invalid_multiple"):
+        raise ParameterError(orb.message)
+    if not orb.ok:
+        return [
+            _failed(
+                model,
+                name,
+                "orbit",
+                fixed,
+                period_multiple,
+                f"no periodic orbit at {name} = {start_value:g} to start from: {orb.message}",
+            )
+        ]
+    factory = lambda k: OrbitProblem(model, name, fixed, k, orbit_s)  # noqa: E731
+    branches = [continue_branch(factory(period_multiple), orb.state, start_value, end_value, **cont_s)]
+    todo = list(branches) if switch else []
+    while todo and len(branches) < max_branches:
+        branch = todo.pop(0)
+        for event in branch.events:
+            if event.kind in ("period_doubling", "pitchfork") and len(branches) < max_branches:
+                new = switch_branch(factory, branch, event, end_value, **cont_s)
+                branches.append(new)
+                todo.append(new)
+    return branches
+
+
+def continue_fixed_points(
+    model: Model, name: str, start_value: float, end_value: float, params: dict | None = None, state=None, **settings
+) -> list[Branch]:
+    """The branch of fixed points of an autonomous system (a slow flow) through `state` (default:
+    the one of smallest amplitude found by seeded Newton starts) at name = start_value, continued to
+    end_value, with its folds and Hopf points."""
+    model.parameter(name)
+    fixed = {k: v for k, v in (params or {}).items() if k != name}
+    check(settings, "fixed_point")
+    tol = {k: settings.pop(k) for k in ("tol",) if k in settings}
+    if state is None:
+        fps = stability.fixed_points(model, {**fixed, name: start_value})
+        if not fps:
+            return [_failed(model, name, "fixed_point", fixed, 0, f"no fixed point found at {name} = {start_value:g}")]
+        state = fps[0].state
+    problem = FixedPointProblem(model, name, fixed, tol)
+    return [continue_branch(problem, state, start_value, end_value, **settings)]
+
+
+__all__ = [
+    "CONTINUATION_DEFAULTS",
+    "EVENTS",
+    "STEPPERS",
+    "Branch",
+    "BranchProblem",
+    "ContinuationSettings",
+    "Event",
+    "FixedPointProblem",
+    "LineStepper",
+    "OrbitProblem",
+    "PseudoArclength",
+    "check",
+    "continue_branch",
+    "continue_fixed_points",
+    "continue_orbits",
+    "split_settings",
+    "switch_branch",
+]

@@ -1,0 +1,177 @@
+"""The pseudo-arclength stepper (Keller 1977; Kuznetsov, Elements of Applied Bifurcation Theory,
+ch. 10): a step is the tangent v of the branch (the null vector of [G_x | G_p], oriented as the
+last one), a predictor z + ds v, and Newton on (G(z) = 0, v.(z - z_pred) = 0); ds halves when
+Newton fails and grows by 1.5 after an easy step, within [ds_min, ds_max]. Events between two
+points are located by events.py with this corrector."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import ClassVar
+
+import numpy as np
+
+from ..model import ParameterError
+from ..settings import Settings, setting
+from .events import detect
+from .problem import Branch
+
+
+# unstable points in a row (past its own next bifurcation it is of little use and, with
+# multipliers in the hundreds and k periods per flow, costs the most). The first branch runs on
+# (its unstable parts, the middle of a fold's S, are part of the picture).
+@dataclass(frozen=True)
+class ContinuationSettings(Settings):
+    """The pseudo-arclength stepper's settings (`continue`, `robochaos.continuation`)."""
+
+    kind: ClassVar[str] = "continuation setting"
+    ds: float = setting(0.01, "first arclength step", gt=0)
+    ds_min: float = setting(1e-6, "smallest arclength step (the branch stops below it)", gt=0)
+    ds_max: float = setting(0.05, "largest arclength step", gt=0)
+    max_points: int = setting(400, "points per branch at most", ge=2)
+    max_unstable: int = setting(25, "a switched branch stops after this many unstable points in a row", ge=2)
+    corrector_iter: int = setting(8, "Newton iterations of the corrector at most", ge=2)
+    locate_tol: float = setting(1e-6, "an event is located until its test function is below it", gt=0)
+    fd_step: float = setting(1e-7, "finite-difference step of the parameter derivative", gt=0)
+
+    def check(self):
+        if not self.ds_min <= self.ds <= self.ds_max:
+            raise ParameterError(f"need ds_min <= ds <= ds_max, got {self.ds_min}, {self.ds}, {self.ds_max}")
+
+
+CONTINUATION_DEFAULTS = ContinuationSettings.defaults()
+
+
+def _check(s: dict) -> dict:
+    return ContinuationSettings.of(s).as_dict()
+
+
+class PseudoArclength:
+    """The pseudo-arclength stepper over one BranchProblem (STEPPERS["arclength"])."""
+
+    name = "arclength"
+
+    def __init__(self, problem, settings: dict):
+        self.pb, self.s = problem, _check(settings)
+
+    def jacobian(self, x, p):
+        """(G, [G_x | G_p], spectrum): G_p by a forward difference of G; None where the flow fails or
+        p leaves the parameter's allowed range (the step is then shortened)."""
+        h = self.s["fd_step"] * max(1.0, abs(p))
+        try:
+            r = self.pb.residual(x, p)
+            if r is None:
+                return None
+            G, Gx, spec = r
+            Gh = self.pb.g_only(x, p + h)
+        except ParameterError:
+            return None
+        if Gh is None:
+            return None
+        return G, np.column_stack([Gx, (Gh - G) / h]), spec
+
+    @staticmethod
+    def tangent(A, previous):
+        """The unit null vector of A (n x (n+1)), oriented along `previous`."""
+        v = np.linalg.svd(A)[2][-1]
+        return -v if v @ previous < 0 else v
+
+    def correct(self, z_pred, v):
+        """Newton on (G, v.(z - z_pred)) from z_pred: (z, A, spectrum, iterations) or None."""
+        z = z_pred.copy()
+        n = len(z) - 1
+        for it in range(self.s["corrector_iter"] + 1):
+            r = self.jacobian(z[:n], z[n])
+            if r is None:
+                return None
+            G, A, spec = r
+            if np.max(np.abs(G)) <= self.pb.tol(z[:n]):
+                return z, A, spec, it
+            if it == self.s["corrector_iter"]:
+                return None
+            try:
+                dz = np.linalg.solve(np.vstack([A, v]), -np.append(G, v @ (z - z_pred)))
+            except np.linalg.LinAlgError:
+                return None
+            z = z + dz
+            if not np.all(np.isfinite(z)):
+                return None
+        return None
+
+    def run(self, branch: Branch, z0, direction: float, stop, v0=None, max_unstable=None):
+        """Continue from the solution z0 = (x, p): dp/ds starts with the sign of `direction` (or
+        along v0); stop(p) says when the branch has left the range."""
+        n = len(z0) - 1
+        r = self.jacobian(z0[:n], z0[n])
+        if r is None:
+            branch.status, branch.message = "failed", "the flow failed at the first point"
+            return branch
+        _, A, spec = r
+        guide = v0 if v0 is not None else np.append(np.zeros(n), math.copysign(1.0, direction))
+        v = self.tangent(A, guide)
+        z = z0
+        self._record(branch, z, spec)
+        ds = self.s["ds"]
+        unstable = 0
+        while len(branch.values) < self.s["max_points"]:
+            out = self.correct(z + ds * v, v)
+            if out is None:
+                ds /= 2
+                if ds < self.s["ds_min"]:
+                    branch.status = "step_too_small"
+                    branch.message = (
+                        f"the corrector failed at every step down to ds_min = {self.s['ds_min']:g} "
+                        f"after {self.pb.name} = {z[n]:.6g}"
+                    )
+                    break
+                continue
+            z1, A1, spec1, iters = out
+            detect(self, branch, z, v, ds, spec, spec1)
+            v1 = self.tangent(A1, v)
+            z, v, spec = z1, v1, spec1
+            self._record(branch, z, spec)
+            if stop(z[n]):
+                break
+            unstable = 0 if branch.stable[-1] else unstable + 1
+            if max_unstable is not None and unstable >= max_unstable:
+                branch.status = "unstable"
+                branch.message = f"stopped after {unstable} unstable points in a row (max_unstable)"
+                break
+            if iters <= 3:
+                ds = min(ds * 1.5, self.s["ds_max"])
+        else:
+            branch.status, branch.message = "max_points", f"stopped after max_points = {self.s['max_points']}"
+        if branch.status == "ok":
+            branch.message = f"reached {self.pb.name} = {z[n]:.6g}"
+        return branch
+
+    def _record(self, branch, z, spec):
+        n = len(z) - 1
+        info = self.pb.describe(z[:n], z[n])
+        branch.values.append(float(z[n]))
+        branch.states.append(z[:n].copy())
+        branch.spectra.append(spec)
+        branch.stable.append(self.pb.is_stable(spec))
+        branch.symmetric.append(info["symmetric"])
+        branch.amplitude.append(info["amplitude"])
+        branch.harmonics.append(info["harmonics"])
+
+
+def continue_branch(problem, start_state, start_value: float, end_value: float, **settings) -> Branch:
+    """Continue `problem`'s branch from a solution at start_value towards end_value."""
+    cont = PseudoArclength(problem, settings)
+    model = problem.model
+    branch = Branch(
+        model.name,
+        problem.name,
+        problem.kind,
+        tuple(model.state_labels),
+        dict(problem.fixed),
+        period_multiple=problem.k,
+    )
+    lo, hi = sorted((start_value, end_value))
+    span = hi - lo
+    stop = lambda p: not (lo - 1e-9 * max(1, span) <= p <= hi + 1e-9 * max(1, span))  # noqa: E731
+    z0 = np.append(np.asarray(start_state, dtype=float), float(start_value))
+    return cont.run(branch, z0, end_value - start_value, stop)

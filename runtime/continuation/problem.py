@@ -1,0 +1,116 @@
+"""The contract of a continuation problem (`BranchProblem`) and what continuation produces: a
+`Branch` of solutions with its `Event`s (bifurcations), for any stepper (runtime/continuation/).
+
+A problem is a family of solutions x of G(x; p) = 0 in one parameter p (periodic orbits:
+orbits.py; fixed points of an autonomous system: fixed_points.py; a later augmented system, a fold
+curve in two parameters, is one more): its residual and Jacobian, the spectrum that decides
+stability, the test functions whose sign change marks a bifurcation, the critical eigenvalue of
+each, how an event is named, and what a point is (amplitude, harmonics, symmetry).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import numpy as np
+
+from ..model import Model
+
+EVENTS = ("fold", "period_doubling", "neimark_sacker", "pitchfork", "hopf")
+
+
+class BranchProblem(Protocol):
+    """What a stepper needs of a problem (orbits.py and fixed_points.py implement it)."""
+
+    kind: str  # "orbit", "fixed_point"
+    model: Model
+    name: str  # the parameter continued
+    fixed: dict  # the other parameters' values
+    k: int  # the period multiple of an orbit (0: a fixed point)
+
+    def residual(self, x, p) -> tuple | None:
+        """(G, G_x, spectrum) at (x, p), or None where it cannot be computed (a failed flow)."""
+
+    def g_only(self, x, p) -> np.ndarray | None:
+        """G alone (for the parameter derivative by a difference), or None."""
+
+    def tol(self, x) -> float:
+        """Newton's tolerance on max|G| at x."""
+
+    def describe(self, x, p) -> dict:
+        """The point's amplitude, harmonics and symmetry (None where none is analysed)."""
+
+    def is_stable(self, spectrum) -> bool: ...
+
+    def tests(self, spectrum) -> dict:
+        """Test functions by event kind: a float whose sign changes, or an int count that changes."""
+
+    def critical(self, kind: str, spectrum) -> tuple[int, float]:
+        """(index of the critical eigenvalue, a smooth test that changes sign at the crossing)."""
+
+    def distance(self, kind: str, eigenvalue) -> float:
+        """How far the critical eigenvalue is from its crossing (a located event's accuracy)."""
+
+    def classify(self, kind: str, x, p, was_symmetric) -> str:
+        """The event's name (a fold on a symmetric orbit may be a pitchfork)."""
+
+    def matrix(self, x, p) -> np.ndarray:
+        """The linearisation whose eigenvector at an event is the critical direction."""
+
+
+@dataclass(frozen=True)
+class Event:
+    """A bifurcation located on a branch: `kind` in EVENTS, at parameter value `value`, with the
+    state, spectrum and critical eigenvector there (`vector`, for switching branches), and the
+    test function's magnitude where it was located (`accuracy`)."""
+
+    kind: str
+    value: float
+    state: np.ndarray
+    spectrum: np.ndarray
+    vector: np.ndarray
+    accuracy: float
+    index: int  # the branch point after which it lies
+
+    def to_dict(self) -> dict:
+        return {
+            "kind": self.kind,
+            "value": self.value,
+            "state": self.state.tolist(),
+            "spectrum": [[float(z.real), float(z.imag)] for z in self.spectrum],
+            "accuracy": self.accuracy,
+            "after_point": self.index,
+        }
+
+
+@dataclass
+class Branch:
+    """A continued branch: per point the parameter, state, spectrum, stability and amplitudes."""
+
+    system: str
+    parameter: str
+    kind: str  # "orbit" or "fixed_point"
+    state_labels: tuple
+    fixed: dict
+    period_multiple: int = 0
+    values: list = field(default_factory=list)
+    states: list = field(default_factory=list)
+    spectra: list = field(default_factory=list)
+    stable: list = field(default_factory=list)
+    symmetric: list = field(default_factory=list)
+    amplitude: list = field(default_factory=list)  # max |x_i| over the orbit (|x_i| for a fixed point)
+    harmonics: list = field(default_factory=list)  # (n, H): amplitude at j x the forcing frequency, j = 1..H
+    events: list = field(default_factory=list)
+    status: str = "ok"
+    message: str = ""
+
+    @property
+    def first_harmonic(self) -> list:
+        """Each point's amplitudes at the forcing frequency (NaN for fixed points)."""
+        return [h[:, 0] if h.shape[1] else np.full(h.shape[0], np.nan) for h in self.harmonics]
+
+
+def is_complex(z) -> np.ndarray:
+    """Which of the eigenvalues z are complex (not real to rounding)."""
+    return np.abs(z.imag) > 1e-9 * np.maximum(1, np.abs(z))

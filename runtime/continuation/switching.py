@@ -1,0 +1,60 @@
+"""Branch switching at a period doubling (the period-2k branch) or a pitchfork (the asymmetric
+branch), from a located Event."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..model import ParameterError
+from ..orbit import state_scale
+from .arclength import PseudoArclength
+from .problem import Branch, Event
+
+
+def _is_new(kind, base, x, p) -> bool:
+    """Whether a solution found from a switch is off the old branch: not of the old period (period
+    doubling), or not symmetric (pitchfork)."""
+    if kind == "period_doubling":
+        G = base.g_only(x, p)
+        return G is not None and float(np.max(np.abs(G))) > 1e3 * base.tol(x)
+    return base.describe(x, p)["symmetric"] is False
+
+
+# A switched branch starts from the bifurcation point offset by SWITCH_FIRST x the state's size along
+# the critical eigenvector, doubled until Newton converges onto the new branch (SWITCH_TRIES times):
+# the new branch's parameter moves by about the square of the offset, so its first point lies within
+# ~1e-8 of its birth and no bifurcation between them is missed (a period-8 orbit's stable interval
+# in the PD robot's cascade is 2e-3 wide; an offset of 1e-2 started the branch past it).
+SWITCH_FIRST, SWITCH_TRIES = 1e-4, 14
+
+
+def switch_branch(problem_factory, branch: Branch, event: Event, end_value: float, **settings) -> Branch:
+    """Continue the branch born at a period doubling (period 2k) or a pitchfork (the asymmetric
+    branch) from `event`: the new branch leaves the event point along the critical eigenvector."""
+    if event.kind not in ("period_doubling", "pitchfork"):
+        raise ParameterError(f"branch switching needs a period_doubling or pitchfork event, got {event.kind!r}")
+    k = branch.period_multiple * (2 if event.kind == "period_doubling" else 1)
+    problem = problem_factory(k)
+    cont = PseudoArclength(problem, settings)
+    n = len(event.state)
+    v = np.append(np.real(event.vector), 0.0)
+    v /= np.linalg.norm(v)
+    h = SWITCH_FIRST * state_scale(event.state)
+    z_event = np.append(event.state, event.value)
+    base = problem_factory(branch.period_multiple)
+    out = None
+    for _ in range(SWITCH_TRIES):
+        out = cont.correct(z_event + h * v, v)
+        if out is not None and _is_new(event.kind, base, out[0][:n], out[0][n]):
+            break
+        h *= 2
+        out = None
+    new = Branch(branch.system, branch.parameter, branch.kind, branch.state_labels, branch.fixed, period_multiple=k)
+    if out is None:
+        new.status, new.message = "failed", f"no {event.kind} branch found near {branch.parameter} = {event.value:.6g}"
+        return new
+    z1 = out[0]
+    lo, hi = sorted((event.value, end_value))
+    span = max(hi - lo, 1e-12)
+    stop = lambda p: not (lo - 0.05 * span <= p <= hi + 1e-9 * span)  # noqa: E731
+    return cont.run(new, z1, end_value - event.value, stop, v0=z1 - z_event, max_unstable=cont.s["max_unstable"])

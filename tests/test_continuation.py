@@ -1,0 +1,88 @@
+"""Continuation has one contract (issue 24): periodic orbits and fixed points implement
+BranchProblem, a problem written from the protocol alone is continued by the registry's
+pseudo-arclength stepper with its fold located, and the Floquet map's lines go through the
+registry's line stepper."""
+
+import inspect
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+import robochaos
+from robochaos.runtime import continuation
+from robochaos.runtime.continuation import STEPPERS, BranchProblem, FixedPointProblem, OrbitProblem
+
+
+def _members(cls) -> set:
+    return {n for n in dir(cls) if not n.startswith("_")}
+
+
+@pytest.mark.parametrize("problem", [OrbitProblem, FixedPointProblem])
+def test_the_built_in_problems_implement_the_protocol(problem):
+    wanted = {n for n, v in vars(BranchProblem).items() if inspect.isfunction(v) and not n.startswith("_")}
+    assert wanted <= _members(problem), wanted - _members(problem)
+    assert set(BranchProblem.__annotations__) <= _members(problem) | {"model", "name", "fixed", "k"}
+
+
+class Parabola:
+    """G(x; p) = x^2 + p: two branches x = +-sqrt(-p) meeting in a fold at p = 0, x = 0; the
+    'spectrum' is G_x = 2x (a fixed point's, so the fold is where it crosses 0)."""
+
+    kind, name, fixed, k = "fixed_point", "p", {}, 0
+    model = SimpleNamespace(name="parabola", state_labels=("x",))
+
+    def residual(self, x, p):
+        return np.array([x[0] ** 2 + p]), np.array([[2 * x[0]]]), np.array([2 * x[0] + 0j])
+
+    def g_only(self, x, p):
+        return np.array([x[0] ** 2 + p])
+
+    def tol(self, x):
+        return 1e-12
+
+    def describe(self, x, p):
+        return {"amplitude": np.abs(x), "harmonics": np.empty((1, 0)), "symmetric": None}
+
+    def is_stable(self, spectrum):
+        return bool(spectrum.real[0] < 0)
+
+    def tests(self, spectrum):
+        return {"fold": float(spectrum.real[0])}
+
+    def critical(self, kind, spectrum):
+        return 0, float(spectrum.real[0])
+
+    def distance(self, kind, eigenvalue):
+        return abs(eigenvalue)
+
+    def classify(self, kind, x, p, was_symmetric):
+        return kind
+
+    def matrix(self, x, p):
+        return np.array([[2 * x[0]]])
+
+
+def test_a_problem_from_the_protocol_alone_is_continued_through_its_fold():
+    branch = continuation.continue_branch(Parabola(), [1.0], -1.0, 0.5, ds=0.05, ds_max=0.1)
+    (fold,) = branch.events
+    assert fold.kind == "fold" and abs(fold.value) < 1e-9 and abs(fold.state[0]) < 1e-4
+    x, p = np.array(branch.states)[:, 0], np.array(branch.values)
+    np.testing.assert_allclose(x**2 + p, 0.0, atol=1e-10)
+    assert x[0] == 1.0 and x[-1] < 0 and p.max() <= 1e-9  # round the fold onto the other branch
+    assert branch.stable[-1] and not branch.stable[0]
+
+
+def test_the_steppers_are_registered_and_the_floquet_map_walks_lines_through_the_line_stepper(monkeypatch):
+    assert {"arclength", "line"} <= set(STEPPERS) and all(STEPPERS[n].name == n for n in STEPPERS)
+    calls = []
+    real = STEPPERS["line"]
+
+    class Spy(real):
+        def run(self, params_list, history, axis):
+            calls.append(len(params_list))
+            return super().run(params_list, history, axis)
+
+    monkeypatch.setitem(STEPPERS, "line", Spy)
+    ds = robochaos.chaos_map("pd", {"Kp": [50, 54], "Kv": "3:4:5"}, method="floquet", threads=1)
+    assert calls and (ds.fl_status.values == 0).all()
