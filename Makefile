@@ -7,9 +7,11 @@ BIN     := $(VENV)/bin
 STAMP   := $(VENV)/.installed-$(subst /,_,$(PY))
 # the tests run on every core, up to 4 (pytest-xdist; `make test TEST_JOBS=0` runs them in this process)
 TEST_JOBS ?= $(shell $(PY) -c "import os; print(min(4, os.cpu_count() or 1))")
-# the lint needs only ruff: a venv of its own, so `make lint` runs in seconds on a fresh clone
+# the lint needs only ruff, mypy and numpy (for its types): a venv of its own, so `make lint` runs
+# in seconds on a fresh clone
 LVENV   ?= .venv-lint
 LSTAMP  := $(LVENV)/.installed-$(subst /,_,$(PY))
+LINT_PACKAGES := ruff|mypy|mypy_extensions|typing_extensions|pathspec|librt|ast_serialize|numpy
 
 .PHONY: help venv derive lint test test-all figures audit bench clean
 
@@ -32,12 +34,13 @@ derive: $(STAMP)  ## regenerate generated/ from derive/ and templates/ (sympy)
 $(LSTAMP): requirements.txt
 	rm -rf $(LVENV)
 	$(PY) -m venv $(LVENV)
-	$(LVENV)/bin/pip install -q $$(grep -E '^ruff==' requirements.txt)
+	$(LVENV)/bin/pip install -q $$(grep -E '^($(LINT_PACKAGES))==' requirements.txt)
 	touch $@
 
-lint: $(LSTAMP)  ## ruff: the lint rules and the format check of pyproject.toml (part of `make test`)
+lint: $(LSTAMP)  ## ruff (the lint rules and the format check) and mypy (runtime/, robochaos/), as pyproject.toml sets them; part of `make test`
 	$(LVENV)/bin/ruff check .
 	$(LVENV)/bin/ruff format --check .
+	$(LVENV)/bin/mypy
 
 test: lint $(STAMP)  ## lint, then the fast test set (what CI runs)
 	$(BIN)/python -m pytest -q -n $(TEST_JOBS) --dist loadfile

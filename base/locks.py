@@ -5,6 +5,8 @@ instead of doing the same work."""
 
 from __future__ import annotations
 
+import sys
+import time
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -15,9 +17,7 @@ def try_lock(fh) -> bool:
 
 
 def _lock(fh, wait: bool) -> bool:
-    try:
-        import fcntl
-    except ImportError:  # Windows: a lock on the first byte
+    if sys.platform == "win32":  # a lock on the first byte
         import msvcrt
 
         while True:
@@ -28,9 +28,9 @@ def _lock(fh, wait: bool) -> bool:
             except OSError:
                 if not wait:
                     return False
-                import time
-
                 time.sleep(0.1)
+    import fcntl
+
     try:
         fcntl.flock(fh, fcntl.LOCK_EX | (0 if wait else fcntl.LOCK_NB))
         return True

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import importlib.util
 import os
 from importlib import resources
 from pathlib import Path
@@ -12,9 +13,19 @@ INDEX_FILE = "index.json"  # the registry of built-in systems, written by `make 
 def cache_root() -> Path:
     """$ROBOCHAOS_CACHE, else $XDG_CACHE_HOME/robochaos, else ~/.cache/robochaos (make clean removes it)."""
     root = os.environ.get("ROBOCHAOS_CACHE")
-    if not root:
-        root = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "robochaos"
-    return Path(root)
+    if root:
+        return Path(root)
+    return Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "robochaos"
+
+
+def module_from_file(name: str, path):
+    """The module in file `path` (a Python source or a compiled extension), imported as `name`."""
+    spec = importlib.util.spec_from_file_location(name, path)
+    if spec is None or spec.loader is None:
+        raise ImportError(f"{path} is not a module Python can load")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 def generated_dir() -> Path:

@@ -1,6 +1,7 @@
 """Compare two output folders of the main job (`make figures`) array by array: every NetCDF file's
-variables (NaN equal to NaN), and every CSV byte for byte. For checking that a change moved no
-number, or which it moved.
+variables (NaN equal to NaN; vectors compared element by element under their flat names, so that
+files from before the vectors became dimensions compare with files after), and every CSV byte for
+byte. For checking that a change moved no number, or which it moved.
 
     .venv/bin/python benchmarks/compare_outputs.py OLD_OUT NEW_OUT
 """
@@ -12,6 +13,8 @@ from pathlib import Path
 
 import numpy as np
 import xarray as xr
+
+import robochaos
 
 
 def differences(a: xr.Dataset, b: xr.Dataset) -> list[str]:
@@ -38,7 +41,7 @@ def main(old: Path, new: Path) -> int:
             changed += 1
             continue
         with xr.open_dataset(old / rel, engine="scipy") as a, xr.open_dataset(new / rel, engine="scipy") as b:
-            diff = differences(a, b)
+            diff = differences(robochaos.flatten(a), robochaos.flatten(b))
         same, changed = (same, changed + 1) if diff else (same + 1, changed)
         for line in diff[:8]:
             print(f"{rel}: {line}")

@@ -24,6 +24,7 @@ from .runtime import keys, methods, registry
 from .runtime.backends import make_backend
 from .runtime.continuation import Branch, ContinuationSettings, Event, continue_fixed_points, continue_orbits
 from .runtime.continuation import check as check_continuation
+from .runtime.dataset import flat as _flat
 from .runtime.grid import Grid, parse_assignment, parse_axis
 from .runtime.journal import OutputLock
 from .runtime.lyapunov import DEFAULTS as LYAPUNOV_DEFAULTS
@@ -73,12 +74,11 @@ def _resolve(system: SystemLike, kind: str, builtin) -> Model:
         return system
     if isinstance(system, str) and system in registry.names():
         return builtin(system)
-    path = isinstance(system, (str, Path))
-    if path and not (Path(system).suffix == ".py" or Path(system).is_file()):
+    if isinstance(system, (str, Path)) and not (Path(system).suffix == ".py" or Path(system).is_file()):
         return load_model(str(system))
     from .derive import pipeline
 
-    if path:
+    if isinstance(system, (str, Path)):
         return Model(pipeline.derived_file(system, kind))
     return Model((pipeline.derived_system if kind == "system" else pipeline.derived_problem)(system))
 
@@ -439,10 +439,13 @@ def bifurcation_diagram(
         out = output_file(out, ".nc")
     job = sweep(model, {parameter: vals}, params, method="strobe", start=start, **settings)
 
-    def plot(ds, files):
+    png = None if out is None else out.with_suffix(".png")
+
+    def plot(ds, files):  # called only where the files are written (out given)
         from .runtime import diagrams
 
-        files.add(out.with_suffix(".png"), lambda tmp: diagrams.plot(ds, model, tmp, state, branches or None))
+        if png is not None:
+            files.add(png, lambda tmp: diagrams.plot(ds, model, tmp, state, branches or None))
 
     return run(
         job,
@@ -533,6 +536,13 @@ def sweep(
     return Sweep(grid(axes, params), method, full=full, slow=slow, settings=settings, rh_rtol=rh_rtol, start=start)
 
 
+def flatten(ds: xarray.Dataset) -> xarray.Dataset:
+    """A map's Dataset with each vector (keys.VECTORS: sf_fp, fl_mult, fl_harmonic, st, ...) split
+    into one variable per element, named as the CSV's columns (sf_fp_x, fl_mult1_re,
+    fl_harmonic1_theta1, st_theta1_0): for scripts written against the flat names."""
+    return _flat(ds)
+
+
 def chaos_map(
     system: SystemLike,
     axes: Axes,
@@ -597,9 +607,10 @@ def chaos_map(
     Returns
     -------
     xarray.Dataset
-        Dimensions: the axes, in order. Variables: full_class, full_lambda1 (per unit of the
-        model's time), ..., sf_class, sf_fp_*, sf_a*, sf_h*, ...; `attrs` hold the settings,
-        versions and kernels. The same content as the NetCDF file.
+        Dimensions: the axes, in order, then a vector's own (keys.VECTORS). Variables:
+        full_class, full_lambda1 (per unit of the model's time), full_track(error), ...,
+        sf_class, sf_fp(sf_state), sf_a(power), sf_hurwitz(order), ...; `attrs` hold the
+        settings, versions and kernels. The same content as the NetCDF file.
 
     Examples
     --------
@@ -690,6 +701,7 @@ __all__ = [
     "coefficients",
     "continuation",
     "fixed_points",
+    "flatten",
     "grid",
     "keys",
     "load",

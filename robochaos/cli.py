@@ -993,7 +993,7 @@ _NEGATIVE = re.compile(r"-\.?\d")
 
 def _join_negative_values(argv: list[str]) -> list[str]:
     """`--e -0.9:-0.1:9` as `--e=-0.9:-0.1:9`: argparse takes a value that starts with '-' for an option."""
-    out = []
+    out: list[str] = []
     for arg in argv:
         if out and _NEGATIVE.match(arg) and out[-1].startswith("--") and "=" not in out[-1]:
             out[-1] = f"{out[-1]}={arg}"

@@ -15,7 +15,6 @@ beside each module is checked before it is loaded; a module that does not match 
 from __future__ import annotations
 
 import hashlib
-import importlib.util
 import json
 import os
 import shlex
@@ -29,7 +28,7 @@ from pathlib import Path
 
 from ..base.errors import RobochaosError
 from ..base.locks import exclusive
-from ..base.paths import cache_root
+from ..base.paths import cache_root, module_from_file
 from ..base.roots import MAX_DEGREE
 from .settings import MAX_NORM, MAX_STEPS
 from .status import engine_enum
@@ -259,8 +258,5 @@ def load(system_dir, parts=None):
     path = build(system_dir, parts)
     if path not in _loaded:
         name = path.name.split(".")[0]
-        spec = importlib.util.spec_from_file_location(name, path)
-        module = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(module)
-        _loaded[path] = module
+        _loaded[path] = module_from_file(name, path)
     return _loaded[path]

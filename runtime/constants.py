@@ -4,11 +4,12 @@ expressions as the kernels' _derived, in plain Python), for reading coefficients
 
 from __future__ import annotations
 
-import importlib.util
 from functools import cache
 from pathlib import Path
 
 import numpy as np
+
+from ..base.paths import module_from_file
 
 CONSTANTS_FILE = "constants.py"
 
@@ -29,10 +30,7 @@ def real_root(c, first: int, degree: int, k: int) -> float:
 @cache
 def _module(path: str, mtime_ns: int):
     """The generated module, loaded once per version of the file (a system derived again reloads)."""
-    spec = importlib.util.spec_from_file_location(f"robochaos_constants_{abs(hash((path, mtime_ns)))}", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return module_from_file(f"robochaos_constants_{abs(hash((path, mtime_ns)))}", path)
 
 
 def derived(directory, parameters) -> np.ndarray:

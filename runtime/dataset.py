@@ -23,7 +23,7 @@ from .methods import FLAGS
 def assemble(sweep, done: dict) -> dict:
     """Per-field arrays of the grid's shape, and the reasons as an index into a list per method."""
     shape = sweep.grid.shape
-    data = {}
+    data: dict = {}
     for f in sweep.fields:
         arr = np.array([done[i][f.name] for i in range(sweep.grid.size)], dtype=float if f.kind == "f" else np.int32)
         data[f.name] = arr.reshape(shape)
@@ -45,6 +45,53 @@ def history(meta: dict) -> str:
     )
 
 
+def vectors(fields, data: dict) -> dict:
+    """The vector families of `fields` (keys.VECTORS) as one array each, the grid's dimensions first:
+    name -> (its own dimensions, the array, attributes with the coordinate values). Units: the
+    elements' one unit, or "1" with `units_by_element` where they differ (angles and rates)."""
+    groups: dict = {}
+    for f in fields:
+        if f.vector:
+            groups.setdefault(f.vector, []).append(f)
+    out = {}
+    for name, members in groups.items():
+        own, description = keys.VECTORS[name]
+        coordinates = [list(dict.fromkeys(f.at[d] for f in members)) for d in range(len(own))]
+        shape = next(iter(data.values())).shape
+        array = np.full((*(len(c) for c in coordinates), *shape), np.nan)  # the vector's dimensions first
+        for f in members:
+            array[tuple(c.index(v) for c, v in zip(coordinates, f.at))] = data[f.name]
+        array = np.moveaxis(array, range(len(own)), range(len(shape), len(shape) + len(own)))
+        units = {f.units for f in members}
+        attrs = {
+            "long_name": description,
+            "units": units.pop() if len(units) == 1 else "1",
+            "elements": json.dumps({f.name: list(f.at) for f in members}),  # the CSV's columns
+        }
+        if units:
+            attrs["units_by_element"] = json.dumps({f.name: f.units for f in members})
+        attrs["coordinates"] = coordinates
+        out[name] = (own, array, attrs)
+    return out
+
+
+def flat(ds: xr.Dataset) -> xr.Dataset:
+    """`ds` with each vector (keys.VECTORS) split into its elements, one variable each named as its
+    CSV column (the vector's `elements`), and the vectors' dimensions gone: for scripts written
+    against the flat names."""
+    out = ds
+    for name in [v for v in ds.data_vars if "elements" in ds[v].attrs]:
+        v = ds[name]
+        own = v.dims[len(v.dims) - len(keys.VECTORS[name][0]) :]
+        units = json.loads(v.attrs.get("units_by_element", "{}"))
+        for key, at in json.loads(v.attrs["elements"]).items():
+            one = v.sel(dict(zip(own, at)), drop=True)
+            long_name = f"{v.attrs['long_name']}: {', '.join(map(str, at))}"
+            out = out.assign({key: one.assign_attrs(long_name=long_name, units=units.get(key, v.attrs["units"]))})
+        out = out.drop_vars(name)
+    return out.drop_dims([d for d in keys.reserved() if d in out.dims])
+
+
 def to_dataset(sweep, data: dict, meta: dict) -> xr.Dataset:
     """The Dataset of a finished sweep: what the NetCDF file holds."""
     dims = sweep.grid.names
@@ -60,11 +107,17 @@ def to_dataset(sweep, data: dict, meta: dict) -> xr.Dataset:
     )
     variables = {}
     for f in sweep.fields:
+        if f.vector:
+            continue
         attrs = {"long_name": f.description, "units": f.units}
         if f.kind in FLAGS:
             names = FLAGS[f.kind]
             attrs.update(flag_values=np.arange(len(names), dtype=np.int32), flag_meanings=" ".join(names))
         variables[f.name] = (dims, data[f.name], attrs)
+    for name, (own, array, attrs) in vectors(sweep.fields, data).items():
+        variables[name] = ((*dims, *own), array, attrs)
+        for dim, values in zip(own, attrs.pop("coordinates")):
+            coords.setdefault(dim, (dim, np.array(values), {"long_name": dim, "units": "1"}))
     for prefix in sweep.prefixes:
         variables[keys.field(prefix, "reason")] = (
             dims,
@@ -111,19 +164,19 @@ def csv_rows(rows):
     return write
 
 
-def map_rows(ds: xr.Dataset, sweep) -> list[list]:
-    """The map's CSV: one row per point with the axes, every field (classes and statuses by name)
-    and the reasons."""
+def map_rows(data: dict, sweep) -> list[list]:
+    """The map's CSV from the assembled fields (`assemble`): one row per point with the axes, every
+    field by its flat name (classes and statuses by name, a vector's elements as columns of their
+    own, fl_mult1_re, ...) and the reasons."""
     kinds = {f.name: f.kind for f in sweep.fields}
-    reasons = {p: json.loads(ds[f"{p}_reason"].attrs["reasons"]) for p in sweep.prefixes}
-    arrays = {n: ds[n].values for n in kinds}
-    codes = {p: ds[f"{p}_reason"].values for p in sweep.prefixes}
+    reasons = {p: data[f"{p}_reasons"] for p in sweep.prefixes}
+    codes = {p: data[f"{p}_reason"] for p in sweep.prefixes}
     rows = [[*sweep.grid.names, *kinds, *(f"{p}_reason" for p in reasons)]]
     for i in range(sweep.grid.size):
         idx = np.unravel_index(i, sweep.grid.shape)
         row = [sweep.grid.axes[k][1][j] for k, j in enumerate(idx)]
         for n, kind in kinds.items():
-            v = arrays[n][idx]
+            v = data[n][idx]
             row.append(FLAGS[kind][v] if kind in FLAGS else int(v) if kind == "i" else repr(float(v)))
         rows.append(row + [reasons[p][codes[p][idx]] for p in reasons])
     return rows

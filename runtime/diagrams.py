@@ -15,8 +15,7 @@ from .branches import MARKERS
 
 def strobe_samples(ds, state: str) -> np.ndarray:
     """(points, periods) array of one state's stroboscopic samples from a strobe map Dataset."""
-    samples = keys.strobe_samples(ds.data_vars, state)
-    return np.stack([ds[k].values for k in samples], axis=-1)
+    return ds["st"].sel(state=state).transpose(*keys.grid_dims(ds), "period").values
 
 
 def plot(ds, model, path: Path, state: str | None = None, branches=None):
@@ -27,7 +26,7 @@ def plot(ds, model, path: Path, state: str | None = None, branches=None):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    axis = list(ds.sizes)[0]
+    (axis,) = keys.grid_dims(ds)
     state = state or model.states[0]
     label = model.state_labels[model.states.index(state)]
     x = ds[axis].values

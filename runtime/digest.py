@@ -32,7 +32,7 @@ def _is_submodule(package: str, name: str) -> bool:
 def _imports(name: str, path: str, is_package: bool) -> set[str]:
     """The robochaos modules that module `name` (source at `path`) imports."""
     package = name if is_package else name.rpartition(".")[0]
-    found = set()
+    found: set[str] = set()
     for node in ast.walk(ast.parse(open(path, "rb").read(), path)):
         if isinstance(node, ast.Import):
             found.update(a.name for a in node.names)
@@ -40,7 +40,7 @@ def _imports(name: str, path: str, is_package: bool) -> set[str]:
             base = (
                 importlib.util.resolve_name("." * node.level + (node.module or ""), package)
                 if node.level
-                else node.module
+                else node.module or ""
             )
             found.add(base)
             found.update(f"{base}.{a.name}" for a in node.names if _is_submodule(base, a.name))

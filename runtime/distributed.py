@@ -52,7 +52,10 @@ def probe(scheduler: str, seconds: float):
     Dask server sends its handshake (its compression and pickle settings) as soon as a client
     connects, so a service of another kind (a dashboard, a web server) is told apart without
     waiting on it, which Client does for ever."""
-    host, port = ADDRESS.fullmatch(scheduler).groups()
+    match = ADDRESS.fullmatch(scheduler)
+    if match is None:
+        raise BackendError(f"scheduler {scheduler!r}: give tcp://HOST:PORT")
+    host, port = match.groups()
     try:
         sock = socket.create_connection((host.strip("[]"), int(port)), timeout=seconds)
     except OSError as exc:

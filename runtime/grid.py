@@ -39,10 +39,10 @@ def parse_axis(text: str, name: str) -> tuple:
                     f"{what}: a range is start:stop:count (for example 0:100:51), got {len(parts)} "
                     f"field{'s' if len(parts) != 1 else ''}"
                 )
-            start, stop, count = float(parts[0]), float(parts[1]), parts[2]
-            if not count.strip().lstrip("-").isdigit():
-                raise GridError(f"{what}: the count must be a whole number, got {count!r}")
-            count = int(count)
+            start, stop, count_text = float(parts[0]), float(parts[1]), parts[2]
+            if not count_text.strip().lstrip("-").isdigit():
+                raise GridError(f"{what}: the count must be a whole number, got {count_text!r}")
+            count = int(count_text)
             if count < 1:
                 raise GridError(f"{what}: the count must be at least 1, got {count}")
             if count > MAX_POINTS:

@@ -15,6 +15,7 @@ import json
 import os
 import sys
 from pathlib import Path
+from typing import IO
 
 from ..base.errors import RobochaosError
 from ..base.locks import try_lock
@@ -58,7 +59,7 @@ class OutputLock:
 
     def __init__(self, out: Path):
         self.out, self.path = out, lock_path(out)
-        self.fh = None
+        self.fh: IO[str] | None = None
 
     def __enter__(self):
         try:
@@ -85,6 +86,8 @@ class OutputLock:
     def __exit__(self, *exc):
         """The lock file removed (a run waiting on its old inode finds the path gone and starts over),
         then closed, which releases the lock."""
+        if self.fh is None:
+            return
         if _same_file(self.fh, self.path):
             with contextlib.suppress(OSError):
                 self.path.unlink()

@@ -1,8 +1,27 @@
-"""The names of a map's per-point fields (the NetCDF variables and CSV columns), one function per
-family: the fields' definitions (runtime/methods/), the records that fill them and the readers
-(the study, the plots) spell a name in one place. Public as `robochaos.keys`."""
+"""The names of a map's per-point fields (the CSV columns and the journal's records), one function
+per family: the fields' definitions (runtime/methods/), the records that fill them and the readers
+(the study, the plots) spell a name in one place. Public as `robochaos.keys`.
+
+In the NetCDF files and the Datasets a family of fields is one variable with dimensions of its own
+(VECTORS): the Floquet multipliers are fl_mult(..., multiplier, part), whose element (1, "re") is
+the CSV's fl_mult1_re."""
 
 from __future__ import annotations
+
+from collections.abc import Callable
+
+# variable: (its own dimensions, what it holds), for the families below
+VECTORS = {
+    "sf_omega": (("mode",), "natural frequencies of the slow flow's linear part (1 is the forcing frequency)"),
+    "sf_fp": (("sf_state",), "slow-flow fixed point nearest the desired motion"),
+    "sf_a": (("power",), "characteristic polynomial coefficients a_k, of lambda^k (eq. 30-31)"),
+    "sf_hurwitz": (("order",), "Hurwitz determinants Delta_k (eq. 35's h_k for four states)"),
+    "full_track": (("error",), "largest |error| after the transient (a robot's tracking error)"),
+    "fl_mult": (("multiplier", "part"), "Floquet multipliers, largest modulus first"),
+    "fl_state": (("state",), "the period-1 orbit's state at t0 = 0"),
+    "fl_harmonic": (("harmonic", "state"), "amplitudes of the orbit at j x the forcing frequency"),
+    "st": (("state", "period"), "the state once per forcing period after strobe_transient periods"),
+}
 
 
 def field(prefix: str, name: str) -> str:
@@ -52,22 +71,34 @@ def harmonic(j: int, state: str) -> str:
 
 def strobe(state: str, k: int) -> str:
     """`state` at the k-th stroboscopic sample after the transient: st_theta1_0."""
-    return f"{_strobe_head(state)}{k}"
+    return f"st_{state}_{k}"
 
 
-def _strobe_head(state: str) -> str:
-    return f"st_{state}_"
+def grid_dims(ds) -> list[str]:
+    """A map Dataset's grid axes, in order: its dimensions less the vectors' own (VECTORS)."""
+    own = {d for dims, _ in VECTORS.values() for d in dims}
+    return [d for d in ds.dims if d not in own]
 
 
-def strobe_samples(names, state: str) -> list[str]:
-    """The stroboscopic samples of `state` among `names` (a dataset's variables), in time order."""
-    head = _strobe_head(state)
-    return sorted(
-        (v for v in names if v.startswith(head) and v[len(head) :].isdigit()), key=lambda v: int(v[len(head) :])
-    )
+def reserved() -> set[str]:
+    """The names the vectors and their dimensions take in a Dataset (no grid axis may take one)."""
+    return {n for v, (dims, _) in VECTORS.items() for n in (v, *dims)}
 
 
-def trackings(names) -> list[str]:
-    """The tracking-error fields among `names`."""
-    head = tracking("")
-    return [v for v in names if v.startswith(head)]
+def element(vector: str, *at) -> str:
+    """The flat name of a vector's element, its CSV column and its key in a journal record:
+    element("fl_mult", 1, "re") is fl_mult1_re, element("st", "theta1", 0) st_theta1_0."""
+    return _ELEMENTS[vector](*at)
+
+
+_ELEMENTS: dict[str, Callable[..., str]] = {
+    "sf_omega": lambda mode: frequency(f"omega{mode}"),
+    "sf_fp": fixed_point,
+    "sf_a": characteristic,
+    "sf_hurwitz": hurwitz,
+    "full_track": tracking,
+    "fl_mult": multiplier,
+    "fl_state": orbit_state,
+    "fl_harmonic": harmonic,
+    "st": strobe,
+}

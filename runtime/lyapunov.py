@@ -324,6 +324,8 @@ def on_orbit(model: Model, c, s: dict, x, lam, nsteps: int) -> dict:
     sum ln|mu_k| / T (Liouville; as a sum of logs, since det Phi underflows on a strongly
     contracting orbit) with the full spectrum, and the errors over one period of the orbit."""
     T, ta = model.period(c), float(s["transient"])
+    if T is None:
+        raise ParameterError(f"system `{model.name}` declares no forcing period (System.period)")
     raw = model.kernels.lyapunov(
         c,
         x,

@@ -140,12 +140,14 @@ class Shooter:
 
     def __init__(self, model: Model, c: np.ndarray, k: int, settings: dict, t0: float = 0.0):
         self.model, self.c, self.k, self.s, self.t0 = model, c, k, settings, t0
-        self.T = model.period(c)
+        T = model.period(c)
+        self.periodic = T is not None
+        self.T = math.nan if T is None else T  # problem() says so where there is no period
         self.nsteps = 0
 
     def problem(self) -> tuple[str, str] | None:
         """(status, message) where no orbit can be sought, else None."""
-        if self.T is None:
+        if not self.periodic:
             return "no_period", (
                 f"system `{self.model.name}` declares no forcing period (System.period): "
                 "periodic orbits need a periodically forced system"
@@ -191,7 +193,10 @@ class Shooter:
 
     def signs(self) -> np.ndarray:
         """The diagonal of the declared symmetry's S, (y, t) -> (S y, t + T/2)."""
-        return np.asarray(self.model.symmetry["signs"], dtype=float)
+        sym = self.model.symmetry
+        if sym is None:
+            raise ParameterError(f"system `{self.model.name}` declares no symmetry (System.symmetry)")
+        return np.asarray(sym["signs"], dtype=float)
 
     def half_map(self, x):
         """(H(x), DH, status code, t_stop) of the half-period map H(x) = S phi(t0, t0 + kT/2, x),
@@ -325,9 +330,10 @@ def check_declarations(model: Model, c, seed: int = SEED):
                 f"system `{model.name}` declares the forcing period {T:g}, but its rhs at "
                 f"t + {T:g} differs from the rhs at t = {u[k] * T:.6g}"
             )
+        shift, signs = (sym["shift"], tuple(sym["signs"])) if sym is not None else (0.0, ())
         raise ParameterError(
             f"system `{model.name}` declares the symmetry (y, t) -> (S y, t + "
-            f"{sym['shift']:g} T) with S = diag{tuple(sym['signs'])}, which its rhs does not have"
+            f"{shift:g} T) with S = diag{signs}, which its rhs does not have"
         )
 
 
@@ -466,7 +472,8 @@ def periodic_orbits(
         raise ParameterError(f"`radius` must be a positive finite number, got {radius!r}")
     rng = np.random.default_rng(seed)
     all_starts = list(starts) + [rng.uniform(-radius, radius, model.n) for _ in range(random)]
-    found, phases = [], []
+    found: list = []
+    phases: list = []
     for start in all_starts:
         orb = periodic_orbit(model, params, start, period_multiple=period_multiple, **settings)
         if orb.ok and not any(np.max(np.abs(orb.state - p)) <= 1e-6 * state_scale(p) for ph in phases for p in ph):

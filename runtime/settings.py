@@ -18,8 +18,7 @@ import math
 import typing
 from collections.abc import Mapping
 from dataclasses import asdict, dataclass, field, fields, make_dataclass
-from functools import cache
-from typing import Any, ClassVar
+from typing import Any, ClassVar, TypeVar
 
 from ..base.errors import ParameterError
 
@@ -125,9 +124,14 @@ class Settings:
         return asdict(self)
 
 
-@cache
-def _hints(cls) -> dict:
-    return typing.get_type_hints(cls)
+def _hints(cls: type) -> dict:
+    """The type hints of a settings class, once per class (a point's settings are checked often)."""
+    if cls not in _HINTS:
+        _HINTS[cls] = typing.get_type_hints(cls)
+    return _HINTS[cls]
+
+
+_HINTS: dict[type, dict] = {}
 
 
 def _checked(f, kind, value):
@@ -156,7 +160,10 @@ def _checked(f, kind, value):
     return value
 
 
-def with_defaults(base: type, name: str, doc: str, **defaults) -> type:
+S = TypeVar("S", bound="Settings")
+
+
+def with_defaults(base: type[S], name: str, doc: str, **defaults) -> type[S]:
     """`base` with other defaults for some of its fields (their help, unit, bounds and checks kept)."""
     unknown = sorted(set(defaults) - {f.name for f in fields(base)})
     if unknown:

@@ -163,7 +163,7 @@ def orbits(model, c, points: list) -> list[tuple[np.ndarray, list, str]]:
     commutes with (a subharmonic resonance's 2 pi/3, say); in the points' order. Only a slow flow
     in Cartesian amplitudes (states x1, y1, x2, ...) has them; two points are tried only when every
     mode's amplitude agrees, so the search costs nothing where nothing pairs up."""
-    pairs = _pairs(model)
+    pairs = _pairs(model) or []
     out, taken = [], [False] * len(points)
     for i, y in enumerate(points):
         if taken[i]:
@@ -217,11 +217,11 @@ def fixed_points_of(
     radii = radius * 10 ** rng.uniform(-4, 0, size=starts)
     y0 = directions / np.linalg.norm(directions, axis=1, keepdims=True) * radii[:, None]
     Y, residuals, ok = model.kernels.newton(c, y0, NEWTON_TOL * max(1.0, np.abs(c).max()))
-    found = []
+    found: list[np.ndarray] = []
     for y in Y[ok]:
         if all(np.abs(y - f).max() > 1e-6 * (1 + np.abs(y).max()) for f in found):
             found.append(y)
-    polished = []
+    polished: list[np.ndarray] = []
     for y in (polish(model, c, y) for y in found):
         if all(np.abs(y - f).max() > SAME_POINT * (1 + np.abs(y).max()) for f in polished):
             polished.append(y)

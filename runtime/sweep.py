@@ -15,19 +15,20 @@ import hashlib
 import json
 import sys
 import time
+from typing import cast
 
 import xarray as xr
 
 from ..base.errors import RobochaosError
 from ..base.paths import output_file
 from ..base.provenance import __version__, versions
-from . import build, dataset, methods
+from . import build, dataset, keys, methods
 from .backends import Threads
 from .digest import source_digest
 from .fileset import FileSet
 from .grid import MAX_VALUES, Grid
 from .journal import JournalError, OutputLock, journal_path, open_journal
-from .methods import FLAGS, MapLyapunovSettings, blank, failed
+from .methods import FLAGS, LineMethod, MapLyapunovSettings, blank, failed
 from .model import Model
 from .progress import Progress
 
@@ -90,7 +91,7 @@ class Sweep:
         lines = [m for m in self.parts if m.lines]
         if lines and len(self.parts) > 1:
             raise SweepError(f"method {lines[0].name} walks the grid along lines and runs alone, not with others")
-        self.walker = lines[0] if lines else None
+        self.walker = cast(LineMethod, lines[0]) if lines else None
         for model in (m for m in (self.full, self.slow) if m is not None):  # the full equations name it first
             grid.check(model)
         for m in self.parts:
@@ -106,6 +107,12 @@ class Sweep:
         self.start = start if isinstance(start, str) else [float(v) for v in start]
         per_method = {m.name: m.fields(self.model_of(m), self.method_settings[m.name]) for m in self.parts}
         self.fields = [f for fs in per_method.values() for f in fs]
+        taken = sorted(set(grid.names) & (keys.reserved() | {f.name for f in self.fields}))
+        if taken:
+            raise SweepError(
+                f"axis {taken[0]} takes the name of a result in the map's Dataset; rename the parameter "
+                f"(taken: {', '.join(sorted(keys.reserved()))} and the fields' names)"
+            )
         values = grid.size * len(self.fields)
         if values > MAX_VALUES:
             raise SweepError(
@@ -124,7 +131,8 @@ class Sweep:
             raise SweepError(
                 f"unknown setting {', '.join(unknown)} for method {self.method}; allowed: {', '.join(allowed)}"
             )
-        each, union = {}, {}
+        each: dict = {}
+        union: dict = {}
         for m in self.parts:
             try:
                 values = m.settings.of({k: v for k, v in given.items() if k in m.settings.names()}).as_dict()
@@ -138,7 +146,10 @@ class Sweep:
         return each, union
 
     def model_of(self, method) -> Model:
-        return self.full if method.model == "full" else self.slow
+        model = self.full if method.model == "full" else self.slow
+        if model is None:
+            raise SweepError(f"method {method.name} has no model in this sweep")
+        return model
 
     @property
     def models(self) -> dict:
@@ -155,7 +166,7 @@ class Sweep:
     @property
     def reference_model(self) -> Model:
         """The model whose parameters name the axes (the full equations where they are used)."""
-        return self.full or self.slow
+        return self.full if self.full is not None else self.model_of(self.parts[0])
 
     @property
     def system_name(self) -> str:
@@ -325,12 +336,13 @@ def _compute(sweep, done, fh, out, backend, progress, command, also) -> xr.Datas
         "statuses": list(FLAGS["s"]),
         "floquet_classes": list(FLAGS["o"]),
     }
-    ds = dataset.to_dataset(sweep, dataset.assemble(sweep, done), meta)
+    data = dataset.assemble(sweep, done)
+    ds = dataset.to_dataset(sweep, data, meta)
     if out is not None:
         try:
             with FileSet() as files:
                 files.add(out, dataset.netcdf(ds))
-                files.add(out.with_suffix(".csv"), dataset.csv_rows(dataset.map_rows(ds, sweep)))
+                files.add(out.with_suffix(".csv"), dataset.csv_rows(dataset.map_rows(data, sweep)))
                 if also is not None:
                     also(ds, files)
                 files.record(out.with_suffix(".meta.json"), meta)

@@ -88,7 +88,7 @@ def main(out: Path, quick: bool = False) -> list[str]:
             y = H[:, j, h - 1]
             ax.semilogy(values, np.where(stable, y, np.nan), "k-", lw=1.8, label="full equations, continued orbit")
             ax.semilogy(values, np.where(stable, np.nan, y), "k:", lw=1.4, label="  (unstable)")
-            yl = line[robochaos.keys.harmonic(h, s)].values
+            yl = line.fl_harmonic.sel(harmonic=h, state=s).values
             om = line.Omega.values
             ax.semilogy(om[line_stable], yl[line_stable], "ko", ms=3.5, mfc="none", label="full, Floquet map: stable")
             for v, c in zip(VARIANTS, ("C0", "C1")):

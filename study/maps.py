@@ -72,12 +72,12 @@ def figure_maps(resolution: str, variant: str = "paper", readings: dict | None =
 def panels(ds) -> list[tuple[str, dict]]:
     """(title, {variable: 2-d (Kp, Kv) array}) for each value of the outer axes (Omega for PD, e for
     model-based control) of a map Dataset."""
-    outer = [d for d in ds.sizes if d not in ("Kp", "Kv")]
+    outer = [d for d in robochaos.keys.grid_dims(ds) if d not in ("Kp", "Kv")]
     out = []
     for values in itertools.product(*(ds[d].values.tolist() for d in outer)):
         sel = ds.sel(dict(zip(outer, values)))
         title = ", ".join(f"{PANEL_TITLES.get(d, d)} = {v:g}" for d, v in zip(outer, values))
-        out.append((title, {k: sel[k].transpose("Kp", "Kv").values for k in sel.data_vars}))
+        out.append((title, {k: sel[k].transpose("Kp", "Kv", ...).values for k in sel.data_vars}))
     return out
 
 
@@ -106,9 +106,8 @@ def agreement(panel: dict) -> dict:
 def _near_singular(panel: dict) -> np.ndarray:
     """Points where a natural frequency is within NEAR_SINGULAR of the forcing's (1 in tau)."""
     near = np.zeros(panel["sf_class"].shape, dtype=bool)
-    for k in ("sf_omega1", "sf_omega2"):
-        if k in panel:
-            near |= np.abs(panel[k] - 1.0) < NEAR_SINGULAR
+    if "sf_omega" in panel:
+        near |= (np.abs(panel["sf_omega"] - 1.0) < NEAR_SINGULAR).any(axis=-1)
     return near
 
 
@@ -127,7 +126,7 @@ def _chaotic_gains(kp, kv, cls):
 
 def _plane(ds, key, **sel):
     """The (Kp, Kv) array of `key` at one value of the outer axis."""
-    return ds[key].sel(sel).transpose("Kp", "Kv").values
+    return ds[key].sel(sel).transpose("Kp", "Kv", ...).values
 
 
 def observations(sources: list[tuple], zoomed: dict | None = None) -> list[dict]:
@@ -196,9 +195,9 @@ def observations(sources: list[tuple], zoomed: dict | None = None) -> list[dict]
         by_e = {e: int(_positive_chaotic(kp4, kv4, _plane(d4, key, e=e)).sum()) for e in es}
         ok = all(n > 0 for e, n in by_e.items() if e < -0.6) and all(n == 0 for e, n in by_e.items() if e >= -0.6)
         near = {}
-        if key == "sf_class" and "sf_omega2" in d4:
+        if key == "sf_class" and "sf_omega" in d4:
             for e in es:
-                panel = {k: _plane(d4, k, e=e) for k in ("sf_class", "sf_omega1", "sf_omega2") if k in d4}
+                panel = {k: _plane(d4, k, e=e) for k in ("sf_class", "sf_omega")}
                 mask = _positive_chaotic(kp4, kv4, panel["sf_class"])
                 near[e] = int((mask & _near_singular(panel)).sum())
         rows.append(
@@ -285,7 +284,7 @@ def plot(ds, path: Path, title: str, others: dict | None = None):
         ax.sharex(axes[0, 0])
         ax.sharey(axes[0, 0])
     lnorm = plotting.lambda_norm(np.concatenate([p["full_lambda1"].ravel() for _, p in ps]))
-    track_all = np.concatenate([np.fmax(*[p[k] for k in robochaos.keys.trackings(p)]).ravel() for _, p in ps])
+    track_all = np.concatenate([np.fmax.reduce(p["full_track"], axis=-1).ravel() for _, p in ps])
     tpos = track_all[np.isfinite(track_all) & (track_all > 0)]
     tnorm = LogNorm(max(tpos.min(), 1e-6), tpos.max()) if tpos.size else None
     styles = [
@@ -314,7 +313,7 @@ def plot(ds, path: Path, title: str, others: dict | None = None):
         ax.scatter(KP[m], KV[m], marker="o", s=5, c="k")
         ax.set_title(f"{ptitle}: full, λ1")
         ax = axes[track_row, col]
-        track = np.fmax(*[p[k] for k in robochaos.keys.trackings(p)])
+        track = np.fmax.reduce(p["full_track"], axis=-1)
         im2 = ax.pcolormesh(kp, kv, track.T, cmap="viridis", norm=tnorm, shading="nearest")
         ax.set_title(f"{ptitle}: tracking error")
         ax.set_xlabel(f"Kp ({ds.Kp.attrs.get('units', '1')})")

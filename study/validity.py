@@ -48,18 +48,19 @@ def _slow_flow(variant: str):
 
 def fixed_point_array(sf, fl) -> np.ndarray:
     """The slow-flow map's fixed points (x1, y1, x2, y2) on the Floquet map's (Kp, Kv) grid."""
-    at = sf.sel(Kp=fl.Kp.values, Kv=fl.Kv.values).transpose("Kp", "Kv")
-    return np.stack([at[robochaos.keys.fixed_point(lab)].values for lab in "xyzw"], axis=-1)
+    at = sf.sel(Kp=fl.Kp.values, Kv=fl.Kv.values)
+    return at.sf_fp.sel(sf_state=list("xyzw")).transpose("Kp", "Kv", "sf_state").values
 
 
 def relative_errors(fl, sf, variant: str) -> dict[int, np.ndarray]:
     """harmonic -> max over the joints of |predicted - full| / full on the Floquet map's (Kp, Kv)
     grid, the prediction at the slow-flow map's fixed point `sf` (the one its verdict judges); NaN
     where no period-1 orbit or no fixed point was found."""
-    fl = fl.transpose("Kp", "Kv")
+    fl = fl.transpose("Kp", "Kv", ...)
     fixed = {k: float(fl[k]) for k in fl.coords if fl[k].ndim == 0}
     err = {h: np.full((fl.sizes["Kp"], fl.sizes["Kv"]), np.nan) for h in HARMONICS}
     fps = fixed_point_array(sf, fl)
+    states = [fl.state.values.tolist().index(s) for s in JOINTS]
     for i, kp in enumerate(fl.Kp.values):
         for j, kv in enumerate(fl.Kv.values):
             fp = fps[i, j]
@@ -67,7 +68,7 @@ def relative_errors(fl, sf, variant: str) -> dict[int, np.ndarray]:
                 continue
             pred = first_order_response(variant, {**fixed, "Kp": float(kp), "Kv": float(kv)}, fp)
             for h in HARMONICS:
-                full = np.array([fl[robochaos.keys.harmonic(h, s)].values[i, j] for s in JOINTS])
+                full = fl.fl_harmonic.values[i, j, fl.harmonic.values.tolist().index(h), states]
                 if np.all(full > 0):
                     err[h][i, j] = float(np.max(np.abs(pred[h] - full) / full))
     return err
@@ -85,7 +86,7 @@ def main(out: Path, maps_folder: Path, floquet_file: Path) -> list[str]:
 
     def panel(path):
         with xr.open_dataset(path, engine="scipy") as ds:
-            return (ds.sel(Omega=2.0) if "Omega" in ds.dims else ds).transpose("Kp", "Kv").load()
+            return (ds.sel(Omega=2.0) if "Omega" in ds.dims else ds).transpose("Kp", "Kv", ...).load()
 
     with xr.open_dataset(floquet_file, engine="scipy") as fl:
         fl = fl.load()
@@ -165,14 +166,14 @@ def along_kp(out: Path, fl, maps) -> None:
     import matplotlib.pyplot as plt
 
     kv0 = float(fl.Kv.values[np.argmin(abs(fl.Kv.values - ALONG_KV))])  # the nearest on a coarse grid
-    line = fl.transpose("Kp", "Kv").sel(Kv=kv0)
+    line = fl.transpose("Kp", "Kv", ...).sel(Kv=kv0)
     fixed = {k: float(line[k]) for k in line.coords if line[k].ndim == 0 and k != "Kv"}
     kp = line.Kp.values
     fig, axes = plt.subplots(len(HARMONICS), len(JOINTS), figsize=(11, 3.6 * len(HARMONICS)), layout="constrained")
     for r, h in enumerate(HARMONICS):
         for j, s in enumerate(JOINTS):
             ax = axes[r, j]
-            full = np.where(line.fl_status.values == 0, line[robochaos.keys.harmonic(h, s)].values, np.nan)
+            full = np.where(line.fl_status.values == 0, line.fl_harmonic.sel(harmonic=h, state=s).values, np.nan)
             ax.semilogy(kp, full, "k.-", label="full equations (period-1 orbit)")
             for v, style in zip(VARIANTS, ("C0--", "C1-.")):
                 fps = fixed_point_array(maps[v], line.expand_dims(Kv=[kv0]))[:, 0]

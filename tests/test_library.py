@@ -112,10 +112,11 @@ def test_a_planar_3r_robot_maps_over_its_gains(tmp_path, capsys):
         "0",
         *SHORT,
     )
-    assert [v for v in ds.data_vars if v.startswith("full_track_")] == [f"full_track_theta{i}" for i in (1, 2, 3)]
+    assert ds.full_track.dims == ("Kp", "Kv", "error")
+    assert list(ds.error.values) == [f"theta{i}" for i in (1, 2, 3)]
     res = _lyap(capsys, "--system", ROBOT3R, "--Kp", "60", "--Kv", "1", "--exponents", "1", *SHORT)
     assert ds.full_lambda1.sel(Kp=60.0, Kv=1.0).item() == res["exponents"][0]
-    assert ds.full_track_theta3.sel(Kp=60.0, Kv=1.0).item() == res["tracking_error"]["theta3"]
+    assert ds.full_track.sel(Kp=60.0, Kv=1.0, error="theta3").item() == res["tracking_error"]["theta3"]
     rows = list(csv.DictReader(open(out.with_suffix(".csv"))))
     assert [list(r)[:2] for r in rows[:1]] == [["Kp", "Kv"]] and len(rows) == 4
 
@@ -128,16 +129,16 @@ def test_the_slow_flow_rule_works_for_a_slow_flow_of_six_states(tmp_path):
     )
     slow = robochaos.load_slow_flow(CHAIN)
     assert slow.n == 6
-    assert {f"sf_a{k}" for k in range(7)} | {f"sf_h{k}" for k in range(1, 6)} <= set(ds.data_vars)
-    assert "sf_h6" not in ds and (ds.sf_a6.values == 1.0).all()
+    assert sorted(ds.power.values) == list(range(7)) and list(ds.order.values) == [2, 3, 4, 5]
+    assert (ds.sf_a.sel(power=6).values == 1.0).all() and "sf_h1" in ds
     for F in ds.F.values:
         for c in ds.c.values:
             p = ds.sel(F=F, c=c)
-            y = np.array([p[f"sf_fp_{lab}"].item() for lab in slow.state_labels])
+            y = p.sf_fp.sel(sf_state=list(slow.state_labels)).values
             consts = slow.constants({"F": F, "c": c})
             assert np.abs(slow.kernels.rhs(0.0, y, consts)).max() < 1e-8
             J = slow.kernels.jacobian(0.0, y, consts)
-            assert [p[f"sf_a{k}"].item() for k in range(6, -1, -1)] == pytest.approx(np.poly(J), rel=1e-9, abs=1e-12)
+            assert p.sf_a.sel(power=list(range(6, -1, -1))).values == pytest.approx(np.poly(J), rel=1e-9, abs=1e-12)
             growth = np.linalg.eigvals(J).real.max()
             by_rh = p.sf_class.item() == robochaos.CLASSES.index("stable_routh_hurwitz")
             assert (growth < 0) if by_rh else np.isfinite(p.sf_lambda1.item())  # else the exponent decided
@@ -329,6 +330,20 @@ def _top_level_imports(name: str, path: Path, modules: dict) -> set:
             continue
         found |= {c for c in candidates if c in modules and c != name}
     return found
+
+
+def test_the_package_links_match_the_installed_layout():
+    """robochaos/<layer> links to the top-level folder that package-dir installs as
+    robochaos.<layer>, so that mypy and editors resolve the imports the install does."""
+    import tomllib
+
+    dirs = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]["package-dir"]
+    for package, folder in dirs.items():
+        link = ROOT / "robochaos" / package.split(".", 1)[1]
+        assert link.is_symlink() and link.resolve() == (ROOT / folder).resolve(), package
+    assert sorted(p.name for p in (ROOT / "robochaos").iterdir() if p.is_symlink()) == sorted(
+        p.split(".", 1)[1] for p in dirs
+    )
 
 
 def test_no_module_imports_itself_through_a_cycle():

@@ -12,7 +12,8 @@ def test_agreement_counts_each_kind_of_disagreement():
     slow = np.array([[RH, LY, CH], [CH, MA, FA]])
     full = np.array([[CH, LY, CH], [LY, LY, CH]])
     omega2 = np.array([[0.5, 0.5, 1.01], [0.97, 0.5, 1.0]])
-    a = maps.agreement({"sf_class": slow, "full_class": full, "sf_omega2": omega2})
+    omega = np.stack([np.full_like(omega2, 0.3), omega2], axis=-1)  # (Kp, Kv, mode)
+    a = maps.agreement({"sf_class": slow, "full_class": full, "sf_omega": omega})
     assert a["points"] == 6
     assert (a["slowflow_chaotic"], a["full_chaotic"], a["both_chaotic"]) == (2, 3, 1)
     assert (a["slowflow_stable"], a["slowflow_stable_rh"], a["full_stable"], a["both_stable"]) == (2, 1, 3, 1)

@@ -214,13 +214,13 @@ def test_the_floquet_map_matches_single_orbits_and_the_thread_count():
                 and cls != "not_found"
                 and np.allclose(
                     orb.state,
-                    [ds[f"fl_state_{s}"].values[i, j] for s in ("theta1", "theta2", "dtheta1", "dtheta2")],
+                    ds.fl_state.sel(state=["theta1", "theta2", "dtheta1", "dtheta2"]).values[i, j],
                     atol=1e-5,
                 )
             ):
                 assert ds.fl_max_modulus.values[i, j] == pytest.approx(orb.moduli[0], abs=1e-6)
                 for h in (1, 3):
-                    assert [ds[f"fl_harmonic{h}_{s}"].values[i, j] for s in ("theta1", "theta2")] == pytest.approx(
+                    assert ds.fl_harmonic.sel(harmonic=h, state=["theta1", "theta2"]).values[i, j] == pytest.approx(
                         orb.harmonics[:2, h], rel=1e-4
                     )
                 assert (cls == "stable") == (orb.verdict == "stable")

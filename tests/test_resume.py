@@ -8,6 +8,7 @@ import shutil
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -38,7 +39,11 @@ def _package_copy(root, edit):
     """The robochaos package assembled in `root` as the editable install lays it out, its runtime
     copied and changed by `edit(runtime folder)`, the rest linked."""
     pkg = root / "robochaos"
-    shutil.copytree(ROOT / "robochaos", pkg, ignore=shutil.ignore_patterns("__pycache__"))
+    shutil.copytree(
+        ROOT / "robochaos",
+        pkg,
+        ignore=lambda d, names: [n for n in names if n == "__pycache__" or (Path(d) / n).is_symlink()],
+    )
     for name, folder in LAYOUT.items():
         if name != "robochaos":
             (pkg / name).symlink_to(ROOT / folder)

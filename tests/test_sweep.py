@@ -104,7 +104,7 @@ def test_each_verdict_follows_from_an_independent_check(ran):
         p = job.grid.params(i)
         cls = d["sf_class"][idx]
         if cls == c_stable:
-            y = np.array([d[f"sf_fp_{n}"][idx] for n in job.slow.state_labels])
+            y = ds.sf_fp.sel(sf_state=list(job.slow.state_labels)).values[idx]
             c = job.slow.constants(p)
             assert np.abs(job.slow.kernels.rhs(0.0, y, c)).max() < 1e-8
             assert np.linalg.eigvals(job.slow.kernels.jacobian(0.0, y, c)).real.max() < 0
@@ -119,7 +119,7 @@ def test_each_verdict_follows_from_an_independent_check(ran):
             checked.add("lyapunov")
         full = lyapunov_spectrum(job.full, p, "rest", exponents=1, **{**sw.MAP_DEFAULTS, **SHORT})
         assert d["full_lambda1"][idx] == full.exponents[0]
-        assert d["full_track_theta1"][idx] == full.tracking_error["theta1"]
+        assert ds.full_track.sel(error="theta1").values[idx] == full.tracking_error["theta1"]
     assert checked == {"rh", "lyapunov"}
 
 
@@ -145,7 +145,15 @@ def test_files_open_in_xarray_and_agree_with_the_csv_and_the_returned_dataset(ra
     xr = pytest.importorskip("xarray")
     job, out, returned = ran
     with xr.open_dataset(out, engine="scipy") as ds:
-        assert dict(ds.sizes) == dict(zip(job.grid.names, job.grid.shape)) == {"Omega": 1, "Kp": 3, "Kv": 3}
+        grid = {d: ds.sizes[d] for d in robochaos.keys.grid_dims(ds)}
+        assert grid == dict(zip(job.grid.names, job.grid.shape)) == {"Omega": 1, "Kp": 3, "Kv": 3}
+        assert ds.sf_fp.dims == ("Omega", "Kp", "Kv", "sf_state") and ds.full_track.dims[-1] == "error"
+        at = ds.sel(Omega=2.0, Kp=54.0, Kv=1.0)
+        vector = {
+            f.name: float(at[f.vector].sel(dict(zip(robochaos.keys.VECTORS[f.vector][0], f.at))))
+            for f in job.fields
+            if f.vector
+        }
         assert list(ds.Kp.values) == list(job.grid.values("Kp"))
         assert json.loads(ds.attrs["settings"])["t_end"] == SHORT["t_end"]
         assert json.loads(ds.attrs["versions"])["numpy"] == np.__version__
@@ -157,6 +165,8 @@ def test_files_open_in_xarray_and_agree_with_the_csv_and_the_returned_dataset(ra
     assert len(rows) == job.grid.size
     row = next(r for r in rows if float(r["Kp"]) == 54.0 and float(r["Kv"]) == 1.0)
     assert float(row["full_lambda1"]) == lam
+    # the CSV stays flat: each element of a vector is a column named as before, with the same value
+    assert len(vector) == 4 + 5 + 2 + 2 + 2 and {k: row[k] for k in vector} == {k: repr(v) for k, v in vector.items()}
     assert row["sf_class"] in methods.CLASSES and row["full_status"] == "ok"
     meta = json.loads(out.with_suffix(".meta.json").read_text())
     assert meta["key"] == job.key and meta["versions"]["robochaos"]

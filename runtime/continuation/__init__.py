@@ -17,6 +17,8 @@ BranchProblem; a new stepper goes in a module of its own and a line of STEPPERS.
 
 from __future__ import annotations
 
+from typing import Any
+
 from .. import stability
 from ..model import Model, ParameterError
 from ..orbit import ORBIT_DEFAULTS, check_settings, periodic_orbit
@@ -27,7 +29,9 @@ from .orbits import OrbitProblem
 from .problem import EVENTS, Branch, BranchProblem, Event
 from .switching import switch_branch
 
-STEPPERS = {stepper.name: stepper for stepper in (PseudoArclength, LineStepper)}
+# each stepper's `run` has its own signature: arclength continues a branch through a range, line
+# continues along given values
+STEPPERS: dict[str, type[Any]] = {stepper.name: stepper for stepper in (PseudoArclength, LineStepper)}
 
 
 def split_settings(settings: dict) -> tuple[dict, dict]:

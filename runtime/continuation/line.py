@@ -50,7 +50,7 @@ class LineStepper:
             [float(h["params"][axis]) for h in history],
             t0=0.0,
             k=1,
-            signs=sym["signs"] if halves else None,
+            signs=sym["signs"] if sym is not None and halves else None,
             half=half,
             m=s["samples"],
             nh=s["harmonics"],
@@ -58,6 +58,7 @@ class LineStepper:
             **{key: s[key] for key in ("rtol", "atol", "tol", "max_iter", "max_norm", "max_steps")},
         )
         orbits = []
+        symmetric: bool | None
         for j in range(out["n"]):
             if half:
                 symmetric, half_mult = True, None

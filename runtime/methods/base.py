@@ -39,32 +39,57 @@ FLAGS = {"c": CLASSES, "s": STATUSES, "o": FLOQUET_CLASSES}  # the categorical f
 
 @dataclass(frozen=True)
 class Field:
-    """One per-point result: kind f (float), i (int), c (class), s (status), o (Floquet class)."""
+    """One per-point result: kind f (float), i (int), c (class), s (status), o (Floquet class);
+    an element of a vector (keys.VECTORS) names it and its coordinates there (`at`, one value per
+    dimension of the vector): in the Datasets it is that variable's element, in the CSV a column."""
 
     name: str
     kind: str
     description: str
     units: str = "1"
+    vector: str = ""
+    at: tuple = ()
 
 
 class MapMethod(Protocol):
     """The protocol of a map method (module docstring)."""
 
-    name: ClassVar[str]
-    prefix: ClassVar[str]
-    model: ClassVar[str]  # "full" or "slow"
-    settings: ClassVar[type[Settings]]
-    description: ClassVar[str]
-    companions: ClassVar[tuple[str, ...]]
-    forced: ClassVar[bool]
-    lines: ClassVar[bool]
-    failed_class: ClassVar[int]
+    # read-only attributes (a class attribute of the method meets each)
+    @property
+    def name(self) -> str: ...
+    @property
+    def prefix(self) -> str: ...
+    @property
+    def model(self) -> str: ...  # "full" or "slow"
+    @property
+    def settings(self) -> type[Settings]: ...
+    @property
+    def description(self) -> str: ...
+    @property
+    def companions(self) -> tuple[str, ...]: ...
+    @property
+    def forced(self) -> bool: ...
+    @property
+    def lines(self) -> bool: ...
+    @property
+    def failed_class(self) -> int: ...
 
     def fields(self, model, settings: dict) -> list[Field]: ...
 
     def check(self, model, settings: dict) -> None: ...
 
     def point(self, model, params: dict, start, settings: dict, **context: Any) -> dict: ...
+
+
+class LineMethod(MapMethod, Protocol):
+    """A method that walks the grid along lines (`lines = True`): the sweep hands it the order of
+    the work, its units and their computation."""
+
+    def phases(self, sweep, todo: list[int]) -> list[tuple[int, list[int]]]: ...
+
+    def units(self, sweep, todo: list[int], done: dict, axis: int) -> list[dict]: ...
+
+    def compute(self, sweep, unit: dict) -> list[dict]: ...
 
 
 class PointMethod:
@@ -78,6 +103,11 @@ class PointMethod:
 
     def check(self, model, settings: dict) -> None:
         """Checks of the settings against the model, beyond the settings class's own (none here)."""
+
+
+def element(vector: str, at: tuple, description: str, units: str = "1") -> Field:
+    """The float field of one element of a vector (keys.VECTORS), named by keys.element."""
+    return Field(keys.element(vector, *at), "f", description, units, vector, at)
 
 
 def blank(fields) -> dict:

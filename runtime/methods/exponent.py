@@ -4,6 +4,7 @@ slow-flow and full-equation methods share (runtime/lyapunov.py computes it)."""
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 from .. import keys
 from ..lyapunov import LyapunovSettings, lyapunov_spectrum
@@ -16,14 +17,18 @@ from .base import CLASSES, Field, per_time
 # period-1 orbit by the end of its transient takes its exponent from the orbit's multipliers
 # (stop_orbit). docs/maps.md has the agreement with whole windows on the Fig. 2/4 grids, every
 # disagreement by kind, and the speed.
-MapLyapunovSettings = with_defaults(
-    LyapunovSettings,
-    "MapLyapunovSettings",
-    "The Lyapunov settings of a map point: it stops once its verdict is settled, and a settled forced run takes "
-    "its exponents from its stable period-1 orbit.",
-    stop_min_blocks=3,
-    stop_orbit=1,
-)
+if TYPE_CHECKING:  # a class the type checker can see (with_defaults keeps LyapunovSettings's fields)
+    MapLyapunovSettings = LyapunovSettings
+else:
+    MapLyapunovSettings = with_defaults(
+        LyapunovSettings,
+        "MapLyapunovSettings",
+        "The Lyapunov settings of a map point: it stops once its verdict is settled, and a settled forced run takes "
+        "its exponents from its stable period-1 orbit.",
+        stop_min_blocks=3,
+        stop_orbit=1,
+    )
+
 _STATUS_OF = {"ok": 0, "nonfinite": 1, "unbounded": 1, "step_too_small": 2, "max_steps": 2, "tangent_collapse": 2}
 _CLASS_OF = {"stable": 1, "chaotic": 2, "marginal": 3, "transient_chaos": 5}
 

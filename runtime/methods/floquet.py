@@ -14,7 +14,7 @@ from ..continuation import STEPPERS
 from ..continuation.line import HISTORY
 from ..orbit import ORBIT_DEFAULTS, OrbitSettings, periodic_orbit, stability
 from ..settings import ATOL, with_defaults
-from .base import FLOQUET_CLASSES, STATUSES, Field, PointMethod, blank
+from .base import FLOQUET_CLASSES, STATUSES, Field, PointMethod, blank, element
 
 # A Floquet map's settings: the orbit defaults with the flow map to 1e-7 (the multipliers within 8e-8
 # of rtol 1e-10's on PD, 12x inside boundary_tol 1e-6; 4x fewer steps than the single orbit's
@@ -101,7 +101,7 @@ class Floquet(PointMethod):
         """The orbits a point is continued from, nearest first (see `continued_run`): the records
         before it on its line while each was found, continued from the next (not reached from a
         transient) and of the same symmetry, at most PREDICTOR_ORBITS."""
-        history = []
+        history: list[dict] = []
         for rec in recs:
             if rec is None or rec.get("fl_status") != 0 or len(history) == PREDICTOR_ORBITS:
                 break
@@ -162,7 +162,7 @@ def floquet_fields(full, settings) -> list[Field]:
         Field("fl_status", "s", "shooting outcome"),
         Field("fl_max_modulus", "f", "largest Floquet multiplier modulus"),
         *[
-            Field(keys.multiplier(k, part), "f", f"Floquet multiplier {k} (largest modulus first), {name} part")
+            element("fl_mult", (k, part), f"Floquet multiplier {k} (largest modulus first), {name} part")
             for k in range(1, full.n + 1)
             for part, name in (("re", "real"), ("im", "imaginary"))
         ],
@@ -171,11 +171,11 @@ def floquet_fields(full, settings) -> list[Field]:
         Field("fl_iterations", "i", "Newton iterations"),
         Field("fl_from_neighbour", "i", "1: Newton started from the previous point's orbit, 0: from a transient"),
         *[
-            Field(keys.orbit_state(s), "f", f"the orbit's {lab} at t0 = 0", units.get(s, "1"))
+            element("fl_state", (s,), f"the orbit's {lab} at t0 = 0", units.get(s, "1"))
             for s, lab in zip(full.states, full.state_labels)
         ],
         *[
-            Field(keys.harmonic(j, s), "f", f"amplitude of {lab} at {j} x the forcing frequency", units.get(s, "1"))
+            element("fl_harmonic", (j, s), f"amplitude of {lab} at {j} x the forcing frequency", units.get(s, "1"))
             for j in range(1, int(settings["harmonics"]) + 1)
             for s, lab in zip(full.states, full.state_labels)
         ],

@@ -4,7 +4,7 @@ default, as `lyap`), and the system's errors (the tracking error of a robot) on 
 from __future__ import annotations
 
 from .. import keys
-from .base import Field, PointMethod, per_time
+from .base import Field, PointMethod, element, per_time
 from .exponent import MapLyapunovSettings, block_fields, largest_exponent
 
 
@@ -22,9 +22,9 @@ class Full(PointMethod):
             Field("full_lambda1", "f", "largest Lyapunov exponent of the full equations", per_time(model)),
             *block_fields("full", model),
             *[
-                Field(
-                    keys.tracking(n),
-                    "f",
+                element(
+                    "full_track",
+                    (n,),
                     f"largest |{n}| after the transient (the tracking error of a robot: {n}_d - {n})",
                     model.units.get(n, "1"),
                 )

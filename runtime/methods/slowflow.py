@@ -15,7 +15,7 @@ from ...base.seeds import SEED
 from .. import keys
 from ..settings import setting
 from ..stability import RH_RTOL, fixed_points
-from .base import CLASSES, Field, PointMethod, failed, per_time
+from .base import CLASSES, Field, PointMethod, element, failed, per_time
 from .exponent import MapLyapunovSettings, block_fields, largest_exponent
 
 _OMEGA = re.compile(r"omega\d+")
@@ -52,9 +52,9 @@ class SlowFlow(PointMethod):
             Field("sf_class", "c", "slow-flow verdict (the paper's method)"),
             Field("sf_status", "s", "slow-flow outcome"),
             *[
-                Field(
-                    keys.frequency(w),
-                    "f",
+                element(
+                    "sf_omega",
+                    (int(w[len("omega") :]),),
                     f"natural frequency {w} of the slow flow's linear part (per unit "
                     f"{model.manifest['time']}; 1 is the forcing frequency)",
                     t,
@@ -64,22 +64,19 @@ class SlowFlow(PointMethod):
             Field("sf_n_fixed", "i", "fixed points found"),
             Field("sf_n_stable", "i", "of them asymptotically stable (Routh-Hurwitz)"),
             *[
-                Field(
-                    keys.fixed_point(lab),
-                    "f",
-                    f"slow-flow fixed point nearest the desired motion: {lab}",
-                    model.units.get(s, "1"),
+                element(
+                    "sf_fp", (lab,), f"slow-flow fixed point nearest the desired motion: {lab}", model.units.get(s, "1")
                 )
                 for s, lab in zip(model.states, model.state_labels)
             ],
             Field("sf_fp_residual", "f", "max |rhs| at that fixed point", t),
             *[
-                Field(keys.characteristic(k), "f", f"characteristic polynomial coefficient a{k} (eq. 30-31)")
+                element("sf_a", (k,), f"characteristic polynomial coefficient a{k} (eq. 30-31)")
                 for k in range(n, -1, -1)
             ],
             Field("sf_h1", "f", "h1 = min a_i (eq. 35)"),
             *[
-                Field(keys.hurwitz(k), "f", f"Hurwitz determinant Delta_{k} (eq. 35's h{k} for four states)")
+                element("sf_hurwitz", (k,), f"Hurwitz determinant Delta_{k} (eq. 35's h{k} for four states)")
                 for k in range(2, n)
             ],
             Field("sf_lambda1", "f", "largest Lyapunov exponent of the slow flow (NaN where Routh-Hurwitz decided)", t),

@@ -10,7 +10,7 @@ import numpy as np
 
 from .. import keys
 from ..settings import IntegrationSettings, setting
-from .base import Field, PointMethod
+from .base import Field, PointMethod, element
 
 
 @dataclass(frozen=True)
@@ -33,7 +33,7 @@ class Strobe(PointMethod):
     def fields(self, model, settings: dict) -> list[Field]:
         units = model.units
         return [
-            Field(keys.strobe(s, k), "f", f"{lab} at t = (strobe_transient + {k}) forcing periods", units.get(s, "1"))
+            element("st", (s, k), f"{lab} at t = (strobe_transient + {k}) forcing periods", units.get(s, "1"))
             for s, lab in zip(model.states, model.state_labels)
             for k in range(settings["strobe_periods"])
         ]
