@@ -1,7 +1,9 @@
 """The Lorenz system, a worked example of a system of your own (not a robot).
 
-    robochaos lyap --system examples/lorenz.py --t-end 1100 --transient 100
-    robochaos lyap --system examples/lorenz.py --param rho=28 --json
+    robochaos lyap --system examples/lorenz.py --start off_origin --t-end 1100 --transient 100
+    robochaos lyap --system examples/lorenz.py --start off_origin --param rho=28 --json
+
+(From rest, the origin, the run sits at an unstable equilibrium: verdict unstable_equilibrium.)
 
 At sigma = 10, rho = 28, beta = 8/3 the published spectrum is about 0.9056, 0, -14.5723
 (Sprott, Chaos and Time-Series Analysis, 2003, table A.1).

@@ -186,6 +186,10 @@ def cmd_lyap(args) -> int:
     return 0 if res.status == "ok" else 1
 
 
+def _numbers(values) -> str:
+    return "(" + ", ".join(f"{v:.6g}" for v in values) + ")"
+
+
 def format_result(res, time_name: str) -> str:
     lines = [f"system {res.system}: status {res.status} ({res.message})"]
     if res.status == "ok":
@@ -211,15 +215,18 @@ def format_result(res, time_name: str) -> str:
         if res.tracking_error:
             errs = ", ".join(f"{k} {v:.4g}" for k, v in res.tracking_error.items())
             lines.append(f"largest tracking error after the transient (rad): {errs}")
-        why = {
-            "chaotic": "largest exponent > 3 stderr, last block > 0",
-            "transient_chaos": f"positive early blocks, settled from {time_name} = {res.settling_time:g}"
-            if res.settling_time is not None
-            else "",
-            "stable": "largest exponent < -3 stderr, last block < 0",
-            "marginal": "neither chaotic nor stable by 3 stderr",
-        }
-        lines.append(f"verdict: {res.verdict} ({why[res.verdict]})")
+        if res.equilibrium is not None:
+            eig = ", ".join(
+                f"{v.real:.6g}{v.imag:+.6g}j" if v.imag else f"{v.real:.6g}" for v in res.equilibrium["eigenvalues"]
+            )
+            lines.append(f"the run ends at the equilibrium {_numbers(res.equilibrium['state'])}, eigenvalues {eig}")
+        if res.end_orbit is not None:
+            o = res.end_orbit
+            lines.append(
+                f"the run ends on a stable period-{o['period_multiple']} orbit through {_numbers(o['state'])} "
+                f"at {time_name} = {res.t_stop:g}, multiplier moduli {_numbers(o['moduli'])}"
+            )
+        lines.append(f"verdict: {res.verdict} ({res.verdict_reason})")
     lines += [f"warning: {w}" for w in res.warnings]
     return "\n".join(lines)
 

@@ -30,7 +30,7 @@ from ..base.errors import RobochaosError
 from ..base.locks import exclusive
 from ..base.paths import cache_root, module_from_file
 from ..base.roots import MAX_DEGREE
-from .settings import MAX_NORM, MAX_STEPS
+from .settings import BUDGET_TIME, MAX_NORM, MAX_STEPS
 from .status import engine_enum
 
 # the engine, in parts by job, included in this order after the kernels (runtime/engine/*.pxi)
@@ -131,7 +131,7 @@ def prelude() -> str:
     return (
         engine_enum()
         + f"cdef enum:\n    MAX_ROOT_DEGREE = {MAX_DEGREE}\n"
-        + f"MAX_NORM = {MAX_NORM!r}\nMAX_STEPS = {MAX_STEPS!r}\n"
+        + f"MAX_NORM = {MAX_NORM!r}\nMAX_STEPS = {MAX_STEPS!r}\ncdef double BUDGET_TIME = {BUDGET_TIME!r}\n"
     )
 
 

@@ -9,14 +9,23 @@ transient that settles shows as positive early blocks and a run of negative ones
 sum of the exponents must equal the mean divergence, integrated along the trajectory as one more
 component, within SUM_RULE_RTOL.
 
-Verdicts, the first that holds wins (docs/runtime.md):
+Verdicts, the first that holds wins (docs/runtime.md), for `lyap` and the maps alike:
 1. the run's status, where it is not ok;
-2. chaotic: the largest exponent above 3 standard errors, and its last block positive;
-3. transient_chaos: a run of at least max(2, blocks/4) negative blocks at the end, stable by the
+2. unstable_equilibrium: a run without a forcing period that sits at an unstable equilibrium
+   (runtime/endings.py; Lorenz from the origin): its exponents are the equilibrium's eigenvalues'
+   real parts, not chaos;
+3. a run that ends on a stable attractor it can be told by (an equilibrium without a forcing
+   period; a stable periodic orbit of period k <= endings.MAX_PERIODS forcing periods, found by
+   shooting from the run's last state) is transient_chaos where its window looks chaotic by rules
+   4 or 5 (it was seen to leave chaos), else stable with the attractor's exponents (eigenvalues'
+   real parts; Floquet exponents ln|mu_j| / (k T)) in place of the window's, which are kept in
+   `equilibrium["window"]` / `end_orbit["window"]` (a slowly contracting orbit is not "marginal");
+4. chaotic: the largest exponent above 3 standard errors, and its last block positive;
+5. transient_chaos: a run of at least max(2, blocks/4) negative blocks at the end, stable by the
    same 3-standard-error test, after a block whose largest exponent is positive beyond 3 standard
    deviations of that run; the settling time is the start of the run;
-4. stable: the largest exponent below zero by 3 standard errors, and its last block negative;
-5. marginal: none of these (an exponent indistinguishable from zero, or intermittent chaos).
+6. stable: the largest exponent below zero by 3 standard errors, and its last block negative;
+7. marginal: none of these (an exponent indistinguishable from zero, or intermittent chaos).
 """
 
 from __future__ import annotations
@@ -28,9 +37,10 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 
 from ..base.provenance import __version__
+from . import endings
 from . import status as st
 from .model import Model, ParameterError
-from .orbit import ORBIT_DEFAULTS, Shooter, sorted_eigvals, state_scale
+from .orbit import state_scale
 from .settings import IntegrationSettings, setting
 
 
@@ -83,15 +93,6 @@ class LyapunovSettings(IntegrationSettings):
 
 
 DEFAULTS = LyapunovSettings.defaults()
-# stop_orbit: the state after the transient must come back within ORBIT_RETURN_TOL (relative to
-# max(1, |x|)) after one forcing period, Newton must refine it to ORBIT_NEWTON_TOL (in at most
-# ORBIT_NEWTON_ITER iterations), and every
-# multiplier must lie inside exp(-ORBIT_MARGIN T): an exponent within ORBIT_MARGIN of zero (an
-# undamped or a neutral orbit) gets Benettin's window.
-ORBIT_RETURN_TOL = 1e-3
-ORBIT_NEWTON_TOL = 1e-7
-ORBIT_NEWTON_ITER = 8
-ORBIT_MARGIN = 1e-3
 # The sum rule: both sides integrate the same trajectory at the same tolerance, so they differ by
 # integration error only (measured: <= 4e-5 of sum |lambda_k| on the robots, Lorenz and Rossler's
 # hyperchaos at rtol 1e-6 to 1e-8); 1e-3 flags a real failure (a collapsed tangent vector was 15 %).
@@ -120,6 +121,8 @@ class LyapunovResult:
     warnings: list = field(default_factory=list)
     running_t: list = field(default_factory=list, repr=False)
     running: list = field(default_factory=list, repr=False)  # running exponents at running_t
+    equilibrium: dict | None = None  # the equilibrium the run ends at (endings.equilibrium)
+    end_orbit: dict | None = None  # the stable orbit it ends on (endings.orbit_at_end), with "taken"
 
     @property
     def positive_block_fraction(self) -> float:
@@ -127,21 +130,53 @@ class LyapunovResult:
 
     @property
     def chaotic(self) -> bool:
-        """Largest exponent positive beyond three standard errors, in the last block too."""
-        lam, err = self.exponents[0], self.stderr[0]
-        return self.status == "ok" and lam > 3 * err and self.largest_last_block > 0
+        return self.verdict == "chaotic"
 
     @property
     def verdict(self) -> str:
-        """The status, chaotic, transient_chaos, stable or marginal: the first that holds (module doc)."""
+        """The status, unstable_equilibrium, stable, transient_chaos, chaotic or marginal: the first
+        rule that holds (module doc)."""
+        return self._verdict()[0]
+
+    @property
+    def verdict_reason(self) -> str:
+        """What decided the verdict, in words."""
+        return self._verdict()[1]
+
+    def _verdict(self) -> tuple[str, str]:
         if self.status != "ok":
-            return self.status
-        if self.chaotic:
-            return "chaotic"
+            return self.status, self.message
+        eq, orbit = self.equilibrium, self.end_orbit
+        where = (
+            "a stable equilibrium"
+            if eq is not None and eq["stable"]
+            else "an unstable equilibrium"
+            if eq is not None
+            else f"a stable period-{orbit['period_multiple']} orbit (largest |mu| {orbit['moduli'][0]:.6g})"
+            if orbit is not None
+            else ""
+        )
+        ending = eq if eq is not None else orbit
+        if ending is not None and not ending["stable"]:
+            return "unstable_equilibrium", (
+                f"the run sits at {where}: its exponents are the equilibrium's eigenvalues' real parts, not chaos"
+            )
+        if ending is not None and ending["taken"]:
+            kind = "eigenvalues' real parts" if eq is not None else "Floquet exponents"
+            return "stable", f"the run ends at {where}: the exponents are its {kind}"
+        if ending is not None:
+            return "transient_chaos", (
+                f"chaotic at first, the run ends at {where}"
+                + (f", settled from t = {self.settling_time:g}" if self.settling_time is not None else "")
+            )
+        lam, err, last = self.exponents[0], self.stderr[0], self.largest_last_block
+        if lam > 3 * err and last > 0:
+            return "chaotic", "largest exponent > 3 stderr, last block > 0, and no stable orbit at the run's end"
         if self.settling_time is not None:
-            return "transient_chaos"
-        lam, err = self.exponents[0], self.stderr[0]
-        return "stable" if lam + 3 * err < 0 and self.largest_last_block < 0 else "marginal"
+            return "transient_chaos", f"positive early blocks, settled from t = {self.settling_time:g}"
+        if lam + 3 * err < 0 and last < 0:
+            return "stable", "largest exponent < -3 stderr, last block < 0"
+        return "marginal", "neither chaotic nor stable by 3 stderr"
 
     def to_dict(self, running=False) -> dict:
         d = asdict(self)
@@ -150,6 +185,9 @@ class LyapunovResult:
             d.pop("running")
         d["chaotic"] = self.chaotic
         d["verdict"] = self.verdict
+        d["verdict_reason"] = self.verdict_reason
+        if self.equilibrium is not None:  # complex eigenvalues as [re, im] for JSON
+            d["equilibrium"]["eigenvalues"] = [[v.real, v.imag] for v in self.equilibrium["eigenvalues"]]
         d["positive_block_fraction"] = self.positive_block_fraction
         return d
 
@@ -175,6 +213,14 @@ def lyapunov_spectrum(
     m = int(s["exponents"])
     orbit = settled_orbit(model, c, y0, s) if s["stop_orbit"] else None
     part = benettin(model, c, y0, s, record) if orbit is None else on_orbit(model, c, s, *orbit)
+    equilibrium = end_orbit = None
+    if orbit is None and part["status"] == st.OK:
+        equilibrium = endings.equilibrium(model, c, part["y_end"], part["t_stop"])
+        end_orbit = (
+            None if equilibrium is not None else endings.orbit_at_end(model, c, part["y_end"], part["t_stop"], s)
+        )
+        for ending in (e for e in (equilibrium, end_orbit) if e is not None):
+            _take(ending, part, m, model.n)
     lam, err = part["lam"][:m], part["err"][:m]
     name, message = st.describe(part["status"], part["t_stop"])
     rate = model.time_rate(c)
@@ -224,7 +270,27 @@ def lyapunov_spectrum(
         warnings=warnings,
         running_t=part["running_t"],
         running=part["running"],
+        equilibrium=equilibrium,
+        end_orbit=end_orbit,
     )
+
+
+def _take(ending: dict, part: dict, m: int, n: int):
+    """Record the window's estimate in `ending` (an equilibrium or an orbit the run ends at), and
+    put the ending's exponents, exact for it, in the run's place, unless the run ends on a stable
+    attractor after a window that looks chaotic (a transient: the window's numbers are kept)."""
+    part["stats"]["nsteps"] += ending.pop("nsteps", 0)
+    ending["window"] = {"exponents": part["lam"][:m].tolist(), "stderr": part["err"][:m].tolist()}
+    ending["taken"] = not (ending["stable"] and _window_chaotic(part))
+    if ending["taken"]:
+        lam = np.array(ending["exponents"])
+        part.update(lam=lam, err=np.zeros_like(lam), div=float(lam.sum()) if m == n else math.nan)
+
+
+def _window_chaotic(part: dict) -> bool:
+    """Whether the window alone looks chaotic (verdict rules 4 and 5 of the module doc)."""
+    lam, err = part["lam"][0], part["err"][0]
+    return bool(lam > 3 * err and part["last"] > 0) or part["settling"] is not None
 
 
 def _integration(s: dict) -> dict:
@@ -233,7 +299,8 @@ def _integration(s: dict) -> dict:
 
 
 def benettin(model: Model, c, y0, s: dict, record: bool) -> dict:
-    """Benettin's run over the window: the exponents, their errors and the block statistics."""
+    """Benettin's run over the window: the exponents (largest first), their errors and the block
+    statistics."""
     m, nblocks = int(s["exponents"]), int(s["blocks"])
     cap = int((s["t_end"] - s["transient"]) / s["qr_interval"]) + nblocks + 2 if record else 0
     raw = model.kernels.lyapunov(
@@ -254,8 +321,12 @@ def benettin(model: Model, c, y0, s: dict, record: bool) -> dict:
     if raw["status"] == st.OK:
         done = int(raw["blocks_done"])  # fewer than nblocks where the sequential rule stopped the run
         used = window * done / nblocks
-        block = raw["block_sums"][:done] / (window / nblocks)
-        lam = raw["block_sums"][:done].sum(axis=0) / used
+        # largest first: from the coordinate axes, a vector that an invariant subspace holds keeps
+        # its own exponent whatever its order (Lorenz's z-axis at the origin gave 11.83, -22.83, -2.67)
+        order = np.argsort(-raw["block_sums"][:done].sum(axis=0), kind="stable")
+        sums = raw["block_sums"][:done, order]
+        block = sums / (window / nblocks)
+        lam = sums.sum(axis=0) / used
         err = block.std(axis=0, ddof=1) / math.sqrt(done)
         first, last = block[0, 0], block[-1, 0]
         div = raw["div_integral"] / used if m == model.n else math.nan  # integrated with the full spectrum only
@@ -264,6 +335,7 @@ def benettin(model: Model, c, y0, s: dict, record: bool) -> dict:
         if settle is not None:
             settling = float(s["transient"] + settle * window / nblocks)
     else:  # no partial numbers: the status says why
+        order = np.arange(m)
         lam = err = np.full(m, np.nan)
         first = last = div = math.nan
     running_t = raw["rec_t"] - s["transient"]
@@ -280,42 +352,28 @@ def benettin(model: Model, c, y0, s: dict, record: bool) -> dict:
         err_max=raw["err_max"],
         stats={k: int(raw[k]) for k in ("nsteps", "nrejected", "nfev", "n_qr", "blocks_done")},
         running_t=running_t.tolist(),
-        running=(raw["rec_sum"] / np.maximum(running_t, 1e-300)[:, None]).tolist(),
+        running=(raw["rec_sum"][:, order] / np.maximum(running_t, 1e-300)[:, None]).tolist(),
+        y_end=raw["y_end"],
         method="Benettin/QR on the variational equations, Dormand-Prince 5(4)",
     )
 
 
 def settled_orbit(model: Model, c, y0, s: dict):
     """(the orbit's state at the end of the transient, ln|mu_k| / T of its multipliers largest
-    first, steps taken) where the run has settled on a stable period-1 orbit by
-    then (DEFAULTS: stop_orbit), else None."""
+    first, steps taken) where the run has settled on a stable period-1 orbit by then (stop_orbit;
+    the tests of runtime/endings.py), else None."""
     T = model.period(c)
     if T is None or not (math.isfinite(T) and T > 0):
         return None
     ta = float(s["transient"])
     Y, code, _, nsteps, *_ = model.kernels.integrate(c, y0, [0.0, ta, ta + T], **_integration(s))
-    if code != st.OK or not np.max(np.abs(Y[2] - Y[1])) <= ORBIT_RETURN_TOL * state_scale(Y[1]):
+    if code != st.OK or not np.max(np.abs(Y[2] - Y[1])) <= endings.RETURN_TOL * state_scale(Y[1]):
         return None
-    sh = Shooter(
-        model,
-        c,
-        1,
-        {
-            **ORBIT_DEFAULTS,
-            **{k: s[k] for k in ("rtol", "atol", "max_norm", "max_steps")},
-            "tol": ORBIT_NEWTON_TOL,
-            "max_iter": ORBIT_NEWTON_ITER,
-        },
-        ta,
-    )
-    x, Phi, r, _, code, _ = sh.shoot(Y[1])
-    if code != st.OK or not r <= ORBIT_NEWTON_TOL * state_scale(x):
+    found = endings.stable_orbit(model, c, Y[1], ta, 1, s)
+    if found is None:
         return None
-    with np.errstate(divide="ignore"):  # a multiplier that underflows to 0: its exponent is -inf
-        lam = np.log(np.abs(sorted_eigvals(Phi))) / T
-    if not lam[0] < -ORBIT_MARGIN:
-        return None
-    return x, lam, nsteps + sh.nsteps
+    x, lam, steps = found
+    return x, lam, nsteps + steps
 
 
 def on_orbit(model: Model, c, s: dict, x, lam, nsteps: int) -> dict:

@@ -23,7 +23,7 @@ import numpy as np
 from ..base.seeds import SEED
 from . import status as st
 from .model import Model, ParameterError
-from .settings import ATOL, MAX_NORM, MAX_STEPS, RTOL, Settings, setting
+from .settings import ATOL, BUDGET_TIME, MAX_NORM, MAX_STEPS, RTOL, Settings, setting
 
 
 # Shooting needs the flow map to many more digits than the Newton tolerance: rtol 1e-10 and
@@ -50,7 +50,7 @@ class OrbitSettings(Settings):
     harmonics: int = setting(5, "harmonics 1..H of the forcing frequency reported", ge=0)
     samples: int = setting(64, "samples over the orbit for its harmonics", ge=8)
     max_norm: float = setting(MAX_NORM, "a state with a component beyond it diverges", gt=0)
-    max_steps: int = setting(MAX_STEPS, "step budget of each flow", ge=1)
+    max_steps: int = setting(MAX_STEPS, f"step budget of each flow, per {BUDGET_TIME:g} of the model's time", ge=1)
 
 
 ORBIT_DEFAULTS = OrbitSettings.defaults()

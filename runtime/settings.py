@@ -31,8 +31,11 @@ _BOUNDS = (("gt", ">"), ("ge", ">="), ("lt", "<"), ("le", "<="))
 # regular run needs at most ~1e6 steps (robots ~1e5, Rossler's hyperchaos with four vectors ~2e5
 # per 2000 time units), and near the paper variant's singular first order (omega2 -> Omega) the
 # slow flow turns so stiff that an unbounded budget would take minutes per point: there the run
-# ends `max_steps`.
+# ends `max_steps`. The budget is per BUDGET_TIME of the model's time, and a run over a longer span
+# gets proportionally more (runtime/engine/integrator.pxi): a guard against a stuck run, not a
+# limit on the window asked for.
 RTOL, ATOL, MAX_NORM, MAX_STEPS = 1e-6, 1e-9, 1e8, 4_000_000
+BUDGET_TIME = 2200.0
 
 
 def setting(default, help: str, *, unit: str = "", choices=None, **bounds) -> Any:
@@ -186,4 +189,9 @@ class IntegrationSettings(Settings):
     rtol: float = setting(RTOL, "relative tolerance of each step", gt=0)
     atol: float = setting(ATOL, "absolute tolerance of each step", gt=0)
     max_norm: float = setting(MAX_NORM, "a state with a component beyond it diverges (status unbounded)", gt=0)
-    max_steps: int = setting(MAX_STEPS, "step budget of the run (status max_steps when it runs out)", ge=1)
+    max_steps: int = setting(
+        MAX_STEPS,
+        f"step budget per {BUDGET_TIME:g} of the model's time, a longer run getting proportionally more "
+        "(status max_steps when it runs out)",
+        ge=1,
+    )

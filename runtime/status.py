@@ -18,7 +18,7 @@ TABLE = {
     ),
     "max_steps": (
         "the step budget ran out before the end time (or would: spent at more than "
-        "twice the pace that fits the run into it)",
+        "twice the pace that fits the run into it); max_steps (--max-steps) raises it",
         {INTEGRATION},
     ),
     "tangent_collapse": (

@@ -297,6 +297,10 @@ def plot(ds, path: Path, title: str, others: dict | None = None):
         ("marginal", dict(marker="x", s=14, c="tab:orange", lw=0.8, label="marginal")),
         ("failed", dict(marker="+", s=14, c="tab:red", lw=0.8, label="failed")),
         ("transient_chaos", dict(marker="o", s=16, facecolors="none", edgecolors="k", lw=0.8, label="transient chaos")),
+        (
+            "unstable_equilibrium",
+            dict(marker="s", s=12, facecolors="none", edgecolors="tab:green", lw=0.8, label="unstable equilibrium"),
+        ),
     ]
     for row, (what, their) in enumerate(slow):
         for col, (ptitle, p) in enumerate(their):

@@ -8,6 +8,8 @@ then has a closed-form solution theta = theta_d - e(tau).
 import numpy as np
 import pytest
 
+from robochaos.runtime.settings import BUDGET_TIME
+
 
 def exact_model_based(mb, c, y0, tau):
     """theta(tau) from the closed-form linear error dynamics (underdamped)."""
@@ -61,6 +63,23 @@ def test_blow_up_is_a_status_with_its_time_not_a_crash(user_model):
     assert np.isnan(Y[-1]).all()
     Y, status, t_stop, *_ = model.kernels.integrate(c, [1.0], [0.0, 2.0], 1e-8, 1e-8, max_steps=50)
     assert status == 4 and t_stop < 1.0
+
+
+def test_the_step_budget_scales_with_the_span_of_the_run(user_model):
+    """max_steps is a budget per BUDGET_TIME of the model's time: a run ten times as long as that
+    finishes on a budget that fits one such span, though it takes more steps than the budget; a
+    budget too small for the span is still `max_steps`."""
+    model = user_model("stiff")
+    c = model.constants({"k": 10.0})
+    _, status, _, one, *_ = model.kernels.integrate(c, [1.0], [0.0, BUDGET_TIME], 1e-6, 1e-9)
+    assert status == 0 and one > 1000
+    budget = int(1.5 * one)
+    Y, status, t_stop, nsteps, *_ = model.kernels.integrate(
+        c, [1.0], [0.0, 10 * BUDGET_TIME], 1e-6, 1e-9, max_steps=budget
+    )
+    assert status == 0 and t_stop == 10 * BUDGET_TIME and nsteps > 5 * budget
+    _, status, t_stop, *_ = model.kernels.integrate(c, [1.0], [0.0, 10 * BUDGET_TIME], 1e-6, 1e-9, max_steps=one // 2)
+    assert status == 4 and t_stop < 10 * BUDGET_TIME
 
 
 def test_the_step_budget_is_spread_over_the_run(user_model):

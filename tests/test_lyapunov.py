@@ -5,6 +5,7 @@ import pytest
 
 from robochaos.runtime.lyapunov import lyapunov_spectrum
 from robochaos.runtime.model import ParameterError
+from robochaos.runtime.orbit import periodic_orbit
 
 LORENZ = (0.9056, 0.0, -14.5723)  # Sprott, Chaos and Time-Series Analysis (2003), table A.1
 
@@ -21,6 +22,69 @@ def test_lorenz_spectrum_within_its_own_error(user_model):
     assert sum(res.exponents) == pytest.approx(-(10 + 1 + 8 / 3), abs=1e-3)
     assert res.divergence_mean == pytest.approx(-(10 + 1 + 8 / 3), rel=1e-12)
     assert res.chaotic
+
+
+def test_benettin_s_exponents_at_lorenz_s_origin_are_its_eigenvalues_largest_first(user_model):
+    """The origin is an equilibrium; the window's exponents there are the real parts of the
+    Jacobian's eigenvalues (closed form), largest first. From the coordinate axes the z-axis, an
+    invariant subspace, keeps its own vector, and the exponents came out as 11.83, -22.83, -2.67 (a
+    state-only transient, then the window); they are sorted, the running sums with them."""
+    s, r, b = 10.0, 28.0, 8 / 3
+    root = np.sqrt((s + 1) ** 2 + 4 * s * (r - 1))
+    closed = sorted([(-(s + 1) + root) / 2, -b, (-(s + 1) - root) / 2], reverse=True)
+    for transient in (0.0, 10.0):
+        res = lyapunov_spectrum(user_model("lorenz"), start="rest", t_end=2000.0, transient=transient, record=True)
+        window = res.equilibrium["window"]["exponents"]
+        assert res.status == "ok" and window == sorted(window, reverse=True)
+        np.testing.assert_allclose(window, closed, atol=1e-2)  # the first vectors' alignment, over 2000
+        assert res.running[-1] == pytest.approx(window, rel=1e-3)
+
+
+def test_lorenz_from_the_origin_is_an_unstable_equilibrium_and_chaotic_off_it(user_model):
+    """The origin is an equilibrium: a run from it stays there, and its exponent 11.83 is the
+    equilibrium's eigenvalue, not chaos; from (1, 1, 1) the run is chaotic."""
+    lorenz = user_model("lorenz")
+    at = lyapunov_spectrum(lorenz, start="rest", t_end=300.0, transient=50.0)
+    s, r, b = 10.0, 28.0, 8 / 3
+    root = np.sqrt((s + 1) ** 2 + 4 * s * (r - 1))
+    assert at.verdict == "unstable_equilibrium" and not at.chaotic and not at.equilibrium["stable"]
+    np.testing.assert_allclose(
+        [v.real for v in at.equilibrium["eigenvalues"]], [(-(s + 1) + root) / 2, -b, (-(s + 1) - root) / 2], rtol=1e-12
+    )
+    assert at.exponents == [v.real for v in at.equilibrium["eigenvalues"]] and at.stderr == [0.0] * 3
+    off = lyapunov_spectrum(lorenz, start="off_origin", t_end=300.0, transient=50.0)
+    assert off.verdict == "chaotic" and off.equilibrium is None and off.end_orbit is None
+
+
+def test_a_run_ends_at_a_stable_equilibrium_and_a_forced_oscillator_on_a_stable_orbit(user_model):
+    """The Brusselator below its Hopf point (a = 1, b = 1.5) ends at its fixed point (a, b/a), a
+    stable equilibrium with the eigenvalues of [[b - 1, a^2], [-b, -a^2]], -1/4 +- i sqrt(15)/4;
+    x'' + 2 mu x' + w0^2 x = F cos(Omega t) (the Duffing example with alpha = 0) ends on its stable
+    period-1 orbit, whose Floquet exponents are exactly -mu (closed forms)."""
+    free = lyapunov_spectrum(user_model("brusselator"), start=[2.0, 1.0], t_end=600.0, transient=100.0)
+    assert free.verdict == "stable" and free.equilibrium["stable"] and free.exponents == pytest.approx([-0.25, -0.25])
+    np.testing.assert_allclose(free.equilibrium["state"], [1.0, 1.5], atol=1e-9)
+    root = 15**0.5 / 4 * 1j
+    np.testing.assert_allclose(free.equilibrium["eigenvalues"], [-0.25 + root, -0.25 - root], rtol=1e-8)
+    np.testing.assert_allclose(free.equilibrium["window"]["exponents"], [-0.25, -0.25], atol=2e-3)  # Benettin's
+    duffing = user_model("duffing")
+    p = {"mu": 0.05, "w0": 1.0, "alpha": 0.0, "Omega": 0.8}
+    forced = lyapunov_spectrum(duffing, {**p, "F": 0.7}, start=[1.0, 0.0], t_end=1200.0, transient=100.0)
+    assert forced.verdict == "stable" and forced.end_orbit["period_multiple"] == 1 and forced.end_orbit["taken"]
+    np.testing.assert_allclose(forced.exponents, [-0.05, -0.05], rtol=1e-6)
+    assert forced.stderr == [0.0, 0.0]
+
+
+def test_a_slowly_contracting_orbit_is_stable_with_its_floquet_exponent(pd):
+    """PD (54, 1) at Omega = 8: the window's exponent is -0.0044 +- 0.0023, marginal by the blocks
+    alone; the run ends on a stable period-1 orbit, whose exponent ln|mu_1| / T from a separate
+    shooting (runtime/orbit.py) is the one reported."""
+    params = {"Kp": 54, "Kv": 1, "Omega": 8}
+    res = lyapunov_spectrum(pd, params)
+    orb = periodic_orbit(pd, params)
+    assert orb.verdict == "stable" and res.verdict == "stable" and res.end_orbit["period_multiple"] == 1
+    T = pd.period(pd.constants(params))
+    assert res.exponents[0] == pytest.approx(np.log(orb.moduli[0]) / T, rel=1e-5)
 
 
 def test_perfect_computed_torque_has_the_closed_form_spectrum(mb):

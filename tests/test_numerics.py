@@ -141,7 +141,10 @@ def test_a_run_settled_on_a_stable_orbit_takes_the_exact_floquet_exponents(mb, p
     settled = lyapunov_spectrum(pd, point, exponents=1, stop_orbit=1)
     window = lyapunov_spectrum(pd, point, exponents=1)
     assert settled.exponents[0] == pytest.approx(math.log(orb.moduli[0]) / orb.period, abs=1e-6)
-    assert abs(settled.exponents[0] - window.exponents[0]) < 4 * window.stderr[0]
+    assert window.verdict == "stable" and window.end_orbit["taken"]  # the run ends on the orbit: its exponents
+    assert window.exponents[0] == pytest.approx(settled.exponents[0], abs=1e-6)
+    estimate = window.end_orbit["window"]  # and what Benettin's window measured
+    assert abs(settled.exponents[0] - estimate["exponents"][0]) < 4 * estimate["stderr"][0]
     for name, err in window.tracking_error.items():  # over one period of the orbit against the window
         assert settled.tracking_error[name] == pytest.approx(err, rel=1e-2)
 
@@ -166,7 +169,7 @@ def test_what_has_not_settled_on_a_stable_orbit_gets_benettins_window(pd, user_m
 def test_lyap_takes_a_step_budget_and_reports_block_statistics(capsys):
     assert main(["lyap", "--max-steps", "50", "--json"]) == 1
     res = json.loads(capsys.readouterr().out)
-    assert res["status"] == "max_steps"
+    assert res["status"] == "max_steps" and "--max-steps" in res["message"]
     assert main(["lyap", "--Kp", "54", "--Kv", "1", "--t-end", "700", "--transient", "100", "--json"]) == 0
     res = json.loads(capsys.readouterr().out)
     assert len(res["blocks"]) == 10 and res["verdict"] in robochaos.CLASSES + ("stable",)
@@ -178,7 +181,7 @@ def test_maps_carry_block_statistics_and_the_new_verdict(tmp_path):
     ds = robochaos.chaos_map(
         str(SYSTEMS / "settles.py"), {"ts": [-50.0, 300.0]}, start="rest", t_end=1100.0, transient=100.0
     )
-    assert ds.full_class.attrs["flag_meanings"].split()[-1] == "transient_chaos"
+    assert ds.full_class.attrs["flag_meanings"].split()[-2:] == ["transient_chaos", "unstable_equilibrium"]
     cls = [robochaos.CLASSES[c] for c in ds.full_class.values]
     assert cls == ["stable_lyapunov", "transient_chaos"]
     assert math.isnan(ds.full_settling_time.values[0]) and ds.full_settling_time.values[1] == pytest.approx(300.0)

@@ -42,7 +42,9 @@ cdef double EPS = 2.220446049250313e-16
 # a factor QR_BOUND of precision (~1e-13 left), however strongly the flow contracts, and the
 # integrator's tolerance still resolves the contracting direction.
 cdef double QR_BOUND = 1e3
-# The step budget is spread over the run: by time t at most max_steps * max(BUDGET_FLOOR,
+# The step budget is max_steps per BUDGET_TIME of the run's span (at least max_steps: the prelude,
+# from runtime/settings.py), so that a longer window gets proportionally more. It is spread over
+# the run: by time t at most budget * max(BUDGET_FLOOR,
 # BUDGET_PACE * (t - t_first) / (t_last - t_first)) steps, so a run stiff throughout, which would
 # spend max_steps and still not finish, stops as soon as that is clear (a stiff start may
 # spend up to BUDGET_FLOOR of it at once).
@@ -257,7 +259,7 @@ cdef void _dp_init(DP *s, const double *y0, double t0, double t_last, double rto
     s.atol = atol
     s.h_fixed = h_fixed
     s.max_norm = max_norm
-    s.max_steps = max_steps
+    s.max_steps = <long>fmin(max_steps * fmax(1.0, (t_last - t0) / BUDGET_TIME), 1e18)
     s.nsteps = 0
     s.nrejected = 0
     s.nfev = 0

@@ -21,7 +21,15 @@ from .. import keys, status
 from ..settings import Settings
 
 # Map classes, in the paper's marker scheme (Fig. 2, 4): small dots, circles, black dots.
-CLASSES = ("stable_routh_hurwitz", "stable_lyapunov", "chaotic", "marginal", "failed", "transient_chaos")
+CLASSES = (
+    "stable_routh_hurwitz",
+    "stable_lyapunov",
+    "chaotic",
+    "marginal",
+    "failed",
+    "transient_chaos",
+    "unstable_equilibrium",
+)
 STATUSES = status.of(status.POINT)  # ok, unbounded, not_converged, failed (runtime/status.py)
 # The Floquet map's classes (map --method floquet): the period-1 orbit's stability and, where it is
 # unstable, how its largest multiplier left the unit circle (through +1: a fold or a pitchfork;

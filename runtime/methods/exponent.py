@@ -30,7 +30,7 @@ else:
     )
 
 _STATUS_OF = {"ok": 0, "nonfinite": 1, "unbounded": 1, "step_too_small": 2, "max_steps": 2, "tangent_collapse": 2}
-_CLASS_OF = {"stable": 1, "chaotic": 2, "marginal": 3, "transient_chaos": 5}
+_CLASS_OF = {name: CLASSES.index(cls) for name, cls in (("stable", "stable_lyapunov"), *((c, c) for c in CLASSES[2:]))}
 
 
 def block_fields(prefix: str, model) -> list[Field]:
