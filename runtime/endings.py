@@ -27,6 +27,12 @@ MAX_PERIODS = 8
 NEWTON_TOL = 1e-7
 NEWTON_ITER = 8
 MARGIN = 1e-3
+# A continued run (`settle_time`) shoots from at most MAX_TRIES of the periods it came back at; it
+# runs at SETTLE_RTOL, SETTLE_ATOL (or the run's, where looser): it only has to see the state come
+# back within RETURN_TOL, and Newton then refines the orbit at SHOOT_RTOL (1.6x fewer steps than at
+# the default 1e-6, the main job's maps having ~750 chaotic-looking points to continue).
+MAX_TRIES = 3
+SETTLE_RTOL, SETTLE_ATOL = 1e-5, 1e-8
 # The orbit a run ends on is refined at SHOOT_RTOL, SHOOT_ATOL (or the run's, where tighter): its
 # exponents replace the window's, so they are computed to ~1e-9, a few periods' cost.
 SHOOT_RTOL, SHOOT_ATOL = 1e-10, 1e-12
@@ -83,28 +89,56 @@ def orbit_at_end(model: Model, c, y, t0: float, s: dict) -> dict | None:
     """The stable periodic orbit a forced run is on at its end (state `y` at time t0): the least k
     <= MAX_PERIODS after which the state comes back within RETURN_TOL, refined by Newton; None
     where there is none (or the system is autonomous). {"period_multiple", "state", "exponents",
-    "moduli", "nsteps"}."""
+    "moduli", "stable", "nsteps"}."""
+    found = orbit_reached(model, c, y, t0, 0, s)
+    if found is not None:
+        found.pop("settling_time")
+    return found
+
+
+def orbit_reached(model: Model, c, y, t0: float, periods: int, s: dict) -> dict | None:
+    """The stable periodic orbit a forced run from state `y` at time t0 reaches within `periods`
+    more forcing periods (state only): the first period j at which the state comes back within
+    RETURN_TOL after some k <= MAX_PERIODS periods and Newton from it finds a stable period-k
+    orbit. The orbit_at_end dict with "settling_time" t0 + j T (the first sample back on it, an
+    upper bound of when it settled), or None."""
     T = model.period(c)
     if T is None or not (math.isfinite(T) and T > 0):
         return None
-    times = t0 + T * np.arange(MAX_PERIODS + 1)
+    times = t0 + T * np.arange(periods + MAX_PERIODS + 1)
+    rtol, atol = (s["rtol"], s["atol"]) if periods == 0 else (max(s["rtol"], SETTLE_RTOL), max(s["atol"], SETTLE_ATOL))
     Y, code, _, nsteps, *_ = model.kernels.integrate(
-        c, y, times, s["rtol"], s["atol"], max_norm=s["max_norm"], max_steps=s["max_steps"]
+        c, y, times, rtol, atol, max_norm=s["max_norm"], max_steps=s["max_steps"]
     )
     if code != st.OK:
         return None
-    scale = state_scale(Y[0])
-    back = [k for k in range(1, MAX_PERIODS + 1) if np.max(np.abs(Y[k] - Y[0])) <= RETURN_TOL * scale]
     tight = {**s, "rtol": min(s["rtol"], SHOOT_RTOL), "atol": min(s["atol"], SHOOT_ATOL)}
-    found = stable_orbit(model, c, Y[0], t0, back[0], tight) if back else None
-    if found is None:
-        return None
-    x, lam, steps = found
-    return {
-        "period_multiple": back[0],
-        "state": x.tolist(),
-        "exponents": lam.tolist(),
-        "moduli": np.exp(lam * back[0] * T).tolist(),
-        "stable": True,
-        "nsteps": int(nsteps + steps),
-    }
+    scale = np.maximum(1.0, np.max(np.abs(Y), axis=1))
+    # back[j, k - 1]: the sample j + k is within RETURN_TOL of the sample j
+    back = np.stack(
+        [
+            np.max(np.abs(Y[k : k + periods + 1] - Y[: periods + 1]), axis=1) <= RETURN_TOL * scale[: periods + 1]
+            for k in range(1, MAX_PERIODS + 1)
+        ],
+        axis=1,
+    )
+    tries = 0
+    for j in np.flatnonzero(back.any(axis=1)):
+        k = int(np.argmax(back[j])) + 1
+        found = stable_orbit(model, c, Y[j], float(times[j]), k, tight)
+        nsteps += 0 if found is None else found[2]
+        if found is not None:
+            x, lam, _ = found
+            return {
+                "period_multiple": k,
+                "state": x.tolist(),
+                "exponents": lam.tolist(),
+                "moduli": np.exp(lam * k * T).tolist(),
+                "stable": True,
+                "settling_time": float(times[j]),
+                "nsteps": int(nsteps),
+            }
+        tries += 1
+        if tries == MAX_TRIES:
+            break
+    return None

@@ -81,6 +81,13 @@ class LyapunovSettings(IntegrationSettings):
         "orbit's Floquet multipliers; 0: always Benettin's window",
         choices=(0, 1),
     )
+    settle_time: float = setting(
+        20000.0,
+        "after a window that looks chaotic, a forced run goes on (the state alone) for up to this long to see "
+        "whether it settles onto a stable orbit (then transient_chaos, with its settling time); 0: not at all",
+        unit="the model's time",
+        ge=0,
+    )
 
     def check(self):
         if not self.t_end > self.transient:
@@ -166,8 +173,8 @@ class LyapunovResult:
             return "stable", f"the run ends at {where}: the exponents are its {kind}"
         if ending is not None:
             return "transient_chaos", (
-                f"chaotic at first, the run ends at {where}"
-                + (f", settled from t = {self.settling_time:g}" if self.settling_time is not None else "")
+                f"the window looks chaotic, but the run settles onto {where}"
+                + (f" by t = {self.settling_time:g}" if self.settling_time is not None else "")
             )
         lam, err, last = self.exponents[0], self.stderr[0], self.largest_last_block
         if lam > 3 * err and last > 0:
@@ -219,6 +226,18 @@ def lyapunov_spectrum(
         end_orbit = (
             None if equilibrium is not None else endings.orbit_at_end(model, c, part["y_end"], part["t_stop"], s)
         )
+        T = model.period(c)
+        if (
+            equilibrium is None
+            and end_orbit is None
+            and T is not None
+            and s["settle_time"] > 0
+            and _window_chaotic(part)
+        ):
+            periods = math.ceil(s["settle_time"] / T)
+            end_orbit = endings.orbit_reached(model, c, part["y_end"], part["t_stop"], periods, s)
+            if end_orbit is not None and part["settling"] is None:
+                part["settling"] = end_orbit["settling_time"]
         for ending in (e for e in (equilibrium, end_orbit) if e is not None):
             _take(ending, part, m, model.n)
     lam, err = part["lam"][:m], part["err"][:m]

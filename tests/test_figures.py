@@ -210,8 +210,13 @@ def test_table_verdicts_follow_from_the_recorded_runs(quick_out):
     for run in data["runs"]:
         c, r = run["case"], run["result"]
         lam, err = r["exponents"][0], r["stderr"][0]
+        ending = r["equilibrium"] or r["end_orbit"]  # what the run ends on (docs/runtime.md, rules 2 and 3)
         expected = (
-            "chaotic"
+            ("stable" if ending["taken"] else "transient_chaos")
+            if ending and ending["stable"]
+            else "unstable_equilibrium"
+            if ending
+            else "chaotic"
             if lam > 3 * err and r["largest_last_block"] > 0
             else "transient_chaos"
             if r["settling_time"] is not None

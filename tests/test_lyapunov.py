@@ -87,6 +87,26 @@ def test_a_slowly_contracting_orbit_is_stable_with_its_floquet_exponent(pd):
     assert res.exponents[0] == pytest.approx(np.log(orb.moduli[0]) / T, rel=1e-5)
 
 
+def test_a_long_chaotic_transient_is_followed_until_it_settles(mb):
+    """Model-based control at e = -0.85, (40, 3), Omega = 2 (issue 26, called chaotic by the maps):
+    the window looks chaotic; the run, continued, settles onto a stable periodic orbit, which a
+    plain integration from its state confirms (back to itself after k periods, to 1e-8), and the
+    verdict is transient_chaos with the time it settled by. Without settle_time the verdict is
+    the window's: chaotic."""
+    params = {"e": -0.85, "Kp": 40.0, "Kv": 3.0, "Omega": 2.0}
+    res = lyapunov_spectrum(mb, params, exponents=1)
+    estimate, orbit = res.end_orbit["window"], res.end_orbit
+    assert estimate["exponents"][0] > 3 * estimate["stderr"][0] > 0 and not orbit["taken"]
+    assert res.verdict == "transient_chaos" and res.t_stop < res.settling_time == orbit["settling_time"]
+    assert res.exponents == estimate["exponents"] and max(orbit["moduli"]) < 1
+    c = mb.constants(params)
+    k, T = orbit["period_multiple"], mb.period(c)
+    t0 = orbit["settling_time"]
+    Y, code, *_ = mb.kernels.integrate(c, orbit["state"], [t0, t0 + k * T], 1e-11, 1e-12)
+    assert code == 0 and np.max(np.abs(Y[1] - Y[0])) < 1e-8
+    assert lyapunov_spectrum(mb, params, exponents=1, settle_time=0.0).verdict == "chaotic"
+
+
 def test_perfect_computed_torque_has_the_closed_form_spectrum(mb):
     """e = 0: linear error dynamics, every exponent is -Kvn/2 = -Kv/(2 Omega) per tau."""
     res = lyapunov_spectrum(

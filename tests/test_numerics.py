@@ -88,10 +88,14 @@ def test_the_settling_rule(blocks, start):
 def test_model_based_at_46_1_is_a_transient_over_a_long_window(mb):
     """The issue's case: chaotic over the default window, settled on a period-1 orbit by 5e4 tau. How
     long the transient lasts is as sensitive as chaos makes it (rounding moves it between 1e4 and
-    2.2e4 tau); that it outlasts the default window and ends is not."""
-    res = lyapunov_spectrum(mb, {"Kp": 46, "Kv": 1, "e": -0.9}, t_end=50200.0, blocks=25)
+    2.2e4 tau); that it outlasts the default window and ends is not. At the defaults the run goes
+    on after its window (settle_time) and sees it end; without that it is the window's chaos."""
+    point = {"Kp": 46, "Kv": 1, "e": -0.9}
+    res = lyapunov_spectrum(mb, point, t_end=50200.0, blocks=25)
     assert res.verdict == "transient_chaos" and DEFAULTS["t_end"] < res.settling_time < 50200.0
-    assert lyapunov_spectrum(mb, {"Kp": 46, "Kv": 1, "e": -0.9}).verdict == "chaotic"
+    default = lyapunov_spectrum(mb, point)
+    assert default.verdict == "transient_chaos" and default.end_orbit["settling_time"] > DEFAULTS["t_end"]
+    assert lyapunov_spectrum(mb, point, settle_time=0.0).verdict == "chaotic"
 
 
 def test_a_tangent_failure_is_named_as_such(user_model):
@@ -107,13 +111,15 @@ def test_the_robots_keep_their_closed_form_spectrum(mb):
 
 
 def test_one_default_per_setting():
-    """Every setting has the Lyapunov default everywhere; the map-specific values are the early stops."""
-    own = ("stop_min_blocks", "stop_orbit")
+    """Every setting has the Lyapunov default everywhere; the map-specific values are the early stops
+    and the shorter continuation of a chaotic-looking run."""
+    own = ("stop_min_blocks", "stop_orbit", "settle_time")
     assert {k: v for k, v in MAP_DEFAULTS.items() if k not in own} == {
         k: DEFAULTS[k] for k in MAP_DEFAULTS if k not in own
     }
     assert DEFAULTS["stop_min_blocks"] == 0 and MAP_DEFAULTS["stop_min_blocks"] == 3
     assert DEFAULTS["stop_orbit"] == 0 and MAP_DEFAULTS["stop_orbit"] == 1
+    assert 0 < MAP_DEFAULTS["settle_time"] < DEFAULTS["settle_time"]
     # the commands pass only the options given: the API's own defaults fill the rest
     for command in ("lyap", "map", "orbit", "continue", "diagram", "trajectory", "slowflow"):
         args = parser().parse_args([command])

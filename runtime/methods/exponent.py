@@ -11,11 +11,13 @@ from ..lyapunov import LyapunovSettings, lyapunov_spectrum
 from ..settings import with_defaults
 from .base import CLASSES, Field, per_time
 
-# A map point's Lyapunov settings: those of `lyap` but for two, where a single run keeps the whole
+# A map point's Lyapunov settings: those of `lyap` but for three, where a single run keeps the whole
 # window it was asked for: a map point stops once its verdict is settled, from the third of its ten
-# blocks on (600 of 2000 tau after the transient), and a forced run that has settled on a stable
+# blocks on (600 of 2000 tau after the transient), a forced run that has settled on a stable
 # period-1 orbit by the end of its transient takes its exponent from the orbit's multipliers
-# (stop_orbit). docs/maps.md has the agreement with whole windows on the Fig. 2/4 grids, every
+# (stop_orbit), and a chaotic-looking run goes on for 10,000 more (settle_time; lyap 20,000): the
+# main job's maps have ~750 such points, and at 20,000 the continuation doubled its time (4 min 44
+# s -> 8 min 26 s). docs/maps.md has the agreement with whole windows on the Fig. 2/4 grids, every
 # disagreement by kind, and the speed.
 if TYPE_CHECKING:  # a class the type checker can see (with_defaults keeps LyapunovSettings's fields)
     MapLyapunovSettings = LyapunovSettings
@@ -27,6 +29,7 @@ else:
         "its exponents from its stable period-1 orbit.",
         stop_min_blocks=3,
         stop_orbit=1,
+        settle_time=10000.0,
     )
 
 _STATUS_OF = {"ok": 0, "nonfinite": 1, "unbounded": 1, "step_too_small": 2, "max_steps": 2, "tangent_collapse": 2}
