@@ -36,7 +36,7 @@ FIG_OMEGA = 2.0  # Fig. 3 and 5 are drawn at Omega = 2 (the paper's model-based 
 FIG5_E = -0.9  # the strongest underestimate the paper maps; chaos is claimed for e < -0.6
 SEED = 20260417  # random starting states
 N_RANDOM = 3
-QUICK = dict(t_end=700.0, transient=100.0)
+QUICK = dict(t_end=700.0, transient=100.0, settle_time=2000.0)
 
 
 @dataclass(frozen=True)

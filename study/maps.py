@@ -25,7 +25,7 @@ FIG4_ES = (-0.9, -0.8, -0.6, -0.3)
 # (Kp axis, Kv axis, settings) per resolution; the paper's ranges, Kp 0-100 and Kv 0-20
 RESOLUTIONS = {
     "default": ("0:100:51", "0:20:21", {}),
-    "quick": ("0:100:11", "0:20:6", dict(t_end=700.0, transient=100.0)),
+    "quick": ("0:100:11", "0:20:6", dict(t_end=700.0, transient=100.0, settle_time=2000.0)),
 }
 LOW_KV = 5.0  # "low Kv" in the paper's observation: the lowest quarter of its 0-20 range
 MID_KP = (10.0, 90.0)  # "mid-range Kp": away from both ends of 0-100
