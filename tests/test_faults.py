@@ -97,6 +97,8 @@ def test_twin_runs_at_once_one_refused_and_no_point_lost(tmp_path):
         "20:80:20",
         "--kv",
         "0.5:2:20",
+        "--settle-time",  # a sweep of a known length: its chaotic points not followed
+        "0",
         "--out",
         str(out),
     ]

@@ -20,7 +20,7 @@ from robochaos.runtime import distributed as dist
 from robochaos.runtime import journal
 
 MAP = ["map", "--quiet", "--threads", "1", "--method", "both", "--kp", "40:60:5", "--kv", "0:4:5"]
-MAP += ["--t-end", "1200", "--transient", "200"]
+MAP += ["--t-end", "1200", "--transient", "200", "--settle-time", "0"]  # faults, not verdicts: a known length
 LAYOUT = {"robochaos": "robochaos", **{d: d for d in ("base", "derive", "generated", "templates", "audit", "study")}}
 
 
@@ -113,7 +113,8 @@ def test_the_key_changes_with_a_runtime_source_and_not_with_the_clock(monkeypatc
 
 def _start(out, extra=()):
     cmd = [sys.executable, "-m", "robochaos.cli", "map", "--quiet", "--threads", "1", "--method", "full"]
-    cmd += ["--kp", "20:80:20", "--kv", "0.5:2:20", *extra, "--out", str(out)]
+    # --settle-time 0: a fault test needs a sweep of a known length, not its chaotic points followed
+    cmd += ["--kp", "20:80:20", "--kv", "0.5:2:20", "--settle-time", "0", *extra, "--out", str(out)]
     return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True), cmd
 
 
