@@ -47,7 +47,7 @@ def history(meta: dict) -> str:
 
 def vectors(fields, data: dict) -> dict:
     """The vector families of `fields` (keys.VECTORS) as one array each, the grid's dimensions first:
-    name -> (its own dimensions, the array, attributes with the coordinate values). Units: the
+    name -> (its own dimensions, their coordinate values, the array, its attributes). Units: the
     elements' one unit, or "1" with `units_by_element` where they differ (angles and rates)."""
     groups: dict = {}
     for f in fields:
@@ -57,7 +57,7 @@ def vectors(fields, data: dict) -> dict:
     for name, members in groups.items():
         own, description = keys.VECTORS[name]
         coordinates = [list(dict.fromkeys(f.at[d] for f in members)) for d in range(len(own))]
-        shape = next(iter(data.values())).shape
+        shape = data[members[0].name].shape
         array = np.full((*(len(c) for c in coordinates), *shape), np.nan)  # the vector's dimensions first
         for f in members:
             array[tuple(c.index(v) for c, v in zip(coordinates, f.at))] = data[f.name]
@@ -65,13 +65,12 @@ def vectors(fields, data: dict) -> dict:
         units = {f.units for f in members}
         attrs = {
             "long_name": description,
-            "units": units.pop() if len(units) == 1 else "1",
+            "units": next(iter(units)) if len(units) == 1 else "1",
             "elements": json.dumps({f.name: list(f.at) for f in members}),  # the CSV's columns
         }
-        if units:
+        if len(units) > 1:
             attrs["units_by_element"] = json.dumps({f.name: f.units for f in members})
-        attrs["coordinates"] = coordinates
-        out[name] = (own, array, attrs)
+        out[name] = (own, coordinates, array, attrs)
     return out
 
 
@@ -81,8 +80,7 @@ def flat(ds: xr.Dataset) -> xr.Dataset:
     against the flat names."""
     out = ds
     for name in [v for v in ds.data_vars if "elements" in ds[v].attrs]:
-        v = ds[name]
-        own = v.dims[len(v.dims) - len(keys.VECTORS[name][0]) :]
+        v, own = ds[name], keys.VECTORS[name][0]
         units = json.loads(v.attrs.get("units_by_element", "{}"))
         for key, at in json.loads(v.attrs["elements"]).items():
             one = v.sel(dict(zip(own, at)), drop=True)
@@ -114,9 +112,9 @@ def to_dataset(sweep, data: dict, meta: dict) -> xr.Dataset:
             names = FLAGS[f.kind]
             attrs.update(flag_values=np.arange(len(names), dtype=np.int32), flag_meanings=" ".join(names))
         variables[f.name] = (dims, data[f.name], attrs)
-    for name, (own, array, attrs) in vectors(sweep.fields, data).items():
+    for name, (own, coordinates, array, attrs) in vectors(sweep.fields, data).items():
         variables[name] = ((*dims, *own), array, attrs)
-        for dim, values in zip(own, attrs.pop("coordinates")):
+        for dim, values in zip(own, coordinates):
             coords.setdefault(dim, (dim, np.array(values), {"long_name": dim, "units": "1"}))
     for prefix in sweep.prefixes:
         variables[keys.field(prefix, "reason")] = (

@@ -122,13 +122,11 @@ def orbit_reached(model: Model, c, y, t0: float, periods: int, s: dict) -> dict 
         ],
         axis=1,
     )
-    tries = 0
-    for j in np.flatnonzero(back.any(axis=1)):
+    for j in np.flatnonzero(back.any(axis=1))[:MAX_TRIES]:
         k = int(np.argmax(back[j])) + 1
         found = stable_orbit(model, c, Y[j], float(times[j]), k, tight)
-        nsteps += 0 if found is None else found[2]
         if found is not None:
-            x, lam, _ = found
+            x, lam, steps = found
             return {
                 "period_multiple": k,
                 "state": x.tolist(),
@@ -136,9 +134,6 @@ def orbit_reached(model: Model, c, y, t0: float, periods: int, s: dict) -> dict 
                 "moduli": np.exp(lam * k * T).tolist(),
                 "stable": True,
                 "settling_time": float(times[j]),
-                "nsteps": int(nsteps),
+                "nsteps": int(nsteps + steps),
             }
-        tries += 1
-        if tries == MAX_TRIES:
-            break
     return None

@@ -76,8 +76,7 @@ def strobe(state: str, k: int) -> str:
 
 def grid_dims(ds) -> list[str]:
     """A map Dataset's grid axes, in order: its dimensions less the vectors' own (VECTORS)."""
-    own = {d for dims, _ in VECTORS.values() for d in dims}
-    return [d for d in ds.dims if d not in own]
+    return [d for d in ds.dims if d not in reserved()]
 
 
 def reserved() -> set[str]:

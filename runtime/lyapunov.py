@@ -177,7 +177,7 @@ class LyapunovResult:
                 + (f" by t = {self.settling_time:g}" if self.settling_time is not None else "")
             )
         lam, err, last = self.exponents[0], self.stderr[0], self.largest_last_block
-        if lam > 3 * err and last > 0:
+        if _chaotic(lam, err, last):
             return "chaotic", "largest exponent > 3 stderr, last block > 0, and no stable orbit at the run's end"
         if self.settling_time is not None:
             return "transient_chaos", f"positive early blocks, settled from t = {self.settling_time:g}"
@@ -306,10 +306,14 @@ def _take(ending: dict, part: dict, m: int, n: int):
         part.update(lam=lam, err=np.zeros_like(lam), div=float(lam.sum()) if m == n else math.nan)
 
 
+def _chaotic(lam: float, err: float, last: float) -> bool:
+    """Verdict rule 4: the largest exponent above 3 standard errors, its last block positive."""
+    return bool(lam > 3 * err and last > 0)
+
+
 def _window_chaotic(part: dict) -> bool:
     """Whether the window alone looks chaotic (verdict rules 4 and 5 of the module doc)."""
-    lam, err = part["lam"][0], part["err"][0]
-    return bool(lam > 3 * err and part["last"] > 0) or part["settling"] is not None
+    return _chaotic(part["lam"][0], part["err"][0], part["last"]) or part["settling"] is not None
 
 
 def _integration(s: dict) -> dict:

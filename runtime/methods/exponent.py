@@ -33,7 +33,7 @@ else:
     )
 
 _STATUS_OF = {"ok": 0, "nonfinite": 1, "unbounded": 1, "step_too_small": 2, "max_steps": 2, "tangent_collapse": 2}
-_CLASS_OF = {name: CLASSES.index(cls) for name, cls in (("stable", "stable_lyapunov"), *((c, c) for c in CLASSES[2:]))}
+_CLASS_OF = {**{c: i for i, c in enumerate(CLASSES)}, "stable": CLASSES.index("stable_lyapunov")}
 
 
 def block_fields(prefix: str, model) -> list[Field]:
