@@ -541,6 +541,14 @@ def _box(text: str, flag: str = "--box") -> tuple[str, tuple[float, float]]:
     return name, (lo, hi)
 
 
+FATE_LINES = {  # the fates other than an attractor, and what each means
+    "neutral": " (each on its own neutral periodic orbit, a multiplier on the unit circle: a family, not an attractor)",
+    "escaped": "",
+    "undecided": "",
+    "failed": "",
+}
+
+
 def format_census(res) -> str:
     """A census as a table: each attractor with its kind, period, exponents, basin fraction."""
     n = len(res.starts)
@@ -548,6 +556,7 @@ def format_census(res) -> str:
     lines = [f"{count} attractor{'' if count == 1 else 's'} from {n} starts of {res.system}"]
     for a, att in enumerate(res.attractors):
         what = f"period-{att.period_multiple} orbit" if att.kind == "periodic" else att.kind
+        what += "" if att.attracting else " set, not attracting (contracts no phase volume)"
         sym = (
             ""
             if att.symmetric is None
@@ -568,9 +577,9 @@ def format_census(res) -> str:
             f"  #{a} {what}: lambda1 {att.exponents[0]:.6g}{extra}; basin {att.fraction:.3f} +- "
             f"{att.fraction_stderr:.3f} ({att.starts} starts){sym}" + (f"; largest error {track}" if track else "")
         )
-    for fate in ("escaped", "undecided", "failed"):
+    for fate, text in FATE_LINES.items():
         if res.fates.count(fate):
-            lines.append(f"  {fate}: {res.fates.count(fate)} starts")
+            lines.append(f"  {fate}: {res.fates.count(fate)} starts{text}")
     settled = [t for t in res.transient if t == t]
     if settled:
         lines.append(

@@ -9,10 +9,21 @@ row: the neighbourhood test of recurrence methods, without integrating a window)
 periodic orbit (the state back within endings.RETURN_TOL after k <= endings.MAX_PERIODS periods
 and Newton finds a stable period-k orbit, with its multipliers) or a new stable equilibrium (an
 autonomous system); on a new chaotic attractor or torus (after `chaos_after` samples without a
-fate, the largest exponents from its state, runtime/lyapunov.py's verdict: chaotic or
+fate, the Lyapunov spectrum from its state, runtime/lyapunov.py's verdict: chaotic or
 quasiperiodic; the attractor's section points are the start's last `chaos_after` samples, matched
-within their own spacing); escapes (the integrator's max_norm); or is undecided after
-`max_samples` (reported as such, never guessed). A start on a chaotic set is followed on to
+within their own spacing); on a neutral periodic orbit (it comes back after k periods to
+endings.NEUTRAL_TOL with a multiplier on the unit circle: a family of orbits, as the robots' at
+Kp = 0 whose first joint angle is free; each start ends on its own member, which attracts no
+neighbourhood, so it is a fate, not an attractor); escapes (the integrator's max_norm); or is
+undecided after `max_samples` (reported as such, never guessed); or fails (the integrator stopped: its step budget, max_steps per
+BUDGET_TIME of the start's time as for one run, or a non-finite state).
+
+A chaotic or quasiperiodic set along which the phase volume contracts by less than `volume_tol`
+e-folds over the exponents' window (the mean divergence, the spectrum's sum, times the window) is
+not attracting (`attracting` False): a conservative system's chaotic sea or torus (the robots at
+Kv = 0). It is listed with the attractors, as what the starts end on, but counted apart from them;
+a start on it is not followed on to see whether it leaves, since nothing there draws it to an
+attractor at a rate the window resolves. A start on a chaotic set is followed on to
 `chaos_samples` to see whether it leaves, until the set is confirmed: `chaos_confirm` starts
 followed that far stayed on it and none left it; a later start that reaches a confirmed set ends
 there (its `followed` samples say how far it was followed). A chaotic attractor is chaotic for as
@@ -43,13 +54,13 @@ from .lyapunov import lyapunov_spectrum
 from .model import Model, ParameterError
 from .orbit import state_scale
 from .progress import Progress
-from .settings import IntegrationSettings, setting
+from .settings import BUDGET_TIME, IntegrationSettings, setting
 
 BATCH = 16  # starts followed in parallel against the same known attractors
 DISTANCE_ROWS = 256  # states compared with an attractor's points at once
 # an attractor's kind, least severe first; chaotic_transient: a chaotic set every start on it left
 KINDS = ("equilibrium", "periodic", "quasiperiodic", "chaotic_transient", "chaotic")
-FATES = ("attractor", "escaped", "undecided", "failed")
+FATES = ("attractor", "neutral", "escaped", "undecided", "failed")
 
 
 @dataclass(frozen=True)
@@ -78,6 +89,12 @@ class CensusSettings(IntegrationSettings):
     lyap_samples: int = setting(
         400, "samples (forcing periods or sample times) of the exponents' window at chaos_after", ge=10
     )
+    volume_tol: float = setting(
+        0.5,
+        "e-folds of phase volume (|mean divergence| x the exponents' window) below which a chaotic or "
+        "quasiperiodic set contracts none: not attracting (a conservative system's sea or torus)",
+        gt=0,
+    )
 
 
 DEFAULTS = CensusSettings.defaults()
@@ -94,6 +111,7 @@ class Attractor:
     period_multiple: int | None = None
     moduli: list = field(default_factory=list)  # a periodic orbit's multipliers' moduli
     tracking_error: dict = field(default_factory=dict)
+    attracting: bool = True  # False: a set that contracts no phase volume (module doc)
     symmetric: bool | None = None  # equal to its image under the system's symmetry (None: none declared)
     image: int | None = None  # the index of its image, where that is another attractor
     starts: int = 0
@@ -108,7 +126,7 @@ class Census:
     system: str
     parameters: dict
     attractors: list
-    fates: list  # per start: "attractor", "escaped", "undecided", "failed"
+    fates: list  # per start: FATES
     ends_on: list  # per start: the attractor's index, or -1
     transient: list  # per start: the time of the first sample near its attractor (NaN without one)
     passed: list  # per start: the chaotic set it wandered on before it settled elsewhere, or -1
@@ -159,6 +177,11 @@ class Census:
                 "kind": ("attractor", *flags(np.array([KINDS.index(a.kind) for a in atts], dtype=int), KINDS, "kind")),
                 "period_multiple": ("attractor", np.array([a.period_multiple or 0 for a in atts], dtype=int)),
                 "lambda1": ("attractor", np.array([a.exponents[0] for a in atts], dtype=float)),
+                "attracting": (
+                    "attractor",
+                    np.array([a.attracting for a in atts], dtype=np.int8),
+                    {"long_name": "contracts phase volume (0: a conservative set, not an attractor)"},
+                ),
                 "left": (
                     "attractor",
                     np.array([a.left for a in atts], dtype=int),
@@ -261,13 +284,16 @@ def _stayed(a: int, ends: list, followed: list, s: dict) -> int:
 
 
 def confirmed(known: list, ends: list, passed: list, followed: list, s: dict) -> set:
-    """The chaotic sets confirmed so far (module doc): chaos_confirm starts stayed, none left."""
-    if s["chaos_confirm"] == 0:
-        return set()
+    """The chaotic sets confirmed so far (module doc): chaos_confirm starts stayed, none left; and
+    every chaotic set that is not attracting (nothing to leave it for)."""
     return {
         a
         for a, att in enumerate(known)
-        if att.kind == "chaotic" and a not in passed and _stayed(a, ends, followed, s) >= s["chaos_confirm"]
+        if att.kind == "chaotic"
+        and (
+            not att.attracting
+            or (s["chaos_confirm"] > 0 and a not in passed and _stayed(a, ends, followed, s) >= s["chaos_confirm"])
+        )
     }
 
 
@@ -323,12 +349,15 @@ def follow(model: Model, params, c, y0, dt: float, known: tuple, s: dict):
     near, first = [0] * len(atts), [math.nan] * len(atts)
     measured = False
     via, via_time = None, math.nan  # the chaotic set the start is on, and since when
+    steps = 0  # the start's steps so far: one run's budget, paced over its time as a run's is
     while n < (end := min(s["max_samples"], s["chaos_samples"]) if via is not None else s["max_samples"]):
         m = min(s["chunk"], end - n)
         times = t + dt * np.arange(m + 1)
-        Y, code, *_ = model.kernels.integrate(
-            c, y, times, s["rtol"], s["atol"], max_norm=s["max_norm"], max_steps=s["max_steps"]
+        left = int(s["max_steps"] * max(1.0, float(times[-1]) / BUDGET_TIME)) - steps
+        Y, code, _, nsteps, *_ = model.kernels.integrate(
+            c, y, times, s["rtol"], s["atol"], max_norm=s["max_norm"], max_steps=max(1, left)
         )
+        steps += nsteps
         if code != st.OK:
             return ("escaped" if code in ESCAPED else "failed"), None, math.nan, via, n
         hit = None  # (sample, attractor, the time its run began) of the earliest run of match_samples
@@ -352,12 +381,14 @@ def follow(model: Model, params, c, y0, dt: float, known: tuple, s: dict):
         if hit is not None:
             via, via_time = hit[1], hit[2]
         new = _settled(model, params, c, np.array(history[-(endings.MAX_PERIODS + 1) :]), t, dt, s)
+        if new == "neutral":
+            return "neutral", None, math.nan, via, n
         if new is not None:
             return "attractor", new, _arrival(np.array(history), new[0].points, new[1], dt), via, n
         if via is None and n >= s["chaos_after"] and not measured:
             measured = True
             new = _wandering(model, params, y, np.array(history[-s["chaos_after"] :]), t, dt, s)
-            if new is not None and new[0].kind != "chaotic":
+            if new is not None and (new[0].kind != "chaotic" or not new[0].attracting):
                 return "attractor", new, _arrival(np.array(history), new[0].points, new[1], dt), None, n
             if new is not None:
                 via, via_time = new, _arrival(np.array(history), new[0].points, new[1], dt)
@@ -394,7 +425,8 @@ def _arrival(history, points, radius: float, dt: float) -> float:
 
 def _settled(model: Model, params, c, recent, t: float, dt: float, s: dict):
     """(a new Attractor, its neighbourhood) where the recent samples end on a stable periodic orbit
-    (forced) or a stable equilibrium (autonomous), else None."""
+    (forced) or a stable equilibrium (autonomous); "neutral" where they end on a neutral periodic
+    orbit (endings.neutral_orbit); else None."""
     x = recent[-1]
     scale = state_scale(x)
     if model.period(c) is None:
@@ -419,7 +451,7 @@ def _settled(model: Model, params, c, recent, t: float, dt: float, s: dict):
             tight = {**s, "rtol": min(s["rtol"], endings.SHOOT_RTOL), "atol": min(s["atol"], endings.SHOOT_ATOL)}
             found = endings.stable_orbit(model, c, x, t, k, tight)
             if found is None:
-                return None
+                return "neutral" if endings.neutral_orbit(model, c, x, t, k, tight) is not None else None
             x0, lam, _ = found
             k = endings.least_period(model, c, x0, t, k, tight)
             Y, *_ = model.kernels.integrate(c, x0, t + dt * np.arange(k), tight["rtol"], tight["atol"])
@@ -440,12 +472,13 @@ def _settled(model: Model, params, c, recent, t: float, dt: float, s: dict):
 
 def _wandering(model: Model, params, y, cloud, t: float, dt: float, s: dict):
     """(a new chaotic or quasiperiodic Attractor, its neighbourhood: three times the cloud's median
-    nearest-neighbour spacing) where the exponents from `y` say so, else None."""
+    nearest-neighbour spacing) where the spectrum from `y` says so, else None; not attracting
+    where its mean divergence contracts less than volume_tol e-folds over the window (module doc)."""
     res = lyapunov_spectrum(
         model,
         params,
         list(map(float, y)),
-        exponents=min(2, model.n),
+        exponents=model.n,
         t_end=s["lyap_samples"] * dt,
         transient=0.0,
         settle_time=0.0,
@@ -462,6 +495,7 @@ def _wandering(model: Model, params, y, cloud, t: float, dt: float, s: dict):
         res.exponents,
         res.stderr,
         tracking_error=res.tracking_error,
+        attracting=not abs(res.divergence_mean) * s["lyap_samples"] * dt < s["volume_tol"],
     )
     return att, 3.0 * float(np.median(gaps))
 

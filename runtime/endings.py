@@ -15,7 +15,7 @@ import numpy as np
 
 from . import status as st
 from .model import Model
-from .orbit import ORBIT_DEFAULTS, Shooter, sorted_eigvals, state_scale
+from .orbit import ORBIT_DEFAULTS, Shooter, limits, sorted_eigvals, state_scale
 
 # An equilibrium: max|f(y)| <= EQUILIBRIUM_TOL (1 + max|y|) at the run's last state (a trajectory
 # merely passing near one is not that close at the instant the run ends).
@@ -30,6 +30,12 @@ MAX_PERIODS = 8
 NEWTON_TOL = 1e-7
 NEWTON_ITER = 8
 MARGIN = 1e-3
+# A neutral orbit (neutral_orbit): a state that comes back after k periods to NEUTRAL_TOL (relative
+# to max(1, |x|), at the shooting accuracy) with its largest exponent within MARGIN of zero. Newton
+# cannot refine it (P - I is singular along the neutral direction), so the state's own return is
+# the evidence; NEUTRAL_TOL sits above the ~1e-7 that a state sampled at the default rtol 1e-6
+# comes back to (the robots at Kp = 0).
+NEUTRAL_TOL = 1e-6
 # A continued run (`settle_time`) shoots from the first MAX_TRIES periods it came back at and the last; it
 # runs at SETTLE_RTOL, SETTLE_ATOL (or the run's, where looser): it only has to see the state come
 # back within RETURN_TOL, and Newton then refines the orbit at SHOOT_RTOL (1.6x fewer steps than at
@@ -90,6 +96,23 @@ def stable_orbit(model: Model, c, x, t0: float, k: int, s: dict):
     if not lam[0] < -MARGIN:
         return None
     return x, lam, sh.nsteps
+
+
+def neutral_orbit(model: Model, c, x, t0: float, k: int, s: dict):
+    """ln|mu_j| / (k T), largest first, where the state x at t0 comes back after k periods to
+    NEUTRAL_TOL and the largest exponent is within MARGIN of zero: x is on a periodic orbit with a
+    neutral direction (a family of orbits, as the robots' at Kp = 0, whose first joint angle is
+    free, or an undamped orbit), which attracts no neighbourhood of its own; else None.
+    `s`: the integrator's settings (the shooting accuracy)."""
+    T = model.period(c)
+    if T is None:
+        return None
+    y, Phi, code, _ = Shooter(model, c, k, {**ORBIT_DEFAULTS, **limits(s)}, t0).flow(np.asarray(x, dtype=float))
+    if code != st.OK or not np.max(np.abs(y - x)) <= NEUTRAL_TOL * state_scale(x):
+        return None
+    with np.errstate(divide="ignore"):
+        lam = np.log(np.abs(sorted_eigvals(Phi))) / (k * T)
+    return lam if abs(lam[0]) <= MARGIN else None
 
 
 def orbit_at_end(model: Model, c, y, t0: float, s: dict) -> dict | None:

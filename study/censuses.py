@@ -15,7 +15,7 @@ import xarray as xr
 
 import robochaos
 
-from . import clock, routes
+from . import clock, maps, routes
 
 # (controller, parameters, what the paper says there)
 POINTS = (
@@ -27,15 +27,23 @@ SETTINGS = {"default": dict(starts=24, chaos_samples=1000), "quick": dict(starts
 # the basin image of each point: the two joint angles about the desired motion's (the rates at
 # its), starts along each and the census's settings, per resolution
 BASINS = {"default": dict(resolution=40, chaos_samples=200), "quick": dict(resolution=10, chaos_samples=100)}
-# the attractor maps (issue 27's multistable share): the panels of Fig. 2 and Fig. 4 where the paper
-# finds chaos, every other Kp and Kv of the figures' grids (the odd Kv: the chaos lies at Kv 1-3),
-# Kp = 0 and Kv = 0 left out (outside the paper's premise, out of its counts), and the census's
-# settings, per resolution
+# the attractor maps (issue 27's multistable share): every panel of Fig. 2 and Fig. 4, (key, controller,
+# fixed parameters, title, chaotic: the two panels where the paper finds chaos), Kp = 0 and Kv = 0
+# left out (outside the paper's premise, out of its counts)
 PANELS = (
-    ("fig2", "pd", {"Omega": 2.0}, "Fig. 2, PD, Ω = 2"),
-    ("fig4", "model", {"e": -0.9, "Omega": 2.0}, "Fig. 4, model-based, e = -0.9, Ω = 2"),
+    *((f"fig2_Omega{w:g}", "pd", {"Omega": w}, f"Fig. 2, PD, Ω = {w:g}", w == 2.0) for w in maps.FIG2_OMEGAS),
+    *(
+        (f"fig4_e{e:g}", "model", {"e": e, "Omega": 2.0}, f"Fig. 4, model-based, e = {e:g}, Ω = 2", e == -0.9)
+        for e in maps.FIG4_ES
+    ),
 )
-PANEL_GRID = {"default": ("4:100:25", "1:19:10"), "quick": ("20:100:5", "1:16:4")}
+# their grids, per resolution: every other Kp and Kv of the figures' grids on the chaotic panels (the
+# odd Kv: the chaos lies at Kv 1-3), every fourth Kp on the others (a tenth of a second a point;
+# the job's budget), and the census's settings
+PANEL_GRID = {
+    "default": {True: ("4:100:25", "1:19:10"), False: ("4:100:13", "1:19:10")},
+    "quick": {True: ("20:100:5", "1:16:4"), False: ("20:100:3", "1:16:2")},
+}
 PANEL_SETTINGS = {
     "default": dict(starts=8, chaos_samples=300, max_samples=1000),
     "quick": dict(starts=4, chaos_samples=100, max_samples=300),
@@ -54,6 +62,7 @@ def table(res) -> list[str]:
     ]
     for a, att in enumerate(res.attractors):
         kind = f"period-{att.period_multiple} orbit" if att.kind == "periodic" else att.kind
+        kind += "" if att.attracting else " (not attracting)"
         error = ", ".join(f"{k} {v:.3g}" for k, v in att.tracking_error.items())
         rows.append(
             f"| {a} | {kind} | {att.exponents[0]:.4g} | {att.fraction:.3f} ± {att.fraction_stderr:.3f} | "
@@ -184,23 +193,24 @@ def basin_image(out: Path, model, controller: str, params: dict, resolution: str
 
 
 def multistable(out: Path, resolution: str) -> list[str]:
-    """Attractor maps of the chaotic panels of Fig. 2 and 4 (maps/attractors_<fig>.nc): how many
-    points are multistable and how many one-start verdicts would change; the report's lines."""
-    kp, kv = PANEL_GRID[resolution]
+    """Attractor maps of every panel of Fig. 2 and 4 (maps/attractors_<panel>.nc): how many points
+    are multistable and how many one-start verdicts would change; the report's lines."""
     settings = PANEL_SETTINGS[resolution]
     rows = [
-        "| panel | points | multistable | chaotic from rest, a stable orbit beside | not chaotic from rest, a chaotic "
-        "attractor beside | orbits found from neighbours |",
-        "|---|---|---|---|---|---|",
+        "| panel | grid (Kp, Kv) | points | multistable | chaotic from rest, a stable orbit beside | not chaotic from "
+        "rest, a chaotic attractor beside | orbits found from neighbours |",
+        "|---|---|---|---|---|---|---|",
     ]
-    for fig, controller, params, title in PANELS:
+    totals = np.zeros(3, dtype=int)
+    for key, controller, params, title, chaotic in PANELS:
+        kp, kv = PANEL_GRID[resolution][chaotic]
         clock.stage(f"attractor map: {title}, Kp {kp}, Kv {kv}")
         ds = robochaos.chaos_map(
             controller,
             {"Kp": kp, "Kv": kv},
             params,
             method="attractors",
-            out=out / "maps" / f"attractors_{fig}.nc",
+            out=out / "maps" / f"attractors_{key}.nc",
             progress=True,
             **settings,
         )
@@ -208,23 +218,27 @@ def multistable(out: Path, resolution: str) -> list[str]:
         chaotic_start = np.isin(ds.full_class.values, [robochaos.CLASSES.index("chaotic")])
         chaotic_any = ds.at_chaotic_attractors.values > 0
         settled_any = ds.at_attractors.values > ds.at_chaotic_attractors.values
+        counts = [int((ds.at_attractors.values > 1).sum()), int((chaotic_start & settled_any).sum())]
+        counts.append(int((~chaotic_start & chaotic_any).sum()))
+        totals += counts
         rows.append(
-            f"| {title} | {n} | {int((ds.at_attractors.values > 1).sum())} | "
-            f"{int((chaotic_start & settled_any).sum())} | {int((~chaotic_start & chaotic_any).sum())} | "
-            f"{int(ds.at_seeded.values.sum())} |"
+            f"| {title} | {kp}, {kv} | {n} | {' | '.join(map(str, counts))} | {int(ds.at_seeded.values.sum())} |"
         )
     starts = settings["starts"]
+    multi, changed = totals[0], totals[1] + totals[2]
     return [
-        "### Multistable points on the chaotic panels (beyond the paper)",
+        "### Multistable points on the panels of Fig. 2 and 4 (beyond the paper)",
         "",
-        f"Attractor maps (`map --method attractors`) on every other Kp ({kp}) and Kv ({kv}) of the Fig. 2 "
-        f"and Fig. 4 grids where the paper finds chaos, Kp = 0 and Kv = 0 left out: at each point the census of rest, "
-        f"the desired motion and {starts} random starts (a chaotic start followed up to {settings['chaos_samples']} "
-        f"periods, an unsettled one {settings['max_samples']}), and the neighbours' stable orbits tried as seeds. "
-        "Multistable: more than one attractor. The one-start verdict (the maps', from rest) would change where rest "
-        "is chaotic but a stable orbit is reached from other starts, or rest is not chaotic but other starts end "
-        "on a chaotic attractor. Not covered: the other panels, and attractors no start or seed reached. Files: "
-        "`maps/attractors_fig2.nc`, `maps/attractors_fig4.nc`.",
+        "Attractor maps (`map --method attractors`) of every panel, on every other Kp and Kv of the figures' grids "
+        "where the paper finds chaos (Ω = 2, e = -0.9) and every fourth Kp elsewhere (the grids' FROM:TO:COUNT "
+        f"below), Kp = 0 and Kv = 0 left out: at each point the census of rest, the desired motion and {starts} "
+        f"random starts (a chaotic start followed up to {settings['chaos_samples']} periods, an unsettled one "
+        f"{settings['max_samples']}), and the neighbours' stable orbits tried as seeds. Multistable: more than one "
+        "attractor. The one-start verdict (the maps', from rest) would change where rest is chaotic but a stable "
+        "orbit is reached from other starts, or rest is not chaotic but other starts end on a chaotic attractor. "
+        f"Over the ten panels: {multi} multistable points, {changed} one-start verdicts that every attractor would "
+        "change. Not covered: the points between the grids', and attractors no start or seed reached. Files: "
+        "`maps/attractors_<panel>.nc`.",
         "",
         *rows,
         "",

@@ -117,6 +117,45 @@ def test_the_driven_pendulum_s_chaotic_attractor_is_labelled_chaotic(user_model)
     chaotic = [a for a in res.attractors if a.kind == "chaotic"]
     assert chaotic and all(a.exponents[0] > 3 * a.stderr[0] > 0 for a in chaotic)
     assert len(chaotic[0].points) == robochaos.CENSUS_DEFAULTS["chaos_after"]
+    # Liouville: the divergence is -c everywhere, so the spectrum sums to -c = -0.5 and it attracts
+    assert all(a.attracting and sum(a.exponents) == pytest.approx(-0.5, abs=1e-4) for a in chaotic)
+
+
+def test_the_undamped_pendulum_s_chaotic_sea_is_not_an_attractor(user_model):
+    """Without damping (c = 0) the pendulum's flow preserves phase area (divergence 0): the chaotic
+    set its starts find contracts none, its spectrum sums to zero, and it is marked not attracting;
+    a start reaching it ends there without being followed to chaos_samples."""
+    res = robochaos.attractors(user_model("pendulum"), {"c": 0.0, "g": 1.15}, starts=6, box={"omega": (-2, 2)})
+    sea = [a for a, att in enumerate(res.attractors) if att.kind == "chaotic"]
+    assert sea and all(not att.attracting for att in res.attractors)
+    assert all(abs(sum(res.attractors[a].exponents)) < 1e-4 < res.attractors[a].exponents[0] for a in sea)
+    on = [m for e, m in zip(res.ends_on, res.followed) if e in sea]
+    assert on and max(on) <= robochaos.CENSUS_DEFAULTS["chaos_after"] and all(a.stayed == 0 for a in res.attractors)
+
+
+def test_a_free_joint_angle_ends_every_start_on_a_neutral_orbit():
+    """The PD robot at Kp = 0: no stiffness holds the first joint angle, which the planar arm's
+    dynamics do not depend on, so every start settles on a periodic orbit of its own angle (a
+    family, the multiplier 1 along it): each fate is neutral, no attractor is listed, and no start
+    is followed to max_samples. The family checked independently: the orbit through a state
+    shifted in theta1 is neutral with the same exponents; with stiffness (Kp = 1) the same state
+    is on no neutral orbit."""
+    from robochaos.runtime import endings
+
+    params = {"Kp": 0.0, "Kv": 10.0, "Omega": 2.0}
+    res = robochaos.attractors("pd", params, starts=12)
+    assert res.attractors == [] and set(res.fates) == {"neutral"}
+    assert max(res.followed) < robochaos.CENSUS_DEFAULTS["max_samples"] / 10
+    model = robochaos.load("pd")
+    c, T = model.constants(params), model.period(model.constants(params))
+    tight = {**robochaos.CENSUS_DEFAULTS, "rtol": endings.SHOOT_RTOL, "atol": endings.SHOOT_ATOL}
+    Y, *_ = model.kernels.integrate(c, np.zeros(4), [0.0, 200 * T], 1e-10, 1e-12)
+    lam = endings.neutral_orbit(model, c, Y[-1], 0.0, 1, tight)
+    shifted = endings.neutral_orbit(model, c, Y[-1] + [2.0, 0, 0, 0], 0.0, 1, tight)
+    assert abs(lam[0]) < 1e-8 and lam[1] < -0.01
+    np.testing.assert_allclose(shifted, lam, atol=1e-8)
+    stiff = model.constants({**params, "Kp": 1.0})
+    assert endings.neutral_orbit(model, stiff, Y[-1], 0.0, 1, tight) is None
 
 
 def test_a_confirmed_chaotic_set_ends_later_starts_without_following_them(user_model):
@@ -178,3 +217,16 @@ def test_the_first_starts_are_followed_alone_then_in_growing_batches():
     got = batches(50)
     assert [e - b for b, e in got] == [1, 1, 2, 4, 8, BATCH, BATCH, 50 - 32 - BATCH]
     assert got[0][0] == 0 and all(a[1] == b[0] for a, b in zip(got, got[1:])) and got[-1][1] == 50
+
+
+def test_a_start_that_stays_stiff_runs_out_of_one_run_s_step_budget(user_model):
+    """A start's chunks share one run's step budget (max_steps per BUDGET_TIME of its time): the
+    stiff system needs ~3.3e4 steps a time unit, so a budget of 1e6 holds one chunk of 25 but not
+    two, and the start fails after the first; a budget of 4e6 holds all 100 samples (undecided
+    then). A fresh budget per chunk followed it to max_samples at any budget, as it did the
+    undamped robot's spinning starts at (46, 0) for minutes."""
+    model = user_model("stiff")
+    res = robochaos.attractors(model, None, [[1.0], [0.5]], max_steps=1_000_000, max_samples=100)
+    assert res.fates == ["failed", "failed"] and res.followed == [25, 25]
+    res = robochaos.attractors(model, None, [[1.0]], max_steps=4_000_000, max_samples=100)
+    assert res.fates == ["undecided"] and res.followed == [100]

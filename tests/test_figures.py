@@ -312,8 +312,10 @@ def test_the_basin_images_and_the_attractor_maps_are_the_report_s(quick_out):
         with xr.open_dataset(quick_out / f"basins_{controller}.nc", engine="scipy") as ds:
             assert ds.basin.shape == (side, side)
             assert f"basin entropy S_b {ds.attrs['basin_entropy']:.3f}" in report
-    for fig, _, _, title in censuses.PANELS:
-        with xr.open_dataset(quick_out / "maps" / f"attractors_{fig}.nc", engine="scipy") as ds:
+    assert len(censuses.PANELS) == 10  # every panel of Fig. 2 and 4
+    for key, _, _, title, chaotic in censuses.PANELS:
+        kp, kv = censuses.PANEL_GRID["quick"][chaotic]
+        with xr.open_dataset(quick_out / "maps" / f"attractors_{key}.nc", engine="scipy") as ds:
             n, multi = ds.at_attractors.size, int((ds.at_attractors.values > 1).sum())
             assert ds.Kp.values.min() > 0 and ds.Kv.values.min() > 0  # outside the premise: left out
-        assert f"| {title} | {n} | {multi} | " in report
+        assert f"| {title} | {kp}, {kv} | {n} | {multi} | " in report

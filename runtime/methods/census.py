@@ -1,7 +1,8 @@
 """`attractors`: every attractor at each point of a map (runtime/attractors.py's census), beside the
 one-start verdict of the full equations (its companion): how many attractors, how many chaotic,
-the share of starts ending chaotic and undecided, the largest exponent over the attractors, and
-the attractor the map's start ends on.
+how many sets that contract no phase volume (a conservative system's seas and tori, not counted
+as attractors), the share of starts ending chaotic, on neutral orbits and undecided, the largest
+exponent over what the starts end on, and what the map's start ends on.
 
 Neighbouring points' stable orbits are seeds (runtime/seeding.py's rounds): each point records up
 to ORBITS of its stable orbits' states on the section, and a point whose grid neighbour has an
@@ -43,13 +44,20 @@ class Census(PointMethod):
             Field(
                 "at_class",
                 "a",
-                "the worst kind among the attractors (chaotic > chaotic_transient > quasiperiodic > periodic)",
+                "the worst kind among the sets the starts end on, attracting or not (chaotic > chaotic_transient > "
+                "quasiperiodic > periodic)",
             ),
             Field("at_status", "s", "census outcome"),
-            Field("at_attractors", "i", "attractors found"),
+            Field("at_attractors", "i", "attractors found (sets that contract phase volume)"),
             Field("at_chaotic_attractors", "i", "chaotic attractors found"),
-            Field("at_chaotic_fraction", "f", "share of the starts that end on a chaotic attractor"),
+            Field(
+                "at_nonattracting",
+                "i",
+                "chaotic or quasiperiodic sets found that contract no phase volume (conservative; not attractors)",
+            ),
+            Field("at_chaotic_fraction", "f", "share of the starts that end on a chaotic set, attracting or not"),
             Field("at_chaotic_fraction_stderr", "f", "its binomial standard error"),
+            Field("at_neutral_fraction", "f", "share of the starts that end on a neutral periodic orbit (a family)"),
             Field("at_undecided_fraction", "f", "share of the starts still undecided at max_samples"),
             Field("at_escaped_fraction", "f", "share of the starts that escaped (max_norm)"),
             Field("at_lambda1_max", "f", "the largest exponent over the attractors", per_time(model)),
@@ -77,10 +85,12 @@ class Census(PointMethod):
         return {
             "at_class": ATTRACTOR_CLASSES.index(max(kinds, key=KINDS.index)) if kinds else 0,
             "at_status": 0,
-            "at_attractors": len(atts),
-            "at_chaotic_attractors": len(chaotic),
+            "at_attractors": sum(att.attracting for att in atts),
+            "at_chaotic_attractors": sum(atts[a].attracting for a in chaotic),
+            "at_nonattracting": sum(not att.attracting for att in atts),
             "at_chaotic_fraction": share,
             "at_chaotic_fraction_stderr": math.sqrt(share * (1 - share) / n),
+            "at_neutral_fraction": res.fates.count("neutral") / n,
             "at_undecided_fraction": res.fates.count("undecided") / n,
             "at_escaped_fraction": res.fates.count("escaped") / n,
             "at_lambda1_max": max((att.exponents[0] for att in atts), default=math.nan),
