@@ -281,7 +281,10 @@ def orbit(
 ) -> PeriodicOrbit:
     """The period-k orbit of a periodically forced system (System.period) reached from `start`:
     shooting on x(t0 + kT) - x(t0) after `transient_periods` forcing periods, with the monodromy
-    matrix from the compiled variational equations.
+    matrix from the compiled variational equations. Of an autonomous system (no System.period),
+    the limit cycle reached after `transient_time`: its period an unknown, fixed in phase by the
+    Poincare condition, its trivial multiplier (along the flow) named in `trivial`
+    (runtime/cycles.py). `segments` > 1: multiple shooting, of either.
 
     Parameters
     ----------
@@ -294,15 +297,18 @@ def orbit(
         full period where none converges, k is even or the system declares no such symmetry).
     **settings
         rtol, atol, tol, max_iter, transient_periods, transient_rtol, transient_atol,
-        max_start_residual, boundary_tol, harmonics, samples, max_norm, max_steps (ORBIT_DEFAULTS).
+        max_start_residual, boundary_tol, harmonics, samples, max_norm, max_steps, segments,
+        transient_time, max_period (ORBIT_DEFAULTS).
 
     Returns
     -------
     PeriodicOrbit
         `status` (ok, not_converged with the residual and iterations, no_period, invalid_multiple,
-        integration_failed) and `message`; `state` at t0, `residual`, `iterations`, `multipliers`
-        (largest modulus first), `moduli`, `verdict` (stable, unstable, boundary within
-        `boundary_tol`), `symmetric` and `half_multipliers`, `harmonics`, `amplitude`.
+        integration_failed, no_return: an autonomous run that never came back) and `message`;
+        `state` at t0, `period`, `residual`, `iterations`, `multipliers` (largest modulus first),
+        `moduli`, `verdict` (stable, unstable, boundary within `boundary_tol`; a cycle's from its
+        nontrivial multipliers), `trivial`, `symmetric` and `half_multipliers`, `harmonics`,
+        `amplitude`, `segments`.
     """
     return periodic_orbit(load(system), params, start, period_multiple=period_multiple, symmetric=symmetric, **settings)
 

@@ -472,7 +472,10 @@ def _plot_trajectory(model, traj, strobe, args):
 
 
 def format_orbit(o) -> str:
-    lines = [f"system {o.system}: period-{o.period_multiple} orbit, status {o.status} ({o.message})"]
+    cycle = o.trivial is not None or o.status == "no_return"
+    what = "limit cycle" if cycle else f"period-{o.period_multiple} orbit"
+    shots = f", {o.segments} shooting segments" if o.segments > 1 else ""
+    lines = [f"system {o.system}: {what}{shots}, status {o.status} ({o.message})"]
     if o.status not in ("no_period", "invalid_multiple"):
         lines.append(f"  residual {o.residual:.3g} after {o.iterations} Newton iterations; period {o.period:.6g}")
     if not o.ok:
@@ -480,9 +483,13 @@ def format_orbit(o) -> str:
     lines.append(f"  state at t0 = {o.t0:g}: " + ", ".join(f"{lab} {v:.8g}" for lab, v in zip(o.state_labels, o.state)))
     lines.append(
         "  Floquet multipliers (modulus): "
-        + ", ".join(f"{z.real:.6g}{z.imag:+.6g}i ({abs(z):.6g})" for z in o.multipliers)
+        + ", ".join(
+            f"{z.real:.6g}{z.imag:+.6g}i ({abs(z):.6g}){' trivial: along the flow' if j == o.trivial else ''}"
+            for j, z in enumerate(o.multipliers)
+        )
     )
-    lines.append(f"  verdict: {o.verdict} (boundary within {o.boundary_tol:g} of modulus 1)")
+    others = " of the nontrivial multipliers" if cycle else ""
+    lines.append(f"  verdict: {o.verdict}{others} (boundary within {o.boundary_tol:g} of modulus 1)")
     if o.symmetric is not None:
         lines.append(
             f"  symmetric under the system's symmetry: {'yes' if o.symmetric else 'no'}"
@@ -492,7 +499,11 @@ def format_orbit(o) -> str:
                 else ""
             )
         )
-    lines.append("  harmonic amplitudes (j/k of the forcing frequency, j = 0..):")
+    lines.append(
+        "  harmonic amplitudes (j times the cycle's frequency 1/period, j = 0..):"
+        if cycle
+        else "  harmonic amplitudes (j/k of the forcing frequency, j = 0..):"
+    )
     for lab, row in zip(o.state_labels, o.harmonics):
         lines.append(
             f"    {lab:>8}: "

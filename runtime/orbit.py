@@ -51,6 +51,15 @@ class OrbitSettings(Settings):
     samples: int = setting(64, "samples over the orbit for its harmonics", ge=8)
     max_norm: float = setting(MAX_NORM, "a state with a component beyond it diverges", gt=0)
     max_steps: int = setting(MAX_STEPS, f"step budget of each flow, per {BUDGET_TIME:g} of the model's time", ge=1)
+    segments: int = setting(
+        1, "shooting segments: more than 1 is multiple shooting, for strongly unstable or stiff orbits", ge=1
+    )
+    transient_time: float = setting(
+        100.0, "an autonomous system's time integrated before its cycle is sought", unit="the model's time", ge=0
+    )
+    max_period: float = setting(
+        100.0, "the longest period an autonomous system's cycle is sought at", unit="the model's time", gt=0
+    )
 
 
 ORBIT_DEFAULTS = OrbitSettings.defaults()
@@ -89,6 +98,8 @@ class PeriodicOrbit:
     monodromy: np.ndarray = field(default_factory=lambda: np.empty((0, 0)), repr=False)
     state_labels: tuple = ()
     nsteps: int = 0
+    segments: int = 1  # multiple shooting's segments (runtime/cycles.py); 1: single shooting
+    trivial: int | None = None  # an autonomous cycle's trivial multiplier (its index), out of the verdict
 
     @property
     def ok(self) -> bool:
@@ -122,6 +133,8 @@ class PeriodicOrbit:
             "harmonics": self.harmonics.tolist(),
             "amplitude": self.amplitude.tolist(),
             "nsteps": self.nsteps,
+            "segments": self.segments,
+            "trivial": self.trivial,
         }
 
 
@@ -366,11 +379,17 @@ def periodic_orbit(
     """The period-k orbit reached from `start` (a name or a state) after transient_periods forcing
     periods, refined by shooting; a PeriodicOrbit whose status says whether it was found.
     `symmetric`: seek a symmetric orbit first, on the half-period map (half the cost; the full
-    period where none converges or the system has no such symmetry)."""
+    period where none converges or the system has no such symmetry). An autonomous system's limit
+    cycle, its period an unknown, and multiple shooting (`segments` > 1): runtime/cycles.py."""
+    from . import cycles  # it builds on this module's orbits
+
     s = check_settings(settings)
     p = model.parameter_vector(params)
     c = model.kernels.derived(p)
     base = orbit_base(model, p, period_multiple)
+    if model.period(c) is None and period_multiple == 1:
+        check_declarations(model, c)
+        return cycles.cycle(model, c, base, model.start(start, c), s)
     sh = Shooter(model, c, period_multiple, s, t0)
     bad = sh.problem()
     if bad:
@@ -383,6 +402,8 @@ def periodic_orbit(
         return PeriodicOrbit(
             **base, status="integration_failed", message=f"the transient: {msg} ({name})", nsteps=sh.nsteps
         )
+    if s["segments"] > 1:
+        return cycles.converge(model, c, base, x, t0, period_multiple * sh.T, False, s)
     if symmetric and halves(sh):
         orb = refine(sh, x, base, half=True)
         if orb.ok:

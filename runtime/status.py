@@ -35,6 +35,10 @@ TABLE = {
     "no_period": ("the system declares no forcing period (System.period)", {ORBIT}),
     "invalid_multiple": ("the period multiple k is not an integer >= 1", {ORBIT}),
     "integration_failed": ("the flow failed (the message names the integration status)", {ORBIT}),
+    "no_return": (
+        "an autonomous system's state did not come back near itself within max_period: no cycle reached",
+        {ORBIT},
+    ),
     "max_points": ("the branch stopped after max_points points", {BRANCH}),
     "unstable": ("a switched branch stopped after max_unstable unstable points in a row", {BRANCH}),
 }

@@ -111,6 +111,11 @@ def continue_orbits(
     orbit_s, cont_s = split_settings(settings)
     model.parameter(name)
     fixed = {k: v for k, v in (params or {}).items() if k != name}
+    if model.period(model.constants({**fixed, name: start_value})) is None:
+        raise ParameterError(
+            f"system `{model.name}` declares no forcing period (System.period): continuation follows the orbits "
+            "of a periodically forced system (an autonomous system's cycle is found by `orbit`, not yet continued)"
+        )
     orb = periodic_orbit(model, {**fixed, name: start_value}, start, period_multiple=period_multiple, **orbit_s)
     if orb.status in ("no_period", "invalid_multiple"):
         raise ParameterError(orb.message)

@@ -1,0 +1,93 @@
+"""Periodic orbits with the period unknown (autonomous systems' limit cycles) and multiple shooting
+(runtime/cycles.py), against closed forms and second methods: Liouville's formula for the
+product of the multipliers, the Hopf normal form's period and multiplier near the Brusselator's
+Hopf point, Lorenz's symmetry and its period from a plain integration, single against multiple
+shooting."""
+
+import math
+
+import numpy as np
+import pytest
+from scipy.integrate import simpson
+
+import robochaos
+from robochaos.cli import main
+
+LORENZ = {"sigma": 10.0, "rho": 350.0, "beta": 8 / 3}
+
+
+def _divergence_integral(model, c, x, T, n=4001):
+    """The integral of tr J over one period along the orbit through x (Simpson's rule on samples)."""
+    times = np.linspace(0.0, T, n)
+    Y, *_ = model.kernels.integrate(c, x, times, 1e-12, 1e-14)
+    return simpson([model.kernels.divergence(t, y, c) for t, y in zip(times, Y)], x=times)
+
+
+def test_the_brusselator_s_cycle_near_its_hopf_point_is_the_normal_form_s(user_model):
+    """Just past the Hopf point b = 1 + a^2 (a = 1, b = 2.02) the cycle's period is 2 pi / a and its
+    nontrivial multiplier exp(2 Re(lambda) T) = exp(-2 pi (b - 1 - a^2) / a), to O(b - b_H); that
+    multiplier is exp of the divergence's integral over the cycle (Liouville, the trivial one being
+    1) to 1e-8; the trivial multiplier is named and is 1."""
+    model = user_model("brusselator")
+    a, b = 1.0, 2.02
+    o = robochaos.orbit(model, {"a": a, "b": b}, [1.2, 2.0])
+    assert o.ok and o.verdict == "stable" and o.trivial is not None
+    assert abs(o.multipliers[o.trivial] - 1) < 1e-8
+    (mu,) = np.delete(o.multipliers, o.trivial)
+    assert o.period == pytest.approx(2 * math.pi / a, rel=5e-3)
+    assert mu.real == pytest.approx(math.exp(-2 * math.pi * (b - 1 - a * a) / a), rel=1e-2)
+    c = model.constants({"a": a, "b": b})
+    assert mu.real == pytest.approx(math.exp(_divergence_integral(model, c, o.state, o.period)), rel=1e-8)
+
+
+def test_lorenz_s_symmetric_cycle_at_rho_350():
+    """Lorenz at rho = 350 (Sparrow, The Lorenz Equations, 1982: a stable symmetric orbit): the
+    product of the multipliers is exp(-(sigma + 1 + beta) T) (the divergence is constant); half a
+    period maps the state to its image (-x, -y, z); the period is the spacing of x's maxima on a
+    plain integration from another start, parabola-interpolated."""
+    model = robochaos.load("examples/lorenz.py")
+    o = robochaos.orbit(model, LORENZ, [1.0, 1.0, 1.0])
+    assert o.ok and o.verdict == "stable" and abs(o.multipliers[o.trivial] - 1) < 1e-9
+    assert np.prod(o.multipliers).real == pytest.approx(math.exp(-(10 + 1 + 8 / 3) * o.period), rel=1e-9)
+    c = model.constants(LORENZ)
+    Y, *_ = model.kernels.integrate(c, o.state, [0.0, o.period / 2], 1e-12, 1e-14)
+    np.testing.assert_allclose(Y[-1], o.state * [-1, -1, 1], atol=1e-7 * np.max(np.abs(o.state)))
+    dt = 1e-4
+    times = 60.0 + dt * np.arange(int(12 * o.period / dt))
+    Y, *_ = model.kernels.integrate(c, [-3.0, 5.0, 20.0], np.concatenate([[0.0], times]), 1e-12, 1e-14)
+    x = Y[1:, 0]
+    peak = np.flatnonzero((x[1:-1] > x[:-2]) & (x[1:-1] >= x[2:]) & (x[1:-1] > 0.9 * x.max())) + 1
+    shift = 0.5 * (x[peak - 1] - x[peak + 1]) / (x[peak - 1] - 2 * x[peak] + x[peak + 1])
+    assert np.diff(times[peak] + shift * dt) == pytest.approx(o.period, abs=1e-7)
+
+
+@pytest.mark.parametrize("case", ["lorenz", "brusselator", "pd"])
+def test_multiple_shooting_finds_single_shooting_s_orbit(user_model, case):
+    """Four segments against one: the same orbit (state, period, multipliers) of an autonomous
+    cycle (period free) and of the PD robot's forced orbit (period fixed)."""
+    model, params, start = {
+        "lorenz": (robochaos.load("examples/lorenz.py"), LORENZ, [1.0, 1.0, 1.0]),
+        "brusselator": (user_model("brusselator"), {"a": 1.0, "b": 3.0}, [1.2, 2.0]),
+        "pd": (robochaos.load("pd"), {"Kp": 54.0, "Kv": 4.0, "Omega": 2.0}, "rest"),
+    }[case]
+    one, four = (robochaos.orbit(model, params, start, segments=m) for m in (1, 4))
+    assert one.ok and four.ok and four.segments == 4
+    np.testing.assert_allclose(four.state, one.state, atol=1e-8 * np.max(np.abs(one.state)))
+    assert four.period == pytest.approx(one.period, rel=1e-10)
+    np.testing.assert_allclose(four.multipliers, one.multipliers, atol=1e-8)
+
+
+def test_a_start_that_settles_at_an_equilibrium_has_no_cycle(user_model):
+    """Below the Hopf point (b = 1.5) the Brusselator's fixed point is stable: the state comes to
+    rest, never back across its hyperplane, and the answer says so (no_return), not an orbit."""
+    o = robochaos.orbit(user_model("brusselator"), {"a": 1.0, "b": 1.5}, [1.2, 2.0])
+    assert o.status == "no_return" and "max_period" in o.message
+
+
+def test_the_command_names_the_trivial_multiplier(capsys):
+    args = ["orbit", "--system", "examples/lorenz.py", "--param", "rho=350", "--start", "1,1,1"]
+    assert main(args) == 0
+    out = capsys.readouterr().out
+    assert "limit cycle" in out and out.count("trivial: along the flow") == 1
+    assert main([*args, "--param", "rho=28", "--max-period", "0.5"]) == 1  # chaos: no return within 0.5
+    assert "no_return" in capsys.readouterr().out
