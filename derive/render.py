@@ -81,6 +81,7 @@ def manifest(k: KernelSource, source: str) -> dict:
         "period": None if s.period is None else str(s.period),
         "symmetry": None if s.symmetry is None else {"signs": list(s.symmetry.signs), "shift": s.symmetry.shift},
         "units": dict(s.units),
+        **({"escape": {n: float(b) for n, b in s.escape}} if s.escape else {}),
     }
 
 

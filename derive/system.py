@@ -109,6 +109,8 @@ class System:
     - `symmetry`: a `Symmetry` of the equations, if they have one.
     - `units`: name -> units of the time, states and errors (parameters carry their own), for the
       files a map writes; a name left out is written without physical units.
+    - `escape`: (state, bound) pairs: a run whose |state| passes its bound has escaped (the
+      attractor census's fate: a runaway, as the robots' whirling arm, not followed on); numbers.
     """
 
     name: str
@@ -125,6 +127,7 @@ class System:
     description: str = ""
     state_labels: tuple = field(default=())
     units: tuple = ()
+    escape: tuple = ()
 
     def __post_init__(self):
         set_ = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731 (frozen dataclass)
@@ -141,6 +144,7 @@ class System:
             set_("period", sp.sympify(self.period))
         set_("state_labels", tuple(self.state_labels) or tuple(str(s) for s in self.states))
         set_("units", tuple((str(n), str(u)) for n, u in _as_pairs(self.units, "units")))
+        set_("escape", tuple((str(n), b) for n, b in _as_pairs(self.escape, "escape")))
         self._validate()
 
     def _validate(self):
@@ -193,6 +197,13 @@ class System:
                 f"`units` names {', '.join(unitless)}, which is not the time, a state "
                 "or an error (parameters carry their own units)"
             )
+        for name, bound in self.escape:
+            if name not in map(str, self.states):
+                raise SystemDefinitionError(f"`escape` names {name}, not a state ({', '.join(map(str, self.states))})")
+            if not (isinstance(bound, (int, float)) and math.isfinite(bound) and bound > 0):
+                raise SystemDefinitionError(
+                    f"the escape bound of {name} must be a positive finite number, got {bound!r}"
+                )
         for name, start in self.starts:
             if len(start) != len(self.states):
                 raise SystemDefinitionError(f"start `{name}` has {len(start)} values for {len(self.states)} states")

@@ -14,9 +14,10 @@ quasiperiodic; the attractor's section points are the start's last `chaos_after`
 within their own spacing); on a neutral periodic orbit (it comes back after k periods to
 endings.NEUTRAL_TOL with a multiplier on the unit circle: a family of orbits, as the robots' at
 Kp = 0 whose first joint angle is free; each start ends on its own member, which attracts no
-neighbourhood, so it is a fate, not an attractor); escapes (the integrator's max_norm); or is
-undecided after `max_samples` (reported as such, never guessed); or fails (the integrator stopped: its step budget, max_steps per
-BUDGET_TIME of the start's time as for one run, or a non-finite state).
+neighbourhood, so it is a fate, not an attractor); escapes (a state past the bound the system
+declares, System.escape, or the integrator's max_norm); is undecided after `max_samples`
+(reported as such, never guessed); or fails (the integrator stopped: its step budget, max_steps
+per BUDGET_TIME of the start's time as for one run, or a non-finite state).
 
 A chaotic or quasiperiodic set along which the phase volume contracts by less than `volume_tol`
 e-folds over the exponents' window (the mean divergence, the spectrum's sum, times the window) is
@@ -350,6 +351,8 @@ def follow(model: Model, params, c, y0, dt: float, known: tuple, s: dict):
     measured = False
     via, via_time = None, math.nan  # the chaotic set the start is on, and since when
     steps = 0  # the start's steps so far: one run's budget, paced over its time as a run's is
+    columns = [model.states.index(name) for name in model.escape]
+    bounds = np.array(list(model.escape.values()), dtype=float)
     while n < (end := min(s["max_samples"], s["chaos_samples"]) if via is not None else s["max_samples"]):
         m = min(s["chunk"], end - n)
         times = t + dt * np.arange(m + 1)
@@ -358,8 +361,11 @@ def follow(model: Model, params, c, y0, dt: float, known: tuple, s: dict):
             c, y, times, s["rtol"], s["atol"], max_norm=s["max_norm"], max_steps=max(1, left)
         )
         steps += nsteps
+        done = Y[1:][np.all(np.isfinite(Y[1:]), axis=1)]  # the samples before a failure (NaN after)
+        if bounds.size and (out := np.flatnonzero(np.any(np.abs(done[:, columns]) > bounds, axis=1))).size:
+            return "escaped", None, math.nan, via, n + int(out[0]) + 1
         if code != st.OK:
-            return ("escaped" if code in ESCAPED else "failed"), None, math.nan, via, n
+            return ("escaped" if code in ESCAPED else "failed"), None, math.nan, via, n + len(done)
         hit = None  # (sample, attractor, the time its run began) of the earliest run of match_samples
         for a, att in enumerate(atts):
             if via is not None and att.kind == "chaotic":

@@ -156,6 +156,11 @@ class Model:
         """{"signs": [...], "shift": fraction of the period} (System.symmetry), or None."""
         return self.manifest.get("symmetry")
 
+    @property
+    def escape(self) -> dict:
+        """{state: bound} (System.escape): a run past a bound has escaped; {} where none is declared."""
+        return dict(self.manifest.get("escape", {}))
+
     def start(self, spec, c) -> np.ndarray:
         """A starting state: a name (`rest` is all zeros; others from the system) or N numbers."""
         if isinstance(spec, str):

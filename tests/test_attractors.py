@@ -222,11 +222,30 @@ def test_the_first_starts_are_followed_alone_then_in_growing_batches():
 def test_a_start_that_stays_stiff_runs_out_of_one_run_s_step_budget(user_model):
     """A start's chunks share one run's step budget (max_steps per BUDGET_TIME of its time): the
     stiff system needs ~3.3e4 steps a time unit, so a budget of 1e6 holds one chunk of 25 but not
-    two, and the start fails after the first; a budget of 4e6 holds all 100 samples (undecided
+    two, and the start fails in the second; a budget of 4e6 holds all 100 samples (undecided
     then). A fresh budget per chunk followed it to max_samples at any budget, as it did the
     undamped robot's spinning starts at (46, 0) for minutes."""
     model = user_model("stiff")
     res = robochaos.attractors(model, None, [[1.0], [0.5]], max_steps=1_000_000, max_samples=100)
-    assert res.fates == ["failed", "failed"] and res.followed == [25, 25]
+    assert res.fates == ["failed", "failed"] and all(25 <= m < 50 for m in res.followed)
     res = robochaos.attractors(model, None, [[1.0]], max_steps=4_000_000, max_samples=100)
     assert res.fates == ["undecided"] and res.followed == [100]
+
+
+def test_a_start_past_the_system_s_escape_bound_has_escaped(user_model):
+    """x' = x^2 declares escape at |x| = 1.2: from x0 it passes at t = 1/x0 - 1/1.2 (closed form),
+    so the census (a sample each time unit) calls it escaped at the first sample after, before the
+    integrator's own bound (the blow-up at 1/x0) is reached."""
+    res = robochaos.attractors(user_model("blowup"), None, [[0.15], [0.5]])
+    assert res.fates == ["escaped", "escaped"] and res.attractors == []
+    assert res.followed == [math.ceil(1 / x0 - 1 / 1.2) for x0 in (0.15, 0.5)] == [6, 2]
+
+
+def test_the_robots_whirling_arm_escapes_past_its_joint_rate_bound():
+    """The undamped PD arm at (46, 0), Omega = 2, whirls up (its rates reach 2,000 rad/tau within 800
+    periods): every start passes the robots' declared joint rate (100 rad/tau) and is called
+    escaped, where it ran the integrator's step budget out before."""
+    model = robochaos.load("pd")
+    assert model.escape == {"dtheta1": 100.0, "dtheta2": 100.0}
+    res = robochaos.attractors(model, {"Kp": 46.0, "Kv": 0.0, "Omega": 2.0}, starts=4)
+    assert set(res.fates) == {"escaped"} and max(res.followed) < robochaos.CENSUS_DEFAULTS["max_samples"]

@@ -30,6 +30,8 @@ def make(**kw):
         (dict(name="not a name"), "Python identifier"),
         (dict(derived=((sp.Symbol("k"), a * x),)), "derived constant `k` uses x"),
         (dict(starts={"s0": (1,)}), "start `s0` has 1 values for 2 states"),
+        (dict(escape={"z": 10.0}), "`escape` names z, not a state"),
+        (dict(escape={x: 0.0}), "escape bound of x must be a positive finite number, got 0.0"),
     ],
 )
 def test_bad_systems_are_refused_by_name(kw, match):

@@ -123,6 +123,13 @@ def starts():
     return (("rest", (0, 0, 0, 0)), ("desired", (0, 0, Af1, Af2)))
 
 
+# A start whose joint rate passes ESCAPE_RATE (rad per tau) has escaped (System.escape): the arm
+# whirls, a hundred times the desired motion's rates (Af ~ 1). The attractors of the paper's maps
+# stay far below it (the fastest measured, 27 at PD (54, 1) and 35 at computed torque (46, 1),
+# e = -0.9, Omega = 2); the undamped arm at Kp = 46 whirls to 2,000 within 800 periods.
+ESCAPE_RATE = 100.0
+
+
 def robot_system(name, description, torque, parameters, derived):
     """The 2R robot driven by `torque` (non-dimensional, a 2x1 matrix): four states, explicit in tau."""
     return System(
@@ -140,4 +147,5 @@ def robot_system(name, description, torque, parameters, derived):
         period=2 * sp.pi,
         symmetry=Symmetry((-1,) * len(STATES), 0.5),
         units={"tau": "1", **{str(x): "rad" for x in STATES}, **{n: "rad" for n, _ in tracking_errors()}},
+        escape=((dtheta1, ESCAPE_RATE), (dtheta2, ESCAPE_RATE)),
     )

@@ -1,7 +1,7 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
 # system: model_based - 2R planar robot under model-based computed-torque control (Reddy and Ghosal, eq. 4-5, 10-11)
 # source: derive/models/model_based.py
-# inputs sha256: ff7cb08e6010b9a9c11dfc46f23b8b43401578658d4baf654bb6057a82095fcb
+# inputs sha256: a9500db655bdae033d4add2c0884dbe640d17e5ff2189ae0f15af0c599b8735a
 # sympy 1.14.0, templates sha256: 4c57de5ef22959e8ac1014f0fea4a8b57eb2a832e953c390f789aa66f4dee873
 #
 # Kernels over slots: t the time, y[0..N-1] the states (theta1, theta2, dtheta1, dtheta2),

@@ -1,7 +1,7 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
 # system: pd - 2R planar robot under PD control (Reddy and Ghosal, eq. 8-9)
 # source: derive/models/pd.py
-# inputs sha256: 252b503390cf612455f81188a9282a25b9b4b18682161c2f18dc731d05ab7b3c
+# inputs sha256: d736e3549ae2692eac55e692498176243b292b3d30351b49677553d55bfcec48
 # sympy 1.14.0, templates sha256: 4c57de5ef22959e8ac1014f0fea4a8b57eb2a832e953c390f789aa66f4dee873
 #
 # Kernels over slots: t the time, y[0..N-1] the states (theta1, theta2, dtheta1, dtheta2),
