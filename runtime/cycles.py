@@ -31,6 +31,7 @@ import math
 
 import numpy as np
 
+from . import endings
 from . import status as st
 from .model import Model
 from .orbit import PeriodicOrbit, limits, sorted_eigvals, stability, state_scale
@@ -138,12 +139,14 @@ def cycle(model: Model, c, base: dict, x, s: dict) -> PeriodicOrbit:
         name, msg = st.describe(code, t_stop)
         return PeriodicOrbit(**base, status="integration_failed", message=f"the transient: {msg} ({name})")
     if not math.isfinite(T):
+        at_rest = endings.equilibrium(model, c, x0, 0.0) is not None
         return PeriodicOrbit(
             **base,
             state=x0,
             status="no_return",
             message=f"the state did not come back to its hyperplane near itself within max_period = "
-            f"{s['max_period']:g} after the transient: no cycle reached (an equilibrium, a torus or chaos?)",
+            f"{s['max_period']:g} after the transient: "
+            + ("it sits at an equilibrium" if at_rest else "no cycle reached (an equilibrium, a torus or chaos?)"),
         )
     return converge(model, c, base, x0, 0.0, T, True, s)
 
