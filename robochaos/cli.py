@@ -93,9 +93,11 @@ SPELLINGS = (("omega", "Omega"), ("e", "e"), ("kp", "Kp"), ("kv", "Kv"))  # the 
 PAPER_GRID = (("Kp", "0:100:51"), ("Kv", "0:20:21"))  # the paper's maps (Fig. 2, 4), a built-in robot's default
 
 
-def _add_system_options(p: argparse.ArgumentParser, slow=False, axes=False, ranges=False):
+def _add_system_options(p: argparse.ArgumentParser, slow=False, axes=False, ranges=""):
     """--controller/--system, the robots' parameter spellings and --param; on `map` the spellings are
-    axes, on `continue` one of them (or one --param) is the range continued."""
+    axes; where `ranges` names a range's form (FROM:TO on `continue`, FROM:TO:COUNT on `diagram` and
+    `attractors`), one of them (or one --param) may be given as that range: the one parameter
+    continued or swept."""
     from . import api
 
     g = p.add_argument_group("system and parameters")
@@ -115,7 +117,7 @@ def _add_system_options(p: argparse.ArgumentParser, slow=False, axes=False, rang
     form = (
         "a value, a list a,b,c or a range start:stop:count (an axis of the map)"
         if axes
-        else "a value, or FROM:TO for the one parameter continued"
+        else f"a value, or {ranges} for the one parameter {'continued' if ranges == 'FROM:TO' else 'swept'}"
         if ranges
         else "a value"
     )
@@ -131,9 +133,14 @@ def _add_system_options(p: argparse.ArgumentParser, slow=False, axes=False, rang
         type=_range_assignment if ranges else _assignment,
         action="append",
         default=[],
-        metavar="NAME=VALUE" + ("|NAME=FROM:TO" if ranges else ""),
+        metavar="NAME=VALUE" + (f"|NAME={ranges}" if ranges else ""),
         help="any parameter of the system, fixed, repeatable (e.g. --param m2=9)"
-        + ("; NAME=FROM:TO is the parameter continued (e.g. --param Kv=4:0.5)" if ranges else ""),
+        + (
+            f"; NAME={ranges} is the parameter {'continued' if ranges == 'FROM:TO' else 'swept'} "
+            f"(e.g. --param Kv={'4:0.5' if ranges == 'FROM:TO' else '4:0.5:120'})"
+            if ranges
+            else ""
+        ),
     )
     if axes:
         g.add_argument(
@@ -1164,7 +1171,7 @@ def parser() -> argparse.ArgumentParser:
     o.set_defaults(func=cmd_orbit)
 
     at = sub.add_parser("attractors", help="every attractor at one parameter point, with basin fractions")
-    _add_system_options(at, ranges=True)
+    _add_system_options(at, ranges="FROM:TO:COUNT")
     at.add_argument(
         "--state",
         action="append",
@@ -1207,7 +1214,7 @@ def parser() -> argparse.ArgumentParser:
         help="continue periodic orbits (or slow-flow fixed points) in one parameter, "
         "with folds, period doublings, Neimark-Sacker, pitchfork and Hopf points",
     )
-    _add_system_options(ct, slow=True, ranges=True)
+    _add_system_options(ct, slow=True, ranges="FROM:TO")
     _add_variant(ct)
     ct.add_argument(
         "--kind",
@@ -1251,7 +1258,7 @@ def parser() -> argparse.ArgumentParser:
     dg = sub.add_parser(
         "diagram", help="stroboscopic bifurcation diagram over one parameter, with lambda1 and the continued branches"
     )
-    _add_system_options(dg, ranges=True)
+    _add_system_options(dg, ranges="FROM:TO:COUNT")
     dg.add_argument("--start", default="rest", help="start of every run, as for lyap; default %(default)s")
     dg.add_argument(
         "--branches",

@@ -205,3 +205,15 @@ def test_slowflow_plot_draws_smooth_labelled_curves(tmp_path, monkeypatch):
     ax = drawn[0].axes[0]
     assert [len(line.get_xdata()) for line in ax.lines] == [cli.PLOT_SAMPLES] * 4
     assert ax.get_xlabel().startswith("tau") and ax.get_ylabel() and out.stat().st_size > 0
+
+
+@pytest.mark.parametrize(
+    ("command", "form"), [("continue", "FROM:TO"), ("diagram", "FROM:TO:COUNT"), ("attractors", "FROM:TO:COUNT")]
+)
+def test_each_command_s_help_gives_the_range_form_it_takes(capsys, command, form):
+    """`diagram --help` offered continue's NAME=FROM:TO, which the diagram refuses (it sweeps
+    FROM:TO:COUNT): each command's --param now names its own form."""
+    with pytest.raises(SystemExit):
+        main([command, "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    assert f"--param NAME=VALUE|NAME={form} " in text and (form == "FROM:TO:COUNT") == ("FROM:TO:COUNT" in text)
