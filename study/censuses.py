@@ -88,9 +88,10 @@ def summary(res, period: float) -> str:
             f" and {len(left)} wandered on the chaotic set, then settled on a stable orbit (median {median:.0f} τ, "
             f"longest {max(left):.0f} τ)"
         )
-    others = n - ended - len(left) - res.undecided
+    unsettled = {f: res.fates.count(f) for f in ("neutral", "escaped", "undecided", "failed") if f in res.fates}
+    others = n - ended - len(left) - sum(unsettled.values())
     text += f"; {others} settled without wandering" if others else ""
-    text += f"; {res.undecided} undecided" if res.undecided else ""
+    text += "".join(f"; {k} {fate}" for fate, k in unsettled.items())
     return text + "."
 
 

@@ -319,3 +319,13 @@ def test_the_basin_images_and_the_attractor_maps_are_the_report_s(quick_out):
             n, multi = ds.at_attractors.size, int((ds.at_attractors.values > 1).sum())
             assert ds.Kp.values.min() > 0 and ds.Kv.values.min() > 0  # outside the premise: left out
         assert f"| {title} | {kp}, {kv} | {n} | {multi} | " in report
+
+
+def test_the_census_summary_counts_starts_that_settled_on_no_attractor():
+    """The report's sentence on a census: starts on a neutral orbit (the PD robot at Kp = 0) are
+    said to be so, not counted as having settled without wandering."""
+    from robochaos.study import censuses
+
+    res = robochaos.attractors("pd", {"Kp": 0.0, "Kv": 10.0, "Omega": 2.0}, starts=4)
+    text = censuses.summary(res, 2 * 3.141592653589793)
+    assert f"; {len(res.starts)} neutral." in text and "settled without wandering" not in text
