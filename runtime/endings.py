@@ -91,8 +91,7 @@ def stable_orbit(model: Model, c, x, t0: float, k: int, s: dict):
     x, Phi, r, _, code, _ = sh.shoot(x)
     if code != st.OK or not r <= NEWTON_TOL * state_scale(x):
         return None
-    with np.errstate(divide="ignore"):  # a multiplier that underflows to 0: its exponent is -inf
-        lam = np.log(np.abs(sorted_eigvals(Phi))) / (k * T)
+    lam = floquet_exponents(Phi, k * T)
     if not lam[0] < -MARGIN:
         return None
     return x, lam, sh.nsteps
@@ -110,9 +109,15 @@ def neutral_orbit(model: Model, c, x, t0: float, k: int, s: dict):
     y, Phi, code, _ = Shooter(model, c, k, {**ORBIT_DEFAULTS, **limits(s)}, t0).flow(np.asarray(x, dtype=float))
     if code != st.OK or not np.max(np.abs(y - x)) <= NEUTRAL_TOL * state_scale(x):
         return None
-    with np.errstate(divide="ignore"):
-        lam = np.log(np.abs(sorted_eigvals(Phi))) / (k * T)
+    lam = floquet_exponents(Phi, k * T)
     return lam if abs(lam[0]) <= MARGIN else None
+
+
+def floquet_exponents(Phi, duration: float) -> np.ndarray:
+    """ln|mu_j| / duration of the monodromy matrix Phi over `duration`, largest first (a multiplier
+    that underflows to 0: its exponent is -inf)."""
+    with np.errstate(divide="ignore"):
+        return np.log(np.abs(sorted_eigvals(Phi))) / duration
 
 
 def orbit_at_end(model: Model, c, y, t0: float, s: dict) -> dict | None:

@@ -219,8 +219,10 @@ def multistable(out: Path, resolution: str) -> list[str]:
         chaotic_start = np.isin(ds.full_class.values, [robochaos.CLASSES.index("chaotic")])
         chaotic_any = ds.at_chaotic_attractors.values > 0
         settled_any = ds.at_attractors.values > ds.at_chaotic_attractors.values
-        counts = [int((ds.at_attractors.values > 1).sum()), int((chaotic_start & settled_any).sum())]
-        counts.append(int((~chaotic_start & chaotic_any).sum()))
+        counts = [
+            int(m.sum())
+            for m in (ds.at_attractors.values > 1, chaotic_start & settled_any, ~chaotic_start & chaotic_any)
+        ]
         totals += counts
         rows.append(
             f"| {title} | {kp}, {kv} | {n} | {' | '.join(map(str, counts))} | {int(ds.at_seeded.values.sum())} |"

@@ -59,7 +59,7 @@ class Census(PointMethod):
             Field("at_chaotic_fraction_stderr", "f", "its binomial standard error"),
             Field("at_neutral_fraction", "f", "share of the starts that end on a neutral periodic orbit (a family)"),
             Field("at_undecided_fraction", "f", "share of the starts still undecided at max_samples"),
-            Field("at_escaped_fraction", "f", "share of the starts that escaped (max_norm)"),
+            Field("at_escaped_fraction", "f", "share of the starts that escaped (past System.escape or max_norm)"),
             Field("at_lambda1_max", "f", "the largest exponent over the attractors", per_time(model)),
             Field("at_start_kind", "a", "the kind of the attractor the map's start ends on (none: undecided)"),
             Field("at_start_fraction", "f", "the basin fraction of that attractor"),
