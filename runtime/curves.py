@@ -27,6 +27,16 @@ CODIM2 = {  # another multiplier reaching +1 or -1, a complex pair through the u
     "double_neimark_sacker": ("D", "double Neimark-Sacker"),
     "resonance_1_3": ("P", "1:3 resonance (R3)"),
     "resonance_1_4": ("X", "1:4 resonance (R4)"),
+    # the curve's own normal-form coefficient through zero: the criticality changes
+    "cusp": ("<", "cusp (CP)"),
+    "generalised_period_doubling": (">", "generalised period doubling (GPD)"),
+    "degenerate_pitchfork": (">", "degenerate pitchfork"),
+    "chenciner": ("*", "Chenciner (CH)"),
+    "bautin": ("*", "Bautin (GH)"),
+    # of a slow flow's equilibria
+    "bogdanov_takens": ("p", "Bogdanov-Takens (BT)"),
+    "fold_hopf": ("h", "fold-Hopf (ZH)"),
+    "double_hopf": ("H", "double Hopf (HH)"),
 }
 
 
@@ -116,7 +126,12 @@ def to_dataset(curves: list, model, settings: dict, command: str = "") -> xr.Dat
     data["event_accuracy"] = (
         "event",
         np.array([e["accuracy"] for _, e in events], dtype=float),
-        {"long_name": "distance of the other multiplier from its crossing where located", "units": "1"},
+        {
+            "long_name": "where located: the other multiplier's or eigenvalue's distance from its crossing, or "
+            "(a cusp, generalised period doubling, degenerate pitchfork, Chenciner or Bautin point) the curve's "
+            "normal-form coefficient relative to its size at the step's ends",
+            "units": "1",
+        },
     )
     attrs = {
         "title": f"robochaos bifurcation curves: {model.name} in ({c0.parameter}, {c0.free})",

@@ -66,6 +66,9 @@ class Parabola:
     def accept(self, x, p):
         pass
 
+    def degeneracies(self, x, p, steps=(1,)):
+        return {}
+
     def normal_form(self, kind, x, p):
         return float("nan"), float("nan"), ""
 

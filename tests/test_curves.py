@@ -73,14 +73,15 @@ def test_mathieu_s_stability_boundaries_are_abramowitz_and_stegun_s(mathieu):
 
 
 def test_a_curve_stops_where_the_free_parameter_leaves_its_span(mathieu):
-    """a_1(q) from q = 1 (a = 1.859) down: with a kept to [1.5, 2] the curve ends where a_1 = 1.5."""
+    """a_1(q) from q = 1 (a = 1.859) down: with a kept to [1.5, 2] the curve ends where a_1 = 1.5,
+    its last point corrected onto that bound."""
     model, branches = mathieu
     (curve,) = robochaos.bifurcation_curves(
         model, branches, "q", (0.1, 1.0), kinds=["period_doubling"], free_span=(1.5, 2.0)
     )[1:]
     a = np.array(curve.free_values)
     assert curve.status == "ok" and "reached a = " in curve.message
-    assert a.min() < 1.5 and np.sum(a < 1.5) == 1 and abs(mathieu_a(1, curve.values[0]) - a[0]) < 1e-6
+    assert abs(a[0] - 1.5) < 1e-12 and a.min() >= 1.5 - 1e-12 and abs(mathieu_a(1, curve.values[0]) - a[0]) < 1e-6
 
 
 def test_a_curve_s_span_must_hold_the_branch_and_its_kinds_are_known(mathieu):

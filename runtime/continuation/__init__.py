@@ -230,6 +230,7 @@ def bifurcation_curves(
             known.message += f"; it passes the {event.kind} at {branch.parameter} = {event.value:.6g} too"
         else:
             problem = _curve_problem(model, branch, event, name, orbit_s, cont["fd_step"])
+            problem.forms = bool(cont["normal_forms"])
             stepper = PseudoArclength(problem, cont_s)
             curves.append(continue_curve(problem, stepper, event.state, event.value, at, (lo, hi), origin, free_span))
         bar.step(force=True)

@@ -31,7 +31,7 @@ class ContinuationSettings(Settings):
     """The pseudo-arclength stepper's settings (`continue`, `robochaos.continuation`)."""
 
     kind: ClassVar[str] = "continuation setting"
-    ds: float = setting(0.01, "first arclength step", gt=0)
+    ds: float = setting(0.01, "first arclength step (by default within a given ds_min and ds_max)", gt=0)
     ds_min: float = setting(1e-6, "smallest arclength step (the branch stops below it)", gt=0)
     ds_max: float = setting(0.05, "largest arclength step", gt=0)
     max_points: int = setting(400, "points per branch at most", ge=2)
@@ -39,6 +39,12 @@ class ContinuationSettings(Settings):
     corrector_iter: int = setting(8, "Newton iterations of the corrector at most", ge=2)
     locate_tol: float = setting(1e-6, "an event is located until its test function is below it", gt=0)
     fd_step: float = setting(1e-7, "finite-difference step of the parameter derivative", gt=0)
+    normal_forms: int = setting(
+        1,
+        "1: a bifurcation curve's normal-form coefficient at every point, for its cusp, generalised period "
+        "doubling, Chenciner and Bautin points (on a robot's orbits about half of the curve's cost); 0: not",
+        choices=(0, 1),
+    )
 
     def check(self):
         if not self.ds_min <= self.ds <= self.ds_max:
@@ -49,6 +55,11 @@ CONTINUATION_DEFAULTS = ContinuationSettings.defaults()
 
 
 def _check(s: dict) -> dict:
+    """The checked settings; ds, where not given, no larger than a given ds_max or smaller than a given ds_min."""
+    if "ds" not in s:
+        lo, hi = s.get("ds_min", CONTINUATION_DEFAULTS["ds_min"]), s.get("ds_max", CONTINUATION_DEFAULTS["ds_max"])
+        if isinstance(lo, (int, float)) and isinstance(hi, (int, float)):
+            s = {**s, "ds": min(max(CONTINUATION_DEFAULTS["ds"], lo), hi)}
     return ContinuationSettings.of(s).as_dict()
 
 
@@ -122,9 +133,11 @@ class PseudoArclength:
         stop = lambda z: not (lo - below <= z[-1] <= hi + above)  # noqa: E731
         return self.walk(branch, z0, end - first.value, stop, first.direction, switched)
 
-    def walk(self, branch: Branch, z0, direction: float, stop, v0=None, switched: bool = False) -> Branch:
+    def walk(self, branch: Branch, z0, direction: float, stop, v0=None, switched: bool = False, land=None) -> Branch:
         """Continue from z0 = (x, p), leaving with dp/ds of the sign of `direction` (or along v0),
-        until stop(z) is true at a point (then status "ok"), max_points, or the step fails."""
+        until stop(z) is true at a point (then status "ok"), max_points, or the step fails. Where
+        `land(z, z1)` gives (a predicted point, the unit vector of the coordinate it fixes), the last
+        point is corrected onto that coordinate's bound instead (a curve ends on its span's edge)."""
         n = len(z0) - 1
         r = self.jacobian(z0[:n], z0[n])
         if r is None:
@@ -150,11 +163,17 @@ class PseudoArclength:
                     break
                 continue
             z1, A1, spec1, iters, G1 = out
-            detect(self, branch, z, v, ds, spec, spec1)
+            done = stop(z1)
+            if done and land is not None:
+                target = land(z, z1)
+                landed = None if target is None else self.correct(*target)
+                if landed is not None:
+                    z1, A1, spec1, iters, G1 = landed
+            detect(self, branch, z, v, ds, spec, spec1, z1)
             v1 = self.tangent(A1, v)
             z, v, spec = z1, v1, spec1
             self._record(branch, z, spec, G1, iters)
-            if stop(z):
+            if done:
                 break
             unstable = 0 if branch.stable[-1] else unstable + 1
             if switched and unstable >= self.s["max_unstable"]:

@@ -26,6 +26,14 @@ is -1, mu = +1). Mathieu's zero solution, every coordinate antisymmetric, reduce
 The Jacobian: G's derivative in x is DP - I from the variational equations; g's derivatives and
 both derivatives in p1 by forward differences (step fd_step relative to max(1, |value|)). They
 set Newton's rate, not the curve: the residuals G and g are evaluated exactly.
+
+Codimension-2 points: the other multipliers' crossings (`tests`, from the spectrum), and the zero
+of the curve's own normal-form coefficient (`degeneracies`, normal_form.py at one difference step
+at every accepted point): a cusp on a fold curve (a = 0), a generalised period doubling on a
+period-doubling curve (c = 0), a degenerate pitchfork (c = 0), a Chenciner point on a
+Neimark-Sacker curve (d = 0) and a Bautin point on a slow flow's Hopf curve (l1 = 0): there the
+criticality changes. A fold's a changes sign with its eigenvector's, so the eigenvector is kept
+turned one way along the curve (the last accepted point's).
 """
 
 from __future__ import annotations
@@ -38,15 +46,27 @@ import numpy as np
 from .. import status as st
 from ..model import Model, ParameterError
 from ..orbit import Shooter, check_settings, harmonics, sorted_eigvals, state_scale, symmetry_of
+from .normal_form import orbit_coefficients
 from .problem import Branch, is_complex
 
 CURVES = ("fold", "period_doubling", "pitchfork")
+# the point on each kind of curve where its normal-form coefficient vanishes (the criticality changes)
+DEGENERACIES = {
+    "fold": "cusp",
+    "period_doubling": "generalised_period_doubling",
+    "pitchfork": "degenerate_pitchfork",
+    "neimark_sacker": "chenciner",
+    "hopf": "bautin",
+}
+FORMS_KEPT = 8  # the coefficients remembered (a step's two ends and its locating trials)
 
 
 class CurveProblem:
     """The `curve` bifurcation of period-k orbits of `model` in (free, name), the others fixed."""
 
     kind = "curve"
+    fold_at = 1.0  # a fold's critical multiplier (an equilibrium's eigenvalue: 0)
+    forms = True  # the normal-form tests (ContinuationSettings.normal_forms)
 
     def __init__(
         self,
@@ -79,8 +99,14 @@ class CurveProblem:
                     f"a pitchfork curve needs a spatial symmetry or one shifted by half a period with an odd period "
                     f"multiple; system `{model.name}` shifts by {sym['shift']:g} of the period, k = {k}"
                 )
+        self.start_tracking()
+
+    def start_tracking(self):
+        """No borders, orientation or remembered coefficients yet."""
         self.borders: tuple[np.ndarray, np.ndarray] | None = None
         self._last: tuple | None = None
+        self._orient: np.ndarray | None = None
+        self._forms: dict = {}
 
     def set_up(self, model: Model, curve: str, allowed, free: str, name: str, fixed: dict, k: int):
         """The checked parameters (two different ones of the model's) and the curve's kind."""
@@ -162,7 +188,7 @@ class CurveProblem:
                 J[:, j] = d
             else:
                 J[m - 1, j] = d[-1]
-        self._last = (z.copy(), float(p2), M)
+        self._last = (z.copy(), float(p2), M, D)
         return F, J, self.spectrum(D)
 
     def jacobian_x(self, D) -> np.ndarray:
@@ -181,14 +207,46 @@ class CurveProblem:
         return float(self.s["tol"]) * state_scale(self.state(z))
 
     def accept(self, z, p2):
-        """A point was accepted: the borders become its M's singular vectors."""
+        """A point was accepted: the borders become its M's singular vectors, a fold's eigenvector
+        its orientation for the cusp test."""
         last = self._last
         if last is not None and last[1] == p2 and np.array_equal(last[0], z):
-            self.set_borders(last[2])
+            M, D = last[2], last[3]
         else:
             r = self._map(z, p2)
-            if r is not None:
-                self.set_borders(r[1])
+            if r is None:
+                return
+            M, D = r[1], r[2]
+        self.set_borders(M)
+        if self.curve == "fold":
+            w, V = np.linalg.eig(D)
+            q = V[:, int(np.argmin(np.abs(w - self.fold_at)))].real
+            q = q / np.linalg.norm(q)
+            self._orient = -q if self._orient is not None and q @ self._orient < 0 else q
+
+    @property
+    def degeneracy(self) -> str:
+        """The name of the point where the curve's coefficient vanishes."""
+        return DEGENERACIES[self.curve]
+
+    def degeneracies(self, z, p2, steps=(1,)) -> dict:
+        """{degeneracy: the curve's normal-form coefficient at (z, p2) at each multiple of the
+        difference step}, nan where it is not defined; {} where the curve began at a double
+        multiplier (`codim2` False) or where the tests are off (`forms` False)."""
+        if not (self.codim2 and self.forms):
+            return {}
+        key = (np.asarray(z, dtype=float).tobytes(), float(p2), tuple(steps))
+        if key not in self._forms:
+            if len(self._forms) >= FORMS_KEPT:
+                self._forms.pop(next(iter(self._forms)))
+            self._forms[key] = self.coefficients(np.asarray(z, dtype=float), float(p2), steps)
+        return {self.degeneracy: self._forms[key]}
+
+    def coefficients(self, z, p2, steps) -> tuple:
+        """The normal-form coefficient of the curve's kind at each multiple of the difference step."""
+        sh, last = self.shooter(z[-1], p2), self._last
+        A = last[3] if last is not None and last[1] == p2 and np.array_equal(last[0], z) else None
+        return orbit_coefficients(sh, self.curve, self.state(z), self.half, self._orient, steps, A)
 
     def describe(self, z, p2) -> dict:
         x = self.state(z)
@@ -243,7 +301,7 @@ class CurveProblem:
     def critical(self, kind, spectrum):
         """(index of the multiplier crossing, a smooth test): the curve's own, or for a
         codimension-2 test the other multiplier nearest its crossing."""
-        if kind == self.curve:
+        if kind in (self.curve, self.degeneracy):
             c = self.critical_index(spectrum)
             return c, float(abs(spectrum[c]) - 1)
         rest, others = self.others(spectrum)
@@ -261,7 +319,7 @@ class CurveProblem:
 
     @staticmethod
     def normal_form(kind, x, p):
-        """No codimension-2 events to describe yet."""
+        """No normal form of a codimension-2 point (its coefficients of higher order) yet."""
         return math.nan, math.nan, ""
 
     def classify(self, kind, x, p, was_symmetric) -> str:
@@ -331,7 +389,7 @@ def continue_curve(
         return curve
     z1 = first[0]
     problem.accept(z1[:-1], z1[-1])
-    borders, halves = problem.borders, []
+    borders, orient, halves = problem.borders, problem._orient, []
     points: list[tuple] = []
     lo, hi = min(span), max(span)
     flo, fhi = (-math.inf, math.inf) if free_span is None else (min(free_span), max(free_span))
@@ -340,14 +398,25 @@ def continue_curve(
     def stop(z):
         return not (lo - tiny <= z[-1] <= hi + tiny and flo <= z[-2] <= fhi)
 
+    def land(z, z1):
+        """The point between z and z1 on the bound that z1 passed, and that coordinate's unit vector."""
+        for i, (a, b) in ((-1, (lo, hi)), (-2, (flo, fhi))):
+            edge = a if z1[i] < a else b if z1[i] > b else None
+            if edge is not None and math.isfinite(edge) and z1[i] != z[i]:
+                e = np.zeros(len(z))
+                e[i] = 1.0
+                return z + (edge - z[i]) / (z1[i] - z[i]) * (z1 - z), e
+        return None
+
     for end in (lo, hi):
         if abs(end - z1[-1]) <= 1e-12 * max(1.0, abs(end)):
             continue
-        problem.borders = borders
-        half = stepper.walk(Branch.of(problem), z1, end - z1[-1], stop)
+        problem.borders, problem._orient, problem._forms = borders, orient, {}  # each way from the start's
+        half = stepper.walk(Branch.of(problem), z1, end - z1[-1], stop, land=land)
         if half.status == "ok":
             z = np.append(half.states[-1], half.values[-1])
-            out = f"{problem.free} = {z[-2]:.6g}" if not flo <= z[-2] <= fhi else f"{problem.name} = {z[-1]:.6g}"
+            at_free = not flo < z[-2] < fhi and lo < z[-1] < hi  # on (or past) the free parameter's bound
+            out = f"{problem.free} = {z[-2]:.6g}" if at_free else f"{problem.name} = {z[-1]:.6g}"
             half.message = f"reached {out} (the end of its span) at {problem.name} = {z[-1]:.6g}"
         rows = list(zip(half.values, half.states, half.spectra, half.stable, half.amplitude, half.residuals))
         points += rows[::-1] if end < z1[-1] else rows[1 if points else 0 :]  # the start once

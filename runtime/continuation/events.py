@@ -1,19 +1,41 @@
-"""Events on a branch: a test function of the problem (`BranchProblem.tests`) that changes sign
-between two points is located by the secant-bisection (Illinois) method in the arclength along the
-predictor line, each trial point corrected by the stepper, until the critical eigenvalue is within
-locate_tol of its crossing (the test functions of AUTO and MatCont)."""
+"""Events on a branch: a test function of the problem that changes sign between two points is
+located by the secant-bisection (Illinois) method in the arclength along the predictor line, each
+trial point corrected by the stepper (the test functions of AUTO and MatCont). Two families: the
+spectrum's (`BranchProblem.tests`), located until the critical eigenvalue is within locate_tol of
+its crossing, and a curve's normal-form coefficient (`BranchProblem.degeneracies`: a cusp, a
+generalised period doubling, a Chenciner or Bautin point), located until the coefficient is
+within DEGENERACY_TOL of its size at the step's ends (a coefficient by finite differences of the
+flow carries errors of about 1e-5 of its size, so locate_tol's 1e-6 would not be reached), and
+kept only where it is a zero at two difference steps (`confirmed`)."""
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
 from .problem import Event
 
+DEGENERACY_TOL = 1e-4
+CONFIRM = 0.05  # a located zero is kept where the coefficient at h and 2h is below this share of its size at the ends
+AGREE = 0.25  # ... and where at both ends the coefficients at h and 2h agree to this share
 
-def locate(stepper, kind, za, va, ds_b):
+
+def spectral(pb, kind):
+    """The measure of a spectrum's event: (the smooth test, the critical eigenvalue's distance from
+    its crossing) at a corrected point."""
+
+    def measure(z, spec):
+        i, test = pb.critical(kind, spec)
+        return test, pb.distance(kind, spec[i])
+
+    return measure
+
+
+def locate(stepper, za, va, ds_b, measure, tol):
     """The point between za (sigma = 0) and za + ds_b va where the event's test function crosses
-    zero: secant-bisection (Illinois) in sigma, until the critical multiplier is within locate_tol of its
-    crossing. (z, spectrum, that distance). Where the corrector fails at a trial (near a branch
+    zero: secant-bisection (Illinois) in sigma, until measure's distance is within tol.
+    (z, spectrum, that distance). Where the corrector fails at a trial (near a branch
     point, where the augmented Jacobian is singular) the bracket is bisected instead, and if that
     fails too the best trial so far is the event: an event is never dropped once bracketed."""
 
@@ -22,8 +44,8 @@ def locate(stepper, kind, za, va, ds_b):
         if out is None:
             return None
         z, _, spec, _, _ = out
-        i, test = stepper.pb.critical(kind, spec)
-        return test, z, spec, stepper.pb.distance(kind, spec[i])
+        test, distance = measure(z, spec)
+        return test, z, spec, distance
 
     lo, hi = 0.0, ds_b
     ga, gb = g(lo), g(hi)
@@ -33,7 +55,7 @@ def locate(stepper, kind, za, va, ds_b):
     fa, fb = ga[0], gb[0]
     side = 0
     for _ in range(60):
-        if best[3] <= stepper.s["locate_tol"] or abs(hi - lo) < 1e-15 * max(1.0, abs(ds_b)):
+        if best[3] <= tol or abs(hi - lo) < 1e-15 * max(1.0, abs(ds_b)):
             break
         mid = hi - fb * (hi - lo) / (fb - fa) if fb != fa and fa * fb < 0 else (lo + hi) / 2
         if not min(lo, hi) < mid < max(lo, hi):
@@ -56,26 +78,57 @@ def locate(stepper, kind, za, va, ds_b):
     return best[1], best[2], best[3]
 
 
-def detect(stepper, branch, za, va, ds, spec_a, spec_b):
-    ta, tb = stepper.pb.tests(spec_a), stepper.pb.tests(spec_b)
+def detect(stepper, branch, za, va, ds, spec_a, spec_b, zb):
+    """Every event between the accepted points za and zb (the step from za along va by ds),
+    located and appended to the branch."""
+    pb = stepper.pb
     n = len(za) - 1
+    ta, tb = pb.tests(spec_a), pb.tests(spec_b)
+    found = []
     for kind in ta:
         a, b = ta[kind], tb[kind]
-        crossed = (a != b) if isinstance(a, int) else (a * b < 0)
-        if not crossed:
+        if (a != b) if isinstance(a, int) else (a * b < 0):
+            found.append((kind, spectral(pb, kind), stepper.s["locate_tol"], False))
+    da, db = pb.degeneracies(za[:n], za[n]), pb.degeneracies(zb[:n], zb[n])
+    for kind in da:
+        if da[kind][0] * db[kind][0] < 0:
+            scale = max(abs(da[kind][0]), abs(db[kind][0]))
+
+            def measure(z, spec, kind=kind, scale=scale):
+                c = pb.degeneracies(z[:n], z[n])[kind][0]
+                return c, abs(c) / scale if c == c else math.inf
+
+            found.append((kind, measure, DEGENERACY_TOL, True))
+    for kind, measure, tol, degeneracy in found:
+        located = locate(stepper, za, va, ds, measure, tol)
+        if located is None:
             continue
-        found = locate(stepper, kind, za, va, ds)
-        if found is None:
-            continue
-        z, spec, _ = found
+        z, spec, accuracy = located
         x, p = z[:n], z[n]
-        i, _ = stepper.pb.critical(kind, spec)
-        acc = stepper.pb.distance(kind, spec[i])
-        w, V = np.linalg.eig(stepper.pb.matrix(x, p))
+        if degeneracy and not confirmed(pb, kind, za, zb, z):
+            continue  # a sign change through a pole or the differences' noise, not a zero
+        i, _ = pb.critical(kind, spec)
+        w, V = np.linalg.eig(pb.matrix(x, p))
         j = int(np.argmin(np.abs(w - spec[i])))
         vec = V[:, j]
         vec = (vec / np.linalg.norm(vec)).real if abs(spec[i].imag) < 1e-12 else vec / np.linalg.norm(vec)
-        name = stepper.pb.classify(kind, x, p, branch.symmetric[-1])
+        name = pb.classify(kind, x, p, branch.symmetric[-1])
         branch.events.append(
-            Event(name, float(p), x.copy(), spec, vec, acc, len(branch.values) - 1, *stepper.pb.normal_form(name, x, p))
+            Event(name, float(p), x.copy(), spec, vec, accuracy, len(branch.values) - 1, *pb.normal_form(name, x, p))
         )
+
+
+def confirmed(pb, kind, za, zb, z) -> bool:
+    """Whether the coefficient's zero located at z between the accepted points za and zb is one at
+    both difference steps h and 2h: at each end the two agree within AGREE (the differences have
+    converged there) and change sign between the ends, and at z both are within CONFIRM of the
+    coefficient's size at the ends. Near a fold-flip point a period doubling's c passes through a
+    pole, and on a strongly nonlinear orbit the differences' errors flip its sign: neither is a
+    zero."""
+    n = len(z) - 1
+    a, b, m = (pb.degeneracies(v[:n], v[n], (1, 2))[kind] for v in (za, zb, z))
+    if not np.all(np.isfinite([*a, *b, *m])):
+        return False
+    if a[0] * b[0] >= 0 or max(abs(a[1] - a[0]) / abs(a[0]), abs(b[1] - b[0]) / abs(b[0])) > AGREE:
+        return False  # no change of sign, or the steps disagree at an end (not converged in h there)
+    return bool(max(map(abs, m)) <= CONFIRM * max(abs(a[0]), abs(b[0])))

@@ -73,6 +73,11 @@ class FixedPointProblem:
     def accept(self, x, p) -> None:
         """Nothing to renew at an accepted point."""
 
+    @staticmethod
+    def degeneracies(x, p, steps=(1,)) -> dict:
+        """None along one parameter (a branch's events are of codimension 1)."""
+        return {}
+
     def normal_form(self, kind, x, p):
         """The fold's coefficient or the Hopf point's first Lyapunov coefficient (normal_form.py)."""
         return vector_field_form(self.model, self._c(p), kind, x)

@@ -58,9 +58,18 @@ class Derivatives:
     by central differences with steps relative to max(1, |x|)."""
 
     def __init__(self, F, x):
-        self.F, self.x = F, np.asarray(x, dtype=float)
+        self.x = np.asarray(x, dtype=float)
         self.scale = state_scale(self.x)
-        self.F0 = F(self.x)
+        self._seen: dict = {}
+        self._F = F
+        self.F0 = self.F(self.x)
+
+    def F(self, y):
+        """F at y, each point once (B(d, d) and C(d, d, d) share x +- h d)."""
+        key = y.tobytes()
+        if key not in self._seen:
+            self._seen[key] = self._F(y)
+        return self._seen[key]
 
     def B2(self, d, h):
         """B(d, d) for a real direction d."""
@@ -108,9 +117,10 @@ def period_map(sh: Shooter, half: bool):
     return P, duration, signs
 
 
-def _eigenvectors(A, mu):
+def _eigenvectors(A, mu, orient=None):
     """(q, p) for the eigenvalue of A nearest mu: A q = mu q, A^T p = conj(mu) p, <q, q> = 1,
-    <p, q> = 1."""
+    <p, q> = 1; a real q turned to point along `orient` where given (a fold's coefficient changes
+    sign with q's, so a curve's cusp test needs one orientation along the curve)."""
     w, V = np.linalg.eig(A)
     i = int(np.argmin(np.abs(w - mu)))
     if np.sort(np.abs(w - w[i]))[1] < NEAR_DOUBLE:
@@ -121,19 +131,23 @@ def _eigenvectors(A, mu):
     if abs(mu.imag) < 1e-12:
         q, p = q.real, p.real
     q, p = q / np.linalg.norm(q), p / np.linalg.norm(p)
+    if orient is not None and np.isrealobj(q) and q @ orient < 0:
+        q = -q
     if abs(np.vdot(p, q)) < NOT_SIMPLE:
         raise Degenerate("the critical multiplier is not simple (its left and right eigenvectors are orthogonal)")
     p = p / np.conj(np.vdot(p, q))
     return q, p, complex(w[int(np.argmin(np.abs(w - mu)))])
 
 
-def coefficient(kind: str, d: Derivatives, A, h: float, half: bool = False, flow: bool = False) -> float:
+def coefficient(kind: str, d: Derivatives, A, h: float, half: bool = False, flow: bool = False, orient=None) -> float:
     """The normal-form coefficient of `kind` at step h (module docstring; `hopf` and a fold of a
-    vector field, vector_field_form's)."""
+    vector field, vector_field_form's); a fold's q along `orient` where given."""
     I = np.eye(len(d.x))
     if kind in ("neimark_sacker", "hopf"):
         w = np.linalg.eigvals(A)
         near = np.abs(np.abs(w) - 1) if kind == "neimark_sacker" else np.abs(w.real)
+        if not np.any(w.imag > 1e-9):
+            raise Degenerate("no complex pair (a neutral saddle: the pair's product or sum is real)")
         q, p, mu = _eigenvectors(A, w[int(np.argmin(np.where(w.imag > 1e-9, near, np.inf)))])
         Bqq, Bqqb = d.B(q, q, h), d.B(q, np.conj(q), h)
         t1 = np.vdot(p, d.Cqqqbar(q, h))
@@ -145,7 +159,7 @@ def coefficient(kind: str, d: Derivatives, A, h: float, half: bool = False, flow
         t3 = np.vdot(p, d.B(np.conj(q), np.linalg.solve(mu**2 / abs(mu) ** 2 * I - A, Bqq), h))
         return float(0.5 * (np.conj(mu) / abs(mu) * (t1 + t2 + t3)).real)
     if kind == "fold":  # a multiplier +1 of a map, an eigenvalue 0 of a vector field
-        q, p, _ = _eigenvectors(A, 0j if flow else 1.0 + 0j)
+        q, p, _ = _eigenvectors(A, 0j if flow else 1.0 + 0j, orient)
         return float(0.5 * p @ d.B2(q, h))
     mu = -1.0 + 0j if kind == "period_doubling" or half else 1.0 + 0j
     q, p, _ = _eigenvectors(A, mu)
@@ -169,21 +183,34 @@ def criticality(kind: str, c: float, half: bool) -> str:
     return "supercritical" if c * good > 0 else "subcritical" if c != 0 else "degenerate"
 
 
+def _orbit_derivatives(sh: Shooter, x, half: bool, A=None):
+    """(B and C of the period map P, or of H where `half`, at x; DP there, or A where given), the
+    flow to FLOW's tolerances."""
+    fine = Shooter(sh.model, sh.c, sh.k, {**sh.s, **FLOW}, sh.t0)
+    P, duration, signs = period_map(fine, half)
+    d = Derivatives(P, x)
+    if A is not None:
+        return d, A
+    _, D, code, _ = fine.flow(d.x, duration)
+    if code != st.OK:
+        raise FloatingPointError(f"the flow failed at the event (status {code})")
+    return d, D * np.reshape(signs, (-1, 1)) if half else D
+
+
+def _field_derivatives(model, c, x):
+    """(B and C of the vector field f at x, the kernels' Jacobian there)."""
+
+    def f(y):
+        return model.kernels.rhs(0.0, np.asarray(y, dtype=float), c)
+
+    return Derivatives(f, x), model.kernels.jacobian(0.0, np.asarray(x, dtype=float), c)
+
+
 def normal_form(sh: Shooter, kind: str, x, half: bool) -> tuple[float, float, str]:
     """(coefficient, its accuracy, supercritical / subcritical / nondegenerate) of the event `kind`
     at the orbit x (of P, or of H where `half`); (nan, nan, "degenerate") where the critical
     multiplier is not simple, (nan, nan, "") where a flow fails."""
-    fine = Shooter(sh.model, sh.c, sh.k, {**sh.s, **FLOW}, sh.t0)
-    P, duration, signs = period_map(fine, half)
-
-    def derivatives():
-        d = Derivatives(P, x)
-        _, D, code, _ = fine.flow(d.x, duration)
-        if code != st.OK:
-            raise FloatingPointError(f"the flow failed at the event (status {code})")
-        return d, D * np.reshape(signs, (-1, 1)) if half else D
-
-    return _extrapolated(kind, derivatives, half, False)
+    return _extrapolated(kind, lambda: _orbit_derivatives(sh, x, half), half, False)
 
 
 def vector_field_form(model, c, kind: str, x) -> tuple[float, float, str]:
@@ -191,14 +218,29 @@ def vector_field_form(model, c, kind: str, x) -> tuple[float, float, str]:
     eigenvalue 0: a = 1/2 <p, B(q, q)>) or a Hopf point (i omega: the first Lyapunov coefficient
     l1 = 1/(2 omega) Re(<p, C(q,q,qbar)> - 2 <p, B(q, A^-1 B(q,qbar))> + <p, B(qbar, (2 i omega I -
     A)^-1 B(q,q))>), l1 < 0 supercritical); the Jacobian A is the kernels' own."""
+    return _extrapolated(kind, lambda: _field_derivatives(model, c, x), False, True)
 
-    def f(y):
-        return model.kernels.rhs(0.0, np.asarray(y, dtype=float), c)
 
-    def derivatives():
-        return Derivatives(f, x), model.kernels.jacobian(0.0, np.asarray(x, dtype=float), c)
+def orbit_coefficients(sh: Shooter, kind: str, x, half: bool, orient=None, steps=(1,), A=None) -> tuple:
+    """The coefficient alone at each multiple of the difference step in `steps` (no extrapolation:
+    a curve's test function, whose sign change marks a codimension-2 point, and its check at two
+    steps), DP taken as A where given (the curve's own, at its tolerance); nan where it is not
+    defined or a flow fails."""
+    return _at_steps(kind, lambda: _orbit_derivatives(sh, x, half, A), half, False, orient, steps)
 
-    return _extrapolated(kind, derivatives, False, True)
+
+def field_coefficients(model, c, kind: str, x, orient=None, steps=(1,)) -> tuple:
+    """The same for an equilibrium of a vector field."""
+    return _at_steps(kind, lambda: _field_derivatives(model, c, x), False, True, orient, steps)
+
+
+def _at_steps(kind, derivatives, half: bool, flow: bool, orient, steps) -> tuple:
+    h = H_SECOND if kind == "fold" else H_THIRD
+    try:
+        d, A = derivatives()
+        return tuple(coefficient(kind, d, A, m * h, half, flow, orient) for m in steps)
+    except (FloatingPointError, Degenerate, np.linalg.LinAlgError, ZeroDivisionError):
+        return (math.nan,) * len(steps)
 
 
 def _extrapolated(kind, derivatives, half: bool, flow: bool) -> tuple[float, float, str]:

@@ -110,6 +110,11 @@ class OrbitProblem:
     def accept(self, x, p) -> None:
         """Nothing to renew at an accepted point."""
 
+    @staticmethod
+    def degeneracies(x, p, steps=(1,)) -> dict:
+        """None along one parameter (a branch's events are of codimension 1)."""
+        return {}
+
     def normal_form(self, kind, x, p):
         """The event's normal-form coefficient and criticality (normal_form.py); a pitchfork of a
         half-period symmetric orbit through its half-period map's period doubling."""

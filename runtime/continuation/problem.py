@@ -48,6 +48,12 @@ class BranchProblem(Protocol):
     def tests(self, spectrum) -> dict:
         """Test functions by event kind: a float whose sign changes, or an int count that changes."""
 
+    def degeneracies(self, x, p, steps=(1,)) -> dict:
+        """Test functions by codimension-2 kind that need more than the spectrum, each a tuple of
+        its values at the given multiples of its difference step: a curve's normal-form
+        coefficient, whose zero is a cusp, generalised period doubling, Chenciner or Bautin point
+        (curve.py); {} for a problem without them."""
+
     def critical(self, kind: str, spectrum) -> tuple[int, float]:
         """(index of the critical eigenvalue, a smooth test that changes sign at the crossing)."""
 

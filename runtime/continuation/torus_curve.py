@@ -29,8 +29,7 @@ class NeimarkSackerCurveProblem(CurveProblem):
         self.set_up(model, "neimark_sacker", ("neimark_sacker",), free, name, fixed, k)
         self.s, self.fd, self.codim2 = check_settings(settings), float(fd_step), True
         self.half, self.keep = False, np.arange(model.n)
-        self.borders = None
-        self._last = None
+        self.start_tracking()
 
     def _map(self, z, p2):
         """(G, DP ^ DP - I, DP) at (z, p2), or None where the flow fails."""
