@@ -600,6 +600,7 @@ def bifurcation_curves(
     out: str | Path | None = None,
     command: str = "",
     progress: bool = False,
+    threads: int | None = None,
     **settings: Any,
 ) -> list[Curve]:
     """The curves in two parameters of the folds, period doublings, pitchforks and Neimark-Sacker
@@ -628,6 +629,9 @@ def bifurcation_curves(
         Write out (.nc), out.csv, out.png and out.meta.json.
     progress : bool
         A line on stderr as each curve is done.
+    threads : int, optional
+        Curves followed at once on a thread pool, default every core; the curves are the same
+        whatever the count (an event on a curve already followed starts none, in the events' order).
     **settings
         ORBIT_DEFAULTS and the continuation settings; `ds_max` defaults to a hundredth of the span.
 
@@ -650,7 +654,7 @@ def bifurcation_curves(
     with OutputLock(out) if out is not None else contextlib.nullcontext():
         free = None if free_span is None else _span(free_span)
         curves = _bifurcation_curves(
-            model, list(branches), parameter, (a, b), kinds, free, progress=progress, **settings
+            model, list(branches), parameter, (a, b), kinds, free, progress=progress, threads=threads, **settings
         )
         if out is not None and curves:
             from .runtime import curves as files
@@ -658,6 +662,26 @@ def bifurcation_curves(
             record = {"span": [a, b], "free_span": None if free is None else list(free), "kinds": kinds and list(kinds)}
             files.write(curves, model, {**record, **settings}, out, command)
     return curves
+
+
+def draw_curves(ax: Any, curves: Sequence[Curve], colours: dict | None = None, lw: float = 1.6) -> None:
+    """Draw continued bifurcation curves on a matplotlib axes, the continued parameter across and
+    the free one up, so that they lie over a map of the same plane (`chaos_map`'s, transposed as
+    `pcolormesh(kp, kv, values.T)` draws it).
+
+    Each kind in a colour of its own (`colours`: a colour by kind, e.g. {"pitchfork": "k"}, over
+    matplotlib's cycle), solid where the orbit is stable but for the critical multiplier and
+    dashed elsewhere, the event each started from as a circle, the codimension-2 points marked
+    and named in the legend's labels.
+
+    Examples
+    --------
+    >>> fig, ax = plt.subplots()  # doctest: +SKIP
+    >>> draw_curves(ax, bifurcation_curves("pd", branches, "Kp", (30, 80)))  # doctest: +SKIP
+    """
+    from .runtime import curves as files
+
+    files.draw(ax, list(curves), colours, lw)
 
 
 def _span(span) -> tuple[float, float]:

@@ -823,6 +823,7 @@ def _curves(args, system, branches, out: Path, settings: dict, name: str, span, 
         out=path,
         command=" ".join(["robochaos", *args.argv]),
         progress=True,
+        threads=args.threads,
         **curve_settings,
     )
     if not curves:
@@ -1253,6 +1254,7 @@ def parser() -> argparse.ArgumentParser:
         "NAME from its value towards both ends of FROM:TO, each way until NAME or the continued parameter leaves "
         "its span (robochaos.bifurcation_curves); files <out>_curves_NAME.*",
     )
+    ct.add_argument("--threads", type=int, default=None, help="curves followed at once (--curve); default all cores")
     ct.set_defaults(func=cmd_continue)
 
     dg = sub.add_parser(

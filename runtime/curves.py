@@ -180,11 +180,12 @@ def write(curves: list, model, settings: dict, out: Path, command: str = "") -> 
     return files.paths
 
 
-def draw(ax, curves: list):
+def draw(ax, curves: list, colours: dict | None = None, lw: float = 1.6):
     """The curves on `ax`, the continued parameter across and the free one up (so they can be drawn
-    over a map of the same plane), each kind in a colour of its own, solid where the other
-    multipliers are inside the unit circle, the events they started from marked."""
-    colours = {kind: f"C{i + 1}" for i, kind in enumerate(LABELS)}
+    over a map of the same plane), each kind in a colour of its own (`colours`, by kind, over
+    matplotlib's cycle), solid where the other multipliers are inside the unit circle, the events
+    they started from marked."""
+    colours = {**{kind: f"C{i + 1}" for i, kind in enumerate(LABELS)}, **(colours or {})}
     seen = set()
     for c in curves:
         x, y = np.array(c.values), np.array(c.free_values)
@@ -196,7 +197,7 @@ def draw(ax, curves: list):
                 np.where(mask, y, np.nan),
                 style,
                 color=colours[c.kind],
-                lw=1.6,
+                lw=lw,
                 label=None if label in seen else label,
             )
             seen.add(label)

@@ -80,6 +80,7 @@ OVERLAYS = (
     ("pd", "fig2_pd", {"Omega": 2.0}, "PD, Ω = 2"),
     ("model", "fig4_model", {"e": -0.9, "Omega": 2.0}, "model-based, e = -0.9, Ω = 2"),
 )
+BIFURCATIONS = ("unstable_real_positive", "unstable_real_negative", "unstable_complex")
 LINES = {
     "unstable_real_positive": ("tab:green", "a multiplier through +1 (fold or pitchfork)"),
     "unstable_real_negative": ("tab:purple", "through -1 (period doubling)"),
@@ -88,9 +89,134 @@ LINES = {
 }
 
 
-def floquet_overlay(out: Path, quick: bool) -> list[str]:
+# The continued curves drawn on the Floquet map (issue 28): the period-1 orbits' curves of the
+# route's events, in Kp over the panel (quick: a strip about the route's Kp), Kv kept to
+# [CURVE_KV, the panel's top]: below Kv = 0.5 the undamped arm's curves cost the most points and
+# the grid has only the Kv = 0 row there. No normal-form tests along them (normal_forms 0: half
+# the cost; the route's own events carry their criticality).
+CURVE_KINDS = ("fold", "pitchfork", "period_doubling")
+CURVE_KV = 0.5
+CURVE_SETTINGS = {"normal_forms": 0, "ds_max": 0.5}
+CURVE_COLOURS = {"fold": "darkgreen", "pitchfork": "darkgreen", "period_doubling": "indigo"}
+
+
+def continued_curves(out: Path, controller: str, branches, kp, kv, quick: bool):
+    """The curves of the period-1 branches' events in (Kp, Kv), on two threads."""
+    ones = [b for b in branches if b.period_multiple == 1]
+    at = ones[0].fixed["Kp"]
+    span = (at - 2.0, at + 2.0) if quick else (float(kp[0]), float(kp[-1]))
+    return robochaos.bifurcation_curves(
+        controller,
+        ones,
+        "Kp",
+        span,
+        kinds=CURVE_KINDS,
+        free_span=(max(float(kv[0]), CURVE_KV), float(kv[-1])),
+        out=out / f"curves_{controller}.nc",
+        threads=2,
+        **CURVE_SETTINGS,
+    )
+
+
+def boundary_segments(kp, kv, c, stable):
+    """The Floquet map's stability boundary: per pair of neighbouring points, one stable, the
+    midpoint, the half-edge across it and how the orbit loses stability there."""
+    classes = robochaos.FLOQUET_CLASSES
+    segments = []
+    for di, dj in ((1, 0), (0, 1)):
+        for i in range(len(kp) - di):
+            for j in range(len(kv) - dj):
+                if stable[i, j] == stable[i + di, j + dj]:
+                    continue
+                kind = classes[c[i + di, j + dj] if stable[i, j] else c[i, j]]
+                xm, ym = (kp[i] + kp[i + di]) / 2, (kv[j] + kv[j + dj]) / 2
+                hx = (kp[1] - kp[0]) / 2 if dj else 0
+                hy = (kv[1] - kv[0]) / 2 if di else 0
+                segments.append((xm, ym, hx, hy, kind))
+    return segments
+
+
+def grid_distance(points, curves, steps) -> np.ndarray:
+    """Each point's distance from the nearest curve, in grid steps (Kp and Kv each by its own)."""
+    points = np.asarray(points, dtype=float).reshape(-1, 2) / steps
+    best = np.full(len(points), np.inf)
+    for c in curves:
+        xy = np.column_stack([c.values, c.free_values]) / steps
+        if len(xy) < 2:
+            continue
+        a, d = xy[:-1], np.diff(xy, axis=0)
+        rel = points[:, None, :] - a[None]
+        t = np.clip(np.einsum("pkj,kj->pk", rel, d) / np.maximum(np.einsum("kj,kj->k", d, d), 1e-300), 0, 1)
+        gaps = np.linalg.norm(rel - t[..., None] * d[None], axis=2)
+        best = np.minimum(best, gaps.min(axis=1))
+    return best
+
+
+def under(points, curve) -> np.ndarray:
+    """Whether each (Kp, Kv) point lies under the curve: a ray upwards in Kv crosses it an odd
+    number of times (the arch and the Kv = CURVE_KV edge it ends on enclose the region)."""
+    x, y = np.asarray(curve.values), np.asarray(curve.free_values)
+    result = []
+    for px, py in np.asarray(points, dtype=float).reshape(-1, 2):
+        a, b = x[:-1] - px, x[1:] - px
+        cross = (a * b < 0) | ((a == 0) & (b != 0))
+        t = np.where(cross, a / np.where(a - b == 0, 1, a - b), 0)
+        yc = y[:-1] + t * (y[1:] - y[:-1])
+        result.append(bool(np.sum(cross & (yc > py)) % 2))
+    return np.array(result, dtype=bool)
+
+
+def curve_lines(curves, segments, chaotic_points, kp, kv) -> list[str]:
+    """The report's lines: the curves, the share of the Floquet boundary within a grid step of
+    one, and the chaotic points against the period-doubling arch."""
+    steps = np.array([kp[1] - kp[0], kv[1] - kv[0]])
+    lost = [s for s in segments if s[4] in BIFURCATIONS]  # where a multiplier leaves the unit circle
+    near = grid_distance([(s[0], s[1]) for s in lost], curves, steps) <= 1.0 if lost else np.zeros(0, bool)
+    by_kind = ", ".join(
+        f"{LINES[k][1]}: {int(sum(n for n, s in zip(near, lost) if s[4] == k))} of {sum(s[4] == k for s in lost)}"
+        for k in BIFURCATIONS
+        if any(s[4] == k for s in lost)
+    )
+    rest = {k: sum(s[4] == k for s in segments) for k in sorted({s[4] for s in segments} - set(BIFURCATIONS))}
+    lines = [
+        "Continued curves (`curves_pd.nc`, `.csv`, `.png`; robochaos.bifurcation_curves from the route's events, "
+        f"Kv kept above {CURVE_KV:g}, drawn on `floquet_boundaries.png`): "
+        + "; ".join(
+            f"{c.kind} of the period-{c.period_multiple} orbit from Kp {min(c.values):.2f} to {max(c.values):.2f}, "
+            f"highest at Kv = {max(c.free_values):.3f} (Kp = {c.values[int(np.argmax(c.free_values))]:.2f})"
+            for c in curves
+        )
+        + ".",
+        "",
+        f"Of the Floquet map's {len(lost)} stability-boundary segments where a multiplier leaves the unit circle, "
+        f"{int(near.sum())} ({100 * near.mean() if len(near) else 0:.0f} %) lie within one grid step (Kp {steps[0]:g}, "
+        f"Kv {steps[1]:g}) of a continued curve (by how: {by_kind or 'none'})"
+        + (
+            "; not counted, the segments to "
+            + ", ".join(f"{n} {k}" for k, n in rest.items())
+            + " points (no orbit found, or a multiplier on the circle: the undamped row)"
+            if rest
+            else ""
+        )
+        + ".",
+    ]
+    flips = [c for c in curves if c.kind == "period_doubling"]
+    if flips and len(chaotic_points):
+        inside = np.zeros(len(chaotic_points), dtype=bool)
+        for c in flips:
+            inside |= under(chaotic_points, c)
+        lines.append(
+            f"Of the full equations' {len(chaotic_points)} chaotic points (positive gains), {int(inside.sum())} lie under "
+            "the period-doubling arch of the asymmetric orbit (where every period-1 orbit the route continued is "
+            f"unstable) and {int((~inside).sum())} outside it."
+        )
+    return lines + [""]
+
+
+def floquet_overlay(out: Path, quick: bool, route_branches: dict | None = None) -> list[str]:
     """The period-1 orbit's Floquet map on the grid of the Fig. 2 / Fig. 4 panels, its stability
-    boundary drawn on the full equations' lambda1, coloured by how the orbit loses stability."""
+    boundary drawn on the full equations' lambda1, coloured by how the orbit loses stability; on
+    the PD panel the continued curves of the route's events too (`route_branches`, by controller)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -100,7 +226,8 @@ def floquet_overlay(out: Path, quick: bool) -> list[str]:
     classes = robochaos.FLOQUET_CLASSES
     folder = out / ("maps_quick" if quick else "maps")
     fig, axes = plt.subplots(1, len(OVERLAYS), figsize=(6.2 * len(OVERLAYS), 4.8), layout="constrained")
-    rows = []
+    rows: list[str] = []
+    notes: list[str] = []
     for ax, (controller, stem, sel, title) in zip(np.atleast_1d(axes), OVERLAYS):
         with xr.open_dataset(folder / f"{stem}.nc", engine="scipy") as mp:
             panel = mp.sel({k: v for k, v in sel.items() if k in mp.dims}).load()
@@ -120,27 +247,27 @@ def floquet_overlay(out: Path, quick: bool) -> list[str]:
         c = fl.fl_class.transpose("Kp", "Kv").values
         stable = c == classes.index("stable")
         drawn = set()
-        for di, dj in ((1, 0), (0, 1)):
-            for i in range(len(kp) - di):
-                for j in range(len(kv) - dj):
-                    a, b = c[i, j], c[i + di, j + dj]
-                    if stable[i, j] == stable[i + di, j + dj]:
-                        continue
-                    kind = classes[b if stable[i, j] else a]
-                    if kind not in LINES:
-                        continue
-                    colour, label = LINES[kind]
-                    xm, ym = (kp[i] + kp[i + di]) / 2, (kv[j] + kv[j + dj]) / 2
-                    hx = (kp[1] - kp[0]) / 2 if dj else 0
-                    hy = (kv[1] - kv[0]) / 2 if di else 0
-                    ax.plot(
-                        [xm - hx, xm + hx],
-                        [ym - hy, ym + hy],
-                        color=colour,
-                        lw=2.2,
-                        label=None if kind in drawn else label,
-                    )
-                    drawn.add(kind)
+        segments = boundary_segments(kp, kv, c, stable)
+        for xm, ym, hx, hy, kind in segments:
+            if kind not in LINES:
+                continue
+            colour, label = LINES[kind]
+            ax.plot(
+                [xm - hx, xm + hx], [ym - hy, ym + hy], color=colour, lw=2.2, label=None if kind in drawn else label
+            )
+            drawn.add(kind)
+        branches = (route_branches or {}).get(controller)
+        if branches is not None:
+            clock.stage(f"curves: {controller}, the route's events in (Kp, Kv)")
+            curves = continued_curves(out, controller, branches, kp, kv, quick)
+            robochaos.draw_curves(ax, curves, CURVE_COLOURS, lw=1.1)
+            ax.set_xlim(kp[0] - (kp[1] - kp[0]) / 2, kp[-1] + (kp[1] - kp[0]) / 2)  # the map's cells, not the curves'
+            ax.set_ylim(kv[0] - (kv[1] - kv[0]) / 2, kv[-1] + (kv[1] - kv[0]) / 2)
+            KP, KV = np.meshgrid(kp, kv, indexing="ij")
+            full = panel.full_class.transpose("Kp", "Kv").values
+            chaotic = (full == robochaos.CLASSES.index("chaotic")) & (KP > 0) & (KV > 0)
+            notes += curve_lines(curves, segments, np.column_stack([KP[chaotic], KV[chaotic]]), kp, kv)
+            drawn.add("curves")
         ax.set_title(f"{title}: λ1 of the full equations, the period-1 orbit's stability boundary", fontsize=8)
         ax.set_xlabel(f"Kp ({panel.Kp.attrs.get('units', '1')})")
         ax.set_ylabel(f"Kv ({panel.Kv.attrs.get('units', '1')})")
@@ -168,6 +295,7 @@ def floquet_overlay(out: Path, quick: bool) -> list[str]:
         "|---|" + "---|" * (len(classes) + 1),
         *rows,
         "",
+        *notes,
     ]
 
 
@@ -187,9 +315,12 @@ def main(out, quick: bool = False) -> list[str]:
         "stability to a jump.",
         "",
     ]
+    route_branches = {}
     for controller, name, span, fixed, paper in ROUTES:
         clock.stage(f"route: {controller}, {name} from {span[0]:g} to {span[1]:g}")
         stem, branches, ds = run_route(out, controller, name, span, fixed, quick)
+        if name == "Kv":  # its events start curves in the (Kp, Kv) plane of the Floquet map
+            route_branches[controller] = branches
         where = ", ".join(f"{k} = {v:g}" for k, v in fixed.items())
         onset, settled = chaos_onset(ds, name, span[0])
         events = sorted(
@@ -239,4 +370,4 @@ def main(out, quick: bool = False) -> list[str]:
         lines.append("")
     from . import frequency_response
 
-    return lines + floquet_overlay(out, quick) + frequency_response.main(out, quick)
+    return lines + floquet_overlay(out, quick, route_branches) + frequency_response.main(out, quick)

@@ -264,3 +264,21 @@ def test_a_closed_neimark_sacker_curve_through_two_events_is_followed_once(mb):
         mu = np.asarray(orb.multipliers)
         pair = mu[np.abs(mu.imag) > 1e-6]
         assert orb.ok and len(pair) >= 2 and np.min(np.abs(np.abs(pair) - 1)) < 1e-6, mu
+
+
+def test_curves_on_threads_are_the_curves_in_order():
+    """Two folds of Duffing's slow flow on one curve: on one thread the second starts no curve; on
+    two both are followed at once and the second dropped, so the result is the same curve, with the
+    same message, whatever the thread count."""
+    branches = robochaos.continuation(
+        DUFFING, "Omega", (0.9, 1.5), {"mu": 0.05, "alpha": 1.0, "F": 0.1}, kind="fixed_point"
+    )
+    assert len(branches[0].events) == 2
+    one, two = (robochaos.bifurcation_curves(DUFFING, branches, "F", (0.03, 0.1), threads=n) for n in (1, 2))
+    assert len(one) == len(two) == 1 and "passes the fold" in one[0].message
+    assert one[0].message == two[0].message and one[0].values == two[0].values
+    assert [(e["kind"], e["F"], e["Omega"]) for e in one[0].events] == [
+        (e["kind"], e["F"], e["Omega"]) for e in two[0].events
+    ]
+    with pytest.raises(robochaos.RobochaosError, match="the number of threads must be a positive integer, got 0"):
+        robochaos.bifurcation_curves(DUFFING, branches, "F", (0.03, 0.1), threads=0)

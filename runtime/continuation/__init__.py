@@ -22,9 +22,12 @@ BranchProblem; a new stepper goes in a module of its own and a line of STEPPERS.
 
 from __future__ import annotations
 
+from concurrent.futures import ThreadPoolExecutor
+
 import numpy as np
 
 from .. import stability
+from ..backends import Threads
 from ..model import Model, ParameterError
 from ..orbit import ORBIT_DEFAULTS, check_settings, periodic_orbit
 from ..progress import Progress
@@ -192,6 +195,7 @@ def bifurcation_curves(
     kinds=None,
     free_span: tuple[float, float] | None = None,
     progress: bool = False,
+    threads: int | None = None,
     **settings,
 ) -> list[Curve]:
     """The curve of each fold, period doubling, pitchfork and Neimark-Sacker point of orbits, or
@@ -199,7 +203,9 @@ def bifurcation_curves(
     `name`: from the event's point, `name` continued towards both ends of `span` with the branch's
     parameter free, each way until one of them leaves its span (`free_span`: the free parameter's,
     default unbounded). `ds_max` defaults to a hundredth of the span (the arclength counts both
-    parameters and the state)."""
+    parameters and the state). With `threads` above 1 (None: every core) the curves run at once on
+    a thread pool (the compiled flows release the GIL); an event on a curve already followed starts
+    none either way (in the events' order), so the curves are the same whatever the thread count."""
     what = {b.kind for b in branches}
     if len(what) > 1:
         raise ParameterError(f"the branches must be of one kind, got {', '.join(sorted(what))}")
@@ -209,12 +215,12 @@ def bifurcation_curves(
     bad = sorted(set(kinds) - set(allowed))
     if bad:
         raise ParameterError(f"no curve of {', '.join(bad)} yet; allowed: {', '.join(allowed)}")
+    workers = Threads(threads).workers
     lo, hi = min(span), max(span)
     settings = {"ds_max": max(CONTINUATION_DEFAULTS["ds_max"], (hi - lo) / 100), **settings}
     check(settings, "orbit" if orbits else "fixed_point")
     orbit_s, cont_s = split_settings(settings, "orbit" if orbits else "fixed_point")
     cont = {**CONTINUATION_DEFAULTS, **cont_s}
-    curves: list[Curve] = []
     ats: list[float] = []
     for branch in branches:
         ats.append(float(branch.fixed.get(name, model.parameter(name)["default"])))
@@ -222,18 +228,32 @@ def bifurcation_curves(
             raise ParameterError(f"the span {name} = {lo:g}:{hi:g} must hold the branches' {name} = {ats[-1]:g}")
     todo = [(i, b, e) for i, b in enumerate(branches) for e in b.events if e.kind in kinds]
     bar = Progress(len(todo), 0, f"bifurcation curves of {model.name} in {name}", progress, unit="curves")
-    for i, branch, event in todo:
+
+    def follow(i, branch, event) -> Curve:
         at = ats[i]
         origin = {"branch": i, "kind": event.kind, branch.parameter: event.value, name: at}
-        known = next((c for c in curves if _passes(c, branch, event, at, (lo, hi))), None)
+        problem = _curve_problem(model, branch, event, name, orbit_s, cont["fd_step"])
+        problem.forms = bool(cont["normal_forms"])
+        curve = continue_curve(
+            problem, PseudoArclength(problem, cont_s), event.state, event.value, at, (lo, hi), origin, free_span
+        )
+        bar.step(force=True)
+        return curve
+
+    curves: list[Curve] = []
+    futures = None
+    if workers > 1 and len(todo) > 1:
+        pool = ThreadPoolExecutor(min(workers, len(todo)))
+        futures = [pool.submit(follow, *job) for job in todo]
+        pool.shutdown(wait=True)
+    for j, (i, branch, event) in enumerate(todo):
+        known = next((c for c in curves if _passes(c, branch, event, ats[i], (lo, hi))), None)
         if known is not None:  # another event on a curve already followed (a closed curve meets a line twice)
             known.message += f"; it passes the {event.kind} at {branch.parameter} = {event.value:.6g} too"
+            if futures is None:
+                bar.step(force=True)
         else:
-            problem = _curve_problem(model, branch, event, name, orbit_s, cont["fd_step"])
-            problem.forms = bool(cont["normal_forms"])
-            stepper = PseudoArclength(problem, cont_s)
-            curves.append(continue_curve(problem, stepper, event.state, event.value, at, (lo, hi), origin, free_span))
-        bar.step(force=True)
+            curves.append(follow(i, branch, event) if futures is None else futures[j].result())
     return curves
 
 

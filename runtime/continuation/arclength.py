@@ -94,18 +94,23 @@ class PseudoArclength:
         return -v if v @ previous < 0 else v
 
     def correct(self, z_pred, v):
-        """Newton on (G, v.(z - z_pred)) from z_pred: (z, A, spectrum, iterations, G) or None."""
+        """Newton on (G, v.(z - z_pred)) from z_pred: (z, A, spectrum, iterations, G) or None; None
+        at once where the residual grows after the first iteration (Newton diverging: the step is
+        then halved without spending corrector_iter flows on it)."""
         z = z_pred.copy()
         n = len(z) - 1
+        last = math.inf
         for it in range(self.s["corrector_iter"] + 1):
             r = self.jacobian(z[:n], z[n])
             if r is None:
                 return None
             G, A, spec = r
-            if np.max(np.abs(G)) <= self.pb.tol(z[:n]):
+            size = float(np.max(np.abs(G)))
+            if size <= self.pb.tol(z[:n]):
                 return z, A, spec, it, G
-            if it == self.s["corrector_iter"]:
+            if it == self.s["corrector_iter"] or (it >= 2 and size > last):
                 return None
+            last = size
             try:
                 dz = np.linalg.solve(np.vstack([A, v]), -np.append(G, v @ (z - z_pred)))
             except np.linalg.LinAlgError:
