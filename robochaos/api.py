@@ -30,7 +30,15 @@ from .runtime.backends import make_backend
 from .runtime.basins import BOX as BASIN_BOX
 from .runtime.basins import Basins
 from .runtime.basins import basins as _basins
-from .runtime.continuation import Branch, ContinuationSettings, Curve, Event, continue_fixed_points, continue_orbits
+from .runtime.continuation import (
+    Branch,
+    ContinuationSettings,
+    Curve,
+    Event,
+    continue_cycles,
+    continue_fixed_points,
+    continue_orbits,
+)
 from .runtime.continuation import bifurcation_curves as _bifurcation_curves
 from .runtime.continuation import check as check_continuation
 from .runtime.dataset import flat as _flat
@@ -517,7 +525,7 @@ def continuation(
     params: dict | None = None,
     *,
     kind: str = "orbit",
-    start: Start = "rest",
+    start: Start | Event = "rest",
     variant: str | None = None,
     period_multiple: int = 1,
     switch: bool = True,
@@ -536,12 +544,16 @@ def continuation(
         From where (the first solution is found there) to where.
     params : dict, optional
         The other parameters' values.
-    kind : "orbit" or "fixed_point"
+    kind : "orbit", "fixed_point" or "cycle"
         Periodic orbits of the full equations (folds, period doublings, Neimark-Sacker points,
         symmetry-breaking pitchforks; with `switch`, the branches born at period doublings and
-        pitchforks are continued too), or fixed points of a slow flow (folds, Hopf points).
-    start : the full equations' start for the first orbit (as for `orbit`), or the fixed point's
-        state (default: the smallest one found).
+        pitchforks are continued too), fixed points of a slow flow or any autonomous system
+        (folds, Hopf points), or an autonomous system's limit cycles (the period among the
+        unknowns; folds, period doublings, Neimark-Sacker points; no switching yet).
+    start : the full equations' start for the first orbit or cycle (as for `orbit`), or the fixed
+        point's state (default: the smallest one found); for kind "cycle" also a Hopf Event of a
+        fixed-point branch of the same system: the branch of the cycles born there, from the
+        event's value (span's first value is then ignored) to span's second.
     out : path, optional
         Write out (.nc), out.csv, out.events.csv and out.png.
     **settings
@@ -555,9 +567,9 @@ def continuation(
         an Event: `kind`, `value`, `state`, `spectrum`, `accuracy`), `status`, `message`.
     """
     a, b = _span(span)
-    if kind not in ("orbit", "fixed_point"):
-        raise ParameterError(f"kind must be 'orbit' or 'fixed_point', got {kind!r}")
-    check_continuation(settings, kind)
+    if kind not in ("orbit", "fixed_point", "cycle"):
+        raise ParameterError(f"kind must be 'orbit', 'fixed_point' or 'cycle', got {kind!r}")
+    check_continuation(settings, "orbit" if kind == "cycle" else kind)
     out = _netcdf_path(out)
     with OutputLock(out) if out is not None else contextlib.nullcontext():
         if kind == "orbit":
@@ -565,6 +577,9 @@ def continuation(
             branches = continue_orbits(
                 model, parameter, a, b, params, start, period_multiple=period_multiple, switch=switch, **settings
             )
+        elif kind == "cycle":
+            model = load(system)
+            branches = continue_cycles(model, parameter, a, b, params, start, **settings)
         else:
             model = load_slow_flow(system, variant)
             state = None if isinstance(start, str) and start == "rest" else model.start(start, model.constants(params))
@@ -579,7 +594,11 @@ def continuation(
                     "kind": kind,
                     "span": [a, b],
                     "period_multiple": period_multiple,
-                    "start": start if isinstance(start, str) else list(start),
+                    "start": start
+                    if isinstance(start, str)
+                    else {"hopf": start.value}
+                    if isinstance(start, Event)
+                    else list(start),
                     **settings,
                 },
                 out,

@@ -777,7 +777,9 @@ def cmd_continue(args) -> int:
         )
     else:
         for i, b in enumerate(branches):
-            what = f"period-{b.period_multiple} orbits" if b.kind == "orbit" else "fixed points"
+            what = {"orbit": f"period-{b.period_multiple} orbits", "cycle": "limit cycles"}.get(b.kind, "fixed points")
+            if b.kind == "cycle" and b.values:
+                what += f" (period {b.states[0][-1]:.6g} to {b.states[-1][-1]:.6g})"
             rng = f"{b.values[0]:.6g} to {b.values[-1]:.6g}" if b.values else "none"
             print(f"branch {i}: {what}, {len(b.values)} points, {name} {rng}: {b.status} ({b.message})")
             for e in b.events:
@@ -1219,15 +1221,15 @@ def parser() -> argparse.ArgumentParser:
     _add_variant(ct)
     ct.add_argument(
         "--kind",
-        choices=("orbit", "fixed_point"),
+        choices=("orbit", "fixed_point", "cycle"),
         default="orbit",
         help="orbit: periodic orbits of the full equations; fixed_point: fixed points of the slow flow; "
-        "default %(default)s",
+        "cycle: limit cycles of an autonomous system (the period an unknown); default %(default)s",
     )
     ct.add_argument(
         "--start",
         default="rest",
-        help="orbit: start of the transient for the first orbit; fixed_point: "
+        help="orbit, cycle: start of the transient for the first orbit or cycle; fixed_point: "
         "the first fixed point's state (default the smallest found)",
     )
     ct.add_argument(

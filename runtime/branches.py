@@ -32,7 +32,9 @@ def to_dataset(branches: list, model, settings: dict, command: str = "") -> xr.D
     take = lambda f: np.array([f(branches[i], j) for i, j in rows])  # noqa: E731
     p = model.parameter(b0.parameter)
     spectra = take(lambda b, j: b.spectra[j]) if rows else np.zeros((0, n), complex)
-    what = "Floquet multiplier" if b0.kind == "orbit" else "eigenvalue of the Jacobian"
+    what = {"orbit": "Floquet multiplier", "cycle": "Floquet multiplier but the trivial one"}.get(
+        b0.kind, "eigenvalue of the Jacobian"
+    )
     data = {
         "branch": (
             "point",
@@ -72,8 +74,17 @@ def to_dataset(branches: list, model, settings: dict, command: str = "") -> xr.D
             data[f"harmonic{h}_{s}"] = (
                 "point",
                 take(lambda b, j: b.harmonics[j][i, h - 1] if b.harmonics[j].shape[1] >= h else np.nan),
-                {"long_name": f"amplitude of {lab} at {h} x the forcing frequency", "units": u},
+                {
+                    "long_name": f"amplitude of {lab} at {h} x the {'cycle' if b0.kind == 'cycle' else 'forcing'} frequency",
+                    "units": u,
+                },
             )
+    if b0.kind == "cycle":  # its states end with the period, an unknown
+        data["period"] = (
+            "point",
+            take(lambda b, j: b.states[j][-1]),
+            {"long_name": "period of the limit cycle", "units": units.get(model.manifest.get("time", ""), "1")},
+        )
     events = [(i, e) for i, b in enumerate(branches) for e in b.events]
     data["event_kind"] = (
         "event",
@@ -234,7 +245,7 @@ def plot(branches: list, model, path: Path, state: str | None = None):
             seen.add(name)
     p = model.parameter(branches[0].parameter)
     ax.set_xlabel(f"{branches[0].parameter}" + (f" ({p['units']})" if p.get("units") not in (None, "", "1") else ""))
-    ax.set_ylabel(f"max |{label}|" + (" over the orbit" if branches[0].kind == "orbit" else ""))
+    ax.set_ylabel(f"max |{label}|" + (" over the orbit" if branches[0].kind in ("orbit", "cycle") else ""))
     ax.set_title(
         f"{model.name}: {branches[0].kind.replace('_', ' ')} branches (solid stable, dashed unstable)", fontsize=10
     )

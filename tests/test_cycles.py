@@ -91,3 +91,69 @@ def test_the_command_names_the_trivial_multiplier(capsys):
     assert "limit cycle" in out and out.count("trivial: along the flow") == 1
     assert main([*args, "--param", "rho=28", "--max-period", "0.5"]) == 1  # chaos: no return within 0.5
     assert "no_return" in capsys.readouterr().out
+
+
+def test_the_cycle_born_at_the_brusselator_s_hopf_point_is_continued_and_is_shooting_s(user_model):
+    """The switch at the Hopf point b = 1 + a^2 = 2 (a = 1) onto the born cycle: its first point has
+    the period 2 pi / omega = 2 pi (the pair +-i a) at b = 2 + O(h^2); its size grows as
+    sqrt(b - 2) (the first harmonic's ratio between two nearby b); the branch is stable, as the
+    supercritical Hopf point says; at points along it plain shooting from a run (`orbit`) finds
+    the same period and multiplier."""
+    model = user_model("brusselator")
+    (fp,) = robochaos.continuation(model, "b", (1.5, 2.5), {"a": 1.0}, kind="fixed_point", start=[1.0, 1.5])
+    (hopf,) = fp.events
+    assert hopf.kind == "hopf" and hopf.criticality == "supercritical"
+    (cyc,) = robochaos.continuation(model, "b", (2.0, 3.0), {"a": 1.0}, kind="cycle", start=hopf)
+    b, T = np.array(cyc.values), np.array([s[-1] for s in cyc.states])
+    assert cyc.kind == "cycle" and cyc.status == "ok" and b.max() >= 3.0 and all(cyc.stable)
+    assert abs(b[0] - 2.0) < 1e-6 and abs(T[0] - 2 * math.pi) < 1e-4 and cyc.events == []
+    size = np.array([h[0] for h in cyc.first_harmonic])  # x's amplitude at 1 / T
+    i, j = (int(np.argmin(np.abs(b - v))) for v in (2.002, 2.008))
+    assert abs((size[j] / size[i]) / math.sqrt((b[j] - 2) / (b[i] - 2)) - 1) < 0.05
+    for k in (len(b) // 3, 2 * len(b) // 3):
+        orb = robochaos.orbit(model, {"a": 1.0, "b": b[k]})
+        assert orb.ok and abs(orb.period - T[k]) < 1e-7 * T[k]
+        (mu,) = np.delete(orb.multipliers, orb.trivial)
+        assert abs(mu - cyc.spectra[k][0]) < 1e-6
+
+
+def test_lorenz_s_symmetric_cycle_continued_down_in_rho_meets_a_multiplier_plus_one():
+    """From rho = 350 down, the symmetric cycle meets a multiplier +1 (a symmetry-breaking
+    pitchfork: no symmetry is analysed on cycles, so it is called a fold), near the r = 313 that
+    Sparrow (The Lorenz Equations, 1982) gives; shooting a little either side finds its second
+    multiplier either side of 1, and the product of the multipliers is Liouville's
+    exp(-(sigma + 1 + beta) T) along the branch."""
+    model = robochaos.load("examples/lorenz.py")
+    fixed = {k: v for k, v in LORENZ.items() if k != "rho"}
+    (cyc,) = robochaos.continuation(
+        model, "rho", (350.0, 300.0), fixed, kind="cycle", start=[1.0, 1.0, 1.0], ds=0.5, ds_max=2.0
+    )
+    assert cyc.status == "ok" and min(cyc.values) <= 300.0
+    (fold,) = cyc.events
+    assert fold.kind == "fold" and 312 < fold.value < 314 and fold.accuracy < 1e-5
+    sides = []
+    for rho in (fold.value - 0.05, fold.value + 0.05):
+        orb = robochaos.orbit(model, {**fixed, "rho": rho}, list(fold.state[:-1]), transient_time=0)
+        assert orb.ok
+        sides.append(float(np.max(np.abs(np.delete(orb.multipliers, orb.trivial)))) - 1)
+    assert sides[0] * sides[1] < 0, sides
+    beta, sigma = LORENZ["beta"], LORENZ["sigma"]
+    for s, spec in zip(cyc.states[::10], cyc.spectra[::10]):
+        assert abs(np.prod(spec).real / math.exp(-(sigma + 1 + beta) * s[-1]) - 1) < 1e-6
+
+
+def test_continue_takes_cycles_and_writes_their_period(tmp_path, capsys):
+    out = tmp_path / "c.nc"
+    argv = ["continue", "--system", "examples/lorenz.py", "--kind", "cycle", "--param", "rho=350:330"]
+    code = main([*argv, "--start", "1,1,1", "--ds", "0.5", "--ds-max", "2", "--out", str(out)])
+    text = capsys.readouterr().out
+    assert code == 0 and "limit cycles (period 0.388488 to " in text
+    import xarray as xr
+
+    with xr.open_dataset(out) as ds:
+        assert (
+            float(ds.period[0]) == pytest.approx(0.388488, abs=1e-6)
+            and "trivial" in ds.spectrum_real.attrs["long_name"]
+        )
+    code = main([*argv, "--start", "1,1,1", "--out", str(out), "--curve", "sigma=9:11"])
+    assert code == 2 and "no bifurcation curves of limit cycles yet" in capsys.readouterr().err

@@ -329,3 +329,19 @@ def test_the_census_summary_counts_starts_that_settled_on_no_attractor():
     res = robochaos.attractors("pd", {"Kp": 0.0, "Kv": 10.0, "Omega": 2.0}, starts=4)
     text = censuses.summary(res, 2 * 3.141592653589793)
     assert f"; {len(res.starts)} neutral." in text and "settled without wandering" not in text
+
+
+def test_the_curves_agreement_measures_are_plane_geometry():
+    """study/routes.py's measures of the curves on the Floquet map, on an elliptic arch
+    (Kp, Kv) = (50 + 10 cos t, 2 sin t): under it where Kv < 2 sqrt(1 - ((Kp - 50) / 10)^2), and
+    distances in grid steps of (2, 1)."""
+    from types import SimpleNamespace
+
+    from robochaos.study.routes import grid_distance, under
+
+    t = np.linspace(0, np.pi, 2001)
+    arch = SimpleNamespace(values=list(50 + 10 * np.cos(t)), free_values=list(2 * np.sin(t)))
+    points = [(50, 1.0), (50, 3.0), (55, 1.70), (55, 1.76), (65, 0.5), (41, 0.1)]
+    assert under(points, arch).tolist() == [True, False, True, False, False, True]
+    d = grid_distance([(50, 3.0), (62, 0.0), (50, 1.0)], [arch], np.array([2.0, 1.0]))
+    np.testing.assert_allclose(d, [1.0, 1.0, 1.0], atol=1e-5)

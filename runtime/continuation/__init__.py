@@ -11,6 +11,8 @@ and located, for any problem that meets one contract.
   `line` (line.py, natural-parameter continuation along given parameter values with a polynomial
   predictor, compiled for orbits: the Floquet map's lines).
 - switching.py: the branches born at period doublings and pitchforks.
+- limit_cycles.py: an autonomous system's limit cycles (the period among the unknowns, a phase
+  condition), and the switch at a Hopf point onto the born cycle.
 - curve.py: bifurcation curves in two parameters (folds, period doublings and pitchforks of
   orbits, minimally augmented), a BranchProblem run by the arclength stepper, started from a
   branch's events (`bifurcation_curves`); torus_curve.py (Neimark-Sacker curves) and
@@ -36,6 +38,7 @@ from .curve import CURVES, Curve, CurveProblem, continue_curve
 from .equilibrium_curve import CURVES as EQUILIBRIUM_CURVES
 from .equilibrium_curve import EquilibriumCurveProblem
 from .fixed_points import FixedPointProblem
+from .limit_cycles import CycleProblem, hopf_start
 from .line import LineStepper
 from .orbits import OrbitProblem
 from .problem import EVENTS, Branch, BranchProblem, Event, Known, Stepper
@@ -165,6 +168,44 @@ def continue_fixed_points(
     return [continue_branch(problem, state, start_value, end_value, **settings)]
 
 
+def continue_cycles(
+    model: Model, name: str, start_value: float, end_value: float, params: dict | None = None, start="rest", **settings
+) -> list[Branch]:
+    """The branch of limit cycles of an autonomous system (limit_cycles.py) through the cycle
+    reached from `start` at name = start_value, or, where `start` is a Hopf Event of a fixed-point
+    branch of the same system, the cycle born there (from the event's value), continued to
+    end_value, with its folds, period doublings and Neimark-Sacker points."""
+    check(settings, "orbit")
+    settings = {k: v for k, v in settings.items() if k != "max_branches"}
+    orbit_s, cont_s = split_settings(settings)
+    model.parameter(name)
+    fixed = {k: v for k, v in (params or {}).items() if k != name}
+    problem = CycleProblem(model, name, fixed, orbit_s)
+    stepper = PseudoArclength(problem, cont_s)
+    if isinstance(start, Event):
+        known = hopf_start(problem, stepper, start)
+        if known is None:
+            return [
+                _failed(
+                    model, name, "cycle", fixed, 1, f"no cycle found near the Hopf point {name} = {start.value:.6g}"
+                )
+            ]
+        return [stepper.run([known], [end_value])]
+    orb = periodic_orbit(model, {**fixed, name: start_value}, start, **orbit_s)
+    if not orb.ok:
+        return [
+            _failed(
+                model,
+                name,
+                "cycle",
+                fixed,
+                1,
+                f"no limit cycle at {name} = {start_value:g} to start from: {orb.message}",
+            )
+        ]
+    return [continue_branch(problem, np.append(orb.state, orb.period), start_value, end_value, **cont_s)]
+
+
 def _curve_problem(model: Model, branch: Branch, event: Event, name: str, settings: dict, fd_step: float):
     """The augmented problem of the event's curve: a slow flow's fold or Hopf curve, an orbit's
     Neimark-Sacker curve, or its fold, period-doubling or pitchfork curve."""
@@ -209,6 +250,10 @@ def bifurcation_curves(
     what = {b.kind for b in branches}
     if len(what) > 1:
         raise ParameterError(f"the branches must be of one kind, got {', '.join(sorted(what))}")
+    if "cycle" in what:
+        raise ParameterError(
+            "no bifurcation curves of limit cycles yet (issue 28); curves follow orbits and fixed points"
+        )
     orbits = what != {"fixed_point"}
     allowed = (*CURVES, "neimark_sacker") if orbits else EQUILIBRIUM_CURVES
     kinds = allowed if kinds is None else tuple(kinds)
@@ -284,6 +329,7 @@ __all__ = [
     "CURVES",
     "Curve",
     "CurveProblem",
+    "CycleProblem",
     "EquilibriumCurveProblem",
     "NeimarkSackerCurveProblem",
     "EVENTS",
@@ -302,6 +348,7 @@ __all__ = [
     "check",
     "continue_branch",
     "continue_curve",
+    "continue_cycles",
     "continue_fixed_points",
     "continue_orbits",
     "split_settings",
