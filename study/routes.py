@@ -178,6 +178,8 @@ def curve_lines(curves, segments, chaotic_points, kp, kv) -> list[str]:
         if any(s[4] == k for s in lost)
     )
     rest = {k: sum(s[4] == k for s in segments) for k in sorted({s[4] for s in segments} - set(BIFURCATIONS))}
+    lost_orbit = [(s[0], s[1]) for s in segments if s[4] == "not_found"]
+    near_lost = int((grid_distance(lost_orbit, curves, steps) <= 1.0).sum()) if lost_orbit else 0
     lines = [
         "Continued curves (`curves_pd.nc`, `.csv`, `.png`; robochaos.bifurcation_curves from the route's events, "
         f"Kv kept above {CURVE_KV:g}, drawn on `floquet_boundaries.png`): "
@@ -195,6 +197,12 @@ def curve_lines(curves, segments, chaotic_points, kp, kv) -> list[str]:
             "; not counted, the segments to "
             + ", ".join(f"{n} {k}" for k, n in rest.items())
             + " points (no orbit found, or a multiplier on the circle: the undamped row)"
+            + (
+                f"; of those to points where the map found no orbit, {near_lost} lie within a grid step of a curve "
+                "(there the line continuation of the map lost the orbit next to a continued bifurcation)"
+                if lost_orbit
+                else ""
+            )
             if rest
             else ""
         )
