@@ -46,6 +46,7 @@ from .api import (
     Trajectory,
     attractors,
     attractors_along,
+    available_cores,
     basins,
     bifurcation_curves,
     bifurcation_diagram,
@@ -95,6 +96,7 @@ def __getattr__(name):
 __all__ = [
     "__version__",
     "builtin_systems",
+    "available_cores",
     "load",
     "load_slow_flow",
     "lyapunov",

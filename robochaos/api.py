@@ -26,7 +26,7 @@ from .runtime.attractor_sweep import AttractorSweep
 from .runtime.attractor_sweep import attractors_along as _attractors_along
 from .runtime.attractors import DEFAULTS as CENSUS_DEFAULTS
 from .runtime.attractors import Attractor, Census, CensusSettings, census
-from .runtime.backends import make_backend
+from .runtime.backends import available_cores, make_backend
 from .runtime.basins import BOX as BASIN_BOX
 from .runtime.basins import Basins
 from .runtime.basins import basins as _basins
@@ -984,6 +984,7 @@ def run_sweep(
 
 
 __all__ = [
+    "available_cores",
     "METHOD_ALIASES",
     "CLASSES",
     "ContinuationSettings",

@@ -170,15 +170,25 @@ def _model(args):
     return api.load(_system(args))
 
 
-def _params(args) -> dict:
-    values = dict(args.param)
-    for flag, name in SPELLINGS:
-        v = getattr(args, flag)
-        if v is not None:
-            if name in values:
-                raise UsageError(f"`{name}` given twice (--{flag} and --param)")
-            values[name] = v
+def _once(pairs) -> dict:
+    """{name: value} from (name, value, how it was given) triples; a UsageError naming both
+    spellings where a name comes twice (no silent choice between them)."""
+    values: dict = {}
+    given: dict = {}
+    for name, value, how in pairs:
+        if name in values:
+            raise UsageError(f"`{name}` given twice, as {given[name]} and as {how}: give it once")
+        values[name], given[name] = value, how
     return values
+
+
+def _spelled(args) -> list[tuple]:
+    """The robots' spellings given (--Kp, --Kv, --omega, --e) as (name, value, how) triples."""
+    return [(name, v, f"--{flag} {_show(v)}") for flag, name in SPELLINGS if (v := getattr(args, flag)) is not None]
+
+
+def _params(args) -> dict:
+    return _once([(n, v, f"--param {n}={_show(v)}") for n, v in args.param] + _spelled(args))
 
 
 def cmd_lyap(args) -> int:
@@ -903,8 +913,7 @@ def _map_axes(args, builtin: bool) -> list[tuple[str, str]]:
     """(name, values text): the robots' spellings in the paper's order, then every --axis in order."""
     from . import api
 
-    axes = [(name, getattr(args, flag)) for flag, name in SPELLINGS if getattr(args, flag) is not None]
-    axes += [api.parse_assignment(a) for a in args.axis]
+    axes = list(_once(_spelled(args) + [(*api.parse_assignment(a), f"--axis {a}") for a in args.axis]).items())
     if not axes:
         if not builtin:
             raise UsageError("give the map's axes: --axis NAME=start:stop:count (1 to 4 parameters of the system)")
@@ -923,7 +932,7 @@ def cmd_map(args) -> int:
     job = api.sweep(
         system,
         dict(_map_axes(args, builtin)),
-        dict(args.param),
+        _once([(n, v, f"--param {n}={_show(v)}") for n, v in args.param]),
         method=method,
         variant=args.variant,
         start=args.start,
@@ -1102,7 +1111,12 @@ def parser() -> argparse.ArgumentParser:
     mp.add_argument(
         "--out", type=Path, help="NetCDF output (.nc); a .csv and .meta.json go beside it; default out/map_<system>.nc"
     )
-    mp.add_argument("--threads", type=int, default=None, help="worker threads; default all cores")
+    mp.add_argument(
+        "--threads",
+        type=int,
+        default=None,
+        help="worker threads; default the cores this process may use (its CPU affinity)",
+    )
     mp.add_argument(
         "--scheduler",
         default=None,
@@ -1182,7 +1196,12 @@ def parser() -> argparse.ArgumentParser:
         help="a start (a name or comma-separated numbers), repeatable: in place of rest, the named and the random starts",
     )
     at.add_argument("--box", action="append", default=[], help="NAME=LOW:HIGH, the random starts' range of a state")
-    at.add_argument("--threads", type=int, default=None, help="worker threads; default all cores")
+    at.add_argument(
+        "--threads",
+        type=int,
+        default=None,
+        help="worker threads; default the cores this process may use (its CPU affinity)",
+    )
     at.set_defaults(settings=_settings_group(at, "census", {"": api.CensusSettings}))
     at.add_argument("--out", type=Path, help="write the census (or the sweep) as NetCDF")
     at.add_argument(
@@ -1204,7 +1223,12 @@ def parser() -> argparse.ArgumentParser:
     bs.add_argument(
         "--entropy-box", type=int, default=_default(api.basins, "box"), help="the basin entropy's box, starts per side"
     )
-    bs.add_argument("--threads", type=int, default=None, help="worker threads; default all cores")
+    bs.add_argument(
+        "--threads",
+        type=int,
+        default=None,
+        help="worker threads; default the cores this process may use (its CPU affinity)",
+    )
     bs.set_defaults(settings=_settings_group(bs, "census", {"": api.CensusSettings}))
     bs.add_argument("--out", type=Path, help="write the image and its census as NetCDF")
     bs.add_argument("--plot", type=Path, help="draw the image (PNG, PDF, SVG)")
@@ -1256,7 +1280,12 @@ def parser() -> argparse.ArgumentParser:
         "NAME from its value towards both ends of FROM:TO, each way until NAME or the continued parameter leaves "
         "its span (robochaos.bifurcation_curves); files <out>_curves_NAME.*",
     )
-    ct.add_argument("--threads", type=int, default=None, help="curves followed at once (--curve); default all cores")
+    ct.add_argument(
+        "--threads",
+        type=int,
+        default=None,
+        help="curves followed at once (--curve); default the cores this process may use (its CPU affinity)",
+    )
     ct.set_defaults(func=cmd_continue)
 
     dg = sub.add_parser(
@@ -1270,7 +1299,12 @@ def parser() -> argparse.ArgumentParser:
         help="also continue the period-1 orbit from the first value (robochaos continue) and draw its branches",
     )
     dg.add_argument("--out", type=Path, help="NetCDF output (.nc); default out/diagram_<system>_<parameter>.nc")
-    dg.add_argument("--threads", type=int, default=None, help="worker threads; default all cores")
+    dg.add_argument(
+        "--threads",
+        type=int,
+        default=None,
+        help="worker threads; default the cores this process may use (its CPU affinity)",
+    )
     dg.add_argument("--fresh", action="store_true", help="discard finished points of an earlier run of this output")
     dg.add_argument("--quiet", action="store_true", help="no progress line")
     dg.set_defaults(

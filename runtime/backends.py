@@ -28,11 +28,21 @@ def make_backend(threads: int | None = None, scheduler: str | None = None):
     return Dask(scheduler)
 
 
+def available_cores() -> int:
+    """The cores this process may run on: its CPU affinity mask where the platform keeps one (SLURM,
+    taskset and containers set it; os.cpu_count() counts the machine's), else os.cpu_count()."""
+    try:
+        return len(os.sched_getaffinity(0)) or 1
+    except (AttributeError, OSError):  # no affinity on this platform (macOS, Windows)
+        return os.cpu_count() or 1
+
+
 class Threads:
-    """A thread pool in this process (the compiled integrations release the GIL)."""
+    """A thread pool in this process (the compiled integrations release the GIL); by default one
+    thread per available core."""
 
     def __init__(self, workers: int | None = None):
-        workers = (os.cpu_count() or 1) if workers is None else workers
+        workers = available_cores() if workers is None else workers
         if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
             raise BackendError(f"the number of threads must be a positive integer, got {workers!r}")
         self.workers = workers

@@ -12,7 +12,6 @@ from __future__ import annotations
 import csv
 import json
 import math
-import os
 import platform
 import time
 from concurrent.futures import ThreadPoolExecutor
@@ -83,7 +82,7 @@ def run_cases(todo: list[Case], settings: dict, n_random: int, record=lambda c: 
         return robochaos.lyapunov(models[case.controller], case.params(), start, record=record(case), **settings)
 
     results = []
-    with ThreadPoolExecutor(workers or os.cpu_count() or 1) as pool:
+    with ThreadPoolExecutor(workers or robochaos.available_cores()) as pool:
         for res in pool.map(one, todo):
             results.append(res)
             bar.step()

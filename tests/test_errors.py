@@ -30,6 +30,8 @@ BAD = {
         (["--system", str(SYSTEMS / "missing.py")], "does not exist"),
         (["--nope"], "unrecognized arguments: --nope"),
         (["--threads", "1"], "unrecognized arguments: --threads"),
+        (["--param", "Kp=1", "--param", "Kp=2"], "`Kp` given twice, as --param Kp=1 and as --param Kp=2: give it once"),
+        (["--param", "Kp=1", "--kp", "2"], "`Kp` given twice, as --param Kp=1 and as --kp 2"),
     ],
     "coefficients": [
         (["--variant", "nope"], "--variant: invalid choice: 'nope'"),
@@ -48,6 +50,9 @@ BAD = {
     ],
     "map": [
         (["--axis", "Kp"], "an axis is NAME=VALUES"),
+        (["--kp", "1,2", "--axis", "Kp=0:100:51"], "`Kp` given twice, as --kp 1,2 and as --axis Kp=0:100:51"),
+        (["--axis", "Kv=1,2", "--axis", "Kv=2,3"], "`Kv` given twice, as --axis Kv=1,2 and as --axis Kv=2,3"),
+        (["--kp", "1,2", "--param", "m2=1", "--param", "m2=2"], "`m2` given twice"),
         (["--kp", "1:2"], "a range is start:stop:count"),
         (["--method", "nope"], "--method: invalid choice: 'nope'"),
         (["--threads", "0"], "positive integer, got 0"),
@@ -167,3 +172,16 @@ def test_a_trajectory_without_a_transient_has_its_section(capsys):
     res = json.loads(out)
     T = 2 * np.pi  # tau = Omega t: the forcing period is 2 pi in tau
     assert code == 0 and len(res["strobe"]) == int(30 / T) + 1 and res["strobe"][0] == [0.0] * 4
+
+
+def test_the_default_thread_count_is_the_cores_the_process_may_use(monkeypatch):
+    """Under SLURM or taskset the affinity mask, not the machine's core count, bounds the threads."""
+    import os
+
+    from robochaos.runtime.backends import Threads
+
+    monkeypatch.setattr(os, "sched_getaffinity", lambda pid: {3}, raising=False)
+    monkeypatch.setattr(os, "cpu_count", lambda: 64)
+    assert robochaos.available_cores() == 1 and Threads().workers == 1
+    monkeypatch.delattr(os, "sched_getaffinity")  # a platform without affinity (macOS, Windows)
+    assert robochaos.available_cores() == 64
