@@ -70,6 +70,7 @@ from .api import (
     run_sweep,
     slowflow_decision,
     sweep,
+    thread_count,
     trajectory,
 )
 from .base.provenance import __version__
@@ -97,6 +98,7 @@ __all__ = [
     "__version__",
     "builtin_systems",
     "available_cores",
+    "thread_count",
     "load",
     "load_slow_flow",
     "lyapunov",

@@ -683,6 +683,14 @@ def bifurcation_curves(
     return curves
 
 
+def thread_count(threads: int | None = None) -> int:
+    """The worker threads a call with `threads` uses: the number checked (a BackendError names a
+    bad one), or by default the cores this process may use (`available_cores`)."""
+    from .runtime.backends import Threads
+
+    return Threads(threads).workers
+
+
 def draw_curves(ax: Any, curves: Sequence[Curve], colours: dict | None = None, lw: float = 1.6) -> None:
     """Draw continued bifurcation curves on a matplotlib axes, the continued parameter across and
     the free one up, so that they lie over a map of the same plane (`chaos_map`'s, transposed as

@@ -965,7 +965,7 @@ def cmd_map(args) -> int:
 def cmd_figures(args) -> int:
     from .study.report import main_job
 
-    return main_job(args.out, quick=args.quick)
+    return main_job(args.out, quick=args.quick, threads=args.threads)
 
 
 def cmd_audit(args) -> int:
@@ -1324,6 +1324,13 @@ def parser() -> argparse.ArgumentParser:
         "--quick",
         action="store_true",
         help="coarse settings and draft figures (100 dpi PNG, no PDF) for a first look (about 40 s on 2 cores)",
+    )
+    f.add_argument(
+        "--threads",
+        type=int,
+        default=None,
+        help="worker threads of every map, census and curve; default the cores this process may use (its CPU "
+        "affinity); the numbers are the same for any count",
     )
     f.set_defaults(func=cmd_figures)
     return ap

@@ -95,7 +95,7 @@ def summary(res, period: float) -> str:
     return text + "."
 
 
-def main(out, quick: bool = False) -> list[str]:
+def main(out, quick: bool = False, threads=None) -> list[str]:
     """The censuses into `out` (census_<controller>.nc); returns the report's section."""
     out = Path(out)
     settings = SETTINGS["quick" if quick else "default"]
@@ -113,21 +113,23 @@ def main(out, quick: bool = False) -> list[str]:
         where = ", ".join(f"{k} = {v:g}" for k, v in params.items())
         clock.stage(f"census: {controller}, {where}")
         model = robochaos.load(controller)
-        res = robochaos.attractors(model, params, out=out / f"census_{controller}.nc", **settings)
+        res = robochaos.attractors(model, params, out=out / f"census_{controller}.nc", threads=threads, **settings)
         period = model.period(model.constants(params))
         lines += [f"### {controller}, {where} ({paper})", "", *table(res), "", summary(res, period), ""]
-        lines += basin_image(out, model, controller, params, "quick" if quick else "default")
+        lines += basin_image(out, model, controller, params, "quick" if quick else "default", threads)
     resolution = "quick" if quick else "default"
-    return lines + cascade(out, resolution) + multistable(out, resolution)
+    return lines + cascade(out, resolution, threads) + multistable(out, resolution, threads)
 
 
-def cascade(out: Path, resolution: str) -> list[str]:
+def cascade(out: Path, resolution: str, threads=None) -> list[str]:
     """The cascade's attractors along its parameter (cascade_<controller>_<name>.nc/.png); the report's lines."""
     controller, name, values, fixed = CASCADE
     settings = CASCADE_SETTINGS[resolution]
     clock.stage(f"attractors along {name}: {controller}, {values[resolution]}")
     stem = f"cascade_{controller}_{name}"
-    along = robochaos.attractors_along(controller, name, values[resolution], fixed, out=out / f"{stem}.nc", **settings)
+    along = robochaos.attractors_along(
+        controller, name, values[resolution], fixed, out=out / f"{stem}.nc", threads=threads, **settings
+    )
     with xr.open_dataset(out / f"route_{controller}_{name}.nc", engine="scipy") as diagram:  # study/routes.py's
         along.plot(out / f"{stem}.png", diagram=diagram.load())
     where = ", ".join(f"{k} = {v:g}" for k, v in fixed.items())
@@ -158,7 +160,7 @@ def cascade(out: Path, resolution: str) -> list[str]:
     ]
 
 
-def basin_image(out: Path, model, controller: str, params: dict, resolution: str) -> list[str]:
+def basin_image(out: Path, model, controller: str, params: dict, resolution: str, threads=None) -> list[str]:
     """The basin image of the two joint angles at a census point (basins_<controller>.nc/.png); the
     report's lines."""
     c = model.constants(params)
@@ -166,7 +168,9 @@ def basin_image(out: Path, model, controller: str, params: dict, resolution: str
     (a, b), settings = model.states[:2], BASINS[resolution]
     slices = [(n, float(desired[i]) - math.pi, float(desired[i]) + math.pi) for i, n in enumerate((a, b))]
     clock.stage(f"basins: {controller}, {a} x {b}, {settings['resolution']} x {settings['resolution']}")
-    res = robochaos.basins(model, params, *slices, base="desired", out=out / f"basins_{controller}.nc", **settings)
+    res = robochaos.basins(
+        model, params, *slices, base="desired", out=out / f"basins_{controller}.nc", threads=threads, **settings
+    )
     res.plot(out / f"basins_{controller}.png")
     within = f" (for the {settings['chaos_samples']} periods followed)"
     kinds = ", ".join(
@@ -193,7 +197,7 @@ def basin_image(out: Path, model, controller: str, params: dict, resolution: str
     ]
 
 
-def multistable(out: Path, resolution: str) -> list[str]:
+def multistable(out: Path, resolution: str, threads=None) -> list[str]:
     """Attractor maps of every panel of Fig. 2 and 4 (maps/attractors_<panel>.nc): how many points
     are multistable and how many one-start verdicts would change; the report's lines."""
     settings = PANEL_SETTINGS[resolution]
@@ -213,6 +217,7 @@ def multistable(out: Path, resolution: str) -> list[str]:
             method="attractors",
             out=out / "maps" / f"attractors_{key}.nc",
             progress=True,
+            threads=threads,
             **settings,
         )
         n = ds.at_attractors.size

@@ -46,7 +46,7 @@ def predicted(variant: str, branch) -> np.ndarray:
     )
 
 
-def main(out: Path, quick: bool = False) -> list[str]:
+def main(out: Path, quick: bool = False, threads=None) -> list[str]:
     """frequency_response.png, the branches' files and the report's section."""
     import matplotlib
 
@@ -72,7 +72,12 @@ def main(out: Path, quick: bool = False) -> list[str]:
         out=out / "frequency_response_full.nc",
     )[0]
     line = robochaos.chaos_map(
-        "pd", {"Omega": LINE[resolution]}, POINT, method="floquet", out=out / "frequency_response_floquet.nc"
+        "pd",
+        {"Omega": LINE[resolution]},
+        POINT,
+        method="floquet",
+        out=out / "frequency_response_floquet.nc",
+        threads=threads,
     )
     om3 = resonance(SPAN)
     values, stable = np.array(full.values), np.array(full.stable)

@@ -204,7 +204,7 @@ def compact_table(table, starts: list[str]) -> list[str]:
     return lines
 
 
-def main(out, quick=False, readings=None) -> list[str]:
+def main(out, quick=False, readings=None, threads=None) -> list[str]:
     """Fig. 3 and 5, the chaos maps and their tables into `out`; returns the report's sections
     (`readings`: maps.main's)."""
     out = Path(out)
@@ -218,7 +218,7 @@ def main(out, quick=False, readings=None) -> list[str]:
     clock.stage(f"Fig. 3 and 5: {len(todo)} spectra of the full equations")
     t0 = time.perf_counter()
     is_fig = lambda c: c.start == "rest" and c.Omega == FIG_OMEGA and c.e in (None, FIG5_E)  # noqa: E731
-    results = run_cases(todo, settings, n_random, record=is_fig)
+    results = run_cases(todo, settings, n_random, record=is_fig, workers=threads)
     elapsed = time.perf_counter() - t0
     figs = {(c.controller, c.Kv): r for c, r in zip(todo, results) if is_fig(c)}
     plot_running(
@@ -257,7 +257,7 @@ def main(out, quick=False, readings=None) -> list[str]:
     clock.stage(
         f"wrote {out}/fig3_pd_lyapunov.png, fig5_model_lyapunov.png, lyapunov_claims.(md|csv|json) in {elapsed:.0f} s"
     )
-    map_lines = maps.main(out, quick=quick, readings=readings)
+    map_lines = maps.main(out, quick=quick, threads=threads, readings=readings)
     return map_lines + ["#" + line if line.startswith("#") else line for line in fig35]
 
 

@@ -11,23 +11,27 @@ import robochaos
 from . import clock
 
 
-def main_job(out, quick: bool = False) -> int:
+def main_job(out, quick: bool = False, threads: int | None = None) -> int:
     """The audit runs in a process of its own beside the kernels' compilation and the first maps
     (sympy on one core, the maps on the rest); the printed-recipe maps, which read the ambiguous
-    texts as the audit's verdicts do, wait for it."""
+    texts as the audit's verdicts do, wait for it. `threads`: every pool's size, default the cores
+    this process may use (the numbers are the same for any count)."""
     from ..audit.compare import Verdict
     from ..audit.report import build, summary_lines
     from . import censuses, lyapunov_claims, plotting, routes, summary
 
+    threads = robochaos.thread_count(threads)
     out = robochaos.output_folder(out)
     clock.start()
     with ProcessPoolExecutor(1, mp_context=multiprocessing.get_context("spawn")) as pool:
         audit_job = pool.submit(build, out)
         compile_kernels()
         with plotting.drafts(quick):
-            sections = lyapunov_claims.main(out, quick=quick, readings=lambda: audit_job.result()["readings"])
-            sections += routes.main(out, quick=quick)
-            sections += censuses.main(out, quick=quick)
+            sections = lyapunov_claims.main(
+                out, quick=quick, readings=lambda: audit_job.result()["readings"], threads=threads
+            )
+            sections += routes.main(out, quick=quick, threads=threads)
+            sections += censuses.main(out, quick=quick, threads=threads)
         audit = audit_job.result()
     (out / "report.md").write_text(
         "\n".join(

@@ -50,7 +50,7 @@ def criticality(event) -> str:
     return f"{event.criticality} ({event.coefficient:.3g} ± {event.coefficient_accuracy:.1g})"
 
 
-def run_route(out: Path, controller, name, span, fixed, quick: bool):
+def run_route(out: Path, controller, name, span, fixed, quick: bool, threads=None):
     stem = f"route_{controller}_{name}"
     branches = robochaos.continuation(
         controller,
@@ -71,6 +71,7 @@ def run_route(out: Path, controller, name, span, fixed, quick: bool):
         branches=branches,
         progress=True,
         replace_stale=True,
+        threads=threads,
     )
     return stem, branches, ds
 
@@ -100,8 +101,8 @@ CURVE_SETTINGS = {"normal_forms": 0, "ds_max": 0.5}
 CURVE_COLOURS = {"fold": "darkgreen", "pitchfork": "darkgreen", "period_doubling": "indigo"}
 
 
-def continued_curves(out: Path, controller: str, branches, kp, kv, quick: bool):
-    """The curves of the period-1 branches' events in (Kp, Kv), on two threads."""
+def continued_curves(out: Path, controller: str, branches, kp, kv, quick: bool, threads=None):
+    """The curves of the period-1 branches' events in (Kp, Kv), at once on `threads`."""
     ones = [b for b in branches if b.period_multiple == 1]
     at = ones[0].fixed["Kp"]
     span = (at - 2.0, at + 2.0) if quick else (float(kp[0]), float(kp[-1]))
@@ -113,7 +114,7 @@ def continued_curves(out: Path, controller: str, branches, kp, kv, quick: bool):
         kinds=CURVE_KINDS,
         free_span=(max(float(kv[0]), CURVE_KV), float(kv[-1])),
         out=out / f"curves_{controller}.nc",
-        threads=2,
+        threads=threads,
         **CURVE_SETTINGS,
     )
 
@@ -221,7 +222,7 @@ def curve_lines(curves, segments, chaotic_points, kp, kv) -> list[str]:
     return lines + [""]
 
 
-def floquet_overlay(out: Path, quick: bool, route_branches: dict | None = None) -> list[str]:
+def floquet_overlay(out: Path, quick: bool, route_branches: dict | None = None, threads=None) -> list[str]:
     """The period-1 orbit's Floquet map on the grid of the Fig. 2 / Fig. 4 panels, its stability
     boundary drawn on the full equations' lambda1, coloured by how the orbit loses stability; on
     the PD panel the continued curves of the route's events too (`route_branches`, by controller)."""
@@ -247,6 +248,7 @@ def floquet_overlay(out: Path, quick: bool, route_branches: dict | None = None) 
             method="floquet",
             out=out / f"floquet_{controller}.nc",
             replace_stale=True,
+            threads=threads,
         )
         lam = panel.full_lambda1.transpose("Kp", "Kv").values
         mesh = ax.pcolormesh(kp, kv, lam.T, cmap="RdBu_r", norm=plotting.lambda_norm(lam), shading="nearest")
@@ -267,7 +269,7 @@ def floquet_overlay(out: Path, quick: bool, route_branches: dict | None = None) 
         branches = (route_branches or {}).get(controller)
         if branches is not None:
             clock.stage(f"curves: {controller}, the route's events in (Kp, Kv)")
-            curves = continued_curves(out, controller, branches, kp, kv, quick)
+            curves = continued_curves(out, controller, branches, kp, kv, quick, threads)
             robochaos.draw_curves(ax, curves, CURVE_COLOURS, lw=1.1)
             ax.set_xlim(kp[0] - (kp[1] - kp[0]) / 2, kp[-1] + (kp[1] - kp[0]) / 2)  # the map's cells, not the curves'
             ax.set_ylim(kv[0] - (kv[1] - kv[0]) / 2, kv[-1] + (kv[1] - kv[0]) / 2)
@@ -307,7 +309,7 @@ def floquet_overlay(out: Path, quick: bool, route_branches: dict | None = None) 
     ]
 
 
-def main(out, quick: bool = False) -> list[str]:
+def main(out, quick: bool = False, threads=None) -> list[str]:
     """Both routes into `out`; returns the report's section."""
     out = Path(out)
     lines = [
@@ -326,7 +328,7 @@ def main(out, quick: bool = False) -> list[str]:
     route_branches = {}
     for controller, name, span, fixed, paper in ROUTES:
         clock.stage(f"route: {controller}, {name} from {span[0]:g} to {span[1]:g}")
-        stem, branches, ds = run_route(out, controller, name, span, fixed, quick)
+        stem, branches, ds = run_route(out, controller, name, span, fixed, quick, threads)
         if name == "Kv":  # its events start curves in the (Kp, Kv) plane of the Floquet map
             route_branches[controller] = branches
         where = ", ".join(f"{k} = {v:g}" for k, v in fixed.items())
@@ -378,4 +380,4 @@ def main(out, quick: bool = False) -> list[str]:
         lines.append("")
     from . import frequency_response
 
-    return lines + floquet_overlay(out, quick, route_branches) + frequency_response.main(out, quick)
+    return lines + floquet_overlay(out, quick, route_branches, threads) + frequency_response.main(out, quick, threads)

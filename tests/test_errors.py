@@ -91,7 +91,10 @@ BAD = {
         (["--param", "Kv=4:0.5:3", "--threads", "0"], "positive integer, got 0"),
     ],
     "audit": [(["--out", "/proc/robochaos-audit"], "cannot write")],
-    "figures": [(["--out", "/proc/robochaos-figures"], "cannot write")],
+    "figures": [
+        (["--out", "/proc/robochaos-figures"], "cannot write"),
+        (["--threads", "0"], "the number of threads must be a positive integer, got 0"),
+    ],
 }
 
 

@@ -14,7 +14,7 @@ from robochaos.study import lyapunov_claims as figures
 @pytest.fixture(scope="module")
 def quick_out(tmp_path_factory):
     out = tmp_path_factory.mktemp("out")
-    assert main(["figures", "--out", str(out), "--quick"]) == 0
+    assert main(["figures", "--out", str(out), "--quick", "--threads", "2"]) == 0
     return out
 
 
