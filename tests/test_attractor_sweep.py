@@ -53,7 +53,7 @@ def test_the_command_sweeps_one_parameter_and_draws_it(tmp_path, capsys):
     xr = pytest.importorskip("xarray")
     with xr.open_dataset(out, engine="scipy") as ds:
         assert ds.value.values.tolist() == [1.8, 1.5, 1.2] and ds.attrs["parameter"] == "Omega"
-    assert main([*base, "--param", "Omega=1:2:3", "--param", "F=0.1:0.3:3"]) == 2
+    assert main([*base, "--param", "Omega=1:2:3", "--param", "alpha=0.5:1:3"]) == 2
     assert "give one parameter as FROM:TO:COUNT" in capsys.readouterr().err
     assert main([*base, "--param", "Omega=1.5", "--plot", str(png)]) == 2
     assert "--plot draws attractors along a parameter" in capsys.readouterr().err

@@ -19,7 +19,10 @@ def _members(cls) -> set:
     return {n for n in dir(cls) if not n.startswith("_")}
 
 
-@pytest.mark.parametrize("problem", [OrbitProblem, FixedPointProblem, CurveProblem])
+@pytest.mark.parametrize(
+    "problem",
+    [OrbitProblem, FixedPointProblem, CurveProblem, continuation.CycleProblem, continuation.EquilibriumCurveProblem],
+)
 def test_the_built_in_problems_implement_the_protocol(problem):
     wanted = {n for n, v in vars(BranchProblem).items() if inspect.isfunction(v) and not n.startswith("_")}
     assert wanted <= _members(problem), wanted - _members(problem)

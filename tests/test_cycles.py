@@ -85,8 +85,8 @@ def test_a_start_that_settles_at_an_equilibrium_has_no_cycle(user_model):
 
 
 def test_the_command_names_the_trivial_multiplier(capsys):
-    args = ["orbit", "--system", "examples/lorenz.py", "--param", "rho=350", "--start", "1,1,1"]
-    assert main(args) == 0
+    args = ["orbit", "--system", "examples/lorenz.py", "--start", "1,1,1"]
+    assert main([*args, "--param", "rho=350"]) == 0
     out = capsys.readouterr().out
     assert "limit cycle" in out and out.count("trivial: along the flow") == 1
     assert main([*args, "--param", "rho=28", "--max-period", "0.5"]) == 1  # chaos: no return within 0.5

@@ -57,10 +57,12 @@ class CycleProblem:
         y, M, code, *_ = self.model.kernels.flow(c, x, 0.0, T, **limits(self.s))
         return None if code != st.OK else (x, T, np.asarray(y), np.asarray(M), c)
 
-    def _section(self, x, c):
+    def _G(self, x, y, c) -> np.ndarray:
+        """(phi_T(x) - x, the phase condition), the section through the first state seen where none is set."""
         if self.ref is None:
             self.ref = (x.copy(), np.asarray(self.model.kernels.rhs(0.0, x, c)))
-        return self.ref
+        x_ref, f_ref = self.ref
+        return np.append(y - x, f_ref @ (x - x_ref))
 
     def residual(self, u, p):
         """(G, G_(x,T), the non-trivial multipliers) at (u, p), or None where the flow fails."""
@@ -68,11 +70,12 @@ class CycleProblem:
         if r is None:
             return None
         x, T, y, M, c = r
-        x_ref, f_ref = self._section(x, c)
+        G = self._G(x, y, c)
+        assert self.ref is not None
         n = len(x)
         J = np.zeros((n + 1, n + 1))
-        J[:n, :n], J[:n, n], J[n, :n] = M - np.eye(n), self.model.kernels.rhs(T, y, c), f_ref
-        return np.append(y - x, f_ref @ (x - x_ref)), J, self.spectrum(M, x, c)
+        J[:n, :n], J[:n, n], J[n, :n] = M - np.eye(n), self.model.kernels.rhs(T, y, c), self.ref[1]
+        return G, J, self.spectrum(M, x, c)
 
     def spectrum(self, M, x, c) -> np.ndarray:
         """The multipliers but the trivial one."""
@@ -80,12 +83,16 @@ class CycleProblem:
         return np.delete(mult, trivial_index(mult, M, np.asarray(self.model.kernels.rhs(0.0, x, c))))
 
     def g_only(self, u, p):
-        r = self._shoot(u, p)
-        if r is None:
+        """G alone, by the flow without its variational equations."""
+        x, T = np.asarray(u[:-1], dtype=float), float(u[-1])
+        if not T > 0:
             return None
-        x, _, y, _, c = r
-        x_ref, f_ref = self._section(x, c)
-        return np.append(y - x, f_ref @ (x - x_ref))
+        c = self._c(p)
+        lim = limits(self.s)
+        Y, code, *_ = self.model.kernels.integrate(
+            c, x, [0.0, T], lim["rtol"], lim["atol"], max_norm=lim["max_norm"], max_steps=lim["max_steps"]
+        )
+        return None if code != st.OK else self._G(x, np.asarray(Y[-1]), c)
 
     def tol(self, u) -> float:
         return float(self.s["tol"]) * state_scale(u[:-1])
