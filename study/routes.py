@@ -99,6 +99,20 @@ CURVE_KINDS = ("fold", "pitchfork", "period_doubling")
 CURVE_KV = 0.5
 CURVE_SETTINGS = {"normal_forms": 0, "ds_max": 0.5}
 CURVE_COLOURS = {"fold": "darkgreen", "pitchfork": "darkgreen", "period_doubling": "indigo"}
+# where a panel without a route in Kv gets its events: a continuation down in Kv at one Kp (the
+# model-based e = -0.9 panel's Floquet map loses its orbit through +1 at Kv 3 to 7.5)
+CURVE_STARTS = {"model": ("Kv", (9.0, 5.0), {"Kp": 60.0})}
+
+
+def curve_branches(controller: str, fixed: dict, route_branches: dict):
+    """The branches whose events start a panel's curves: the route's in Kv, or a continuation of
+    CURVE_STARTS; and where they come from, for the report."""
+    if controller in route_branches:
+        return route_branches[controller], "the route's events"
+    name, span, at = CURVE_STARTS[controller]
+    branches = robochaos.continuation(controller, name, span, {**fixed, **at}, switch=False)
+    where = ", ".join(f"{k} = {v:g}" for k, v in at.items())
+    return branches, f"the events of a continuation in {name} from {span[0]:g} to {span[1]:g} at {where}"
 
 
 def continued_curves(out: Path, controller: str, branches, kp, kv, quick: bool, threads=None):
@@ -167,9 +181,9 @@ def under(points, curve) -> np.ndarray:
     return np.array(result, dtype=bool)
 
 
-def curve_lines(curves, segments, chaotic_points, kp, kv) -> list[str]:
-    """The report's lines: the curves, the share of the Floquet boundary within a grid step of
-    one, and the chaotic points against the period-doubling arch."""
+def curve_lines(title, controller, origin, curves, segments, chaotic_points, kp, kv) -> list[str]:
+    """The report's lines for a panel: the curves, the share of the Floquet boundary within a grid
+    step of one, and the chaotic points under each curve's arch."""
     steps = np.array([kp[1] - kp[0], kv[1] - kv[0]])
     lost = [s for s in segments if s[4] in BIFURCATIONS]  # where a multiplier leaves the unit circle
     near = grid_distance([(s[0], s[1]) for s in lost], curves, steps) <= 1.0 if lost else np.zeros(0, bool)
@@ -182,8 +196,8 @@ def curve_lines(curves, segments, chaotic_points, kp, kv) -> list[str]:
     lost_orbit = [(s[0], s[1]) for s in segments if s[4] == "not_found"]
     near_lost = int((grid_distance(lost_orbit, curves, steps) <= 1.0).sum()) if lost_orbit else 0
     lines = [
-        "Continued curves (`curves_pd.nc`, `.csv`, `.png`; robochaos.bifurcation_curves from the route's events, "
-        f"Kv kept above {CURVE_KV:g}, drawn on `floquet_boundaries.png`): "
+        f"{title}: continued curves (`curves_{controller}.nc`, `.csv`, `.png`; robochaos.bifurcation_curves from "
+        f"{origin}, Kv kept above {CURVE_KV:g}, drawn on `floquet_boundaries.png`): "
         + "; ".join(
             f"{c.kind} of the period-{c.period_multiple} orbit from Kp {min(c.values):.2f} to {max(c.values):.2f}, "
             f"highest at Kv = {max(c.free_values):.3f} (Kp = {c.values[int(np.argmax(c.free_values))]:.2f})"
@@ -209,23 +223,23 @@ def curve_lines(curves, segments, chaotic_points, kp, kv) -> list[str]:
         )
         + ".",
     ]
-    flips = [c for c in curves if c.kind == "period_doubling"]
-    if flips and len(chaotic_points):
-        inside = np.zeros(len(chaotic_points), dtype=bool)
-        for c in flips:
-            inside |= under(chaotic_points, c)
-        lines.append(
-            f"Of the full equations' {len(chaotic_points)} chaotic points (positive gains), {int(inside.sum())} lie under "
-            "the period-doubling arch of the asymmetric orbit (where every period-1 orbit the route continued is "
-            f"unstable) and {int((~inside).sum())} outside it."
+    if curves and len(chaotic_points):
+        counts = ", ".join(f"{int(under(chaotic_points, c).sum())} lie under the {c.kind} curve's arch" for c in curves)
+        inside = (
+            " (the period-doubling arch is the asymmetric orbit's, inside the pitchfork's: under it every period-1 "
+            "orbit continued is unstable)"
+            if any(c.kind == "period_doubling" for c in curves)
+            else ""
         )
+        lines.append(f"Of the full equations' {len(chaotic_points)} chaotic points (positive gains), {counts}{inside}.")
     return lines + [""]
 
 
 def floquet_overlay(out: Path, quick: bool, route_branches: dict | None = None, threads=None) -> list[str]:
     """The period-1 orbit's Floquet map on the grid of the Fig. 2 / Fig. 4 panels, its stability
-    boundary drawn on the full equations' lambda1, coloured by how the orbit loses stability; on
-    the PD panel the continued curves of the route's events too (`route_branches`, by controller)."""
+    boundary drawn on the full equations' lambda1, coloured by how the orbit loses stability, and
+    the continued curves of the period-1 orbit's events (`route_branches`, by controller, or
+    CURVE_STARTS)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -266,9 +280,9 @@ def floquet_overlay(out: Path, quick: bool, route_branches: dict | None = None, 
                 [xm - hx, xm + hx], [ym - hy, ym + hy], color=colour, lw=2.2, label=None if kind in drawn else label
             )
             drawn.add(kind)
-        branches = (route_branches or {}).get(controller)
-        if branches is not None:
-            clock.stage(f"curves: {controller}, the route's events in (Kp, Kv)")
+        if controller in (route_branches or {}) or controller in CURVE_STARTS:
+            clock.stage(f"curves: {controller}, in (Kp, Kv)")
+            branches, origin = curve_branches(controller, sel, route_branches or {})
             curves = continued_curves(out, controller, branches, kp, kv, quick, threads)
             robochaos.draw_curves(ax, curves, CURVE_COLOURS, lw=1.1)
             ax.set_xlim(kp[0] - (kp[1] - kp[0]) / 2, kp[-1] + (kp[1] - kp[0]) / 2)  # the map's cells, not the curves'
@@ -276,7 +290,8 @@ def floquet_overlay(out: Path, quick: bool, route_branches: dict | None = None, 
             KP, KV = np.meshgrid(kp, kv, indexing="ij")
             full = panel.full_class.transpose("Kp", "Kv").values
             chaotic = (full == robochaos.CLASSES.index("chaotic")) & (KP > 0) & (KV > 0)
-            notes += curve_lines(curves, segments, np.column_stack([KP[chaotic], KV[chaotic]]), kp, kv)
+            points = np.column_stack([KP[chaotic], KV[chaotic]])
+            notes += curve_lines(title, controller, origin, curves, segments, points, kp, kv)
             drawn.add("curves")
         ax.set_title(f"{title}: λ1 of the full equations, the period-1 orbit's stability boundary", fontsize=8)
         ax.set_xlabel(f"Kp ({panel.Kp.attrs.get('units', '1')})")
