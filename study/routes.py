@@ -20,6 +20,11 @@ ROUTES = (
     ("model", "e", (0.0, -0.9), {"Kp": 46.0, "Kv": 1.0, "Omega": 2.0}, "Fig. 5: chaotic at e = -0.9"),
 )
 COUNTS = {"default": 100, "quick": 15}
+# a switched branch of the cascade stops after this many unstable points in a row (the default is
+# 25): past its own doubling each point of the period-16 branch costs 16 periods. Both routes find
+# the same events at 12 as at 25 (the model-based route's period-4 doubling needs more than 8), and
+# the PD route's continuation takes 15.3 s instead of 26.4 s
+ROUTE_UNSTABLE = 12
 NAMES = {
     "fold": "fold",
     "period_doubling": "period doubling",
@@ -59,6 +64,7 @@ def run_route(out: Path, controller, name, span, fixed, quick: bool, threads=Non
         fixed,
         max_branches=3 if quick else 6,
         max_points=150 if quick else 400,
+        max_unstable=ROUTE_UNSTABLE,
         out=out / f"{stem}_branches.nc",
     )
     n = COUNTS["quick" if quick else "default"]
