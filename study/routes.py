@@ -205,7 +205,7 @@ def curve_lines(title, controller, origin, curves, segments, chaotic_points, kp,
         f"{title}: continued curves (`curves_{controller}.nc`, `.csv`, `.png`; robochaos.bifurcation_curves from "
         f"{origin}, Kv kept above {CURVE_KV:g}, drawn on `floquet_boundaries.png`): "
         + "; ".join(
-            f"{c.kind} of the period-{c.period_multiple} orbit from Kp {min(c.values):.2f} to {max(c.values):.2f}, "
+            f"{NAMES[c.kind]} of the period-{c.period_multiple} orbit from Kp {min(c.values):.2f} to {max(c.values):.2f}, "
             f"highest at Kv = {max(c.free_values):.3f} (Kp = {c.values[int(np.argmax(c.free_values))]:.2f})"
             for c in curves
         )
@@ -230,7 +230,9 @@ def curve_lines(title, controller, origin, curves, segments, chaotic_points, kp,
         + ".",
     ]
     if curves and len(chaotic_points):
-        counts = ", ".join(f"{int(under(chaotic_points, c).sum())} lie under the {c.kind} curve's arch" for c in curves)
+        counts = ", ".join(
+            f"{int(under(chaotic_points, c).sum())} lie under the {NAMES[c.kind]} curve's arch" for c in curves
+        )
         inside = (
             " (the period-doubling arch is the asymmetric orbit's, inside the pitchfork's: under it every period-1 "
             "orbit continued is unstable)"
