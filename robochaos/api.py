@@ -26,7 +26,7 @@ from .runtime.attractor_sweep import AttractorSweep
 from .runtime.attractor_sweep import attractors_along as _attractors_along
 from .runtime.attractors import DEFAULTS as CENSUS_DEFAULTS
 from .runtime.attractors import Attractor, Census, CensusSettings, census
-from .runtime.backends import available_cores, make_backend
+from .runtime.backends import Threads, available_cores, make_backend
 from .runtime.basins import BOX as BASIN_BOX
 from .runtime.basins import Basins
 from .runtime.basins import basins as _basins
@@ -686,8 +686,6 @@ def bifurcation_curves(
 def thread_count(threads: int | None = None) -> int:
     """The worker threads a call with `threads` uses: the number checked (a BackendError names a
     bad one), or by default the cores this process may use (`available_cores`)."""
-    from .runtime.backends import Threads
-
     return Threads(threads).workers
 
 

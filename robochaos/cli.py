@@ -187,8 +187,13 @@ def _spelled(args) -> list[tuple]:
     return [(name, v, f"--{flag} {_show(v)}") for flag, name in SPELLINGS if (v := getattr(args, flag)) is not None]
 
 
+def _given_params(args) -> list[tuple]:
+    """Each --param as a (name, value, how) triple."""
+    return [(n, v, f"--param {n}={_show(v)}") for n, v in args.param]
+
+
 def _params(args) -> dict:
-    return _once([(n, v, f"--param {n}={_show(v)}") for n, v in args.param] + _spelled(args))
+    return _once(_given_params(args) + _spelled(args))
 
 
 def cmd_lyap(args) -> int:
@@ -932,7 +937,7 @@ def cmd_map(args) -> int:
     job = api.sweep(
         system,
         dict(_map_axes(args, builtin)),
-        _once([(n, v, f"--param {n}={_show(v)}") for n, v in args.param]),
+        _once(_given_params(args)),
         method=method,
         variant=args.variant,
         start=args.start,
@@ -1013,6 +1018,13 @@ def _settings_group(p, title: str, classes: dict):
             + (f" ({others})" if others else ""),
         )
     return list(seen)
+
+
+def _add_threads(p, what: str = "worker threads") -> None:
+    """--threads, defaulting (None) to the API's: the cores the process may use."""
+    p.add_argument(
+        "--threads", type=int, default=None, help=f"{what}; default the cores this process may use (its CPU affinity)"
+    )
 
 
 def _show(value) -> str:
@@ -1111,12 +1123,7 @@ def parser() -> argparse.ArgumentParser:
     mp.add_argument(
         "--out", type=Path, help="NetCDF output (.nc); a .csv and .meta.json go beside it; default out/map_<system>.nc"
     )
-    mp.add_argument(
-        "--threads",
-        type=int,
-        default=None,
-        help="worker threads; default the cores this process may use (its CPU affinity)",
-    )
+    _add_threads(mp)
     mp.add_argument(
         "--scheduler",
         default=None,
@@ -1196,12 +1203,7 @@ def parser() -> argparse.ArgumentParser:
         help="a start (a name or comma-separated numbers), repeatable: in place of rest, the named and the random starts",
     )
     at.add_argument("--box", action="append", default=[], help="NAME=LOW:HIGH, the random starts' range of a state")
-    at.add_argument(
-        "--threads",
-        type=int,
-        default=None,
-        help="worker threads; default the cores this process may use (its CPU affinity)",
-    )
+    _add_threads(at)
     at.set_defaults(settings=_settings_group(at, "census", {"": api.CensusSettings}))
     at.add_argument("--out", type=Path, help="write the census (or the sweep) as NetCDF")
     at.add_argument(
@@ -1223,12 +1225,7 @@ def parser() -> argparse.ArgumentParser:
     bs.add_argument(
         "--entropy-box", type=int, default=_default(api.basins, "box"), help="the basin entropy's box, starts per side"
     )
-    bs.add_argument(
-        "--threads",
-        type=int,
-        default=None,
-        help="worker threads; default the cores this process may use (its CPU affinity)",
-    )
+    _add_threads(bs)
     bs.set_defaults(settings=_settings_group(bs, "census", {"": api.CensusSettings}))
     bs.add_argument("--out", type=Path, help="write the image and its census as NetCDF")
     bs.add_argument("--plot", type=Path, help="draw the image (PNG, PDF, SVG)")
@@ -1280,12 +1277,7 @@ def parser() -> argparse.ArgumentParser:
         "NAME from its value towards both ends of FROM:TO, each way until NAME or the continued parameter leaves "
         "its span (robochaos.bifurcation_curves); files <out>_curves_NAME.*",
     )
-    ct.add_argument(
-        "--threads",
-        type=int,
-        default=None,
-        help="curves followed at once (--curve); default the cores this process may use (its CPU affinity)",
-    )
+    _add_threads(ct, "curves followed at once (--curve)")
     ct.set_defaults(func=cmd_continue)
 
     dg = sub.add_parser(
@@ -1299,12 +1291,7 @@ def parser() -> argparse.ArgumentParser:
         help="also continue the period-1 orbit from the first value (robochaos continue) and draw its branches",
     )
     dg.add_argument("--out", type=Path, help="NetCDF output (.nc); default out/diagram_<system>_<parameter>.nc")
-    dg.add_argument(
-        "--threads",
-        type=int,
-        default=None,
-        help="worker threads; default the cores this process may use (its CPU affinity)",
-    )
+    _add_threads(dg)
     dg.add_argument("--fresh", action="store_true", help="discard finished points of an earlier run of this output")
     dg.add_argument("--quiet", action="store_true", help="no progress line")
     dg.set_defaults(
@@ -1325,13 +1312,7 @@ def parser() -> argparse.ArgumentParser:
         action="store_true",
         help="coarse settings and draft figures (100 dpi PNG, no PDF) for a first look (about 40 s on 2 cores)",
     )
-    f.add_argument(
-        "--threads",
-        type=int,
-        default=None,
-        help="worker threads of every map, census and curve; default the cores this process may use (its CPU "
-        "affinity); the numbers are the same for any count",
-    )
+    _add_threads(f, "worker threads of every map, census and curve (the numbers are the same for any count)")
     f.set_defaults(func=cmd_figures)
     return ap
 

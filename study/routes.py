@@ -159,17 +159,9 @@ def boundary_segments(kp, kv, c, stable):
 
 def grid_distance(points, curves, steps) -> np.ndarray:
     """Each point's distance from the nearest curve, in grid steps (Kp and Kv each by its own)."""
-    points = np.asarray(points, dtype=float).reshape(-1, 2) / steps
-    best = np.full(len(points), np.inf)
+    best = np.full(len(np.asarray(points, dtype=float).reshape(-1, 2)), np.inf)
     for c in curves:
-        xy = np.column_stack([c.values, c.free_values]) / steps
-        if len(xy) < 2:
-            continue
-        a, d = xy[:-1], np.diff(xy, axis=0)
-        rel = points[:, None, :] - a[None]
-        t = np.clip(np.einsum("pkj,kj->pk", rel, d) / np.maximum(np.einsum("kj,kj->k", d, d), 1e-300), 0, 1)
-        gaps = np.linalg.norm(rel - t[..., None] * d[None], axis=2)
-        best = np.minimum(best, gaps.min(axis=1))
+        best = np.minimum(best, c.nearest(points, steps)[0])
     return best
 
 

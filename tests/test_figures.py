@@ -335,12 +335,11 @@ def test_the_curves_agreement_measures_are_plane_geometry():
     """study/routes.py's measures of the curves on the Floquet map, on an elliptic arch
     (Kp, Kv) = (50 + 10 cos t, 2 sin t): under it where Kv < 2 sqrt(1 - ((Kp - 50) / 10)^2), and
     distances in grid steps of (2, 1)."""
-    from types import SimpleNamespace
-
     from robochaos.study.routes import grid_distance, under
 
     t = np.linspace(0, np.pi, 2001)
-    arch = SimpleNamespace(values=list(50 + 10 * np.cos(t)), free_values=list(2 * np.sin(t)))
+    arch = robochaos.Curve("arch", "pitchfork", "Kp", "Kv", {}, 1, ("x",), {})
+    arch.values, arch.free_values = list(50 + 10 * np.cos(t)), list(2 * np.sin(t))
     points = [(50, 1.0), (50, 3.0), (55, 1.70), (55, 1.76), (65, 0.5), (41, 0.1)]
     assert under(points, arch).tolist() == [True, False, True, False, False, True]
     d = grid_distance([(50, 3.0), (62, 0.0), (50, 1.0)], [arch], np.array([2.0, 1.0]))

@@ -288,9 +288,8 @@ def bifurcation_curves(
     curves: list[Curve] = []
     futures = None
     if workers > 1 and len(todo) > 1:
-        pool = ThreadPoolExecutor(min(workers, len(todo)))
-        futures = [pool.submit(follow, *job) for job in todo]
-        pool.shutdown(wait=True)
+        with ThreadPoolExecutor(min(workers, len(todo))) as pool:
+            futures = [pool.submit(follow, *job) for job in todo]
     for j, (i, branch, event) in enumerate(todo):
         known = next((c for c in curves if _passes(c, branch, event, ats[i], (lo, hi))), None)
         if known is not None:  # another event on a curve already followed (a closed curve meets a line twice)
@@ -311,17 +310,11 @@ def _passes(curve: Curve, branch: Branch, event: Event, at: float, span) -> bool
     corners by up to ds_max^2 / (8 r)), its orbit there within 5 % of the event's."""
     if curve.kind != event.kind or curve.period_multiple != branch.period_multiple or len(curve.values) < 2:
         return False
-    x, y = np.array(curve.values), np.array(curve.free_values)
-    sx, sy = max(abs(span[1] - span[0]), 1e-12), max(float(np.ptp(y)), 1e-12)
-    a = np.column_stack([x[:-1] / sx, y[:-1] / sy])
-    d = np.column_stack([np.diff(x) / sx, np.diff(y) / sy])
-    p = np.array([at / sx, event.value / sy])
-    t = np.clip(np.einsum("ij,ij->i", p - a, d) / np.maximum(np.einsum("ij,ij->i", d, d), 1e-300), 0, 1)
-    gaps = np.linalg.norm(a + t[:, None] * d - p, axis=1)
-    j = int(np.argmin(gaps))
-    state = curve.states[j] + t[j] * (curve.states[j + 1] - curve.states[j])
+    scale = np.array([max(abs(span[1] - span[0]), 1e-12), max(float(np.ptp(curve.free_values)), 1e-12)])
+    (gap,), (j,), (t,) = curve.nearest([(at, event.value)], scale)
+    state = curve.states[j] + t * (curve.states[j + 1] - curve.states[j])
     near = np.max(np.abs(state - event.state)) <= 0.05 * max(1.0, float(np.max(np.abs(event.state))))
-    return bool(gaps[j] < PASSES and near)
+    return bool(gap < PASSES and near)
 
 
 __all__ = [

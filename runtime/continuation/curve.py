@@ -355,6 +355,22 @@ class Curve:
     status: str = "ok"
     message: str = ""
 
+    def nearest(self, points, scale) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """For each (parameter, free parameter) point: its distance from the curve's polyline with
+        each coordinate divided by its `scale` (grid steps, say), the chord nearest it and where
+        along that chord (0 to 1); inf where the curve has fewer than two points."""
+        pts = np.asarray(points, dtype=float).reshape(-1, 2) / scale
+        k = np.arange(len(pts))
+        if len(self.values) < 2:
+            return np.full(len(pts), np.inf), np.zeros(len(pts), int), np.zeros(len(pts))
+        xy = np.column_stack([self.values, self.free_values]) / scale
+        a, d = xy[:-1], np.diff(xy, axis=0)
+        rel = pts[:, None, :] - a[None]
+        t = np.clip(np.einsum("pkj,kj->pk", rel, d) / np.maximum(np.einsum("kj,kj->k", d, d), 1e-300), 0, 1)
+        gaps = np.linalg.norm(rel - t[..., None] * d[None], axis=2)
+        j = np.argmin(gaps, axis=1)
+        return gaps[k, j], j, t[k, j]
+
 
 def continue_curve(
     problem: CurveProblem,

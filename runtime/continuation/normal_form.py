@@ -234,8 +234,13 @@ def field_coefficients(model, c, kind: str, x, orient=None, steps=(1,)) -> tuple
     return _at_steps(kind, lambda: _field_derivatives(model, c, x), False, True, orient, steps)
 
 
+def _step(kind: str) -> float:
+    """The difference step: a fold's coefficient needs second differences only."""
+    return H_SECOND if kind == "fold" else H_THIRD
+
+
 def _at_steps(kind, derivatives, half: bool, flow: bool, orient, steps) -> tuple:
-    h = H_SECOND if kind == "fold" else H_THIRD
+    h = _step(kind)
     try:
         d, A = derivatives()
         return tuple(coefficient(kind, d, A, m * h, half, flow, orient) for m in steps)
@@ -245,7 +250,7 @@ def _at_steps(kind, derivatives, half: bool, flow: bool, orient, steps) -> tuple
 
 def _extrapolated(kind, derivatives, half: bool, flow: bool) -> tuple[float, float, str]:
     """The coefficient at steps h and 2h, Richardson-extrapolated, its change as the accuracy."""
-    h = H_SECOND if kind == "fold" else H_THIRD
+    h = _step(kind)
     try:
         d, A = derivatives()
         c1, c2 = (coefficient(kind, d, A, step, half, flow) for step in (h, 2 * h))
