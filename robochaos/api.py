@@ -240,6 +240,76 @@ def trajectory(
     return _trajectory(load(system), times, params, start, **settings)
 
 
+def poincare_section(
+    system: SystemLike,
+    params: dict | None = None,
+    start: Start = "rest",
+    periods: int = 500,
+    transient: float = 0.0,
+    **settings: Any,
+) -> Trajectory:
+    """The stroboscopic Poincaré section of a forced system: the state once per forcing period T,
+    at the `periods` multiples of T from the first one at or after `transient` (the run starts at
+    0 from `start`). A ParameterError where the system declares no forcing period. Settings as for
+    `trajectory`."""
+    model = load(system)
+    T = model.period(model.constants(params))
+    if T is None:
+        raise ParameterError(f"`{model.name}` declares no forcing period: it has no stroboscopic section")
+    if not (isinstance(periods, (int, np.integer)) and periods >= 1 and transient >= 0):
+        raise ParameterError(f"need periods >= 1 (an integer) and transient >= 0, got {periods!r}, {transient!r}")
+    first = math.ceil(transient / T - 1e-12)
+    kt = T * np.arange(first, first + periods)
+    at = kt if kt[0] > 0 else kt[1:]  # the start itself is the section's first point where it is one
+    run = _trajectory(model, np.concatenate([[0.0], at]), params, start, **settings)
+    keep = slice(1, None) if kt[0] > 0 else slice(None)
+    return Trajectory(**{**run.__dict__, "t": run.t[keep], "y": run.y[keep]})
+
+
+def orbit_path(system: SystemLike, orbit: PeriodicOrbit, samples: int = 400, **settings: Any) -> Trajectory:
+    """A found orbit over one period from its state at t0, at `samples` times (for its plot and
+    `orbit.to_xarray(path)`); settings as for `trajectory`, by default the orbit's tolerances."""
+    if not orbit.ok:
+        raise ParameterError(f"the orbit was not found ({orbit.status}): it has no path to draw")
+    model = load(system)
+    times = np.linspace(orbit.t0, orbit.t0 + orbit.period, max(int(samples), 2))
+    return _trajectory(model, times, orbit.parameters, orbit.state[: model.n], **settings)
+
+
+def plot(source: Any, path: str | Path | None = None, **options: Any) -> Any:
+    """A picture of any result: a file the tool wrote (map, diagram, continuation, curves,
+    trajectory, orbit: NetCDF), its Dataset, or a result object with `to_xarray()`; written to
+    `path` where given (the format its suffix names). Returns the matplotlib Figure.
+
+    Options by kind: a map's `variables` (default each `*_class` and `*_lambda1`) and `select`
+    ({axis: value} for the axes past the second); a diagram's `state` and `branches` (a
+    continuation's Dataset); a continuation's `state`; a trajectory's or orbit's `phase` (two
+    states). Classes are drawn as categories with a legend, units from the file.
+
+    Examples
+    --------
+    >>> robochaos.plot("out/map_pd.nc", "map.png")  # doctest: +SKIP
+    >>> robochaos.plot(robochaos.trajectory("pd", t, {"Kp": 54}), "run.png")  # doctest: +SKIP
+    """
+    from .runtime import plots
+
+    if isinstance(source, (str, Path)):
+        ds = plots.open_result(source)
+    elif hasattr(source, "data_vars"):
+        ds = source
+    elif hasattr(source, "to_xarray"):
+        ds = source.to_xarray()
+    else:
+        raise ParameterError(
+            f"plot takes a result file, a Dataset or a result with to_xarray(), got {type(source).__name__}"
+        )
+    target = None if path is None else plots.style.image_path(path)  # checked before the drawing
+    fig = plots.draw(ds, **options)
+    if target is not None:
+        plots.save(fig, target)
+    return fig
+
+
 def coefficients(system: SystemLike, params: dict | None = None, variant: str | None = None) -> dict:
     """Every named constant of a slow flow (omega_k, c_jk, F, sigma, J121, ...) at `params`, from
     the generated constants.py (the kernels' expressions in plain Python: no compiler, so a first
@@ -689,8 +759,10 @@ def thread_count(threads: int | None = None) -> int:
     return Threads(threads).workers
 
 
-def draw_curves(ax: Any, curves: Sequence[Curve], colours: dict | None = None, lw: float = 1.6) -> None:
-    """Draw continued bifurcation curves on a matplotlib axes, the continued parameter across and
+def draw_curves(
+    ax: Any, curves: Sequence[Curve] | xarray.Dataset, colours: dict | None = None, lw: float = 1.6
+) -> None:
+    """Draw continued bifurcation curves (`Curve`s, or a curves file's Dataset) on a matplotlib axes, the continued parameter across and
     the free one up, so that they lie over a map of the same plane (`chaos_map`'s, transposed as
     `pcolormesh(kp, kv, values.T)` draws it).
 
@@ -704,9 +776,9 @@ def draw_curves(ax: Any, curves: Sequence[Curve], colours: dict | None = None, l
     >>> fig, ax = plt.subplots()  # doctest: +SKIP
     >>> draw_curves(ax, bifurcation_curves("pd", branches, "Kp", (30, 80)))  # doctest: +SKIP
     """
-    from .runtime import curves as files
+    from .runtime.plots import curves as drawing
 
-    files.draw(ax, list(curves), colours, lw)
+    drawing.draw_on(ax, curves if hasattr(curves, "data_vars") else list(curves), colours, lw)
 
 
 def _span(span) -> tuple[float, float]:
@@ -764,10 +836,12 @@ def bifurcation_diagram(
     png = None if out is None else out.with_suffix(".png")
 
     def plot(ds, files):  # called only where the files are written (out given)
-        from .runtime import diagrams
+        from .runtime import plots
+        from .runtime.branches import to_dataset
 
+        over = to_dataset(list(branches), model, {}) if branches else None
         if png is not None:
-            files.add(png, lambda tmp: diagrams.plot(ds, model, tmp, state, branches or None))
+            files.add(png, lambda tmp: plots.save(plots.diagram.draw(ds, state, over), tmp))
 
     return run(
         job,

@@ -284,20 +284,17 @@ def cmd_coefficients(args) -> int:
 PLOT_SAMPLES = 2001  # points per curve in `slowflow --plot`
 
 
-def _check_plot(path: Path | None):
+def _check_plot(path: Path | None, flag: str = "--plot"):
     """A --plot path whose folder exists and whose suffix names a format matplotlib writes, before any work."""
     if path is None:
         return
-    if not path.parent.is_dir():
-        raise UsageError(f"--plot {path}: the folder {path.parent} does not exist")
-    from matplotlib.backend_bases import FigureCanvasBase
+    from .base.errors import OutputError
+    from .runtime.plots.style import image_path
 
-    formats = FigureCanvasBase.get_supported_filetypes()
-    if path.suffix[1:].lower() not in formats:
-        raise UsageError(
-            f"--plot {path}: the format {path.suffix[1:]!r} is not one matplotlib writes; end the name in "
-            + ", ".join(f".{f}" for f in sorted(formats))
-        )
+    try:
+        image_path(path)
+    except OutputError as exc:
+        raise UsageError(f"{flag} {exc}") from None
 
 
 def slowflow_figure(model, traj):
@@ -416,81 +413,48 @@ def cmd_fixedpoints(args) -> int:
 
 
 def cmd_trajectory(args) -> int:
-    """One run of the full equations: printed or JSON samples, and with --plot a time series, a phase
-    portrait and (for a forced system) the stroboscopic Poincare section."""
+    """One run of the full equations: printed or JSON samples, with --out its NetCDF and with
+    --plot a time series, a phase portrait and (for a forced system) the stroboscopic section."""
     import numpy as np
 
     from . import api
 
     _check_plot(args.plot)
-    if not (args.t_end > 0 and args.samples >= 2 and 0 <= args.transient < args.t_end):
+    out = None if args.out is None else api.output_file(args.out, ".nc")
+    if not (args.t_end > 0 and args.samples >= 2 and 0 <= args.transient < args.t_end and args.section_periods >= 1):
         raise UsageError(
-            f"need --t-end > 0, --samples >= 2 and 0 <= --transient < --t-end, got {args.t_end}, "
-            f"{args.samples}, {args.transient}"
+            f"need --t-end > 0, --samples >= 2, 0 <= --transient < --t-end and --section-periods >= 1, got "
+            f"{args.t_end}, {args.samples}, {args.transient}, {args.section_periods}"
         )
     model = _model(args)
     for s in args.phase or ():
         if s not in model.states:
             raise UsageError(f"--phase: {s!r} is not a state of `{model.name}`; its states: {', '.join(model.states)}")
     params = _params(args)
-    times = np.linspace(0.0, args.t_end, args.samples)
-    traj = api.trajectory(model, times, params, args.start, **_given(args, args.settings))
-    T = model.period(model.constants(params))
+    settings = _given(args, args.settings)
+    traj = api.trajectory(model, np.linspace(0.0, args.t_end, args.samples), params, args.start, **settings)
     strobe = None
-    if T is not None:
-        kt = T * np.arange(int(np.ceil(args.transient / T)), int(args.t_end / T) + 1)
-        if kt.size >= 1:  # the section's times after the start (the start itself where it is one of them)
-            at = kt if kt[0] == 0 else np.concatenate([[0.0], kt])
-            st = api.trajectory(model, at, params, args.start, **_given(args, args.settings))
-            strobe = st.y[len(at) - len(kt) :]
+    if model.period(model.constants(params)) is not None:
+        strobe = api.poincare_section(model, params, args.start, args.section_periods, args.transient, **settings)
     if args.json:
         d = traj.to_dict()
-        d["strobe"] = None if strobe is None else strobe.tolist()
+        d["strobe"] = None if strobe is None else strobe.y.tolist()
         print_json(d, indent=1)
     else:
         print(f"system {model.name}: status {traj.status} ({traj.message})")
         print("  " + " ".join(f"{h:>12}" for h in [model.manifest["time"], *model.state_labels]))
-        step = max(1, len(times) // 20)
-        for t, row in zip(times[::step], traj.y[::step]):
+        step = max(1, len(traj.t) // 20)
+        for t, row in zip(traj.t[::step], traj.y[::step]):
             print("  " + " ".join(f"{v:>12.6g}" for v in (t, *row)))
+    ds = traj.to_xarray(strobe, args.transient)
+    if out is not None:
+        ds.attrs["history"] = " ".join(["robochaos", *args.argv])
+        ds.to_netcdf(out, engine="scipy")
+        _wrote(out)
     if args.plot:
-        _plot_trajectory(model, traj, strobe, args)
+        api.plot(ds, args.plot, phase=tuple(args.phase) if args.phase else None)
         _wrote(args.plot)
     return 0 if traj.status == "ok" else 1
-
-
-def _plot_trajectory(model, traj, strobe, args):
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    i, j = (model.states.index(s) for s in args.phase) if args.phase else (0, min(model.n - 1, model.n // 2))
-    keep = traj.t >= args.transient
-    labels = model.state_labels
-    fig, axes = plt.subplots(1, 3, figsize=(14, 4.2), layout="constrained")
-    for k, lab in enumerate(labels):
-        axes[0].plot(traj.t, traj.y[:, k], lw=0.7, label=lab)
-    axes[0].axvline(args.transient, color="0.6", lw=0.6)
-    axes[0].set_xlabel(model.manifest["time"])
-    axes[0].set_title("time series (the transient left of the grey line)", fontsize=9)
-    axes[0].legend(fontsize=7)
-    axes[1].plot(traj.y[keep, i], traj.y[keep, j], lw=0.5)
-    axes[1].set_xlabel(labels[i])
-    axes[1].set_ylabel(labels[j])
-    axes[1].set_title("phase portrait after the transient", fontsize=9)
-    if strobe is not None and len(strobe):
-        axes[2].plot(strobe[:, i], strobe[:, j], ".", ms=2.5, color="k")
-        axes[2].set_title(f"stroboscopic Poincaré section: once per forcing period ({len(strobe)} points)", fontsize=9)
-    else:
-        axes[2].text(0.5, 0.5, "no forcing period declared:\nno stroboscopic section", ha="center", va="center")
-        axes[2].set_axis_off()
-    axes[2].set_xlabel(labels[i])
-    axes[2].set_ylabel(labels[j])
-    params = ", ".join(f"{k} = {v:g}" for k, v in _params(args).items())
-    fig.suptitle(f"{model.name}{': ' + params if params else ''}: {traj.status}", fontsize=10)
-    fig.savefig(args.plot, dpi=150)
-    plt.close(fig)
 
 
 def format_orbit(o) -> str:
@@ -539,9 +503,15 @@ def cmd_orbit(args) -> int:
     """Periodic orbits by shooting, with their Floquet multipliers."""
     from . import api
 
+    _check_plot(args.plot)
+    out = None if args.out is None else api.output_file(args.out, ".nc")
     model = _model(args)
     settings = {**_given(args, args.settings), **_given(args, ("period_multiple",))}
     search = _given(args, ("random", "radius"))
+    if search and (out or args.plot):
+        raise UsageError(
+            "--out and --plot take one orbit: leave out --random and --radius, or start from one of those found"
+        )
     if search:
         found = api.orbits(model, _params(args), (args.start,), **search, **settings)
         if args.json:
@@ -558,6 +528,15 @@ def cmd_orbit(args) -> int:
         print_json(o.to_dict())
     else:
         print(format_orbit(o))
+    if o.ok and (out or args.plot):
+        ds = o.to_xarray(api.orbit_path(model, o))
+        if out is not None:
+            ds.attrs["history"] = " ".join(["robochaos", *args.argv])
+            ds.to_netcdf(out, engine="scipy")
+            _wrote(out)
+        if args.plot:
+            api.plot(ds, args.plot)
+            _wrote(args.plot)
     return 0 if o.ok else (2 if o.status in ("no_period", "invalid_multiple") else 1)
 
 
@@ -930,6 +909,7 @@ def cmd_map(args) -> int:
     """A chaos map over 1 to 4 parameters of any system: slow flow, full equations or both."""
     from . import api
 
+    _check_plot(args.plot)
     system = _system(args)
     builtin = args.system is None
     method = args.method or ("both" if builtin else "full")
@@ -964,6 +944,42 @@ def cmd_map(args) -> int:
             counts = {name: int((cls == k).sum()) for k, name in enumerate(names)}
             print(f"{what}: " + ", ".join(f"{n} {v}" for n, v in counts.items() if v))
     print(f"wrote {out}, {out.with_suffix('.csv')}, {out.with_suffix('.meta.json')}")
+    if args.plot:
+        api.plot(ds, args.plot)
+        _wrote(args.plot)
+    return 0
+
+
+def cmd_plot(args) -> int:
+    """A picture of a result file (map, diagram, continuation, curves, trajectory, orbit)."""
+    from . import api
+
+    target = args.out or args.file.with_suffix(".png")
+    _check_plot(target, "--out")
+    options: dict = {}
+    if args.var:
+        options["variables"] = args.var
+    if args.sel:
+        options["select"] = {n: _number(v) for n, v in (api.parse_assignment(a) for a in args.sel)}
+    if args.state:
+        options["state"] = args.state
+    if args.phase:
+        options["phase"] = tuple(args.phase)
+    from .runtime import plots
+
+    if args.over:
+        options["branches"] = plots.open_result(args.over)
+
+    ds = plots.open_result(args.file)
+    kind = plots.kind_of(ds)
+    allowed = set(inspect.signature(plots.DRAWERS[kind]).parameters) - {"ds"}
+    extra = sorted(
+        f"--{ {'variables': 'var', 'select': 'sel', 'branches': 'over'}.get(o, o) }" for o in set(options) - allowed
+    )
+    if extra:
+        raise UsageError(f"{args.file} holds a {kind}: {', '.join(extra)} do not apply to it")
+    api.plot(ds, target, **options)
+    _wrote(target)
     return 0
 
 
@@ -1132,6 +1148,12 @@ def parser() -> argparse.ArgumentParser:
     )
     mp.add_argument("--fresh", action="store_true", help="discard finished points of an earlier run of this output")
     mp.add_argument("--quiet", action="store_true", help="no progress line")
+    mp.add_argument(
+        "--plot",
+        type=Path,
+        help="also draw the map (PNG, PDF, SVG): each method's classes in a legend and its largest exponent; "
+        "`robochaos plot FILE` draws a written map again",
+    )
     mp.set_defaults(
         settings=_settings_group(
             mp,
@@ -1163,7 +1185,15 @@ def parser() -> argparse.ArgumentParser:
         metavar=("X", "Y"),
         help="the two states of the phase portrait and the section (default the first and the one n/2 after it)",
     )
-    tr.add_argument("--plot", type=Path, help="write the three panels as a PNG")
+    tr.add_argument(
+        "--section-periods",
+        type=int,
+        default=500,
+        help="forcing periods in the stroboscopic section, from the transient on (a run of its own, "
+        "past --t-end where needed); default %(default)s",
+    )
+    tr.add_argument("--plot", type=Path, help="write the three panels (PNG, PDF, SVG)")
+    tr.add_argument("--out", type=Path, help="write the run and its section as NetCDF (.nc; `robochaos plot` draws it)")
     tr.add_argument("--json", action="store_true", help="print the samples (and the section) as JSON")
     tr.set_defaults(func=cmd_trajectory)
 
@@ -1192,6 +1222,10 @@ def parser() -> argparse.ArgumentParser:
     )
     o.set_defaults(settings=_settings_group(o, "shooting", {"": api.OrbitSettings}))
     o.add_argument("--json", action="store_true", help="print as JSON")
+    o.add_argument(
+        "--out", type=Path, help="write the orbit (its path over one period, multipliers, harmonics) as NetCDF (.nc)"
+    )
+    o.add_argument("--plot", type=Path, help="draw the orbit (PNG, PDF, SVG): path, multipliers, harmonics")
     o.set_defaults(func=cmd_orbit)
 
     at = sub.add_parser("attractors", help="every attractor at one parameter point, with basin fractions")
@@ -1304,6 +1338,20 @@ def parser() -> argparse.ArgumentParser:
     a = sub.add_parser("audit", help="audit the paper's appendix formulas against the derivation (out/audit.md)")
     a.add_argument("--out", type=Path, default=Path("out"), help="output folder; default %(default)s")
     a.set_defaults(func=cmd_audit)
+
+    pl = sub.add_parser(
+        "plot", help="draw a result file: a map, diagram, continuation, curves, trajectory or orbit (.nc)"
+    )
+    pl.add_argument("file", type=Path, help="a NetCDF file robochaos wrote")
+    pl.add_argument("--out", type=Path, help="the image (PNG, PDF, SVG); default the file's name with .png")
+    pl.add_argument("--var", action="append", default=[], help="a map's variable to draw, repeatable; default each "
+                    "method's class and largest exponent")  # fmt: skip
+    pl.add_argument("--sel", action="append", default=[], metavar="AXIS=VALUE",
+                    help="a map's axis past the second held at its value nearest VALUE (default its first)")  # fmt: skip
+    pl.add_argument("--state", help="the state drawn (a diagram's samples, a continuation's amplitude)")
+    pl.add_argument("--phase", nargs=2, metavar=("X", "Y"), help="a trajectory's or an orbit's two states")
+    pl.add_argument("--over", type=Path, help="a continuation file (.nc) to lay over a diagram")
+    pl.set_defaults(func=cmd_plot)
 
     f = sub.add_parser("figures", help="the paper's figures and tables into a folder (the main job)")
     f.add_argument("--out", type=Path, default=Path("out"), help="output folder; default %(default)s")

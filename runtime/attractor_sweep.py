@@ -104,7 +104,7 @@ class AttractorSweep:
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
 
-        from .diagrams import strobe_samples
+        from .plots.diagram import strobe_samples
 
         names = self.censuses[0].state_names
         j = names.index(state or names[0])

@@ -101,6 +101,17 @@ def to_dataset(branches: list, model, settings: dict, command: str = "") -> xr.D
         np.array([e.value for _, e in events], dtype=float),
         {"long_name": f"{b0.parameter} at the bifurcation", "units": p.get("units") or "1"},
     )
+    data["event_point"] = (
+        "event",
+        np.array([e.index for _, e in events], dtype=np.int32),
+        {"long_name": "the point of its branch after which it lies (counted within the branch)", "units": "1"},
+    )
+    for i, (s, lab) in enumerate(zip(model.states, labels)):
+        data[f"event_state_{s}"] = (
+            "event",
+            np.array([e.state[i] for _, e in events], dtype=float),
+            {"long_name": f"{lab} at the bifurcation", "units": model.units.get(s, "1")},
+        )
     data["event_accuracy"] = (
         "event",
         np.array([e.accuracy for _, e in events], dtype=float),
@@ -132,6 +143,8 @@ def to_dataset(branches: list, model, settings: dict, command: str = "") -> xr.D
     )
     attrs = {
         "title": f"robochaos continuation: {model.name}, {b0.kind} branches in {b0.parameter}",
+        "robochaos_result": "continuation",
+        "kind": b0.kind,
         "Conventions": "CF-1.8",
         "institution": "robochaos",
         "system": model.name,
@@ -172,6 +185,8 @@ def i_of(branches, b) -> int:
 def write(branches: list, model, settings: dict, out: Path, command: str = "", plot_state: str | None = None) -> list:
     """`out` (.nc), out.csv (points), out.events.csv, out.png and out.meta.json (the settings,
     versions and each file's sha256), written as one set (runtime/fileset.py); the paths."""
+    from . import plots
+
     out = Path(out)
     ds = to_dataset(branches, model, settings, command)
     names = [v for v in ds.data_vars if ds[v].dims == ("point",)]
@@ -203,54 +218,10 @@ def write(branches: list, model, settings: dict, out: Path, command: str = "", p
         files.add(out, netcdf(ds))
         files.add(out.with_suffix(".csv"), csv_rows(rows))
         files.add(out.with_suffix(".events.csv"), csv_rows(ev))
-        files.add(out.with_suffix(".png"), lambda tmp: plot(branches, model, tmp, plot_state))
+        files.add(out.with_suffix(".png"), lambda tmp: plots.save(plots.branches.draw(ds, plot_state), tmp))
         files.record(out.with_suffix(".meta.json"), meta)
     return files.paths
 
 
 def cell(v):
     return repr(float(v)) if isinstance(v, (float, np.floating)) else int(v) if isinstance(v, (np.integer, int)) else v
-
-
-def plot(branches: list, model, path: Path, state: str | None = None):
-    """Amplitude of one state (default the first) against the parameter."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    i = 0 if state is None else model.states.index(state)
-    label = model.state_labels[i]
-    fig, ax = plt.subplots(figsize=(7, 4.2))
-    seen = set()
-    for k, b in enumerate(branches):
-        x = np.array(b.values)
-        y = np.array([a[i] for a in b.amplitude])
-        st = np.array(b.stable, dtype=bool)
-        colour = f"C{k % 10}"
-        for mask, style in ((st, "-"), (~st, "--")):
-            yy = np.where(mask, y, np.nan)
-            ax.plot(
-                x,
-                yy,
-                style,
-                color=colour,
-                lw=1.4,
-                label=f"branch {k}: period {b.period_multiple}" if style == "-" and b.kind == "orbit" else None,
-            )
-        for e in b.events:
-            m, name = MARKERS[e.kind]
-            j = min(max(e.index, 0), len(y) - 1)
-            ax.plot([e.value], [y[j]], m, color="k", ms=7, mfc="none", label=None if name in seen else name)
-            seen.add(name)
-    p = model.parameter(branches[0].parameter)
-    ax.set_xlabel(f"{branches[0].parameter}" + (f" ({p['units']})" if p.get("units") not in (None, "", "1") else ""))
-    ax.set_ylabel(f"max |{label}|" + (" over the orbit" if branches[0].kind in ("orbit", "cycle") else ""))
-    ax.set_title(
-        f"{model.name}: {branches[0].kind.replace('_', ' ')} branches (solid stable, dashed unstable)", fontsize=10
-    )
-    if ax.get_legend_handles_labels()[0]:
-        ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=150, format="png")
-    plt.close(fig)

@@ -135,6 +135,7 @@ def to_dataset(curves: list, model, settings: dict, command: str = "") -> xr.Dat
     )
     attrs = {
         "title": f"robochaos bifurcation curves: {model.name} in ({c0.parameter}, {c0.free})",
+        "robochaos_result": "curves",
         "Conventions": "CF-1.8",
         "institution": "robochaos",
         "system": model.name,
@@ -152,6 +153,8 @@ def to_dataset(curves: list, model, settings: dict, command: str = "") -> xr.Dat
 def write(curves: list, model, settings: dict, out: Path, command: str = "") -> list:
     """`out` (.nc), out.csv (the points), out.events.csv (the codimension-2 points), out.png and
     out.meta.json, written as one set; the paths."""
+    from . import plots
+
     out = Path(out)
     ds = to_dataset(curves, model, settings, command)
     names = [v for v in ds.data_vars if ds[v].dims == ("point",)]
@@ -175,63 +178,6 @@ def write(curves: list, model, settings: dict, out: Path, command: str = "") -> 
         files.add(out, netcdf(ds))
         files.add(out.with_suffix(".csv"), csv_rows(rows))
         files.add(out.with_suffix(".events.csv"), csv_rows(ev))
-        files.add(out.with_suffix(".png"), lambda tmp: plot(curves, model, tmp))
+        files.add(out.with_suffix(".png"), lambda tmp: plots.save(plots.curves.draw(ds), tmp))
         files.record(out.with_suffix(".meta.json"), meta)
     return files.paths
-
-
-def draw(ax, curves: list, colours: dict | None = None, lw: float = 1.6):
-    """The curves on `ax`, the continued parameter across and the free one up (so they can be drawn
-    over a map of the same plane), each kind in a colour of its own (`colours`, by kind, over
-    matplotlib's cycle), solid where the other multipliers are inside the unit circle, the events
-    they started from marked."""
-    colours = {**{kind: f"C{i + 1}" for i, kind in enumerate(LABELS)}, **(colours or {})}
-    seen = set()
-    for c in curves:
-        x, y = np.array(c.values), np.array(c.free_values)
-        st = np.array(c.stable, dtype=bool)
-        for mask, style in ((st, "-"), (~st, "--")):
-            label = f"{LABELS[c.kind]}, period {c.period_multiple}" if style == "-" else None
-            ax.plot(
-                x,
-                np.where(mask, y, np.nan),
-                style,
-                color=colours[c.kind],
-                lw=lw,
-                label=None if label in seen else label,
-            )
-            seen.add(label)
-        ax.plot([c.origin[c.parameter]], [c.origin[c.free]], "o", color="k", ms=4, mfc="none")
-        for e in c.events:
-            marker, name = CODIM2[e["kind"]]
-            ax.plot([e[c.parameter]], [e[c.free]], marker, color="k", ms=7, label=None if name in seen else name)
-            seen.add(name)
-
-
-def plot(curves: list, model, path: Path):
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    c0 = curves[0]
-    fig, ax = plt.subplots(figsize=(7, 4.6))
-    draw(ax, curves)
-
-    def label(name):
-        u = model.parameter(name).get("units")
-        return name + (f" ({u})" if u not in (None, "", "1") else "")
-
-    ax.set_xlabel(label(c0.parameter))
-    ax.set_ylabel(label(c0.free))
-    ax.set_title(
-        f"{model.name}: bifurcation curves (solid: the orbit or fixed point stable but for the critical "
-        "multiplier or eigenvalues; o: the event each started from)",
-        fontsize=9,
-        wrap=True,
-    )
-    if ax.get_legend_handles_labels()[0]:
-        ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=150, format="png")
-    plt.close(fig)

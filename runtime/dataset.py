@@ -128,6 +128,7 @@ def to_dataset(sweep, data: dict, meta: dict) -> xr.Dataset:
         )
     attrs = {
         "title": f"robochaos chaos map: {sweep.system_name}, method {sweep.method}",
+        "robochaos_result": "map",
         "Conventions": "CF-1.8",
         "institution": "robochaos",
         "source": f"robochaos map (runtime/sweep.py): {meta['systems_text']}",

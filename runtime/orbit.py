@@ -14,6 +14,7 @@ An orbit that cannot be found is a status with its reason, never an exception.
 from __future__ import annotations
 
 import functools
+import json
 import math
 from dataclasses import dataclass, field
 from typing import ClassVar
@@ -108,6 +109,71 @@ class PeriodicOrbit:
     @property
     def moduli(self) -> np.ndarray:
         return np.abs(self.multipliers)
+
+    def to_xarray(self, path=None):
+        """The orbit as a CF Dataset: its state at t0, multipliers (`multiplier`, `part`),
+        harmonic amplitudes (`state`, `harmonic`) and, where given, its `path` over one period
+        (a Trajectory from t0, along `time`); the scalars as attributes."""
+        import xarray as xr
+
+        from ..base.provenance import versions
+
+        units = dict(getattr(path, "units", {}) or {})
+        names = list(path.states) if path is not None else list(self.state_labels)
+        state_units = [units.get(s, "1") for s in names]
+        data = {
+            "state_at_t0": (
+                "state",
+                self.state[: len(names)],
+                {"long_name": f"the state at t0 = {self.t0:g}", "units": "1"},
+            ),
+            "multipliers": (
+                ("multiplier", "part"),
+                np.column_stack([self.multipliers.real, self.multipliers.imag])
+                if self.multipliers.size
+                else np.zeros((0, 2)),
+                {"long_name": "Floquet multipliers, largest modulus first", "units": "1"},
+            ),
+        }
+        if self.harmonics.size:
+            data["harmonics"] = (
+                ("state", "harmonic"),
+                self.harmonics,
+                {"long_name": "amplitude at j/k of the forcing frequency", "units": "1"},
+            )
+        coords = {
+            "state": (
+                "state",
+                names,
+                {
+                    "long_name": "state",
+                    "units": "1",
+                    "labels": json.dumps(list(self.state_labels)),
+                    "state_units": json.dumps(state_units),
+                },
+            ),
+            "part": ("part", ["re", "im"]),
+        }
+        if path is not None:
+            coords["time"] = ("time", path.t, {"long_name": path.time, "units": units.get(path.time, "1")})
+            for i, s in enumerate(names):
+                data[f"path_{s}"] = (
+                    "time",
+                    path.y[:, i],
+                    {"long_name": f"{self.state_labels[i]} over one period", "units": state_units[i]},
+                )
+        scalars = {k: v for k, v in self.to_dict().items() if isinstance(v, (str, int, float)) and v is not None}
+        attrs = {
+            "title": f"robochaos periodic orbit: {self.system}",
+            "robochaos_result": "orbit",
+            "Conventions": "CF-1.8",
+            **{k: (int(v) if isinstance(v, bool) else v) for k, v in scalars.items()},
+            "parameters": json.dumps(self.parameters),
+            "symmetric": "unknown" if self.symmetric is None else "yes" if self.symmetric else "no",
+            "trivial": -1 if self.trivial is None else int(self.trivial),
+            "versions": json.dumps(versions()),
+        }
+        return xr.Dataset(data, coords=coords, attrs=attrs)
 
     def to_dict(self) -> dict:
         """JSON-ready: complex numbers as [re, im]."""

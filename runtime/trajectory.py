@@ -3,7 +3,8 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import json
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -24,6 +25,47 @@ class Trajectory:
     status: str
     message: str
     parameters: dict
+    time: str = "t"  # the model's time's name
+    units: dict = field(default_factory=dict)  # the time's and states' units, where declared
+
+    def to_xarray(self, section: Trajectory | None = None, transient: float = 0.0):
+        """The run as a CF Dataset along `time`, one variable per state, and where given the
+        stroboscopic `section` (a Trajectory sampled once per forcing period) along
+        `section_time`; `transient` marks where the plot's phase portrait begins."""
+        import xarray as xr
+
+        from ..base.provenance import versions
+
+        unit = lambda name: self.units.get(name, "1")  # noqa: E731
+        data = {
+            s: ("time", self.y[:, i], {"long_name": lab, "units": unit(s)})
+            for i, (s, lab) in enumerate(zip(self.states, self.state_labels))
+        }
+        coords = {"time": ("time", self.t, {"long_name": self.time, "units": unit(self.time)})}
+        if section is not None:
+            coords["section_time"] = (
+                "section_time",
+                section.t,
+                {"long_name": f"{self.time} once per forcing period", "units": unit(self.time)},
+            )
+            for i, (s, lab) in enumerate(zip(self.states, self.state_labels)):
+                data[f"section_{s}"] = (
+                    "section_time",
+                    section.y[:, i],
+                    {"long_name": f"{lab} once per forcing period", "units": unit(s)},
+                )
+        attrs = {
+            "title": f"robochaos trajectory: {self.system}",
+            "robochaos_result": "trajectory",
+            "Conventions": "CF-1.8",
+            "system": self.system,
+            "status": self.status,
+            "message": self.message,
+            "parameters": json.dumps(self.parameters),
+            "transient": float(transient),
+            "versions": json.dumps(versions()),
+        }
+        return xr.Dataset(data, coords=coords, attrs=attrs)
 
     def to_dict(self) -> dict:
         return {
@@ -58,4 +100,6 @@ def trajectory(model: Model, times, params: dict | None = None, start="rest", **
         name,
         message,
         dict(zip(model.parameter_names, model.parameter_vector(params).tolist())),
+        model.manifest["time"],
+        dict(model.units),
     )

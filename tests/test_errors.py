@@ -170,11 +170,28 @@ def test_a_trajectory_without_a_transient_has_its_section(capsys):
     """--transient 0 samples the section from t = 0 (it was refused: the start time twice)."""
     import json
 
-    code = main(["trajectory", "--Kp", "54", "--Kv", "4", "--transient", "0", "--t-end", "30", "--json"])
+    code = main(
+        [
+            "trajectory",
+            "--Kp",
+            "54",
+            "--Kv",
+            "4",
+            "--transient",
+            "0",
+            "--t-end",
+            "30",
+            "--section-periods",
+            "7",
+            "--json",
+        ]
+    )
     out, _ = capsys.readouterr()
     res = json.loads(out)
-    T = 2 * np.pi  # tau = Omega t: the forcing period is 2 pi in tau
-    assert code == 0 and len(res["strobe"]) == int(30 / T) + 1 and res["strobe"][0] == [0.0] * 4
+    assert code == 0 and len(res["strobe"]) == 7 and res["strobe"][0] == [0.0] * 4
+    T = 2 * np.pi  # tau = Omega t: the forcing period is 2 pi in tau; the section against the run at 6 T
+    run = robochaos.trajectory("pd", np.array([0.0, 6 * T]), {"Kp": 54, "Kv": 4})
+    np.testing.assert_allclose(res["strobe"][6], run.y[1], rtol=1e-6, atol=1e-6)
 
 
 def test_the_default_thread_count_is_the_cores_the_process_may_use(monkeypatch):

@@ -437,7 +437,7 @@ def _file_set(out):
 
 
 def test_a_continuation_writes_its_files_as_one_set(tmp_path, monkeypatch):
-    from robochaos.runtime import branches as files
+    from robochaos.runtime.plots import branches as drawing
 
     out = tmp_path / "new" / "folder" / "c.nc"  # made before the work
     robochaos.continuation("pd", "Kv", (4.0, 3.9), {"Kp": 54}, out=out)
@@ -450,14 +450,14 @@ def test_a_continuation_writes_its_files_as_one_set(tmp_path, monkeypatch):
     def interrupted(*args, **kwargs):
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(files, "plot", interrupted)  # an interruption while the set is written
+    monkeypatch.setattr(drawing, "draw", interrupted)  # an interruption while the set is written
     with pytest.raises(KeyboardInterrupt):
         robochaos.continuation("pd", "Kv", (4.0, 3.8), {"Kp": 54}, out=out)
     assert _file_set(out) == first  # the earlier set whole, no temporary left
 
 
 def test_a_diagram_writes_its_plot_in_the_maps_set(tmp_path, monkeypatch):
-    from robochaos.runtime import diagrams
+    from robochaos.runtime.plots import diagram
 
     out = tmp_path / "d.nc"
     robochaos.bifurcation_diagram("pd", "Kv", "4:3:3", {"Kp": 54}, out=out)
@@ -468,7 +468,7 @@ def test_a_diagram_writes_its_plot_in_the_maps_set(tmp_path, monkeypatch):
     def interrupted(*args, **kwargs):
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(diagrams, "plot", interrupted)
+    monkeypatch.setattr(diagram, "draw", interrupted)
     with pytest.raises(KeyboardInterrupt):
         robochaos.bifurcation_diagram("pd", "Kv", "4:3:3", {"Kp": 54}, out=out, fresh=True)
     assert _file_set(out) == first

@@ -243,7 +243,7 @@ def test_the_stroboscopic_samples_are_the_orbits_and_the_diagram_command(tmp_pat
     """Past the transient the samples of a stable period-1 point all equal the shooting orbit's state
     at t0; past the first period doubling they alternate between the period-2 orbit's two states."""
     ds = robochaos.bifurcation_diagram("pd", "Kv", [2.49, 4.0], {"Kp": 54})
-    from robochaos.runtime.diagrams import strobe_samples
+    from robochaos.runtime.plots.diagram import strobe_samples
 
     S = {s: strobe_samples(ds, s) for s in ("theta1", "theta2", "dtheta1", "dtheta2")}
     one = robochaos.orbit("pd", {"Kp": 54, "Kv": 4.0})
@@ -282,6 +282,8 @@ def test_the_trajectory_command_plots_and_its_section_is_the_orbit(tmp_path, cap
                 "1000",
                 "--samples",
                 "301",
+                "--section-periods",
+                "40",
                 "--json",
                 "--plot",
                 str(png),
@@ -291,7 +293,7 @@ def test_the_trajectory_command_plots_and_its_section_is_the_orbit(tmp_path, cap
     )
     out = json.loads(capsys.readouterr().out)
     section = np.array(out["strobe"])
-    assert len(section) == math.floor(1500 / (2 * math.pi)) - math.ceil(1000 / (2 * math.pi)) + 1
+    assert len(section) == 40
     np.testing.assert_allclose(
         section, np.tile(robochaos.orbit("pd", {"Kp": 54, "Kv": 4}).state, (len(section), 1)), atol=1e-5
     )

@@ -1,0 +1,170 @@
+"""What every plot of a result file shares: a matplotlib Figure of its own (no pyplot state, so
+plots may be drawn on threads), axis labels with the file's units, and categorical classes (CF
+flag variables) drawn in fixed colours with a legend, never as a colour bar."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+DPI = 150
+# a class keeps its colour on every plot: stable greens and blues, chaos red, the rest apart
+CLASS_COLOURS = {
+    "stable_routh_hurwitz": "#1b7837",
+    "stable_lyapunov": "#5aae61",
+    "stable": "#5aae61",
+    "chaotic": "#d7301f",
+    "transient_chaos": "#fc8d59",
+    "quasiperiodic": "#8856a7",
+    "marginal": "#fee08b",
+    "unstable_equilibrium": "#4575b4",
+    "unstable_real_positive": "#4575b4",
+    "unstable_real_negative": "#f46d43",
+    "unstable_complex": "#8856a7",
+    "boundary": "#fee08b",
+    "periodic": "#5aae61",
+    "none": "#f0f0f0",
+    "absent": "#f0f0f0",
+    "not_found": "#bdbdbd",
+    "failed": "#252525",
+    "ok": "#5aae61",
+    "unbounded": "#4575b4",
+    "not_converged": "#fc8d59",
+}
+SPARE = ("#66c2a5", "#e78ac3", "#a6d854", "#ffd92f", "#e5c494", "#8da0cb", "#b3b3b3")
+
+
+def title(ax, text: str, width: int = 64) -> None:
+    """A panel's title, wrapped to fit its width."""
+    import textwrap
+
+    ax.set_title(textwrap.fill(str(text), width), fontsize=8)
+
+
+def figure(panels: int, width: float = 5.2, height: float = 4.2, columns: int = 2):
+    """A Figure of `panels` axes in rows of at most `columns`, and the axes, in reading order."""
+    from matplotlib.figure import Figure
+
+    cols = min(columns, panels)
+    rows = -(-panels // cols)
+    fig = Figure(figsize=(width * cols, height * rows), layout="constrained")
+    axes = fig.subplots(rows, cols, squeeze=False).ravel()
+    for ax in axes[panels:]:
+        ax.set_axis_off()
+    return fig, list(axes[:panels])
+
+
+def label(da, name: str | None = None) -> str:
+    """`long_name [units]` of a variable or coordinate (its name where it has no long name; no
+    brackets for dimensionless "1")."""
+    text = da.attrs.get("long_name") or name or da.name
+    units = da.attrs.get("units", "1")
+    return f"{text} [{units}]" if units not in ("", "1", None) else str(text)
+
+
+def short(da, name: str) -> str:
+    """The name and units alone, for an axis: `Kp [N m/rad]`."""
+    units = da.attrs.get("units", "1")
+    return f"{name} [{units}]" if units not in ("", "1", None) else name
+
+
+def is_flags(da) -> bool:
+    return "flag_meanings" in da.attrs
+
+
+def flags(da) -> tuple[list[int], list[str]]:
+    """A CF flag variable's values and meanings."""
+    values = da.attrs["flag_values"]
+    values = json.loads(values) if isinstance(values, str) else np.atleast_1d(values).tolist()
+    return [int(v) for v in values], str(da.attrs["flag_meanings"]).split()
+
+
+def colours(meanings) -> list:
+    spare = iter(SPARE * 4)
+    return [CLASS_COLOURS.get(m) or next(spare) for m in meanings]
+
+
+def class_image(ax, x, y, da, xlabel: str, ylabel: str):
+    """A flag variable over two axes (`da` indexed [y, x]), coloured by class, with a legend of
+    the classes present and their counts."""
+    from matplotlib.colors import BoundaryNorm, ListedColormap
+    from matplotlib.patches import Patch
+
+    values, meanings = flags(da)
+    z = np.asarray(da.values)
+    present = [(v, m, c) for v, m, c in zip(values, meanings, colours(meanings)) if np.any(z == v)]
+    if present:
+        index = np.full(z.shape, np.nan)
+        for k, (v, _, _) in enumerate(present):
+            index[z == v] = k
+        cmap = ListedColormap([c for _, _, c in present])
+        norm = BoundaryNorm(np.arange(len(present) + 1) - 0.5, len(present))
+        ax.pcolormesh(x, y, index, cmap=cmap, norm=norm, shading="nearest")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.legend(
+        handles=[Patch(color=c, label=f"{m} ({int(np.sum(z == v))})") for v, m, c in present],
+        fontsize=7,
+        loc="upper center",
+        bbox_to_anchor=(0.5, -0.14),
+        ncols=2,
+        title="class (points)",
+        title_fontsize=7,
+    )
+
+
+def class_strip(ax, x, da, xlabel: str):
+    """A flag variable over one axis: one coloured marker per point at its class's row."""
+    values, meanings = flags(da)
+    z = np.asarray(da.values)
+    rows = [(v, m, c) for v, m, c in zip(values, meanings, colours(meanings)) if np.any(z == v)]
+    for k, (v, m, c) in enumerate(rows):
+        at = z == v
+        ax.plot(np.asarray(x)[at], np.full(int(at.sum()), k), "s", color=c, ms=5, label=f"{m} ({int(at.sum())})")
+    ax.set_yticks(range(len(rows)), [m for _, m, _ in rows], fontsize=7)
+    ax.set_ylim(-0.7, len(rows) - 0.3)
+    ax.set_xlabel(xlabel)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1), borderaxespad=0, title="class (points)")
+
+
+def exponent_norm(values, floor: float = 0.05):
+    """A diverging scale centred at zero, clipped at the largest positive value (at least `floor`),
+    so that chaos shows red while strongly negative values saturate blue."""
+    from matplotlib.colors import TwoSlopeNorm
+
+    v = np.asarray(values, dtype=float)
+    pos = v[np.isfinite(v) & (v > 0)]
+    neg = v[np.isfinite(v) & (v < 0)]
+    top = max(float(pos.max()) if pos.size else 0.0, floor)
+    bottom = min(float(neg.min()) if neg.size else -top, -1e-12)
+    return TwoSlopeNorm(0.0, bottom, top)
+
+
+def image_path(path) -> Path:
+    """`path` as an image to write: its folder exists and its suffix names a format matplotlib
+    writes (an OutputError naming both otherwise), checked before any work."""
+    from matplotlib.backend_bases import FigureCanvasBase
+
+    from ...base.errors import OutputError
+
+    path = Path(path)
+    if not path.parent.is_dir():
+        raise OutputError(f"{path}: the folder {path.parent} does not exist")
+    formats = FigureCanvasBase.get_supported_filetypes()
+    if path.suffix[1:].lower() not in formats:
+        raise OutputError(
+            f"{path}: the format {path.suffix[1:]!r} is not one matplotlib writes; end the name in "
+            + ", ".join(f".{f}" for f in sorted(formats))
+        )
+    return path
+
+
+def save(fig, path) -> None:
+    """`fig` into `path`, in the format its suffix names (PNG where it names none matplotlib
+    writes: a file set's temporary `name.png.<pid>.tmp`)."""
+    from matplotlib.backend_bases import FigureCanvasBase
+
+    suffix = Path(path).suffix[1:].lower()
+    fig.savefig(path, dpi=DPI, format=suffix if suffix in FigureCanvasBase.get_supported_filetypes() else "png")
