@@ -30,6 +30,7 @@ from .runtime.backends import Threads, available_cores, make_backend
 from .runtime.basins import BOX as BASIN_BOX
 from .runtime.basins import Basins
 from .runtime.basins import basins as _basins
+from .runtime.branches import Branches
 from .runtime.continuation import (
     Branch,
     ContinuationSettings,
@@ -41,6 +42,7 @@ from .runtime.continuation import (
 )
 from .runtime.continuation import bifurcation_curves as _bifurcation_curves
 from .runtime.continuation import check as check_continuation
+from .runtime.curves import Curves
 from .runtime.dataset import flat as _flat
 from .runtime.grid import Grid, parse_assignment, parse_axis
 from .runtime.journal import OutputLock
@@ -602,7 +604,7 @@ def continuation(
     out: str | Path | None = None,
     command: str = "",
     **settings: Any,
-) -> list[Branch]:
+) -> Branches:
     """Pseudo-arclength continuation in one parameter, with bifurcations detected and located.
 
     Parameters
@@ -654,27 +656,22 @@ def continuation(
             model = load_slow_flow(system, variant)
             state = None if isinstance(start, str) and start == "rest" else model.start(start, model.constants(params))
             branches = continue_fixed_points(model, parameter, a, b, params, state, **settings)
+        record = {
+            "kind": kind,
+            "span": [a, b],
+            "period_multiple": period_multiple,
+            "start": start
+            if isinstance(start, str)
+            else {"hopf": start.value}
+            if isinstance(start, Event)
+            else list(start),
+            **settings,
+        }
         if out is not None:
             from .runtime import branches as files
 
-            files.write(
-                branches,
-                model,
-                {
-                    "kind": kind,
-                    "span": [a, b],
-                    "period_multiple": period_multiple,
-                    "start": start
-                    if isinstance(start, str)
-                    else {"hopf": start.value}
-                    if isinstance(start, Event)
-                    else list(start),
-                    **settings,
-                },
-                out,
-                command,
-            )
-    return branches
+            files.write(branches, model, record, out, command)
+    return Branches(branches, model, record)
 
 
 def bifurcation_curves(
@@ -691,7 +688,7 @@ def bifurcation_curves(
     progress: bool = False,
     threads: int | None = None,
     **settings: Any,
-) -> list[Curve]:
+) -> Curves:
     """The curves in two parameters of the folds, period doublings, pitchforks and Neimark-Sacker
     points of orbits (or the folds and Hopf points of a slow flow's fixed points) that `continuation` located: each
     event's curve, `parameter` continued from the branch's value to
@@ -745,12 +742,12 @@ def bifurcation_curves(
         curves = _bifurcation_curves(
             model, list(branches), parameter, (a, b), kinds, free, progress=progress, threads=threads, **settings
         )
+        record = {"span": [a, b], "free_span": None if free is None else list(free), "kinds": kinds and list(kinds)}
         if out is not None and curves:
             from .runtime import curves as files
 
-            record = {"span": [a, b], "free_span": None if free is None else list(free), "kinds": kinds and list(kinds)}
             files.write(curves, model, {**record, **settings}, out, command)
-    return curves
+    return Curves(curves, model, {**record, **settings})
 
 
 def thread_count(threads: int | None = None) -> int:

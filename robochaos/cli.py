@@ -893,16 +893,34 @@ def _numeric(*texts) -> bool:
     return True
 
 
-def _map_axes(args, builtin: bool) -> list[tuple[str, str]]:
-    """(name, values text): the robots' spellings in the paper's order, then every --axis in order."""
+def _single(text) -> bool:
+    """A value that names one number (a fixed parameter), not a list or a range (an axis)."""
+    try:
+        _number(str(text))
+    except argparse.ArgumentTypeError:
+        return False
+    return True
+
+
+def _map_axes(args, builtin: bool) -> tuple[list[tuple[str, str]], dict]:
+    """The map's axes (name, values text) and fixed parameters. A robot's spelling (--kp, --kv,
+    --omega, --e) with one value fixes the parameter and one with several is an axis, in the
+    paper's order; then every --axis in order. With no axis, a built-in robot takes the paper's
+    grid over the gains not fixed."""
     from . import api
 
-    axes = list(_once(_spelled(args) + [(*api.parse_assignment(a), f"--axis {a}") for a in args.axis]).items())
+    spelled = _spelled(args)
+    held = _given_params(args) + [t for t in spelled if _single(t[1])]
+    given = [t for t in spelled if not _single(t[1])] + [(*api.parse_assignment(a), f"--axis {a}") for a in args.axis]
+    _once(held + given)  # a name given twice, in any two spellings, is refused naming both
+    fixed, axes = _once(held), list(_once(given).items())
     if not axes:
         if not builtin:
             raise UsageError("give the map's axes: --axis NAME=start:stop:count (1 to 4 parameters of the system)")
-        axes = list(PAPER_GRID)
-    return axes
+        axes = [(n, v) for n, v in PAPER_GRID if n not in fixed]
+        if not axes:
+            raise UsageError("Kp and Kv are both fixed: give an axis (--kp 0:100:51, --axis Omega=1:3:11, ...)")
+    return axes, fixed
 
 
 def cmd_map(args) -> int:
@@ -914,10 +932,11 @@ def cmd_map(args) -> int:
     builtin = args.system is None
     method = args.method or ("both" if builtin else "full")
     settings = _given(args, args.settings)
+    axes, fixed = _map_axes(args, builtin)
     job = api.sweep(
         system,
-        dict(_map_axes(args, builtin)),
-        _once(_given_params(args)),
+        dict(axes),
+        fixed,
         method=method,
         variant=args.variant,
         start=args.start,

@@ -23,6 +23,18 @@ MARKERS = {
 }
 
 
+class Branches(list):
+    """One continuation's branches (a list of `Branch`, branch 0 first) with the model and the
+    settings that made them, so that `to_xarray()` is the Dataset its file holds."""
+
+    def __init__(self, branches=(), model=None, settings: dict | None = None):
+        super().__init__(branches)
+        self.model, self.settings = model, dict(settings or {})
+
+    def to_xarray(self) -> xr.Dataset:
+        return to_dataset(list(self), self.model, self.settings)
+
+
 def to_dataset(branches: list, model, settings: dict, command: str = "") -> xr.Dataset:
     """All branches in one Dataset along `point`, with `branch` numbering them; events along `event`."""
     b0 = branches[0]

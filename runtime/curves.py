@@ -40,6 +40,18 @@ CODIM2 = {  # another multiplier reaching +1 or -1, a complex pair through the u
 }
 
 
+class Curves(list):
+    """One call's bifurcation curves (a list of `Curve`) with the model and the settings that made
+    them, so that `to_xarray()` is the Dataset its file holds."""
+
+    def __init__(self, curves=(), model=None, settings: dict | None = None):
+        super().__init__(curves)
+        self.model, self.settings = model, dict(settings or {})
+
+    def to_xarray(self) -> xr.Dataset:
+        return to_dataset(list(self), self.model, self.settings)
+
+
 def to_dataset(curves: list, model, settings: dict, command: str = "") -> xr.Dataset:
     """All curves in one Dataset along `point`, `curve` numbering them; each curve's kind, origin
     and status along `curve`."""

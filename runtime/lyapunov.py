@@ -44,6 +44,7 @@ Verdicts, the first that holds wins (docs/runtime.md), for `lyap` and the maps a
 
 from __future__ import annotations
 
+import json
 import math
 import platform
 from dataclasses import asdict, dataclass, field
@@ -227,6 +228,66 @@ class LyapunovResult:
                 "and no periodic orbit or equilibrium at the run's end: a torus"
             )
         return "marginal", "neither chaotic nor stable by 3 stderr"
+
+    def to_xarray(self):
+        """The spectrum along `exponent` (per unit of the model's time and per second, with its
+        standard errors), the blocks' largest exponent along `block`, the running exponents along
+        `running_time` where recorded; the verdict, its reason and the settings as attributes."""
+        import xarray as xr
+
+        from ..base.provenance import versions
+
+        k = len(self.exponents)
+        data: dict = {
+            "exponents": (
+                "exponent",
+                np.asarray(self.exponents, float),
+                {"long_name": "Lyapunov exponents per unit of the model's time, largest first", "units": "1"},
+            ),
+            "stderr": (
+                "exponent",
+                np.asarray(self.stderr, float),
+                {"long_name": "standard error over blocks", "units": "1"},
+            ),
+            "exponents_per_second": (
+                "exponent",
+                np.asarray(self.exponents_per_second, float),
+                {"long_name": "Lyapunov exponents per second", "units": "s-1"},
+            ),
+            "blocks": (
+                "block",
+                np.asarray(self.blocks, float),
+                {"long_name": "the largest exponent over each block", "units": "1"},
+            ),
+        }
+        coords = {"exponent": ("exponent", np.arange(1, k + 1), {"long_name": "exponent number", "units": "1"})}
+        if self.running:
+            data["running"] = (
+                ("running_time", "exponent"),
+                np.asarray(self.running, float),
+                {"long_name": "running exponents", "units": "1"},
+            )
+            coords["running_time"] = (
+                "running_time",
+                np.asarray(self.running_t, float),
+                {"long_name": "time", "units": "1"},
+            )
+        attrs = {
+            "title": f"robochaos Lyapunov spectrum: {self.system}",
+            "robochaos_result": "lyapunov",
+            "Conventions": "CF-1.8",
+            "system": self.system,
+            "verdict": self.verdict,
+            "verdict_reason": self.verdict_reason,
+            "status": self.status,
+            "message": self.message,
+            "t_stop": self.t_stop,
+            "time_rate": self.time_rate,
+            "tracking_error": json.dumps(self.tracking_error),
+            "settings": json.dumps(self.settings),
+            "versions": json.dumps(versions()),
+        }
+        return xr.Dataset(data, coords=coords, attrs=attrs)
 
     def to_dict(self, running=False) -> dict:
         d = asdict(self)

@@ -217,3 +217,23 @@ def test_each_command_s_help_gives_the_range_form_it_takes(capsys, command, form
         main([command, "--help"])
     text = " ".join(capsys.readouterr().out.split())
     assert f"--param NAME=VALUE|NAME={form} " in text and (form == "FROM:TO:COUNT") == ("FROM:TO:COUNT" in text)
+
+
+@pytest.mark.parametrize(
+    "argv, axes, fixed",
+    [
+        (["--omega", "2"], {"Kp": "0:100:51", "Kv": "0:20:21"}, {"Omega": "2"}),  # one value: fixed, the paper's grid
+        (["--kp", "54", "--omega", "2"], {"Kv": "0:20:21"}, {"Kp": "54", "Omega": "2"}),
+        (["--kp", "40:60:3", "--kv", "2"], {"Kp": "40:60:3"}, {"Kv": "2"}),
+        (["--omega", "1,2", "--param", "m2=9"], {"Omega": "1,2"}, {"m2": "9"}),
+    ],
+)
+def test_a_robots_spelling_with_one_value_fixes_the_parameter(argv, axes, fixed):
+    """`map --method floquet --omega 2` maps the gains at Omega = 2 (it mapped one point)."""
+    from robochaos.cli import _map_axes, parser
+
+    args = parser().parse_args(["map", *argv])
+    got_axes, got_fixed = _map_axes(args, builtin=True)
+    assert dict(got_axes) == axes and {k: float(v) for k, v in got_fixed.items()} == {
+        k: float(v) for k, v in fixed.items()
+    }

@@ -137,3 +137,18 @@ def test_a_continuation_file_draws_its_branches_and_events(tmp_path):
         assert int(ds.event_branch[j]) == b and ds.event_state_theta1.values[j] == e.state[0]
     with pytest.raises(RobochaosError, match="state 'nope' is not in the file"):
         robochaos.plot(ds, state="nope")
+    mine = branches.to_xarray()  # the returned Branches hold what the file holds
+    assert set(mine.data_vars) == set(ds.data_vars)
+    for v in ds.data_vars:
+        np.testing.assert_array_equal(mine[v].values, ds[v].values)
+    one = branches[1].to_xarray()
+    np.testing.assert_array_equal(one.Kv.values, branches[1].values)
+    assert robochaos.plot(branches).axes[0].get_ylabel() == top.get_ylabel()
+
+
+def test_a_spectrum_as_a_dataset():
+    res = robochaos.lyapunov("pd", {"Kp": 54, "Kv": 4}, t_end=400.0)
+    ds = res.to_xarray()
+    np.testing.assert_array_equal(ds.exponents.values, res.exponents)
+    np.testing.assert_array_equal(ds.blocks.values, res.blocks)
+    assert ds.attrs["verdict"] == res.verdict and ds.sizes["exponent"] == 4

@@ -93,7 +93,15 @@ def check(settings: dict, kind: str = "orbit"):
 
 def _failed(model, name, kind, fixed, k, message) -> Branch:
     return Branch(
-        model.name, name, kind, tuple(model.state_labels), fixed, period_multiple=k, status="failed", message=message
+        model.name,
+        name,
+        kind,
+        tuple(model.state_labels),
+        fixed,
+        period_multiple=k,
+        status="failed",
+        message=message,
+        model=model,
     )
 
 

@@ -156,12 +156,27 @@ class Branch:
     events: list = field(default_factory=list)
     status: str = "ok"
     message: str = ""
+    model: Model | None = field(default=None, repr=False, compare=False)  # for to_xarray's names and units
 
     @classmethod
     def of(cls, problem: BranchProblem) -> Branch:
         """An empty branch of `problem` (its system, parameter, kind, fixed values, period multiple)."""
         model = problem.model
-        return cls(model.name, problem.name, problem.kind, tuple(model.state_labels), dict(problem.fixed), problem.k)
+        return cls(
+            model.name,
+            problem.name,
+            problem.kind,
+            tuple(model.state_labels),
+            dict(problem.fixed),
+            problem.k,
+            model=model,
+        )
+
+    def to_xarray(self):
+        """This branch alone as a continuation file's Dataset (`Branches.to_xarray`: all of them)."""
+        from ..branches import to_dataset
+
+        return to_dataset([self], self.model, {})
 
     def add(self, value, state, spectrum, stable, symmetric, amplitude, harmonics, residual, iterations):
         """One point more, every per-point list in step."""
