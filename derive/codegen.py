@@ -61,6 +61,7 @@ def input_hash(system: System) -> str:
     parts += [sp.srepr(system.derived), sp.srepr(system.rhs), sp.srepr(system.errors), sp.srepr(system.starts)]
     parts += [system.description, repr(system.state_labels), repr(system.units), sp.__version__]
     parts += [repr(system.escape)] if system.escape else []  # the hashes of systems without it unchanged
+    parts += [repr(system.amplitudes)] if system.amplitudes else []
     return hashlib.sha256("\n".join(parts).encode()).hexdigest()
 
 

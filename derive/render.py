@@ -82,6 +82,7 @@ def manifest(k: KernelSource, source: str) -> dict:
         "symmetry": None if s.symmetry is None else {"signs": list(s.symmetry.signs), "shift": s.symmetry.shift},
         "units": dict(s.units),
         **({"escape": {n: float(b) for n, b in s.escape}} if s.escape else {}),
+        **({"amplitudes": {n: list(pair) for n, pair in s.amplitudes}} if s.amplitudes else {}),
     }
 
 

@@ -111,6 +111,9 @@ class System:
       files a map writes; a name left out is written without physical units.
     - `escape`: (state, bound) pairs: a run whose |state| passes its bound has escaped (the
       attractor census's fate: a runaway, as the robots' whirling arm, not followed on); numbers.
+    - `amplitudes`: (name, (x, y)) pairs: a mode amplitude |x + i y| of two states (a slow flow's
+      a_k of its Cartesian x_k, y_k; the multiple-scales engine declares them), which
+      continuation writes and draws beside the states.
     """
 
     name: str
@@ -128,6 +131,7 @@ class System:
     state_labels: tuple = field(default=())
     units: tuple = ()
     escape: tuple = ()
+    amplitudes: tuple = ()
 
     def __post_init__(self):
         set_ = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731 (frozen dataclass)
@@ -145,6 +149,9 @@ class System:
         set_("state_labels", tuple(self.state_labels) or tuple(str(s) for s in self.states))
         set_("units", tuple((str(n), str(u)) for n, u in _as_pairs(self.units, "units")))
         set_("escape", tuple((str(n), b) for n, b in _as_pairs(self.escape, "escape")))
+        set_(
+            "amplitudes", tuple((str(n), tuple(map(str, pair))) for n, pair in _as_pairs(self.amplitudes, "amplitudes"))
+        )
         self._validate()
 
     def _validate(self):
@@ -203,6 +210,11 @@ class System:
             if not (isinstance(bound, (int, float)) and math.isfinite(bound) and bound > 0):
                 raise SystemDefinitionError(
                     f"the escape bound of {name} must be a positive finite number, got {bound!r}"
+                )
+        for name, pair in self.amplitudes:
+            if len(pair) != 2 or not set(pair) <= set(map(str, self.states)):
+                raise SystemDefinitionError(
+                    f"amplitude `{name}` must name two states ({', '.join(map(str, self.states))}), got {pair!r}"
                 )
         for name, start in self.starts:
             if len(start) != len(self.states):

@@ -906,7 +906,7 @@ def _map_axes(args, builtin: bool) -> tuple[list[tuple[str, str]], dict]:
     """The map's axes (name, values text) and fixed parameters. A robot's spelling (--kp, --kv,
     --omega, --e) with one value fixes the parameter and one with several is an axis, in the
     paper's order; then every --axis in order. With no axis, a built-in robot takes the paper's
-    grid over the gains not fixed."""
+    grid over the gains not fixed (both fixed: the one point, its gains as axes)."""
     from . import api
 
     spelled = _spelled(args)
@@ -917,9 +917,7 @@ def _map_axes(args, builtin: bool) -> tuple[list[tuple[str, str]], dict]:
     if not axes:
         if not builtin:
             raise UsageError("give the map's axes: --axis NAME=start:stop:count (1 to 4 parameters of the system)")
-        axes = [(n, v) for n, v in PAPER_GRID if n not in fixed]
-        if not axes:
-            raise UsageError("Kp and Kv are both fixed: give an axis (--kp 0:100:51, --axis Omega=1:3:11, ...)")
+        axes = [(n, v) for n, v in PAPER_GRID if n not in fixed] or [(n, fixed.pop(n)) for n, _ in PAPER_GRID]
     return axes, fixed
 
 

@@ -178,6 +178,13 @@ def point_variables(model, take, spectra, what: str, where: str) -> dict:
         "spectrum_imag": (("point", "k"), spectra.imag, {"long_name": f"{what}, imaginary part", "units": "1"}),
         "spectrum_modulus": (("point", "k"), np.abs(spectra), {"long_name": f"{what}, modulus", "units": "1"}),
     }
+    for name, (x, y) in model.manifest.get("amplitudes", {}).items():  # a slow flow's modes
+        i, k = model.states.index(x), model.states.index(y)
+        data[f"mode_amplitude_{name}"] = (
+            "point",
+            take(lambda r, j: float(np.hypot(r.states[j][i], r.states[j][k]))),
+            {"long_name": f"{name} = |{x} + i {y}| {where} (the mode's coordinate swings by 2 {name})", "units": "1"},
+        )
     units = model.units
     for i, (s, lab) in enumerate(zip(model.states, model.state_labels)):
         u = units.get(s, "1")

@@ -226,6 +226,7 @@ def test_each_command_s_help_gives_the_range_form_it_takes(capsys, command, form
         (["--kp", "54", "--omega", "2"], {"Kv": "0:20:21"}, {"Kp": "54", "Omega": "2"}),
         (["--kp", "40:60:3", "--kv", "2"], {"Kp": "40:60:3"}, {"Kv": "2"}),
         (["--omega", "1,2", "--param", "m2=9"], {"Omega": "1,2"}, {"m2": "9"}),
+        (["--kp", "54", "--kv", "1"], {"Kp": "54", "Kv": "1"}, {}),  # both gains fixed: the one point
     ],
 )
 def test_a_robots_spelling_with_one_value_fixes_the_parameter(argv, axes, fixed):

@@ -54,7 +54,6 @@ BAD = {
         (["--axis", "Kv=1,2", "--axis", "Kv=2,3"], "`Kv` given twice, as --axis Kv=1,2 and as --axis Kv=2,3"),
         (["--kp", "1,2", "--param", "m2=1", "--param", "m2=2"], "`m2` given twice"),
         (["--kp", "1:2"], "a range is start:stop:count"),
-        (["--kp", "54", "--kv", "2"], "Kp and Kv are both fixed: give an axis"),
         (["--kp", "2", "--axis", "Kp=1,2"], "`Kp` given twice, as --kp 2 and as --axis Kp=1,2"),
         (["--plot", "m.xyz"], "--plot m.xyz: the format 'xyz' is not one matplotlib writes"),
         (["--method", "nope"], "--method: invalid choice: 'nope'"),

@@ -152,3 +152,24 @@ def test_a_spectrum_as_a_dataset():
     np.testing.assert_array_equal(ds.exponents.values, res.exponents)
     np.testing.assert_array_equal(ds.blocks.values, res.blocks)
     assert ds.attrs["verdict"] == res.verdict and ds.sizes["exponent"] == 4
+
+
+def test_a_slow_flows_continuation_draws_its_mode_amplitude():
+    """Duffing's primary resonance (examples/duffing.py): the slow flow's a1 = |x1 + i y1| (eq.
+    26's a_k, half the swing of x) is bounded by F / (4 mu w0), reached at the peak where the
+    response's two branches meet (a1^2 mu^2 <= (F / (4 w0))^2 on every fixed point); the plot
+    draws a1, not max |x1| (which the Cartesian frame's phase makes small)."""
+    F, mu, w0 = 0.1, 0.05, 1.0
+    branches = robochaos.continuation("examples/duffing.py", "Omega", (0.9, 1.5), {"F": F}, kind="fixed_point")
+    ds = branches.to_xarray()
+    a1 = ds.mode_amplitude_a1.values
+    np.testing.assert_allclose(a1, np.hypot(ds.state_x1.values, ds.state_y1.values), rtol=1e-15)
+    bound = F / (4 * mu * w0)
+    assert a1.max() <= bound * (1 + 1e-9) and a1.max() > 0.995 * bound
+    assert {e.kind for e in branches[0].events} == {"fold"}
+    top = robochaos.plot(branches).axes[0]
+    assert top.get_ylabel() == "a1 = |x1 + i y1|"
+    folds = [ln for ln in top.get_lines() if ln.get_marker() == "o"]
+    heights = sorted(float(ln.get_ydata()[0]) for ln in folds)
+    expected = sorted(float(np.hypot(e.state[0], e.state[1])) for e in branches[0].events)
+    np.testing.assert_allclose(heights, expected, rtol=1e-12)  # each fold drawn at its own state's a1

@@ -251,7 +251,7 @@ def test_interrupted_sweeps_resume_and_lose_nothing(tmp_path):
         (["--e", "-0.5"], "e is not a parameter of `pd`"),
         (["--axis", "Kpn=1:2:3"], "derived constant"),
         (["--axis", "Kp"], "NAME=VALUES"),
-        (["--param", "Kp=3"], "both an axis and a fixed value"),
+        (["--axis", "Kp=1,2", "--param", "Kp=3"], "`Kp` given twice, as --param Kp=3 and as --axis Kp=1,2"),
         (["--kp", "0:100:1000", "--kv", "0:1:1000"], "more than a map may have"),
         (["--system", "examples/lorenz.py"], "give the map's axes"),
         (

@@ -143,5 +143,6 @@ def slow_flow_system(res: MMSResult, name: str, description: str) -> tuple[Syste
         rhs=tuple(rhs),
         time_rate=p.time_rate,
         starts={"small": tuple(sp.Rational(1, 100) for _ in states)},
+        amplitudes=tuple((f"a{k + 1}", (x, y)) for k, (x, y) in enumerate(zip(xs, ys))),  # eq. 26's a_k = |A_k|
     )
     return system, coeffs

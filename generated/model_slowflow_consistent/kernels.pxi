@@ -1,7 +1,7 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
 # system: model_slowflow_consistent - slow flow of the computed-torque 2R robot (consistent variant)
 # source: derive/models/model_based_mms.py (variant consistent)
-# inputs sha256: da1743b31e0568f1ab35c64f9a648b9bb9fc12a9b88cf9cb35b8f9654a80021c
+# inputs sha256: fa5462245f2ad64511568d2894372d7ca10020e0e1df2ac5224e3820bce65d8b
 # sympy 1.14.0, templates sha256: 4c57de5ef22959e8ac1014f0fea4a8b57eb2a832e953c390f789aa66f4dee873
 #
 # Kernels over slots: t the time, y[0..N-1] the states (x1, y1, x2, y2),

@@ -1,7 +1,7 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
 # system: model_slowflow_paper - slow flow of the computed-torque 2R robot (paper variant)
 # source: derive/models/model_based_mms.py (variant paper)
-# inputs sha256: fe9a3e8d65e85dc0517c9210cc1742d16978ec019b3bfc6aeb600ddbced330af
+# inputs sha256: 1fa8a94ce687c67d0175ce15b22857c1f0994ef4b8bb773f6d27748b0e548d52
 # sympy 1.14.0, templates sha256: 4c57de5ef22959e8ac1014f0fea4a8b57eb2a832e953c390f789aa66f4dee873
 #
 # Kernels over slots: t the time, y[0..N-1] the states (x1, y1, x2, y2),

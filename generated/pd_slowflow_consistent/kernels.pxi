@@ -1,7 +1,7 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
 # system: pd_slowflow_consistent - slow flow of the PD-controlled 2R robot (consistent variant)
 # source: derive/models/pd_mms.py (variant consistent)
-# inputs sha256: 81c671594a5b8acedb70057bab001b8e28ca4745392c55b9a9ba4a61c63d13c1
+# inputs sha256: 013c27b8d989bcda1b00d3742d17d920f589157ed0a700d9c33c0362bfb079ee
 # sympy 1.14.0, templates sha256: 4c57de5ef22959e8ac1014f0fea4a8b57eb2a832e953c390f789aa66f4dee873
 #
 # Kernels over slots: t the time, y[0..N-1] the states (x1, y1, x2, y2),

@@ -1,7 +1,7 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
 # system: pd_slowflow_paper - slow flow of the PD-controlled 2R robot (paper variant)
 # source: derive/models/pd_mms.py (variant paper)
-# inputs sha256: 7e2478297f6f29f253718a13ab44b27558f9aad99912f72a0ffbc4c6d1451f0c
+# inputs sha256: 8ab53aa1b2ffe7f00f9eeab00911bcc2091003a541ce2ac9e36ebf6d534c6edc
 # sympy 1.14.0, templates sha256: 4c57de5ef22959e8ac1014f0fea4a8b57eb2a832e953c390f789aa66f4dee873
 #
 # Kernels over slots: t the time, y[0..N-1] the states (x1, y1, x2, y2),

@@ -35,13 +35,33 @@ def stability(ds) -> tuple[np.ndarray, str, float]:
     return np.nanmax(ds.spectrum_modulus.values, axis=1), "largest |Floquet multiplier|", 1.0
 
 
-def draw(ds, state: str | None = None, fig=None, axes=None):
-    """The continuation's Figure (or drawn on the given `axes`: amplitude, stability)."""
+def joined(mask: np.ndarray) -> np.ndarray:
+    """`mask` widened by one point after each of its runs, so that a stable and an unstable run
+    of a branch meet at the crossing instead of leaving a gap."""
+    out = mask.copy()
+    out[1:] |= mask[:-1]
+    return out
+
+
+def event_heights(ds, name: str, y: np.ndarray, branch: np.ndarray) -> np.ndarray:
+    """Where each event is drawn: a mode amplitude from the event's own state; max |state| over an
+    orbit (not known at the event) from the branch point it follows."""
+    if name.startswith("mode_amplitude_"):
+        x, yy = (v.strip() for v in ds[name].attrs["long_name"].split("|")[1].split("+ i"))
+        return np.hypot(ds[f"event_state_{x}"].values, ds[f"event_state_{yy}"].values)
+    heights: list = []
+    for k, after in zip(ds.event_branch.values, ds.event_point.values):
+        on = np.flatnonzero(branch == k)
+        heights.append(y[on[min(max(int(after), 0), len(on) - 1)]] if len(on) else np.nan)
+    return np.array(heights)
+
+
+def draw(ds, state: str | None = None):
+    """The continuation's Figure: `state`'s amplitude (default: a slow flow's first mode, else
+    the first state) over the parameter, and the stability measure beneath."""
     name = amplitude_variable(ds, state)
     parameter = ds.attrs["parameter"]
-    if axes is None:
-        fig, axes = figure(2, width=7.0, height=3.0, columns=1)
-    top, bottom = axes
+    fig, (top, bottom) = figure(2, width=7.0, height=3.0, columns=1)
     branch = ds.branch.values
     x, y = ds[parameter].values, ds[name].values
     measure, what, critical = stability(ds)
@@ -50,31 +70,29 @@ def draw(ds, state: str | None = None, fig=None, axes=None):
         on = branch == k
         colour = f"C{int(k) % 10}"
         period = int(ds.period_multiple.values[on][0])
-        for mask, line in ((stable, "-"), (~stable, "--")):
-            keep = on & mask
-            yy = np.where(keep[on], y[on], np.nan)
+        label = f"branch {k}" + (f": period {period}" if period else "")
+        for mask, line in ((stable[on], "-"), (~stable[on], "--")):
+            keep = joined(mask)
             top.plot(
-                x[on], yy, line, color=colour, lw=1.4, label=f"branch {k}: period {period}" if line == "-" else None
+                x[on], np.where(keep, y[on], np.nan), line, color=colour, lw=1.4, label=label if line == "-" else None
             )
-            bottom.plot(x[on], np.where(keep[on], measure[on], np.nan), line, color=colour, lw=1.0)
+            bottom.plot(x[on], np.where(keep, measure[on], np.nan), line, color=colour, lw=1.0)
     seen = set()
-    for e in range(ds.sizes.get("event", 0)):
-        kind = str(ds.event_kind.values[e])
-        marker, text = MARKERS.get(kind, ("x", kind))
-        k, after = int(ds.event_branch.values[e]), int(ds.event_point.values[e]) if "event_point" in ds else 0
-        on = np.flatnonzero(branch == k)
-        j = on[min(max(after, 0), len(on) - 1)] if len(on) else 0
+    heights = event_heights(ds, name, y, branch) if ds.sizes.get("event", 0) else np.zeros(0)
+    for e, h in enumerate(heights):
+        marker, text = MARKERS.get(str(ds.event_kind.values[e]), ("x", str(ds.event_kind.values[e])))
         v = float(ds.event_value.values[e])
         criticality = str(ds.event_criticality.values[e])
-        top.plot([v], [y[j]], marker, color="k", ms=7, mfc="none", label=None if text in seen else text)
+        top.plot([v], [h], marker, color="k", ms=7, mfc="none", label=None if text in seen else text)
         bottom.axvline(v, color="0.75", lw=0.6)
         if criticality in ("supercritical", "subcritical"):
-            top.annotate(criticality[:3] + ".", (v, y[j]), textcoords="offset points", xytext=(4, 4), fontsize=6)
+            top.annotate(criticality[:3] + ".", (v, h), textcoords="offset points", xytext=(4, 4), fontsize=6)
         seen.add(text)
     bottom.axhline(critical, color="0.4", lw=0.7)
     if critical == 1.0:  # multipliers' moduli span decades past a period doubling
         bottom.set_yscale("log")
-    top.set_ylabel(short(ds[name], ds[name].attrs.get("long_name", name)))
+    heading = ds[name].attrs.get("long_name", name)
+    top.set_ylabel(short(ds[name], heading.split(" at the ")[0] if name.startswith("mode_") else heading), fontsize=8)
     bottom.set_ylabel(what, fontsize=8)
     bottom.set_xlabel(short(ds[parameter], parameter))
     if top.get_legend_handles_labels()[0]:
