@@ -278,6 +278,28 @@ def orbit_path(system: SystemLike, orbit: PeriodicOrbit, samples: int = 400, **s
     return _trajectory(model, times, orbit.parameters, orbit.state[: model.n], **settings)
 
 
+def image_file(path: str | Path) -> Path:
+    """`path` as an image to write: its folder exists and its suffix names a format matplotlib
+    writes (PNG, PDF, SVG, ...); an OutputError naming both otherwise."""
+    from .runtime.plots.style import image_path
+
+    return image_path(path)
+
+
+def result_dataset(source: Any) -> xarray.Dataset:
+    """The Dataset of a result: a NetCDF file the tool wrote (read whole, the file closed), a
+    Dataset, or a result object with `to_xarray()`."""
+    from .runtime import plots
+
+    if isinstance(source, (str, Path)):
+        return plots.open_result(source)
+    if hasattr(source, "data_vars"):
+        return source
+    if hasattr(source, "to_xarray"):
+        return source.to_xarray()
+    raise ParameterError(f"not a result: a file, a Dataset or an object with to_xarray(), got {type(source).__name__}")
+
+
 def plot(source: Any, path: str | Path | None = None, **options: Any) -> Any:
     """A picture of any result: a file the tool wrote (map, diagram, continuation, curves,
     trajectory, orbit: NetCDF), its Dataset, or a result object with `to_xarray()`; written to
@@ -293,19 +315,21 @@ def plot(source: Any, path: str | Path | None = None, **options: Any) -> Any:
     >>> robochaos.plot("out/map_pd.nc", "map.png")  # doctest: +SKIP
     >>> robochaos.plot(robochaos.trajectory("pd", t, {"Kp": 54}), "run.png")  # doctest: +SKIP
     """
+    import inspect
+
     from .runtime import plots
 
-    if isinstance(source, (str, Path)):
-        ds = plots.open_result(source)
-    elif hasattr(source, "data_vars"):
-        ds = source
-    elif hasattr(source, "to_xarray"):
-        ds = source.to_xarray()
-    else:
+    target = None if path is None else image_file(path)  # checked before the drawing
+    ds = result_dataset(source)
+    if isinstance(options.get("branches"), (str, Path)) or hasattr(options.get("branches"), "to_xarray"):
+        options["branches"] = result_dataset(options["branches"])
+    kind = plots.kind_of(ds)
+    allowed = [p for p in inspect.signature(plots.DRAWERS[kind]).parameters if p != "ds"]
+    extra = sorted(set(options) - set(allowed))
+    if extra:
         raise ParameterError(
-            f"plot takes a result file, a Dataset or a result with to_xarray(), got {type(source).__name__}"
+            f"the file holds a {kind}: {', '.join(extra)} do not apply to it (a {kind} takes {', '.join(allowed) or 'none'})"
         )
-    target = None if path is None else plots.style.image_path(path)  # checked before the drawing
     fig = plots.draw(ds, **options)
     if target is not None:
         plots.save(fig, target)

@@ -288,12 +288,11 @@ def _check_plot(path: Path | None, flag: str = "--plot"):
     """A --plot path whose folder exists and whose suffix names a format matplotlib writes, before any work."""
     if path is None:
         return
-    from .base.errors import OutputError
-    from .runtime.plots.style import image_path
+    from . import api
 
     try:
-        image_path(path)
-    except OutputError as exc:
+        api.image_file(path)
+    except RobochaosError as exc:  # an OutputError
         raise UsageError(f"{flag} {exc}") from None
 
 
@@ -982,20 +981,9 @@ def cmd_plot(args) -> int:
         options["state"] = args.state
     if args.phase:
         options["phase"] = tuple(args.phase)
-    from .runtime import plots
-
     if args.over:
-        options["branches"] = plots.open_result(args.over)
-
-    ds = plots.open_result(args.file)
-    kind = plots.kind_of(ds)
-    allowed = set(inspect.signature(plots.DRAWERS[kind]).parameters) - {"ds"}
-    extra = sorted(
-        f"--{ {'variables': 'var', 'select': 'sel', 'branches': 'over'}.get(o, o) }" for o in set(options) - allowed
-    )
-    if extra:
-        raise UsageError(f"{args.file} holds a {kind}: {', '.join(extra)} do not apply to it")
-    api.plot(ds, target, **options)
+        options["branches"] = args.over
+    api.plot(args.file, target, **options)
     _wrote(target)
     return 0
 

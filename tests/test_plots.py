@@ -37,7 +37,7 @@ def small_map(tmp_path_factory):
 
 
 def test_a_map_draws_classes_in_a_legend_and_exponents_on_a_colour_bar(small_map):
-    ds = robochaos.runtime.plots.open_result(small_map)
+    ds = robochaos.result_dataset(small_map)
     fig = robochaos.plot(ds)
     panels = [ax for ax in fig.axes if ax.get_label() != "<colorbar>"]
     bars = [ax for ax in fig.axes if ax.get_label() == "<colorbar>"]
@@ -62,7 +62,10 @@ def test_plot_command_writes_the_image_and_refuses_options_that_do_not_apply(sma
     width, height = _png_size(png)
     assert (width, height) == (round(6.0 * style.DPI), round(5.2 * style.DPI))  # one panel
     assert main(["plot", str(small_map), "--phase", "theta1", "theta2"]) == 2
-    assert "holds a map: --phase do not apply" in capsys.readouterr().err
+    assert (
+        "holds a map: phase do not apply to it (a map takes variables, select, state, branches)"
+        in capsys.readouterr().err
+    )
     assert main(["plot", str(small_map), "--var", "nonsense", "--out", str(png)]) == 2
     assert "nonsense not in the map; its variables: " in capsys.readouterr().err
     bad = tmp_path / "x.nc"
@@ -76,7 +79,7 @@ def test_a_trajectory_file_holds_the_run_and_its_section_and_draws_them(tmp_path
     nc, png = tmp_path / "t.nc", tmp_path / "t.png"
     args = ["trajectory", "--Kp", "54", "--Kv", "1", "--t-end", "60", "--transient", "20", "--samples", "601"]
     assert main([*args, "--section-periods", "30", "--out", str(nc), "--plot", str(png)]) == 0
-    ds = robochaos.runtime.plots.open_result(nc)
+    ds = robochaos.result_dataset(nc)
     run = robochaos.trajectory("pd", np.linspace(0, 60, 601), {"Kp": 54, "Kv": 1})
     np.testing.assert_array_equal(ds.theta2.values, run.y[:, 1])
     assert ds.theta1.attrs["units"] == "rad" and ds.sizes["section_time"] == 30
@@ -104,7 +107,7 @@ def test_the_section_is_the_run_once_per_period():
 def test_an_orbit_file_holds_its_multipliers_and_path(tmp_path):
     nc = tmp_path / "o.nc"
     assert main(["orbit", "--Kp", "54", "--Kv", "4", "--out", str(nc)]) == 0
-    ds = robochaos.runtime.plots.open_result(nc)
+    ds = robochaos.result_dataset(nc)
     orb = robochaos.orbit("pd", {"Kp": 54, "Kv": 4})
     np.testing.assert_allclose(
         ds.multipliers.values[:, 0] + 1j * ds.multipliers.values[:, 1], orb.multipliers, rtol=1e-9
@@ -120,7 +123,7 @@ def test_an_orbit_file_holds_its_multipliers_and_path(tmp_path):
 def test_a_continuation_file_draws_its_branches_and_events(tmp_path):
     nc = tmp_path / "c.nc"
     branches = robochaos.continuation("pd", "Kv", (3.0, 2.4), {"Kp": 54}, out=nc)
-    ds = robochaos.runtime.plots.open_result(nc)
+    ds = robochaos.result_dataset(nc)
     fig = robochaos.plot(ds)
     top, bottom = fig.axes
     events = {e.kind for b in branches for e in b.events}
