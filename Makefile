@@ -13,7 +13,7 @@ LVENV   ?= .venv-lint
 LSTAMP  := $(LVENV)/.installed-$(subst /,_,$(PY))
 LINT_PACKAGES := ruff|mypy|mypy_extensions|typing_extensions|pathspec|librt|ast_serialize|numpy
 
-.PHONY: help venv derive lint test test-all figures audit bench clean
+.PHONY: help venv derive lint test test-all figures audit docs bench clean
 
 help:  ## list the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/'
@@ -53,6 +53,9 @@ figures: $(STAMP)  ## the main job: the paper's figures, tables and report into 
 
 audit: $(STAMP)  ## the appendix audit: out/audit.md and out/audit.json (also part of `make figures`)
 	$(BIN)/robochaos audit --out out
+
+docs: $(STAMP)  ## the documentation site (Sphinx, warnings as errors) into out/docs; its examples run as it builds
+	$(BIN)/python -m sphinx -W --keep-going -q -b html docs out/docs
 
 bench: $(STAMP)  ## speed against scipy and JiTCODE baselines and the naive ways, run in one process
 	$(BIN)/python benchmarks/bench_lyapunov.py

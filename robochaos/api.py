@@ -300,7 +300,7 @@ def result_dataset(source: Any) -> xarray.Dataset:
     raise ParameterError(f"not a result: a file, a Dataset or an object with to_xarray(), got {type(source).__name__}")
 
 
-def plot(source: Any, path: str | Path | None = None, **options: Any) -> Any:
+def plot(source: Any, path: str | Path | None = None, *, pyplot: bool = False, **options: Any) -> Any:
     """A picture of any result: a file the tool wrote (map, diagram, continuation, curves,
     trajectory, orbit: NetCDF), its Dataset, or a result object with `to_xarray()`; written to
     `path` where given (the format its suffix names). Returns the matplotlib Figure.
@@ -308,7 +308,9 @@ def plot(source: Any, path: str | Path | None = None, **options: Any) -> Any:
     Options by kind: a map's `variables` (default each `*_class` and `*_lambda1`) and `select`
     ({axis: value} for the axes past the second); a diagram's `state` and `branches` (a
     continuation's Dataset); a continuation's `state`; a trajectory's or orbit's `phase` (two
-    states). Classes are drawn as categories with a legend, units from the file.
+    states). Classes are drawn as categories with a legend, units from the file. `pyplot`: make
+    the figure through matplotlib.pyplot (shown by `plt.show()`, a notebook or Sphinx's plot
+    directive); by default it is a Figure of its own, drawn on any thread.
 
     Examples
     --------
@@ -330,7 +332,8 @@ def plot(source: Any, path: str | Path | None = None, **options: Any) -> Any:
         raise ParameterError(
             f"the file holds a {kind}: {', '.join(extra)} do not apply to it (a {kind} takes {', '.join(allowed) or 'none'})"
         )
-    fig = plots.draw(ds, **options)
+    with plots.style.through_pyplot(pyplot):
+        fig = plots.draw(ds, **options)
     if target is not None:
         plots.save(fig, target)
     return fig
@@ -1007,7 +1010,7 @@ def chaos_map(
     progress : bool
         A progress line on stderr.
     replace_stale : bool
-        A journal at `out` from a different sweep is kept as *.journal.stale and the map starts
+        A journal at `out` from a different sweep is kept as `<out>.journal.stale` and the map starts
         afresh (for a job that owns its folder); by default it is refused.
     fresh : bool
         Discard the finished points of an earlier run at `out` (after every check) and start afresh.

@@ -83,7 +83,7 @@ class CensusSettings(IntegrationSettings):
         ge=0,
     )
     match_tol: float = setting(
-        1e-2, "a start is near a periodic attractor's point within this, relative to max(1, |x|)", gt=0
+        1e-2, "a start is near a periodic attractor's point within this, relative to max(1, ‖x‖)", gt=0
     )
     match_samples: int = setting(3, "samples in a row near an attractor that end a start on it", ge=1)
     sample_time: float = setting(1.0, "an autonomous system's time between samples", unit="the model's time", gt=0)
@@ -92,7 +92,7 @@ class CensusSettings(IntegrationSettings):
     )
     volume_tol: float = setting(
         0.5,
-        "e-folds of phase volume (|mean divergence| x the exponents' window) below which a chaotic or "
+        "e-folds of phase volume (the mean divergence's magnitude x the exponents' window) below which a chaotic or "
         "quasiperiodic set contracts none: not attracting (a conservative system's sea or torus)",
         gt=0,
     )

@@ -8,8 +8,8 @@ import time
 
 
 class Progress:
-    """Points (or other `unit`s) done, rate and time left, refreshed at most every half second (every
-    10 s off a terminal)."""
+    """Points (or other units: `unit`) done, rate and time left, refreshed at most every half second
+    (every 10 s off a terminal)."""
 
     def __init__(self, total: int, done: int, label: str, enabled: bool = True, unit: str = "points"):
         self.total, self.start_done, self.done, self.label, self.unit = total, done, done, label, unit

@@ -4,7 +4,9 @@ flag variables) drawn in fixed colours with a legend, never as a colour bar."""
 
 from __future__ import annotations
 
+import contextvars
 import json
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -43,13 +45,37 @@ def title(ax, text: str, width: int = 64) -> None:
     ax.set_title(textwrap.fill(str(text), width), fontsize=8)
 
 
-def figure(panels: int, width: float = 5.2, height: float = 4.2, columns: int = 2):
-    """A Figure of `panels` axes in rows of at most `columns`, and the axes, in reading order."""
+# whether the plots are made through pyplot (shown by plt.show(), a notebook or Sphinx's plot
+# directive) rather than as Figures of their own, for the calls inside `through_pyplot()`
+PYPLOT: contextvars.ContextVar[bool] = contextvars.ContextVar("pyplot", default=False)
+
+
+@contextmanager
+def through_pyplot(on: bool = True):
+    """Figures made inside are pyplot's (where `on`)."""
+    token = PYPLOT.set(on)
+    try:
+        yield
+    finally:
+        PYPLOT.reset(token)
+
+
+def new_figure(**kwargs):
+    """A Figure, constrained layout: pyplot's inside `through_pyplot()`, else one of its own."""
+    if PYPLOT.get():
+        import matplotlib.pyplot as plt
+
+        return plt.figure(layout="constrained", **kwargs)
     from matplotlib.figure import Figure
 
+    return Figure(layout="constrained", **kwargs)
+
+
+def figure(panels: int, width: float = 5.2, height: float = 4.2, columns: int = 2):
+    """A Figure of `panels` axes in rows of at most `columns`, and the axes, in reading order."""
     cols = min(columns, panels)
     rows = -(-panels // cols)
-    fig = Figure(figsize=(width * cols, height * rows), layout="constrained")
+    fig = new_figure(figsize=(width * cols, height * rows))
     axes = fig.subplots(rows, cols, squeeze=False).ravel()
     for ax in axes[panels:]:
         ax.set_axis_off()

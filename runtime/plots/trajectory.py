@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..model import ParameterError
-from .style import short
+from .style import new_figure, short
 
 KIND = "trajectory"
 MAX_SERIES = 6  # states drawn against time (the first ones; `phase` picks the portrait's)
@@ -26,10 +26,8 @@ def draw(ds, phase: tuple[str, str] | None = None):
     bad = [s for s in phase if s not in names]
     if bad:
         raise ParameterError(f"phase: {', '.join(bad)} not a state of the run; its states: {', '.join(names)}")
-    from matplotlib.figure import Figure
-
     shown = names[:MAX_SERIES]
-    fig = Figure(figsize=(14, max(4.2, 1.25 * len(shown))), layout="constrained")
+    fig = new_figure(figsize=(14, max(4.2, 1.25 * len(shown))))
     grid = fig.add_gridspec(len(shown), 3)
     t, transient = ds.time.values, float(ds.attrs.get("transient", 0.0))
     series = [fig.add_subplot(grid[k, 0]) for k in range(len(shown))]
