@@ -165,7 +165,8 @@ def test_files_follow_cf(tmp_path):
     for name in [*ds.coords, *ds.data_vars]:
         assert ds[name].attrs.get("units"), name
     assert (ds.Kp.units, ds.Kv.units, ds.Omega.units) == ("N m/rad", "N m s/rad", "rad/s")
-    assert ds.full_lambda1.units == "1/tau" and ds.attrs["time"] == "tau"
+    assert ds.full_lambda1.units == "1" and ds.attrs["time"] == "tau"  # per unit of tau: UDUNITS has no tau
+    assert ds.full_lambda1.long_name.endswith(", per unit of tau")
     assert ds.Omega.dims == () and ds.Omega.item() == 1.5  # a fixed value: a scalar coordinate, no dimension
     assert ds.attrs["Conventions"].startswith("CF-")
     history = ds.attrs["history"]

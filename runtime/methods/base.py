@@ -155,4 +155,18 @@ def failed(rec: dict, method, reason: str) -> dict:
 
 
 def per_time(model) -> str:
-    return f"1/{model.manifest['time']}"
+    """A rate's UDUNITS-2 unit: per the time's declared unit (`s-1`), or `1` where the time is
+    dimensionless or undeclared (tau; `1/t` would read as per tonne): `rate` names the time."""
+    unit = model.units.get(model.manifest["time"], "1")
+    return "1" if unit in ("", "1") else f"({unit})-1" if " " in unit else f"{unit}-1"
+
+
+def rate(model, text: str) -> str:
+    """A rate's long name: `text`, with the time it is per where its unit does not say."""
+    return text if per_time(model) != "1" else f"{text}, per unit of {model.manifest['time']}"
+
+
+def timed(model, text: str) -> str:
+    """A time's long name: `text`, with the time it is in where its unit does not say."""
+    unit = model.units.get(model.manifest["time"], "1")
+    return text if unit not in ("", "1") else f"{text} (in {model.manifest['time']})"

@@ -23,7 +23,7 @@ import numpy as np
 from .. import endings, keys
 from ..attractors import KINDS, CensusSettings, census, start_states
 from ..orbit import state_scale
-from .base import ATTRACTOR_CLASSES, Field, PointMethod, element, per_time
+from .base import ATTRACTOR_CLASSES, Field, PointMethod, element, per_time, rate
 
 ORBITS = 4  # stable orbits recorded per point, the seeds of its neighbours
 PERIODIC = ATTRACTOR_CLASSES.index("periodic")
@@ -60,7 +60,7 @@ class Census(PointMethod):
             Field("at_neutral_fraction", "f", "share of the starts that end on a neutral periodic orbit (a family)"),
             Field("at_undecided_fraction", "f", "share of the starts still undecided at max_samples"),
             Field("at_escaped_fraction", "f", "share of the starts that escaped (past System.escape or max_norm)"),
-            Field("at_lambda1_max", "f", "the largest exponent over the attractors", per_time(model)),
+            Field("at_lambda1_max", "f", rate(model, "the largest exponent over the attractors"), per_time(model)),
             Field("at_start_kind", "a", "the kind of the attractor the map's start ends on (none: undecided)"),
             Field("at_start_fraction", "f", "the basin fraction of that attractor"),
             Field("at_starts", "i", "starts followed: the map's start, the system's named starts and the random ones"),

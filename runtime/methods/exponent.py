@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING
 from .. import keys
 from ..lyapunov import LyapunovSettings, lyapunov_spectrum
 from ..settings import with_defaults
-from .base import CLASSES, Field, per_time
+from .base import CLASSES, Field, per_time, rate, timed
 
 # A map point's Lyapunov settings: those of `lyap` but for three, where a single run keeps the whole
 # window it was asked for: a map point stops once its verdict is settled, from the third of its ten
@@ -40,22 +40,25 @@ def block_fields(prefix: str, model) -> list[Field]:
     """The error and block statistics of the largest exponent (runtime/lyapunov.py)."""
     t = per_time(model)
     return [
-        Field(keys.field(prefix, "stderr"), "f", "its standard error over blocks", t),
-        Field(keys.field(prefix, "first_block"), "f", "its estimate over the first block", t),
-        Field(keys.field(prefix, "last_block"), "f", "its estimate over the last block", t),
+        Field(keys.field(prefix, "stderr"), "f", rate(model, "its standard error over blocks"), t),
+        Field(keys.field(prefix, "first_block"), "f", rate(model, "its estimate over the first block"), t),
+        Field(keys.field(prefix, "last_block"), "f", rate(model, "its estimate over the last block"), t),
         Field(keys.field(prefix, "positive_fraction"), "f", "the fraction of blocks where it is positive"),
         Field(
             keys.field(prefix, "settling_time"),
             "f",
-            "transient_chaos: the model time where it settles (NaN otherwise)",
+            timed(model, "transient_chaos: the model time where it settles (NaN otherwise)"),
             model.units.get(model.manifest["time"], "1"),
         ),
         Field(
             keys.field(prefix, "stop_time"),
             "f",
-            "the model time where the run ended (t_end; earlier where the "
-            "sequential rule settled the verdict; transient + one forcing period "
-            "where the run had settled on a stable period-1 orbit, stop_orbit)",
+            timed(
+                model,
+                "the model time where the run ended (t_end; earlier where the "
+                "sequential rule settled the verdict; transient + one forcing period "
+                "where the run had settled on a stable period-1 orbit, stop_orbit)",
+            ),
             model.units.get(model.manifest["time"], "1"),
         ),
     ]

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from .. import endings, keys
 from ..lyapunov import COEXISTING
-from .base import CLASSES, Field, PointMethod, element, per_time
+from .base import CLASSES, Field, PointMethod, element, per_time, rate, timed
 from .exponent import MapLyapunovSettings, block_fields, largest_exponent
 
 # full_orbit_source: where the recorded orbit comes from
@@ -28,7 +28,7 @@ class Full(PointMethod):
         return [
             Field("full_class", "c", "full-equation verdict"),
             Field("full_status", "s", "full-equation outcome"),
-            Field("full_lambda1", "f", "largest Lyapunov exponent of the full equations", per_time(model)),
+            Field("full_lambda1", "f", rate(model, "largest Lyapunov exponent of the full equations"), per_time(model)),
             *block_fields("full", model),
             *[
                 element(
@@ -46,8 +46,13 @@ class Full(PointMethod):
                 "where that orbit comes from: 0 none, 1 the point's own run (it ends on it or reaches it), "
                 "2 a neighbour's orbit continued to the point beside a chaotic-looking run (chaotic_or_transient)",
             ),
-            Field("full_orbit_lambda1", "f", "that orbit's largest Floquet exponent ln|mu1| / (k T)", per_time(model)),
-            Field("full_orbit_time", "f", "the time of the orbit's recorded state", time),
+            Field(
+                "full_orbit_lambda1",
+                "f",
+                rate(model, "that orbit's largest Floquet exponent ln|mu1| / (k T)"),
+                per_time(model),
+            ),
+            Field("full_orbit_time", "f", timed(model, "the time of the orbit's recorded state"), time),
             *[
                 element("full_orbit_state", (s,), f"the orbit's {s} at full_orbit_time", model.units.get(s, "1"))
                 for s in model.states

@@ -15,7 +15,7 @@ from ...base.seeds import SEED
 from .. import keys
 from ..settings import setting
 from ..stability import RH_RTOL, fixed_points
-from .base import CLASSES, Field, PointMethod, element, failed, per_time
+from .base import CLASSES, Field, PointMethod, element, failed, per_time, rate
 from .exponent import MapLyapunovSettings, block_fields, largest_exponent
 
 _OMEGA = re.compile(r"omega\d+")
@@ -69,7 +69,7 @@ class SlowFlow(PointMethod):
                 )
                 for s, lab in zip(model.states, model.state_labels)
             ],
-            Field("sf_fp_residual", "f", "max |rhs| at that fixed point", t),
+            Field("sf_fp_residual", "f", rate(model, "max |rhs| at that fixed point"), t),
             *[
                 element("sf_a", (k,), f"characteristic polynomial coefficient a{k} (eq. 30-31)")
                 for k in range(n, -1, -1)
@@ -79,7 +79,12 @@ class SlowFlow(PointMethod):
                 element("sf_hurwitz", (k,), f"Hurwitz determinant Delta_{k} (eq. 35's h{k} for four states)")
                 for k in range(2, n)
             ],
-            Field("sf_lambda1", "f", "largest Lyapunov exponent of the slow flow (NaN where Routh-Hurwitz decided)", t),
+            Field(
+                "sf_lambda1",
+                "f",
+                rate(model, "largest Lyapunov exponent of the slow flow (NaN where Routh-Hurwitz decided)"),
+                t,
+            ),
             *block_fields("sf", model),
         ]
 
