@@ -1,41 +1,20 @@
-"""OS locks on open files (flock; msvcrt's on Windows), released by the OS when the process ends
-however it ends: for an output a run holds (runtime/journal.py) and for a cache entry being built
-(runtime/build.py, derive/pipeline.py), so that a second process waits for the first's result
-instead of doing the same work."""
+"""OS locks on open files (filelock's native lock on a descriptor: flock on Unix, LockFileEx on
+one byte on Windows), released by the OS when the process ends however it ends: for an output a
+run holds (runtime/journal.py) and for a cache entry being built (runtime/build.py,
+derive/pipeline.py), so that a second process waits for the first's result instead of doing the
+same work."""
 
 from __future__ import annotations
 
-import sys
-import time
 from contextlib import contextmanager
 from pathlib import Path
+
+from filelock import lock_descriptor
 
 
 def try_lock(fh) -> bool:
     """An exclusive lock on the open file `fh` without waiting; False where another holds it."""
-    return _lock(fh, wait=False)
-
-
-def _lock(fh, wait: bool) -> bool:
-    if sys.platform == "win32":  # a lock on the first byte
-        import msvcrt
-
-        while True:
-            try:
-                fh.seek(0)
-                msvcrt.locking(fh.fileno(), msvcrt.LK_NBLCK, 1)
-                return True
-            except OSError:
-                if not wait:
-                    return False
-                time.sleep(0.1)
-    import fcntl
-
-    try:
-        fcntl.flock(fh, fcntl.LOCK_EX | (0 if wait else fcntl.LOCK_NB))
-        return True
-    except BlockingIOError:
-        return False
+    return lock_descriptor(fh.fileno(), blocking=False)
 
 
 @contextmanager
@@ -45,5 +24,5 @@ def exclusive(path: Path):
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     with open(path, "a") as fh:
-        _lock(fh, wait=True)
+        lock_descriptor(fh.fileno(), poll_interval=0.05)
         yield

@@ -2,7 +2,7 @@
 
 The journal is one JSON line per finished point after a header with the sweep's key, so that an
 interrupted sweep resumes where it stopped and a different sweep is never mixed in. A run holds
-two OS locks (flock, or msvcrt's on Windows) for its whole length, each on an open file and
+two OS locks (filelock's native lock: flock, or LockFileEx on Windows) for its whole length, each on an open file and
 released by the OS when the process ends, however it ends: on `<out>.lock`, which holds its PID
 (removed when the run ends), and on the journal itself. A second run on the same output needs both, so deleting the lock file
 (or the journal) while a run holds it does not let a second run in.
