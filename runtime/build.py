@@ -17,6 +17,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import platform
 import shlex
 import shutil
 import subprocess
@@ -48,6 +49,10 @@ PRELUDE = "prelude.pxi"  # the engine's ST_* codes (runtime/status.py) and MAX_R
 # fast-math would drop the isfinite() checks that report divergence. -fno-math-errno only lets gcc
 # inline sqrt; it changes no result.
 CFLAGS = ("-O1", "-ffp-contract=off", "-fno-math-errno", "-Wno-unused-function")
+# MSVC (Windows): /O2, its usual optimisation; /fp:precise keeps the IEEE order of operations and
+# contracts nothing into fused multiply-adds (that is /fp:contract, not asked for); C4505 is the
+# unused-function warning Cython's output raises.
+MSVC_FLAGS = ("/nologo", "/O2", "/fp:precise", "/wd4505")
 DIRECTIVES = (
     "# cython: language_level=3, boundscheck=False, wraparound=False, cdivision=True, "
     "initializedcheck=False, nonecheck=False"
@@ -83,9 +88,25 @@ def _config(name: str) -> str:
     return sysconfig.get_config_var(name) or ""
 
 
+def family() -> str:
+    """The compiler's kind, which picks its flags and command lines: msvc for Microsoft's cl,
+    else clang or gcc by what `--version` prints (gcc's flags for any other cc-like compiler)."""
+    if Path(_compiler()[0]).stem.lower() == "cl":
+        return "msvc"
+    return "clang" if "clang" in _compiler_version().lower() else "gcc"
+
+
+def cflags() -> tuple[str, ...]:
+    """The compile flags of the compiler's family (the same numbers bit for bit on each, above)."""
+    return MSVC_FLAGS if family() == "msvc" else CFLAGS
+
+
 def _compiler() -> list[str]:
-    """The C compiler: $CC, else the one this Python was built with."""
-    return shlex.split(os.environ.get("CC") or _config("CC") or "cc")
+    """The C compiler: $CC, else the one this Python was built with (sysconfig's CC; on a Windows
+    build, whose platform.python_compiler() says MSC, cl, found on PATH as a Developer Command
+    Prompt sets it)."""
+    default = "cl" if platform.python_compiler().startswith("MSC") else "cc"
+    return shlex.split(os.environ.get("CC") or _config("CC") or default)
 
 
 def _linker() -> list[str]:
@@ -115,13 +136,48 @@ def _compiler_version() -> str:
 
 @cache
 def _version_of(compiler: tuple) -> str:
-    """The first line of `compiler --version`, asked once per process and compiler (every build key
-    and every sweep description needs it)."""
+    """The first line of `compiler --version` (MSVC's cl: the banner it prints on its own), asked
+    once per process and compiler (every build key and every sweep description needs it)."""
+    msvc = Path(compiler[0]).stem.lower() == "cl"
+    command = list(compiler) if msvc else [*compiler, "--version"]
     try:
-        out = subprocess.run([*compiler, "--version"], capture_output=True, text=True, check=True)
+        out = subprocess.run(command, capture_output=True, text=True, check=not msvc)
     except (OSError, subprocess.CalledProcessError) as exc:
-        raise BuildError("finding the C compiler", [*compiler, "--version"], str(exc), "(none)") from None
-    return out.stdout.splitlines()[0] if out.stdout else ""
+        raise BuildError("finding the C compiler", command, str(exc), "(none)") from None
+    lines = [line for line in (out.stderr if msvc else out.stdout).splitlines() if line.strip()]
+    return lines[0] if lines else ""
+
+
+def commands(name: str, suffix: str) -> list[tuple[str, list[str]]]:
+    """The compile and link steps of module `name` (its C source `name.c`), for the family."""
+    include = sysconfig.get_paths()["include"]
+    if family() == "msvc":
+        libs = Path(sys.base_exec_prefix) / "libs"  # python3X.lib, which pyconfig.h asks for
+        return [
+            (
+                "compiling",
+                [*_compiler(), "/c", *cflags(), *_extra_flags(), f"/I{include}", f"{name}.c", f"/Fo{name}.obj"],
+            ),
+            (
+                "linking",
+                [
+                    "link",
+                    "/nologo",
+                    "/DLL",
+                    f"{name}.obj",
+                    f"/OUT:{name}{suffix}",
+                    f"/LIBPATH:{libs}",
+                    f"/EXPORT:PyInit_{name}",
+                ],
+            ),
+        ]
+    return [
+        (
+            "compiling",
+            [*_compiler(), *_pic(), *cflags(), *_extra_flags(), f"-I{include}", "-c", f"{name}.c", "-o", f"{name}.o"],
+        ),
+        ("linking", [*_linker(), f"{name}.o", "-o", name + suffix, "-lm"]),
+    ]
 
 
 def prelude() -> str:
@@ -159,7 +215,7 @@ def build_key(kernels_text: str, parts=None) -> str:
         ROOTS.read_text(),
         engine_source(parts),
         DIRECTIVES,
-        " ".join(CFLAGS),
+        " ".join(cflags()),
         " ".join(_extra_flags()),
         " ".join(_compiler()),
         " ".join(_pic()),
@@ -221,13 +277,8 @@ def _compile(system_dir: Path, kernels_text: str, parts: list[Path], name: str, 
     includes = (PRELUDE, ROOTS.name, KERNELS, *(p.name for p in parts))
     (folder / f"{name}.pyx").write_text(DIRECTIVES + "\n" + "".join(f'include "{f}"\n' for f in includes))
     _run("cythonizing", [sys.executable, "-m", "cython", "-3", f"{name}.pyx", "-o", f"{name}.c"], folder)
-    include = sysconfig.get_paths()["include"]
-    _run(
-        "compiling",
-        [*_compiler(), *_pic(), *CFLAGS, *_extra_flags(), f"-I{include}", "-c", f"{name}.c", "-o", f"{name}.o"],
-        folder,
-    )
-    _run("linking", [*_linker(), f"{name}.o", "-o", name + suffix, "-lm"], folder)
+    for step, command in commands(name, suffix):
+        _run(step, command, folder)
     built = folder / (name + suffix)
     digest = folder / "digest"
     digest.write_text(_sha256(built) + "\n")

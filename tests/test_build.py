@@ -95,6 +95,50 @@ def test_the_compiler_and_linker_come_from_python_or_the_environment(monkeypatch
     assert build._linker() == ["ld.lld", "-shared"]
 
 
+@pytest.mark.parametrize(
+    "python_compiler, cc, version, kind",
+    [
+        ("GCC 12.2.0", "gcc -pthread", "gcc (Debian 12.2.0-14) 12.2.0", "gcc"),
+        ("Clang 17.0.6", "clang", "Ubuntu clang version 17.0.6", "clang"),
+        (
+            "MSC v.1938 64 bit (AMD64)",
+            "",
+            "Microsoft (R) C/C++ Optimizing Compiler Version 19.38.33133 for x64",
+            "msvc",
+        ),
+    ],
+)
+def test_the_flags_and_commands_follow_the_compiler_python_reports(monkeypatch, python_compiler, cc, version, kind):
+    """Faked configurations: a gcc and a clang build of Python take the same bit-for-bit flags
+    (no contraction into fused multiply-adds); a Windows build (platform.python_compiler() says MSC,
+    sysconfig has no CC) compiles with cl /c /fp:precise and links a DLL exporting the module's
+    init, with no gcc flag and no -lm; each is its own cache key."""
+    import platform
+
+    config = {"CC": cc, "LDSHARED": f"{cc} -shared", "CCSHARED": "-fPIC"} if cc else {}
+    monkeypatch.setattr(build, "_config", lambda name: config.get(name, ""))
+    monkeypatch.setattr(platform, "python_compiler", lambda: python_compiler)
+    monkeypatch.setattr(build, "_version_of", lambda compiler: version)
+    monkeypatch.delenv("CC", raising=False)
+    monkeypatch.delenv("LDSHARED", raising=False)
+    assert build.family() == kind
+    (step1, compile_), (step2, link) = build.commands("rc_x", ".pyd" if kind == "msvc" else ".so")
+    assert (step1, step2) == ("compiling", "linking")
+    if kind == "msvc":
+        assert compile_[0] == "cl" and "/c" in compile_ and "/fp:precise" in compile_ and "/Forc_x.obj" in compile_
+        assert not any(f.startswith("-f") for f in compile_) and "-lm" not in link
+        assert link[:3] == ["link", "/nologo", "/DLL"] and "/EXPORT:PyInit_rc_x" in link and "/OUT:rc_x.pyd" in link
+    else:
+        assert compile_[: len(cc.split())] == cc.split() and "-ffp-contract=off" in compile_ and link[-1] == "-lm"
+    key = build.build_key("kernels")
+    monkeypatch.setattr(build, "_version_of", lambda compiler: f"{version} (another build)")
+    assert build.build_key("kernels") != key  # the compiler's version is part of the key
+
+
+def test_this_machines_compiler_is_gcc_with_the_default_flags():
+    assert build.family() == "gcc" and build.cflags() == build.CFLAGS
+
+
 @pytest.mark.slow
 def test_another_compiler_command_builds_a_working_module(private_cache, pd):
     """`CC=cc` (another spelling, another key) compiles and links through the same configuration."""
