@@ -30,7 +30,8 @@ class Block:
 @dataclass(frozen=True)
 class KernelSource:
     system: System
-    input_hash: str
+    input_hash: str  # of the whole description (the manifest's)
+    kernel_hash: str  # of what the compiled kernels compute (kernels.pxi's: no default, label or start)
     n_params: int
     n_consts: int
     const_names: tuple[str, ...]  # the index name of each slot of c, in order (C_Kp, ...)
@@ -42,7 +43,7 @@ class KernelSource:
     var_rows: tuple[str, ...]  # dV[i*m + k] = sum_j J_ij V_j, the tangent product row by row
     var_div: str  # div[0] = the trace of J, from the same locals
     errors: Block
-    starts: Block
+    starts: Block  # the named starts in plain Python (constants.py: an edit of one compiles nothing)
 
 
 def input_hash(system: System) -> str:
@@ -62,6 +63,17 @@ def input_hash(system: System) -> str:
     parts += [system.description, repr(system.state_labels), repr(system.units), sp.__version__]
     parts += [repr(system.escape)] if system.escape else []  # the hashes of systems without it unchanged
     parts += [repr(system.amplitudes)] if system.amplitudes else []
+    return hashlib.sha256("\n".join(parts).encode()).hexdigest()
+
+
+def kernel_hash(system: System) -> str:
+    """A content hash of what the compiled kernels compute: the states, the equations, the
+    derived constants, the errors and the parameters' names in order; not their defaults, bounds,
+    descriptions or units, nor the labels, starts, symmetry or escape bounds (the manifest's and
+    constants.py's), so that editing those recompiles nothing."""
+    parts = [system.name, sp.srepr(system.time), sp.srepr(system.states), sp.srepr(system.time_rate)]
+    parts += [sp.srepr(system.period), " ".join(p.name for p in system.parameters)]
+    parts += [sp.srepr(system.derived), sp.srepr(system.rhs), sp.srepr(system.errors), sp.__version__]
     return hashlib.sha256("\n".join(parts).encode()).hexdigest()
 
 
@@ -146,8 +158,10 @@ def _cse_block(printer, exprs, lhs, avoid, *, declare=frozenset(), interleave=Fa
     return Block(tuple(lines))
 
 
-def derive_kernels(system: System) -> KernelSource:
-    """The expressions of every kernel kind for `system`."""
+def derive_kernels(system: System, stage=None) -> KernelSource:
+    """The expressions of every kernel kind for `system`; `stage(text)` is told as each stage ends
+    (a progress line per stage: the Jacobian and the variational equations take the time)."""
+    stage = stage or (lambda text: None)
     n = len(system.states)
     symbols = const_symbols(system)
     names = const_names(symbols)
@@ -167,10 +181,13 @@ def derive_kernels(system: System) -> KernelSource:
         for p in (const_printer, PythonPrinter(slots, constants))
     )
 
+    stage("derived constants")
     f = sp.Matrix(system.rhs)
     J = f.jacobian(sp.Matrix(system.states))
     rhs = _cse_block(printer, f, [f"dy[{i}]" for i in range(n)], avoid)
+    stage("right-hand side")
     jacobian = _cse_block(printer, J, [f"jac[{i * n + j}]" for i in range(n) for j in range(n)], avoid)
+    stage("Jacobian")
 
     # f and the nonzero J entries (locals of the kernel) together (shared work), then a sparse
     # tangent product
@@ -191,15 +208,19 @@ def derive_kernels(system: System) -> KernelSource:
 
     # the trace of J from the same locals, for the divergence integral of a full spectrum (written
     # where the engine asks for it: no second kernel recomputes the Jacobian)
+    stage("variational equations")
     diagonal = ["1.0" if J[i, i] == 1 else f"J_{i}_{i}" for i in range(n) if J[i, i] != 0]
     var_div = wrap("div[0]", " + ".join(diagonal) if diagonal else "0.0", 8)
     errors = _cse_block(printer, [e for _, e in system.errors], [f"err[{i}]" for i in range(len(system.errors))], avoid)
     start_exprs = [v for _, s in system.starts for v in s]
-    starts = _cse_block(const_printer, start_exprs, [f"out[{i}]" for i in range(len(start_exprs))], avoid)
+    python = PythonPrinter(slots, constants)
+    starts = _cse_block(python, start_exprs, [f"out[{i}]" for i in range(len(start_exprs))], avoid)
+    stage("errors and starts")
 
     return KernelSource(
         system=system,
         input_hash=input_hash(system),
+        kernel_hash=kernel_hash(system),
         n_params=n_params,
         n_consts=len(slots),
         const_names=names,

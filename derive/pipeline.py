@@ -83,6 +83,19 @@ def _cached(key: str, build, label: str) -> Path:
     return cached
 
 
+class Stages:
+    """Progress lines of a derivation on stderr, one per stage with its time: `robochaos:   lorenz:
+    Jacobian (0.2 s)`."""
+
+    def __init__(self, label: str):
+        self.label, self.t = label, time.perf_counter()
+
+    def __call__(self, text: str):
+        now = time.perf_counter()
+        print(f"robochaos:   {self.label}: {text} ({now - self.t:.1f} s)", file=sys.stderr, flush=True)
+        self.t = now
+
+
 def copy_into(cached: Path, outdir: Path) -> list[Path]:
     """Copy a cache folder into outdir; the files that changed."""
     outdir.mkdir(parents=True, exist_ok=True)
@@ -103,7 +116,7 @@ def write_slow_flow(system, coeffs, res, folder, source) -> list[Path]:
 
     for w in res.warnings:  # in the derivation document too
         print(f"robochaos: warning ({system.name}): {w}", file=sys.stderr)
-    kernels = derive_kernels(system)
+    kernels = derive_kernels(system, Stages(system.name))
     changed = write_system(kernels, folder, source)
     doc = folder / DERIVATION_FILE
     text = derivation_markdown(res, system, coeffs, source, kernels.input_hash)
@@ -151,7 +164,8 @@ def derived_file(path, kind: str) -> Path:
     if kind == "system":
 
         def build(folder):
-            write_system(derive_kernels(load_system_file(path)), folder, str(path))
+            system = load_system_file(path)
+            write_system(derive_kernels(system, Stages(system.name)), folder, str(path))
     else:
 
         def build(folder):
@@ -166,7 +180,7 @@ def derived_system(system: System) -> Path:
         raise SystemDefinitionError(f"expected a robochaos System, got {type(system).__name__}")
 
     def build(folder):
-        write_system(derive_kernels(system), folder, f"System object {system.name!r}")
+        write_system(derive_kernels(system, Stages(system.name)), folder, f"System object {system.name!r}")
 
     return _cached(f"{sources_hash()}|object|{input_hash(system)}", build, f"system {system.name}")
 

@@ -229,6 +229,11 @@ def build_key(kernels_text: str, parts=None) -> str:
     return h.hexdigest()
 
 
+def _system_name(system_dir: Path) -> str:
+    manifest = system_dir / "system.json"
+    return json.loads(manifest.read_text())["name"] if manifest.is_file() else system_dir.name
+
+
 def _run(step, command, cwd):
     proc = subprocess.run(command, cwd=cwd, capture_output=True, text=True)
     if proc.returncode != 0:
@@ -244,7 +249,9 @@ def build(system_dir, parts=None) -> Path:
     kernels_text = (system_dir / KERNELS).read_text()
     key = build_key(kernels_text, parts)
     tag = "" if parts == engine_parts() else "_" + parts[-1].stem
-    name = f"rc_{system_dir.name}{tag}_{key[:20]}"
+    # named by the system and the key, not its folder: a user file's folder changes with every
+    # edit, its kernels (and so this module) only when the equations do
+    name = f"rc_{_system_name(system_dir)}{tag}_{key[:20]}"
     suffix = sysconfig.get_config_var("EXT_SUFFIX") or ".so"
     target = cache_dir() / (name + suffix)
     if _verified(target):
@@ -265,9 +272,11 @@ def _compile(system_dir: Path, kernels_text: str, parts: list[Path], name: str, 
             else "has no digest beside it"
         )
         print(f"robochaos: the cached module {target.name} {why}; building it again", file=sys.stderr, flush=True)
-    manifest = system_dir / "system.json"
-    label = json.loads(manifest.read_text())["name"] if manifest.is_file() else system_dir.name
-    print(f"robochaos: compiling the kernels of {label} (once; cached in {cache_dir()})", file=sys.stderr, flush=True)
+    print(
+        f"robochaos: compiling the kernels of {_system_name(system_dir)} (once; cached in {cache_dir()})",
+        file=sys.stderr,
+        flush=True,
+    )
     folder = Path(tempfile.mkdtemp(prefix=f"build-{name}-", dir=cache_dir()))
     (folder / KERNELS).write_text(kernels_text)
     for part in parts:

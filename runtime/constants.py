@@ -33,10 +33,20 @@ def _module(path: str, mtime_ns: int):
     return module_from_file(f"robochaos_constants_{abs(hash((path, mtime_ns)))}", path)
 
 
-def derived(directory, parameters) -> np.ndarray:
-    """The constant vector of the system generated into `directory` at the parameter vector."""
+def _generated(directory):
     path = Path(directory) / CONSTANTS_FILE
     if not path.is_file():
         raise FileNotFoundError(f"{path} is missing: regenerate the system (make derive, or derive its file again)")
+    return _module(str(path), path.stat().st_mtime_ns)
+
+
+def derived(directory, parameters) -> np.ndarray:
+    """The constant vector of the system generated into `directory` at the parameter vector."""
     with np.errstate(all="ignore"):
-        return np.asarray(_module(str(path), path.stat().st_mtime_ns).derived(parameters, real_root), dtype=float)
+        return np.asarray(_generated(directory).derived(parameters, real_root), dtype=float)
+
+
+def starts(directory, c) -> np.ndarray:
+    """The system's named starting states at the constant vector c, shape (starts, states)."""
+    with np.errstate(all="ignore"):
+        return np.asarray(_generated(directory).starts(np.asarray(c, dtype=float)), dtype=float)

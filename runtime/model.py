@@ -22,6 +22,7 @@ from ..base.paths import cache_root
 from . import build, constants, registry
 
 MANIFEST = "system.json"
+GENERATED = (build.KERNELS, MANIFEST, constants.CONSTANTS_FILE)  # what a system computes: digested, shipped
 
 
 class Model:
@@ -60,7 +61,7 @@ class Model:
     def digest(self) -> str:
         """A content hash of the generated files: what is computed (not how it was compiled)."""
         h = hashlib.sha256()
-        for f in (build.KERNELS, MANIFEST):
+        for f in GENERATED:
             h.update((self.directory / f).read_bytes() + b"\0")
         return h.hexdigest()
 
@@ -78,7 +79,7 @@ class Model:
             return {"builtin": list(self.builtin), "digest": self.digest}
         spec = {"name": self.name, "digest": self.digest}
         if portable:
-            spec["files"] = {f: (self.directory / f).read_text() for f in (build.KERNELS, MANIFEST)}
+            spec["files"] = {f: (self.directory / f).read_text() for f in GENERATED}
         return spec
 
     @classmethod
@@ -168,7 +169,7 @@ class Model:
                 return np.zeros(self.n)
             named = self.manifest["starts"]
             if spec in named:
-                return self.kernels.starts(c)[named.index(spec)]
+                return constants.starts(self.directory, c)[named.index(spec)]
             try:
                 spec = [float(v) for v in spec.split(",")]
             except ValueError:

@@ -6,6 +6,7 @@ from references import sympy_functions
 
 from robochaos.derive.models import model_based
 from robochaos.derive.models import pd as pd_model
+from robochaos.runtime import constants
 
 MODELS = {"pd": pd_model.system, "model": model_based.system}
 
@@ -35,7 +36,9 @@ def test_rhs_jacobian_errors_starts_match_sympy(case, rng):
         np.testing.assert_allclose(k.rhs(t, y, c), ref["rhs"](t, y, p), rtol=1e-11, atol=1e-12)
         np.testing.assert_allclose(k.jacobian(t, y, c), np.array(ref["jac"](t, y, p), float), rtol=1e-10, atol=1e-11)
         np.testing.assert_allclose(k.errors(t, y, c), ref["errors"](t, y, p), rtol=1e-13, atol=1e-14)
-        np.testing.assert_allclose(k.starts(c), np.array(ref["starts"](p), float), rtol=1e-13)
+        np.testing.assert_allclose(  # the starts live in constants.py (plain Python), not the kernels
+            constants.starts(model.directory, c), np.array(ref["starts"](p), float).reshape(-1, model.n), rtol=1e-13
+        )
 
 
 def test_jacobian_matches_finite_differences(case, rng):

@@ -1,8 +1,7 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
-# system: model_based - 2R planar robot under model-based computed-torque control (Reddy and Ghosal, eq. 4-5, 10-11)
-# source: derive/models/model_based.py
-# inputs sha256: a9500db655bdae033d4add2c0884dbe640d17e5ff2189ae0f15af0c599b8735a
-# sympy 1.14.0, templates sha256: 4c57de5ef22959e8ac1014f0fea4a8b57eb2a832e953c390f789aa66f4dee873
+# system: model_based (its description, source and metadata: system.json beside it)
+# kernel inputs sha256: 71385cbb2b8a6412a6f376d0ea4474aeb138c3cc2ab19223063f239f6a9fd9d6 (the equations alone: a default, label or start is not here)
+# sympy 1.14.0, templates sha256: b0897f8b0359648deea30209ba37098696f0776e212cc2c27acfb3e2df8961a1
 #
 # Kernels over slots: t the time, y[0..N-1] the states (theta1, theta2, dtheta1, dtheta2),
 # c[0..NC-1] the constants, read by name (c[C_<name>], the enum below): NP parameters, then the
@@ -17,7 +16,6 @@ cdef enum:
     NP = 13
     NC = 24
     NERR = 2
-    NSTART = 2
     TIME_RATE_SLOT = 22
     PERIOD_SLOT = 23
 
@@ -228,18 +226,5 @@ cdef inline void _errors(double t, const double *y, const double *c, double *err
     cdef double w0 = sin(t)
     err[0] = c[C_Af1]*w0 - y[0]
     err[1] = c[C_Af2]*w0 - y[1]
-
-    pass
-
-cdef inline void _starts(const double *c, double *out) noexcept nogil:
-    """The named starting states (rest, desired), out[s*N + i]."""
-    out[0] = 0
-    out[1] = 0
-    out[2] = 0
-    out[3] = 0
-    out[4] = 0
-    out[5] = 0
-    out[6] = c[C_Af1]
-    out[7] = c[C_Af2]
 
     pass

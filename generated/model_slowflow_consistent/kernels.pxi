@@ -1,8 +1,7 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
-# system: model_slowflow_consistent - slow flow of the computed-torque 2R robot (consistent variant)
-# source: derive/models/model_based_mms.py (variant consistent)
-# inputs sha256: fa5462245f2ad64511568d2894372d7ca10020e0e1df2ac5224e3820bce65d8b
-# sympy 1.14.0, templates sha256: 4c57de5ef22959e8ac1014f0fea4a8b57eb2a832e953c390f789aa66f4dee873
+# system: model_slowflow_consistent (its description, source and metadata: system.json beside it)
+# kernel inputs sha256: 662c8a75fdae93637d5aed4cf51bc33c5f49e5a5e9cf0587e1aa568452a1b201 (the equations alone: a default, label or start is not here)
+# sympy 1.14.0, templates sha256: b0897f8b0359648deea30209ba37098696f0776e212cc2c27acfb3e2df8961a1
 #
 # Kernels over slots: t the time, y[0..N-1] the states (x1, y1, x2, y2),
 # c[0..NC-1] the constants, read by name (c[C_<name>], the enum below): NP parameters, then the
@@ -17,7 +16,6 @@ cdef enum:
     NP = 13
     NC = 48
     NERR = 0
-    NSTART = 1
     TIME_RATE_SLOT = 46
     PERIOD_SLOT = 47
 
@@ -412,14 +410,5 @@ cdef inline void _variational(double t, const double *y, const double *V, int m,
 
 cdef inline void _errors(double t, const double *y, const double *c, double *err) noexcept nogil:
     """The tracking errors (none)."""
-
-    pass
-
-cdef inline void _starts(const double *c, double *out) noexcept nogil:
-    """The named starting states (small), out[s*N + i]."""
-    out[0] = 1.0/100.0
-    out[1] = 1.0/100.0
-    out[2] = 1.0/100.0
-    out[3] = 1.0/100.0
 
     pass

@@ -1,15 +1,18 @@
 # GENERATED FILE - DO NOT EDIT. Written by `make derive` (robochaos.derive) from derive/models/pd.py; sympy 1.14.0.
 """The derived constants of `pd` in plain Python, the same expressions as the
 kernels' _derived, on numpy scalars (IEEE arithmetic, as the kernels': a NaN, not an exception):
-coefficients without a compiler (robochaos.runtime.constants)."""
+coefficients without a compiler (robochaos.runtime.constants); and its named starts, which only
+Python reads (so that editing one compiles nothing)."""
 
 import numpy as np
 from numpy import arccos as acos, arcsin as asin, arctan as atan, arctan2 as atan2  # noqa: F401
 from numpy import cos, cosh, e, exp, fabs, log, pi, sin, sinh, sqrt, tan, tanh  # noqa: F401
 from numpy import power as pow  # noqa: F401
 
+N = 4
 NP = 12
 NC = 20
+NSTART = 2
 # the slots of c: parameters 0..NP-1, then the derived constants
 C_m1 = 0
 C_m2 = 1
@@ -48,3 +51,18 @@ def derived(parameters, real_root=None):
     c[C_time_rate] = c[C_Omega]
     c[C_forcing_period] = 2*pi
     return c
+
+
+def starts(c):
+    """The named starting states (rest, desired) at the
+    constant vector c, shape (NSTART, N): plain Python, so that editing a start compiles nothing."""
+    out = np.zeros(NSTART * N)
+    out[0] = 0
+    out[1] = 0
+    out[2] = 0
+    out[3] = 0
+    out[4] = 0
+    out[5] = 0
+    out[6] = c[C_Af1]
+    out[7] = c[C_Af2]
+    return out.reshape(NSTART, N)

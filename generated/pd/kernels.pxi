@@ -1,8 +1,7 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
-# system: pd - 2R planar robot under PD control (Reddy and Ghosal, eq. 8-9)
-# source: derive/models/pd.py
-# inputs sha256: d736e3549ae2692eac55e692498176243b292b3d30351b49677553d55bfcec48
-# sympy 1.14.0, templates sha256: 4c57de5ef22959e8ac1014f0fea4a8b57eb2a832e953c390f789aa66f4dee873
+# system: pd (its description, source and metadata: system.json beside it)
+# kernel inputs sha256: b25426bbaf564faf0c84a8949ee5230710a69c8d553bfba7f2ac9d112f0d2481 (the equations alone: a default, label or start is not here)
+# sympy 1.14.0, templates sha256: b0897f8b0359648deea30209ba37098696f0776e212cc2c27acfb3e2df8961a1
 #
 # Kernels over slots: t the time, y[0..N-1] the states (theta1, theta2, dtheta1, dtheta2),
 # c[0..NC-1] the constants, read by name (c[C_<name>], the enum below): NP parameters, then the
@@ -17,7 +16,6 @@ cdef enum:
     NP = 12
     NC = 20
     NERR = 2
-    NSTART = 2
     TIME_RATE_SLOT = 18
     PERIOD_SLOT = 19
 
@@ -198,18 +196,5 @@ cdef inline void _errors(double t, const double *y, const double *c, double *err
     cdef double w0 = sin(t)
     err[0] = c[C_Af1]*w0 - y[0]
     err[1] = c[C_Af2]*w0 - y[1]
-
-    pass
-
-cdef inline void _starts(const double *c, double *out) noexcept nogil:
-    """The named starting states (rest, desired), out[s*N + i]."""
-    out[0] = 0
-    out[1] = 0
-    out[2] = 0
-    out[3] = 0
-    out[4] = 0
-    out[5] = 0
-    out[6] = c[C_Af1]
-    out[7] = c[C_Af2]
 
     pass

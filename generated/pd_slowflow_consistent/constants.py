@@ -1,15 +1,18 @@
 # GENERATED FILE - DO NOT EDIT. Written by `make derive` (robochaos.derive) from derive/models/pd_mms.py (variant consistent); sympy 1.14.0.
 """The derived constants of `pd_slowflow_consistent` in plain Python, the same expressions as the
 kernels' _derived, on numpy scalars (IEEE arithmetic, as the kernels': a NaN, not an exception):
-coefficients without a compiler (robochaos.runtime.constants)."""
+coefficients without a compiler (robochaos.runtime.constants); and its named starts, which only
+Python reads (so that editing one compiles nothing)."""
 
 import numpy as np
 from numpy import arccos as acos, arcsin as asin, arctan as atan, arctan2 as atan2  # noqa: F401
 from numpy import cos, cosh, e, exp, fabs, log, pi, sin, sinh, sqrt, tan, tanh  # noqa: F401
 from numpy import power as pow  # noqa: F401
 
+N = 4
 NP = 12
 NC = 44
+NSTART = 1
 # the slots of c: parameters 0..NP-1, then the derived constants
 C_m1 = 0
 C_m2 = 1
@@ -156,3 +159,14 @@ def derived(parameters, real_root=None):
     c[C_time_rate] = c[C_Omega]
     c[C_forcing_period] = 0
     return c
+
+
+def starts(c):
+    """The named starting states (small) at the
+    constant vector c, shape (NSTART, N): plain Python, so that editing a start compiles nothing."""
+    out = np.zeros(NSTART * N)
+    out[0] = 1.0/100.0
+    out[1] = 1.0/100.0
+    out[2] = 1.0/100.0
+    out[3] = 1.0/100.0
+    return out.reshape(NSTART, N)

@@ -1,8 +1,7 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
-# system: pd_slowflow_consistent - slow flow of the PD-controlled 2R robot (consistent variant)
-# source: derive/models/pd_mms.py (variant consistent)
-# inputs sha256: 013c27b8d989bcda1b00d3742d17d920f589157ed0a700d9c33c0362bfb079ee
-# sympy 1.14.0, templates sha256: 4c57de5ef22959e8ac1014f0fea4a8b57eb2a832e953c390f789aa66f4dee873
+# system: pd_slowflow_consistent (its description, source and metadata: system.json beside it)
+# kernel inputs sha256: f1cb4ec7c8f4f38fb61c7e0525bb48e81f8288bc5eab25653e373daba4cbcd5b (the equations alone: a default, label or start is not here)
+# sympy 1.14.0, templates sha256: b0897f8b0359648deea30209ba37098696f0776e212cc2c27acfb3e2df8961a1
 #
 # Kernels over slots: t the time, y[0..N-1] the states (x1, y1, x2, y2),
 # c[0..NC-1] the constants, read by name (c[C_<name>], the enum below): NP parameters, then the
@@ -17,7 +16,6 @@ cdef enum:
     NP = 12
     NC = 44
     NERR = 0
-    NSTART = 1
     TIME_RATE_SLOT = 42
     PERIOD_SLOT = 43
 
@@ -301,14 +299,5 @@ cdef inline void _variational(double t, const double *y, const double *V, int m,
 
 cdef inline void _errors(double t, const double *y, const double *c, double *err) noexcept nogil:
     """The tracking errors (none)."""
-
-    pass
-
-cdef inline void _starts(const double *c, double *out) noexcept nogil:
-    """The named starting states (small), out[s*N + i]."""
-    out[0] = 1.0/100.0
-    out[1] = 1.0/100.0
-    out[2] = 1.0/100.0
-    out[3] = 1.0/100.0
 
     pass

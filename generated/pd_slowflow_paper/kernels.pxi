@@ -1,8 +1,7 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
-# system: pd_slowflow_paper - slow flow of the PD-controlled 2R robot (paper variant)
-# source: derive/models/pd_mms.py (variant paper)
-# inputs sha256: 8ab53aa1b2ffe7f00f9eeab00911bcc2091003a541ce2ac9e36ebf6d534c6edc
-# sympy 1.14.0, templates sha256: 4c57de5ef22959e8ac1014f0fea4a8b57eb2a832e953c390f789aa66f4dee873
+# system: pd_slowflow_paper (its description, source and metadata: system.json beside it)
+# kernel inputs sha256: 38419f45555645cd17bf2b37364a7c7f2ffb83265d0e10ac89d925e0d168c8c3 (the equations alone: a default, label or start is not here)
+# sympy 1.14.0, templates sha256: b0897f8b0359648deea30209ba37098696f0776e212cc2c27acfb3e2df8961a1
 #
 # Kernels over slots: t the time, y[0..N-1] the states (x1, y1, x2, y2),
 # c[0..NC-1] the constants, read by name (c[C_<name>], the enum below): NP parameters, then the
@@ -17,7 +16,6 @@ cdef enum:
     NP = 12
     NC = 92
     NERR = 0
-    NSTART = 1
     TIME_RATE_SLOT = 90
     PERIOD_SLOT = 91
 
@@ -589,14 +587,5 @@ cdef inline void _variational(double t, const double *y, const double *V, int m,
 
 cdef inline void _errors(double t, const double *y, const double *c, double *err) noexcept nogil:
     """The tracking errors (none)."""
-
-    pass
-
-cdef inline void _starts(const double *c, double *out) noexcept nogil:
-    """The named starting states (small), out[s*N + i]."""
-    out[0] = 1.0/100.0
-    out[1] = 1.0/100.0
-    out[2] = 1.0/100.0
-    out[3] = 1.0/100.0
 
     pass

@@ -1,5 +1,5 @@
 # The numerical engine, part 1 of 6: the integrator. The engine is compiled together with one
-# system's generated kernels.pxi (which defines N, NP, NC, NERR, NSTART, TIME_RATE_SLOT,
+# system's generated kernels.pxi (which defines N, NP, NC, NERR, TIME_RATE_SLOT,
 # PERIOD_SLOT and the _rhs, _jacobian, _variational (with the divergence), _errors, _starts, _derived
 # kernels), its parts included in order by runtime/build.py (ENGINE_PARTS): integrator,
 # tangent space (QR, Lyapunov), small dense linear algebra (LU, Newton), orbits (shooting,

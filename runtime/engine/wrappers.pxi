@@ -11,7 +11,7 @@ def _vec(x, int n, name):
 
 def info():
     """Sizes of this system's kernels."""
-    return {"N": N, "NP": NP, "NC": NC, "NERR": NERR, "NSTART": NSTART, "TIME_RATE_SLOT": TIME_RATE_SLOT,
+    return {"N": N, "NP": NP, "NC": NC, "NERR": NERR, "TIME_RATE_SLOT": TIME_RATE_SLOT,
             "PERIOD_SLOT": PERIOD_SLOT}
 
 
@@ -69,15 +69,6 @@ def errors(double t, y, c):
     cdef double[::1] ov = out
     _errors(t, &yv[0], &cv[0], &ov[0])
     return out[:NERR]
-
-
-def starts(c):
-    """The named starting states, shape (NSTART, N)."""
-    cdef double[::1] cv = _vec(c, NC, "c")
-    out = np.zeros(NSTART * N + 1)
-    cdef double[::1] ov = out
-    _starts(&cv[0], &ov[0])
-    return out[:NSTART * N].reshape(NSTART, N)
 
 
 def integrate(c, y0, times, double rtol, double atol, *, double h_fixed=0.0, double max_norm=MAX_NORM,
