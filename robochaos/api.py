@@ -601,10 +601,12 @@ def orbits(
     radius: float = 1.0,
     seed: int = SEED,
     period_multiple: int = 1,
+    threads: int | None = None,
     **settings: Any,
 ) -> list[PeriodicOrbit]:
     """Coexisting period-k orbits: `orbit` from each of `starts` and from `random` seeded states
-    uniform in [-radius, radius]^n; the distinct ones found, stable first."""
+    uniform in [-radius, radius]^n, on `threads` threads (default: the cores this process may
+    use; the same orbits for any count); the distinct ones found, stable first."""
     return periodic_orbits(
         load(system),
         params,
@@ -613,6 +615,7 @@ def orbits(
         radius=radius,
         seed=seed,
         period_multiple=period_multiple,
+        threads=threads,
         **settings,
     )
 
@@ -630,6 +633,7 @@ def continuation(
     switch: bool = True,
     out: str | Path | None = None,
     command: str = "",
+    progress: bool = False,
     **settings: Any,
 ) -> Branches:
     """Pseudo-arclength continuation in one parameter, with bifurcations detected and located.
@@ -655,6 +659,8 @@ def continuation(
         event's value (span's first value is then ignored) to span's second.
     out : path, optional
         Write out (.nc), out.csv, out.events.csv and out.png.
+    progress : bool
+        A line on stderr as each branch of orbits is done (the switched ones too).
     **settings
         ORBIT_DEFAULTS and continuation.CONTINUATION_DEFAULTS (ds, ds_min, ds_max, max_points,
         corrector_iter, locate_tol, fd_step).
@@ -674,7 +680,16 @@ def continuation(
         if kind == "orbit":
             model = load(system)
             branches = continue_orbits(
-                model, parameter, a, b, params, start, period_multiple=period_multiple, switch=switch, **settings
+                model,
+                parameter,
+                a,
+                b,
+                params,
+                start,
+                period_multiple=period_multiple,
+                switch=switch,
+                progress=progress,
+                **settings,
             )
         elif kind == "cycle":
             model = load(system)

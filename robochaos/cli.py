@@ -296,25 +296,9 @@ def _check_plot(path: Path | None, flag: str = "--plot"):
         raise UsageError(f"{flag} {exc}") from None
 
 
-def slowflow_figure(model, traj):
-    """The slow flow's states against its time, labelled with their units where they have any."""
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(7, 4))
-    units = model.units
-    for k, (s, label) in enumerate(zip(model.states, model.state_labels)):
-        unit = units.get(s, "1")
-        ax.plot(traj.t, traj.y[:, k], label=label if unit == "1" else f"{label} ({unit})")
-    ax.set_xlabel(f"{model.manifest['time']} (slow-flow time)")
-    ax.set_ylabel("slow-flow state")
-    ax.set_title(f"{model.name}: {traj.status}")
-    ax.legend()
-    fig.tight_layout()
-    return fig
-
-
 def cmd_slowflow(args) -> int:
-    """Integrate the slow flow from a start and print (or plot) the trajectory."""
+    """Integrate the slow flow from a start and print (or plot) the trajectory, saying where the
+    printed rows are too far apart for the oscillation they sample."""
     import numpy as np
 
     from . import api
@@ -324,27 +308,41 @@ def cmd_slowflow(args) -> int:
     if not (args.t_end > 0 and args.samples >= 2):
         raise UsageError(f"--t-end must be positive and --samples at least 2, got {args.t_end}, {args.samples}")
     times = np.linspace(0.0, args.t_end, args.samples)
-    traj = api.trajectory(model, times, _params(args), args.start, **_given(args, args.settings))
-    Y, name, message, status = traj.y, traj.status, traj.message, traj.status != "ok"
+    settings = _given(args, args.settings)
+    traj = api.trajectory(model, times, _params(args), args.start, **settings)
+    dense = api.trajectory(
+        model, np.linspace(0.0, args.t_end, max(args.samples, PLOT_SAMPLES)), _params(args), args.start, **settings
+    )
     if args.json:
         print_json(traj.to_dict(), indent=1)
     else:
-        print(f"slow flow {model.name}: status {name} ({message})")
+        print(f"slow flow {model.name}: status {traj.status} ({traj.message})")
         print("  " + " ".join(f"{h:>12}" for h in [model.manifest["time"], *model.state_labels]))
-        for t, row in zip(times, Y):
+        for t, row in zip(times, traj.y):
             print("  " + " ".join(f"{v:>12.6g}" for v in (t, *row)))
+        period = shortest_swing(dense.t, dense.y)
+        if period < 2 * (times[1] - times[0]):
+            print(
+                f"  (the flow oscillates with a period of about {period:.3g}: rows {times[1] - times[0]:.3g} apart "
+                f"alias it; --samples {int(np.ceil(4 * args.t_end / period)) + 1} resolves it, --plot draws it)"
+            )
     if args.plot:
-        import matplotlib
-
-        matplotlib.use("Agg")
-
-        dense = np.linspace(0.0, args.t_end, max(args.samples, PLOT_SAMPLES))  # smooth curves whatever --samples
-        if len(dense) > len(times):
-            traj = api.trajectory(model, dense, _params(args), args.start, **_given(args, args.settings))
-        fig = slowflow_figure(model, traj)
-        fig.savefig(args.plot, dpi=150)
+        api.plot(dense.to_xarray(), args.plot)
         _wrote(args.plot)
-    return 1 if status else 0
+    return 1 if traj.status != "ok" else 0
+
+
+def shortest_swing(t, y) -> float:
+    """The shortest oscillation period among the states of a densely sampled run (twice the mean
+    time between turning points), inf where none turns twice."""
+    import numpy as np
+
+    best = np.inf
+    for column in np.asarray(y).T:
+        turns = np.flatnonzero(np.diff(np.sign(np.diff(column[np.isfinite(column)]))) != 0)
+        if len(turns) >= 2:
+            best = min(best, 2 * (t[turns[-1]] - t[turns[0]]) / (len(turns) - 1))
+    return float(best)
 
 
 def cmd_fixedpoints(args) -> int:
@@ -507,12 +505,14 @@ def cmd_orbit(args) -> int:
     model = _model(args)
     settings = {**_given(args, args.settings), **_given(args, ("period_multiple",))}
     search = _given(args, ("random", "radius"))
+    if args.threads is not None and not search:
+        raise UsageError("--threads takes a search: give --random N (one orbit is one shooting)")
     if search and (out or args.plot):
         raise UsageError(
             "--out and --plot take one orbit: leave out --random and --radius, or start from one of those found"
         )
     if search:
-        found = api.orbits(model, _params(args), (args.start,), **search, **settings)
+        found = api.orbits(model, _params(args), (args.start,), **search, threads=args.threads, **settings)
         if args.json:
             print_json({"orbits": [o.to_dict() for o in found]})
         else:
@@ -692,7 +692,7 @@ def cmd_basins(args) -> int:
     )
     _wrote(args.out)
     if args.plot is not None:
-        res.plot(args.plot, model.units)
+        res.plot(args.plot)
         _wrote(args.plot)
     if args.json:
         print_json({k: v for k, v in res.to_xarray().attrs.items() if k != "versions"})
@@ -749,6 +749,7 @@ def cmd_continue(args) -> int:
         switch=not args.no_switch,
         out=out,
         command=" ".join(["robochaos", *args.argv]),
+        progress=True,
         **settings,
     )
     if args.json:
@@ -1230,6 +1231,7 @@ def parser() -> argparse.ArgumentParser:
     o.add_argument(
         "--out", type=Path, help="write the orbit (its path over one period, multipliers, harmonics) as NetCDF (.nc)"
     )
+    _add_threads(o, "worker threads of a --random search (the same orbits for any count)")
     o.add_argument("--plot", type=Path, help="draw the orbit (PNG, PDF, SVG): path, multipliers, harmonics")
     o.set_defaults(func=cmd_orbit)
 

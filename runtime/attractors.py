@@ -199,6 +199,11 @@ class Census:
                     ("attractor", "state"),
                     np.array([a.state for a in atts], dtype=float).reshape(n, -1),
                 ),
+                "points": (
+                    ("attractor", "point", "state"),
+                    _padded([a.points for a in atts], len(self.state_names)),
+                    {"long_name": "each attractor's section points (NaN past its own count)"},
+                ),
             },
             coords={"start": np.arange(len(self.starts)), "attractor": np.arange(n), "state": self.state_names},
             attrs={
@@ -209,6 +214,15 @@ class Census:
                 "versions": json.dumps(versions()),
             },
         )
+
+
+def _padded(clouds: list, n: int) -> np.ndarray:
+    """Point clouds of different sizes as one (clouds, most points, n) array, NaN past each one's."""
+    most = max((len(c) for c in clouds), default=0)
+    out = np.full((len(clouds), most, n), np.nan)
+    for k, c in enumerate(clouds):
+        out[k, : len(c)] = np.asarray(c, dtype=float).reshape(len(c), n)
+    return out
 
 
 ESCAPED = {st.of(st.INTEGRATION).index("unbounded"), st.of(st.INTEGRATION).index("nonfinite")}

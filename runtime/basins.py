@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import json
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -46,6 +46,7 @@ class Basins:
     boxes: int
     boundary_boxes: int
     uncertainty_exponent: float  # alpha from boxes of `box` and 2 `box` (NaN without a boundary)
+    units: dict = field(default_factory=dict)  # the states' units, where the system declares them
 
     @property
     def fractal(self) -> bool | None:
@@ -60,7 +61,12 @@ class Basins:
         labels = [*sorted(NO_ATTRACTOR.values()), *range(len(names))]
         meanings = [*(k for k, _ in sorted(NO_ATTRACTOR.items(), key=lambda kv: kv[1])), *names]
         x, y = self.axes
-        ds = ds.assign_coords({f"slice_{x}": self.values[0], f"slice_{y}": self.values[1]})
+        ds = ds.assign_coords(
+            {
+                f"slice_{x}": (f"slice_{x}", self.values[0], {"long_name": x, "units": self.units.get(x, "1")}),
+                f"slice_{y}": (f"slice_{y}", self.values[1], {"long_name": y, "units": self.units.get(y, "1")}),
+            }
+        )
         ds["basin"] = (
             (f"slice_{y}", f"slice_{x}"),
             self.labels,
@@ -68,6 +74,8 @@ class Basins:
         )
         ds.attrs.update(
             {
+                "title": f"robochaos basins: {self.census.system}",
+                "robochaos_result": "basins",
                 "slice": json.dumps({"x": x, "y": y, "base": self.base}),
                 "box": self.box,
                 "basin_entropy": self.entropy,
@@ -80,62 +88,13 @@ class Basins:
         )
         return ds
 
-    def plot(self, path, units: dict | None = None):
-        """The image coloured by attractor, each attractor's section points drawn on it, the
-        entropies in the title."""
-        import matplotlib
+    def plot(self, path):
+        """The image coloured by attractor, each attractor's section points on it, the entropies
+        in the title (runtime/plots/basins.py, from `to_xarray()`), written to `path`."""
+        from . import plots
 
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        from matplotlib.colors import ListedColormap
-        from matplotlib.patches import Patch
-
-        atts, (x, y) = self.census.attractors, self.axes
-        colours = [plt.get_cmap("tab10")(a % 10) for a in range(len(atts))]
-        grey = {-1: "0.75", -2: "0.35", -3: "black"}
-        present = sorted(set(np.unique(self.labels).tolist()))
-        cmap = ListedColormap([grey[v] if v < 0 else colours[v] for v in present])
-        index = np.searchsorted(present, self.labels)
-        fig, ax = plt.subplots(figsize=(6.4, 5.6), constrained_layout=True)
-        xs, ys = self.values
-        ax.imshow(
-            index,
-            origin="lower",
-            extent=(xs[0], xs[-1], ys[0], ys[-1]),
-            aspect="auto",
-            cmap=cmap,
-            vmin=-0.5,
-            vmax=len(present) - 0.5,
-            interpolation="nearest",
-        )
-        states = self.census.state_names
-        i, j = states.index(x), states.index(y)
-        handles = []
-        for v in present:
-            if v < 0:
-                label = next(k for k, n in NO_ATTRACTOR.items() if n == v)
-                handles.append(Patch(color=grey[v], label=f"{label} ({np.mean(self.labels == v):.3f})"))
-                continue
-            att = atts[v]
-            what = f"period-{att.period_multiple}" if att.kind == "periodic" else att.kind
-            handles.append(Patch(color=colours[v], label=f"#{v} {what} ({att.fraction:.3f})"))
-            pts = np.asarray(att.points)  # its section points inside the slice
-            pts = pts[(pts[:, i] >= xs[0]) & (pts[:, i] <= xs[-1]) & (pts[:, j] >= ys[0]) & (pts[:, j] <= ys[-1])]
-            ax.plot(pts[:, i], pts[:, j], "o", ms=3 if len(pts) > 20 else 6, mfc="white", mec="black", mew=0.8)
-        u = units or {}
-        ax.set_xlabel(f"{x} [{u[x]}]" if u.get(x) else x)
-        ax.set_ylabel(f"{y} [{u[y]}]" if u.get(y) else y)
-        ax.set_xlim(xs[0], xs[-1])
-        ax.set_ylim(ys[0], ys[-1])
-        ax.set_title(
-            f"{self.census.system}: basins at {self.census.parameters_text()}\n"
-            f"S_b = {self.entropy:.3f}, S_bb = {self.boundary_entropy:.3f}, "
-            f"alpha = {self.uncertainty_exponent:.2f}" + (": fractal" if self.fractal else ": not shown fractal"),
-            fontsize=10,
-        )
-        ax.legend(handles=handles, loc="upper right", fontsize=8, framealpha=0.85)
-        fig.savefig(path, dpi=120)
-        plt.close(fig)
+        fig = plots.basins.draw(self.to_xarray())
+        plots.save(fig, path)
         return fig
 
 
@@ -180,7 +139,9 @@ def basins(
     ).reshape(ny, nx)
     s_b, s_bb, n, nb = basin_entropy(labels, box)
     alpha = uncertainty_exponent(labels, box)
-    return Basins(res, (xn, yn), (xs.tolist(), ys.tolist()), ref.tolist(), labels, box, s_b, s_bb, n, nb, alpha)
+    return Basins(
+        res, (xn, yn), (xs.tolist(), ys.tolist()), ref.tolist(), labels, box, s_b, s_bb, n, nb, alpha, dict(model.units)
+    )
 
 
 def boxes_of(labels, box: int) -> np.ndarray:

@@ -553,20 +553,33 @@ def periodic_orbits(
     radius: float = 1.0,
     seed: int = SEED,
     period_multiple: int = 1,
+    threads: int | None = None,
     **settings,
 ) -> list[PeriodicOrbit]:
     """Coexisting period-k orbits: one search from each of `starts` and from `random` seeded states
-    uniform in [-radius, radius]^n; the distinct converged orbits, stable first, then by amplitude."""
+    uniform in [-radius, radius]^n, on `threads` threads (default: the cores this process may
+    use); the distinct converged orbits, stable first, then by amplitude (the same for any count:
+    the searches are compared in the starts' order)."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    from .backends import Threads
+
     if not (isinstance(random, int) and random >= 0):
         raise ParameterError(f"`random` must be an integer >= 0, got {random!r}")
     if not (isinstance(radius, (int, float)) and math.isfinite(radius) and radius > 0):
         raise ParameterError(f"`radius` must be a positive finite number, got {radius!r}")
     rng = np.random.default_rng(seed)
     all_starts = list(starts) + [rng.uniform(-radius, radius, model.n) for _ in range(random)]
+    model.kernels  # noqa: B018 (compiled once, before the threads ask for it)
+    with ThreadPoolExecutor(Threads(threads).workers) as pool:
+        searched = list(
+            pool.map(
+                lambda s: periodic_orbit(model, params, s, period_multiple=period_multiple, **settings), all_starts
+            )
+        )
     found: list = []
     phases: list = []
-    for start in all_starts:
-        orb = periodic_orbit(model, params, start, period_multiple=period_multiple, **settings)
+    for orb in searched:
         if orb.ok and not any(np.max(np.abs(orb.state - p)) <= 1e-6 * state_scale(p) for ph in phases for p in ph):
             found.append(orb)
             phases.append(_phases(model, orb))

@@ -67,10 +67,16 @@ def test_the_double_well_s_basins_are_scipy_s(user_model, tmp_path):
     assert decided.mean() > 0.97
     assert np.all(np.vectorize(lambda a: wells.get(a, 0))(res.labels)[decided] == np.sign(ends)[decided])
     assert res.boundary_entropy < math.log(2) and res.fractal is None
-    fig = res.plot(tmp_path / "b.png", well.units)
+    fig = res.plot(tmp_path / "b.png")
     (ax,) = fig.axes
     assert [t.get_text().split(" (")[0] for t in ax.get_legend().get_texts()] == ["#0 equilibrium", "#1 equilibrium"]
     assert (ax.get_xlabel(), ax.get_ylabel()) == ("x", "v")
+    path = tmp_path / "b.nc"
+    res.to_xarray().to_netcdf(path, engine="scipy")  # the file `basins --out` writes draws the same
+    again = robochaos.plot(path)
+    assert [t.get_text() for t in again.axes[0].get_legend().get_texts()] == [
+        t.get_text() for t in ax.get_legend().get_texts()
+    ]
 
 
 @pytest.mark.parametrize(

@@ -4,6 +4,7 @@ import json
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 from conftest import ROOT, SYSTEMS
 
@@ -189,22 +190,32 @@ def test_bad_user_slow_flows_are_refused(capsys, args, message):
     assert code == 2 and out == "" and message in err
 
 
-def test_slowflow_plot_draws_smooth_labelled_curves(tmp_path, monkeypatch):
-    """`slowflow --plot` draws PLOT_SAMPLES points per curve however few --samples it prints, with
-    both axes labelled."""
-    import matplotlib
-
-    matplotlib.use("Agg")
+def test_slowflow_plot_draws_smooth_labelled_curves_and_the_table_says_where_it_aliases(tmp_path, monkeypatch, capsys):
+    """`slowflow --plot` draws PLOT_SAMPLES points per state however few --samples it prints, each
+    state on its own labelled axis (the trajectory plot); the table says when its rows are too
+    far apart for the oscillation (their spacing against twice the mean time between the dense
+    run's turning points), and the --samples it names resolves it: then no note."""
+    import robochaos
     from robochaos import cli
+    from robochaos.runtime import plots
 
     drawn = []
-    real = cli.slowflow_figure
-    monkeypatch.setattr(cli, "slowflow_figure", lambda model, traj: drawn.append(real(model, traj)) or drawn[-1])
+    real = plots.DRAWERS["trajectory"]
+    monkeypatch.setitem(plots.DRAWERS, "trajectory", lambda ds, **kw: drawn.append(real(ds, **kw)) or drawn[-1])
     out = tmp_path / "sf.png"
     assert main(["slowflow", "--controller", "pd", "--t-end", "50", "--samples", "5", "--plot", str(out)]) == 0
-    ax = drawn[0].axes[0]
-    assert [len(line.get_xdata()) for line in ax.lines] == [cli.PLOT_SAMPLES] * 4
-    assert ax.get_xlabel().startswith("tau") and ax.get_ylabel() and out.stat().st_size > 0
+    text = capsys.readouterr().out
+    series = drawn[0].axes[:4]
+    assert [len(ax.lines[0].get_xdata()) for ax in series] == [cli.PLOT_SAMPLES] * 4
+    assert [ax.get_ylabel() for ax in series] == ["x1", "y1", "x2", "y2"] and series[-1].get_xlabel() == "tau"
+    note = text.strip().splitlines()[-1]
+    assert "alias it; --samples" in note and out.stat().st_size > 0
+    needed = int(note.split("--samples ")[1].split()[0])
+    dense = robochaos.trajectory(robochaos.load_slow_flow("pd"), np.linspace(0, 50, 20001), start="small")
+    period = cli.shortest_swing(dense.t, dense.y)
+    assert 50 / (needed - 1) < period / 2  # the rows it asks for are closer than half the period
+    assert main(["slowflow", "--controller", "pd", "--t-end", "50", "--samples", str(needed)]) == 0
+    assert "alias" not in capsys.readouterr().out
 
 
 @pytest.mark.parametrize(

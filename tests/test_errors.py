@@ -78,6 +78,8 @@ BAD = {
         (["--random", "2", "--radius", "-1"], "radius"),
         (["--random", "-1"], "random"),
         (["--random", "2", "--plot", "o.png"], "--out and --plot take one orbit"),
+        (["--threads", "2"], "--threads takes a search: give --random N"),
+        (["--random", "2", "--threads", "0"], "positive integer, got 0"),
         (["--period-multiple", "x"], "invalid int value"),
         (["--tol", "0"], "tol"),
     ],

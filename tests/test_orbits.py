@@ -396,6 +396,10 @@ def test_coexisting_orbits_are_listed_once_each():
         "pd", params, ("rest", "desired"), random=6, radius=1.0, period_multiple=2, transient_periods=200
     )
     assert found and all(o.ok for o in found)
+    alone = robochaos.orbits(
+        "pd", params, ("rest", "desired"), random=6, radius=1.0, period_multiple=2, transient_periods=200, threads=1
+    )  # the same orbits, in the same order, on one thread as on every core
+    assert [o.state.tolist() for o in alone] == [o.state.tolist() for o in found]
     for a in found:
         other_phase = robochaos.trajectory("pd", [0.0, a.period / 2], params, a.state, rtol=1e-11, atol=1e-13).y[-1]
         assert np.max(np.abs(other_phase - a.state)) > 1e-3  # a true period-2 orbit

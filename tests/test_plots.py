@@ -120,9 +120,11 @@ def test_an_orbit_file_holds_its_multipliers_and_path(tmp_path):
     assert fig.axes[0].get_xlabel() == "theta1 [rad]"
 
 
-def test_a_continuation_file_draws_its_branches_and_events(tmp_path):
+def test_a_continuation_file_draws_its_branches_and_events(tmp_path, capsys):
     nc = tmp_path / "c.nc"
-    branches = robochaos.continuation("pd", "Kv", (3.0, 2.4), {"Kp": 54}, out=nc)
+    branches = robochaos.continuation("pd", "Kv", (3.0, 2.4), {"Kp": 54}, out=nc, progress=True)
+    lines = [ln for ln in capsys.readouterr().err.splitlines() if "continuation of pd in Kv: branch" in ln]
+    assert len(lines) == len(branches) and all(f"branch {k} " in ln for k, ln in enumerate(lines))  # one as each ends
     ds = robochaos.result_dataset(nc)
     fig = robochaos.plot(ds)
     top, bottom = fig.axes

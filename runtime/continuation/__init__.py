@@ -24,6 +24,8 @@ BranchProblem; a new stepper goes in a module of its own and a line of STEPPERS.
 
 from __future__ import annotations
 
+import sys
+import time
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
@@ -116,11 +118,13 @@ def continue_orbits(
     period_multiple: int = 1,
     switch: bool = True,
     max_branches: int = 6,
+    progress: bool = False,
     **settings,
 ) -> list[Branch]:
     """The branch of period-k orbits through the one reached from `start` at name = start_value,
     continued to end_value; with `switch`, the branches born at its period doublings and pitchforks
-    too (and theirs), up to max_branches in all. Branch 0 is the first."""
+    too (and theirs), up to max_branches in all. Branch 0 is the first. `progress`: a line on
+    stderr as each branch is done."""
     check(settings, "orbit")
     orbit_s, cont_s = split_settings(settings)
     model.parameter(name)
@@ -145,13 +149,28 @@ def continue_orbits(
             )
         ]
     factory = lambda k: OrbitProblem(model, name, fixed, k, orbit_s)  # noqa: E731
-    branches = [continue_branch(factory(period_multiple), orb.state, start_value, end_value, **cont_s)]
+    t0 = time.perf_counter()
+
+    def done(branch: Branch) -> Branch:
+        if progress:
+            span = f"{branch.values[0]:.6g} to {branch.values[-1]:.6g}" if branch.values else "no points"
+            print(
+                f"robochaos: continuation of {model.name} in {name}: branch {len(branches)} (period "
+                f"{branch.period_multiple}), {len(branch.values)} points, {span}, {branch.status}; "
+                f"{len(branch.events)} events ({time.perf_counter() - t0:.1f} s)",
+                file=sys.stderr,
+                flush=True,
+            )
+        return branch
+
+    branches: list[Branch] = []
+    branches.append(done(continue_branch(factory(period_multiple), orb.state, start_value, end_value, **cont_s)))
     todo = list(branches) if switch else []
     while todo and len(branches) < max_branches:
         branch = todo.pop(0)
         for event in branch.events:
             if event.kind in ("period_doubling", "pitchfork") and len(branches) < max_branches:
-                new = switch_branch(factory, branch, event, end_value, **cont_s)
+                new = done(switch_branch(factory, branch, event, end_value, **cont_s))
                 branches.append(new)
                 todo.append(new)
     return branches

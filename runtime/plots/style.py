@@ -94,9 +94,9 @@ def short(da, name: str) -> str:
     """The name and units alone, for an axis: `Kp [N m/rad]`; a rate per unit of a dimensionless
     time (units 1, its long name saying which) as `[1/tau]`."""
     units = da.attrs.get("units", "1")
-    per = str(da.attrs.get("long_name", "")).rpartition("per unit of ")[2]
+    _, found, per = str(da.attrs.get("long_name", "")).rpartition("per unit of ")
     if units in ("", "1", None):
-        return f"{name} [1/{per}]" if per and " " not in per else name
+        return f"{name} [1/{per}]" if found and per and " " not in per else name
     return f"{name} [{units}]"
 
 
