@@ -308,7 +308,7 @@ def plot(source: Any, path: str | Path | None = None, *, pyplot: bool = False, *
     Options by kind: a map's `variables` (default each `*_class` and `*_lambda1`) and `select`
     ({axis: value} for the axes past the second); a diagram's `state` and `branches` (a
     continuation's Dataset); a continuation's `state`; a trajectory's or orbit's `phase` (two
-    states). Classes are drawn as categories with a legend, units from the file. `pyplot`: make
+    states); attractors along a parameter's `state` and `diagram` (a strobe map over it). Classes are drawn as categories with a legend, units from the file. `pyplot`: make
     the figure through matplotlib.pyplot (shown by `plt.show()`, a notebook or Sphinx's plot
     directive); by default it is a Figure of its own, drawn on any thread.
 
@@ -323,8 +323,9 @@ def plot(source: Any, path: str | Path | None = None, *, pyplot: bool = False, *
 
     target = None if path is None else image_file(path)  # checked before the drawing
     ds = result_dataset(source)
-    if isinstance(options.get("branches"), (str, Path)) or hasattr(options.get("branches"), "to_xarray"):
-        options["branches"] = result_dataset(options["branches"])
+    for over in ("branches", "diagram"):  # a file or a result laid over the picture
+        if isinstance(options.get(over), (str, Path)) or hasattr(options.get(over), "to_xarray"):
+            options[over] = result_dataset(options[over])
     kind = plots.kind_of(ds)
     allowed = [p for p in inspect.signature(plots.DRAWERS[kind]).parameters if p != "ds"]
     extra = sorted(set(options) - set(allowed))

@@ -982,8 +982,9 @@ def cmd_plot(args) -> int:
         options["state"] = args.state
     if args.phase:
         options["phase"] = tuple(args.phase)
-    if args.over:
-        options["branches"] = args.over
+    if args.over:  # a continuation over a diagram; a diagram under attractors along a parameter
+        ds = api.result_dataset(args.file)
+        options["diagram" if ds.attrs.get("robochaos_result") == "attractors_along" else "branches"] = args.over
     api.plot(args.file, target, **options)
     _wrote(target)
     return 0
@@ -1357,7 +1358,11 @@ def parser() -> argparse.ArgumentParser:
                     help="a map's axis past the second held at its value nearest VALUE (default its first)")  # fmt: skip
     pl.add_argument("--state", help="the state drawn (a diagram's samples, a continuation's amplitude)")
     pl.add_argument("--phase", nargs=2, metavar=("X", "Y"), help="a trajectory's or an orbit's two states")
-    pl.add_argument("--over", type=Path, help="a continuation file (.nc) to lay over a diagram")
+    pl.add_argument(
+        "--over",
+        type=Path,
+        help="a continuation file (.nc) to lay over a diagram, or a diagram (.nc) under attractors along a parameter",
+    )
     pl.set_defaults(func=cmd_plot)
 
     f = sub.add_parser("figures", help="the paper's figures and tables into a folder (the main job)")

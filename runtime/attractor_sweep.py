@@ -63,6 +63,11 @@ class AttractorSweep:
                 period[v, i] = att.period_multiple or 0
                 lam[v, i] = att.exponents[0]
                 state[v, i] = att.state
+        most = max((len(a.points) for res in self.censuses for a in res.attractors), default=0)
+        points = np.full((n, m, most, state.shape[-1]), math.nan)
+        for v, (res, ids) in enumerate(zip(self.censuses, self.ids)):
+            for att, i in zip(res.attractors, ids):
+                points[v, i, : len(att.points)] = np.asarray(att.points, dtype=float)
         frac = self.fractions()
         starts = len(self.censuses[0].ends_on) - len(self.seeded[0])
         return xr.Dataset(
@@ -78,6 +83,11 @@ class AttractorSweep:
                 "fraction": (("value", "identity"), frac, {"long_name": "basin fraction of the random starts"}),
                 "fraction_stderr": (("value", "identity"), np.sqrt(frac * (1 - frac) / starts)),
                 "attractor_state": (("value", "identity", "state"), state),
+                "points": (
+                    ("value", "identity", "point", "state"),
+                    points,
+                    {"long_name": "each attractor's section points (NaN past its own count, or where absent)"},
+                ),
                 "attractors": ("value", np.array([len(ids) for ids in self.ids])),
             },
             coords={
@@ -86,6 +96,8 @@ class AttractorSweep:
                 "state": self.censuses[0].state_names,
             },
             attrs={
+                "title": f"robochaos attractors along {self.name}: {self.system}",
+                "robochaos_result": "attractors_along",
                 "system": self.system,
                 "parameter": self.name,
                 "parameters": json.dumps(self.params),
@@ -95,47 +107,14 @@ class AttractorSweep:
         )
 
     def plot(self, path, state: str | None = None, diagram=None):
-        """Each identity's section points over the parameter (state: the first by default), one
-        colour an identity, drawn over the stroboscopic bifurcation diagram `diagram` (a strobe map
-        Dataset over the same parameter: one start's samples, in grey) where one is given; beneath,
-        each identity's basin fraction."""
-        import matplotlib
+        """Each identity's section points over the parameter, over the stroboscopic diagram
+        `diagram` (a strobe map Dataset over the same parameter) where one is given, each
+        identity's basin fraction beneath (runtime/plots/attractors.py, from `to_xarray()`),
+        written to `path`."""
+        from . import plots
 
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
-        from .plots.diagram import strobe_samples
-
-        names = self.censuses[0].state_names
-        j = names.index(state or names[0])
-        fig, (top, bottom) = plt.subplots(
-            2, 1, sharex=True, figsize=(7, 6), constrained_layout=True, gridspec_kw={"height_ratios": [1.6, 1]}
-        )
-        if diagram is not None:
-            if self.name not in diagram.dims:
-                raise ParameterError(f"the diagram is over {', '.join(map(str, diagram.dims))}, not {self.name}")
-            S = strobe_samples(diagram, names[j])
-            x = diagram[self.name].values
-            top.plot(np.repeat(x, S.shape[1]), S.ravel(), ",", color="0.55", label="stroboscopic diagram (rest)")
-        colours = [plt.get_cmap("tab10")(i % 10) for i in range(self.identities)]
-        for v, (res, ids) in zip(self.values, zip(self.censuses, self.ids)):
-            for att, i in zip(res.attractors, ids):
-                pts = np.asarray(att.points)[:, j]
-                top.plot(np.full(len(pts), v), pts, ".", ms=2 if len(pts) > 20 else 5, color=colours[i])
-        frac = self.fractions()
-        for i in range(self.identities):
-            kinds = {a.kind for res, ids in zip(self.censuses, self.ids) for a, k in zip(res.attractors, ids) if k == i}
-            bottom.plot(self.values, frac[:, i], "o-", ms=3, color=colours[i], label=f"#{i} {'/'.join(sorted(kinds))}")
-        top.set_ylabel(f"{names[j]} once a period")
-        if diagram is not None:
-            top.legend(fontsize=8, loc="best", markerscale=20)
-        bottom.set_ylabel("basin fraction")
-        bottom.set_xlabel(self.name)
-        bottom.set_ylim(-0.02, 1.02)
-        bottom.legend(fontsize=8, loc="best")
-        top.set_title(f"{self.system}: attractors along {self.name}")
-        fig.savefig(path, dpi=120)
-        plt.close(fig)
+        fig = plots.attractors.draw(self.to_xarray(), state, diagram)
+        plots.save(fig, path)
         return fig
 
 

@@ -74,3 +74,9 @@ def test_the_attractors_are_drawn_over_the_stroboscopic_diagram(user_model, tmp_
     other = robochaos.bifurcation_diagram(duffing, "F", "0.2:0.3:2", {"mu": MU, "Omega": 1.5})
     with pytest.raises(ParameterError, match="not Omega"):
         along.plot(tmp_path / "b.png", diagram=other)
+    nc = tmp_path / "along.nc"
+    along.to_xarray().to_netcdf(nc, engine="scipy")  # the file `attractors --out` writes draws the same
+    again = robochaos.plot(nc, diagram=diagram)
+    assert len(again.axes[0].lines) == len(top.lines) and len(again.axes[1].lines) == along.identities
+    drawn = [np.sort(ln.get_ydata()) for ln in again.axes[0].lines[1:]]
+    assert all(np.array_equal(a, np.sort(b.get_ydata())) for a, b in zip(drawn, top.lines[1:]))

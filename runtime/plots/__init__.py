@@ -7,11 +7,13 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..model import ParameterError
-from . import basins, branches, curves, diagram, orbit, trajectory
+from . import attractors, basins, branches, curves, diagram, orbit, trajectory
 from . import map as chaos_map
 from .style import save
 
-DRAWERS = {m.KIND: m.draw for m in (chaos_map, branches, curves, trajectory, orbit, basins)}  # a diagram is a map
+DRAWERS = {
+    m.KIND: m.draw for m in (chaos_map, branches, curves, trajectory, orbit, basins, attractors)
+}  # a diagram is a map
 TITLES = {  # files written before the attribute: their title's beginning
     "robochaos chaos map": "map",
     "robochaos continuation": "continuation",
@@ -53,6 +55,7 @@ def draw(ds, **options):
 
 __all__ = [
     "DRAWERS",
+    "attractors",
     "basins",
     "branches",
     "chaos_map",
