@@ -158,9 +158,19 @@ def _cse_block(printer, exprs, lhs, avoid, *, declare=frozenset(), interleave=Fa
     return Block(tuple(lines))
 
 
-def derive_kernels(system: System, stage=None) -> KernelSource:
+EQUATIONS = ("derived", "derived_python", "rhs", "jacobian", "variational", "var_rows", "var_div", "errors")
+
+
+def equations_of(k: KernelSource) -> dict:
+    """The parts of `k` that depend on the equations alone (kernel_hash), as JSON-ready lists: the
+    derivation's expensive stage, which an edit of a default, label or start does not redo."""
+    return {f: list(v.lines) if isinstance(v := getattr(k, f), Block) else v for f in EQUATIONS}
+
+
+def derive_kernels(system: System, stage=None, equations: dict | None = None) -> KernelSource:
     """The expressions of every kernel kind for `system`; `stage(text)` is told as each stage ends
-    (a progress line per stage: the Jacobian and the variational equations take the time)."""
+    (a progress line per stage: the Jacobian and the variational equations take the time).
+    `equations`: `equations_of` a derivation of the same kernel_hash, reused instead of derived."""
     stage = stage or (lambda text: None)
     n = len(system.states)
     symbols = const_symbols(system)
@@ -172,6 +182,24 @@ def derive_kernels(system: System, stage=None) -> KernelSource:
     printer = KernelPrinter(dyn_slots, constants)
     avoid = set(slots) | set(dyn_slots)
     n_params = len(system.parameters)
+    start_exprs = [v for _, s in system.starts for v in s]
+    python = PythonPrinter(slots, constants)
+    starts = _cse_block(python, start_exprs, [f"out[{i}]" for i in range(len(start_exprs))], avoid)
+    common = dict(
+        system=system,
+        input_hash=input_hash(system),
+        kernel_hash=kernel_hash(system),
+        n_params=n_params,
+        n_consts=len(slots),
+        const_names=names,
+        starts=starts,
+    )
+    if equations is not None:
+        stage("the equations' derivation reused (unchanged)")
+        parts = {
+            f: tuple(v) if f == "var_rows" else v if f == "var_div" else Block(tuple(v)) for f, v in equations.items()
+        }
+        return KernelSource(**common, **parts)
 
     # derived constants: evaluated in order, each from the parameters and earlier ones
     derived_exprs = [e for _, e in system.derived] + [system.time_rate, system.period or sp.Integer(0)]
@@ -212,18 +240,10 @@ def derive_kernels(system: System, stage=None) -> KernelSource:
     diagonal = ["1.0" if J[i, i] == 1 else f"J_{i}_{i}" for i in range(n) if J[i, i] != 0]
     var_div = wrap("div[0]", " + ".join(diagonal) if diagonal else "0.0", 8)
     errors = _cse_block(printer, [e for _, e in system.errors], [f"err[{i}]" for i in range(len(system.errors))], avoid)
-    start_exprs = [v for _, s in system.starts for v in s]
-    python = PythonPrinter(slots, constants)
-    starts = _cse_block(python, start_exprs, [f"out[{i}]" for i in range(len(start_exprs))], avoid)
-    stage("errors and starts")
+    stage("errors")
 
     return KernelSource(
-        system=system,
-        input_hash=input_hash(system),
-        kernel_hash=kernel_hash(system),
-        n_params=n_params,
-        n_consts=len(slots),
-        const_names=names,
+        **common,
         derived=derived,
         derived_python=derived_python,
         rhs=rhs,
@@ -232,5 +252,4 @@ def derive_kernels(system: System, stage=None) -> KernelSource:
         var_rows=tuple(rows),
         var_div=var_div,
         errors=errors,
-        starts=starts,
     )

@@ -23,7 +23,7 @@ import sympy as sp
 from ..base.locks import exclusive
 from ..base.paths import INDEX_FILE, cache_root
 from . import builtin
-from .codegen import derive_kernels, input_hash
+from .codegen import KernelSource, derive_kernels, equations_of, input_hash, kernel_hash
 from .load import load_problem_file, load_system_file, require_file
 from .render import MANIFEST_FILE, templates_dir, write_system
 from .system import System, SystemDefinitionError
@@ -96,6 +96,24 @@ class Stages:
         self.t = now
 
 
+EQUATIONS_FILE = "equations.json"
+
+
+def derived_kernels(system: System) -> KernelSource:
+    """`derive_kernels(system)` with its expensive stage (the derived constants, rhs, Jacobian,
+    variational equations and errors) cached by the equations alone (kernel_hash): editing a
+    default, bound, description, label, unit or start of a file derives only what changed."""
+    stage, built = Stages(system.name), []
+
+    def build(folder):
+        folder.mkdir(parents=True)
+        (folder / EQUATIONS_FILE).write_text(json.dumps(equations_of(derive_kernels(system, stage)), indent=1) + "\n")
+        built.append(folder)
+
+    cached = _cached(f"{sources_hash()}|equations|{kernel_hash(system)}", build, f"the equations of {system.name}")
+    return derive_kernels(system, None if built else stage, json.loads((cached / EQUATIONS_FILE).read_text()))
+
+
 def copy_into(cached: Path, outdir: Path) -> list[Path]:
     """Copy a cache folder into outdir; the files that changed."""
     outdir.mkdir(parents=True, exist_ok=True)
@@ -164,8 +182,7 @@ def derived_file(path, kind: str) -> Path:
     if kind == "system":
 
         def build(folder):
-            system = load_system_file(path)
-            write_system(derive_kernels(system, Stages(system.name)), folder, str(path))
+            write_system(derived_kernels(load_system_file(path)), folder, str(path))
     else:
 
         def build(folder):
@@ -180,7 +197,7 @@ def derived_system(system: System) -> Path:
         raise SystemDefinitionError(f"expected a robochaos System, got {type(system).__name__}")
 
     def build(folder):
-        write_system(derive_kernels(system, Stages(system.name)), folder, f"System object {system.name!r}")
+        write_system(derived_kernels(system), folder, f"System object {system.name!r}")
 
     return _cached(f"{sources_hash()}|object|{input_hash(system)}", build, f"system {system.name}")
 

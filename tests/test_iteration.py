@@ -1,7 +1,8 @@
 """Quick iteration on a system of one's own: editing a default, a bound, a description, a label,
-a unit or a named start of a system file compiles nothing (the kernels hold the equations alone,
-the starts are evaluated in plain Python from constants.py), while an edit of the equations
-compiles a new module; each derivation and compile says so on stderr."""
+a unit or a named start of a system file derives no equation again (the derivation's expensive
+stage is cached by the equations alone) and compiles nothing (the kernels hold the equations
+alone, the starts are evaluated in plain Python from constants.py), while an edit of the
+equations derives and compiles a new module; each stage and compile says so on stderr."""
 
 from __future__ import annotations
 
@@ -58,7 +59,9 @@ def test_editing_metadata_or_a_start_compiles_nothing(tmp_path, capsys, monkeypa
         model = robochaos.load(str(path))
         assert build.build(model.directory) == module, edit  # the same compiled module
         model.kernels  # noqa: B018 (loaded: nothing compiled)
-        assert "compiling" not in capsys.readouterr().err, edit
+        err = capsys.readouterr().err
+        assert "compiling" not in err and "Jacobian" not in err, edit  # nothing compiled, nothing re-derived
+        assert "the equations' derivation reused" in err, edit
     assert model.state_labels == ["u", "v", "w"] and model.parameter("r")["default"] == 30.0
     np.testing.assert_array_equal(model.start("off", model.constants()), [2.0, 0.0, 5.0])  # the edited start
     res = robochaos.lyapunov(model, {"r": 28.0}, start="off", t_end=300.0, transient=50.0)
