@@ -1,0 +1,167 @@
+"""Serial arms from their descriptions: the rigid-body dynamics M(q) q'' + c(q, q') + g(q) = tau of
+an n-joint chain of revolute and prismatic joints given by a Denavit-Hartenberg table (standard
+or modified convention) with each link's mass, centre of mass and inertia tensor.
+
+The Lagrangian way, in sympy: the centre of mass of link i, p_i(q), and its rotation R_i(q) from
+the chain of DH transforms; the mass matrix M = sum_i m_i Jv_i^T Jv_i + Jw_i^T R_i I_i R_i^T Jw_i
+(Jv_i = dp_i/dq, Jw_i the joints' axes before link i, zero for a prismatic joint); the Coriolis
+and centripetal torques from M's Christoffel symbols, c_k = sum_ij G_ijk q'_i q'_j; gravity
+g_k = dV/dq_k with V = -sum_i m_i gravity . p_i. A motor's rotor inertia J_m behind a gear of
+ratio N adds N^2 J_m to its joint's diagonal entry (its own spin only: the rotor's gyroscopic
+coupling with the links is left out, as in most arm models).
+
+Conventions (Craig, Introduction to Robotics, ch. 3; Spong, Robot Modeling and Control, ch. 3):
+standard DH puts frame i at the far end of link i, T_i = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i),
+joint i turning about z_(i-1); modified DH puts frame i at joint i, T_i = Rx(alpha_(i-1))
+Tx(a_(i-1)) Rz(theta_i) Tz(d_i), joint i turning about z_i. A link's centre of mass and inertia
+tensor (about its centre of mass) are given in its own frame.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from .system import SystemDefinitionError
+
+CONVENTIONS = ("standard", "modified")
+JOINTS = ("revolute", "prismatic")
+
+
+@dataclass(frozen=True)
+class Link:
+    """One joint and the link it moves: its DH row (`a`, `alpha`, `d`, `theta`; the joint variable
+    adds to `theta` of a revolute joint, to `d` of a prismatic one), its mass, centre of mass
+    (x, y, z in the link's frame), inertia tensor about the centre of mass in the link's frame
+    (a 3 x 3 matrix, or (Ixx, Iyy, Izz, Ixy, Ixz, Iyz)) and its motor's rotor inertia and gear
+    ratio. Numbers or sympy expressions (parameters) throughout."""
+
+    a: object = 0
+    alpha: object = 0
+    d: object = 0
+    theta: object = 0
+    mass: object = 0
+    com: tuple = (0, 0, 0)
+    inertia: object = (0, 0, 0, 0, 0, 0)
+    joint: str = "revolute"
+    motor_inertia: object = 0
+    gear_ratio: object = 1
+
+    def inertia_matrix(self) -> sp.Matrix:
+        value = self.inertia
+        if isinstance(value, sp.MatrixBase) or (len(value) == 3 and all(hasattr(r, "__len__") for r in value)):
+            matrix = sp.Matrix(value)
+        elif len(value) == 6:
+            xx, yy, zz, xy, xz, yz = value
+            matrix = sp.Matrix([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
+        else:
+            raise SystemDefinitionError(f"a link's inertia is a 3 x 3 matrix or six numbers, got {value!r}")
+        if matrix.shape != (3, 3) or matrix != matrix.T:
+            raise SystemDefinitionError(f"a link's inertia tensor must be a symmetric 3 x 3 matrix, got {matrix}")
+        return matrix
+
+
+def _rot(axis: str, angle) -> sp.Matrix:
+    c, s = sp.cos(angle), sp.sin(angle)
+    r = {"x": [[1, 0, 0], [0, c, -s], [0, s, c]], "z": [[c, -s, 0], [s, c, 0], [0, 0, 1]]}[axis]
+    out = sp.eye(4)
+    out[:3, :3] = sp.Matrix(r)
+    return out
+
+
+def _trans(axis: str, length) -> sp.Matrix:
+    out = sp.eye(4)
+    out["xyz".index(axis), 3] = length
+    return out
+
+
+class SerialArm:
+    """An n-joint serial arm: `links` (Link each) in the `convention`'s DH table, `gravity` the
+    gravitational acceleration as a vector in the base frame (default none), and the joint
+    variables `q` (sympy symbols, one per joint; default q1..qn) and their rates `dq`."""
+
+    def __init__(self, links, convention: str = "standard", gravity=(0, 0, 0), q=None, dq=None):
+        self.links = tuple(links)
+        n = len(self.links)
+        if n < 1:
+            raise SystemDefinitionError("a serial arm needs at least one link")
+        if convention not in CONVENTIONS:
+            raise SystemDefinitionError(f"convention must be one of {', '.join(CONVENTIONS)}, got {convention!r}")
+        for k, link in enumerate(self.links, 1):
+            if link.joint not in JOINTS:
+                raise SystemDefinitionError(f"joint {k} must be one of {', '.join(JOINTS)}, got {link.joint!r}")
+        self.convention = convention
+        self.gravity = sp.Matrix(gravity)
+        if self.gravity.shape != (3, 1):
+            raise SystemDefinitionError(f"gravity is a 3-vector in the base frame, got {gravity!r}")
+        self.q = tuple(q) if q is not None else sp.symbols(f"q1:{n + 1}", real=True)
+        self.dq = tuple(dq) if dq is not None else sp.symbols(f"dq1:{n + 1}", real=True)
+        if len(self.q) != n or len(self.dq) != n:
+            raise SystemDefinitionError(f"{n} joints need {n} joint variables and {n} rates")
+
+    @property
+    def n(self) -> int:
+        return len(self.links)
+
+    def transforms(self) -> list[sp.Matrix]:
+        """The base-to-frame-i transforms T_0i, i = 1..n (4 x 4)."""
+        out, T = [], sp.eye(4)
+        for link, qi in zip(self.links, self.q):
+            theta = link.theta + (qi if link.joint == "revolute" else 0)
+            d = link.d + (qi if link.joint == "prismatic" else 0)
+            if self.convention == "standard":
+                step = _rot("z", theta) * _trans("z", d) * _trans("x", link.a) * _rot("x", link.alpha)
+            else:  # modified: this row's a and alpha are those of the link before it (Craig's a_(i-1))
+                step = _rot("x", link.alpha) * _trans("x", link.a) * _rot("z", theta) * _trans("z", d)
+            T = T * step
+            out.append(T)
+        return out
+
+    def _axes(self, transforms) -> list[tuple[sp.Matrix, sp.Matrix]]:
+        """Each joint's axis (a unit vector in the base frame) and a point on it."""
+        if self.convention == "standard":
+            frames = [sp.eye(4), *transforms[:-1]]  # joint i turns about z of frame i - 1
+        else:
+            frames = transforms  # joint i turns about z of frame i
+        return [(F[:3, 2], F[:3, 3]) for F in frames]
+
+    def _centres(self, transforms) -> list[sp.Matrix]:
+        return [(T * sp.Matrix([*link.com, 1]))[:3, 0] for T, link in zip(transforms, self.links)]
+
+    def mass_matrix(self) -> sp.Matrix:
+        """M(q), n x n, symmetric."""
+        transforms = self.transforms()
+        axes = self._axes(transforms)
+        q = sp.Matrix(self.q)
+        M = sp.zeros(self.n, self.n)
+        for i, (T, link, p) in enumerate(zip(transforms, self.links, self._centres(transforms))):
+            Jv = p.jacobian(q)
+            Jw = sp.zeros(3, self.n)
+            for j in range(i + 1):
+                if self.links[j].joint == "revolute":
+                    Jw[:, j] = axes[j][0]
+            R = T[:3, :3]
+            M += link.mass * Jv.T * Jv + Jw.T * R * link.inertia_matrix() * R.T * Jw
+        for j, link in enumerate(self.links):
+            M[j, j] += link.gear_ratio**2 * link.motor_inertia
+        return M
+
+    def coriolis(self, M: sp.Matrix | None = None) -> sp.Matrix:
+        """c(q, q') = C(q, q') q', from M's Christoffel symbols (n-vector)."""
+        M = self.mass_matrix() if M is None else M
+        n, q, dq = self.n, self.q, self.dq
+        c = sp.zeros(n, 1)
+        for k in range(n):
+            total = 0
+            for i in range(n):
+                for j in range(n):
+                    gamma = (sp.diff(M[k, j], q[i]) + sp.diff(M[k, i], q[j]) - sp.diff(M[i, j], q[k])) / 2
+                    total += gamma * dq[i] * dq[j]
+            c[k] = sp.expand(total)
+        return c
+
+    def gravity_torques(self) -> sp.Matrix:
+        """g(q) = dV/dq, V = -sum_i m_i gravity . p_i (n-vector)."""
+        V = -sum(link.mass * (self.gravity.T * p)[0] for link, p in zip(self.links, self._centres(self.transforms())))
+        return sp.Matrix([sp.expand(sp.diff(V, qi)) for qi in self.q])

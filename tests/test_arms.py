@@ -1,0 +1,133 @@
+"""Serial arms from a DH table (derive/arms.py): the planar 2R robot in both DH conventions is the
+paper's (eq. 1 with the physics' I2, Table 1's symbols), and a spatial three-joint arm with a
+prismatic joint, gravity and a geared motor matches an independent recursive Newton-Euler
+(Luh, Walker and Paul's, written below in numpy on the same DH transforms) at random states."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from robochaos.derive.arms import Link, SerialArm
+from robochaos.derive.system import SystemDefinitionError
+
+m1, m2, l1, l2, r1, r2, I1, I2 = sp.symbols("m1 m2 l1 l2 r1 r2 I1 I2", positive=True)
+
+
+def planar_2r(convention: str) -> SerialArm:
+    """The paper's arm: link 1 of length l1 with its centre of mass r1 from joint 1, link 2's r2
+    from joint 2, inertias I1, I2 about the centres of mass (about z), in the horizontal plane."""
+    if convention == "standard":  # frame i at link i's far end
+        links = (
+            Link(a=l1, mass=m1, com=(r1 - l1, 0, 0), inertia=(0, 0, I1, 0, 0, 0)),
+            Link(a=l2, mass=m2, com=(r2 - l2, 0, 0), inertia=(0, 0, I2, 0, 0, 0)),
+        )
+    else:  # frame i at joint i; row i holds a_(i-1)
+        links = (
+            Link(a=0, mass=m1, com=(r1, 0, 0), inertia=(0, 0, I1, 0, 0, 0)),
+            Link(a=l1, mass=m2, com=(r2, 0, 0), inertia=(0, 0, I2, 0, 0, 0)),
+        )
+    return SerialArm(links, convention)
+
+
+@pytest.mark.parametrize("convention", ["standard", "modified"])
+def test_the_planar_2r_arm_is_the_papers(convention):
+    arm = planar_2r(convention)
+    q1, q2 = arm.q
+    dq1, dq2 = arm.dq
+    c = sp.cos(q2)
+    expected = sp.Matrix(
+        [
+            [m1 * r1**2 + I1 + m2 * (l1**2 + r2**2 + 2 * l1 * r2 * c) + I2, m2 * (r2**2 + l1 * r2 * c) + I2],
+            [m2 * (r2**2 + l1 * r2 * c) + I2, m2 * r2**2 + I2],
+        ]
+    )
+    M = arm.mass_matrix()
+    assert sp.simplify(M - expected) == sp.zeros(2, 2)
+    h = m2 * l1 * r2 * sp.sin(q2)  # eq. 1's Coriolis and centripetal terms
+    assert sp.simplify(arm.coriolis(M) - sp.Matrix([-h * (2 * dq1 + dq2) * dq2, h * dq1**2])) == sp.zeros(2, 1)
+    assert arm.gravity_torques() == sp.zeros(2, 1)  # the horizontal plane
+
+
+def _dh(a, alpha, d, theta):
+    ca, sa, ct, st = np.cos(alpha), np.sin(alpha), np.cos(theta), np.sin(theta)
+    return np.array([[ct, -st * ca, st * sa, a * ct], [st, ct * ca, -ct * sa, a * st], [0, sa, ca, d], [0, 0, 0, 1]])
+
+
+def rnea(rows, q, dq, ddq, gravity):
+    """Joint torques of a standard-DH arm by the recursive Newton-Euler algorithm, in base-frame
+    vectors: rows of (a, alpha, d, theta, joint, mass, com, inertia, rotor N^2 J_m)."""
+    n = len(rows)
+    T, frames = np.eye(4), [np.eye(4)]
+    for (a, alpha, d, theta, joint, *_), qi in zip(rows, q):
+        T = T @ _dh(a, alpha, d + (qi if joint == "prismatic" else 0), theta + (qi if joint == "revolute" else 0))
+        frames.append(T)
+    w, dw, acc = np.zeros(3), np.zeros(3), -np.asarray(gravity, float)  # the base accelerates against gravity
+    kinematics = []
+    for i, (_, _, _, _, joint, mass, com, inertia, _) in enumerate(rows):
+        z, o0, o1 = frames[i][:3, 2], frames[i][:3, 3], frames[i + 1][:3, 3]
+        if joint == "revolute":
+            dw = dw + z * ddq[i] + np.cross(w, z * dq[i])
+            w = w + z * dq[i]
+        r = o1 - o0
+        acc = acc + np.cross(dw, r) + np.cross(w, np.cross(w, r))
+        if joint == "prismatic":
+            acc = acc + 2 * np.cross(w, z * dq[i]) + z * ddq[i]
+        R = frames[i + 1][:3, :3]
+        pc = (frames[i + 1] @ np.array([*com, 1.0]))[:3]
+        ac = acc + np.cross(dw, pc - o1) + np.cross(w, np.cross(w, pc - o1))
+        kinematics.append((z, o0, o1, pc, ac, w.copy(), dw.copy(), R @ inertia @ R.T, mass))
+    f_next, n_next, tau = np.zeros(3), np.zeros(3), np.zeros(n)
+    for i in reversed(range(n)):
+        z, o0, o1, pc, ac, w, dw, Ib, mass = kinematics[i]
+        f = f_next + mass * ac
+        moment = n_next - np.cross(o0 - pc, f) + np.cross(o1 - pc, f_next) + Ib @ dw + np.cross(w, Ib @ w)
+        tau[i] = z @ (moment if rows[i][4] == "revolute" else f) + rows[i][8] * ddq[i]
+        f_next, n_next = f, moment
+    return tau
+
+
+def test_a_spatial_arm_matches_recursive_newton_euler():
+    rng = np.random.default_rng(7)
+    gravity = (0.0, 0.0, -9.81)
+    rows = []
+    for a, alpha, d, theta, joint in ((0.1, np.pi / 2, 0.3, 0.0, "revolute"), (0.0, -np.pi / 2, 0.2, 0.4, "prismatic"),
+                                      (0.25, 0.3, 0.05, 0.0, "revolute")):  # fmt: skip
+        A = rng.normal(size=(3, 3))
+        inertia = A @ A.T * 0.05 + 0.01 * np.eye(3)  # symmetric positive definite
+        rows.append([a, alpha, d, theta, joint, rng.uniform(0.5, 3), rng.uniform(-0.1, 0.1, 3), inertia, 0.0])
+    rows[2][8] = 50.0**2 * 2e-5  # a geared motor on joint 3: N = 50, J_m = 2e-5 kg m^2
+    links = [
+        Link(a=a, alpha=alpha, d=d, theta=theta, joint=joint, mass=mass, com=tuple(com),
+             inertia=sp.Matrix(inertia), motor_inertia=2e-5 if k == 2 else 0, gear_ratio=50 if k == 2 else 1)
+        for k, (a, alpha, d, theta, joint, mass, com, inertia, _) in enumerate(rows)
+    ]  # fmt: skip
+    arm = SerialArm(links, "standard", gravity)
+    M = arm.mass_matrix()
+    args = (*arm.q, *arm.dq)
+    fM = sp.lambdify(arm.q, M, "numpy")
+    fc = sp.lambdify(args, arm.coriolis(M), "numpy")
+    fg = sp.lambdify(arm.q, arm.gravity_torques(), "numpy")
+    for _ in range(5):
+        q, dq, ddq = rng.uniform(-1.5, 1.5, 3), rng.uniform(-2, 2, 3), rng.uniform(-3, 3, 3)
+        Mq = np.array(fM(*q), float)
+        np.testing.assert_allclose(Mq, Mq.T, rtol=1e-13, atol=1e-13)
+        assert np.all(np.linalg.eigvalsh(Mq) > 0)
+        lagrange = Mq @ ddq + np.ravel(fc(*q, *dq)) + np.ravel(fg(*q))
+        np.testing.assert_allclose(lagrange, rnea(rows, q, dq, ddq, gravity), rtol=1e-10, atol=1e-10)
+
+
+@pytest.mark.parametrize(
+    "make, message",
+    [
+        (lambda: SerialArm([]), "at least one link"),
+        (lambda: SerialArm([Link()], convention="craig"), "convention must be one of standard, modified"),
+        (lambda: SerialArm([Link(joint="spherical")]), "joint 1 must be one of revolute, prismatic"),
+        (lambda: SerialArm([Link(inertia=(1, 2))]).mass_matrix(), "a 3 x 3 matrix or six numbers"),
+        (lambda: SerialArm([Link()], gravity=(0, -9.81)), "gravity is a 3-vector"),
+    ],
+)
+def test_bad_arm_descriptions_are_named(make, message):
+    with pytest.raises(SystemDefinitionError, match=message):
+        make()
