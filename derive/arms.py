@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from .system import SystemDefinitionError
+from .system import Parameter, Symmetry, System, SystemDefinitionError
 
 CONVENTIONS = ("standard", "modified")
 JOINTS = ("revolute", "prismatic")
@@ -165,3 +165,64 @@ class SerialArm:
         """g(q) = dV/dq, V = -sum_i m_i gravity . p_i (n-vector)."""
         V = -sum(link.mass * (self.gravity.T * p)[0] for link, p in zip(self.links, self._centres(self.transforms())))
         return sp.Matrix([sp.expand(sp.diff(V, qi)) for qi in self.q])
+
+
+def pd_system(
+    arm: SerialArm,
+    name: str,
+    parameters=(),
+    *,
+    gains=(54.0, 1.0),
+    amplitudes=None,
+    frequency: float = 2.0,
+    feedforward: bool = False,
+    symmetric: bool = False,
+    description: str = "",
+) -> System:
+    """The arm under independent-joint PD control tracking q_d,i = A_i sin(Omega t): tau_i =
+    Kp_i e_i + Kv_i e_i' (+ q_d,i'' with `feedforward`, the paper's eq. 2), e = q_d - q, as a
+    `System` in the physical time t (s) with states (q, q') and its tracking errors; with
+    `symmetric`, the symmetry (q, t) -> (-q, t + T/2), which holds where M(q) is even in q and
+    there is no gravity (the planar arms; not declared unless asked, since a DH offset breaks it). Parameters: the per-joint gains
+    Kp_i, Kv_i (defaults `gains`), amplitudes A_i (default pi/2, pi/4, ...), Omega, and the
+    arm's own symbols (`parameters`: a Parameter for each symbol the links use).
+
+    The accelerations are solved from M q'' = tau - c - g by sympy's LU solve: fine to three
+    joints; a six-joint arm needs the kernels' numeric solve (issue 30, not built yet)."""
+    n = arm.n
+    t, Omega = sp.Symbol("t", real=True), sp.Symbol("Omega", positive=True)
+    kp = sp.symbols(f"Kp1:{n + 1}", real=True)
+    kv = sp.symbols(f"Kv1:{n + 1}", real=True)
+    A = sp.symbols(f"A1:{n + 1}", real=True)
+    defaults = amplitudes if amplitudes is not None else [float(sp.pi / 2**k) for k in range(1, n + 1)]
+    q, dq = sp.Matrix(arm.q), sp.Matrix(arm.dq)
+    qd = sp.Matrix([a * sp.sin(Omega * t) for a in A])
+    e, de = qd - q, qd.diff(t) - dq
+    tau = sp.Matrix([kp[i] * e[i] + kv[i] * de[i] for i in range(n)])
+    if feedforward:
+        tau += qd.diff(t, 2)
+    M = arm.mass_matrix()
+    acc = M.LUsolve(tau - arm.coriolis(M) - arm.gravity_torques())
+    units = {"t": "s", **{str(x): "rad" for x in arm.q}, **{str(v): "rad/s" for v in arm.dq}}
+    for i, (link, x, v) in enumerate(zip(arm.links, arm.q, arm.dq)):
+        if link.joint == "prismatic":
+            units[str(x)], units[str(v)] = "m", "m/s"
+        units[f"e{i + 1}"] = units[str(x)]
+    own = (
+        *(Parameter(kp[i], float(gains[0]), f"proportional gain of joint {i + 1}") for i in range(n)),
+        *(Parameter(kv[i], float(gains[1]), f"derivative gain of joint {i + 1}") for i in range(n)),
+        *(Parameter(A[i], float(defaults[i]), f"amplitude of joint {i + 1}'s desired motion") for i in range(n)),
+        Parameter(Omega, float(frequency), "frequency of the desired motion", 0, "a frequency is positive", "rad/s"),
+    )
+    return System(
+        name=name,
+        description=description or f"{n}-joint serial arm under PD control",
+        time=t,
+        states=(*arm.q, *arm.dq),
+        parameters=(*parameters, *own),
+        rhs=(*arm.dq, *acc),
+        errors=tuple((f"e{i + 1}", e[i]) for i in range(n)),
+        period=2 * sp.pi / Omega,
+        symmetry=Symmetry((-1,) * (2 * n), 0.5) if symmetric else None,
+        units=tuple(units.items()),
+    )

@@ -131,3 +131,58 @@ def test_a_spatial_arm_matches_recursive_newton_euler():
 def test_bad_arm_descriptions_are_named(make, message):
     with pytest.raises(SystemDefinitionError, match=message):
         make()
+
+
+def test_the_dh_built_2r_under_pd_is_the_papers_pd_model(rng):
+    """pd_system of the 2R arm from its DH table, with the paper's feed-forward and one gain pair
+    for both joints, against the built-in `pd` model (non-dimensional, tau = Omega t, torques over
+    Omega^2 (m2 r2^2 + I2)): q'' = Omega^2 theta'' at q = theta, q' = Omega theta', t = tau / Omega."""
+    from robochaos.derive.arms import pd_system
+    from robochaos.derive.models import pd as pd_model
+    from robochaos.derive.system import Parameter
+
+    table = {m1: 20.15, m2: 8.25, l1: 0.5, l2: 0.7, r1: 0.18, r2: 0.26, I1: 6.3, I2: 1.64}
+    arm = planar_2r("standard")
+    system = pd_system(arm, "dh2r", [Parameter(s, v) for s, v in table.items()], feedforward=True, symmetric=True)
+    builtin = pd_model.system
+    rhs = sp.Matrix(builtin.rhs)
+    for symbol, expr in reversed(builtin.derived):  # the derived constants into the equations
+        rhs = rhs.subs(symbol, expr)
+    values = {str(k): v for k, v in table.items()}
+    for _ in range(5):
+        Kp, Kv, Omega = rng.uniform(10, 80), rng.uniform(0.2, 5), rng.uniform(0.5, 3)
+        t = rng.uniform(0, 10)
+        state = rng.uniform(-2, 2, 4)
+        mine = {**values, "Kp1": Kp, "Kp2": Kp, "Kv1": Kv, "Kv2": Kv, "A1": np.pi / 2, "A2": np.pi / 4, "Omega": Omega}
+        mine.update({"t": t, **{str(s): v for s, v in zip(system.states, state)}})
+        dh = np.array([float(e.subs({s: mine[str(s)] for s in e.free_symbols})) for e in system.rhs])
+        theirs = {**{str(k): v for k, v in table.items()}, "Kp": Kp, "Kv": Kv, "Omega": Omega, "Af1": np.pi / 2,
+                  "Af2": np.pi / 4, "tau": Omega * t, "theta1": state[0], "theta2": state[1],
+                  "dtheta1": state[2] / Omega, "dtheta2": state[3] / Omega}  # fmt: skip
+        sub = {s: theirs[str(s)] for s in rhs.free_symbols}
+        paper = np.array([float(e.subs(sub).evalf()) for e in rhs])
+        np.testing.assert_allclose(dh[:2], state[2:], rtol=1e-14)
+        np.testing.assert_allclose(dh[2:], Omega**2 * paper[2:], rtol=1e-10)
+
+
+def test_every_command_runs_on_the_dh_built_arm():
+    """The DH-built 2R under PD compiles and runs like any system: its period-1 orbit's Floquet
+    multipliers are the built-in model's (a time scaling leaves a period map's multipliers as they
+    are), its largest Lyapunov exponent Omega times the built-in's (per second against per tau)."""
+    import robochaos
+    from robochaos.derive.arms import pd_system
+    from robochaos.derive.system import Parameter
+
+    table = {m1: 20.15, m2: 8.25, l1: 0.5, l2: 0.7, r1: 0.18, r2: 0.26, I1: 6.3, I2: 1.64}
+    arm = planar_2r("standard")
+    system = pd_system(arm, "dh2r_pd", [Parameter(s, v) for s, v in table.items()], feedforward=True, symmetric=True)
+    gains = {"Kp1": 54.0, "Kp2": 54.0, "Kv1": 4.0, "Kv2": 4.0}
+    mine, theirs = robochaos.orbit(system, gains), robochaos.orbit("pd", {"Kp": 54, "Kv": 4})
+    assert mine.ok and mine.symmetric and mine.period == pytest.approx(np.pi)  # 2 pi / Omega, Omega = 2
+    np.testing.assert_allclose(np.sort_complex(mine.multipliers), np.sort_complex(theirs.multipliers), atol=1e-7)
+    np.testing.assert_allclose(mine.state[:2], theirs.state[:2], atol=1e-7)  # the same angles at t0 = 0
+    np.testing.assert_allclose(mine.state[2:], 2.0 * theirs.state[2:], atol=1e-6)  # q' = Omega theta'
+    fast = robochaos.lyapunov(system, gains, t_end=1100.0, transient=100.0)  # seconds: 2200 and 200 tau
+    slow = robochaos.lyapunov("pd", {"Kp": 54, "Kv": 4})
+    assert fast.verdict == slow.verdict == "stable"  # both end on the orbit: its Floquet exponents
+    np.testing.assert_allclose(fast.exponents, 2.0 * np.array(slow.exponents), rtol=1e-5, atol=1e-7)
