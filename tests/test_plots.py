@@ -178,3 +178,26 @@ def test_a_slow_flows_continuation_draws_its_mode_amplitude():
     heights = sorted(float(ln.get_ydata()[0]) for ln in folds)
     expected = sorted(float(np.hypot(e.state[0], e.state[1])) for e in branches[0].events)
     np.testing.assert_allclose(heights, expected, rtol=1e-12)  # each fold drawn at its own state's a1
+
+
+def test_curves_draw_from_their_dataset_as_from_the_objects():
+    """The pitchfork's curve in (Kp, Kv): `Curves.to_xarray()` and a single Curve's hold the
+    points; the file's picture and `draw_curves` on the objects draw the same line."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    branches = robochaos.continuation("pd", "Kv", (2.8, 2.5), {"Kp": 54}, start=[0.1, 0, 0, 0], max_branches=1)
+    curves = robochaos.bifurcation_curves("pd", branches, "Kp", (53.0, 55.0), kinds=["pitchfork"], free_span=(2.5, 2.8))
+    ds = curves.to_xarray()
+    np.testing.assert_array_equal(ds.Kp.values[ds.curve.values == 0], curves[0].values)
+    np.testing.assert_array_equal(curves[0].to_xarray().Kv.values, curves[0].free_values)
+    fig = robochaos.plot(ds)
+    (ax,) = fig.axes
+    assert _legend(ax) == ["symmetry-breaking pitchfork (BP), period 1"]
+    assert (ax.get_xlabel(), ax.get_ylabel()) == ("Kp [N m/rad]", "Kv [N m s/rad]")
+    _, theirs = plt.subplots()
+    robochaos.draw_curves(theirs, curves)
+    np.testing.assert_array_equal(ax.lines[0].get_ydata(), theirs.lines[0].get_ydata())
+    plt.close("all")

@@ -354,6 +354,13 @@ class Curve:
     events: list = field(default_factory=list)  # codimension-2 points: dicts of kind, both values, state
     status: str = "ok"
     message: str = ""
+    model: Model | None = field(default=None, repr=False, compare=False)  # for to_xarray's names and units
+
+    def to_xarray(self):
+        """This curve alone as a curves file's Dataset (`Curves.to_xarray`: all of them)."""
+        from ..curves import to_dataset
+
+        return to_dataset([self], self.model, {})
 
     def nearest(self, points, scale) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """For each (parameter, free parameter) point: its distance from the curve's polyline with
@@ -396,6 +403,7 @@ def continue_curve(
         problem.k,
         tuple(problem.model.state_labels),
         origin,
+        model=problem.model,
     )
     z0 = np.append(problem.unknowns(state, free_value), float(value))
     first = stepper.correct(z0, np.append(np.zeros(len(z0) - 1), 1.0))
