@@ -167,62 +167,118 @@ class SerialArm:
         return sp.Matrix([sp.expand(sp.diff(V, qi)) for qi in self.q])
 
 
-def pd_system(
+CONTROLLERS = ("pd", "pid", "computed_torque")
+
+
+@dataclass(frozen=True)
+class Friction:
+    """Joint friction, the same law on every joint: viscous b q', Coulomb Fc sign(q') and the
+    Stribeck excess (Fs - Fc) exp(-(q'/vs)^2) sign(q'), with sign(v) smoothed as tanh(v/eps) so
+    that the flow stays smooth (its Jacobian exists): eps is the rate below which the friction
+    fades linearly to zero (a stated regularisation; the exact law is eps -> 0)."""
+
+    viscous: float = 0.0
+    coulomb: float = 0.0
+    static: float | None = None  # Fs (None: no Stribeck excess, Fs = Fc)
+    stribeck_rate: float = 0.1  # vs
+    eps: float = 1e-3
+
+    def torque(self, v):
+        sign = sp.tanh(v / self.eps)
+        out = self.viscous * v + self.coulomb * sign
+        if self.static is not None:
+            out += (self.static - self.coulomb) * sp.exp(-((v / self.stribeck_rate) ** 2)) * sign
+        return out
+
+
+def arm_system(
     arm: SerialArm,
     name: str,
     parameters=(),
     *,
-    gains=(54.0, 1.0),
+    controller: str = "pd",
+    gains=(54.0, 1.0, 10.0),
     amplitudes=None,
     frequency: float = 2.0,
     feedforward: bool = False,
+    friction: Friction | None = None,
+    saturation=None,
+    mismatch=(),
     symmetric: bool = False,
     description: str = "",
 ) -> System:
-    """The arm under independent-joint PD control tracking q_d,i = A_i sin(Omega t): tau_i =
-    Kp_i e_i + Kv_i e_i' (+ q_d,i'' with `feedforward`, the paper's eq. 2), e = q_d - q, as a
-    `System` in the physical time t (s) with states (q, q') and its tracking errors; with
-    `symmetric`, the symmetry (q, t) -> (-q, t + T/2), which holds where M(q) is even in q and
-    there is no gravity (the planar arms; not declared unless asked, since a DH offset breaks it). Parameters: the per-joint gains
-    Kp_i, Kv_i (defaults `gains`), amplitudes A_i (default pi/2, pi/4, ...), Omega, and the
-    arm's own symbols (`parameters`: a Parameter for each symbol the links use).
+    """The arm tracking q_d,i = A_i sin(Omega t) under `controller`, as a `System` in the physical
+    time t (s) with states (q, q') (and the integrals z of the errors for PID), its tracking
+    errors e = q_d - q, and the parameters Kp_i, Kv_i (Ki_i for PID; defaults `gains`), A_i
+    (default pi/2, pi/4, ...), Omega, and the arm's own symbols (`parameters`: a Parameter for
+    each symbol the links use).
 
-    The accelerations are solved from M q'' = tau - c - g by sympy's LU solve: fine to three
-    joints; a six-joint arm needs the kernels' numeric solve (issue 30, not built yet)."""
+    - pd: tau = Kp e + Kv e' (+ q_d'' with `feedforward`, the paper's eq. 2).
+    - pid: tau = Kp e + Kv e' + Ki z, z' = e.
+    - computed_torque: tau = M^(q) (q_d'' + Kv e' + Kp e) + c^(q, q') + g^(q), the model M^, c^, g^
+      the arm's with each symbol s in `mismatch` read as s (1 + e_s), e_s a parameter (default 0:
+      a perfect model, for which e'' + Kv e' + Kp e = 0 exactly).
+    - `friction` (a Friction) opposes each joint's motion; `saturation` (a torque limit per joint,
+      or one for all) clips the controller's torque smoothly, tau_max tanh(tau / tau_max).
+    - `symmetric`: declare (q, t) -> (-q, t + T/2), which holds where M(q) is even in q and there
+      is no gravity (planar arms; a DH offset breaks it), friction being odd.
+
+    The accelerations are solved from M q'' = tau - c - g - friction by sympy's LU solve: fine to
+    three joints; a six-joint arm needs the kernels' numeric solve (issue 30, not built yet)."""
+    if controller not in CONTROLLERS:
+        raise SystemDefinitionError(f"controller must be one of {', '.join(CONTROLLERS)}, got {controller!r}")
     n = arm.n
     t, Omega = sp.Symbol("t", real=True), sp.Symbol("Omega", positive=True)
-    kp = sp.symbols(f"Kp1:{n + 1}", real=True)
-    kv = sp.symbols(f"Kv1:{n + 1}", real=True)
+    kp, kv, ki = (sp.symbols(f"{k}1:{n + 1}", real=True) for k in ("Kp", "Kv", "Ki"))
     A = sp.symbols(f"A1:{n + 1}", real=True)
+    z = sp.symbols(f"z1:{n + 1}", real=True)
     defaults = amplitudes if amplitudes is not None else [float(sp.pi / 2**k) for k in range(1, n + 1)]
     q, dq = sp.Matrix(arm.q), sp.Matrix(arm.dq)
     qd = sp.Matrix([a * sp.sin(Omega * t) for a in A])
-    e, de = qd - q, qd.diff(t) - dq
-    tau = sp.Matrix([kp[i] * e[i] + kv[i] * de[i] for i in range(n)])
-    if feedforward:
-        tau += qd.diff(t, 2)
-    M = arm.mass_matrix()
-    acc = M.LUsolve(tau - arm.coriolis(M) - arm.gravity_torques())
+    e, de, dd = qd - q, qd.diff(t) - dq, qd.diff(t, 2)
+    M, g = arm.mass_matrix(), arm.gravity_torques()
+    c = arm.coriolis(M)
+    own = [
+        *(Parameter(kp[i], float(gains[0]), f"proportional gain of joint {i + 1}") for i in range(n)),
+        *(Parameter(kv[i], float(gains[1]), f"derivative gain of joint {i + 1}") for i in range(n)),
+    ]
+    if controller == "computed_torque":
+        errors_of = {s: sp.Symbol(f"e_{s}", real=True) for s in mismatch}
+        model = {s: s * (1 + err) for s, err in errors_of.items()}
+        command = dd + sp.Matrix([kv[i] * de[i] + kp[i] * e[i] for i in range(n)])
+        tau = M.subs(model) * command + c.subs(model) + g.subs(model)
+        own += [Parameter(v, 0.0, f"relative error of the model's {k} (computed torque)") for k, v in errors_of.items()]
+    else:
+        tau = sp.Matrix([kp[i] * e[i] + kv[i] * de[i] for i in range(n)])
+        if controller == "pid":
+            tau += sp.Matrix([ki[i] * z[i] for i in range(n)])
+            own += [Parameter(ki[i], float(gains[2]), f"integral gain of joint {i + 1}") for i in range(n)]
+        if feedforward:
+            tau += dd
+    if saturation is not None:
+        limits = [saturation] * n if not hasattr(saturation, "__len__") else list(saturation)
+        tau = sp.Matrix([limits[i] * sp.tanh(tau[i] / limits[i]) for i in range(n)])
+    resist = sp.Matrix([friction.torque(v) for v in arm.dq]) if friction is not None else sp.zeros(n, 1)
+    acc = M.LUsolve(tau - c - g - resist)
+    own += [Parameter(A[i], float(defaults[i]), f"amplitude of joint {i + 1}'s desired motion") for i in range(n)]
+    own.append(
+        Parameter(Omega, float(frequency), "frequency of the desired motion", 0, "a frequency is positive", "rad/s")
+    )
     units = {"t": "s", **{str(x): "rad" for x in arm.q}, **{str(v): "rad/s" for v in arm.dq}}
     for i, (link, x, v) in enumerate(zip(arm.links, arm.q, arm.dq)):
         if link.joint == "prismatic":
             units[str(x)], units[str(v)] = "m", "m/s"
         units[f"e{i + 1}"] = units[str(x)]
-    own = (
-        *(Parameter(kp[i], float(gains[0]), f"proportional gain of joint {i + 1}") for i in range(n)),
-        *(Parameter(kv[i], float(gains[1]), f"derivative gain of joint {i + 1}") for i in range(n)),
-        *(Parameter(A[i], float(defaults[i]), f"amplitude of joint {i + 1}'s desired motion") for i in range(n)),
-        Parameter(Omega, float(frequency), "frequency of the desired motion", 0, "a frequency is positive", "rad/s"),
-    )
+    integral = controller == "pid"
     return System(
         name=name,
-        description=description or f"{n}-joint serial arm under PD control",
+        description=description or f"{n}-joint serial arm under {controller.replace('_', ' ')} control",
         time=t,
-        states=(*arm.q, *arm.dq),
+        states=(*arm.q, *arm.dq, *(z if integral else ())),
         parameters=(*parameters, *own),
-        rhs=(*arm.dq, *acc),
+        rhs=(*arm.dq, *acc, *(e if integral else ())),
         errors=tuple((f"e{i + 1}", e[i]) for i in range(n)),
         period=2 * sp.pi / Omega,
-        symmetry=Symmetry((-1,) * (2 * n), 0.5) if symmetric else None,
+        symmetry=Symmetry((-1,) * (3 * n if integral else 2 * n), 0.5) if symmetric else None,
         units=tuple(units.items()),
     )

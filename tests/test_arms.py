@@ -134,16 +134,16 @@ def test_bad_arm_descriptions_are_named(make, message):
 
 
 def test_the_dh_built_2r_under_pd_is_the_papers_pd_model(rng):
-    """pd_system of the 2R arm from its DH table, with the paper's feed-forward and one gain pair
+    """arm_system (PD) of the 2R arm from its DH table, with the paper's feed-forward and one gain pair
     for both joints, against the built-in `pd` model (non-dimensional, tau = Omega t, torques over
     Omega^2 (m2 r2^2 + I2)): q'' = Omega^2 theta'' at q = theta, q' = Omega theta', t = tau / Omega."""
-    from robochaos.derive.arms import pd_system
+    from robochaos.derive.arms import arm_system
     from robochaos.derive.models import pd as pd_model
     from robochaos.derive.system import Parameter
 
     table = {m1: 20.15, m2: 8.25, l1: 0.5, l2: 0.7, r1: 0.18, r2: 0.26, I1: 6.3, I2: 1.64}
     arm = planar_2r("standard")
-    system = pd_system(arm, "dh2r", [Parameter(s, v) for s, v in table.items()], feedforward=True, symmetric=True)
+    system = arm_system(arm, "dh2r", [Parameter(s, v) for s, v in table.items()], feedforward=True, symmetric=True)
     builtin = pd_model.system
     rhs = sp.Matrix(builtin.rhs)
     for symbol, expr in reversed(builtin.derived):  # the derived constants into the equations
@@ -170,12 +170,12 @@ def test_every_command_runs_on_the_dh_built_arm():
     multipliers are the built-in model's (a time scaling leaves a period map's multipliers as they
     are), its largest Lyapunov exponent Omega times the built-in's (per second against per tau)."""
     import robochaos
-    from robochaos.derive.arms import pd_system
+    from robochaos.derive.arms import arm_system
     from robochaos.derive.system import Parameter
 
     table = {m1: 20.15, m2: 8.25, l1: 0.5, l2: 0.7, r1: 0.18, r2: 0.26, I1: 6.3, I2: 1.64}
     arm = planar_2r("standard")
-    system = pd_system(arm, "dh2r_pd", [Parameter(s, v) for s, v in table.items()], feedforward=True, symmetric=True)
+    system = arm_system(arm, "dh2r_pd", [Parameter(s, v) for s, v in table.items()], feedforward=True, symmetric=True)
     gains = {"Kp1": 54.0, "Kp2": 54.0, "Kv1": 4.0, "Kv2": 4.0}
     mine, theirs = robochaos.orbit(system, gains), robochaos.orbit("pd", {"Kp": 54, "Kv": 4})
     assert mine.ok and mine.symmetric and mine.period == pytest.approx(np.pi)  # 2 pi / Omega, Omega = 2
@@ -186,3 +186,88 @@ def test_every_command_runs_on_the_dh_built_arm():
     slow = robochaos.lyapunov("pd", {"Kp": 54, "Kv": 4})
     assert fast.verdict == slow.verdict == "stable"  # both end on the orbit: its Floquet exponents
     np.testing.assert_allclose(fast.exponents, 2.0 * np.array(slow.exponents), rtol=1e-5, atol=1e-7)
+
+
+def _numeric(system, values):
+    """The System's rhs as a function of (t, state) at the parameter values (by name)."""
+    symbols = [p.symbol for p in system.parameters]
+    f = sp.lambdify((system.time, system.states, symbols), list(system.rhs), "numpy")
+    vector = [values.get(str(s), p.default) for s, p in zip(symbols, system.parameters)]
+    return lambda t, y: np.array(f(t, y, vector), dtype=float)
+
+
+TABLE = {m1: 20.15, m2: 8.25, l1: 0.5, l2: 0.7, r1: 0.18, r2: 0.26, I1: 6.3, I2: 1.64}
+
+
+def test_computed_torque_with_an_exact_model_makes_the_error_linear(rng):
+    """tau = M^(q'' _d + Kv e' + Kp e) + c^ + g^ with M^ = M: e'' + Kv e' + Kp e = 0 exactly (the
+    closed form), here with gravity in the plane of motion; a 30 % error in m2's estimate breaks it."""
+    from robochaos.derive.arms import arm_system
+    from robochaos.derive.system import Parameter
+
+    arm = planar_2r("standard")
+    arm = SerialArm(arm.links, "standard", gravity=(0, -9.81, 0))  # a vertical plane
+    system = arm_system(arm, "ct2r", [Parameter(s, v) for s, v in TABLE.items()], controller="computed_torque",
+                        mismatch=[m2])  # fmt: skip
+    Kp, Kv, A, Om = 30.0, 4.0, (np.pi / 2, np.pi / 4), 2.0
+    values = {"Kp1": Kp, "Kp2": Kp, "Kv1": Kv, "Kv2": Kv, "Omega": Om}
+    exact, wrong = _numeric(system, values), _numeric(system, {**values, "e_m2": 0.3})
+    for _ in range(5):
+        t, y = rng.uniform(0, 5), rng.uniform(-2, 2, 4)
+        qd = np.array(A) * np.sin(Om * t)
+        dqd, ddqd = np.array(A) * Om * np.cos(Om * t), -np.array(A) * Om**2 * np.sin(Om * t)
+        e, de = qd - y[:2], dqd - y[2:]
+        np.testing.assert_allclose(ddqd - exact(t, y)[2:], -(Kv * de + Kp * e), rtol=1e-10, atol=1e-10)
+        assert np.max(np.abs(ddqd - wrong(t, y)[2:] + (Kv * de + Kp * e))) > 1e-3
+
+
+def test_pid_adds_the_errors_integrals_and_saturation_bounds_the_torque(rng):
+    from robochaos.derive.arms import arm_system
+    from robochaos.derive.system import Parameter
+
+    arm = planar_2r("standard")
+    params = [Parameter(s, v) for s, v in TABLE.items()]
+    pid = arm_system(arm, "pid2r", params, controller="pid", saturation=(40.0, 15.0))
+    assert [str(s) for s in pid.states[4:]] == ["z1", "z2"]
+    f = _numeric(pid, {})
+    M = sp.lambdify(arm.q, arm.mass_matrix().subs(TABLE), "numpy")
+    cor = sp.lambdify((*arm.q, *arm.dq), arm.coriolis().subs(TABLE), "numpy")
+    for _ in range(5):
+        t, y = rng.uniform(0, 5), rng.uniform(-3, 3, 6) * np.array([1, 1, 1, 1, 10, 10])  # errors large
+        dy = f(t, y)
+        e = np.array([np.pi / 2, np.pi / 4]) * np.sin(2 * t) - y[:2]
+        np.testing.assert_allclose(dy[4:], e, rtol=1e-14)  # z' = e
+        tau = np.array(M(*y[:2]), float) @ dy[2:4] + np.ravel(cor(*y[:4]))  # the torque applied
+        assert np.all(np.abs(tau) <= np.array([40.0, 15.0]) * (1 + 1e-12))  # tanh reaches the limit in floats
+
+
+def test_friction_dissipates_what_the_work_balance_says():
+    """Over one period of a PD-driven planar arm with viscous, Coulomb and Stribeck friction: the
+    kinetic energy's change equals the controller's work less the friction's (the Coriolis terms
+    do none), each integral by Simpson's rule on the compiled run's dense samples."""
+    from scipy.integrate import simpson
+
+    import robochaos
+    from robochaos.derive.arms import Friction, arm_system
+    from robochaos.derive.system import Parameter
+
+    arm = planar_2r("standard")
+    friction = Friction(viscous=0.5, coulomb=2.0, static=3.0, stribeck_rate=0.2, eps=1e-2)
+    system = arm_system(arm, "fric2r", [Parameter(s, v) for s, v in TABLE.items()], friction=friction)
+    T = np.pi  # Omega = 2
+    t = np.linspace(0, T, 20001)
+    run = robochaos.trajectory(system, t, {"Kp1": 54, "Kp2": 54, "Kv1": 1, "Kv2": 1}, rtol=1e-11, atol=1e-12)
+    q, dq = run.y[:, :2], run.y[:, 2:]
+    M = sp.lambdify(arm.q, arm.mass_matrix().subs(TABLE), "numpy")
+    energy = [0.5 * v @ np.array(M(*x), float) @ v for x, v in zip(q, dq)]
+    e, de = (
+        np.array([np.pi / 2, np.pi / 4]) * np.sin(2 * t)[:, None] - q,
+        np.array([np.pi / 2, np.pi / 4]) * 2 * np.cos(2 * t)[:, None] - dq,
+    )
+    tau = 54 * e + 1 * de
+    v = sp.Symbol("v", real=True)
+    lost = sp.lambdify(v, friction.torque(v), "numpy")(dq)
+    work = simpson(np.sum(tau * dq, axis=1), x=t)
+    dissipated = simpson(np.sum(lost * dq, axis=1), x=t)
+    assert dissipated > 0.1  # friction takes energy out
+    assert energy[-1] - energy[0] == pytest.approx(work - dissipated, rel=1e-6, abs=1e-6)
