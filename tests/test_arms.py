@@ -271,3 +271,28 @@ def test_friction_dissipates_what_the_work_balance_says():
     dissipated = simpson(np.sum(lost * dq, axis=1), x=t)
     assert dissipated > 0.1  # friction takes energy out
     assert energy[-1] - energy[0] == pytest.approx(work - dissipated, rel=1e-6, abs=1e-6)
+
+
+def test_the_planar_3r_from_its_dh_table_is_the_examples():
+    """examples/robot3r.py writes its 3R arm's kinetic energy by hand in coordinates; the same arm
+    from a modified DH table (frame i at joint i) has the same M(q) and Coriolis torques."""
+    import importlib.util
+
+    from conftest import ROOT
+
+    spec = importlib.util.spec_from_file_location("robot3r_example", ROOT / "examples" / "robot3r.py")
+    example = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(example)
+    m, l, r, inertia = example.m, example.l, example.r, example.I
+    links = [Link(a=([0, *l])[i], mass=m[i], com=(r[i], 0, 0), inertia=(0, 0, inertia[i], 0, 0, 0)) for i in range(3)]
+    arm = SerialArm(links, "modified", q=example.q, dq=example.dq)
+    M = arm.mass_matrix()
+    symbols = (*example.q, *example.dq, *m, *l, *r, *inertia)
+    mine = sp.lambdify(symbols, [M, arm.coriolis(M)], "numpy")
+    theirs = sp.lambdify(symbols, [example.M, example.C], "numpy")
+    rng = np.random.default_rng(3)
+    for _ in range(20):  # random states and arms
+        point = [*rng.uniform(-3, 3, 6), *rng.uniform(0.5, 5, 3), *rng.uniform(0.2, 1, 2), *rng.uniform(0.1, 0.5, 3),
+                 *rng.uniform(0.1, 2, 3)]  # fmt: skip
+        for a, b in zip(mine(*point), theirs(*point)):
+            np.testing.assert_allclose(np.array(a, float), np.array(b, float), rtol=1e-12, atol=1e-12)
