@@ -88,9 +88,9 @@ def rnea(rows, q, dq, ddq, gravity):
     return tau
 
 
-def test_a_spatial_arm_matches_recursive_newton_euler():
-    rng = np.random.default_rng(7)
-    gravity = (0.0, 0.0, -9.81)
+def spatial_rows(rng):
+    """A spatial three-joint arm (revolute, prismatic, revolute; standard DH) with random masses,
+    centres of mass and inertia tensors, and a geared motor on joint 3 (N = 50, J_m = 2e-5)."""
     rows = []
     for a, alpha, d, theta, joint in ((0.1, np.pi / 2, 0.3, 0.0, "revolute"), (0.0, -np.pi / 2, 0.2, 0.4, "prismatic"),
                                       (0.25, 0.3, 0.05, 0.0, "revolute")):  # fmt: skip
@@ -98,12 +98,23 @@ def test_a_spatial_arm_matches_recursive_newton_euler():
         inertia = A @ A.T * 0.05 + 0.01 * np.eye(3)  # symmetric positive definite
         rows.append([a, alpha, d, theta, joint, rng.uniform(0.5, 3), rng.uniform(-0.1, 0.1, 3), inertia, 0.0])
     rows[2][8] = 50.0**2 * 2e-5  # a geared motor on joint 3: N = 50, J_m = 2e-5 kg m^2
+    return rows
+
+
+def spatial_arm(rows, gravity) -> SerialArm:
     links = [
         Link(a=a, alpha=alpha, d=d, theta=theta, joint=joint, mass=mass, com=tuple(com),
              inertia=sp.Matrix(inertia), motor_inertia=2e-5 if k == 2 else 0, gear_ratio=50 if k == 2 else 1)
         for k, (a, alpha, d, theta, joint, mass, com, inertia, _) in enumerate(rows)
     ]  # fmt: skip
-    arm = SerialArm(links, "standard", gravity)
+    return SerialArm(links, "standard", gravity)
+
+
+def test_a_spatial_arm_matches_recursive_newton_euler():
+    rng = np.random.default_rng(7)
+    gravity = (0.0, 0.0, -9.81)
+    rows = spatial_rows(rng)
+    arm = spatial_arm(rows, gravity)
     M = arm.mass_matrix()
     args = (*arm.q, *arm.dq)
     fM = sp.lambdify(arm.q, M, "numpy")
@@ -296,3 +307,52 @@ def test_the_planar_3r_from_its_dh_table_is_the_examples():
                  *rng.uniform(0.1, 2, 3)]  # fmt: skip
         for a, b in zip(mine(*point), theirs(*point)):
             np.testing.assert_allclose(np.array(a, float), np.array(b, float), rtol=1e-12, atol=1e-12)
+
+
+def test_a_spatial_arm_matches_pinocchio():
+    """The same arm built in Pinocchio (a joint about z, or along it, at each DH frame k - 1, the
+    DH frame k as the body's placement; the motor as the joint's armature): the mass matrix
+    (CRBA), gravity and the nonlinear effects c + g (RNEA), and the forward dynamics (ABA) of the
+    arm under PD control against the System's accelerations, at random states, to 1e-10."""
+    import pinocchio as pin
+
+    from robochaos.derive.arms import arm_system
+
+    rng = np.random.default_rng(11)
+    gravity = (0.0, 0.0, -9.81)
+    rows = spatial_rows(rng)
+    arm = spatial_arm(rows, gravity)
+    model, parent, placement = pin.Model(), 0, pin.SE3.Identity()
+    for k, (a, alpha, d, theta, joint, mass, com, inertia, armature) in enumerate(rows):
+        jid = model.addJoint(
+            parent, pin.JointModelRZ() if joint == "revolute" else pin.JointModelPZ(), placement, f"j{k}"
+        )
+        post = pin.SE3(_dh(a, alpha, d, theta))
+        model.appendBodyToJoint(jid, pin.Inertia(mass, np.asarray(com), inertia), post)
+        model.armature[k] = armature
+        parent, placement = jid, post
+    model.gravity.linear = np.array(gravity)
+    data = model.createData()
+    M = arm.mass_matrix()
+    fM = sp.lambdify(arm.q, M, "numpy")
+    fc = sp.lambdify((*arm.q, *arm.dq), arm.coriolis(M), "numpy")
+    fg = sp.lambdify(arm.q, arm.gravity_torques(), "numpy")
+    system = arm_system(arm, "spatial3", gains=(30.0, 3.0))
+    rhs = sp.lambdify((system.time, system.states, [p.symbol for p in system.parameters]), list(system.rhs), "numpy")
+    defaults = [p.default for p in system.parameters]
+    for _ in range(5):
+        q, v, t = rng.uniform(-1.5, 1.5, 3), rng.uniform(-2, 2, 3), rng.uniform(0, 3)
+        upper = pin.crba(model, data, q)
+        np.testing.assert_allclose(
+            np.triu(upper) + np.triu(upper, 1).T, np.array(fM(*q), float), rtol=1e-10, atol=1e-12
+        )
+        g = np.ravel(fg(*q))
+        np.testing.assert_allclose(pin.computeGeneralizedGravity(model, data, q), g, rtol=1e-10, atol=1e-12)
+        np.testing.assert_allclose(
+            pin.nonLinearEffects(model, data, q, v), np.ravel(fc(*q, *v)) + g, rtol=1e-10, atol=1e-12
+        )
+        qd = np.array([np.pi / 2, np.pi / 4, np.pi / 8]) * np.sin(2 * t)
+        dqd = np.array([np.pi / 2, np.pi / 4, np.pi / 8]) * 2 * np.cos(2 * t)
+        tau = 30.0 * (qd - q) + 3.0 * (dqd - v)
+        acc = np.array(rhs(t, [*q, *v], defaults), float)[3:]
+        np.testing.assert_allclose(pin.aba(model, data, q, v, tau), acc, rtol=1e-10, atol=1e-10)
