@@ -285,22 +285,45 @@ def test_friction_dissipates_what_the_work_balance_says():
 
 
 def test_the_planar_3r_from_its_dh_table_is_the_examples():
-    """examples/robot3r.py writes its 3R arm's kinetic energy by hand in coordinates; the same arm
-    from a modified DH table (frame i at joint i) has the same M(q) and Coriolis torques."""
-    import importlib.util
-
-    from conftest import ROOT
-
-    spec = importlib.util.spec_from_file_location("robot3r_example", ROOT / "examples" / "robot3r.py")
-    example = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(example)
-    m, l, r, inertia = example.m, example.l, example.r, example.I
+    """examples/robot3r.py writes its 3R arm's kinetic energy by hand in coordinates (repeated
+    here without its sp.simplify, whose time depends on sympy's cache: minutes in one test run);
+    the same arm from a modified DH table (frame i at joint i) has the same M(q) and Coriolis
+    torques at random states and arms."""
+    q = sp.symbols("theta1:4", real=True)
+    dq = sp.symbols("dtheta1:4", real=True)
+    m, r, inertia = (
+        sp.symbols("m1:4", positive=True),
+        sp.symbols("r1:4", positive=True),
+        sp.symbols("I1:4", positive=True),
+    )
+    l = sp.symbols("l1:3", positive=True)
+    phi = [sum(q[: i + 1]) for i in range(3)]  # the example's absolute link angles
+    dphi = [sum(dq[: i + 1]) for i in range(3)]
+    T = sp.Integer(0)
+    for i in range(3):
+        x = sum(l[j] * sp.cos(phi[j]) for j in range(i)) + r[i] * sp.cos(phi[i])
+        y = sum(l[j] * sp.sin(phi[j]) for j in range(i)) + r[i] * sp.sin(phi[i])
+        vx = sum(sp.diff(x, qj) * dqj for qj, dqj in zip(q, dq))
+        vy = sum(sp.diff(y, qj) * dqj for qj, dqj in zip(q, dq))
+        T += m[i] * (vx**2 + vy**2) / 2 + inertia[i] * dphi[i] ** 2 / 2
+    hand_M = sp.Matrix(3, 3, lambda i, j: sp.diff(T, dq[i], dq[j]))
+    hand_C = sp.Matrix(
+        [
+            sum(
+                (sp.diff(hand_M[i, j], q[k]) - sp.diff(hand_M[j, k], q[i]) / 2) * dq[j] * dq[k]
+                for j in range(3)
+                for k in range(3)
+            )
+            for i in range(3)
+        ]
+    )
     links = [Link(a=([0, *l])[i], mass=m[i], com=(r[i], 0, 0), inertia=(0, 0, inertia[i], 0, 0, 0)) for i in range(3)]
-    arm = SerialArm(links, "modified", q=example.q, dq=example.dq)
+    arm = SerialArm(links, "modified", q=q, dq=dq)
     M = arm.mass_matrix()
-    symbols = (*example.q, *example.dq, *m, *l, *r, *inertia)
+
+    symbols = (*q, *dq, *m, *l, *r, *inertia)
     mine = sp.lambdify(symbols, [M, arm.coriolis(M)], "numpy")
-    theirs = sp.lambdify(symbols, [example.M, example.C], "numpy")
+    theirs = sp.lambdify(symbols, [hand_M, hand_C], "numpy")
     rng = np.random.default_rng(3)
     for _ in range(20):  # random states and arms
         point = [*rng.uniform(-3, 3, 6), *rng.uniform(0.5, 5, 3), *rng.uniform(0.2, 1, 2), *rng.uniform(0.1, 0.5, 3),
