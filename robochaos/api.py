@@ -308,8 +308,9 @@ def plot(source: Any, path: str | Path | None = None, *, pyplot: bool = False, *
     Options by kind: a map's `variables` (default each `*_class` and `*_lambda1`) and `select`
     ({axis: value} for the axes past the second); a diagram's `state` and `branches` (a
     continuation's Dataset); a continuation's `state`; a trajectory's or orbit's `phase` (two
-    states); attractors along a parameter's `state` and `diagram` (a strobe map over it). Classes are drawn as categories with a legend, units from the file. `pyplot`: make
-    the figure through matplotlib.pyplot (shown by `plt.show()`, a notebook or Sphinx's plot
+    states); attractors along a parameter's `state` and `diagram` (a strobe map over it).
+    Classes are drawn as categories with a legend, units from the file. `pyplot`: make the
+    figure through matplotlib.pyplot (shown by `plt.show()`, a notebook or Sphinx's plot
     directive); by default it is a Figure of its own, drawn on any thread.
 
     Examples

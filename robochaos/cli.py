@@ -982,10 +982,10 @@ def cmd_plot(args) -> int:
         options["state"] = args.state
     if args.phase:
         options["phase"] = tuple(args.phase)
+    ds = api.result_dataset(args.file)  # read once
     if args.over:  # a continuation over a diagram; a diagram under attractors along a parameter
-        ds = api.result_dataset(args.file)
         options["diagram" if ds.attrs.get("robochaos_result") == "attractors_along" else "branches"] = args.over
-    api.plot(args.file, target, **options)
+    api.plot(ds, target, **options)
     _wrote(target)
     return 0
 

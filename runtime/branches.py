@@ -183,7 +183,11 @@ def point_variables(model, take, spectra, what: str, where: str) -> dict:
         data[f"mode_amplitude_{name}"] = (
             "point",
             take(lambda r, j: float(np.hypot(r.states[j][i], r.states[j][k]))),
-            {"long_name": f"{name} = |{x} + i {y}| {where} (the mode's coordinate swings by 2 {name})", "units": "1"},
+            {
+                "long_name": f"{name} = |{x} + i {y}| {where} (the mode's coordinate swings by 2 {name})",
+                "units": "1",
+                "states": f"{x} {y}",  # the two states it is the modulus of
+            },
         )
     units = model.units
     for i, (s, lab) in enumerate(zip(model.states, model.state_labels)):

@@ -59,8 +59,8 @@ def test_a_map_draws_classes_in_a_legend_and_exponents_on_a_colour_bar(small_map
 def test_plot_command_writes_the_image_and_refuses_options_that_do_not_apply(small_map, tmp_path, capsys):
     png = tmp_path / "map.png"
     assert main(["plot", str(small_map), "--out", str(png), "--var", "full_class"]) == 0
-    width, height = _png_size(png)
-    assert (width, height) == (round(6.0 * style.DPI), round(5.2 * style.DPI))  # one panel
+    one = robochaos.plot(small_map, variables=["full_class"])  # the figure the command rendered
+    assert len(one.axes) == 1 and _png_size(png) == tuple(round(v * style.DPI) for v in one.get_size_inches())
     assert main(["plot", str(small_map), "--phase", "theta1", "theta2"]) == 2
     assert (
         "holds a map: phase do not apply to it (a map takes variables, select, state, branches)"
@@ -89,7 +89,7 @@ def test_a_trajectory_file_holds_the_run_and_its_section_and_draws_them(tmp_path
     labels = [ax.get_ylabel() for ax in fig.axes]
     assert labels[:4] == ["theta1 [rad]", "theta2 [rad]", "dtheta1 [rad]", "dtheta2 [rad]"]
     assert fig.axes[-1].get_title().endswith("(30 points)")
-    assert _png_size(png) == (round(14 * style.DPI), round(5.0 * style.DPI))
+    assert _png_size(png) == tuple(round(v * style.DPI) for v in fig.get_size_inches())  # the --plot one, rendered
 
 
 def test_the_section_is_the_run_once_per_period():

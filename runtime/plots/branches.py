@@ -47,7 +47,7 @@ def event_heights(ds, name: str, y: np.ndarray, branch: np.ndarray) -> np.ndarra
     """Where each event is drawn: a mode amplitude from the event's own state; max |state| over an
     orbit (not known at the event) from the branch point it follows."""
     if name.startswith("mode_amplitude_"):
-        x, yy = (v.strip() for v in ds[name].attrs["long_name"].split("|")[1].split("+ i"))
+        x, yy = ds[name].attrs["states"].split()
         return np.hypot(ds[f"event_state_{x}"].values, ds[f"event_state_{yy}"].values)
     heights: list = []
     for k, after in zip(ds.event_branch.values, ds.event_point.values):

@@ -49,7 +49,7 @@ def draw(ds, variables=None, select: dict | None = None, state: str | None = Non
             f"variables: {', '.join(missing)} not in the map; its variables: {', '.join(map(str, ds.data_vars))}"
         )
     ds, where = held(ds, select)
-    dims = [d for d in keys.grid_dims(ds)]
+    dims = keys.grid_dims(ds)
     fig, axes = figure(len(names), width=6.0 if len(dims) == 2 else 6.4, height=5.2 if len(dims) == 2 else 3.0)
     for ax, name in zip(axes, names):
         da = ds[name]

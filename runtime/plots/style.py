@@ -82,14 +82,6 @@ def figure(panels: int, width: float = 5.2, height: float = 4.2, columns: int = 
     return fig, list(axes[:panels])
 
 
-def label(da, name: str | None = None) -> str:
-    """`long_name [units]` of a variable or coordinate (its name where it has no long name; no
-    brackets for dimensionless "1")."""
-    text = da.attrs.get("long_name") or name or da.name
-    units = da.attrs.get("units", "1")
-    return f"{text} [{units}]" if units not in ("", "1", None) else str(text)
-
-
 def short(da, name: str) -> str:
     """The name and units alone, for an axis: `Kp [N m/rad]`; a rate per unit of a dimensionless
     time (units 1, its long name saying which) as `[1/tau]`."""
