@@ -9,6 +9,8 @@ from functools import lru_cache
 from importlib import metadata
 from pathlib import Path
 
+from .preview import engine
+
 try:
     __version__ = metadata.version("robochaos")
 except metadata.PackageNotFoundError:  # run from a source tree that is not installed
@@ -49,4 +51,5 @@ def versions() -> dict:
         "python": platform.python_version(),
         "numpy": numpy.__version__,
         "scipy": scipy.__version__,
+        "engine": engine(),
     }

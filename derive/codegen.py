@@ -44,6 +44,10 @@ class KernelSource:
     var_div: str  # div[0] = the trace of J, from the same locals
     errors: Block
     starts: Block  # the named starts in plain Python (constants.py: an edit of one compiles nothing)
+    rhs_python: Block  # f, J, (f, J) together and the errors in plain Python over floats
+    jacobian_python: Block  # (equations.py: the preview's kernels)
+    variational_python: Block
+    errors_python: Block
 
 
 def input_hash(system: System) -> str:
@@ -129,12 +133,17 @@ def wrap(lhs: str, code: str, indent: int) -> str:
     return f"{lhs} = (\n" + "".join(f"{pad}{x}\n" for x in lines) + " " * indent + ")"
 
 
-def _cse_block(printer, exprs, lhs, avoid, *, declare=frozenset(), interleave=False, indent=4):
-    """CSE `exprs` (canonical order, numbered temporaries) and print them as a Block: the
-    temporaries, the outputs named in `declare` (locals of the kernel), then the other outputs.
-    `interleave` places each temporary just before its first use instead (the derived constants:
-    assigned in order, a temporary may read one assigned before)."""
+def _cse_block(printers, exprs, lhs, avoid, *, declare=frozenset(), interleave=False, indent=4):
+    """CSE `exprs` once (canonical order, numbered temporaries) and print them with each of
+    `printers` as a Block (a tuple of Blocks, one per printer): the temporaries, the outputs named
+    in `declare` (locals of the kernel), then the other outputs. `interleave` places each
+    temporary just before its first use instead (the derived constants: assigned in order, a
+    temporary may read one assigned before)."""
     temps, reduced = sp.cse(list(exprs), symbols=sp.numbered_symbols("w", exclude=avoid), order="canonical")
+    return tuple(_printed(p, temps, reduced, lhs, declare, interleave, indent) for p in printers)
+
+
+def _printed(printer, temps, reduced, lhs, declare, interleave, indent) -> Block:
     p = printer.with_temporaries([s for s, _ in temps])
     defs = dict(temps)
     temp_line = {s: wrap(printer.declare(str(s)), p.doprint(e), indent) for s, e in temps}
@@ -158,7 +167,20 @@ def _cse_block(printer, exprs, lhs, avoid, *, declare=frozenset(), interleave=Fa
     return Block(tuple(lines))
 
 
-EQUATIONS = ("derived", "derived_python", "rhs", "jacobian", "variational", "var_rows", "var_div", "errors")
+EQUATIONS = (
+    "derived",
+    "derived_python",
+    "rhs",
+    "jacobian",
+    "variational",
+    "var_rows",
+    "var_div",
+    "errors",
+    "rhs_python",
+    "jacobian_python",
+    "variational_python",
+    "errors_python",
+)
 
 
 def equations_of(k: KernelSource) -> dict:
@@ -183,8 +205,9 @@ def derive_kernels(system: System, stage=None, equations: dict | None = None) ->
     avoid = set(slots) | set(dyn_slots)
     n_params = len(system.parameters)
     start_exprs = [v for _, s in system.starts for v in s]
-    python = PythonPrinter(slots, constants)
-    starts = _cse_block(python, start_exprs, [f"out[{i}]" for i in range(len(start_exprs))], avoid)
+    (starts,) = _cse_block(
+        [PythonPrinter(slots, constants)], start_exprs, [f"out[{i}]" for i in range(len(start_exprs))], avoid
+    )
     common = dict(
         system=system,
         input_hash=input_hash(system),
@@ -204,17 +227,18 @@ def derive_kernels(system: System, stage=None, equations: dict | None = None) ->
     # derived constants: evaluated in order, each from the parameters and earlier ones
     derived_exprs = [e for _, e in system.derived] + [system.time_rate, system.period or sp.Integer(0)]
     derived_lhs = [slots[s] for s in symbols[n_params:]]
-    derived, derived_python = (
-        _cse_block(p, derived_exprs, derived_lhs, avoid, interleave=True)
-        for p in (const_printer, PythonPrinter(slots, constants))
+    derived, derived_python = _cse_block(
+        [const_printer, PythonPrinter(slots, constants)], derived_exprs, derived_lhs, avoid, interleave=True
     )
 
     stage("derived constants")
     f = sp.Matrix(system.rhs)
     J = f.jacobian(sp.Matrix(system.states))
-    rhs = _cse_block(printer, f, [f"dy[{i}]" for i in range(n)], avoid)
+    python = PythonPrinter(dyn_slots, constants)
+    both = [printer, python]
+    rhs, rhs_python = _cse_block(both, f, [f"dy[{i}]" for i in range(n)], avoid)
     stage("right-hand side")
-    jacobian = _cse_block(printer, J, [f"jac[{i * n + j}]" for i in range(n) for j in range(n)], avoid)
+    jacobian, jacobian_python = _cse_block(both, J, [f"jac[{i * n + j}]" for i in range(n) for j in range(n)], avoid)
     stage("Jacobian")
 
     # f and the nonzero J entries (locals of the kernel) together (shared work), then a sparse
@@ -222,12 +246,20 @@ def derive_kernels(system: System, stage=None, equations: dict | None = None) ->
     nonzero = [(i, j) for i in range(n) for j in range(n) if J[i, j] != 0]
     entries = [(i, j) for i, j in nonzero if J[i, j] != 1]
     locals_ = [f"J_{i}_{j}" for i, j in entries]
-    variational = _cse_block(
-        printer,
+    variational, variational_python = _cse_block(
+        both,
         list(f) + [J[i, j] for i, j in entries],
         [f"dy[{i}]" for i in range(n)] + locals_,
         avoid,
         declare=frozenset(locals_),
+    )
+    # the Python form returns (dy, jac) from the same locals: the same numbers as the kernel's
+    ones = {(i, j) for i, j in nonzero if J[i, j] == 1}
+    variational_python = Block(
+        (
+            *variational_python.lines,
+            *(f"jac[{i * n + j}] = {'1.0' if (i, j) in ones else f'J_{i}_{j}'}" for i, j in nonzero),
+        )
     )
     rows = []
     for i in range(n):
@@ -239,7 +271,9 @@ def derive_kernels(system: System, stage=None, equations: dict | None = None) ->
     stage("variational equations")
     diagonal = ["1.0" if J[i, i] == 1 else f"J_{i}_{i}" for i in range(n) if J[i, i] != 0]
     var_div = wrap("div[0]", " + ".join(diagonal) if diagonal else "0.0", 8)
-    errors = _cse_block(printer, [e for _, e in system.errors], [f"err[{i}]" for i in range(len(system.errors))], avoid)
+    errors, errors_python = _cse_block(
+        both, [e for _, e in system.errors], [f"err[{i}]" for i in range(len(system.errors))], avoid
+    )
     stage("errors")
 
     return KernelSource(
@@ -252,4 +286,8 @@ def derive_kernels(system: System, stage=None, equations: dict | None = None) ->
         var_rows=tuple(rows),
         var_div=var_div,
         errors=errors,
+        rhs_python=rhs_python,
+        jacobian_python=jacobian_python,
+        variational_python=variational_python,
+        errors_python=errors_python,
     )

@@ -119,8 +119,9 @@ class KernelPrinter(C99CodePrinter):
 
 
 class PythonPrinter(KernelPrinter):
-    """The same expressions as plain Python over the list c (templates/constants.py.j2): math's
-    functions, and the root finder of runtime/constants.py for RealRoot."""
+    """The same expressions as plain Python (templates/constants.py.j2 over numpy scalars,
+    equations.py.j2 over floats with math's functions), and the root finder of
+    runtime/constants.py for RealRoot."""
 
     @staticmethod
     def declare(name: str) -> str:

@@ -15,6 +15,7 @@ from .codegen import KernelSource, const_symbols
 KERNELS_FILE = "kernels.pxi"
 MANIFEST_FILE = "system.json"
 CONSTANTS_FILE = "constants.py"
+EQUATIONS_FILE = "equations.py"
 
 
 def templates_dir() -> Path:
@@ -45,9 +46,9 @@ def render_kernels(k: KernelSource, source: str) -> str:
     return template.render(k=k, source=source, sympy_version=sp.__version__, templates_hash=templates_hash())
 
 
-def render_constants(k: KernelSource, source: str) -> str:
-    template = _environment().get_template("constants.py.j2")
-    return template.render(k=k, source=source, sympy_version=sp.__version__)
+def render_python(k: KernelSource, source: str, template: str) -> str:
+    """constants.py or equations.py: the plain-Python parts, read without a compiler."""
+    return _environment().get_template(template).render(k=k, source=source, sympy_version=sp.__version__)
 
 
 def manifest(k: KernelSource, source: str) -> dict:
@@ -96,11 +97,13 @@ def _write_if_changed(path: Path, text: str) -> bool:
 
 
 def write_system(k: KernelSource, outdir: Path, source: str) -> list[Path]:
-    """Write kernels.pxi, constants.py and system.json for one system; return the files that changed."""
+    """Write kernels.pxi, constants.py, equations.py and system.json for one system; return the
+    files that changed."""
     outdir.mkdir(parents=True, exist_ok=True)
     files = {
         outdir / KERNELS_FILE: render_kernels(k, source),
-        outdir / CONSTANTS_FILE: render_constants(k, source),
+        outdir / CONSTANTS_FILE: render_python(k, source, "constants.py.j2"),
+        outdir / EQUATIONS_FILE: render_python(k, source, "equations.py.j2"),
         outdir / MANIFEST_FILE: json.dumps(manifest(k, source), indent=2) + "\n",
     }
     return [p for p, text in files.items() if _write_if_changed(p, text)]

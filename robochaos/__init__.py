@@ -77,6 +77,7 @@ from .api import (
     thread_count,
     trajectory,
 )
+from .base.preview import preview
 from .base.provenance import __version__
 
 _SYMBOLIC = {
@@ -101,6 +102,7 @@ def __getattr__(name):
 __all__ = [
     "__version__",
     "builtin_systems",
+    "preview",
     "available_cores",
     "thread_count",
     "load",

@@ -1374,6 +1374,13 @@ def parser() -> argparse.ArgumentParser:
     )
     _add_threads(f, "worker threads of every map, census and curve (the numbers are the same for any count)")
     f.set_defaults(func=cmd_figures)
+    for command in sub.choices.values():
+        command.add_argument(
+            "--preview",
+            action="store_true",
+            help="run on the plain-Python kernels, without compiling (the same numbers, "
+            "about 200 times slower): a first look at a new system",
+        )
     return ap
 
 
@@ -1402,7 +1409,13 @@ def main(argv=None) -> int:
             prog = f"robochaos {args.command}"
             raise UsageError(f"unrecognized arguments: {' '.join(extra)} (`{prog} --help` lists the options)", prog)
         args.argv = argv
-        return args.func(args)
+        if not args.preview:
+            return args.func(args)
+        from .base.preview import preview
+
+        with preview():
+            print("robochaos: preview: plain-Python kernels, nothing compiled (slower)", file=sys.stderr)
+            return args.func(args)
     except KeyboardInterrupt as exc:  # Ctrl-C or SIGTERM
         how, code = ("terminated (SIGTERM)", 143) if isinstance(exc, Terminated) else ("interrupted", 130)
         kept = getattr(args, "journal", None)

@@ -19,10 +19,12 @@ import numpy as np
 
 from ..base.errors import ParameterError
 from ..base.paths import cache_root
-from . import build, constants, registry
+from ..base.preview import previewing
+from . import build, constants, preview, registry
 
 MANIFEST = "system.json"
-GENERATED = (build.KERNELS, MANIFEST, constants.CONSTANTS_FILE)  # what a system computes: digested, shipped
+# what a system computes: digested, shipped
+GENERATED = (build.KERNELS, MANIFEST, constants.CONSTANTS_FILE, preview.EQUATIONS_FILE)
 
 
 class Model:
@@ -48,9 +50,16 @@ class Model:
         self.start_names = ["rest"] + [s for s in self.manifest["starts"] if s != "rest"]
         self.units = self.manifest.get("units", {})
 
-    @cached_property
+    @property
     def kernels(self):
-        """The compiled kernels, built (or found in the cache) on first use."""
+        """The compiled kernels, built (or found in the cache) on first use; the preview's
+        plain-Python ones while the preview is on (robochaos.preview)."""
+        if previewing():
+            return preview.load(self.directory, len(self.params), self.name)
+        return self._compiled
+
+    @cached_property
+    def _compiled(self):
         return build.load(self.directory)
 
     @property

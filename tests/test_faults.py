@@ -389,7 +389,9 @@ def test_a_full_disk_mid_run_is_said_with_its_hint_and_keeps_the_points(tmp_path
     assert code == 0 and json.loads(out.with_suffix(".meta.json").read_text())["computed_this_run"] == 2
 
 
-@pytest.mark.parametrize("damage", ["empty system.json", "truncated kernels.pxi", "missing constants.py"])
+@pytest.mark.parametrize(
+    "damage", ["empty system.json", "truncated kernels.pxi", "missing constants.py", "missing equations.py"]
+)
 def test_a_damaged_cached_derivation_is_derived_again(tmp_path, monkeypatch, capsys, damage):
     from robochaos.derive import pipeline
 

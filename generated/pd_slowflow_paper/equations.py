@@ -1,0 +1,260 @@
+# GENERATED FILE - DO NOT EDIT. Written by `make derive` (robochaos.derive) from derive/models/pd_mms.py (variant paper); sympy 1.14.0.
+"""The equations of `pd_slowflow_paper` in plain Python over floats: f(t, y), its Jacobian, both
+together and the errors, the same expressions as the compiled kernels' _rhs, _jacobian,
+_variational and _errors. The preview
+(robochaos.runtime.preview) runs every command on them without a compiler, slower. math's
+functions raise where C's return a NaN or an infinity; the preview reads that as a non-finite value."""
+
+from math import acos, asin, atan, atan2, cos, cosh, e, exp, fabs, log, pi, pow, sin, sinh, sqrt, tan, tanh  # noqa: F401
+
+N = 4
+NC = 92
+NERR = 0
+# the slots of c: parameters 0..11, then the derived constants
+C_m1 = 0
+C_m2 = 1
+C_l1 = 2
+C_r1 = 3
+C_r2 = 4
+C_I1 = 5
+C_I2 = 6
+C_Af1 = 7
+C_Af2 = 8
+C_Kp = 9
+C_Kv = 10
+C_Omega = 11
+C_P1 = 12
+C_P2 = 13
+C_P3 = 14
+C_Sn = 15
+C_Kpn = 16
+C_Kvn = 17
+C_E1 = 18
+C_E2 = 19
+C_Lq3 = 20
+C_Lq2 = 21
+C_Lq1 = 22
+C_omega1 = 23
+C_omega2 = 24
+C_c21 = 25
+C_c22 = 26
+C_E_f = 27
+C_F1 = 28
+C_F2 = 29
+C_sigma1 = 30
+C_theta1 = 31
+C_theta2 = 32
+C_J14r = 33
+C_J14 = 34
+C_J131 = 35
+C_J132 = 36
+C_J121 = 37
+C_J122 = 38
+C_J124 = 39
+C_J123 = 40
+C_J221 = 41
+C_J222 = 42
+C_J224 = 43
+C_J231 = 44
+C_J232 = 45
+C_J223 = 46
+C_D11 = 47
+C_D12 = 48
+C_R11 = 49
+C_R21 = 50
+C_R121 = 51
+C_R221 = 52
+C_R122 = 53
+C_R222 = 54
+C_R123 = 55
+C_R223 = 56
+C_R124 = 57
+C_R224 = 58
+C_R13 = 59
+C_R23 = 60
+C_R14 = 61
+C_R24 = 62
+C_L11 = 63
+C_L121 = 64
+C_L122 = 65
+C_L123 = 66
+C_L124 = 67
+C_L13 = 68
+C_L14 = 69
+C_D21 = 70
+C_D22 = 71
+C_S11 = 72
+C_S21 = 73
+C_S121 = 74
+C_S221 = 75
+C_S122 = 76
+C_S222 = 77
+C_S123 = 78
+C_S223 = 79
+C_S124 = 80
+C_S224 = 81
+C_S13 = 82
+C_S23 = 83
+C_L21 = 84
+C_L221 = 85
+C_L222 = 86
+C_L223 = 87
+C_L224 = 88
+C_L23 = 89
+C_time_rate = 90
+C_forcing_period = 91
+
+
+def rhs(t, y, c, real_root=None):
+    """dy = f(t, y), a list; y and c are sequences of floats (x1, y1, x2, y2)."""
+    dy = [0.0] * N
+    w0 = (y[0]*y[0])
+    w1 = (y[2]*y[2])
+    w2 = c[C_J124]*y[1]
+    w3 = (y[3]*y[3])
+    w4 = (y[1]*y[1])
+    w5 = c[C_J124]*y[0]
+    w6 = c[C_J223]*y[3]
+    w7 = c[C_J223]*y[2]
+    dy[0] = (
+        -c[C_J121]*y[0] - c[C_J122]*y[1] - c[C_J123]*w0*y[1] - c[C_J123]*(y[1]*y[1]*y[1])
+        - c[C_J131]*y[2] - c[C_J132]*y[3] - c[C_J14r] + c[C_theta1]*y[1] - w1*w2 - w2*w3
+    )
+    dy[1] = (
+        -c[C_J121]*y[1] + c[C_J122]*y[0] + c[C_J123]*w4*y[0] + c[C_J123]*(y[0]*y[0]*y[0])
+        - c[C_J131]*y[3] + c[C_J132]*y[2] + c[C_J14] - c[C_theta1]*y[0] + w1*w5 + w3*w5
+    )
+    dy[2] = (
+        -c[C_J221]*y[2] - c[C_J222]*y[3] - c[C_J224]*w1*y[3] - c[C_J224]*(y[3]*y[3]*y[3])
+        - c[C_J231]*y[0] - c[C_J232]*y[1] + c[C_theta2]*y[3] - w0*w6 - w4*w6
+    )
+    dy[3] = (
+        -c[C_J221]*y[3] + c[C_J222]*y[2] + c[C_J224]*w3*y[2] + c[C_J224]*(y[2]*y[2]*y[2])
+        - c[C_J231]*y[1] + c[C_J232]*y[0] - c[C_theta2]*y[2] + w0*w7 + w4*w7
+    )
+    return dy
+
+
+def jacobian(t, y, c, real_root=None):
+    """J(t, y) row by row, a list of N * N: jac[i * N + j] = d f_i / d y_j."""
+    jac = [0.0] * (N * N)
+    w0 = 2*y[1]
+    w1 = c[C_J123]*w0*y[0]
+    w2 = (y[0]*y[0])
+    w3 = c[C_J123]*w2
+    w4 = (y[1]*y[1])
+    w5 = c[C_J123]*w4
+    w6 = (y[2]*y[2])
+    w7 = (y[3]*y[3])
+    w8 = c[C_J122] + c[C_J124]*w6 + c[C_J124]*w7 - c[C_theta1]
+    w9 = c[C_J124]*w0
+    w10 = 2*y[0]
+    w11 = c[C_J124]*w10
+    w12 = c[C_J223]*y[3]
+    w13 = 2*c[C_J224]*y[2]*y[3]
+    w14 = c[C_J224]*w6
+    w15 = c[C_J224]*w7
+    w16 = c[C_J222] + c[C_J223]*w2 + c[C_J223]*w4 - c[C_theta2]
+    w17 = c[C_J223]*y[2]
+    jac[0] = -c[C_J121] - w1
+    jac[1] = -w3 - 3*w5 - w8
+    jac[2] = -c[C_J131] - w9*y[2]
+    jac[3] = -c[C_J132] - w9*y[3]
+    jac[4] = 3*w3 + w5 + w8
+    jac[5] = -c[C_J121] + w1
+    jac[6] = c[C_J132] + w11*y[2]
+    jac[7] = -c[C_J131] + w11*y[3]
+    jac[8] = -c[C_J231] - w10*w12
+    jac[9] = -c[C_J232] - w0*w12
+    jac[10] = -c[C_J221] - w13
+    jac[11] = -w14 - 3*w15 - w16
+    jac[12] = c[C_J232] + w10*w17
+    jac[13] = -c[C_J231] + w0*w17
+    jac[14] = 3*w14 + w15 + w16
+    jac[15] = -c[C_J221] + w13
+    return jac
+
+
+def variational(t, y, c, real_root=None):
+    """(f(t, y), J(t, y)) from the variational kernel's shared subexpressions: the numbers the
+    compiled kernels integrate the tangent vectors with, which differ from rhs's and jacobian's
+    in the last bits."""
+    dy = [0.0] * N
+    jac = [0.0] * (N * N)
+    w0 = (y[0]*y[0])
+    w1 = c[C_J123]*w0
+    w2 = (y[2]*y[2])
+    w3 = c[C_J124]*w2
+    w4 = (y[3]*y[3])
+    w5 = c[C_J124]*w4
+    w6 = (y[1]*y[1])
+    w7 = c[C_J123]*w6
+    w8 = c[C_J223]*w0
+    w9 = c[C_J223]*w6
+    w10 = c[C_J224]*w2
+    w11 = c[C_J224]*w4
+    w12 = 2*y[1]
+    w13 = c[C_J123]*w12*y[0]
+    w14 = c[C_J122] - c[C_theta1] + w3 + w5
+    w15 = c[C_J124]*w12
+    w16 = 2*y[0]
+    w17 = c[C_J124]*w16
+    w18 = c[C_J223]*y[3]
+    w19 = 2*c[C_J224]*y[2]*y[3]
+    w20 = c[C_J222] - c[C_theta2] + w8 + w9
+    w21 = c[C_J223]*y[2]
+    J_0_0 = -c[C_J121] - w13
+    J_0_1 = -w1 - w14 - 3*w7
+    J_0_2 = -c[C_J131] - w15*y[2]
+    J_0_3 = -c[C_J132] - w15*y[3]
+    J_1_0 = 3*w1 + w14 + w7
+    J_1_1 = -c[C_J121] + w13
+    J_1_2 = c[C_J132] + w17*y[2]
+    J_1_3 = -c[C_J131] + w17*y[3]
+    J_2_0 = -c[C_J231] - w16*w18
+    J_2_1 = -c[C_J232] - w12*w18
+    J_2_2 = -c[C_J221] - w19
+    J_2_3 = -w10 - 3*w11 - w20
+    J_3_0 = c[C_J232] + w16*w21
+    J_3_1 = -c[C_J231] + w12*w21
+    J_3_2 = 3*w10 + w11 + w20
+    J_3_3 = -c[C_J221] + w19
+    dy[0] = (
+        -c[C_J121]*y[0] - c[C_J122]*y[1] - c[C_J123]*(y[1]*y[1]*y[1]) - c[C_J131]*y[2]
+        - c[C_J132]*y[3] - c[C_J14r] + c[C_theta1]*y[1] - w1*y[1] - w3*y[1] - w5*y[1]
+    )
+    dy[1] = (
+        -c[C_J121]*y[1] + c[C_J122]*y[0] + c[C_J123]*(y[0]*y[0]*y[0]) - c[C_J131]*y[3]
+        + c[C_J132]*y[2] + c[C_J14] - c[C_theta1]*y[0] + w3*y[0] + w5*y[0] + w7*y[0]
+    )
+    dy[2] = (
+        -c[C_J221]*y[2] - c[C_J222]*y[3] - c[C_J224]*(y[3]*y[3]*y[3]) - c[C_J231]*y[0]
+        - c[C_J232]*y[1] + c[C_theta2]*y[3] - w10*y[3] - w8*y[3] - w9*y[3]
+    )
+    dy[3] = (
+        -c[C_J221]*y[3] + c[C_J222]*y[2] + c[C_J224]*(y[2]*y[2]*y[2]) - c[C_J231]*y[1]
+        + c[C_J232]*y[0] - c[C_theta2]*y[2] + w11*y[2] + w8*y[2] + w9*y[2]
+    )
+    jac[0] = J_0_0
+    jac[1] = J_0_1
+    jac[2] = J_0_2
+    jac[3] = J_0_3
+    jac[4] = J_1_0
+    jac[5] = J_1_1
+    jac[6] = J_1_2
+    jac[7] = J_1_3
+    jac[8] = J_2_0
+    jac[9] = J_2_1
+    jac[10] = J_2_2
+    jac[11] = J_2_3
+    jac[12] = J_3_0
+    jac[13] = J_3_1
+    jac[14] = J_3_2
+    jac[15] = J_3_3
+    return dy, jac
+
+
+def errors(t, y, c, real_root=None):
+    """The tracking errors (none), a list."""
+    err = [0.0] * NERR
+    return err
