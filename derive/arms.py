@@ -1,6 +1,7 @@
 """Serial arms from their descriptions: the rigid-body dynamics M(q) q'' + c(q, q') + g(q) = tau of
 an n-joint chain of revolute and prismatic joints given by a Denavit-Hartenberg table (standard
-or modified convention) with each link's mass, centre of mass and inertia tensor.
+or modified convention), or placed joint by joint as in a URDF file (the "urdf" convention;
+derive/urdf.py reads the file), with each link's mass, centre of mass and inertia tensor.
 
 The Lagrangian way, in sympy: the centre of mass of link i, p_i(q), and its rotation R_i(q) from
 the chain of DH transforms; the mass matrix M = sum_i m_i Jv_i^T Jv_i + Jw_i^T R_i I_i R_i^T Jw_i
@@ -25,7 +26,7 @@ import sympy as sp
 
 from .system import Parameter, Symmetry, System, SystemDefinitionError
 
-CONVENTIONS = ("standard", "modified")
+CONVENTIONS = ("standard", "modified", "urdf")
 JOINTS = ("revolute", "prismatic")
 
 
@@ -35,7 +36,10 @@ class Link:
     adds to `theta` of a revolute joint, to `d` of a prismatic one), its mass, centre of mass
     (x, y, z in the link's frame), inertia tensor about the centre of mass in the link's frame
     (a 3 x 3 matrix, or (Ixx, Iyy, Izz, Ixy, Ixz, Iyz)) and its motor's rotor inertia and gear
-    ratio. Numbers or sympy expressions (parameters) throughout."""
+    ratio. Numbers or sympy expressions (parameters) throughout. In the "urdf" convention a joint
+    is placed by `origin` (its frame in the parent link's frame, 4 x 4; default the identity) and
+    turns about, or slides along, its `axis` (a unit vector in that frame), as a URDF joint: the DH
+    row is not used."""
 
     a: object = 0
     alpha: object = 0
@@ -47,6 +51,8 @@ class Link:
     joint: str = "revolute"
     motor_inertia: object = 0
     gear_ratio: object = 1
+    origin: object = None  # convention "urdf": the joint's frame in the parent link's (4 x 4)
+    axis: tuple = (0, 0, 1)  # convention "urdf": the joint's axis in its own frame
 
     def inertia_matrix(self) -> sp.Matrix:
         value = self.inertia
@@ -76,12 +82,40 @@ def _trans(axis: str, length) -> sp.Matrix:
     return out
 
 
-class SerialArm:
-    """An n-joint serial arm: `links` (Link each) in the `convention`'s DH table, `gravity` the
-    gravitational acceleration as a vector in the base frame (default none), and the joint
-    variables `q` (sympy symbols, one per joint; default q1..qn) and their rates `dq`."""
+def _origin(link: Link) -> sp.Matrix:
+    if link.origin is None:
+        return sp.eye(4)
+    T = sp.Matrix(link.origin)
+    if T.shape != (4, 4):
+        raise SystemDefinitionError(f"a joint's origin is a 4 x 4 transform, got shape {T.shape}")
+    return T
 
-    def __init__(self, links, convention: str = "standard", gravity=(0, 0, 0), q=None, dq=None):
+
+def _unit(axis) -> sp.Matrix:
+    k = sp.Matrix(axis)
+    if k.shape != (3, 1):
+        raise SystemDefinitionError(f"a joint's axis is a 3-vector, got {axis!r}")
+    return k
+
+
+def _motion(link: Link, q) -> sp.Matrix:
+    """The joint's motion in its own frame: a turn by q about its axis (Rodrigues), or a slide by q."""
+    k, T = _unit(link.axis), sp.eye(4)
+    if link.joint == "prismatic":
+        T[:3, 3] = k * q
+        return T
+    K = sp.Matrix([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    T[:3, :3] = sp.eye(3) + sp.sin(q) * K + (1 - sp.cos(q)) * K * K
+    return T
+
+
+class SerialArm:
+    """An n-joint serial arm: `links` (Link each) in the `convention`'s DH table (or placed as
+    URDF joints: derive/urdf.py), `gravity` the gravitational acceleration as a vector in the
+    base frame (default none), the joint variables `q` (sympy symbols, one per joint; default
+    q1..qn) and their rates `dq`, and the joints' names (default 1..n; a URDF's own)."""
+
+    def __init__(self, links, convention: str = "standard", gravity=(0, 0, 0), q=None, dq=None, joint_names=None):
         self.links = tuple(links)
         n = len(self.links)
         if n < 1:
@@ -99,6 +133,9 @@ class SerialArm:
         self.dq = tuple(dq) if dq is not None else sp.symbols(f"dq1:{n + 1}", real=True)
         if len(self.q) != n or len(self.dq) != n:
             raise SystemDefinitionError(f"{n} joints need {n} joint variables and {n} rates")
+        self.joint_names = tuple(joint_names) if joint_names is not None else tuple(str(k) for k in range(1, n + 1))
+        if len(self.joint_names) != n:
+            raise SystemDefinitionError(f"{n} joints need {n} names, got {len(self.joint_names)}")
 
     @property
     def n(self) -> int:
@@ -112,14 +149,19 @@ class SerialArm:
             d = link.d + (qi if link.joint == "prismatic" else 0)
             if self.convention == "standard":
                 step = _rot("z", theta) * _trans("z", d) * _trans("x", link.a) * _rot("x", link.alpha)
-            else:  # modified: this row's a and alpha are those of the link before it (Craig's a_(i-1))
+            elif self.convention == "modified":  # this row's a and alpha are the link before it's (Craig's a_(i-1))
                 step = _rot("x", link.alpha) * _trans("x", link.a) * _rot("z", theta) * _trans("z", d)
+            else:  # urdf: the joint's fixed placement, then its motion about or along its axis
+                step = _origin(link) * _motion(link, qi)
             T = T * step
             out.append(T)
         return out
 
     def _axes(self, transforms) -> list[tuple[sp.Matrix, sp.Matrix]]:
         """Each joint's axis (a unit vector in the base frame) and a point on it."""
+        if self.convention == "urdf":  # about its own axis, in its frame before it moves
+            frames = [T * _origin(link) for T, link in zip([sp.eye(4), *transforms[:-1]], self.links)]
+            return [(F[:3, :3] * _unit(link.axis), F[:3, 3]) for F, link in zip(frames, self.links)]
         if self.convention == "standard":
             frames = [sp.eye(4), *transforms[:-1]]  # joint i turns about z of frame i - 1
         else:

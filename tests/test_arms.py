@@ -5,6 +5,8 @@ prismatic joint, gravity and a geared motor matches an independent recursive New
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 import sympy as sp
@@ -379,3 +381,102 @@ def test_a_spatial_arm_matches_pinocchio():
         tau = 30.0 * (qd - q) + 3.0 * (dqd - v)
         acc = np.array(rhs(t, [*q, *v], defaults), float)[3:]
         np.testing.assert_allclose(pin.aba(model, data, q, v, tau), acc, rtol=1e-10, atol=1e-10)
+
+
+URDF = Path(__file__).with_name("systems") / "spatial3.urdf"
+
+
+def test_a_urdf_arm_matches_pinocchio_reading_the_same_file():
+    """tests/systems/spatial3.urdf read by robochaos (urdf_parser_py, fixed links merged) and by
+    Pinocchio's own URDF parser (urdfdom, fixed links merged its way): the mass matrix, gravity
+    and the nonlinear effects at random states, to 1e-10. Pinocchio's continuous joint is a
+    (cos, sin) pair; its copy of the file says revolute, the same motion."""
+    import pinocchio as pin
+
+    from robochaos.derive.urdf import urdf_arm
+
+    gravity = (0.0, -1.0, -9.81)
+    arm = urdf_arm(URDF, gravity=gravity)
+    assert arm.joint_names == ("shoulder", "elbow", "extend")
+    assert [link.joint for link in arm.links] == ["revolute", "revolute", "prismatic"]
+    text = URDF.read_text().replace('type="continuous"', 'type="revolute"')
+    text = text.replace(
+        '<axis xyz="0 0.6 0.8"/>', '<axis xyz="0 0.6 0.8"/><limit effort="1" velocity="1" lower="-4" upper="4"/>'
+    )
+    model = pin.buildModelFromXML(text)
+    assert [model.names[i] for i in range(1, model.njoints)] == list(arm.joint_names)
+    model.gravity.linear = np.array(gravity)
+    data = model.createData()
+    M = arm.mass_matrix()
+    fM = sp.lambdify(arm.q, M, "numpy")
+    fc = sp.lambdify((*arm.q, *arm.dq), arm.coriolis(M), "numpy")
+    fg = sp.lambdify(arm.q, arm.gravity_torques(), "numpy")
+    rng = np.random.default_rng(5)
+    for _ in range(5):
+        q, v = rng.uniform(-1.5, 1.5, 3), rng.uniform(-2, 2, 3)
+        upper = pin.crba(model, data, q)
+        np.testing.assert_allclose(
+            np.array(fM(*q), float), np.triu(upper) + np.triu(upper, 1).T, rtol=1e-10, atol=1e-12
+        )
+        g = np.ravel(fg(*q))
+        np.testing.assert_allclose(g, pin.computeGeneralizedGravity(model, data, q), rtol=1e-10, atol=1e-12)
+        np.testing.assert_allclose(np.ravel(fc(*q, *v)) + g, pin.nonLinearEffects(model, data, q, v), rtol=1e-10,
+                                   atol=1e-12)  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    "change, message",
+    [
+        (lambda t: t.replace('type="prismatic"', 'type="planar"'), "joint `extend` is planar"),
+        (
+            lambda t: t.replace(
+                '<link name="camera">',
+                '<link name="camera2"/><joint name="pan" type="revolute"><parent '
+                'link="fore"/><child link="camera2"/><limit effort="1" velocity="1" lower="-1" upper="1"/>'
+                '</joint><link name="camera">',
+            ),
+            "link `fore` has 2 moving joints",
+        ),  # fmt: skip
+        (lambda t: t.replace("<robot", "<robbot"), "cannot read the URDF"),
+    ],
+)
+def test_a_urdf_that_is_not_a_serial_arm_is_named(change, message):
+    from robochaos.derive.urdf import urdf_arm
+
+    with pytest.raises(SystemDefinitionError, match=message):
+        urdf_arm(change(URDF.read_text()))
+
+
+def test_a_urdf_tip_picks_the_chain_and_motors_go_on_named_joints():
+    """With two moving branches, `tip` picks one; a motor's N^2 J_m lands on its joint's diagonal."""
+    from robochaos.derive.urdf import urdf_arm
+
+    branched = URDF.read_text().replace(
+        '<link name="camera">',
+        '<link name="camera2"/><joint name="pan" type="revolute"><parent link="fore"/><child link="camera2"/>'
+        '<limit effort="1" velocity="1" lower="-1" upper="1"/></joint><link name="camera">',
+    )
+    assert urdf_arm(branched, tip="tool").joint_names == ("shoulder", "elbow", "extend")
+    assert urdf_arm(branched, tip="camera2").joint_names == ("shoulder", "elbow", "pan")
+    plain, motor = urdf_arm(URDF), urdf_arm(URDF, motors={"elbow": (2e-4, 50)})
+    difference = (motor.mass_matrix() - plain.mass_matrix()).subs({q: 0.3 for q in plain.q})
+    assert sp.Matrix(difference).evalf() == sp.diag(0, 0.5, 0)
+    with pytest.raises(SystemDefinitionError, match="motors given for joints not on the arm: wrist"):
+        urdf_arm(URDF, motors={"wrist": (1e-4, 10)})
+
+
+def test_fixed_links_merge_by_the_parallel_axis_theorem():
+    """examples/elbow3.urdf's forearm (4 kg, centre 0.18 m out, Iyy 0.045) and the tool bolted 0.36
+    m out (1 kg, Iyy 0.001) are one link: 5 kg, centre (4 0.18 + 0.36) / 5 = 0.216 m, Iyy =
+    0.045 + 4 0.036^2 + 0.001 + 1 0.144^2 = 0.07192 (Ixx unchanged: the offsets lie along x);
+    the pedestal bolted to the world does not move and is dropped."""
+    from robochaos.derive.urdf import urdf_arm
+
+    arm = urdf_arm(Path(__file__).parents[1] / "examples" / "elbow3.urdf")
+    assert arm.joint_names == ("waist", "shoulder", "elbow")
+    fore = arm.links[2]
+    assert float(fore.mass) == 5.0 and np.allclose(np.array(fore.com, float), (0.216, 0, 0), atol=1e-15)
+    np.testing.assert_allclose(
+        np.array(fore.inertia_matrix(), float), np.diag([0.006, 0.07192, 0.07192]), rtol=1e-14, atol=1e-15
+    )
+    assert [float(link.mass) for link in arm.links] == [6.0, 8.0, 5.0]

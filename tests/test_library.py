@@ -347,6 +347,20 @@ def test_the_package_links_match_the_installed_layout():
     )
 
 
+def test_every_package_folder_is_listed_for_the_install():
+    """Each folder with an __init__.py under a package-dir (runtime/plots, runtime/preview, ...) is
+    in pyproject's packages: a wheel or a non-editable install holds only the listed ones."""
+    import tomllib
+
+    tool = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]
+    found = {"robochaos"}
+    for package, folder in tool["package-dir"].items():
+        for init in (ROOT / folder).rglob("__init__.py"):
+            if "__pycache__" not in init.parts:
+                found.add(".".join([package, *init.parent.relative_to(ROOT / folder).parts]))
+    assert sorted(found) == sorted(tool["packages"])
+
+
 def test_no_module_imports_itself_through_a_cycle():
     modules = _module_files()
     graph = {name: _top_level_imports(name, path, modules) for name, path in modules.items()}

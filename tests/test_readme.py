@@ -16,7 +16,16 @@ from conftest import ROOT
 
 from robochaos.cli import main
 
-SLOW = ("robot3r", "arm3r_dh", "--curve", "--branches", " audit ", "--kind cycle", "continue --param Kv=4:0.5")
+SLOW = (
+    "robot3r",
+    "arm3r_dh",
+    "elbow3",
+    "--curve",
+    "--branches",
+    " audit ",
+    "--kind cycle",
+    "continue --param Kv=4:0.5",
+)
 SHRINK = {"--starts": "4", "--resolution": "8", "--chaos-samples": "60", "--samples": "601"}
 
 
