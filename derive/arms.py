@@ -210,6 +210,7 @@ class SerialArm:
 
 
 CONTROLLERS = ("pd", "pid", "computed_torque")
+SOLVES = ("numeric", "symbolic")
 
 
 @dataclass(frozen=True)
@@ -248,6 +249,7 @@ def arm_system(
     mismatch=(),
     symmetric: bool = False,
     description: str = "",
+    solve: str = "numeric",
 ) -> System:
     """The arm tracking q_d,i = A_i sin(Omega t) under `controller`, as a `System` in the physical
     time t (s) with states (q, q') (and the integrals z of the errors for PID), its tracking
@@ -265,8 +267,9 @@ def arm_system(
     - `symmetric`: declare (q, t) -> (-q, t + T/2), which holds where M(q) is even in q and there
       is no gravity (planar arms; a DH offset breaks it), friction being odd.
 
-    The accelerations are solved from M q'' = tau - c - g - friction by sympy's LU solve: fine to
-    three joints; a six-joint arm needs the kernels' numeric solve (issue 30, not built yet)."""
+    - `solve`: "numeric" (the default) gives the System its mass matrix, diag(I, M(q), I), and
+      the kernels solve M q'' = tau - c - g - friction at every evaluation (System.mass); "symbolic"
+      solves it once in sympy (LU), which grows past use beyond three joints."""
     if controller not in CONTROLLERS:
         raise SystemDefinitionError(f"controller must be one of {', '.join(CONTROLLERS)}, got {controller!r}")
     n = arm.n
@@ -300,8 +303,11 @@ def arm_system(
     if saturation is not None:
         limits = [saturation] * n if not hasattr(saturation, "__len__") else list(saturation)
         tau = sp.Matrix([limits[i] * sp.tanh(tau[i] / limits[i]) for i in range(n)])
+    if solve not in SOLVES:
+        raise SystemDefinitionError(f"solve must be one of {', '.join(SOLVES)}, got {solve!r}")
     resist = sp.Matrix([friction.torque(v) for v in arm.dq]) if friction is not None else sp.zeros(n, 1)
-    acc = M.LUsolve(tau - c - g - resist)
+    force = tau - c - g - resist
+    acc = M.LUsolve(force) if solve == "symbolic" else force
     own += [Parameter(A[i], float(defaults[i]), f"amplitude of joint {i + 1}'s desired motion") for i in range(n)]
     own.append(
         Parameter(Omega, float(frequency), "frequency of the desired motion", 0, "a frequency is positive", "rad/s")
@@ -312,6 +318,12 @@ def arm_system(
             units[str(x)], units[str(v)] = "m", "m/s"
         units[f"e{i + 1}"] = units[str(x)]
     integral = controller == "pid"
+    mass = ()
+    if solve == "numeric":  # diag(I, M, I): the rates, the accelerations, the integrals
+        size = 3 * n if integral else 2 * n
+        full = sp.eye(size)
+        full[n : 2 * n, n : 2 * n] = M
+        mass = full
     return System(
         name=name,
         description=description or f"{n}-joint serial arm under {controller.replace('_', ' ')} control",
@@ -323,4 +335,5 @@ def arm_system(
         period=2 * sp.pi / Omega,
         symmetry=Symmetry((-1,) * (3 * n if integral else 2 * n), 0.5) if symmetric else None,
         units=tuple(units.items()),
+        mass=mass,
     )

@@ -41,7 +41,8 @@ class KernelSource:
     jacobian: Block
     variational: Block
     var_rows: tuple[str, ...]  # dV[i*m + k] = sum_j J_ij V_j, the tangent product row by row
-    var_div: str  # div[0] = the trace of J, from the same locals
+    var_after: Block  # after the rows (a mass matrix's solve for its rows' products; else empty)
+    var_div: Block  # div[0] = the trace of J, from the same locals
     errors: Block
     starts: Block  # the named starts in plain Python (constants.py: an edit of one compiles nothing)
     rhs_python: Block  # f, J, (f, J) together and the errors in plain Python over floats
@@ -67,6 +68,7 @@ def input_hash(system: System) -> str:
     parts += [system.description, repr(system.state_labels), repr(system.units), sp.__version__]
     parts += [repr(system.escape)] if system.escape else []  # the hashes of systems without it unchanged
     parts += [repr(system.amplitudes)] if system.amplitudes else []
+    parts += [sp.srepr(system.mass)] if system.mass else []
     return hashlib.sha256("\n".join(parts).encode()).hexdigest()
 
 
@@ -78,6 +80,7 @@ def kernel_hash(system: System) -> str:
     parts = [system.name, sp.srepr(system.time), sp.srepr(system.states), sp.srepr(system.time_rate)]
     parts += [sp.srepr(system.period), " ".join(p.name for p in system.parameters)]
     parts += [sp.srepr(system.derived), sp.srepr(system.rhs), sp.srepr(system.errors), sp.__version__]
+    parts += [sp.srepr(system.mass)] if system.mass else []
     return hashlib.sha256("\n".join(parts).encode()).hexdigest()
 
 
@@ -133,13 +136,13 @@ def wrap(lhs: str, code: str, indent: int) -> str:
     return f"{lhs} = (\n" + "".join(f"{pad}{x}\n" for x in lines) + " " * indent + ")"
 
 
-def _cse_block(printers, exprs, lhs, avoid, *, declare=frozenset(), interleave=False, indent=4):
+def _cse_block(printers, exprs, lhs, avoid, *, declare=frozenset(), interleave=False, indent=4, prefix="w"):
     """CSE `exprs` once (canonical order, numbered temporaries) and print them with each of
     `printers` as a Block (a tuple of Blocks, one per printer): the temporaries, the outputs named
     in `declare` (locals of the kernel), then the other outputs. `interleave` places each
     temporary just before its first use instead (the derived constants: assigned in order, a
-    temporary may read one assigned before)."""
-    temps, reduced = sp.cse(list(exprs), symbols=sp.numbered_symbols("w", exclude=avoid), order="canonical")
+    temporary may read one assigned before). `prefix` names the temporaries (w0, w1, ...)."""
+    temps, reduced = sp.cse(list(exprs), symbols=sp.numbered_symbols(prefix, exclude=avoid), order="canonical")
     return tuple(_printed(p, temps, reduced, lhs, declare, interleave, indent) for p in printers)
 
 
@@ -174,6 +177,7 @@ EQUATIONS = (
     "jacobian",
     "variational",
     "var_rows",
+    "var_after",
     "var_div",
     "errors",
     "rhs_python",
@@ -194,7 +198,6 @@ def derive_kernels(system: System, stage=None, equations: dict | None = None) ->
     (a progress line per stage: the Jacobian and the variational equations take the time).
     `equations`: `equations_of` a derivation of the same kernel_hash, reused instead of derived."""
     stage = stage or (lambda text: None)
-    n = len(system.states)
     symbols = const_symbols(system)
     names = const_names(symbols)
     slots = {s: f"c[{name}]" for s, name in zip(symbols, names)}
@@ -219,9 +222,7 @@ def derive_kernels(system: System, stage=None, equations: dict | None = None) ->
     )
     if equations is not None:
         stage("the equations' derivation reused (unchanged)")
-        parts = {
-            f: tuple(v) if f == "var_rows" else v if f == "var_div" else Block(tuple(v)) for f, v in equations.items()
-        }
+        parts = {f: tuple(v) if f == "var_rows" else Block(tuple(v)) for f, v in equations.items()}
         return KernelSource(**common, **parts)
 
     # derived constants: evaluated in order, each from the parameters and earlier ones
@@ -232,45 +233,9 @@ def derive_kernels(system: System, stage=None, equations: dict | None = None) ->
     )
 
     stage("derived constants")
-    f = sp.Matrix(system.rhs)
-    J = f.jacobian(sp.Matrix(system.states))
     python = PythonPrinter(dyn_slots, constants)
     both = [printer, python]
-    rhs, rhs_python = _cse_block(both, f, [f"dy[{i}]" for i in range(n)], avoid)
-    stage("right-hand side")
-    jacobian, jacobian_python = _cse_block(both, J, [f"jac[{i * n + j}]" for i in range(n) for j in range(n)], avoid)
-    stage("Jacobian")
-
-    # f and the nonzero J entries (locals of the kernel) together (shared work), then a sparse
-    # tangent product
-    nonzero = [(i, j) for i in range(n) for j in range(n) if J[i, j] != 0]
-    entries = [(i, j) for i, j in nonzero if J[i, j] != 1]
-    locals_ = [f"J_{i}_{j}" for i, j in entries]
-    variational, variational_python = _cse_block(
-        both,
-        list(f) + [J[i, j] for i, j in entries],
-        [f"dy[{i}]" for i in range(n)] + locals_,
-        avoid,
-        declare=frozenset(locals_),
-    )
-    # the Python form returns (dy, jac) from the same locals: the same numbers as the kernel's
-    ones = {(i, j) for i, j in nonzero if J[i, j] == 1}
-    variational_python = Block(
-        (
-            *variational_python.lines,
-            *(f"jac[{i * n + j}] = {'1.0' if (i, j) in ones else f'J_{i}_{j}'}" for i, j in nonzero),
-        )
-    )
-    rows = []
-    for i in range(n):
-        terms = [f"V[{j}*m + k]" if J[i, j] == 1 else f"J_{i}_{j}*V[{j}*m + k]" for ii, j in nonzero if ii == i]
-        rows.append(wrap(f"dV[{i}*m + k]", " + ".join(terms) if terms else "0.0", 8))
-
-    # the trace of J from the same locals, for the divergence integral of a full spectrum (written
-    # where the engine asks for it: no second kernel recomputes the Jacobian)
-    stage("variational equations")
-    diagonal = ["1.0" if J[i, i] == 1 else f"J_{i}_{i}" for i in range(n) if J[i, i] != 0]
-    var_div = wrap("div[0]", " + ".join(diagonal) if diagonal else "0.0", 8)
+    dynamics = (_mass_dynamics if system.mass else _explicit_dynamics)(system, both, avoid, stage)
     errors, errors_python = _cse_block(
         both, [e for _, e in system.errors], [f"err[{i}]" for i in range(len(system.errors))], avoid
     )
@@ -280,14 +245,152 @@ def derive_kernels(system: System, stage=None, equations: dict | None = None) ->
         **common,
         derived=derived,
         derived_python=derived_python,
-        rhs=rhs,
-        jacobian=jacobian,
-        variational=variational,
-        var_rows=tuple(rows),
-        var_div=var_div,
+        **dynamics,
         errors=errors,
-        rhs_python=rhs_python,
-        jacobian_python=jacobian_python,
-        variational_python=variational_python,
         errors_python=errors_python,
+    )
+
+
+def _rows(J, name: str, labels) -> tuple[list, list]:
+    """For each row r of J, the tangent product sum_j J_rj V[j*m + k] as code over the locals
+    {name}_{labels[r]}_{j} (an entry 1 as V itself, a 0 left out), and the entries (r, j, local)
+    it reads."""
+    rows, entries = [], []
+    for r in range(J.rows):
+        terms = []
+        for j in range(J.cols):
+            if J[r, j] == 1:
+                terms.append(f"V[{j}*m + k]")
+            elif J[r, j] != 0:
+                local = f"{name}_{labels[r]}_{j}"
+                terms.append(f"{local}*V[{j}*m + k]")
+                entries.append((r, j, local))
+        rows.append(" + ".join(terms) if terms else "0.0")
+    return rows, entries
+
+
+def _explicit_dynamics(system: System, printers, avoid, stage) -> dict:
+    """f, J and the variational equations of y' = f(t, y), each in C and in Python."""
+    n = len(system.states)
+    f = sp.Matrix(system.rhs)
+    J = f.jacobian(sp.Matrix(system.states))
+    rhs, rhs_python = _cse_block(printers, f, [f"dy[{i}]" for i in range(n)], avoid)
+    stage("right-hand side")
+    jacobian, jacobian_python = _cse_block(
+        printers, J, [f"jac[{i * n + j}]" for i in range(n) for j in range(n)], avoid
+    )
+    stage("Jacobian")
+    # f and the nonzero J entries (locals of the kernel) together (shared work), then a sparse
+    # tangent product
+    rows, entries = _rows(J, "J", range(n))
+    locals_ = [name for _, _, name in entries]
+    variational, variational_python = _cse_block(
+        printers,
+        list(f) + [J[i, j] for i, j, _ in entries],
+        [f"dy[{i}]" for i in range(n)] + locals_,
+        avoid,
+        declare=frozenset(locals_),
+    )
+    # the trace of J from the same locals, for the divergence integral of a full spectrum (written
+    # where the engine asks for it: no second kernel recomputes the Jacobian)
+    stage("variational equations")
+    diagonal = ["1.0" if J[i, i] == 1 else f"J_{i}_{i}" for i in range(n) if J[i, i] != 0]
+    return dict(
+        rhs=rhs,
+        rhs_python=rhs_python,
+        jacobian=jacobian,
+        jacobian_python=jacobian_python,
+        variational=variational,
+        variational_python=variational_python,
+        var_rows=tuple(wrap(f"dV[{i}*m + k]", code, 8) for i, code in enumerate(rows)),
+        var_after=Block(()),
+        var_div=Block((wrap("div[0]", " + ".join(diagonal) if diagonal else "0.0", 8),)),
+    )
+
+
+def _mass_dynamics(system: System, printers, avoid, stage) -> dict:
+    """The kernels of M(t, y) y' = f(t, y), solved numerically. R, the rows of M that are not
+    the identity's, and E the others: y'_E = f_E, and M_RR a = h = f_R - M_RE f_E for a = y'_R,
+    by runtime/solve.pxi's LU (_mass_factor, _mass_apply; the preview's twin in Python). The
+    Jacobian's rows R solve M_RR X = B, B_rj = dh_r/dy_j - sum_s dM_rs/dy_j a_s (the derivative of
+    M a = h at the solved a), and the tangent product's rows R solve M_RR (J V)_R = B V with the
+    same factors, so that no symbolic inverse is formed."""
+    n, y = len(system.states), sp.Matrix(system.states)
+    M, f = sp.Matrix(system.mass), sp.Matrix(system.rhs)
+    R = [i for i in range(n) if M.row(i) != sp.eye(n).row(i)]
+    E = [i for i in range(n) if i not in R]
+    nr = len(R)
+    h = sp.Matrix([f[i] - sum((M[i, j] * f[j] for j in E), sp.Integer(0)) for i in R])
+    Mrr = M.extract(R, R)
+    acc = sp.symbols(f"acc0:{nr}", real=True)  # the solved a, printed as _b[r]
+    printers = [p.with_slots({a: f"_b[{r}]" for r, a in enumerate(acc)}) for p in printers]
+    avoid = avoid | set(acc)
+
+    def declared(arrays):
+        return [[p.array(name, size, kind) for name, size, kind in arrays] for p in printers]
+
+    solved = [f"_mass_factor(_m, {nr}, _piv)", f"_mass_apply(_m, {nr}, _piv, _b, 1)"]
+    first = _cse_block(
+        printers,
+        [f[i] for i in E] + list(h) + list(Mrr),
+        [f"dy[{i}]" for i in E] + [f"_b[{r}]" for r in range(nr)] + [f"_m[{k}]" for k in range(nr * nr)],
+        avoid,
+    )
+    accelerations = [*solved, *(f"dy[{i}] = _b[{r}]" for r, i in enumerate(R))]
+    base = [("_m", nr * nr, "double"), ("_b", nr, "double"), ("_piv", nr, "int")]
+    rhs = [Block((*d, *b.lines, *accelerations)) for d, b in zip(declared(base), first)]
+    stage("right-hand side (mass matrix: solved in the kernels)")
+
+    Jf = f.jacobian(y)
+    B = h.jacobian(y) - sp.Matrix(nr, n, lambda r, j: sum(sp.diff(Mrr[r, s], y[j]) * acc[s] for s in range(nr)))
+    second = _cse_block(
+        printers,
+        [Jf[i, j] for i in E for j in range(n)] + list(B),
+        [f"jac[{i * n + j}]" for i in E for j in range(n)] + [f"_B[{k}]" for k in range(nr * n)],
+        avoid,
+        prefix="v",
+    )
+    solve_B = [f"_mass_apply(_m, {nr}, _piv, _B, {n})"]
+    solve_B += [f"jac[{i * n + j}] = _B[{r * n + j}]" for r, i in enumerate(R) for j in range(n)]
+    jacobian = [
+        Block((*d, *a.lines, *accelerations, *b.lines, *solve_B))
+        for d, a, b in zip(declared([*base, ("_B", nr * n, "double"), ("dy", n, "double")]), first, second)
+    ]
+    stage("Jacobian")
+
+    e_rows, e_entries = _rows(Jf.extract(E, list(range(n))), "J", E)
+    b_rows, b_entries = _rows(B, "B", range(nr))
+    locals_ = [name for _, _, name in e_entries] + [name for _, _, name in b_entries]
+    third = _cse_block(
+        printers,
+        [Jf[E[r], j] for r, j, _ in e_entries] + [B[r, j] for r, j, _ in b_entries],
+        locals_,
+        avoid,
+        declare=frozenset(locals_),
+        prefix="v",
+    )
+    arrays = [*base, ("_BV", nr * n, "double"), ("_BR", nr * nr, "double")]
+    variational = [Block((*d, *a.lines, *accelerations, *b.lines)) for d, a, b in zip(declared(arrays), first, third)]
+    rows = [wrap(f"dV[{i}*m + k]", code, 8) for i, code in zip(E, e_rows)]
+    rows += [wrap(f"_BV[{r}*m + k]", code, 8) for r, code in enumerate(b_rows)]
+    after = [f"_mass_apply(_m, {nr}, _piv, _BV, m)", "for k in range(m):"]
+    after += [f"    dV[{i}*m + k] = _BV[{r}*m + k]" for r, i in enumerate(R)]
+    names = {(r, j): name for r, j, name in b_entries}
+    ones = {(r, j) for r in range(nr) for j in range(n) if B[r, j] == 1}
+    trace = [f"_BR[{r * nr + s}] = {names.get((r, R[s]), '1.0' if (r, R[s]) in ones else '0.0')}"
+             for r in range(nr) for s in range(nr)]  # fmt: skip
+    diagonal = ["1.0" if Jf[i, i] == 1 else f"J_{i}_{i}" for i in E if Jf[i, i] != 0]
+    diagonal += [f"_BR[{r * nr + r}]" for r in range(nr)]
+    var_div = [*trace, f"_mass_apply(_m, {nr}, _piv, _BR, {nr})", wrap("div[0]", " + ".join(diagonal), 8)]
+    stage("variational equations")
+    return dict(
+        rhs=rhs[0],
+        rhs_python=rhs[1],
+        jacobian=jacobian[0],
+        jacobian_python=jacobian[1],
+        variational=variational[0],
+        variational_python=variational[1],
+        var_rows=tuple(rows),
+        var_after=Block(tuple(after)),
+        var_div=Block(tuple(var_div)),
     )

@@ -57,6 +57,15 @@ class KernelPrinter(C99CodePrinter):
         """A new local double."""
         return f"cdef double {name}"
 
+    @staticmethod
+    def array(name: str, size: int, kind: str = "double") -> str:
+        """A local array of `size` doubles (or ints), for a mass matrix's solve."""
+        return f"cdef {kind} {name}[{size}]"
+
+    def with_slots(self, slots: dict) -> KernelPrinter:
+        """The same printer with more symbols printed as the given code."""
+        return type(self)({**self._slots, **slots}, self._constants)
+
     def _print_Symbol(self, expr):
         try:
             return self._slots[expr]
@@ -126,6 +135,10 @@ class PythonPrinter(KernelPrinter):
     @staticmethod
     def declare(name: str) -> str:
         return name
+
+    @staticmethod
+    def array(name: str, size: int, kind: str = "double") -> str:
+        return f"{name} = [{'0.0' if kind == 'double' else '0'}] * {size}"
 
     def _print_RealRoot(self, expr):
         first, degree, k = self._root_args(expr)

@@ -114,6 +114,10 @@ class System:
     - `amplitudes`: (name, (x, y)) pairs: a mode amplitude |x + i y| of two states (a slow flow's
       a_k of its Cartesian x_k, y_k; the multiple-scales engine declares them), which
       continuation writes and draws beside the states.
+    - `mass`: an N x N mass matrix M(t, y) (rows, or a sympy Matrix), so that M y' = rhs: the
+      kernels solve for y' numerically at every evaluation (LU with partial pivoting on the rows
+      that are not the identity's), and the variational equations likewise, never symbolically
+      (a robot's M(q) q'' = tau - c - g beyond three joints). Default none: y' = rhs.
     """
 
     name: str
@@ -132,6 +136,7 @@ class System:
     units: tuple = ()
     escape: tuple = ()
     amplitudes: tuple = ()
+    mass: tuple = ()
 
     def __post_init__(self):
         set_ = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731 (frozen dataclass)
@@ -152,6 +157,13 @@ class System:
         set_(
             "amplitudes", tuple((str(n), tuple(map(str, pair))) for n, pair in _as_pairs(self.amplitudes, "amplitudes"))
         )
+        if len(self.mass):
+            rows = sp.Matrix(self.mass)
+            if rows.shape != (len(self.states), len(self.states)):
+                raise SystemDefinitionError(
+                    f"`mass` must be {len(self.states)} x {len(self.states)} (one row per state), got {rows.shape}"
+                )
+            set_("mass", tuple(tuple(rows.row(i)) for i in range(rows.rows)))
         self._validate()
 
     def _validate(self):
@@ -196,6 +208,9 @@ class System:
             self._check_symbols(expr, dynamic, f"rhs of `{state}`")
         for name, expr in self.errors:
             self._check_symbols(expr, dynamic, f"error `{name}`")
+        for i, row in enumerate(self.mass):
+            for j, expr in enumerate(row):
+                self._check_symbols(expr, dynamic, f"mass[{i}][{j}]")
         unitless = sorted(
             {n for n, _ in self.units} - {str(self.time), *map(str, self.states), *(n for n, _ in self.errors)}
         )
@@ -221,6 +236,13 @@ class System:
                 raise SystemDefinitionError(f"start `{name}` has {len(start)} values for {len(self.states)} states")
             for v in start:
                 self._check_symbols(v, known, f"start `{name}`")
+
+    def explicit_rhs(self) -> tuple:
+        """y' itself, M^-1 rhs by sympy's LU solve where there is a mass matrix: for checks on small
+        systems (the kernels never solve symbolically)."""
+        if not self.mass:
+            return self.rhs
+        return tuple(sp.Matrix(self.mass).LUsolve(sp.Matrix(self.rhs)))
 
     @staticmethod
     def _check_symbols(expr, allowed, where):

@@ -37,7 +37,8 @@ from .status import engine_enum
 # the engine, in parts by job, included in this order after the kernels (runtime/engine/*.pxi)
 ENGINE_DIR = Path(__file__).with_name("engine")
 ENGINE_PARTS = ("integrator.pxi", "tangent.pxi", "linalg.pxi", "orbits.pxi", "continuation.pxi", "wrappers.pxi")
-ROOTS = Path(__file__).with_name("roots.pxi")  # the kernels' RealRoot finder
+# what the kernels call, included before them: the RealRoot finder and a mass matrix's solve
+HELPERS = (Path(__file__).with_name("roots.pxi"), Path(__file__).with_name("solve.pxi"))
 KERNELS = "kernels.pxi"
 PRELUDE = "prelude.pxi"  # the engine's ST_* codes (runtime/status.py) and MAX_ROOT_DEGREE, for each build
 
@@ -192,8 +193,9 @@ def prelude() -> str:
 
 
 def engine_digest() -> str:
-    """The sha256 of the engine source (runtime/engine/*.pxi, runtime/roots.pxi) and its prelude."""
-    return hashlib.sha256(engine_source().encode() + ROOTS.read_bytes() + prelude().encode()).hexdigest()
+    """The sha256 of the engine source (runtime/engine/*.pxi, the kernels' helpers) and its prelude."""
+    helpers = b"".join(p.read_bytes() for p in HELPERS)
+    return hashlib.sha256(engine_source().encode() + helpers + prelude().encode()).hexdigest()
 
 
 def engine_source(parts=None) -> str:
@@ -212,7 +214,7 @@ def build_key(kernels_text: str, parts=None) -> str:
     for part in (
         kernels_text,
         prelude(),
-        ROOTS.read_text(),
+        *(p.read_text() for p in HELPERS),
         engine_source(parts),
         DIRECTIVES,
         " ".join(cflags()),
@@ -281,9 +283,10 @@ def _compile(system_dir: Path, kernels_text: str, parts: list[Path], name: str, 
     (folder / KERNELS).write_text(kernels_text)
     for part in parts:
         shutil.copyfile(part, folder / part.name)
-    shutil.copyfile(ROOTS, folder / ROOTS.name)
+    for helper in HELPERS:
+        shutil.copyfile(helper, folder / helper.name)
     (folder / PRELUDE).write_text(prelude())
-    includes = (PRELUDE, ROOTS.name, KERNELS, *(p.name for p in parts))
+    includes = (PRELUDE, *(p.name for p in HELPERS), KERNELS, *(p.name for p in parts))
     (folder / f"{name}.pyx").write_text(DIRECTIVES + "\n" + "".join(f'include "{f}"\n' for f in includes))
     _run("cythonizing", [sys.executable, "-m", "cython", "-3", f"{name}.pyx", "-o", f"{name}.c"], folder)
     for step, command in commands(name, suffix):

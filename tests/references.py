@@ -31,7 +31,7 @@ def sympy_functions(system):
         steps.append(sp.lambdify(list(names), expr, "math"))
         names.append(sym)
     dyn = (system.time, system.states, names)
-    f = sp.Matrix(system.rhs)
+    f = sp.Matrix(system.explicit_rhs())  # M^-1 rhs where the system has a mass matrix
     rhs = sp.lambdify(dyn, list(f), "numpy")
     jac = sp.lambdify(dyn, f.jacobian(system.states), "numpy")
     err = sp.lambdify(dyn, [e for _, e in system.errors], "numpy")

@@ -168,7 +168,7 @@ def test_the_dh_built_2r_under_pd_is_the_papers_pd_model(rng):
         state = rng.uniform(-2, 2, 4)
         mine = {**values, "Kp1": Kp, "Kp2": Kp, "Kv1": Kv, "Kv2": Kv, "A1": np.pi / 2, "A2": np.pi / 4, "Omega": Omega}
         mine.update({"t": t, **{str(s): v for s, v in zip(system.states, state)}})
-        dh = np.array([float(e.subs({s: mine[str(s)] for s in e.free_symbols})) for e in system.rhs])
+        dh = np.array([float(e.subs({s: mine[str(s)] for s in e.free_symbols})) for e in system.explicit_rhs()])
         theirs = {**{str(k): v for k, v in table.items()}, "Kp": Kp, "Kv": Kv, "Omega": Omega, "Af1": np.pi / 2,
                   "Af2": np.pi / 4, "tau": Omega * t, "theta1": state[0], "theta2": state[1],
                   "dtheta1": state[2] / Omega, "dtheta2": state[3] / Omega}  # fmt: skip
@@ -204,7 +204,7 @@ def test_every_command_runs_on_the_dh_built_arm():
 def _numeric(system, values):
     """The System's rhs as a function of (t, state) at the parameter values (by name)."""
     symbols = [p.symbol for p in system.parameters]
-    f = sp.lambdify((system.time, system.states, symbols), list(system.rhs), "numpy")
+    f = sp.lambdify((system.time, system.states, symbols), list(system.explicit_rhs()), "numpy")
     vector = [values.get(str(s), p.default) for s, p in zip(symbols, system.parameters)]
     return lambda t, y: np.array(f(t, y, vector), dtype=float)
 
@@ -363,7 +363,9 @@ def test_a_spatial_arm_matches_pinocchio():
     fc = sp.lambdify((*arm.q, *arm.dq), arm.coriolis(M), "numpy")
     fg = sp.lambdify(arm.q, arm.gravity_torques(), "numpy")
     system = arm_system(arm, "spatial3", gains=(30.0, 3.0))
-    rhs = sp.lambdify((system.time, system.states, [p.symbol for p in system.parameters]), list(system.rhs), "numpy")
+    rhs = sp.lambdify(
+        (system.time, system.states, [p.symbol for p in system.parameters]), list(system.explicit_rhs()), "numpy"
+    )
     defaults = [p.default for p in system.parameters]
     for _ in range(5):
         q, v, t = rng.uniform(-1.5, 1.5, 3), rng.uniform(-2, 2, 3), rng.uniform(0, 3)
@@ -480,3 +482,111 @@ def test_fixed_links_merge_by_the_parallel_axis_theorem():
         np.array(fore.inertia_matrix(), float), np.diag([0.006, 0.07192, 0.07192]), rtol=1e-14, atol=1e-15
     )
     assert [float(link.mass) for link in arm.links] == [6.0, 8.0, 5.0]
+
+
+def test_the_kernels_solve_the_mass_matrix_numerically(tmp_path):
+    """The spatial three-joint arm under PID control in mass-matrix form (System.mass: the
+    kernels LU-solve M q'' = f at every evaluation, and its derivative for the variational
+    equations): the compiled rhs against Pinocchio's forward dynamics (ABA), the Jacobian against
+    central differences of the rhs, the tangent products and divergence against the Jacobian, at
+    random states; the preview's twin of the solve gives the compiled numbers bit for bit. (The
+    planar arm's kernels against sympy's symbolic solve: the next test.)"""
+    import pinocchio as pin
+    from conftest import write_system_dir
+
+    from robochaos.derive.arms import arm_system
+    from robochaos.runtime import preview
+    from robochaos.runtime.model import Model
+
+    rng = np.random.default_rng(17)
+    gravity = (0.0, 0.0, -9.81)
+    rows = spatial_rows(rng)
+    arm = spatial_arm(rows, gravity)
+    system = arm_system(arm, "spatial3_mass", controller="pid", gains=(30.0, 3.0, 5.0))
+    assert system.mass and sp.Matrix(system.mass)[3:6, 3:6] == arm.mass_matrix()
+    model = Model(write_system_dir(system, tmp_path))
+    k = model._compiled
+    python = preview.load(model.directory, len(model.params), model.name)
+    pinocchio, parent, placement = pin.Model(), 0, pin.SE3.Identity()
+    for j, (a, alpha, d, theta, joint, mass, com, inertia, armature) in enumerate(rows):
+        jid = pinocchio.addJoint(
+            parent, pin.JointModelRZ() if joint == "revolute" else pin.JointModelPZ(), placement, f"j{j}"
+        )
+        post = pin.SE3(_dh(a, alpha, d, theta))
+        pinocchio.appendBodyToJoint(jid, pin.Inertia(mass, np.asarray(com), inertia), post)
+        pinocchio.armature[j] = armature
+        parent, placement = jid, post
+    pinocchio.gravity.linear = np.array(gravity)
+    data = pinocchio.createData()
+    p = model.parameter_vector()
+    c = k.derived(p)
+    for _ in range(5):
+        t, y = rng.uniform(0, 3), np.concatenate([rng.uniform(-1.5, 1.5, 3), rng.uniform(-2, 2, 3), rng.normal(size=3)])
+        f = k.rhs(t, y, c)
+        J = k.jacobian(t, y, c)
+        h = 1e-6
+        fd = np.column_stack([(k.rhs(t, y + h * e, c) - k.rhs(t, y - h * e, c)) / (2 * h) for e in np.eye(9)])
+        np.testing.assert_allclose(J, fd, rtol=1e-6, atol=1e-6)
+        V = rng.normal(size=(9, 4))
+        dy, dV = k.variational(t, y, V, c)
+        np.testing.assert_allclose(dV, J @ V, rtol=1e-10, atol=1e-10)
+        assert k.divergence(t, y, c) == pytest.approx(np.trace(J), rel=1e-10, abs=1e-10)
+        q, v = y[:3], y[3:6]
+        qd = np.array([np.pi / 2, np.pi / 4, np.pi / 8]) * np.sin(2 * t)
+        dqd = np.array([np.pi / 2, np.pi / 4, np.pi / 8]) * 2 * np.cos(2 * t)
+        tau = 30.0 * (qd - q) + 3.0 * (dqd - v) + 5.0 * y[6:]
+        np.testing.assert_allclose(f[3:6], pin.aba(pinocchio, data, q, v, tau), rtol=1e-10, atol=1e-10)
+        for name in ("rhs", "jacobian", "divergence"):
+            np.testing.assert_array_equal(getattr(python, name)(t, y, c), getattr(k, name)(t, y, c))
+        for a, b in zip(python.variational(t, y, V, c), (dy, dV)):
+            np.testing.assert_array_equal(a, b)
+    a = k.flow(c, y, 0.0, 0.5, rtol=1e-8, atol=1e-10)
+    b = python.flow(c, y, 0.0, 0.5, rtol=1e-8, atol=1e-10)
+    for x, z in zip(a, b):
+        np.testing.assert_array_equal(x, z)
+
+
+def test_the_planar_arms_mass_kernels_are_sympys_solve(tmp_path):
+    """The DH 2R arm under PD with the paper's feed-forward, in mass-matrix form: the compiled rhs
+    and Jacobian against plain sympy evaluation of M^-1 f (System.explicit_rhs) at random points."""
+    from conftest import write_system_dir
+    from references import sympy_functions
+
+    from robochaos.derive.arms import arm_system
+    from robochaos.derive.system import Parameter
+    from robochaos.runtime.model import Model
+
+    table = {m1: 20.15, m2: 8.25, l1: 0.5, l2: 0.7, r1: 0.18, r2: 0.26, I1: 6.3, I2: 1.64}
+    parameters = [Parameter(s, v) for s, v in table.items()]
+    system = arm_system(planar_2r("standard"), "dh2r_mass", parameters, feedforward=True)
+    model = Model(write_system_dir(system, tmp_path))
+    k, ref = model.kernels, sympy_functions(system)
+    rng = np.random.default_rng(23)
+    for _ in range(10):
+        p = model.parameter_vector() * rng.uniform(0.7, 1.3, len(model.params))
+        t, y, c = rng.uniform(0, 10), rng.uniform(-3, 3, 4), k.derived(p)
+        np.testing.assert_allclose(k.rhs(t, y, c), ref["rhs"](t, y, p), rtol=1e-11, atol=1e-12)
+        np.testing.assert_allclose(k.jacobian(t, y, c), np.array(ref["jac"](t, y, p), float), rtol=1e-10, atol=1e-11)
+
+
+def test_a_singular_mass_matrix_is_a_nonfinite_value(tmp_path):
+    """M = x at x = 0: no pivot; the solve gives NaN (compiled and previewed alike), and a run
+    into it fails as non-finite, not with a number."""
+    from conftest import write_system_dir
+
+    from robochaos.derive.system import System
+    from robochaos.runtime import preview
+    from robochaos.runtime.model import Model
+
+    t, x, v = sp.symbols("t x v", real=True)
+    system = System(name="singular_mass", time=t, states=(x, v), parameters=(), rhs=(v, -1), mass=((1, 0), (0, x)))
+    model = Model(write_system_dir(system, tmp_path))
+    k = model._compiled
+    python = preview.load(model.directory, 0, model.name)
+    c = k.derived([])
+    assert k.rhs(0.0, [2.0, 0.0], c)[1] == -0.5 and np.isnan(k.rhs(0.0, [0.0, 1.0], c)[1])
+    np.testing.assert_array_equal(python.rhs(0.0, [0.0, 1.0], c), k.rhs(0.0, [0.0, 1.0], c))
+    run = k.integrate(c, [1.0, -1.0], [0.0, 5.0], 1e-8, 1e-10)
+    assert run[1] != 0 and np.isnan(run[0][-1]).all()  # x reaches 0 before t = 1
+    with pytest.raises(SystemDefinitionError, match="`mass` must be 2 x 2"):
+        System(name="bad", time=t, states=(x, v), parameters=(), rhs=(v, -1), mass=((1, 0, 0), (0, x, 0)))

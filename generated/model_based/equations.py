@@ -1,7 +1,8 @@
 # GENERATED FILE - DO NOT EDIT. Written by `make derive` (robochaos.derive) from derive/models/model_based.py; sympy 1.14.0.
-"""The equations of `model_based` in plain Python over floats: f(t, y), its Jacobian, both
-together and the errors, the same expressions as the compiled kernels' _rhs, _jacobian,
-_variational and _errors. The preview
+"""The equations of `model_based` in plain Python over floats: f(t, y), its Jacobian, the
+variational equations and the errors, the same expressions and the same statements as the
+compiled kernels' _rhs, _jacobian, _variational and _errors (a mass matrix's solve from the
+preview's twin of runtime/solve.pxi, passed in). The preview
 (robochaos.runtime.preview) runs every command on them without a compiler, slower. math's
 functions raise where C's return a NaN or an infinity; the preview reads that as a non-finite value."""
 
@@ -37,7 +38,7 @@ C_time_rate = 22
 C_forcing_period = 23
 
 
-def rhs(t, y, c, real_root=None):
+def rhs(t, y, c, real_root=None, _mass_factor=None, _mass_apply=None):
     """dy = f(t, y), a list; y and c are sequences of floats (theta1, theta2, dtheta1, dtheta2)."""
     dy = [0.0] * N
     w0 = cos(y[1])
@@ -66,7 +67,7 @@ def rhs(t, y, c, real_root=None):
     return dy
 
 
-def jacobian(t, y, c, real_root=None):
+def jacobian(t, y, c, real_root=None, _mass_factor=None, _mass_apply=None):
     """J(t, y) row by row, a list of N * N: jac[i * N + j] = d f_i / d y_j."""
     jac = [0.0] * (N * N)
     w0 = cos(y[1])
@@ -127,12 +128,13 @@ def jacobian(t, y, c, real_root=None):
     return jac
 
 
-def variational(t, y, c, real_root=None):
-    """(f(t, y), J(t, y)) from the variational kernel's shared subexpressions: the numbers the
-    compiled kernels integrate the tangent vectors with, which differ from rhs's and jacobian's
-    in the last bits."""
+def variational(t, y, V, m, c, want_div, real_root=None, _mass_factor=None, _mass_apply=None):
+    """(dy, dV, div) as the compiled _variational: f(t, y), J(t, y) V for the m tangent vectors
+    in the list V (V[j*m + k] component j of vector k) and, where want_div, the trace of J, from
+    the variational kernel's shared subexpressions, in its order."""
     dy = [0.0] * N
-    jac = [0.0] * (N * N)
+    dV = [0.0] * (N * m)
+    div = [0.0]
     w0 = cos(y[1])
     w1 = (c[C_P2]*c[C_P2])*(c[C_P3]*c[C_P3])
     w2 = c[C_P1] + c[C_P2]
@@ -186,17 +188,14 @@ def variational(t, y, c, real_root=None):
     dy[1] = y[3]
     dy[2] = w27*w4
     dy[3] = w29*w4
-    jac[2] = 1.0
-    jac[7] = 1.0
-    jac[8] = J_2_0
-    jac[9] = J_2_1
-    jac[10] = J_2_2
-    jac[11] = J_2_3
-    jac[12] = J_3_0
-    jac[13] = J_3_1
-    jac[14] = J_3_2
-    jac[15] = J_3_3
-    return dy, jac
+    for k in range(m):
+        dV[0*m + k] = V[2*m + k]
+        dV[1*m + k] = V[3*m + k]
+        dV[2*m + k] = J_2_0*V[0*m + k] + J_2_1*V[1*m + k] + J_2_2*V[2*m + k] + J_2_3*V[3*m + k]
+        dV[3*m + k] = J_3_0*V[0*m + k] + J_3_1*V[1*m + k] + J_3_2*V[2*m + k] + J_3_3*V[3*m + k]
+    if want_div:
+        div[0] = J_2_2 + J_3_3
+    return dy, dV, div[0]
 
 
 def errors(t, y, c, real_root=None):

@@ -1,7 +1,7 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
 # system: pd (its description, source and metadata: system.json beside it)
 # kernel inputs sha256: b25426bbaf564faf0c84a8949ee5230710a69c8d553bfba7f2ac9d112f0d2481 (the equations alone: a default, label or start is not here)
-# sympy 1.14.0, templates sha256: b0897f8b0359648deea30209ba37098696f0776e212cc2c27acfb3e2df8961a1
+# sympy 1.14.0, templates sha256: 34a34c2e128e362caa30327b70aa7ed1bf9b43251ee7274185daeef6712fa212
 #
 # Kernels over slots: t the time, y[0..N-1] the states (theta1, theta2, dtheta1, dtheta2),
 # c[0..NC-1] the constants, read by name (c[C_<name>], the enum below): NP parameters, then the

@@ -11,6 +11,9 @@ import numpy as np
 
 from ..settings import MAX_NORM, MAX_STEPS
 from .integrator import DP, ST
+from .solve import mass_apply, mass_factor
+
+HELPERS = {"_mass_factor": mass_factor, "_mass_apply": mass_apply}  # the generated code's solve
 
 OK = ST["OK"]
 QR_BOUND = 1e3  # tangent.pxi's
@@ -97,39 +100,41 @@ class Engine:
     def derived(self, p):
         return self.derived_of(_vec(p, self.NP, "parameters"))
 
-    def _call(self, fn, n, t, y, c):
+    def _call(self, fn, n, t, y, c, **helpers):
         """fn(t, y, c) as an array of n, NaN where math raised (C would give a NaN or an infinity)."""
         try:
-            return np.array(fn(float(t), y, c), dtype=float)
+            return np.array(fn(float(t), y, c, **helpers), dtype=float)
         except (ArithmeticError, ValueError):
             return np.full(n, np.nan)
 
     def rhs(self, t, y, c):
-        return self._call(self.eq.rhs, self.N, t, _vec(y, self.N, "y").tolist(), _vec(c, self.NC, "c").tolist())
+        y, c = _vec(y, self.N, "y").tolist(), _vec(c, self.NC, "c").tolist()
+        return self._call(self.eq.rhs, self.N, t, y, c, **HELPERS)
 
     def jacobian(self, t, y, c):
         y, c = _vec(y, self.N, "y").tolist(), _vec(c, self.NC, "c").tolist()
-        return self._call(self.eq.jacobian, self.N * self.N, t, y, c).reshape(self.N, self.N)
+        return self._call(self.eq.jacobian, self.N * self.N, t, y, c, **HELPERS).reshape(self.N, self.N)
 
-    def _both(self, t, y, c):
-        """(f, J) from the variational kernel's expressions, NaN where math raised."""
+    def _tangent(self, t, y, V, m, c, want_div):
+        """(f, J V (N x m), the trace of J) from the variational kernel, NaN where math raised."""
         try:
-            dy, J = self.eq.variational(float(t), y, c)
+            dy, dV, div = self.eq.variational(float(t), y, V, m, c, want_div, **HELPERS)
         except (ArithmeticError, ValueError):
-            dy, J = [math.nan] * self.N, [math.nan] * (self.N * self.N)
-        return np.array(dy), np.array(J).reshape(self.N, self.N)
+            dy, dV, div = [math.nan] * self.N, [math.nan] * (self.N * m), math.nan
+        return np.array(dy), np.array(dV).reshape(self.N, m), div
 
     def variational(self, t, y, V, c):
         """(f(t, y), J(t, y) @ V) for V of shape (N, m)."""
         V = np.asarray(V, dtype=np.float64)
         if V.ndim != 2 or V.shape[0] != self.N or not 1 <= V.shape[1] <= self.N:
             raise ValueError(f"`V` must have shape ({self.N}, m) with 1 <= m <= {self.N}, got {V.shape}")
-        dy, J = self._both(t, _vec(y, self.N, "y").tolist(), _vec(c, self.NC, "c").tolist())
-        return dy, _tangent(J, V)
+        y, c = _vec(y, self.N, "y").tolist(), _vec(c, self.NC, "c").tolist()
+        return self._tangent(t, y, V.ravel().tolist(), V.shape[1], c, False)[:2]
 
     def divergence(self, t, y, c):
         """The trace of the Jacobian at (t, y), as the engine integrates it (the variational kernel's)."""
-        return float(self._both(t, _vec(y, self.N, "y").tolist(), _vec(c, self.NC, "c").tolist())[1].diagonal().sum())
+        y, c = _vec(y, self.N, "y").tolist(), _vec(c, self.NC, "c").tolist()
+        return float(self._tangent(t, y, np.eye(self.N).ravel().tolist(), self.N, c, True)[2])
 
     def errors(self, t, y, c):
         y, c = _vec(y, self.N, "y").tolist(), _vec(c, self.NC, "c").tolist()
@@ -137,18 +142,18 @@ class Engine:
 
     def _field(self, c):
         """The integrated vector field at constants c: the state, m tangent vectors, the divergence."""
-        N, cl, rhs, both = self.N, list(map(float, c)), self.eq.rhs, self._both
+        N, cl, rhs, tangent = self.N, list(map(float, c)), self.eq.rhs, self._tangent
 
         def field(t, Y, m, div):
             y = Y[:N].tolist()
             if m == 0:
-                return self._call(rhs, N, t, y, cl)
-            dy, J = both(t, y, cl)
+                return self._call(rhs, N, t, y, cl, **HELPERS)
+            dy, dV, trace = tangent(t, y, Y[N : N + N * m].tolist(), m, cl, div)
             out = np.empty(Y.shape[0])
             out[:N] = dy
-            out[N : N + N * m] = _tangent(J, Y[N : N + N * m].reshape(N, m)).ravel()
+            out[N : N + N * m] = dV.ravel()
             if div:
-                out[-1] = J.diagonal().sum()
+                out[-1] = trace
             return out
 
         return field
@@ -591,12 +596,6 @@ class Engine:
                 r, y, f = rn, yn, fn
             Y[k], res[k], ok[k] = y, r, r < tol
         return Y, res, ok
-
-
-def _tangent(J, V):
-    """J V with the products summed in the kernels' order (no BLAS, no fused multiply-add): the
-    tangent vectors as the compiled kernels compute them, bit for bit."""
-    return np.add.reduce(J[:, :, None] * V[None, :, :], axis=1)
 
 
 def _predict(hist, hp, p):

@@ -1,0 +1,59 @@
+# The dense solve the generated kernels of a system with a mass matrix call (System.mass:
+# M(t, y) y' = f(t, y), derive/codegen.py): Gaussian elimination with partial pivoting on the
+# rows M does not leave as the identity, factored once per evaluation and applied to several
+# right-hand sides (the accelerations, then the variational equations' columns). Hand-written, so
+# it lives in the runtime; the build includes it before the kernels. runtime/preview/ has its
+# twin, the same operations in the same order.
+
+from libc.math cimport NAN, fabs, isfinite
+
+
+cdef int _mass_factor(double *A, int n, int *piv) noexcept nogil:
+    """LU-factor the n x n row-major A in place (L's multipliers below the diagonal), the row
+    swaps into piv; where a pivot is zero or not finite, A is all NaN (every solve from it is
+    then NaN: the integrator rejects the step) and 1 is returned."""
+    cdef int i, j, k, p
+    cdef double big, tmp, f
+    for k in range(n):
+        p = k
+        big = fabs(A[k * n + k])
+        for i in range(k + 1, n):
+            if fabs(A[i * n + k]) > big:
+                big = fabs(A[i * n + k])
+                p = i
+        piv[k] = p
+        if not (big > 0.0 and isfinite(big)):
+            for i in range(n * n):
+                A[i] = NAN
+            for i in range(n):
+                piv[i] = i
+            return 1
+        if p != k:
+            for j in range(n):
+                tmp = A[k * n + j]
+                A[k * n + j] = A[p * n + j]
+                A[p * n + j] = tmp
+        for i in range(k + 1, n):
+            f = A[i * n + k] / A[k * n + k]
+            A[i * n + k] = f
+            for j in range(k + 1, n):
+                A[i * n + j] -= f * A[k * n + j]
+    return 0
+
+
+cdef void _mass_apply(const double *A, int n, const int *piv, double *B, int m) noexcept nogil:
+    """Solve with the factors of _mass_factor for the m columns of the row-major n x m B, in place."""
+    cdef int i, j, k, c
+    cdef double tmp
+    for c in range(m):
+        for k in range(n):
+            if piv[k] != k:
+                tmp = B[k * m + c]
+                B[k * m + c] = B[piv[k] * m + c]
+                B[piv[k] * m + c] = tmp
+            for i in range(k + 1, n):
+                B[i * m + c] -= A[i * n + k] * B[k * m + c]
+        for i in range(n - 1, -1, -1):
+            for j in range(i + 1, n):
+                B[i * m + c] -= A[i * n + j] * B[j * m + c]
+            B[i * m + c] /= A[i * n + i]
