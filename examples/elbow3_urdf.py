@@ -1,7 +1,7 @@
 """A three-joint elbow arm read from its URDF file (examples/elbow3.urdf: waist, shoulder and
 elbow, a tool fixed to the forearm), under gravity and PD control (gravity not compensated),
 asked to swing fast and wide: at the defaults (Omega = 6 rad/s, Kp 60, Kv 0.5 on every joint)
-its tracking is chaotic (largest exponent about 2.2 per second); at Kv 6 it settles on a
+its tracking is chaotic (largest exponent about 2.3 per second); at Kv 6 it settles on a
 stable period-1 orbit.
 
     robochaos lyap --system examples/elbow3_urdf.py --t-end 400 --transient 100
