@@ -203,6 +203,46 @@ class SerialArm:
             c[k] = sp.expand(total)
         return c
 
+    def inverse_dynamics(self, ddq) -> sp.Matrix:
+        """tau = M(q) q'' + c(q, q') + g(q) for the joint accelerations `ddq` (symbols or numbers),
+        by the recursive Newton-Euler equations (Luh, Walker and Paul 1980) in the base frame:
+        each body's angular velocity and acceleration and its centre's acceleration outward, with
+        gravity as the base's acceleration -gravity; the forces and moments (about the base's
+        origin) inward, each joint's torque their moment about its axis (a force along it for a
+        prismatic joint); the motors' N^2 J_m q''. No derivative of M is taken: its expressions
+        grow with the chain, not with its cube (the Christoffel sums of `coriolis`)."""
+        transforms = self.transforms()
+        axes, centres = self._axes(transforms), self._centres(transforms)
+        w, dw = sp.zeros(3, 1), sp.zeros(3, 1)
+        ref, a_ref = sp.zeros(3, 1), -self.gravity  # a point of the body before, and its acceleration
+        loads = []
+        for T, link, (k, o), p, rate, acc in zip(transforms, self.links, axes, centres, self.dq, ddq):
+
+            def at(x):  # the acceleration of the point x of the body before this joint
+                d = x - ref
+                return a_ref + dw.cross(d) + w.cross(w.cross(d))
+
+            if link.joint == "revolute":
+                a_axis = at(o)
+                w, dw = w + k * rate, dw + k * acc + w.cross(k * rate)
+                a_c = a_axis + dw.cross(p - o) + w.cross(w.cross(p - o))
+            else:  # sliding along k, which turns with the body before: its Coriolis term
+                a_c = at(p) + k * acc + 2 * w.cross(k * rate)
+            ref, a_ref = p, a_c
+            R = T[:3, :3]
+            inertia = R * link.inertia_matrix() * R.T
+            loads.append((link.mass * a_c, inertia * dw + w.cross(inertia * w), p))
+        tau = [sp.Integer(0)] * self.n
+        force, moment = sp.zeros(3, 1), sp.zeros(3, 1)
+        for i in reversed(range(self.n)):
+            F, N, p = loads[i]
+            force, moment = force + F, moment + N + p.cross(F)
+            k, o = axes[i]
+            link = self.links[i]
+            torque = k.dot(force) if link.joint == "prismatic" else k.dot(moment - o.cross(force))
+            tau[i] = torque + link.gear_ratio**2 * link.motor_inertia * ddq[i]
+        return sp.Matrix(tau)
+
     def gravity_torques(self) -> sp.Matrix:
         """g(q) = dV/dq, V = -sum_i m_i gravity . p_i (n-vector)."""
         V = -sum(link.mass * (self.gravity.T * p)[0] for link, p in zip(self.links, self._centres(self.transforms())))
@@ -281,8 +321,8 @@ def arm_system(
     q, dq = sp.Matrix(arm.q), sp.Matrix(arm.dq)
     qd = sp.Matrix([a * sp.sin(Omega * t) for a in A])
     e, de, dd = qd - q, qd.diff(t) - dq, qd.diff(t, 2)
-    M, g = arm.mass_matrix(), arm.gravity_torques()
-    c = arm.coriolis(M)
+    M = arm.mass_matrix()
+    bias = arm.inverse_dynamics([0] * n)  # c + g, by Newton-Euler: compact where Christoffel sums are not
     own = [
         *(Parameter(kp[i], float(gains[0]), f"proportional gain of joint {i + 1}") for i in range(n)),
         *(Parameter(kv[i], float(gains[1]), f"derivative gain of joint {i + 1}") for i in range(n)),
@@ -291,7 +331,7 @@ def arm_system(
         errors_of = {s: sp.Symbol(f"e_{s}", real=True) for s in mismatch}
         model = {s: s * (1 + err) for s, err in errors_of.items()}
         command = dd + sp.Matrix([kv[i] * de[i] + kp[i] * e[i] for i in range(n)])
-        tau = M.subs(model) * command + c.subs(model) + g.subs(model)
+        tau = M.subs(model) * command + bias.subs(model)
         own += [Parameter(v, 0.0, f"relative error of the model's {k} (computed torque)") for k, v in errors_of.items()]
     else:
         tau = sp.Matrix([kp[i] * e[i] + kv[i] * de[i] for i in range(n)])
@@ -306,7 +346,7 @@ def arm_system(
     if solve not in SOLVES:
         raise SystemDefinitionError(f"solve must be one of {', '.join(SOLVES)}, got {solve!r}")
     resist = sp.Matrix([friction.torque(v) for v in arm.dq]) if friction is not None else sp.zeros(n, 1)
-    force = tau - c - g - resist
+    force = tau - bias - resist
     acc = M.LUsolve(force) if solve == "symbolic" else force
     own += [Parameter(A[i], float(defaults[i]), f"amplitude of joint {i + 1}'s desired motion") for i in range(n)]
     own.append(

@@ -390,8 +390,9 @@ URDF = Path(__file__).with_name("systems") / "spatial3.urdf"
 
 def test_a_urdf_arm_matches_pinocchio_reading_the_same_file():
     """tests/systems/spatial3.urdf read by robochaos (urdf_parser_py, fixed links merged) and by
-    Pinocchio's own URDF parser (urdfdom, fixed links merged its way): the mass matrix, gravity
-    and the nonlinear effects at random states, to 1e-10. Pinocchio's continuous joint is a
+    Pinocchio's own URDF parser (urdfdom, fixed links merged its way): the mass matrix, gravity,
+    the nonlinear effects (the Lagrangian's) and the inverse dynamics (the Newton-Euler
+    recursion's) at random states, to 1e-10. Pinocchio's continuous joint is a
     (cos, sin) pair; its copy of the file says revolute, the same motion."""
     import pinocchio as pin
 
@@ -413,6 +414,8 @@ def test_a_urdf_arm_matches_pinocchio_reading_the_same_file():
     fM = sp.lambdify(arm.q, M, "numpy")
     fc = sp.lambdify((*arm.q, *arm.dq), arm.coriolis(M), "numpy")
     fg = sp.lambdify(arm.q, arm.gravity_torques(), "numpy")
+    accelerations = sp.symbols("a1:4")
+    fid = sp.lambdify((*arm.q, *arm.dq, *accelerations), arm.inverse_dynamics(accelerations), "numpy")
     rng = np.random.default_rng(5)
     for _ in range(5):
         q, v = rng.uniform(-1.5, 1.5, 3), rng.uniform(-2, 2, 3)
@@ -424,6 +427,8 @@ def test_a_urdf_arm_matches_pinocchio_reading_the_same_file():
         np.testing.assert_allclose(g, pin.computeGeneralizedGravity(model, data, q), rtol=1e-10, atol=1e-12)
         np.testing.assert_allclose(np.ravel(fc(*q, *v)) + g, pin.nonLinearEffects(model, data, q, v), rtol=1e-10,
                                    atol=1e-12)  # fmt: skip
+        a = rng.normal(size=3)
+        np.testing.assert_allclose(np.ravel(fid(*q, *v, *a)), pin.rnea(model, data, q, v, a), rtol=1e-10, atol=1e-12)
 
 
 @pytest.mark.parametrize(
@@ -465,6 +470,22 @@ def test_a_urdf_tip_picks_the_chain_and_motors_go_on_named_joints():
     assert sp.Matrix(difference).evalf() == sp.diag(0, 0.5, 0)
     with pytest.raises(SystemDefinitionError, match="motors given for joints not on the arm: wrist"):
         urdf_arm(URDF, motors={"wrist": (1e-4, 10)})
+
+
+def test_newton_euler_is_the_lagrangian():
+    """SerialArm.inverse_dynamics (the recursion arm_system uses for c + g) against M q'' +
+    c + g of the Lagrangian way (M from the Jacobians, c from M's Christoffel symbols), on the
+    spatial DH arm with its prismatic joint, gravity and geared motor, at random states."""
+    rng = np.random.default_rng(29)
+    arm = spatial_arm(spatial_rows(rng), (0.0, 0.0, -9.81))
+    accelerations = sp.symbols("a1:4")
+    M = arm.mass_matrix()
+    lagrange = M * sp.Matrix(accelerations) + arm.coriolis(M) + arm.gravity_torques()
+    args = (*arm.q, *arm.dq, *accelerations)
+    ours, theirs = sp.lambdify(args, arm.inverse_dynamics(accelerations)), sp.lambdify(args, lagrange)
+    for _ in range(5):
+        x = rng.uniform(-1.5, 1.5, 9)
+        np.testing.assert_allclose(np.ravel(ours(*x)), np.ravel(theirs(*x)), rtol=1e-12, atol=1e-12)
 
 
 def test_fixed_links_merge_by_the_parallel_axis_theorem():
