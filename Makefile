@@ -63,6 +63,7 @@ bench: $(STAMP)  ## speed against scipy and JiTCODE baselines and the naive ways
 	$(BIN)/python benchmarks/bench_orbits.py
 	$(BIN)/python benchmarks/bench_attractors.py
 	$(BIN)/python benchmarks/bench_curves.py
+	$(BIN)/python benchmarks/bench_arms.py
 
 clean:  ## remove out/ and the kernel and derivation caches (ROBOCHAOS_CACHE, default ~/.cache/robochaos)
 	rm -rf out $(LVENV) "$${ROBOCHAOS_CACHE:-$${XDG_CACHE_HOME:-$$HOME/.cache}/robochaos}"

@@ -51,6 +51,35 @@ class KernelSource:
     errors_python: Block
 
 
+def dag_text(obj) -> str:
+    """A deterministic text of sympy expressions (nested in tuples) for hashing, each distinct
+    subexpression written once and referred to by its number: srepr repeats every shared subtree
+    and runs to megabytes on a deep expression (a six-joint arm's mass matrix: 11 million
+    characters and 14 s; this, its distinct nodes only)."""
+    memo: dict = {}
+    lines: list[str] = []
+
+    def node(e) -> str:
+        if not isinstance(e, sp.Basic):
+            return "(" + ",".join(node(x) for x in e) + ")" if isinstance(e, (tuple, list)) else repr(e)
+        stack = [(e, False)]
+        while stack:
+            x, ready = stack.pop()
+            if x in memo:
+                continue
+            if x.is_Atom or ready:
+                args = ",".join(f"#{memo[a]}" for a in x.args)
+                memo[x] = len(lines)
+                lines.append(sp.srepr(x) if x.is_Atom else f"{type(x).__name__}({args})")
+            else:
+                stack.append((x, True))
+                stack.extend((a, False) for a in reversed(x.args) if a not in memo)
+        return f"#{memo[e]}"
+
+    top = node(obj)
+    return "\n".join(lines) + "\n" + top
+
+
 def input_hash(system: System) -> str:
     """A content hash of everything the generated code depends on in the system description."""
     parts = [
@@ -64,11 +93,11 @@ def input_hash(system: System) -> str:
     parts += [
         f"{p.name}|{p.default!r}|{p.greater_than!r}|{p.description}|{p.reason}|{p.units}" for p in system.parameters
     ]
-    parts += [sp.srepr(system.derived), sp.srepr(system.rhs), sp.srepr(system.errors), sp.srepr(system.starts)]
+    parts += [dag_text(system.derived), dag_text(system.rhs), dag_text(system.errors), dag_text(system.starts)]
     parts += [system.description, repr(system.state_labels), repr(system.units), sp.__version__]
     parts += [repr(system.escape)] if system.escape else []  # the hashes of systems without it unchanged
     parts += [repr(system.amplitudes)] if system.amplitudes else []
-    parts += [sp.srepr(system.mass)] if system.mass else []
+    parts += [dag_text(system.mass)] if system.mass else []
     return hashlib.sha256("\n".join(parts).encode()).hexdigest()
 
 
@@ -79,8 +108,8 @@ def kernel_hash(system: System) -> str:
     constants.py's), so that editing those recompiles nothing."""
     parts = [system.name, sp.srepr(system.time), sp.srepr(system.states), sp.srepr(system.time_rate)]
     parts += [sp.srepr(system.period), " ".join(p.name for p in system.parameters)]
-    parts += [sp.srepr(system.derived), sp.srepr(system.rhs), sp.srepr(system.errors), sp.__version__]
-    parts += [sp.srepr(system.mass)] if system.mass else []
+    parts += [dag_text(system.derived), dag_text(system.rhs), dag_text(system.errors), sp.__version__]
+    parts += [dag_text(system.mass)] if system.mass else []
     return hashlib.sha256("\n".join(parts).encode()).hexdigest()
 
 
@@ -308,14 +337,50 @@ def _explicit_dynamics(system: System, printers, avoid, stage) -> dict:
     )
 
 
+def _forward(exprs, variables, avoid):
+    """CSE `exprs` (temporaries v0, v1, ...), then differentiate through the temporaries in
+    forward mode: each temporary's derivative by each variable from its own small expression,
+    the chain rule over the temporaries it reads (nonzero ones named d0, d1, ...). sympy's `diff`
+    of the whole expressions walks them as trees (a six-joint arm's torques: 25 s a variable);
+    through the DAG the Jacobian stays as compact as the expressions. Returns (statements,
+    reduced, jacobian): (symbol, expression) pairs in order, the reduced expressions, and their
+    Jacobian over those symbols."""
+    temps, reduced = sp.cse(list(exprs), symbols=sp.numbered_symbols("v", exclude=avoid), order="canonical")
+    names = sp.numbered_symbols("d", exclude=avoid)
+    grad: dict = {}  # temporary -> {variable index: its derivative (a symbol or an atom)}
+
+    def derivative(expr, j):
+        total = sp.diff(expr, variables[j]) if variables[j] in expr.free_symbols else sp.Integer(0)
+        for s in expr.free_symbols:
+            if j in grad.get(s, {}):
+                total += sp.diff(expr, s) * grad[s][j]
+        return total
+
+    statements = []
+    for s, e in temps:
+        statements.append((s, e))
+        grad[s] = {}
+        for j in range(len(variables)):
+            d = derivative(e, j)
+            if d != 0:
+                if not d.is_Atom:
+                    name = next(names)
+                    statements.append((name, d))
+                    d = name
+                grad[s][j] = d
+    jacobian = sp.Matrix(len(reduced), len(variables), lambda i, j: derivative(reduced[i], j))
+    return statements, reduced, jacobian
+
+
 def _mass_dynamics(system: System, printers, avoid, stage) -> dict:
     """The kernels of M(t, y) y' = f(t, y), solved numerically. R, the rows of M that are not
     the identity's, and E the others: y'_E = f_E, and M_RR a = h = f_R - M_RE f_E for a = y'_R,
     by runtime/solve.pxi's LU (_mass_factor, _mass_apply; the preview's twin in Python). The
     Jacobian's rows R solve M_RR X = B, B_rj = dh_r/dy_j - sum_s dM_rs/dy_j a_s (the derivative of
     M a = h at the solved a), and the tangent product's rows R solve M_RR (J V)_R = B V with the
-    same factors, so that no symbolic inverse is formed."""
-    n, y = len(system.states), sp.Matrix(system.states)
+    same factors, so that no symbolic inverse is formed. The derivatives are taken through the
+    common subexpressions in forward mode (`_forward`), of M_RR a with a as symbols."""
+    n = len(system.states)
     M, f = sp.Matrix(system.mass), sp.Matrix(system.rhs)
     R = [i for i in range(n) if M.row(i) != sp.eye(n).row(i)]
     E = [i for i in range(n) if i not in R]
@@ -341,36 +406,41 @@ def _mass_dynamics(system: System, printers, avoid, stage) -> dict:
     rhs = [Block((*d, *b.lines, *accelerations)) for d, b in zip(declared(base), first)]
     stage("right-hand side (mass matrix: solved in the kernels)")
 
-    Jf = f.jacobian(y)
-    B = h.jacobian(y) - sp.Matrix(nr, n, lambda r, j: sum(sp.diff(Mrr[r, s], y[j]) * acc[s] for s in range(nr)))
-    second = _cse_block(
-        printers,
-        [Jf[i, j] for i in E for j in range(n)] + list(B),
-        [f"jac[{i * n + j}]" for i in E for j in range(n)] + [f"_B[{k}]" for k in range(nr * n)],
-        avoid,
-        prefix="v",
-    )
+    # the Jacobian and the variational equations: f_E, h, M_RR and M_RR a (a the solved
+    # accelerations, as symbols) through one CSE, differentiated through it in forward mode
+    exprs = [f[i] for i in E] + list(h) + list(Mrr) + list(Mrr * sp.Matrix(acc))
+    statements, reduced, D = _forward(exprs, list(system.states), avoid)
+    ne, nm = len(E), nr * nr
+    JE, B = D[:ne, :], D[ne : ne + nr, :] - D[ne + nr + nm :, :]
+    values = [f"dy[{i}]" for i in E] + [f"_b[{r}]" for r in range(nr)] + [f"_m[{k}]" for k in range(nm)]
+    later: set = set()  # the statements that read the solved accelerations: after the solve
+    for s, e in statements:
+        if e.free_symbols & (set(acc) | later):
+            later.add(s)
+
+    def lines(p, outputs):
+        """The statements that precede the solve, M's block and h, the solve, the statements
+        after it, then the `outputs` ((name, expression, declared) triples)."""
+        q = p.with_temporaries([s for s, _ in statements])
+        out = [wrap(p.declare(str(s)), q.doprint(e), 4) for s, e in statements if s not in later]
+        out += [wrap(name, q.doprint(e), 4) for name, e in zip(values, reduced[: ne + nr + nm])]
+        out += accelerations
+        out += [wrap(p.declare(str(s)), q.doprint(e), 4) for s, e in statements if s in later]
+        return out + [wrap(p.declare(name) if declared else name, q.doprint(e), 4) for name, e, declared in outputs]
+
+    outputs = [(f"jac[{i * n + j}]", JE[r, j], False) for r, i in enumerate(E) for j in range(n)]
+    outputs += [(f"_B[{r * n + j}]", B[r, j], False) for r in range(nr) for j in range(n)]
     solve_B = [f"_mass_apply(_m, {nr}, _piv, _B, {n})"]
     solve_B += [f"jac[{i * n + j}] = _B[{r * n + j}]" for r, i in enumerate(R) for j in range(n)]
-    jacobian = [
-        Block((*d, *a.lines, *accelerations, *b.lines, *solve_B))
-        for d, a, b in zip(declared([*base, ("_B", nr * n, "double"), ("dy", n, "double")]), first, second)
-    ]
-    stage("Jacobian")
+    arrays = [*base, ("_B", nr * n, "double"), ("dy", n, "double")]
+    jacobian = [Block((*d, *lines(p, outputs), *solve_B)) for d, p in zip(declared(arrays), printers)]
+    stage("Jacobian (through the common subexpressions, forward mode)")
 
-    e_rows, e_entries = _rows(Jf.extract(E, list(range(n))), "J", E)
+    e_rows, e_entries = _rows(JE, "J", E)
     b_rows, b_entries = _rows(B, "B", range(nr))
-    locals_ = [name for _, _, name in e_entries] + [name for _, _, name in b_entries]
-    third = _cse_block(
-        printers,
-        [Jf[E[r], j] for r, j, _ in e_entries] + [B[r, j] for r, j, _ in b_entries],
-        locals_,
-        avoid,
-        declare=frozenset(locals_),
-        prefix="v",
-    )
+    outputs = [(name, JE[r, j], True) for r, j, name in e_entries] + [(name, B[r, j], True) for r, j, name in b_entries]
     arrays = [*base, ("_BV", nr * n, "double"), ("_BR", nr * nr, "double")]
-    variational = [Block((*d, *a.lines, *accelerations, *b.lines)) for d, a, b in zip(declared(arrays), first, third)]
+    variational = [Block((*d, *lines(p, outputs))) for d, p in zip(declared(arrays), printers)]
     rows = [wrap(f"dV[{i}*m + k]", code, 8) for i, code in zip(E, e_rows)]
     rows += [wrap(f"_BV[{r}*m + k]", code, 8) for r, code in enumerate(b_rows)]
     after = [f"_mass_apply(_m, {nr}, _piv, _BV, m)", "for k in range(m):"]
@@ -379,7 +449,7 @@ def _mass_dynamics(system: System, printers, avoid, stage) -> dict:
     ones = {(r, j) for r in range(nr) for j in range(n) if B[r, j] == 1}
     trace = [f"_BR[{r * nr + s}] = {names.get((r, R[s]), '1.0' if (r, R[s]) in ones else '0.0')}"
              for r in range(nr) for s in range(nr)]  # fmt: skip
-    diagonal = ["1.0" if Jf[i, i] == 1 else f"J_{i}_{i}" for i in E if Jf[i, i] != 0]
+    diagonal = ["1.0" if JE[r, i] == 1 else f"J_{i}_{i}" for r, i in enumerate(E) if JE[r, i] != 0]
     diagonal += [f"_BR[{r * nr + r}]" for r in range(nr)]
     var_div = [*trace, f"_mass_apply(_m, {nr}, _piv, _BR, {nr})", wrap("div[0]", " + ".join(diagonal), 8)]
     stage("variational equations")

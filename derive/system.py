@@ -93,6 +93,19 @@ def _as_pairs(items, what):
     return pairs
 
 
+def _distinct_nodes(expr) -> set:
+    """Every distinct subexpression of `expr` once: its checks walk the expression as a DAG, where
+    sympy's traversals walk it as a tree (a six-joint arm's mass matrix: 56 million visits)."""
+    seen: set = set()
+    stack = [expr]
+    while stack:
+        x = stack.pop()
+        if x not in seen:
+            seen.add(x)
+            stack.extend(a for a in x.args if a not in seen)
+    return seen
+
+
 @dataclass(frozen=True)
 class System:
     """A first-order system dy/dt = rhs(t, y; parameters), explicit in time.
@@ -246,18 +259,19 @@ class System:
 
     @staticmethod
     def _check_symbols(expr, allowed, where):
-        unknown = sorted(str(s) for s in expr.free_symbols - set(allowed))
+        nodes = _distinct_nodes(expr)
+        unknown = sorted(str(s) for s in nodes if isinstance(s, sp.Symbol) and s not in set(allowed))
         if unknown:
             raise SystemDefinitionError(
                 f"{where} uses {', '.join(unknown)}, which is not a state, the time, a parameter "
                 "or an earlier derived constant"
             )
-        if expr.has(sp.zoo, sp.oo, -sp.oo, sp.nan):
+        if nodes & {sp.zoo, sp.oo, -sp.oo, sp.nan}:
             raise SystemDefinitionError(
                 f"{where} is `{expr}`: it holds an infinite or undefined value (zoo, oo or nan: a division "
                 "by zero such as 1/0?), which cannot be computed"
             )
-        bad = [a for a in sp.preorder_traversal(expr) if isinstance(a, (sp.Derivative, sp.Integral, sp.Piecewise))]
-        bad += [a for a in sp.preorder_traversal(expr) if isinstance(a, sp.core.function.AppliedUndef)]
+        kinds = (sp.Derivative, sp.Integral, sp.Piecewise, sp.core.function.AppliedUndef)
+        bad = sorted((a for a in nodes if isinstance(a, kinds)), key=str)
         if bad:
             raise SystemDefinitionError(f"{where} contains `{bad[0]}`, which cannot be compiled")

@@ -611,3 +611,74 @@ def test_a_singular_mass_matrix_is_a_nonfinite_value(tmp_path):
     assert run[1] != 0 and np.isnan(run[0][-1]).all()  # x reaches 0 before t = 1
     with pytest.raises(SystemDefinitionError, match="`mass` must be 2 x 2"):
         System(name="bad", time=t, states=(x, v), parameters=(), rhs=(v, -1), mass=((1, 0, 0), (0, x, 0)))
+
+
+def _puma():
+    """examples/puma560.py's arm and the same arm built in Pinocchio from its DH table (each
+    joint about z of the frame before, the body in its DH frame, the motors as armature)."""
+    import runpy
+
+    import pinocchio as pin
+
+    example = runpy.run_path(str(Path(__file__).parents[1] / "examples" / "puma560.py"))
+    model, parent, placement = pin.Model(), 0, pin.SE3.Identity()
+    for k, (d, a, alpha, inertia, com, mass, jm, gear) in enumerate(example["TABLE"]):
+        jid = model.addJoint(parent, pin.JointModelRZ(), placement, f"j{k + 1}")
+        post = pin.SE3(_dh(a, alpha, d, 0.0))
+        model.appendBodyToJoint(jid, pin.Inertia(mass, np.asarray(com), np.diag(inertia)), post)
+        model.armature[k] = gear**2 * jm
+        parent, placement = jid, post
+    model.gravity.linear = np.array([0.0, 0.0, -9.81])
+    return example, model
+
+
+def test_the_puma_560_is_pinocchios():
+    """The six-joint PUMA 560 of examples/puma560.py (the Robotics Toolbox's parameters): its mass
+    matrix (the Lagrangian's) and its inverse dynamics (Newton-Euler) against Pinocchio's CRBA
+    and RNEA on the same DH table, at random states, to 1e-10."""
+    import pinocchio as pin
+
+    example, model = _puma()
+    arm = example["arm"]
+    data = model.createData()
+    accelerations = sp.symbols("a1:7")
+    fM = sp.lambdify(arm.q, arm.mass_matrix(), "numpy", cse=True)
+    fid = sp.lambdify((*arm.q, *arm.dq, *accelerations), arm.inverse_dynamics(accelerations), "numpy", cse=True)
+    rng = np.random.default_rng(31)
+    for _ in range(5):
+        q, v, a = rng.uniform(-2, 2, 6), rng.uniform(-2, 2, 6), rng.normal(size=6)
+        upper = pin.crba(model, data, q)
+        np.testing.assert_allclose(
+            np.array(fM(*q), float), np.triu(upper) + np.triu(upper, 1).T, rtol=1e-10, atol=1e-12
+        )
+        np.testing.assert_allclose(np.ravel(fid(*q, *v, *a)), pin.rnea(model, data, q, v, a), rtol=1e-10, atol=1e-10)
+
+
+@pytest.mark.slow
+def test_the_puma_560_kernels_are_pinocchios_forward_dynamics():
+    """The compiled kernels of examples/puma560.py (about 4 minutes to derive and compile on 2
+    cores): the accelerations they solve from M q'' = tau - c - g against Pinocchio's ABA under
+    the same PD torques, and their Jacobian against central differences, at random states."""
+    import pinocchio as pin
+
+    import robochaos
+
+    example, model = _puma()
+    data = model.createData()
+    puma = robochaos.load(str(Path(__file__).parents[1] / "examples" / "puma560.py"))
+    k = puma.kernels
+    c = k.derived(puma.parameter_vector())
+    values = dict(zip(puma.parameter_names, puma.parameter_vector()))
+    A = np.array([values[f"A{i}"] for i in range(1, 7)])
+    rng = np.random.default_rng(37)
+    for _ in range(3):
+        t, y = rng.uniform(0, 3), np.concatenate([rng.uniform(-2, 2, 6), rng.uniform(-2, 2, 6)])
+        q, v = y[:6], y[6:]
+        w = values["Omega"]
+        tau = values["Kp1"] * (A * np.sin(w * t) - q) + values["Kv1"] * (A * w * np.cos(w * t) - v)
+        f = k.rhs(t, y, c)
+        np.testing.assert_allclose(f[:6], v, rtol=0, atol=0)
+        np.testing.assert_allclose(f[6:], pin.aba(model, data, q, v, tau), rtol=1e-9, atol=1e-9)
+        h = 1e-6
+        fd = np.column_stack([(k.rhs(t, y + h * e, c) - k.rhs(t, y - h * e, c)) / (2 * h) for e in np.eye(12)])
+        np.testing.assert_allclose(k.jacobian(t, y, c), fd, rtol=1e-5, atol=1e-5)

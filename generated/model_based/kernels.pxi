@@ -1,6 +1,6 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
 # system: model_based (its description, source and metadata: system.json beside it)
-# kernel inputs sha256: 71385cbb2b8a6412a6f376d0ea4474aeb138c3cc2ab19223063f239f6a9fd9d6 (the equations alone: a default, label or start is not here)
+# kernel inputs sha256: 1aeebbdcb277cca6fcde99d513aef21120f5182a36e2cb9de007a7bc3080823f (the equations alone: a default, label or start is not here)
 # sympy 1.14.0, templates sha256: 34a34c2e128e362caa30327b70aa7ed1bf9b43251ee7274185daeef6712fa212
 #
 # Kernels over slots: t the time, y[0..N-1] the states (theta1, theta2, dtheta1, dtheta2),

@@ -1,6 +1,6 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
 # system: model_slowflow_consistent (its description, source and metadata: system.json beside it)
-# kernel inputs sha256: 662c8a75fdae93637d5aed4cf51bc33c5f49e5a5e9cf0587e1aa568452a1b201 (the equations alone: a default, label or start is not here)
+# kernel inputs sha256: 4e87d502dd73961ff3bdd8529706e05830f41bb3bf40f7a2127cbabbc863181f (the equations alone: a default, label or start is not here)
 # sympy 1.14.0, templates sha256: 34a34c2e128e362caa30327b70aa7ed1bf9b43251ee7274185daeef6712fa212
 #
 # Kernels over slots: t the time, y[0..N-1] the states (x1, y1, x2, y2),

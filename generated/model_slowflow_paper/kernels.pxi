@@ -1,6 +1,6 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
 # system: model_slowflow_paper (its description, source and metadata: system.json beside it)
-# kernel inputs sha256: 781bf6907b797ee8c125c546b07c893223ca731b17f7ff2242447d578cba2bfa (the equations alone: a default, label or start is not here)
+# kernel inputs sha256: a392765931774823cfac4a7422100df6336406312ee49ab324dafb67a3e1ca5b (the equations alone: a default, label or start is not here)
 # sympy 1.14.0, templates sha256: 34a34c2e128e362caa30327b70aa7ed1bf9b43251ee7274185daeef6712fa212
 #
 # Kernels over slots: t the time, y[0..N-1] the states (x1, y1, x2, y2),

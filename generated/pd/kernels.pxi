@@ -1,6 +1,6 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
 # system: pd (its description, source and metadata: system.json beside it)
-# kernel inputs sha256: b25426bbaf564faf0c84a8949ee5230710a69c8d553bfba7f2ac9d112f0d2481 (the equations alone: a default, label or start is not here)
+# kernel inputs sha256: 2c5f7de5f4e15c04fe2873d4b93a5139aa505551359c2a8c8fa0b8526d397177 (the equations alone: a default, label or start is not here)
 # sympy 1.14.0, templates sha256: 34a34c2e128e362caa30327b70aa7ed1bf9b43251ee7274185daeef6712fa212
 #
 # Kernels over slots: t the time, y[0..N-1] the states (theta1, theta2, dtheta1, dtheta2),

@@ -1,6 +1,6 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
 # system: pd_slowflow_consistent (its description, source and metadata: system.json beside it)
-# kernel inputs sha256: f1cb4ec7c8f4f38fb61c7e0525bb48e81f8288bc5eab25653e373daba4cbcd5b (the equations alone: a default, label or start is not here)
+# kernel inputs sha256: 836750f206f17e30855a0eb7df6eca5a4d65cb8a76c0ac748c8106a1de85272f (the equations alone: a default, label or start is not here)
 # sympy 1.14.0, templates sha256: 34a34c2e128e362caa30327b70aa7ed1bf9b43251ee7274185daeef6712fa212
 #
 # Kernels over slots: t the time, y[0..N-1] the states (x1, y1, x2, y2),

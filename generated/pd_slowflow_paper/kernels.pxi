@@ -1,6 +1,6 @@
 # GENERATED FILE - DO NOT EDIT. Rewritten by `make derive` (robochaos.derive).
 # system: pd_slowflow_paper (its description, source and metadata: system.json beside it)
-# kernel inputs sha256: 38419f45555645cd17bf2b37364a7c7f2ffb83265d0e10ac89d925e0d168c8c3 (the equations alone: a default, label or start is not here)
+# kernel inputs sha256: 431f47322a3d09d8d83447a050611f62ff1df8e83cae93a85ffa094b5632aa17 (the equations alone: a default, label or start is not here)
 # sympy 1.14.0, templates sha256: 34a34c2e128e362caa30327b70aa7ed1bf9b43251ee7274185daeef6712fa212
 #
 # Kernels over slots: t the time, y[0..N-1] the states (x1, y1, x2, y2),
