@@ -112,6 +112,23 @@ def spatial_arm(rows, gravity) -> SerialArm:
     return SerialArm(links, "standard", gravity)
 
 
+def _pinocchio(rows, gravity):
+    """The arm of DH `rows` (spatial_rows' layout) built in Pinocchio: each joint about (or along)
+    z of the frame before, the body in its own DH frame, the motor as the joint's armature."""
+    import pinocchio as pin
+
+    model, parent, placement = pin.Model(), 0, pin.SE3.Identity()
+    for k, (a, alpha, d, theta, joint, mass, com, inertia, armature) in enumerate(rows):
+        joint_model = pin.JointModelRZ() if joint == "revolute" else pin.JointModelPZ()
+        jid = model.addJoint(parent, joint_model, placement, f"j{k + 1}")
+        post = pin.SE3(_dh(a, alpha, d, theta))
+        model.appendBodyToJoint(jid, pin.Inertia(mass, np.asarray(com), inertia), post)
+        model.armature[k] = armature
+        parent, placement = jid, post
+    model.gravity.linear = np.array(gravity)
+    return model
+
+
 def test_a_spatial_arm_matches_recursive_newton_euler():
     rng = np.random.default_rng(7)
     gravity = (0.0, 0.0, -9.81)
@@ -347,16 +364,7 @@ def test_a_spatial_arm_matches_pinocchio():
     gravity = (0.0, 0.0, -9.81)
     rows = spatial_rows(rng)
     arm = spatial_arm(rows, gravity)
-    model, parent, placement = pin.Model(), 0, pin.SE3.Identity()
-    for k, (a, alpha, d, theta, joint, mass, com, inertia, armature) in enumerate(rows):
-        jid = model.addJoint(
-            parent, pin.JointModelRZ() if joint == "revolute" else pin.JointModelPZ(), placement, f"j{k}"
-        )
-        post = pin.SE3(_dh(a, alpha, d, theta))
-        model.appendBodyToJoint(jid, pin.Inertia(mass, np.asarray(com), inertia), post)
-        model.armature[k] = armature
-        parent, placement = jid, post
-    model.gravity.linear = np.array(gravity)
+    model = _pinocchio(rows, gravity)
     data = model.createData()
     M = arm.mass_matrix()
     fM = sp.lambdify(arm.q, M, "numpy")
@@ -528,16 +536,7 @@ def test_the_kernels_solve_the_mass_matrix_numerically(tmp_path):
     model = Model(write_system_dir(system, tmp_path))
     k = model._compiled
     python = preview.load(model.directory, len(model.params), model.name)
-    pinocchio, parent, placement = pin.Model(), 0, pin.SE3.Identity()
-    for j, (a, alpha, d, theta, joint, mass, com, inertia, armature) in enumerate(rows):
-        jid = pinocchio.addJoint(
-            parent, pin.JointModelRZ() if joint == "revolute" else pin.JointModelPZ(), placement, f"j{j}"
-        )
-        post = pin.SE3(_dh(a, alpha, d, theta))
-        pinocchio.appendBodyToJoint(jid, pin.Inertia(mass, np.asarray(com), inertia), post)
-        pinocchio.armature[j] = armature
-        parent, placement = jid, post
-    pinocchio.gravity.linear = np.array(gravity)
+    pinocchio = _pinocchio(rows, gravity)
     data = pinocchio.createData()
     p = model.parameter_vector()
     c = k.derived(p)
@@ -618,18 +617,10 @@ def _puma():
     joint about z of the frame before, the body in its DH frame, the motors as armature)."""
     import runpy
 
-    import pinocchio as pin
-
     example = runpy.run_path(str(Path(__file__).parents[1] / "examples" / "puma560.py"))
-    model, parent, placement = pin.Model(), 0, pin.SE3.Identity()
-    for k, (d, a, alpha, inertia, com, mass, jm, gear) in enumerate(example["TABLE"]):
-        jid = model.addJoint(parent, pin.JointModelRZ(), placement, f"j{k + 1}")
-        post = pin.SE3(_dh(a, alpha, d, 0.0))
-        model.appendBodyToJoint(jid, pin.Inertia(mass, np.asarray(com), np.diag(inertia)), post)
-        model.armature[k] = gear**2 * jm
-        parent, placement = jid, post
-    model.gravity.linear = np.array([0.0, 0.0, -9.81])
-    return example, model
+    rows = [(a, alpha, d, 0.0, "revolute", mass, com, np.diag(inertia), gear**2 * jm)
+            for d, a, alpha, inertia, com, mass, jm, gear in example["TABLE"]]  # fmt: skip
+    return example, _pinocchio(rows, (0.0, 0.0, -9.81))
 
 
 def test_the_puma_560_is_pinocchios():
