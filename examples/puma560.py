@@ -6,8 +6,13 @@ their gears (N^2 J_m on each joint), under gravity and independent-joint PD cont
 sinusoid on every joint. Joint friction is left out: the Toolbox's is per joint and measured at
 the motor, and arm_system's Friction is one law for all joints.
 
+At the defaults (Kp 100, Kv 5, Omega 4 rad/s) it tracks on a stable period-1 orbit; at Omega 6
+with Kv 1 it is chaotic (the map below: 27 of its 36 points chaotic over t 20 to 120, 83 s on 2
+cores once compiled).
+
     robochaos lyap --system examples/puma560.py --t-end 100 --transient 20
-    robochaos map --system examples/puma560.py --axis Kv2=1:10:4 --axis Kv3=1:10:4 --t-end 100 --transient 20
+    robochaos map --system examples/puma560.py --axis Kv2=0.5:5:6 --axis Kv3=0.5:5:6 --param Omega=6 \
+        --param Kv1=1 --param Kv4=1 --param Kv5=1 --param Kv6=1 --t-end 120 --transient 20 --plot puma.png
 """
 
 import math
