@@ -259,8 +259,8 @@ class System:
 
     @staticmethod
     def _check_symbols(expr, allowed, where):
-        nodes = _distinct_nodes(expr)
-        unknown = sorted(str(s) for s in nodes if isinstance(s, sp.Symbol) and s not in set(allowed))
+        nodes, allowed = _distinct_nodes(expr), set(allowed)
+        unknown = sorted(str(s) for s in nodes if isinstance(s, sp.Symbol) and s not in allowed)
         if unknown:
             raise SystemDefinitionError(
                 f"{where} uses {', '.join(unknown)}, which is not a state, the time, a parameter "

@@ -69,6 +69,7 @@ from .api import (
     output_folder,
     plot,
     poincare_section,
+    preview,
     register_method,
     result_dataset,
     run_sweep,
@@ -77,7 +78,6 @@ from .api import (
     thread_count,
     trajectory,
 )
-from .base.preview import preview
 from .base.provenance import __version__
 
 _SYMBOLIC = {

@@ -20,6 +20,7 @@ import numpy as np
 from .base.errors import RobochaosError
 from .base.paths import output_file
 from .base.paths import output_folder as _output_folder
+from .base.preview import preview
 from .base.provenance import __version__
 from .runtime import keys, methods, registry
 from .runtime.attractor_sweep import AttractorSweep
@@ -1106,6 +1107,7 @@ def run_sweep(
 
 __all__ = [
     "available_cores",
+    "preview",
     "METHOD_ALIASES",
     "CLASSES",
     "ContinuationSettings",

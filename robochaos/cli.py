@@ -1411,9 +1411,9 @@ def main(argv=None) -> int:
         args.argv = argv
         if not args.preview:
             return args.func(args)
-        from .base.preview import preview
+        from . import api
 
-        with preview():
+        with api.preview():
             print("robochaos: preview: plain-Python kernels, nothing compiled (slower)", file=sys.stderr)
             return args.func(args)
     except KeyboardInterrupt as exc:  # Ctrl-C or SIGTERM

@@ -1,7 +1,8 @@
-# The dense solve the generated kernels of a system with a mass matrix call (System.mass:
-# M(t, y) y' = f(t, y), derive/codegen.py): Gaussian elimination with partial pivoting on the
-# rows M does not leave as the identity, factored once per evaluation and applied to several
-# right-hand sides (the accelerations, then the variational equations' columns). Hand-written, so
+# The dense solve: Gaussian elimination with partial pivoting, factored once and applied to
+# several right-hand sides. The generated kernels of a system with a mass matrix call it
+# (System.mass: M(t, y) y' = f(t, y), derive/codegen.py) on the rows M does not leave as the
+# identity (the accelerations, then the variational equations' columns); the engine's Newton
+# steps (linalg.pxi's _lu_solve) on N x N. Hand-written, so
 # it lives in the runtime; the build includes it before the kernels. runtime/preview/ has its
 # twin, the same operations in the same order.
 
@@ -42,7 +43,8 @@ cdef int _mass_factor(double *A, int n, int *piv) noexcept nogil:
 
 
 cdef void _mass_apply(const double *A, int n, const int *piv, double *B, int m) noexcept nogil:
-    """Solve with the factors of _mass_factor for the m columns of the row-major n x m B, in place."""
+    """Solve with the factors of _mass_factor for the m columns of the row-major n x m B, in place:
+    every row swap first (L's multipliers were swapped with their rows), then L and U."""
     cdef int i, j, k, c
     cdef double tmp
     for c in range(m):
@@ -51,6 +53,7 @@ cdef void _mass_apply(const double *A, int n, const int *piv, double *B, int m) 
                 tmp = B[k * m + c]
                 B[k * m + c] = B[piv[k] * m + c]
                 B[piv[k] * m + c] = tmp
+        for k in range(n):
             for i in range(k + 1, n):
                 B[i * m + c] -= A[i * n + k] * B[k * m + c]
         for i in range(n - 1, -1, -1):

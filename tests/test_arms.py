@@ -673,3 +673,36 @@ def test_the_puma_560_kernels_are_pinocchios_forward_dynamics():
         h = 1e-6
         fd = np.column_stack([(k.rhs(t, y + h * e, c) - k.rhs(t, y - h * e, c)) / (2 * h) for e in np.eye(12)])
         np.testing.assert_allclose(k.jacobian(t, y, c), fd, rtol=1e-5, atol=1e-5)
+
+
+def test_the_mass_solve_pivots(tmp_path, rng):
+    """A mass matrix whose elimination swaps rows at every step (a tiny leading pivot, the largest
+    entries below the diagonal): the kernels' y' against numpy's solve of M y' = f, their Jacobian
+    against central differences, the preview's the same bits; the engine's Newton uses the same
+    solver (runtime/solve.pxi)."""
+    from conftest import write_system_dir
+
+    from robochaos.derive.system import System
+    from robochaos.runtime import preview
+    from robochaos.runtime.model import Model
+
+    t, x, y, z = sp.symbols("t x y z", real=True)
+    M = sp.Matrix([[1e-3, 1, 0], [1, 0.5, 2], [3, 1, 1 + x**2]])
+    f = (sp.sin(y), x * z, y + z**2 + sp.cos(t))
+    model = Model(write_system_dir(System(name="pivots", time=t, states=(x, y, z), parameters=(), rhs=f, mass=M),
+                                   tmp_path))  # fmt: skip
+    k = model._compiled
+    python = preview.load(model.directory, 0, model.name)
+    c = k.derived([])
+    fM = sp.lambdify((x,), M, "numpy")
+    ff = sp.lambdify((t, x, y, z), f, "numpy")
+    for _ in range(5):
+        s, state = rng.uniform(0, 3), rng.normal(size=3)
+        np.testing.assert_allclose(
+            k.rhs(s, state, c), np.linalg.solve(np.array(fM(state[0]), float), ff(s, *state)), rtol=1e-12, atol=1e-12
+        )
+        h = 1e-6
+        fd = np.column_stack([(k.rhs(s, state + h * e, c) - k.rhs(s, state - h * e, c)) / (2 * h) for e in np.eye(3)])
+        np.testing.assert_allclose(k.jacobian(s, state, c), fd, rtol=1e-6, atol=1e-6)
+        for name in ("rhs", "jacobian"):
+            np.testing.assert_array_equal(getattr(python, name)(s, state, c), getattr(k, name)(s, state, c))

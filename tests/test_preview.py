@@ -169,7 +169,8 @@ def test_a_new_system_runs_without_a_compiler(tmp_path, monkeypatch, capsys):
 
     with xr.open_dataset(out) as ds:
         assert json.loads(ds.attrs["versions"])["engine"] == "preview"
-        assert np.isfinite(ds["y"].values).all() if "y" in ds else True
+        states = [ds[name].values for name in ("x", "v")]
+        assert all(np.isfinite(values).all() and values.size > 100 for values in states)
 
 
 FAULTS = """

@@ -2,35 +2,12 @@
 # magnitude) and damped Newton on f(y) = 0 for the fixed points of autonomous systems.
 
 cdef int _lu_solve(double *A, double *b) noexcept nogil:
-    """Solve A x = b (N x N, row-major) by Gaussian elimination with partial pivoting; x into b."""
-    cdef int i, j, k, p
-    cdef double big, tmp, f
-    for k in range(N):
-        p = k
-        big = fabs(A[k * N + k])
-        for i in range(k + 1, N):
-            if fabs(A[i * N + k]) > big:
-                big = fabs(A[i * N + k])
-                p = i
-        if not (big > 0.0 and isfinite(big)):
-            return 1
-        if p != k:
-            for j in range(N):
-                tmp = A[k * N + j]
-                A[k * N + j] = A[p * N + j]
-                A[p * N + j] = tmp
-            tmp = b[k]
-            b[k] = b[p]
-            b[p] = tmp
-        for i in range(k + 1, N):
-            f = A[i * N + k] / A[k * N + k]
-            for j in range(k, N):
-                A[i * N + j] -= f * A[k * N + j]
-            b[i] -= f * b[k]
-    for i in range(N - 1, -1, -1):
-        for j in range(i + 1, N):
-            b[i] -= A[i * N + j] * b[j]
-        b[i] /= A[i * N + i]
+    """Solve A x = b (N x N, row-major) by Gaussian elimination with partial pivoting
+    (runtime/solve.pxi's factor and solve); x into b, 1 where a pivot is zero or not finite."""
+    cdef int piv[N]
+    if _mass_factor(A, N, piv):
+        return 1
+    _mass_apply(A, N, piv, b, 1)
     return 0
 
 

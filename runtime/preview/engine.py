@@ -50,31 +50,13 @@ def _scale(x) -> float:
 
 
 def _solve(A, b):
-    """A x = b by Gaussian elimination with partial pivoting, as linalg.pxi's _lu_solve (the
-    same operations in the same order, so the same bits as LAPACK would not give); None where a
-    pivot is zero or not finite."""
-    A, b = A.tolist(), b.tolist()
-    n = len(b)
-    for k in range(n):
-        p, big = k, abs(A[k][k])
-        for i in range(k + 1, n):
-            if abs(A[i][k]) > big:
-                p, big = i, abs(A[i][k])
-        if not (big > 0.0 and math.isfinite(big)):
-            return None
-        if p != k:
-            A[k], A[p] = A[p], A[k]
-            b[k], b[p] = b[p], b[k]
-        for i in range(k + 1, n):
-            f = A[i][k] / A[k][k]
-            for j in range(k, n):
-                A[i][j] -= f * A[k][j]
-            b[i] -= f * b[k]
-    for i in range(n - 1, -1, -1):
-        for j in range(i + 1, n):
-            b[i] -= A[i][j] * b[j]
-        b[i] /= A[i][i]
-    return np.array(b)
+    """A x = b as linalg.pxi's _lu_solve (solve.py's factor and solve, the engine's operations in
+    its order); None where a pivot is zero or not finite."""
+    n, A, x, piv = len(b), A.ravel().tolist(), b.tolist(), [0] * len(b)
+    if mass_factor(A, n, piv):
+        return None
+    mass_apply(A, n, piv, x, 1)
+    return np.array(x)
 
 
 class Engine:

@@ -32,11 +32,13 @@ def mass_factor(A: list, n: int, piv: list) -> int:
 
 
 def mass_apply(A: list, n: int, piv: list, B: list, m: int) -> None:
-    """Solve with mass_factor's factors for the m columns of the row-major n x m list B, in place."""
+    """Solve with mass_factor's factors for the m columns of the row-major n x m list B, in place:
+    every row swap first (L's multipliers were swapped with their rows), then L and U."""
     for c in range(m):
         for k in range(n):
             if piv[k] != k:
                 B[k * m + c], B[piv[k] * m + c] = B[piv[k] * m + c], B[k * m + c]
+        for k in range(n):
             for i in range(k + 1, n):
                 B[i * m + c] -= A[i * n + k] * B[k * m + c]
         for i in range(n - 1, -1, -1):
