@@ -244,6 +244,42 @@ def test_a_neimark_sacker_curve_and_its_strong_resonances_are_the_closed_form():
     assert abs(found["resonance_1_4"] - 0.25) < 1e-7 and abs(found["resonance_1_3"] - 1 / 3) < 1e-7
 
 
+def test_the_henon_map_s_curves_and_strong_resonances_are_where_henon_s_closed_forms_put_them():
+    """henon.py (a map as a sampled system): Henon (1976) gives the fixed point's fold at
+    a = -(1 - b)^2 / 4 and its flip at a = 3 (1 - b)^2 / 4; the determinant is -b, so the
+    Neimark-Sacker curve is b = -1, with trace 2 kappa = 2 - 2 sqrt(1 + a): the 1:1 resonance at
+    (a, b) = (-1, -1) (on the fold curve too), 1:4 at (0, -1), 1:3 at (5/4, -1) and 1:2 at (3, -1)
+    (on the flip curve too). A two-state Neimark-Sacker curve used to stop with an error where its
+    pair met on the real axis."""
+    model = robochaos.load(str(SYSTEMS / "henon.py"))
+    start = [0.5, -0.25]
+    flip = lambda b: 3 * (1 - b) ** 2 / 4  # noqa: E731
+    fold = lambda b: -((1 - b) ** 2) / 4  # noqa: E731
+    up = robochaos.continuation(model, "a", (0.2, 2.0), {"b": -0.5}, start=start, switch=False)
+    down = robochaos.continuation(model, "a", (0.2, -0.6), {"b": -0.5}, start=start, switch=False, max_points=60)
+    assert [(e.kind, round(e.value, 9)) for e in up[0].events] == [("period_doubling", round(flip(-0.5), 9))]
+    assert [(e.kind, round(e.value, 9)) for e in down[0].events] == [("fold", round(fold(-0.5), 9))]
+    meets = {}
+    for branches, law in ((up, flip), (down, fold)):
+        (curve,) = robochaos.bifurcation_curves(model, branches, "b", (-1.3, -0.2))
+        assert curve.status == "ok" and min(curve.values) <= -1.3 and max(curve.values) >= -0.2
+        assert max(abs(a - law(b)) for b, a in zip(curve.values, curve.free_values)) < 1e-9
+        meets.update({e["kind"]: (e["a"], e["b"]) for e in curve.events})
+    assert set(meets) == {"resonance_1_1", "resonance_1_2"}, meets
+    assert np.allclose(meets["resonance_1_1"], (-1, -1), atol=1e-6) and np.allclose(
+        meets["resonance_1_2"], (3, -1), atol=1e-6
+    )
+    across = robochaos.continuation(model, "b", (-0.5, -1.2), {"a": 1.0}, start=start, switch=False)
+    (event,) = across[0].events
+    assert event.kind == "neimark_sacker" and abs(event.value + 1) < 1e-7
+    (curve,) = robochaos.bifurcation_curves(model, across, "a", (-1.5, 3.2), max_points=120)
+    assert np.max(np.abs(np.asarray(curve.free_values) + 1)) < 1e-9
+    found = {e["kind"]: e["a"] for e in curve.events}
+    want = {"resonance_1_1": -1.0, "resonance_1_4": 0.0, "resonance_1_3": 1.25, "resonance_1_2": 3.0}
+    assert set(found) == set(want), curve.events
+    assert all(abs(found[k] - v) < 3e-6 for k, v in want.items()), found  # located to 1e-6 in kappa
+
+
 def test_a_closed_neimark_sacker_curve_through_two_events_is_followed_once(mb):
     """Computed torque at (Kp, Kv) = (46, 1): the orbit's Neimark-Sacker points at e = -0.7879 and
     -0.7974 lie on one curve in (Kv, e), a loop that turns at Kv = 1.12; it is followed once; at its
