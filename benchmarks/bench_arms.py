@@ -8,8 +8,8 @@
   1.2x).
 - The PUMA 560 (examples/puma560.py, 12 states) against that 2R arm, a spectrum over the same
   window in seconds, 100 to 1100 (issue 30 asks within 20x).
-The first compile of each is not timed (the PUMA's: about 11 s of derivation and 19 s of compile
-on 2 cores); each spectrum is the best of five."""
+The first compile of each is not timed (the PUMA's: about 8 s of derivation and 22-34 s of
+compile at -O3, its kernels being large, on 2 cores); each spectrum is the best of five."""
 
 from __future__ import annotations
 

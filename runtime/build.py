@@ -42,14 +42,19 @@ HELPERS = (Path(__file__).with_name("roots.pxi"), Path(__file__).with_name("solv
 KERNELS = "kernels.pxi"
 PRELUDE = "prelude.pxi"  # the engine's ST_* codes (runtime/status.py) and MAX_ROOT_DEGREE, for each build
 
-# -O1: measured on this engine, -O3 compiles in twice the time (13 s a module against 7 s, Cython
-# included) for no speed (the PD Lyapunov spectrum 0.099 s against 0.100 s, the 51 x 21 full map
+# -O1: measured on this engine with the built-in systems' kernels, -O3 compiles in twice the time
+# (13 s a module against 7 s, Cython included) for no speed (the PD Lyapunov spectrum 0.099 s against 0.100 s, the 51 x 21 full map
 # 2.42 s against 2.13 s, the Floquet map 0.44 s against 0.40 s), with the same bits.
 # -ffp-contract=off: no fused multiply-add, so no optimisation level and no -march changes a
 # number (tests/test_build.py compares -O0, the default and -O3 bit for bit). Without -ffast-math:
 # fast-math would drop the isfinite() checks that report divergence. -fno-math-errno only lets gcc
 # inline sqrt; it changes no result.
 CFLAGS = ("-O1", "-ffp-contract=off", "-fno-math-errno", "-Wno-unused-function")
+# -O3 where the kernels are large (an arm of several joints: the PUMA 560's are 0.3 MB of source),
+# whose variational kernel is most of a run's time: there -O3 pays (measured at f4b4f62, 2 cores:
+# the PUMA's 12-exponent spectrum 2.47 s against 3.03 s at -O1, its compile 34 s against 19 s).
+LARGE_KERNELS = 100_000  # characters of kernels.pxi
+LARGE_CFLAGS = ("-O3", *CFLAGS[1:])
 # MSVC (Windows): /O2, its usual optimisation; /fp:precise keeps the IEEE order of operations and
 # contracts nothing into fused multiply-adds (that is /fp:contract, not asked for); C4505 is the
 # unused-function warning Cython's output raises.
@@ -97,9 +102,12 @@ def family() -> str:
     return "clang" if "clang" in _compiler_version().lower() else "gcc"
 
 
-def cflags() -> tuple[str, ...]:
-    """The compile flags of the compiler's family (the same numbers bit for bit on each, above)."""
-    return MSVC_FLAGS if family() == "msvc" else CFLAGS
+def cflags(kernels_size: int = 0) -> tuple[str, ...]:
+    """The compile flags of the compiler's family for kernels of `kernels_size` characters (the
+    same numbers bit for bit with each, above)."""
+    if family() == "msvc":
+        return MSVC_FLAGS
+    return LARGE_CFLAGS if kernels_size >= LARGE_KERNELS else CFLAGS
 
 
 def _compiler() -> list[str]:
@@ -149,15 +157,16 @@ def _version_of(compiler: tuple) -> str:
     return lines[0] if lines else ""
 
 
-def commands(name: str, suffix: str) -> list[tuple[str, list[str]]]:
-    """The compile and link steps of module `name` (its C source `name.c`), for the family."""
+def commands(name: str, suffix: str, kernels_size: int = 0) -> list[tuple[str, list[str]]]:
+    """The compile and link steps of module `name` (its C source `name.c`, from kernels of
+    `kernels_size` characters), for the family."""
     include = sysconfig.get_paths()["include"]
     if family() == "msvc":
         libs = Path(sys.base_exec_prefix) / "libs"  # python3X.lib, which pyconfig.h asks for
         return [
             (
                 "compiling",
-                [*_compiler(), "/c", *cflags(), *_extra_flags(), f"/I{include}", f"{name}.c", f"/Fo{name}.obj"],
+                [*_compiler(), "/c", *cflags(kernels_size), *_extra_flags(), f"/I{include}", f"{name}.c", f"/Fo{name}.obj"],
             ),
             (
                 "linking",
@@ -175,7 +184,7 @@ def commands(name: str, suffix: str) -> list[tuple[str, list[str]]]:
     return [
         (
             "compiling",
-            [*_compiler(), *_pic(), *cflags(), *_extra_flags(), f"-I{include}", "-c", f"{name}.c", "-o", f"{name}.o"],
+            [*_compiler(), *_pic(), *cflags(kernels_size), *_extra_flags(), f"-I{include}", "-c", f"{name}.c", "-o", f"{name}.o"],
         ),
         ("linking", [*_linker(), f"{name}.o", "-o", name + suffix, "-lm"]),
     ]
@@ -217,7 +226,7 @@ def build_key(kernels_text: str, parts=None) -> str:
         *(p.read_text() for p in HELPERS),
         engine_source(parts),
         DIRECTIVES,
-        " ".join(cflags()),
+        " ".join(cflags(len(kernels_text))),
         " ".join(_extra_flags()),
         " ".join(_compiler()),
         " ".join(_pic()),
@@ -289,7 +298,7 @@ def _compile(system_dir: Path, kernels_text: str, parts: list[Path], name: str, 
     includes = (PRELUDE, *(p.name for p in HELPERS), KERNELS, *(p.name for p in parts))
     (folder / f"{name}.pyx").write_text(DIRECTIVES + "\n" + "".join(f'include "{f}"\n' for f in includes))
     _run("cythonizing", [sys.executable, "-m", "cython", "-3", f"{name}.pyx", "-o", f"{name}.c"], folder)
-    for step, command in commands(name, suffix):
+    for step, command in commands(name, suffix, len(kernels_text)):
         _run(step, command, folder)
     built = folder / (name + suffix)
     digest = folder / "digest"

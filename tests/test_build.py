@@ -136,7 +136,10 @@ def test_the_flags_and_commands_follow_the_compiler_python_reports(monkeypatch, 
 
 
 def test_this_machines_compiler_is_gcc_with_the_default_flags():
+    """-O1, and -O3 for large kernels (runtime/build.py: LARGE_KERNELS)."""
     assert build.family() == "gcc" and build.cflags() == build.CFLAGS
+    assert build.cflags(build.LARGE_KERNELS - 1) == build.CFLAGS and build.cflags(build.LARGE_KERNELS)[0] == "-O3"
+    assert "-O3" in build.commands("rc_x", ".so", build.LARGE_KERNELS)[0][1]
 
 
 @pytest.mark.slow
