@@ -166,7 +166,15 @@ def commands(name: str, suffix: str, kernels_size: int = 0) -> list[tuple[str, l
         return [
             (
                 "compiling",
-                [*_compiler(), "/c", *cflags(kernels_size), *_extra_flags(), f"/I{include}", f"{name}.c", f"/Fo{name}.obj"],
+                [
+                    *_compiler(),
+                    "/c",
+                    *cflags(kernels_size),
+                    *_extra_flags(),
+                    f"/I{include}",
+                    f"{name}.c",
+                    f"/Fo{name}.obj",
+                ],
             ),
             (
                 "linking",
@@ -184,7 +192,17 @@ def commands(name: str, suffix: str, kernels_size: int = 0) -> list[tuple[str, l
     return [
         (
             "compiling",
-            [*_compiler(), *_pic(), *cflags(kernels_size), *_extra_flags(), f"-I{include}", "-c", f"{name}.c", "-o", f"{name}.o"],
+            [
+                *_compiler(),
+                *_pic(),
+                *cflags(kernels_size),
+                *_extra_flags(),
+                f"-I{include}",
+                "-c",
+                f"{name}.c",
+                "-o",
+                f"{name}.o",
+            ],
         ),
         ("linking", [*_linker(), f"{name}.o", "-o", name + suffix, "-lm"]),
     ]
