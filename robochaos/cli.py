@@ -461,6 +461,10 @@ def format_orbit(o) -> str:
     lines = [f"system {o.system}: {what}{shots}, status {o.status} ({o.message})"]
     if o.status not in ("no_period", "invalid_multiple"):
         lines.append(f"  residual {o.residual:.3g} after {o.iterations} Newton iterations; period {o.period:.6g}")
+    if o.start_return == o.start_return:
+        lines.append(
+            f"  Newton's start: the run's closest return after {o.period_multiple} periods, {o.start_return:.3g} (relative)"
+        )
     if not o.ok:
         return "\n".join(lines)
     lines.append(f"  state at t0 = {o.t0:g}: " + ", ".join(f"{lab} {v:.8g}" for lab, v in zip(o.state_labels, o.state)))

@@ -40,7 +40,7 @@ from .orbit import PeriodicOrbit, limits, sorted_eigvals, stability, state_scale
 # first state (a cycle reached after the transient comes back within a small part of its size).
 RETURN_SPREAD = 0.2
 SAMPLES = 20_000  # the first-guess run's samples over max_period
-MAX_STEP = 1.0  # a Newton step longer than this times max(1, |x|) is cut back to it
+MAX_STEP = 1.0  # a Newton step longer than this times max(1, max|x_j|) (every segment's) is cut back to it
 
 
 def first_guess(model: Model, c, x, s: dict):
@@ -111,7 +111,7 @@ def shoot(model: Model, c, X, t0: float, T: float, free: bool, s: dict):
             dz = np.linalg.solve(J, -res)
         except np.linalg.LinAlgError:
             return X, T, Phis, r, it, st.OK, t_stop, steps
-        dz *= min(1.0, MAX_STEP * state_scale(X[0]) / max(float(np.max(np.abs(dz))), 1e-300))
+        dz *= min(1.0, MAX_STEP * state_scale(X) / max(float(np.max(np.abs(dz))), 1e-300))
         X, T, it = X + dz[: m * n].reshape(m, n), T + (dz[-1] if free else 0.0), it + 1
         if not T > 0:
             return X, T, Phis, r, it, st.OK, t_stop, steps

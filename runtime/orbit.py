@@ -16,7 +16,7 @@ from __future__ import annotations
 import functools
 import json
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import ClassVar
 
 import numpy as np
@@ -55,6 +55,12 @@ class OrbitSettings(Settings):
     segments: int = setting(
         1, "shooting segments: more than 1 is multiple shooting, for strongly unstable or stiff orbits", ge=1
     )
+    return_periods: int = setting(
+        0,
+        "forcing periods searched after the transient for the state that comes back closest after k periods, "
+        "Newton's start (an unstable orbit in a chaotic set); 0: the transient's end",
+        ge=0,
+    )
     transient_time: float = setting(
         100.0, "an autonomous system's time integrated before its cycle is sought", unit="the model's time", ge=0
     )
@@ -66,6 +72,9 @@ class OrbitSettings(Settings):
 ORBIT_DEFAULTS = OrbitSettings.defaults()
 STATUSES = st.of(st.ORBIT)  # runtime/status.py
 VERDICTS = ("stable", "unstable", "boundary")
+# a close return of period k is passed over where the run came back within this factor of it after
+# a divisor of k (the orbit near it has that shorter period)
+RETURN_PRIME = 10.0
 SYMMETRY_TOL = 1e-7  # |S x(t0 + kT/2) - x(t0)| / max(1, |x|) below it: a symmetric orbit
 
 
@@ -100,6 +109,7 @@ class PeriodicOrbit:
     state_labels: tuple = ()
     nsteps: int = 0
     segments: int = 1  # multiple shooting's segments (runtime/cycles.py); 1: single shooting
+    start_return: float = math.nan  # the close return Newton started from (return_periods), relative
     trivial: int | None = None  # an autonomous cycle's trivial multiplier (its index), out of the verdict
 
     @property
@@ -198,6 +208,7 @@ class PeriodicOrbit:
             "half_multipliers": cx(self.half_multipliers),
             "harmonics": self.harmonics.tolist(),
             "amplitude": self.amplitude.tolist(),
+            "start_return": None if math.isnan(self.start_return) else self.start_return,
             "nsteps": self.nsteps,
             "segments": self.segments,
             "trivial": self.trivial,
@@ -306,6 +317,24 @@ class Shooter:
         )
         self.nsteps += nsteps
         return Y, code, t_stop
+
+    def closest_return(self, x, periods: int):
+        """(x_j, its return distance, status code, t_stop): of the states x_j at t0 + jT, j < periods,
+        on the run from x, the one whose distance max|x_(j+k) - x_j| / max(1, max|x_j|) is the least
+        (Lathrop and Kostelich's close returns, Phys. Rev. A 40, 4028, 1989), passing over those
+        that come back as close after a divisor of k (a period-k search near an orbit of a shorter
+        period, unless no other is left). At the transient's accuracy: a start for Newton."""
+        k = self.k
+        Y, code, t_stop = self.states(x, self.t0 + self.T * np.arange(periods + k), transient=True)
+        if code != st.OK:
+            return x, math.nan, code, t_stop
+        scale = np.maximum(1.0, np.max(np.abs(Y[:periods]), axis=1))
+        gap = lambda d: np.max(np.abs(Y[d : periods + d] - Y[:periods]), axis=1) / scale  # noqa: E731
+        d_k = gap(k)
+        shorter = [gap(d) for d in range(1, k) if k % d == 0]
+        own = np.all([g > RETURN_PRIME * d_k for g in shorter], axis=0) if shorter else np.ones(periods, bool)
+        j = int(np.argmin(np.where(own, d_k, np.inf))) if own.any() else int(np.argmin(d_k))
+        return Y[j], float(d_k[j]), code, t_stop
 
     def settle(self, x):
         """The state after transient_periods forcing periods from x (at a time congruent to t0)."""
@@ -470,18 +499,21 @@ def periodic_orbit(
     check_declarations(model, c)
     x0 = model.start(start, c)
     x, code, t_stop = sh.settle(x0)
+    gap = math.nan
+    if code == st.OK and s["return_periods"]:
+        x, gap, code, t_stop = sh.closest_return(x, int(s["return_periods"]))
     if code != st.OK:
         name, msg = st.describe(code, t_stop)
         return PeriodicOrbit(
             **base, status="integration_failed", message=f"the transient: {msg} ({name})", nsteps=sh.nsteps
         )
     if s["segments"] > 1:
-        return cycles.converge(model, c, base, x, t0, period_multiple * sh.T, False, s)
-    if symmetric and halves(sh):
-        orb = refine(sh, x, base, half=True)
-        if orb.ok:
-            return orb
-    return refine(sh, x, base)
+        orb = cycles.converge(model, c, base, x, t0, period_multiple * sh.T, False, s)
+    elif symmetric and halves(sh) and (half := refine(sh, x, base, half=True)).ok:
+        orb = half
+    else:
+        orb = refine(sh, x, base)
+    return replace(orb, start_return=gap)
 
 
 def orbit_base(model: Model, p, period_multiple: int) -> dict:

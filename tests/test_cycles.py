@@ -77,6 +77,53 @@ def test_multiple_shooting_finds_single_shooting_s_orbit(user_model, case):
     np.testing.assert_allclose(four.multipliers, one.multipliers, atol=1e-8)
 
 
+def test_multiple_shooting_holds_a_strongly_unstable_orbit_that_single_shooting_cannot(user_model):
+    """saddle.py, x'' = lam^2 x + cos t: its orbit x = -cos t / (1 + lam^2) has the multiplier
+    exp(2 pi lam), 3.6e9 at lam = 3.5, so one shot's flow error (rtol 1e-10 of the state, times the
+    multiplier) keeps its residual above the tolerance; four or sixteen segments of the period reach
+    the orbit and that multiplier (the stable one, 2.8e-10, is lost in the product's rounding). At
+    lam = 1 sixteen segments converge too: the Newton step's cut was scaled by the first segment's
+    state alone, not the largest, and stalled."""
+    model = user_model("saddle")
+    for lam, counts in ((3.5, (4, 16)), (1.0, (16,))):
+        orbit = np.array([-1 / (1 + lam**2), 0.0])
+        start = list(orbit + [1e-3, 0.0])
+        if lam == 3.5:
+            single = robochaos.orbit(model, {"lam": lam}, start, transient_periods=0)
+            assert single.status == "not_converged", single
+        for m in counts:
+            o = robochaos.orbit(model, {"lam": lam}, start, transient_periods=0, segments=m)
+            assert o.ok and o.verdict == "unstable", (lam, m, o.message)
+            np.testing.assert_allclose(o.state, orbit, atol=1e-9)
+            assert abs(o.multipliers[0]) == pytest.approx(math.exp(2 * math.pi * lam), rel=1e-7)
+
+
+def test_a_close_return_of_the_chaotic_relaxation_van_der_pol_starts_its_unstable_period_5_orbit(user_model):
+    """The relaxation Van der Pol oscillator at mu = 8.53, F = 1.2, Omega = 2 pi / 10 (chaotic:
+    Parlitz and Lauterborn, Phys. Rev. A 36, 1428, 1987): from the transient's end Newton finds
+    no period-5 orbit; from the state of a 2000-period run that comes back closest after five periods
+    (return_periods) it finds an unstable one. Checked with scipy's LSODA: the orbit's state comes
+    back after five periods, and its largest multiplier is the flow map's by central differences."""
+    from scipy.integrate import solve_ivp
+
+    model = user_model("vanderpol")
+    mu, F, w = 8.53, 1.2, 2 * math.pi / 10
+    params = {"mu": mu, "F": F, "Omega": w}
+    assert robochaos.orbit(model, params, period_multiple=5).status == "not_converged"
+    o = robochaos.orbit(model, params, period_multiple=5, return_periods=2000)
+    assert o.ok and o.verdict == "unstable" and o.start_return < 1e-3, o
+    T = 5 * 2 * math.pi / w
+
+    def flow(x):
+        rhs = lambda t, y: [y[1], mu * (1 - y[0] ** 2) * y[1] - y[0] + F * math.cos(w * t)]  # noqa: E731
+        return solve_ivp(rhs, (0, T), x, method="LSODA", rtol=1e-12, atol=1e-12).y[:, -1]
+
+    assert np.max(np.abs(flow(o.state) - o.state)) < 1e-5
+    h = 1e-6
+    D = np.column_stack([(flow(o.state + h * e) - flow(o.state - h * e)) / (2 * h) for e in np.eye(2)])
+    assert np.max(np.abs(np.linalg.eigvals(D))) == pytest.approx(abs(o.multipliers[0]), rel=1e-4)
+
+
 def test_a_start_that_settles_at_an_equilibrium_has_no_cycle(user_model):
     """Below the Hopf point (b = 1.5) the Brusselator's fixed point is stable: the state comes to
     rest, never back across its hyperplane, and the answer says so (no_return), not an orbit."""
