@@ -486,16 +486,23 @@ def _mass_dynamics(system: System, printers, avoid, stage) -> dict:
     def declared(arrays):
         return [[p.array(name, size, kind) for name, size, kind in arrays] for p in printers]
 
-    solved = [f"_mass_factor(_m, {nr}, _piv)", f"_mass_apply(_m, {nr}, _piv, _b, 1)"]
+    symmetric = Mrr == Mrr.T  # a mechanical system's inertia: factored as L D L^T, unrolled
+
+    def solved(p, fast: bool):
+        """The factorisation and the accelerations' solve (the unrolled L D L^T where `fast`)."""
+        if not (fast and symmetric):
+            return [f"_mass_factor(_m, {nr}, _piv)", f"_mass_apply(_m, {nr}, _piv, _b, 1)"]
+        return [*_ldl_factor(nr, p.declare), *_ldl_solve(nr, "_b", 1)]
+
     first = _cse_block(
         printers,
         [f[i] for i in E] + list(h) + list(Mrr),
         [f"dy[{i}]" for i in E] + [f"_b[{r}]" for r in range(nr)] + [f"_m[{k}]" for k in range(nr * nr)],
         avoid,
     )
-    accelerations = [*solved, *(f"dy[{i}] = _b[{r}]" for r, i in enumerate(R))]
+    copied = [f"dy[{i}] = _b[{r}]" for r, i in enumerate(R)]
     base = [("_m", nr * nr, "double"), ("_b", nr, "double"), ("_piv", nr, "int")]
-    rhs = [Block((*d, *b.lines, *accelerations)) for d, b in zip(declared(base), first)]
+    rhs = [Block((*d, *b.lines, *solved(p, True), *copied)) for d, b, p in zip(declared(base), first, printers)]
     stage("right-hand side (mass matrix: solved in the kernels)")
 
     # the Jacobian and the variational equations: f_E, h, M_RR and M_RR a (a the solved
@@ -510,13 +517,13 @@ def _mass_dynamics(system: System, printers, avoid, stage) -> dict:
         if e.free_symbols & (set(acc) | later):
             later.add(s)
 
-    def lines(p, outputs):
-        """The statements that precede the solve, M's block and h, the solve, the statements
-        after it, then the `outputs` ((name, expression, declared) triples)."""
+    def lines(p, outputs, fast: bool):
+        """The statements that precede the solve, M's block and h, the solve (unrolled where `fast`),
+        the statements after it, then the `outputs` ((name, expression, declared) triples)."""
         q = p.with_temporaries([s for s, _ in statements])
         out = [wrap(p.declare(str(s)), q.doprint(e), 4) for s, e in statements if s not in later]
         out += [wrap(name, q.doprint(e), 4) for name, e in zip(values, reduced[: ne + nr + nm])]
-        out += accelerations
+        out += [*solved(p, fast), *copied]
         out += [wrap(p.declare(str(s)), q.doprint(e), 4) for s, e in statements if s in later]
         return out + [wrap(p.declare(name) if declared else name, q.doprint(e), 4) for name, e, declared in outputs]
 
@@ -525,17 +532,18 @@ def _mass_dynamics(system: System, printers, avoid, stage) -> dict:
     solve_B = [f"_mass_apply(_m, {nr}, _piv, _B, {n})"]
     solve_B += [f"jac[{i * n + j}] = _B[{r * n + j}]" for r, i in enumerate(R) for j in range(n)]
     arrays = [*base, ("_B", nr * n, "double"), ("dy", n, "double")]
-    jacobian = [Block((*d, *lines(p, outputs), *solve_B)) for d, p in zip(declared(arrays), printers)]
+    jacobian = [Block((*d, *lines(p, outputs, False), *solve_B)) for d, p in zip(declared(arrays), printers)]
     stage("Jacobian (through the common subexpressions, forward mode)")
 
     e_rows, e_entries = _rows(JE, "J", E)
     b_rows, b_entries = _rows(B, "B", range(nr))
     outputs = [(name, JE[r, j], True) for r, j, name in e_entries] + [(name, B[r, j], True) for r, j, name in b_entries]
     arrays = [*base, ("_BV", nr * n, "double"), ("_BR", nr * nr, "double")]
-    variational = [Block((*d, *lines(p, outputs))) for d, p in zip(declared(arrays), printers)]
+    variational = [Block((*d, *lines(p, outputs, True))) for d, p in zip(declared(arrays), printers)]
     rows = [wrap(f"dV[{i}*m + k]", code, 8) for i, code in zip(E, e_rows)]
     rows += [wrap(f"_BV[{r}*m + k]", code, 8) for r, code in enumerate(b_rows)]
-    after = [f"_mass_apply(_m, {nr}, _piv, _BV, m)", "for k in range(m):"]
+    after = [*_ldl_solve(nr, "_BV", "m")] if symmetric else [f"_mass_apply(_m, {nr}, _piv, _BV, m)"]
+    after += ["for k in range(m):"]
     after += [f"    dV[{i}*m + k] = _BV[{r}*m + k]" for r, i in enumerate(R)]
     names = {(r, j): name for r, j, name in b_entries}
     ones = {(r, j) for r in range(nr) for j in range(n) if B[r, j] == 1}
@@ -543,7 +551,8 @@ def _mass_dynamics(system: System, printers, avoid, stage) -> dict:
              for r in range(nr) for s in range(nr)]  # fmt: skip
     diagonal = ["1.0" if JE[r, i] == 1 else f"J_{i}_{i}" for r, i in enumerate(E) if JE[r, i] != 0]
     diagonal += [f"_BR[{r * nr + r}]" for r in range(nr)]
-    var_div = [*trace, f"_mass_apply(_m, {nr}, _piv, _BR, {nr})", wrap("div[0]", " + ".join(diagonal), 8)]
+    solve_R = _ldl_solve(nr, "_BR", nr, 8) if symmetric else [f"_mass_apply(_m, {nr}, _piv, _BR, {nr})"]
+    var_div = [*trace, *solve_R, wrap("div[0]", " + ".join(diagonal), 8)]
     stage("variational equations")
     return dict(
         rhs=rhs[0],
@@ -556,3 +565,55 @@ def _mass_dynamics(system: System, printers, avoid, stage) -> dict:
         var_after=Block(tuple(after)),
         var_div=Block(tuple(var_div)),
     )
+
+
+def _ldl_factor(nr: int, declare) -> list[str]:
+    """M_RR = L D L^T without pivots, unrolled: a symmetric M (a mechanical system's positive
+    definite inertia) needs half the LU's work and no search, swap or loop. L's entries _L{i}_{j},
+    the pivots _D{j} and their reciprocals _R{j}, and _spd: whether every pivot is finite and not
+    zero; where one is not (a symmetric M whose leading minor vanishes, or an overflow) the
+    pivoting LU of runtime/solve.pxi factors _m instead. The same text in Cython and Python
+    (`declare` aside): x - x == 0.0 is x's finiteness test without a function, and a zero pivot's
+    reciprocal is 0.0 rather than Python's ZeroDivisionError."""
+    out = []
+    for j in range(nr):
+        out += [f"{declare(f'_V{j}_{k}')} = _L{j}_{k}*_D{k}" for k in range(j)]
+        dot = " + ".join(f"_L{j}_{k}*_V{j}_{k}" for k in range(j))
+        out.append(wrap(declare(f"_D{j}"), f"_m[{j * nr + j}]" + (f" - ({dot})" if dot else ""), 4))
+        out.append(f"{declare(f'_R{j}')} = (1.0/_D{j} if _D{j} != 0.0 else 0.0)")
+        for i in range(j + 1, nr):
+            dot = " + ".join(f"_L{i}_{k}*_V{j}_{k}" for k in range(j))
+            entry = f"(_m[{i * nr + j}] - ({dot}))" if dot else f"_m[{i * nr + j}]"
+            out.append(wrap(declare(f"_L{i}_{j}"), f"{entry}*_R{j}", 4))
+    ok = " and ".join(f"_D{j} != 0.0 and _D{j} - _D{j} == 0.0" for j in range(nr))
+    return [*out, wrap(declare("_spd"), ok, 4), "if not _spd:", f"    _mass_factor(_m, {nr}, _piv)"]
+
+
+def _ldl_solve(nr: int, array: str, cols, indent: int = 4) -> list[str]:
+    """Solve M_RR X = B in place on the row-major nr x `cols` array (`cols` a number or the name
+    of one): with _ldl_factor's factors where they held (L, then D, then L^T, unrolled; a loop
+    over the columns named k), else with the pivoting LU's. `indent`: the block's."""
+    at = (lambda r: f"{array}[{r}]") if cols == 1 else (lambda r: f"{array}[{r}*{cols} + k]")
+    inner = indent + (4 if cols == 1 else 8)
+    body = [
+        wrap(at(i), f"{at(i)} - ({' + '.join(f'_L{i}_{k}*{at(k)}' for k in range(i))})", inner) for i in range(1, nr)
+    ]
+    body += [f"{at(i)} = {at(i)}*_R{i}" for i in range(nr)]
+    body += [
+        wrap(at(i), f"{at(i)} - ({' + '.join(f'_L{k}_{i}*{at(k)}' for k in range(i + 1, nr))})", inner)
+        for i in reversed(range(nr - 1))
+    ]
+    if cols != 1:
+        body = [f"for k in range({cols}):", *(_indented(line) for line in body)]
+    return [
+        "if _spd:",
+        *(_indented(line) for line in body),
+        "else:",
+        f"    _mass_apply(_m, {nr}, _piv, {array}, {cols})",
+    ]
+
+
+def _indented(line: str) -> str:
+    """A (possibly wrapped) line one level deeper: its first line indented, its continuation lines
+    already at their depth."""
+    return "    " + line

@@ -794,3 +794,37 @@ def test_the_mass_solve_pivots(tmp_path, rng):
         np.testing.assert_allclose(k.jacobian(s, state, c), fd, rtol=1e-6, atol=1e-6)
         for name in ("rhs", "jacobian"):
             np.testing.assert_array_equal(getattr(python, name)(s, state, c), getattr(k, name)(s, state, c))
+
+
+def test_a_symmetric_mass_matrix_is_factored_without_pivots_and_falls_back_on_them(tmp_path, rng):
+    """A symmetric M is factored as L D L^T, unrolled (derive/codegen.py), where its leading minors
+    are not zero, else by the pivoting LU: y' against numpy's solve of M y' = f, the variational
+    kernel's J V against the Jacobian kernel's (the LU's) times V, at an SPD M, at an indefinite one
+    (a negative pivot) and where the first pivot is 0 (M = [[0, 1], [1, 0]] at x = 0, nonsingular);
+    the preview's the same bits."""
+    from conftest import write_system_dir
+
+    from robochaos.derive.system import System
+    from robochaos.runtime import preview
+    from robochaos.runtime.model import Model
+
+    t, x, y, z = sp.symbols("t x y z", real=True)
+    f = (sp.sin(y) + t, x * z, y + z**2)
+    cases = {
+        "spd": (sp.Matrix([[2 + x**2, 1, 0.5], [1, 3, sp.tanh(y)], [0.5, sp.tanh(y), 4]]), rng.normal(size=(4, 3))),
+        "pivots": (sp.Matrix([[x, 1, 0], [1, 0, 0], [0, 0, 1]]), [[0.0, 0.3, -1.0], [1.0, 0.3, -1.0]]),
+    }
+    for name, (M, states) in cases.items():
+        model = Model(write_system_dir(System(name=name, time=t, states=(x, y, z), parameters=(), rhs=f, mass=M), tmp_path))
+        k, python = model._compiled, preview.load(model.directory, 0, model.name)
+        c = k.derived([])
+        fM, ff = sp.lambdify((x, y), M, "numpy"), sp.lambdify((t, x, y, z), f, "numpy")
+        V = rng.normal(size=(3, 3))
+        for state in states:
+            want = np.linalg.solve(np.array(fM(state[0], state[1]), float), ff(0.5, *state))
+            np.testing.assert_allclose(k.rhs(0.5, state, c), want, rtol=1e-12, atol=1e-12)
+            dy, dV = k.variational(0.5, state, V, c)
+            np.testing.assert_allclose(dy, want, rtol=1e-12, atol=1e-12)
+            np.testing.assert_allclose(dV, k.jacobian(0.5, state, c) @ V, rtol=1e-11, atol=1e-11)
+            np.testing.assert_array_equal(python.rhs(0.5, list(state), c), k.rhs(0.5, state, c))
+            np.testing.assert_array_equal(python.variational(0.5, state, V, c)[1], dV)
