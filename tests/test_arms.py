@@ -815,7 +815,9 @@ def test_a_symmetric_mass_matrix_is_factored_without_pivots_and_falls_back_on_th
         "pivots": (sp.Matrix([[x, 1, 0], [1, 0, 0], [0, 0, 1]]), [[0.0, 0.3, -1.0], [1.0, 0.3, -1.0]]),
     }
     for name, (M, states) in cases.items():
-        model = Model(write_system_dir(System(name=name, time=t, states=(x, y, z), parameters=(), rhs=f, mass=M), tmp_path))
+        model = Model(
+            write_system_dir(System(name=name, time=t, states=(x, y, z), parameters=(), rhs=f, mass=M), tmp_path)
+        )
         k, python = model._compiled, preview.load(model.directory, 0, model.name)
         c = k.derived([])
         fM, ff = sp.lambdify((x, y), M, "numpy"), sp.lambdify((t, x, y, z), f, "numpy")
