@@ -101,24 +101,42 @@ LINES = {
 # [CURVE_KV, the panel's top]: below Kv = 0.5 the undamped arm's curves cost the most points and
 # the grid has only the Kv = 0 row there. No normal-form tests along them (normal_forms 0: half
 # the cost; the route's own events carry their criticality).
-CURVE_KINDS = ("fold", "pitchfork", "period_doubling")
+CURVE_KINDS = ("fold", "pitchfork", "period_doubling", "neimark_sacker")
 CURVE_KV = 0.5
 CURVE_SETTINGS = {"normal_forms": 0, "ds_max": 0.5}
-CURVE_COLOURS = {"fold": "darkgreen", "pitchfork": "darkgreen", "period_doubling": "indigo"}
-# where a panel without a route in Kv gets its events: a continuation down in Kv at one Kp (the
-# model-based e = -0.9 panel's Floquet map loses its orbit through +1 at Kv 3 to 7.5)
-CURVE_STARTS = {"model": ("Kv", (9.0, 5.0), {"Kp": 60.0})}
+CURVE_COLOURS = {
+    "fold": "darkgreen",
+    "pitchfork": "darkgreen",
+    "period_doubling": "indigo",
+    "neimark_sacker": "darkorange",
+}
+# where a panel without a route in Kv gets its events: continuations down in Kv at one Kp each
+# (the quick job: the first alone). The model-based e = -0.9 panel's Floquet map loses its
+# orbit through +1 at Kv 3 to 7.5 (Kp 60: the outer pitchfork arch), at the inner +1 islands
+# (Kp 30: two folds and a pitchfork; Kp 44: a fold) and to a complex pair at Kp 92 to 100
+# (Kp 97: a Neimark-Sacker point at Kv = 2.23); with all four, 56 of the boundary's 76 segments
+# lie within a grid step of a curve, against 24 with the first (about 10 s more on one thread)
+CURVE_STARTS = {
+    "model": (
+        ("Kv", (9.0, 5.0), {"Kp": 60.0}),
+        ("Kv", (9.0, 0.5), {"Kp": 97.0}),
+        ("Kv", (9.0, 0.5), {"Kp": 30.0}),
+        ("Kv", (9.0, 0.5), {"Kp": 44.0}),
+    )
+}
 
 
-def curve_branches(controller: str, fixed: dict, route_branches: dict):
-    """The branches whose events start a panel's curves: the route's in Kv, or a continuation of
-    CURVE_STARTS; and where they come from, for the report."""
+def curve_branches(controller: str, fixed: dict, route_branches: dict, quick: bool = False):
+    """The branches whose events start a panel's curves: the route's in Kv, or the continuations of
+    CURVE_STARTS (the first alone where `quick`); and where they come from, for the report."""
     if controller in route_branches:
         return route_branches[controller], "the route's events"
-    name, span, at = CURVE_STARTS[controller]
-    branches = robochaos.continuation(controller, name, span, {**fixed, **at}, switch=False)
-    where = ", ".join(f"{k} = {v:g}" for k, v in at.items())
-    return branches, f"the events of a continuation in {name} from {span[0]:g} to {span[1]:g} at {where}"
+    branches, origins = [], []
+    for name, span, at in CURVE_STARTS[controller][: 1 if quick else None]:
+        branches += robochaos.continuation(controller, name, span, {**fixed, **at}, switch=False)
+        where = ", ".join(f"{k} = {v:g}" for k, v in at.items())
+        origins.append(f"in {name} from {span[0]:g} to {span[1]:g} at {where}")
+    return branches, "the events of the continuations " + "; ".join(origins)
 
 
 def continued_curves(out: Path, controller: str, branches, kp, kv, quick: bool, threads=None):
@@ -282,7 +300,7 @@ def floquet_overlay(out: Path, quick: bool, route_branches: dict | None = None, 
             drawn.add(kind)
         if controller in (route_branches or {}) or controller in CURVE_STARTS:
             clock.stage(f"curves: {controller}, in (Kp, Kv)")
-            branches, origin = curve_branches(controller, sel, route_branches or {})
+            branches, origin = curve_branches(controller, sel, route_branches or {}, quick)
             curves = continued_curves(out, controller, branches, kp, kv, quick, threads)
             robochaos.draw_curves(ax, curves, CURVE_COLOURS, lw=1.1)
             ax.set_xlim(kp[0] - (kp[1] - kp[0]) / 2, kp[-1] + (kp[1] - kp[0]) / 2)  # the map's cells, not the curves'
