@@ -491,6 +491,11 @@ def periodic_orbit(
     base = orbit_base(model, p, period_multiple)
     if model.period(c) is None and period_multiple == 1 and model.sampling is None:
         check_declarations(model, c)
+        if s["return_periods"]:
+            raise ParameterError(
+                f"return_periods = {s['return_periods']} needs a forcing period; system `{model.name}` is "
+                "autonomous: its cycle starts from the run's first return (transient_time, max_period)"
+            )
         return cycles.cycle(model, c, base, model.start(start, c), s)
     sh = Shooter(model, c, period_multiple, s, t0)
     bad = sh.problem()

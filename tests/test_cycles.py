@@ -12,6 +12,7 @@ from scipy.integrate import simpson
 
 import robochaos
 from robochaos.cli import main
+from robochaos.runtime.model import ParameterError
 
 LORENZ = {"sigma": 10.0, "rho": 350.0, "beta": 8 / 3}
 
@@ -122,6 +123,8 @@ def test_a_close_return_of_the_chaotic_relaxation_van_der_pol_starts_its_unstabl
     h = 1e-6
     D = np.column_stack([(flow(o.state + h * e) - flow(o.state - h * e)) / (2 * h) for e in np.eye(2)])
     assert np.max(np.abs(np.linalg.eigvals(D))) == pytest.approx(abs(o.multipliers[0]), rel=1e-4)
+    with pytest.raises(ParameterError, match="return_periods = 10 needs a forcing period"):
+        robochaos.orbit("examples/lorenz.py", LORENZ, [1.0, 1.0, 1.0], return_periods=10)
 
 
 def test_a_start_that_settles_at_an_equilibrium_has_no_cycle(user_model):
