@@ -249,13 +249,18 @@ def test_the_henon_map_s_curves_and_strong_resonances_are_where_henon_s_closed_f
     a = -(1 - b)^2 / 4 and its flip at a = 3 (1 - b)^2 / 4; the determinant is -b, so the
     Neimark-Sacker curve is b = -1, with trace 2 kappa = 2 - 2 sqrt(1 + a): the 1:1 resonance at
     (a, b) = (-1, -1) (on the fold curve too), 1:4 at (0, -1), 1:3 at (5/4, -1) and 1:2 at (3, -1)
-    (on the flip curve too). A two-state Neimark-Sacker curve used to stop with an error where its
+    (on the flip curve too); the period-2 orbit born at the flip flips at (1 - b)^2 + (1 + b)^2 / 4. A two-state Neimark-Sacker curve used to stop with an error where its
     pair met on the real axis."""
     model = robochaos.load(str(SYSTEMS / "henon.py"))
     start = [0.5, -0.25]
     flip = lambda b: 3 * (1 - b) ** 2 / 4  # noqa: E731
     fold = lambda b: -((1 - b) ** 2) / 4  # noqa: E731
-    up = robochaos.continuation(model, "a", (0.2, 2.0), {"b": -0.5}, start=start, switch=False)
+    up = robochaos.continuation(model, "a", (0.2, 2.4), {"b": -0.5}, start=start, max_branches=2)
+    # the period-2 orbit's flip: its 2-step Jacobian has trace 4 a^2 x1 x2 + 2 b, det b^2, and
+    # x1 x2 = ((1 - b)^2 - a) / a^2, so 1 + trace + det = 0 at a = (1 - b)^2 + (1 + b)^2 / 4
+    (two,) = [e.value for e in up[1].events if e.kind == "period_doubling"]
+    assert up[1].period_multiple == 2 and abs(two - (1.5**2 + 0.5**2 / 4)) < 1e-8, up[1].events
+    up = up[:1]
     down = robochaos.continuation(model, "a", (0.2, -0.6), {"b": -0.5}, start=start, switch=False, max_points=60)
     assert [(e.kind, round(e.value, 9)) for e in up[0].events] == [("period_doubling", round(flip(-0.5), 9))]
     assert [(e.kind, round(e.value, 9)) for e in down[0].events] == [("fold", round(fold(-0.5), 9))]
