@@ -394,7 +394,9 @@ def orbit(
     matrix from the compiled variational equations. Of an autonomous system (no System.period),
     the limit cycle reached after `transient_time`: its period an unknown, fixed in phase by the
     Poincare condition, its trivial multiplier (along the flow) named in `trivial`
-    (runtime/cycles.py). `segments` > 1: multiple shooting, of either.
+    (runtime/cycles.py). `segments` > 1: multiple shooting, of either. `return_periods` N > 0:
+    Newton starts from the state of N forcing periods after the transient that comes back closest
+    after k periods (an unstable orbit inside a chaotic set; docs/orbits.md).
 
     Parameters
     ----------
@@ -408,7 +410,7 @@ def orbit(
     **settings
         rtol, atol, tol, max_iter, transient_periods, transient_rtol, transient_atol,
         max_start_residual, boundary_tol, harmonics, samples, max_norm, max_steps, segments,
-        transient_time, max_period (ORBIT_DEFAULTS).
+        return_periods, transient_time, max_period (ORBIT_DEFAULTS).
 
     Returns
     -------
@@ -418,7 +420,8 @@ def orbit(
         `state` at t0, `period`, `residual`, `iterations`, `multipliers` (largest modulus first),
         `moduli`, `verdict` (stable, unstable, boundary within `boundary_tol`; a cycle's from its
         nontrivial multipliers), `trivial`, `symmetric` and `half_multipliers`, `harmonics`,
-        `amplitude`, `segments`.
+        `amplitude`, `segments`, `start_return` (the close return's distance, relative; NaN
+        without return_periods).
     """
     return periodic_orbit(load(system), params, start, period_multiple=period_multiple, symmetric=symmetric, **settings)
 
