@@ -735,6 +735,7 @@ def bifurcation_curves(
     command: str = "",
     progress: bool = False,
     threads: int | None = None,
+    scheduler: str | None = None,
     **settings: Any,
 ) -> Curves:
     """The curves in two parameters of the folds, period doublings, pitchforks and Neimark-Sacker
@@ -766,6 +767,8 @@ def bifurcation_curves(
     threads : int, optional
         Curves followed at once on a thread pool, default every core; the curves are the same
         whatever the count (an event on a curve already followed starts none, in the events' order).
+    scheduler : str, optional
+        Follow them on Dask instead (tcp://HOST:PORT or local:N, as `chaos_map`): the same curves.
     **settings
         ORBIT_DEFAULTS and the continuation settings; `ds_max` defaults to a hundredth of the span.
 
@@ -788,7 +791,16 @@ def bifurcation_curves(
     with OutputLock(out) if out is not None else contextlib.nullcontext():
         free = None if free_span is None else _span(free_span)
         curves = _bifurcation_curves(
-            model, list(branches), parameter, (a, b), kinds, free, progress=progress, threads=threads, **settings
+            model,
+            list(branches),
+            parameter,
+            (a, b),
+            kinds,
+            free,
+            progress=progress,
+            threads=threads,
+            scheduler=scheduler,
+            **settings,
         )
         record = {"span": [a, b], "free_span": None if free is None else list(free), "kinds": kinds and list(kinds)}
         if out is not None and curves:

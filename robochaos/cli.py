@@ -824,6 +824,7 @@ def _curves(args, system, branches, out: Path, settings: dict, name: str, span, 
         command=" ".join(["robochaos", *args.argv]),
         progress=True,
         threads=args.threads,
+        scheduler=args.scheduler,
         **curve_settings,
     )
     if not curves:
@@ -1056,6 +1057,15 @@ def _add_threads(p, what: str = "worker threads") -> None:
     )
 
 
+def _add_scheduler(p, what: str) -> None:
+    """--scheduler: Dask's address (docs/distributed.md)."""
+    p.add_argument(
+        "--scheduler",
+        default=None,
+        help=f"{what}: tcp://HOST:PORT (a running scheduler) or local:N (N worker processes here); docs/distributed.md",
+    )
+
+
 def _show(value) -> str:
     return f"{value:g}" if isinstance(value, float) else str(value)
 
@@ -1153,12 +1163,7 @@ def parser() -> argparse.ArgumentParser:
         "--out", type=Path, help="NetCDF output (.nc); a .csv and .meta.json go beside it; default out/map_<system>.nc"
     )
     _add_threads(mp)
-    mp.add_argument(
-        "--scheduler",
-        default=None,
-        help="run on Dask: tcp://HOST:PORT (a running scheduler) or local:N (N worker processes here); "
-        "docs/distributed.md",
-    )
+    _add_scheduler(mp, "run on Dask")
     mp.add_argument("--fresh", action="store_true", help="discard finished points of an earlier run of this output")
     mp.add_argument("--quiet", action="store_true", help="no progress line")
     mp.add_argument(
@@ -1326,6 +1331,7 @@ def parser() -> argparse.ArgumentParser:
         "its span (robochaos.bifurcation_curves); files <out>_curves_NAME.*",
     )
     _add_threads(ct, "curves followed at once (--curve)")
+    _add_scheduler(ct, "follow the curves (--curve) on Dask")
     ct.set_defaults(func=cmd_continue)
 
     dg = sub.add_parser(

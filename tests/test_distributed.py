@@ -144,3 +144,20 @@ def test_an_attractor_map_on_dask_is_the_threads_map(tmp_path):
     assert (tmp_path / "threads.csv").read_text() == (tmp_path / "dask.csv").read_text()
     assert here.at_seeded.values.sum() > 0  # the rounds ran, and found orbits
     assert np.array_equal(here.at_attractors.values, there.at_attractors.values)
+
+
+def test_bifurcation_curves_on_dask_are_the_threads_curves():
+    """Two curves (the Henon map's flip and fold, a user system the workers load from its spec)
+    followed on two worker processes: the same points, bit for bit, and the same codimension-2
+    points as on two threads."""
+    henon = Path(__file__).resolve().parent / "systems" / "henon.py"
+    model = robochaos.load(str(henon))
+    up = robochaos.continuation(model, "a", (0.2, 2.0), {"b": -0.5}, start=[0.5, -0.25], switch=False)
+    down = robochaos.continuation(model, "a", (0.2, -0.6), {"b": -0.5}, start=[0.5, -0.25], switch=False, max_points=60)
+    branches = [*up, *down]
+    here = robochaos.bifurcation_curves(model, branches, "b", (-1.3, -0.2), threads=2)
+    there = robochaos.bifurcation_curves(model, branches, "b", (-1.3, -0.2), scheduler="local:2")
+    assert [c.kind for c in here] == [c.kind for c in there] == ["period_doubling", "fold"]
+    for a, b in zip(here, there):
+        assert np.array_equal(a.values, b.values) and np.array_equal(a.free_values, b.free_values)
+        assert [e["kind"] for e in a.events] == [e["kind"] for e in b.events] and b.model is model

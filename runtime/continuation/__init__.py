@@ -24,6 +24,7 @@ BranchProblem; a new stepper goes in a module of its own and a line of STEPPERS.
 
 from __future__ import annotations
 
+import dataclasses
 import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
@@ -264,6 +265,7 @@ def bifurcation_curves(
     free_span: tuple[float, float] | None = None,
     progress: bool = False,
     threads: int | None = None,
+    scheduler: str | None = None,
     **settings,
 ) -> list[Curve]:
     """The curve of each fold, period doubling, pitchfork and Neimark-Sacker point of orbits, or
@@ -271,9 +273,11 @@ def bifurcation_curves(
     `name`: from the event's point, `name` continued towards both ends of `span` with the branch's
     parameter free, each way until one of them leaves its span (`free_span`: the free parameter's,
     default unbounded). `ds_max` defaults to a hundredth of the span (the arclength counts both
-    parameters and the state). With `threads` above 1 (None: every core) the curves run at once on
-    a thread pool (the compiled flows release the GIL); an event on a curve already followed starts
-    none either way (in the events' order), so the curves are the same whatever the thread count."""
+    parameters and the state). Several curves run at once: on a thread pool with `threads` above 1
+    (None: every core; the compiled flows release the GIL), or on Dask's workers with `scheduler`
+    (tcp://HOST:PORT or local:N, as the maps: each worker loads the system from its spec); an
+    event on a curve already followed starts none either way (in the events' order), so the curves
+    are the same whatever the thread count or backend."""
     what = {b.kind for b in branches}
     if len(what) > 1:
         raise ParameterError(f"the branches must be of one kind, got {', '.join(sorted(what))}")
@@ -288,6 +292,10 @@ def bifurcation_curves(
     if bad:
         raise ParameterError(f"no curve of {', '.join(bad)} yet; allowed: {', '.join(allowed)}")
     workers = Threads(threads).workers
+    if scheduler is not None:
+        from ..distributed import check_address
+
+        check_address(scheduler)
     lo, hi = min(span), max(span)
     settings = {"ds_max": max(CONTINUATION_DEFAULTS["ds_max"], (hi - lo) / 100), **settings}
     check(settings, "orbit" if orbits else "fixed_point")
@@ -301,30 +309,77 @@ def bifurcation_curves(
     todo = [(i, b, e) for i, b in enumerate(branches) for e in b.events if e.kind in kinds]
     bar = Progress(len(todo), 0, f"bifurcation curves of {model.name} in {name}", progress, unit="curves")
 
-    def follow(i, branch, event) -> Curve:
-        at = ats[i]
-        origin = {"branch": i, "kind": event.kind, branch.parameter: event.value, name: at}
-        problem = _curve_problem(model, branch, event, name, orbit_s, cont["fd_step"])
-        problem.forms = bool(cont["normal_forms"])
-        curve = continue_curve(
-            problem, PseudoArclength(problem, cont_s), event.state, event.value, at, (lo, hi), origin, free_span
-        )
+    def job(i, branch, event) -> tuple:
+        """follow_curve's arguments after the model for the event's curve."""
+        origin = {"branch": i, "kind": event.kind, branch.parameter: event.value, name: ats[i]}
+        forms = bool(cont["normal_forms"])
+        return branch, event, name, ats[i], (lo, hi), free_span, orbit_s, cont_s, cont["fd_step"], forms, origin
+
+    def follow(args) -> Curve:
+        curve = follow_curve(model, *args)
         bar.step(force=True)
         return curve
 
-    curves: list[Curve] = []
-    futures = None
-    if workers > 1 and len(todo) > 1:
+    results = None  # every event's curve, where they run at once
+    if scheduler is not None and len(todo) > 1:
+        results = _curves_on_dask(scheduler, model, [job(*t) for t in todo], bar)
+    elif workers > 1 and len(todo) > 1:
         with ThreadPoolExecutor(min(workers, len(todo))) as pool:
-            futures = [pool.submit(follow, *job) for job in todo]
+            results = list(pool.map(follow, [job(*t) for t in todo]))
+    curves: list[Curve] = []
     for j, (i, branch, event) in enumerate(todo):
         known = next((c for c in curves if _passes(c, branch, event, ats[i], (lo, hi))), None)
         if known is not None:  # another event on a curve already followed (a closed curve meets a line twice)
             known.message += f"; it passes the {event.kind} at {branch.parameter} = {event.value:.6g} too"
-            if futures is None:
+            if results is None:
                 bar.step(force=True)
         else:
-            curves.append(follow(i, branch, event) if futures is None else futures[j].result())
+            curves.append(follow(job(i, branch, event)) if results is None else results[j])
+    return curves
+
+
+def follow_curve(
+    model: Model, branch, event, name, at, span, free_span, orbit_s, cont_s, fd_step, forms, origin
+) -> Curve:
+    """The curve of `event` (on `branch`) in the branch's parameter and `name`, from `at` (module
+    doc: bifurcation_curves)."""
+    problem = _curve_problem(model, branch, event, name, orbit_s, fd_step)
+    problem.forms = forms
+    stepper = PseudoArclength(problem, cont_s)
+    return continue_curve(problem, stepper, event.state, event.value, at, span, origin, free_span)
+
+
+_MODELS: dict = {}  # per Dask worker process: a system's digest -> its Model (kernels loaded once)
+
+
+def _remote_curve(spec: dict, *args) -> Curve:
+    """On a Dask worker: follow_curve with the system loaded from its spec; the curve without its
+    model (a compiled module does not pickle: the client puts its own back)."""
+    model = _MODELS.get(spec["digest"])
+    if model is None:
+        model = _MODELS[spec["digest"]] = Model.from_spec(spec)
+    return dataclasses.replace(follow_curve(model, *args), model=None)
+
+
+def _curves_on_dask(scheduler: str, model: Model, jobs: list[tuple], bar) -> list[Curve]:
+    """Each job's curve (follow_curve's arguments after the model), computed on Dask's workers, in
+    the jobs' order; the branches go without their model, as the curves come back."""
+    from ..distributed import RETRIES, Dask
+
+    spec = model.spec(portable=True)
+    backend = Dask(scheduler)
+    with backend.connect():
+        assert backend.client is not None
+        futures = [
+            backend.client.submit(
+                _remote_curve, spec, dataclasses.replace(args[0], model=None), *args[1:], pure=False, retries=RETRIES
+            )
+            for args in jobs
+        ]
+        curves = []
+        for fut in futures:
+            curves.append(dataclasses.replace(fut.result(), model=model))
+            bar.step(force=True)
     return curves
 
 
