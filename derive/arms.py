@@ -27,7 +27,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from .system import Parameter, Sampling, Symmetry, System, SystemDefinitionError
+from .system import Parameter, Sampling, Symmetry, System, SystemDefinitionError, _distinct_nodes
 
 CONVENTIONS = ("standard", "modified", "urdf")
 JOINTS = ("revolute", "prismatic")
@@ -366,8 +366,8 @@ def arm_system(
     q, dq = sp.Matrix(arm.q), sp.Matrix(arm.dq)
     qd = sp.Matrix([a * sp.sin(Omega * t) for a in A])
     e, de, dd = qd - q, qd.diff(t) - dq, qd.diff(t, 2)
-    M = arm.mass_matrix()
-    bias = arm.inverse_dynamics([0] * n)  # c + g, by Newton-Euler: compact where Christoffel sums are not
+    M = _compact(arm.mass_matrix())
+    bias = _compact(arm.inverse_dynamics([0] * n))  # c + g, by Newton-Euler: compact where Christoffel sums are not
     own = [
         *(Parameter(kp[i], float(gains[0]), f"proportional gain of {whose(i)}") for i in joints),
         *(Parameter(kv[i], float(gains[1]), f"derivative gain of {whose(i)}") for i in joints),
@@ -454,6 +454,20 @@ def arm_system(
         sampling=Sampling(h, update) if sampling else None,
         escape=escape,
     )
+
+
+EXPAND_NODES = 200  # entries of more distinct subexpressions are left as the recursion gives them
+
+
+def _compact(matrix: sp.Matrix) -> sp.Matrix:
+    """The matrix with its small entries (at most EXPAND_NODES distinct subexpressions) expanded,
+    where that leaves the matrix fewer distinct subexpressions: a centre of mass measured from the
+    far end of its link enters as r - l, whose terms cancel only when expanded (l2 w + (r2 - l2) w
+    is r2 w; the DH 2R's kernels 7 % faster, benchmarks/bench_arms.py). A six-joint arm's entries
+    share nested products that expanding would unshare (the PUMA 560's M: 399 distinct
+    subexpressions, 506 expanded, its spectrum 5 % slower): left alone."""
+    expanded = matrix.applyfunc(lambda e: sp.expand(e) if len(_distinct_nodes(e)) <= EXPAND_NODES else e)
+    return expanded if len(_distinct_nodes(sp.Tuple(*expanded))) < len(_distinct_nodes(sp.Tuple(*matrix))) else matrix
 
 
 def _clipped(tau: sp.Matrix, saturation, clip: str) -> sp.Matrix:

@@ -11,10 +11,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 import sympy as sp
-from references import I1, I2, TABLE, l1, m1, m2, planar_2r, r1, r2
+from references import I1, I2, TABLE, l1, l2, m1, m2, planar_2r, r1, r2
 
-from robochaos.derive.arms import Link, SerialArm
-from robochaos.derive.system import SystemDefinitionError
+from robochaos.derive.arms import Link, SerialArm, arm_system
+from robochaos.derive.system import Parameter, SystemDefinitionError
 
 
 @pytest.mark.parametrize("convention", ["standard", "modified"])
@@ -44,6 +44,21 @@ def test_the_recursion_holds_relative_angles(convention):
     arm = planar_2r(convention)
     assert arm.q[0] not in arm.mass_matrix().free_symbols | arm.inverse_dynamics([0, 0]).free_symbols
     assert arm.q[1] in arm.mass_matrix().free_symbols
+
+
+def test_arm_system_cancels_a_centre_of_mass_measured_from_the_link_s_far_end():
+    """Standard DH puts link i's centre at r_i - l_i in its frame: expanded, the terms in l2 cancel
+    (derive/arms.py _compact), so arm_system's mass block and bias are the textbook's terms, as
+    the kernels then evaluate them (l2 appears nowhere)."""
+    arm = planar_2r("standard")
+    system = arm_system(arm, "compact2r", [Parameter(s, v) for s, v in TABLE.items()])
+    (q2,), (dq1, dq2) = arm.q[1:], arm.dq
+    M = sp.Matrix(system.mass)[2:4, 2:4]
+    assert M[1, 1] == I2 + m2 * r2**2 and M[0, 1] == sp.expand(I2 + m2 * r2**2 + l1 * m2 * r2 * sp.cos(q2))
+    assert l2 not in sp.Matrix(system.mass).free_symbols | sp.Matrix(system.rhs).free_symbols
+    h = m2 * l1 * r2 * sp.sin(q2)
+    tau = sp.Matrix(system.rhs[2:4]) + sp.Matrix([-h * (2 * dq1 + dq2) * dq2, h * dq1**2])  # (tau - c) + c
+    assert not sp.expand(tau).has(sp.sin(q2))
 
 
 def test_a_float_right_angle_is_exact():
@@ -621,7 +636,8 @@ def test_the_kernels_solve_the_mass_matrix_numerically(tmp_path):
     rows = spatial_rows(rng)
     arm = spatial_arm(rows, gravity)
     system = arm_system(arm, "spatial3_mass", controller="pid", gains=(30.0, 3.0, 5.0))
-    assert system.mass and sp.Matrix(system.mass)[3:6, 3:6] == arm.mass_matrix()
+    block = sp.lambdify(arm.q, sp.Matrix(system.mass)[3:6, 3:6] - arm.mass_matrix(), "numpy")
+    assert system.mass and all(np.max(np.abs(block(*q))) < 1e-12 for q in rng.uniform(-3, 3, (3, 3)))
     model = Model(write_system_dir(system, tmp_path))
     k = model._compiled
     python = preview.load(model.directory, len(model.params), model.name)
