@@ -133,7 +133,15 @@ def trivial_index(multipliers, M, f) -> int:
 
 
 def cycle(model: Model, c, base: dict, x, s: dict) -> PeriodicOrbit:
-    """The limit cycle of an autonomous system reached from state x (module doc)."""
+    """The limit cycle of an autonomous system reached from state x (module doc); a start where
+    f = 0 (an equilibrium, such as Lorenz's origin from rest) is told at once: its run never moves."""
+    if not np.any(np.asarray(model.kernels.rhs(0.0, x, c))):
+        return PeriodicOrbit(
+            **base,
+            state=np.asarray(x, dtype=float),
+            status="no_return",
+            message="the start is an equilibrium (f = 0 there): its run never moves; start off it",
+        )
     x0, T, code, t_stop = first_guess(model, c, x, s)
     if code != st.OK:
         name, msg = st.describe(code, t_stop)

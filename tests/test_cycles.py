@@ -134,6 +134,13 @@ def test_a_start_that_settles_at_an_equilibrium_has_no_cycle(user_model):
     assert o.status == "no_return" and "max_period" in o.message
 
 
+def test_a_start_at_an_equilibrium_is_told_at_once():
+    """Lorenz's origin from rest: f = 0 there, so the run would never move; the answer comes
+    without integrating (no step taken), naming the equilibrium."""
+    o = robochaos.orbit("examples/lorenz.py", LORENZ)
+    assert o.status == "no_return" and "equilibrium" in o.message and o.nsteps == 0
+
+
 def test_the_command_names_the_trivial_multiplier(capsys):
     args = ["orbit", "--system", "examples/lorenz.py", "--start", "1,1,1"]
     assert main([*args, "--param", "rho=350"]) == 0

@@ -53,7 +53,7 @@ def test_what_cannot_be_an_orbit_is_a_status(user_model):
     lorenz = robochaos.orbit(user_model("lorenz"), period_multiple=2)
     assert lorenz.status == "no_period" and "forcing period" in lorenz.message
     at_rest = robochaos.orbit(user_model("lorenz"))  # the origin, an equilibrium: no cycle comes back
-    assert at_rest.status == "no_return" and "sits at an equilibrium" in at_rest.message
+    assert at_rest.status == "no_return" and "is an equilibrium" in at_rest.message
     assert robochaos.orbit("pd", period_multiple=0).status == "invalid_multiple"
     chaotic = robochaos.orbit("pd", {"Kp": 54, "Kv": 1}, max_iter=3)
     assert chaotic.status == "not_converged" and chaotic.iterations == 3 and chaotic.residual > 1e-6
