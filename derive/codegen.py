@@ -289,7 +289,7 @@ def derive_kernels(system: System, stage=None, equations: dict | None = None) ->
     stage("derived constants")
     python = PythonPrinter(dyn_slots, constants)
     both = [printer, python]
-    dynamics = (_mass_dynamics if system.mass else _explicit_dynamics)(system, both, avoid, stage)
+    dynamics = (_mass_dynamics if _solved_rows(system) else _explicit_dynamics)(system, both, avoid, stage)
     errors, errors_python = _cse_block(
         both, [e for _, e in system.errors], [f"err[{i}]" for i in range(len(system.errors))], avoid
     )
@@ -464,6 +464,14 @@ def _forward(exprs, variables, avoid):
     return statements, reduced, jacobian
 
 
+def _solved_rows(system: System) -> list[int]:
+    """The rows of the mass matrix that are not the identity's (none: an explicit system, as a
+    mass matrix equal to the identity is)."""
+    n = len(system.states)
+    M = sp.Matrix(system.mass) if system.mass else sp.eye(n)
+    return [i for i in range(n) if M.row(i) != sp.eye(n).row(i)]
+
+
 def _mass_dynamics(system: System, printers, avoid, stage) -> dict:
     """The kernels of M(t, y) y' = f(t, y), solved numerically. R, the rows of M that are not
     the identity's, and E the others: y'_E = f_E, and M_RR a = h = f_R - M_RE f_E for a = y'_R,
@@ -474,7 +482,7 @@ def _mass_dynamics(system: System, printers, avoid, stage) -> dict:
     common subexpressions in forward mode (`_forward`), of M_RR a with a as symbols."""
     n = len(system.states)
     M, f = sp.Matrix(system.mass), sp.Matrix(system.rhs)
-    R = [i for i in range(n) if M.row(i) != sp.eye(n).row(i)]
+    R = _solved_rows(system)
     E = [i for i in range(n) if i not in R]
     nr = len(R)
     h = sp.Matrix([f[i] - sum((M[i, j] * f[j] for j in E), sp.Integer(0)) for i in R])

@@ -812,6 +812,29 @@ def test_the_mass_solve_pivots(tmp_path, rng):
             np.testing.assert_array_equal(getattr(python, name)(s, state, c), getattr(k, name)(s, state, c))
 
 
+def test_a_mass_matrix_equal_to_the_identity_is_the_explicit_system(tmp_path, rng):
+    """No row to solve: the kernels are the explicit ones (this failed to compile: a solve of
+    size 0)."""
+    from conftest import write_system_dir
+
+    from robochaos.derive.system import System
+    from robochaos.runtime.model import Model
+
+    t, x, v = sp.symbols("t x v", real=True)
+    rhs = (v, -sp.sin(x) + sp.cos(t))
+    kernels = [
+        Model(
+            write_system_dir(System(name=f"eye{k}", time=t, states=(x, v), parameters=(), rhs=rhs, mass=mass), tmp_path)
+        )._compiled
+        for k, mass in enumerate((sp.eye(2), ()))
+    ]
+    c = kernels[0].derived([])
+    for _ in range(3):
+        s, y = rng.uniform(0, 3), rng.normal(size=2)
+        np.testing.assert_array_equal(kernels[0].rhs(s, y, c), kernels[1].rhs(s, y, c))
+        np.testing.assert_array_equal(kernels[0].jacobian(s, y, c), kernels[1].jacobian(s, y, c))
+
+
 def test_a_symmetric_mass_matrix_is_factored_without_pivots_and_falls_back_on_them(tmp_path, rng):
     """A symmetric M is factored as L D L^T, unrolled (derive/codegen.py), where its leading minors
     are not zero, else by the pivoting LU: y' against numpy's solve of M y' = f, the variational
