@@ -139,3 +139,59 @@ def test_an_event_is_kept_when_the_corrector_fails_inside_its_bracket(pd):
         p = {"Kp": 49.9883, "Kv": branch.values[j], "Omega": 2.0}
         mu = robochaos.orbit(pd, p, list(branch.states[j]), transient_periods=0).multipliers
         assert (np.max(np.abs(mu)) - 1) * side > 0, (branch.values[j], mu)
+
+
+def test_the_parameter_derivative_from_one_flow_holds_on_a_strongly_unstable_orbit(pd):
+    """G_p integrated with the variational equations (engine flow_p) against central differences of
+    G by tight plain flows: on the PD robot's unstable symmetric orbit at Kv = 1.59 (a multiplier
+    46) it is right to 1e-6, where the difference of a plain flow at p + h and the variational
+    flow's G at p (parameter_derivative "difference") is off by more than 1 %: the two flows' G
+    differ by their integration errors, over h = 1.6e-7."""
+    from robochaos.runtime.continuation.arclength import PseudoArclength
+
+    (branch,) = robochaos.continuation(pd, "Kv", (4.0, 1.6), {"Kp": 54.0, "Omega": 2.0}, switch=False, ds_max=0.2)
+    x, p = np.asarray(branch.states[-1]), branch.values[-1]
+    assert np.max(np.abs(branch.spectra[-1])) > 20
+    problem = OrbitProblem(pd, "Kv", {"Kp": 54.0, "Omega": 2.0}, 1, {})
+
+    def G(q):
+        sh = problem.shooter(q)
+        Y, *_ = pd.kernels.integrate(sh.c, x, [sh.t0, sh.t0 + sh.T], 1e-13, 1e-15)
+        return Y[-1] - x
+
+    H = 1e-5
+    want = (G(p + H) - G(p - H)) / (2 * H)
+    errors = {}
+    for how in ("flow", "difference"):
+        Gp = PseudoArclength(problem, {"parameter_derivative": how}).jacobian(x, p)[1][:, -1]
+        errors[how] = np.max(np.abs(Gp - want)) / np.max(np.abs(want))
+    assert errors["flow"] < 1e-6 and errors["difference"] > 1e-2, errors
+
+
+def test_the_parameter_derivative_counts_a_period_that_moves_with_the_parameter(user_model):
+    """The forced Van der Pol oscillator's period 2 pi / Omega moves with Omega: G_p in Omega is the
+    flow's derivative plus f times k dT/dOmega, against central differences of G, each at its own
+    period (k = 2, a locked orbit); the preview's flow_p is the compiled one bit for bit."""
+    from robochaos.runtime import preview
+
+    model = user_model("vanderpol")
+    fixed = {"mu": 0.2, "F": 1.0}
+    orb = robochaos.orbit(model, {**fixed, "Omega": 1.0})
+    assert orb.ok
+    problem = OrbitProblem(model, "Omega", fixed, 2, {})
+    x = orb.state
+
+    def G(q):
+        sh = problem.shooter(q)
+        Y, *_ = model.kernels.integrate(sh.c, x, [sh.t0, sh.t0 + 2 * sh.T], 1e-13, 1e-15)
+        return Y[-1] - x
+
+    H, h = 1e-5, 1e-7
+    want = (G(1.0 + H) - G(1.0 - H)) / (2 * H)
+    got = problem.augmented(x, 1.0, h)[1][:, -1]
+    assert np.max(np.abs(got - want)) < 1e-6 * np.max(np.abs(want)), (got, want)
+    c, cp = model.constants({**fixed, "Omega": 1.0}), model.constants({**fixed, "Omega": 1.0 + h})
+    python = preview.load(model.directory, len(model.params), model.name)
+    args = (c, cp, h, x, 0.0, 4 * np.pi)
+    for a, b in zip(model.kernels.flow_p(*args, rtol=1e-10, atol=1e-12), python.flow_p(*args, rtol=1e-10, atol=1e-12)):
+        np.testing.assert_array_equal(a, b)

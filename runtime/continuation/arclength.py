@@ -39,6 +39,12 @@ class ContinuationSettings(Settings):
     corrector_iter: int = setting(8, "Newton iterations of the corrector at most", ge=2)
     locate_tol: float = setting(1e-6, "an event is located until its test function is below it", gt=0)
     fd_step: float = setting(1e-7, "finite-difference step of the parameter derivative", gt=0)
+    parameter_derivative: str = setting(
+        "flow",
+        "flow: G_p integrated with the variational equations in the same flow as G and G_x (df/dp by "
+        "fd_step), where the problem can; difference: a forward difference of G by a second, plain flow",
+        choices=("flow", "difference"),
+    )
     normal_forms: int = setting(
         1,
         "1: a bifurcation curve's normal-form coefficient at every point, for its cusp, generalised period "
@@ -72,10 +78,15 @@ class PseudoArclength:
         self.pb, self.s = problem, _check(settings)
 
     def jacobian(self, x, p):
-        """(G, [G_x | G_p], spectrum): G_p by a forward difference of G; None where the flow fails or
-        p leaves the parameter's allowed range (the step is then shortened)."""
+        """(G, [G_x | G_p], spectrum): G_p from the same flow as G (`parameter_derivative` "flow",
+        where the problem has `augmented`), else by a forward difference of G with a second, plain
+        flow, whose G differs from the variational flow's by their integration errors (on a strongly
+        unstable orbit enough to spoil G_p: more Newton iterations); None where the flow fails or p
+        leaves the parameter's allowed range (the step is then shortened)."""
         h = self.s["fd_step"] * max(1.0, abs(p))
         try:
+            if self.s["parameter_derivative"] == "flow" and getattr(self.pb, "parameter_flow", False):
+                return self.pb.augmented(x, p, h)
             r = self.pb.residual(x, p)
             if r is None:
                 return None

@@ -17,6 +17,7 @@ from ..orbit import (
     half_period_map,
     halves,
     harmonics,
+    limits,
     sorted_eigvals,
     state_scale,
     symmetry_of,
@@ -33,6 +34,7 @@ class OrbitProblem:
     def __init__(self, model: Model, name: str, fixed: dict, k: int, settings: dict):
         model.parameter(name)
         self.model, self.name, self.fixed, self.k = model, name, dict(fixed), k
+        self.parameter_flow = model.sampling is None  # `augmented` (a sampled system's jumps are not in it)
         self.s = check_settings(settings)
         if model.period(model.constants(fixed)) is None:
             raise ParameterError(
@@ -54,6 +56,25 @@ class OrbitProblem:
         if code != st.OK:
             return None
         return y - x, Phi - np.eye(len(x)), sorted_eigvals(Phi)
+
+    def augmented(self, x, p, h):
+        """(G, [G_x | G_p], spectrum) from one flow: G_p the flow's derivative in p integrated with
+        the variational equations (engine flow_p, df/dp by a forward difference of step h) plus
+        f at the end times k dT/dp where the period moves with p; None where the flow fails or
+        p + h is not allowed. Not for a sampled system (`parameter_flow` False)."""
+        sh = self.shooter(p)
+        try:
+            cp = self.model.constants({**self.fixed, self.name: p + h})
+        except ParameterError:
+            return None
+        end = sh.t0 + self.k * sh.T
+        y, Phi, w, code, _, _ = self.model.kernels.flow_p(sh.c, cp, h, x, sh.t0, end, **limits(sh.s))
+        if code != st.OK:
+            return None
+        period_h = self.model.period(cp)
+        if period_h != sh.T:  # the span itself moves with p: d/dp phi(t0 + kT(p)) adds f k dT/dp
+            w = w + np.asarray(self.model.kernels.rhs(end, y, sh.c)) * self.k * (period_h - sh.T) / h
+        return y - x, np.column_stack([Phi - np.eye(len(x)), w]), sorted_eigvals(Phi)
 
     def g_only(self, x, p):
         sh = self.shooter(p)

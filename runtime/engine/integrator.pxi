@@ -14,7 +14,7 @@ import numpy as np
 from libc.math cimport isfinite, fabs, fmax, fmin, sqrt, log, pow, cos, sin, hypot, floor, INFINITY, M_PI
 
 cdef enum:
-    NV = N * (N + 1) + 1   # the state, at most N tangent vectors and the divergence integral
+    NV = N * (N + 2) + 1   # the state, at most N + 1 tangent vectors and the divergence integral
 
 # status codes ST_*: written from runtime/status.py (the one table, with the messages) into
 # prelude.pxi by runtime/build.py, included before this file
@@ -64,6 +64,8 @@ cdef struct DP:
     long k_sample            # t_sample = k_sample * hs
     double rtol, atol, max_norm, h_fixed
     long max_steps, nsteps, nrejected, nfev
+    const double *cp  # not NULL: the last tangent vector is d y / d p, p moved by dp to the constants cp
+    double inv_dp     # 1 / dp
     double y[NV]
     double k1[NV]
     double k2[NV]
@@ -77,12 +79,18 @@ cdef struct DP:
 
 
 cdef inline void _f(DP *s, double t, const double *Y, const double *c, double *dY) noexcept nogil:
+    cdef double fp[N]
+    cdef int i
     if s.m == 0:
         _rhs(t, Y, c, dY)
     elif s.div:   # the divergence, the trace of J, from the variational kernel's own entries
         _variational(t, Y, Y + N, s.m, c, dY, dY + N, dY + s.n - 1)
     else:
         _variational(t, Y, Y + N, s.m, c, dY, dY + N, NULL)
+    if s.cp != NULL:  # the parameter's tangent: w' = J w + df/dp, df/dp by a forward difference
+        _rhs(t, Y, s.cp, fp)
+        for i in range(N):
+            dY[N + i * s.m + s.m - 1] += (fp[i] - dY[i]) * s.inv_dp
     s.nfev += 1
 
 
@@ -314,6 +322,8 @@ cdef void _dp_init(DP *s, const double *y0, double t0, double t_last, double rto
     s.nsteps = 0
     s.nrejected = 0
     s.nfev = 0
+    s.cp = NULL
+    s.inv_dp = 0.0
     for i in range(N):
         s.y[i] = y0[i]
 

@@ -7,19 +7,25 @@ cdef int LINE_SEARCH_TRIES = 4
 
 cdef int _tangent_flow(const double *c, const double *x, double t0, double t1, double rtol, double atol,
                        double max_norm, long max_steps, const double *signs, double *y1, double *Phi,
-                       double *t_stop, long *nsteps, int ns=0, double *Y=NULL) noexcept nogil:
+                       double *t_stop, long *nsteps, int ns=0, double *Y=NULL, const double *cp=NULL,
+                       double dp=0.0, double *dydp=NULL) noexcept nogil:
     """The flow map from t0 to t1 and its derivative (N x N, row-major) into y1 and Phi; with
     `signs` (not NULL) both times S = diag(signs), the half-period map; with ns > 0 the state at
-    ns equally spaced times from t0 into Y (`_integrate_sampled`). Returns the status."""
+    ns equally spaced times from t0 into Y (`_integrate_sampled`); with `cp` (the constants at a
+    parameter moved by dp) the flow's derivative in that parameter into dydp, one more tangent
+    vector under the same error control (w' = J w + df/dp, w(t0) = 0). Returns the status."""
     cdef DP s
-    cdef int status, i, j
+    cdef int status, i, j, m = N + (cp != NULL)
     cdef double sg
     _dp_init(&s, x, t0, t1, rtol, atol, 0.0, max_norm, max_steps)
-    s.m = N
-    s.n = N + N * N
+    s.m = m
+    s.n = N + N * m
+    if cp != NULL:
+        s.cp = cp
+        s.inv_dp = 1.0 / dp
     for i in range(N):
-        for j in range(N):
-            s.y[N + i * N + j] = 1.0 if i == j else 0.0
+        for j in range(m):
+            s.y[N + i * m + j] = 1.0 if i == j else 0.0
     _dp_start(&s, c)
     if ns > 0:
         status = _integrate_sampled(&s, c, t1, (t1 - t0) / ns, ns, Y)
@@ -32,7 +38,9 @@ cdef int _tangent_flow(const double *c, const double *x, double t0, double t1, d
             sg = 1.0 if signs == NULL else signs[i]
             y1[i] = sg * s.y[i]
             for j in range(N):
-                Phi[i * N + j] = sg * s.y[N + i * N + j]
+                Phi[i * N + j] = sg * s.y[N + i * m + j]
+            if cp != NULL:
+                dydp[i] = sg * s.y[N + i * m + N]
     return status
 
 

@@ -119,6 +119,31 @@ def flow(c, y0, double t0, double t1, *, double rtol, double atol, double max_no
     return y1, Phi, status, t_stop, nsteps
 
 
+def flow_p(c, cp, double dp, y0, double t0, double t1, *, double rtol, double atol, double max_norm=MAX_NORM,
+           long max_steps=MAX_STEPS):
+    """`flow` and the flow map's derivative in a parameter moved by dp (cp: the constants there;
+    df/dp by that forward difference, integrated with the variational equations):
+    (y(t1), Phi, dy(t1)/dp, status, t_stop, nsteps). The time span is held: a period that moves
+    with the parameter is the caller's term."""
+    if dp == 0.0:
+        raise ValueError("`dp` must not be 0")
+    if SAMPLED:
+        raise ValueError("flow_p: a sampled system's derivative in a parameter needs its samples' too, not computed")
+    cdef double[::1] cv = _vec(c, NC, "c"), cpv = _vec(cp, NC, "cp"), yv = _vec(y0, N, "y0")
+    cdef int status
+    cdef double t_stop
+    cdef long nsteps = 0
+    y1 = np.full(N, np.nan)
+    Phi = np.full((N, N), np.nan)
+    dydp = np.full(N, np.nan)
+    cdef double[::1] y1v = y1, dv = dydp
+    cdef double[:, ::1] Pv = Phi
+    with nogil:
+        status = _tangent_flow(&cv[0], &yv[0], t0, t1, rtol, atol, max_norm, max_steps, NULL, &y1v[0],
+                               &Pv[0, 0], &t_stop, &nsteps, 0, NULL, &cpv[0], dp, &dv[0])
+    return y1, Phi, dydp, status, t_stop, nsteps
+
+
 def shoot(c, x0, double t0, double duration, signs, *, double rtol, double atol, double tol, int max_iter,
           double max_start, double max_norm=MAX_NORM, long max_steps=MAX_STEPS):
     """Damped Newton on P(x) - x for a periodic orbit, P the flow map from t0 over `duration`, or

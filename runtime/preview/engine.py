@@ -124,9 +124,12 @@ class Engine:
         y, c = _vec(y, self.N, "y").tolist(), _vec(c, self.NC, "c").tolist()
         return self._call(self.eq.errors, self.NERR, t, y, c)
 
-    def _field(self, c):
-        """The integrated vector field at constants c: the state, m tangent vectors, the divergence."""
+    def _field(self, c, cp=None, inv_dp=0.0):
+        """The integrated vector field at constants c: the state, m tangent vectors, the divergence;
+        with cp (the constants at a parameter moved by 1 / inv_dp) the last tangent vector is the
+        flow's derivative in it (integrator.pxi's _f)."""
         N, cl, rhs, tangent = self.N, list(map(float, c)), self.eq.rhs, self._tangent
+        cpl = None if cp is None else list(map(float, cp))
 
         def field(t, Y, m, div):
             y = Y[:N].tolist()
@@ -136,6 +139,10 @@ class Engine:
             out = np.empty(Y.shape[0])
             out[:N] = dy
             out[N : N + N * m] = dV.ravel()
+            if cpl is not None:
+                fp = self._call(rhs, N, t, y, cpl, **HELPERS)
+                for i in range(N):
+                    out[N + i * m + m - 1] += (fp[i] - out[i]) * inv_dp
             if div:
                 out[-1] = trace
             return out
@@ -163,8 +170,9 @@ class Engine:
 
         return jump
 
-    def _dp(self, c, y0, t0, t_last, rtol, atol, h_fixed=0.0, max_norm=MAX_NORM, max_steps=MAX_STEPS):
-        s = DP(self._field(c), self.N, y0, t0, t_last, rtol, atol, h_fixed, max_norm, max_steps)
+    def _dp(self, c, y0, t0, t_last, rtol, atol, h_fixed=0.0, max_norm=MAX_NORM, max_steps=MAX_STEPS, cp=None, dp=0.0):
+        field = self._field(c, cp, 1.0 / dp if cp is not None else 0.0)
+        s = DP(field, self.N, y0, t0, t_last, rtol, atol, h_fixed, max_norm, max_steps)
         s.jump, s.hs, s.escaped = self._jump(c), float(c[self.eq.SAMPLE_SLOT]), self.eq.escaped
         return s
 
@@ -189,30 +197,51 @@ class Engine:
             Y[i] = s.y
         return Y, status, s.t, s.nsteps, s.nrejected, s.nfev
 
-    def _tangent_flow(self, c, x, t0, t1, rtol, atol, max_norm, max_steps, signs, ns=0):
-        """orbits.pxi's: (status, y1, Phi, t_stop, nsteps, samples) of the flow map from t0 to t1
-        (S times it with `signs`), its derivative, and with ns > 0 the state at ns times."""
-        s = self._dp(c, x, t0, t1, rtol, atol, 0.0, max_norm, max_steps)
-        s.with_tangents(self.N, False)
+    def _tangent_flow(self, c, x, t0, t1, rtol, atol, max_norm, max_steps, signs, ns=0, cp=None, dp=0.0):
+        """orbits.pxi's: (status, y1, Phi, t_stop, nsteps, samples, dy/dp) of the flow map from t0 to
+        t1 (S times it with `signs`), its derivative, with ns > 0 the state at ns times, and with cp
+        its derivative in the parameter moved by dp (else None)."""
+        s = self._dp(c, x, t0, t1, rtol, atol, 0.0, max_norm, max_steps, cp, dp)
+        m = self.N + (cp is not None)
+        s.with_tangents(m, False)
         s.start()
         Y = np.empty((ns, self.N)) if ns > 0 else None
         status = s.integrate_sampled(t1, (t1 - t0) / ns, ns, Y) if ns > 0 else s.integrate_to(t1)
-        y1 = Phi = None
+        y1 = Phi = dydp = None
         if status == OK:
             sg = np.ones(self.N) if signs is None else np.asarray(signs, dtype=float)
             y1 = sg * s.y[: self.N]
-            Phi = sg[:, None] * s.y[self.N :].reshape(self.N, self.N)
-        return status, y1, Phi, s.t, s.nsteps, Y
+            V = s.y[self.N : self.N + self.N * m].reshape(self.N, m)
+            Phi = sg[:, None] * V[:, : self.N]
+            dydp = sg * V[:, self.N] if cp is not None else None
+        return status, y1, Phi, s.t, s.nsteps, Y, dydp
 
     @_quiet
     def flow(self, c, y0, t0, t1, *, rtol, atol, max_norm=MAX_NORM, max_steps=MAX_STEPS):
         """As the compiled `flow`: (y(t1), Phi, status, t_stop, nsteps)."""
-        status, y1, Phi, t_stop, nsteps, _ = self._tangent_flow(
+        status, y1, Phi, t_stop, nsteps, _, _ = self._tangent_flow(
             _vec(c, self.NC, "c"), _vec(y0, self.N, "y0"), t0, t1, rtol, atol, max_norm, max_steps, None
         )
         if status != OK:
             y1, Phi = np.full(self.N, np.nan), np.full((self.N, self.N), np.nan)
         return y1, Phi, status, t_stop, nsteps
+
+    @_quiet
+    def flow_p(self, c, cp, dp, y0, t0, t1, *, rtol, atol, max_norm=MAX_NORM, max_steps=MAX_STEPS):
+        """As the compiled `flow_p`: (y(t1), Phi, dy(t1)/dp, status, t_stop, nsteps)."""
+        if dp == 0.0:
+            raise ValueError("`dp` must not be 0")
+        if self.eq.SAMPLED:
+            raise ValueError(
+                "flow_p: a sampled system's derivative in a parameter needs its samples' too, not computed"
+            )
+        cp = _vec(cp, self.NC, "cp")
+        status, y1, Phi, t_stop, nsteps, _, dydp = self._tangent_flow(
+            _vec(c, self.NC, "c"), _vec(y0, self.N, "y0"), t0, t1, rtol, atol, max_norm, max_steps, None, 0, cp, dp
+        )
+        if status != OK:
+            y1, Phi, dydp = np.full(self.N, np.nan), np.full((self.N, self.N), np.nan), np.full(self.N, np.nan)
+        return y1, Phi, dydp, status, t_stop, nsteps
 
     # -- periodic orbits (orbits.pxi) --
 
@@ -220,7 +249,9 @@ class Engine:
         """Damped Newton on P(x) - x (orbits.pxi's _shoot): (x, Phi, residual, iterations, status,
         t_stop, nsteps, samples of the last iterate's flow)."""
         flow = self._tangent_flow
-        status, y, Phi, t_stop, nsteps, Ys = flow(c, x, t0, t0 + duration, rtol, atol, max_norm, max_steps, signs, ns)
+        status, y, Phi, t_stop, nsteps, Ys, _ = flow(
+            c, x, t0, t0 + duration, rtol, atol, max_norm, max_steps, signs, ns
+        )
         res = [x, Phi, math.inf, 0, status, t_stop, nsteps, Ys]
         if status != OK:
             return res
@@ -240,7 +271,7 @@ class Engine:
             rn = math.inf
             for _ in range(LINE_SEARCH_TRIES):
                 xn = x + lam * dx
-                code, yn, Pn, t_stop, steps, Yn = flow(
+                code, yn, Pn, t_stop, steps, Yn, _ = flow(
                     c, xn, t0, t0 + duration, rtol, atol, max_norm, max_steps, signs, ns
                 )
                 res[5], nsteps = t_stop, nsteps + steps
@@ -297,7 +328,7 @@ class Engine:
 
     def _symmetry(self, c, x, t0, half_duration, signs, rtol, atol, max_norm, max_steps, sym_tol):
         """(1 symmetric, 0 not, 2 the flow failed; DH; nsteps), as orbits.pxi's _symmetry."""
-        status, y, DH, _, nsteps, _ = self._tangent_flow(
+        status, y, DH, _, nsteps, _, _ = self._tangent_flow(
             c, x, t0, t0 + half_duration, rtol, atol, max_norm, max_steps, signs
         )
         if status != OK:

@@ -58,9 +58,11 @@ class DP:
         self.hs, self.t_sample, self.k_sample = 0.0, math.inf, 0
 
     def with_tangents(self, m: int, div: bool):
-        """Integrate m tangent vectors from the identity's first m columns (and the divergence)."""
+        """Integrate m tangent vectors from the identity's first m columns (a zero one past N: the
+        parameter's tangent) and the divergence."""
         self.m, self.div = m, div
-        self.y = np.concatenate([self.y[: self.N], np.eye(self.N)[:, :m].ravel(), [0.0] if div else []])
+        V = np.eye(self.N, max(m, 1))[:, :m]
+        self.y = np.concatenate([self.y[: self.N], V.ravel(), [0.0] if div else []])
 
     def f(self, t, Y):
         self.nfev += 1
