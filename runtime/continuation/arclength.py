@@ -85,8 +85,9 @@ class PseudoArclength:
         leaves the parameter's allowed range (the step is then shortened)."""
         h = self.s["fd_step"] * max(1.0, abs(p))
         try:
-            if self.s["parameter_derivative"] == "flow" and getattr(self.pb, "parameter_flow", False):
-                return self.pb.augmented(x, p, h)
+            augmented = getattr(self.pb, "augmented", None)  # OrbitProblem's (not part of BranchProblem)
+            if self.s["parameter_derivative"] == "flow" and augmented and getattr(self.pb, "parameter_flow", False):
+                return augmented(x, p, h)
             r = self.pb.residual(x, p)
             if r is None:
                 return None

@@ -72,7 +72,7 @@ class OrbitProblem:
         if code != st.OK:
             return None
         period_h = self.model.period(cp)
-        if period_h != sh.T:  # the span itself moves with p: d/dp phi(t0 + kT(p)) adds f k dT/dp
+        if period_h is not None and period_h != sh.T:  # the span moves with p: d/dp phi(t0 + kT(p)) adds f k dT/dp
             w = w + np.asarray(self.model.kernels.rhs(end, y, sh.c)) * self.k * (period_h - sh.T) / h
         return y - x, np.column_stack([Phi - np.eye(len(x)), w]), sorted_eigvals(Phi)
 
