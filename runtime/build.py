@@ -45,8 +45,10 @@ PRELUDE = "prelude.pxi"  # the engine's ST_* codes (runtime/status.py) and MAX_R
 # -O1: measured on this engine with the built-in systems' kernels, -O3 compiles in twice the time
 # (13 s a module against 7 s, Cython included) for no speed (the PD Lyapunov spectrum 0.099 s against 0.100 s, the 51 x 21 full map
 # 2.42 s against 2.13 s, the Floquet map 0.44 s against 0.40 s), with the same bits.
-# -ffp-contract=off: no fused multiply-add, so no optimisation level and no -march changes a
-# number (tests/test_build.py compares -O0, the default and -O3 bit for bit). Without -ffast-math:
+# -ffp-contract=off: no fused multiply-add, so no optimisation level changes a number
+# (tests/test_build.py compares -O0, the default and -O3 bit for bit). An -march with FMA can:
+# -O2 -march=native changed the PUMA 560's exponents in their last digits here (the PD robot's
+# kept their bits), -march=native -mno-fma and -mavx2 did not. Without -ffast-math:
 # fast-math would drop the isfinite() checks that report divergence. -fno-math-errno only lets gcc
 # inline sqrt; it changes no result.
 CFLAGS = ("-O1", "-ffp-contract=off", "-fno-math-errno", "-Wno-unused-function")
