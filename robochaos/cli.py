@@ -738,6 +738,10 @@ def cmd_continue(args) -> int:
 
     name, span, fixed = _continued(args)
     curve = None if args.curve is None else _curve_arg(args)
+    if args.scheduler is not None:  # refused before any work, as map's
+        if curve is None:
+            raise UsageError("--scheduler runs the curves on Dask: give --curve NAME=FROM:TO with it")
+        api.make_backend(args.threads, args.scheduler)
     system = _system(args)
     settings = {**_given(args, args.settings), **_given(args, ("period_multiple",))}
     stem = Path(system).stem if args.system else system

@@ -103,6 +103,18 @@ def test_bad_scheduler_addresses_are_refused(address, capsys, tmp_path):
     assert not list(tmp_path.iterdir())
 
 
+@pytest.mark.parametrize(
+    "extra, message", [(["--curve", "Kp=50:58"], "--scheduler 'local:two'"), ([], "give --curve NAME=FROM:TO")]
+)
+def test_continue_refuses_a_bad_scheduler_before_any_work(extra, message, capsys, tmp_path):
+    """A bad address, or --scheduler without curves to run, is refused before the continuation
+    (nothing written)."""
+    args = ["continue", "--param", "Kv=2.6:2.4", "--param", "Kp=54", "--scheduler", "local:two", *extra]
+    assert main([*args, "--out", str(tmp_path / "c.nc")]) == 2
+    assert message in capsys.readouterr().err
+    assert not list(tmp_path.iterdir())
+
+
 def test_without_a_scheduler_the_dask_backend_is_not_loaded(tmp_path):
     """(xarray itself imports dask where it is installed; robochaos starts no client and loads no backend.)"""
     code = (
