@@ -467,9 +467,9 @@ def _forward(exprs, variables, avoid):
 def _solved_rows(system: System) -> list[int]:
     """The rows of the mass matrix that are not the identity's (none: an explicit system, as a
     mass matrix equal to the identity is)."""
-    n = len(system.states)
-    M = sp.Matrix(system.mass) if system.mass else sp.eye(n)
-    return [i for i in range(n) if M.row(i) != sp.eye(n).row(i)]
+    eye = sp.eye(len(system.states))
+    M = sp.Matrix(system.mass) if system.mass else eye
+    return [i for i in range(eye.rows) if M.row(i) != eye.row(i)]
 
 
 def _mass_dynamics(system: System, printers, avoid, stage) -> dict:
@@ -550,7 +550,7 @@ def _mass_dynamics(system: System, printers, avoid, stage) -> dict:
     variational = [Block((*d, *lines(p, outputs, True))) for d, p in zip(declared(arrays), printers)]
     rows = [wrap(f"dV[{i}*m + k]", code, 8) for i, code in zip(E, e_rows)]
     rows += [wrap(f"_BV[{r}*m + k]", code, 8) for r, code in enumerate(b_rows)]
-    after = [*_ldl_solve(nr, "_BV", "m")] if symmetric else [f"_mass_apply(_m, {nr}, _piv, _BV, m)"]
+    after = _ldl_solve(nr, "_BV", "m") if symmetric else [f"_mass_apply(_m, {nr}, _piv, _BV, m)"]
     after += ["for k in range(m):"]
     after += [f"    dV[{i}*m + k] = _BV[{r}*m + k]" for r, i in enumerate(R)]
     names = {(r, j): name for r, j, name in b_entries}
@@ -611,17 +611,6 @@ def _ldl_solve(nr: int, array: str, cols, indent: int = 4) -> list[str]:
         wrap(at(i), f"{at(i)} - ({' + '.join(f'_L{k}_{i}*{at(k)}' for k in range(i + 1, nr))})", inner)
         for i in reversed(range(nr - 1))
     ]
-    if cols != 1:
-        body = [f"for k in range({cols}):", *(_indented(line) for line in body)]
-    return [
-        "if _spd:",
-        *(_indented(line) for line in body),
-        "else:",
-        f"    _mass_apply(_m, {nr}, _piv, {array}, {cols})",
-    ]
-
-
-def _indented(line: str) -> str:
-    """A (possibly wrapped) line one level deeper: its first line indented, its continuation lines
-    already at their depth."""
-    return "    " + line
+    if cols != 1:  # a wrapped line's continuation lines are already at their depth (`inner`)
+        body = [f"for k in range({cols}):", *("    " + line for line in body)]
+    return ["if _spd:", *("    " + line for line in body), "else:", f"    _mass_apply(_m, {nr}, _piv, {array}, {cols})"]

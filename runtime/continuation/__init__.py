@@ -292,10 +292,10 @@ def bifurcation_curves(
     if bad:
         raise ParameterError(f"no curve of {', '.join(bad)} yet; allowed: {', '.join(allowed)}")
     workers = Threads(threads).workers
-    if scheduler is not None:
-        from ..distributed import check_address
+    if scheduler is not None:  # its address checked before any work
+        from ..distributed import Dask
 
-        check_address(scheduler)
+        dask = Dask(scheduler)
     lo, hi = min(span), max(span)
     settings = {"ds_max": max(CONTINUATION_DEFAULTS["ds_max"], (hi - lo) / 100), **settings}
     check(settings, "orbit" if orbits else "fixed_point")
@@ -322,7 +322,7 @@ def bifurcation_curves(
 
     results = None  # every event's curve, where they run at once
     if scheduler is not None and len(todo) > 1:
-        results = _curves_on_dask(scheduler, model, [job(*t) for t in todo], bar)
+        results = _curves_on_dask(dask, model, [job(*t) for t in todo], bar)
     elif workers > 1 and len(todo) > 1:
         with ThreadPoolExecutor(min(workers, len(todo))) as pool:
             results = list(pool.map(follow, [job(*t) for t in todo]))
@@ -361,13 +361,12 @@ def _remote_curve(spec: dict, *args) -> Curve:
     return dataclasses.replace(follow_curve(model, *args), model=None)
 
 
-def _curves_on_dask(scheduler: str, model: Model, jobs: list[tuple], bar) -> list[Curve]:
-    """Each job's curve (follow_curve's arguments after the model), computed on Dask's workers, in
-    the jobs' order; the branches go without their model, as the curves come back."""
-    from ..distributed import RETRIES, Dask
+def _curves_on_dask(backend, model: Model, jobs: list[tuple], bar) -> list[Curve]:
+    """Each job's curve (follow_curve's arguments after the model), computed on the Dask backend's
+    workers, in the jobs' order; the branches go without their model, as the curves come back."""
+    from ..distributed import RETRIES
 
     spec = model.spec(portable=True)
-    backend = Dask(scheduler)
     with backend.connect():
         assert backend.client is not None
         futures = [
