@@ -62,6 +62,7 @@ bench: $(STAMP)  ## speed against scipy and JiTCODE baselines and the naive ways
 	$(BIN)/python benchmarks/bench_maps.py
 	$(BIN)/python benchmarks/bench_orbits.py
 	$(BIN)/python benchmarks/bench_attractors.py
+	$(BIN)/python benchmarks/bench_continuation.py
 	$(BIN)/python benchmarks/bench_curves.py
 	$(BIN)/python benchmarks/bench_arms.py
 

@@ -412,7 +412,8 @@ def half_period_map(sh: Shooter, x):
 def harmonics(sh: Shooter, x, n_harmonics: int, samples: int, symmetric: bool = False):
     """Amplitudes of harmonics 0..n_harmonics (of 1/(kT)) and max |x_i| over one orbit, from
     `samples` per forcing period (compiled, runtime/engine/orbits.pxi `_harmonics`); a symmetric orbit's second
-    half is S times its first (half the integration)."""
+    half is S times its first (half the integration) where the symmetry has a half-period map
+    (`halves`; under a spatial symmetry, S x = x says nothing of the second half)."""
     m, s = samples * sh.k, sh.s
     F, amp, _, nsteps = sh.model.kernels.harmonics(
         sh.c,
@@ -421,7 +422,7 @@ def harmonics(sh: Shooter, x, n_harmonics: int, samples: int, symmetric: bool = 
         sh.k * sh.T,
         m,
         n_harmonics,
-        sh.signs() if symmetric and m % 2 == 0 else None,
+        sh.signs() if symmetric and halves(sh) and m % 2 == 0 else None,
         **limits(s),
     )
     sh.nsteps += nsteps

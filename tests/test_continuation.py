@@ -4,6 +4,7 @@ pseudo-arclength stepper with its fold located, and the Floquet map's lines go t
 registry's line stepper."""
 
 import inspect
+import math
 from types import SimpleNamespace
 
 import numpy as np
@@ -11,7 +12,14 @@ import pytest
 
 import robochaos
 from robochaos.runtime import continuation
-from robochaos.runtime.continuation import STEPPERS, BranchProblem, CurveProblem, FixedPointProblem, OrbitProblem
+from robochaos.runtime.continuation import (
+    STEPPERS,
+    BranchProblem,
+    CurveProblem,
+    FixedPointProblem,
+    OrbitProblem,
+    arclength,
+)
 from robochaos.runtime.model import ParameterError
 
 
@@ -84,6 +92,81 @@ def test_a_problem_from_the_protocol_alone_is_continued_through_its_fold():
     np.testing.assert_allclose(x**2 + p, 0.0, atol=1e-10)
     assert x[0] == 1.0 and x[-1] < 0 and p.max() <= 1e-9  # round the fold onto the other branch
     assert branch.stable[-1] and not branch.stable[0]
+
+
+class Circle(Parabola):
+    """G(x; p) = x^2 + p^2 - 1: the unit circle, folds at p = +-1 (G_x = 2x crosses 0)."""
+
+    def residual(self, x, p):
+        return np.array([x[0] ** 2 + p**2 - 1]), np.array([[2 * x[0]]]), np.array([2 * x[0] + 0j])
+
+    def g_only(self, x, p):
+        return np.array([x[0] ** 2 + p**2 - 1])
+
+
+def test_the_curvature_predictor_is_third_order_and_saves_newton_iterations():
+    """On the unit circle the tangent's line leaves it by ds^2/2 and the predictor with the curvature
+    vector from the last step (the tangent's turn per unit arclength) by O(ds^3): halving ds divides
+    the error by 4 and by 8. Continued round its fold, the curvature predictor needs fewer Newton
+    iterations for the same points' accuracy."""
+
+    def error(ds, curvature):
+        a = np.arange(3) * ds  # angles of the last two points and of the predicted one
+        z = np.column_stack([np.cos(a), np.sin(a)])
+        v = np.column_stack([-np.sin(a), np.cos(a)])
+        kappa = (v[1] - v[0]) / np.linalg.norm(z[1] - z[0]) if curvature else None
+        return abs(np.linalg.norm(arclength.predict(z[1], v[1], kappa, ds)) - 1)
+
+    assert error(0.02, False) / error(0.01, False) == pytest.approx(4, rel=0.01)
+    assert error(0.02, True) / error(0.01, True) > 8 * 0.95  # (on a circle, 16: its radius's error is fourth order)
+    runs = {
+        how: continuation.continue_branch(Circle(), [np.sqrt(0.75)], -0.5, 1.5, predictor=how, ds=0.05, ds_max=0.1)
+        for how in ("tangent", "curvature")
+    }
+    for branch in runs.values():
+        assert branch.status == "ok" and [e.kind for e in branch.events] == ["fold"]
+        x, p = np.array(branch.states)[:, 0], np.array(branch.values)
+        np.testing.assert_allclose(x**2 + p**2, 1.0, atol=1e-10)
+    assert sum(runs["curvature"].iterations) < 0.8 * sum(runs["tangent"].iterations)
+
+
+class NoisyParabola(Parabola):
+    """10 (x^2 + p) computed with an error of +-5e-12 alternating from one evaluation to the next,
+    so that Newton's residual stays near 1e-11, above the tolerance 1e-12, as a strongly unstable
+    orbit's G carries its flow's error times its multipliers; G_x = 20 x is large, so that a
+    Newton step from the noise moves x by less than the tolerance."""
+
+    calls = 0
+
+    def residual(self, x, p):
+        self.calls += 1
+        return self.g_only(x, p), np.array([[20 * x[0]]]), np.array([20 * x[0] + 0j])
+
+    def g_only(self, x, p):  # (G at p + h for G_p: the same evaluation's noise)
+        return np.array([10 * (x[0] ** 2 + p) + 5e-12 * (-1) ** self.calls])
+
+
+def test_a_point_at_the_noise_floor_of_g_is_accepted_on_its_newton_step(monkeypatch):
+    """A residual that cannot reach the tolerance for noise, where the last Newton step moved the
+    point by less than the tolerance: accepted (within NOISE_SHARE tolerances), with the residual
+    it has; without the rule the corrector fails at every step (the PD robot's period-16 branch
+    stopped so at ds_min)."""
+    branch = continuation.continue_branch(NoisyParabola(), [1.0], -1.0, -0.5, ds=0.05, ds_max=0.1)
+    assert branch.status == "ok" and branch.values[-1] >= -0.5
+    x, p = np.array(branch.states)[:, 0], np.array(branch.values)
+    np.testing.assert_allclose(x**2 + p, 0.0, atol=1e-12)
+    assert 1e-12 < min(branch.residuals[1:]) and max(branch.residuals) <= arclength.NOISE_SHARE * 1e-12
+    monkeypatch.setattr(arclength, "NOISE_SHARE", 1.0)
+    failed = continuation.continue_branch(NoisyParabola(), [1.0], -1.0, -0.5, ds=0.05, ds_max=0.1)
+    assert failed.status == "step_too_small" and len(failed.values) == 1
+
+
+def test_a_corrected_point_far_from_its_predictor_or_turned_is_another_branchs():
+    z, v, ds = np.zeros(3), np.array([1.0, 0.0, 0.0]), 0.1
+    turned = lambda deg: np.array([math.cos(math.radians(deg)), math.sin(math.radians(deg)), 0.0])  # noqa: E731
+    assert not arclength.jumped(z + [0.0, 0.04, 0.0], turned(20), z, v, ds)
+    assert arclength.jumped(z + [0.0, 0.06, 0.0], turned(5), z, v, ds)  # corrected more than ds / 2 away
+    assert arclength.jumped(z, turned(35), z, v, ds)  # the tangent turned past 30 degrees
 
 
 def test_the_steppers_are_registered_and_the_floquet_map_walks_lines_through_the_line_stepper(monkeypatch):

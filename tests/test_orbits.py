@@ -11,6 +11,7 @@ from references import nayfeh_folds
 
 import robochaos
 from robochaos.cli import main
+from robochaos.runtime.continuation import arclength
 from robochaos.runtime.model import ParameterError
 
 DUFFING = "examples/duffing.py"
@@ -36,6 +37,22 @@ def test_linear_oscillator_orbit_and_multipliers_match_the_closed_form(duffing):
     np.testing.assert_allclose(np.sort_complex(orb.half_multipliers**2), np.sort_complex(exact), atol=1e-8)
     assert orb.harmonics[0, 1] == pytest.approx(X, rel=1e-9)
     assert orb.harmonics[0, 0] < 1e-9 and orb.harmonics[0, 2] < 1e-9
+
+
+def test_a_spatially_symmetric_orbits_harmonics_integrate_the_whole_period(user_model):
+    """Under a spatial symmetry (shift 0) S y = y says nothing of the second half period: the
+    harmonics of a forced oscillator beside an unforced one (tests/systems/split.py, signs +1 on
+    the forced one) are its closed-form response's, on an orbit and along a branch (they were
+    computed from half the period, as a time-shift symmetry's are: the first harmonic came out 0)."""
+    split = user_model("split")
+    c, F, W = 0.2, 1.0, 0.7
+    X = F / math.hypot(1 - W**2, c * W)
+    orb = robochaos.orbit(split, {"c": c, "F": F, "W": W})
+    assert orb.ok and orb.symmetric
+    assert orb.harmonics[0, 1] == pytest.approx(X, rel=1e-8) and orb.harmonics[2, 1] < 1e-9
+    (branch,) = robochaos.continuation(split, "W", (W, W + 0.02), {"c": c, "F": F}, max_branches=1)
+    for w, h in zip(branch.values, branch.first_harmonic):
+        assert h[0] == pytest.approx(F / math.hypot(1 - w**2, c * w), rel=1e-7)
 
 
 def test_shooting_equals_the_end_of_a_long_simulation_and_the_lyapunov_exponent():
@@ -371,6 +388,32 @@ def test_the_driven_pendulum_cascade_against_baker_gollub_and_feigenbaum(user_mo
     two = robochaos.orbit(pendulum, {"g": 1.07}, [0.1, 0.0], period_multiple=2, transient_periods=300)
     assert two.verdict == "stable"
     assert robochaos.orbit(pendulum, {"g": 1.07}, [0.1, 0.0], transient_periods=300).verdict == "unstable"
+
+
+@pytest.mark.slow
+def test_the_pd_cascade_s_switched_branches_stay_on_their_own_sheets(monkeypatch):
+    """The PD robot's cascade at Kp = 54 to period 16: every period-doubled branch leaves its
+    supercritical birth downwards in Kv and stays below it, its points orbits of their period
+    (plain shooting from a point finds it again), the doublings' gaps shrinking near
+    Feigenbaum's delta. Without the jump guard the curvature predictor's step of ds_max on the
+    period-16 branch lands on a stable orbit at Kv 2.49, above the branch's birth."""
+    fixed = {"Kp": 54.0, "Omega": 2.0}
+    branches = robochaos.continuation("pd", "Kv", (4.0, 0.5), fixed, max_branches=6)
+    assert [b.period_multiple for b in branches] == [1, 1, 2, 4, 8, 16]
+    for b in branches[2:]:
+        assert max(b.values) <= b.values[0] + 1e-9, (b.period_multiple, max(b.values), b.values[0])
+        i = len(b.values) // 2
+        k = b.period_multiple
+        orb = robochaos.orbit("pd", {**fixed, "Kv": b.values[i]}, b.states[i], period_multiple=k, transient_periods=0)
+        assert orb.ok and np.max(np.abs(orb.state - b.states[i])) < 1e-6 * max(1.0, np.max(np.abs(b.states[i])))
+    pds = sorted((e.value for b in branches for e in b.events if e.kind == "period_doubling"), reverse=True)
+    assert len(pds) == 5
+    for a, b, c in zip(pds, pds[1:], pds[2:]):
+        assert 3 < (a - b) / (b - c) < 7, pds
+    monkeypatch.setattr(arclength, "MAX_TURN", math.pi)
+    monkeypatch.setattr(arclength, "JUMP_SHARE", math.inf)
+    unguarded = robochaos.continuation("pd", "Kv", (4.0, 0.5), fixed, max_branches=6)
+    assert max(unguarded[5].values) > unguarded[5].values[0] + 0.01
 
 
 def test_fixed_point_continuation_finds_the_brusselator_hopf(user_model):

@@ -1,8 +1,9 @@
 """The pseudo-arclength stepper (Keller 1977; Kuznetsov, Elements of Applied Bifurcation Theory,
 ch. 10): a step is the tangent v of the branch (the null vector of [G_x | G_p], oriented as the
-last one), a predictor z + ds v, and Newton on (G(z) = 0, v.(z - z_pred) = 0); ds halves when
-Newton fails and grows by 1.5 after an easy step, within [ds_min, ds_max]. Events between two
-points are located by events.py with this corrector."""
+last one), a predictor z + ds v (+ ds^2/2 kappa, the branch's curvature from the last step's turn
+of the tangent), and Newton on (G(z) = 0, v.(z - z_pred) = 0); ds halves when Newton fails or the
+corrected point looks like another branch's, and grows by 1.5 after an easy step, within
+[ds_min, ds_max]. Events between two points are located by events.py with this corrector."""
 
 from __future__ import annotations
 
@@ -21,6 +22,16 @@ from .problem import Branch, BranchProblem, Known
 # a switched branch may go this share of its range below the range's lower end (past its birth where
 # it is continued upwards: a subcritical branch leaves backwards before it folds over)
 SWITCHED_SLACK = 0.05
+# a corrected point is another branch's (the step is halved) where the corrector moved it farther
+# than JUMP_SHARE of the step from the predictor, or the tangent turned by more than MAX_TURN
+# radians in one step: on the PD robot's period-16 branch, a step of ds_max landed 4 ds from its
+# predictor with the tangent turned 40 degrees, on a stable orbit at Kv 2.49 (the branch's own
+# neighbours turn by 13 degrees at most and move 0.03 ds)
+JUMP_SHARE = 0.5
+# the corrector accepts a point whose last Newton step was below the tolerance where max|G| is
+# within this many tolerances (the flow's noise in G, multiplied by the orbit's multipliers)
+NOISE_SHARE = 100.0
+MAX_TURN = math.radians(30)
 
 
 # unstable points in a row (past its own next bifurcation it is of little use and, with
@@ -39,6 +50,12 @@ class ContinuationSettings(Settings):
     corrector_iter: int = setting(8, "Newton iterations of the corrector at most", ge=2)
     locate_tol: float = setting(1e-6, "an event is located until its test function is below it", gt=0)
     fd_step: float = setting(1e-7, "finite-difference step of the parameter derivative", gt=0)
+    predictor: str = setting(
+        "curvature",
+        "curvature: z + ds v + ds^2/2 kappa, kappa the tangent's turn over the last step per unit arclength "
+        "(third-order accurate: fewer Newton iterations); tangent: z + ds v (Keller's)",
+        choices=("curvature", "tangent"),
+    )
     parameter_derivative: str = setting(
         "flow",
         "flow: G_p integrated with the variational equations in the same flow as G and G_x (df/dp by "
@@ -106,19 +123,23 @@ class PseudoArclength:
         return -v if v @ previous < 0 else v
 
     def correct(self, z_pred, v):
-        """Newton on (G, v.(z - z_pred)) from z_pred: (z, A, spectrum, iterations, G) or None; None
-        at once where the residual grows after the first iteration (Newton diverging: the step is
-        then halved without spending corrector_iter flows on it)."""
+        """Newton on (G, v.(z - z_pred)) from z_pred: (z, A, spectrum, iterations, G) or None. It
+        has converged where max|G| is within the problem's tolerance, or where the last Newton step
+        moved z by less than the tolerance and max|G| is within NOISE_SHARE of it (G's own noise:
+        a period-16 orbit with multipliers of 5000 computes G to about 1e-8, the tolerance, and
+        Newton would bounce there until it gave up). None at once where the residual grows after
+        the first iteration (Newton diverging: the step is then halved without spending
+        corrector_iter flows on it)."""
         z = z_pred.copy()
         n = len(z) - 1
-        last = math.inf
+        last = step = math.inf
         for it in range(self.s["corrector_iter"] + 1):
             r = self.jacobian(z[:n], z[n])
             if r is None:
                 return None
             G, A, spec = r
-            size = float(np.max(np.abs(G)))
-            if size <= self.pb.tol(z[:n]):
+            size, tol = float(np.max(np.abs(G))), self.pb.tol(z[:n])
+            if size <= tol or (step <= tol and size <= NOISE_SHARE * tol):
                 return z, A, spec, it, G
             if it == self.s["corrector_iter"] or (it >= 2 and size > last):
                 return None
@@ -127,7 +148,7 @@ class PseudoArclength:
                 dz = np.linalg.solve(np.vstack([A, v]), -np.append(G, v @ (z - z_pred)))
             except np.linalg.LinAlgError:
                 return None
-            z = z + dz
+            z, step = z + dz, float(np.max(np.abs(dz)))
             if not np.all(np.isfinite(z)):
                 return None
         return None
@@ -167,15 +188,23 @@ class PseudoArclength:
         self._record(branch, z, spec, G, 0)
         ds = self.s["ds"]
         unstable = 0
+        kappa = np.zeros_like(z0)  # the branch's curvature vector (d v / d s), from the last step
+        # tangents compared from the second point on (a switched branch's start is a bifurcation
+        # point, where the null space of [G_x | G_p] is two-dimensional and its tangent no guide),
+        # and only where the points lie on one curve (not a cycle's moving section)
+        compared = lambda: len(branch.values) > 1 and getattr(self.pb, "one_curve", True)  # noqa: E731
         while len(branch.values) < self.s["max_points"]:
-            out = self.correct(z + ds * v, v)
+            predicted = predict(z, v, kappa if self.s["predictor"] == "curvature" else None, ds)
+            out = self.correct(predicted, v)
+            if out is not None and compared() and jumped(out[0], self.tangent(out[1], v), predicted, v, ds):
+                out = None
             if out is None:
                 ds /= 2
                 if ds < self.s["ds_min"]:
                     branch.status = "step_too_small"
                     branch.message = (
-                        f"the corrector failed at every step down to ds_min = {self.s['ds_min']:g} "
-                        f"after {self.pb.name} = {z[n]:.6g}"
+                        f"the corrector failed (or landed on another branch) at every step down to ds_min = "
+                        f"{self.s['ds_min']:g} after {self.pb.name} = {z[n]:.6g}"
                     )
                     break
                 continue
@@ -188,6 +217,8 @@ class PseudoArclength:
                     z1, A1, spec1, iters, G1 = landed
             detect(self, branch, z, v, ds, spec, spec1, z1)
             v1 = self.tangent(A1, v)
+            if compared():
+                kappa = (v1 - v) / max(float(np.linalg.norm(z1 - z)), 1e-300)
             z, v, spec = z1, v1, spec1
             self._record(branch, z, spec, G1, iters)
             if done:
@@ -220,3 +251,16 @@ class PseudoArclength:
             np.max(np.abs(G)),
             iterations,
         )
+
+
+def predict(z, v, kappa, ds: float):
+    """The predictor ds along the branch from z: z + ds v, + ds^2/2 kappa where the curvature vector
+    kappa is given (None: the tangent's line)."""
+    return z + ds * v if kappa is None else z + ds * v + 0.5 * ds * ds * kappa
+
+
+def jumped(z1, v1, predicted, v, ds: float) -> bool:
+    """Whether the corrected point z1 (tangent v1) of a step of length ds from `predicted` (tangent v)
+    looks like another branch's: corrected farther than JUMP_SHARE ds, or the tangent turned by
+    more than MAX_TURN."""
+    return bool(np.linalg.norm(z1 - predicted) > JUMP_SHARE * ds or v1 @ v < math.cos(MAX_TURN))

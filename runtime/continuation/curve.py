@@ -252,7 +252,7 @@ class CurveProblem:
         x = self.state(z)
         sh = self.shooter(z[-1], p2)
         symmetric = True if self.curve == "pitchfork" else symmetry_of(sh, x)[0]
-        H, amp = harmonics(sh, x, self.k * int(self.s["harmonics"]), int(self.s["samples"]))
+        H, amp = harmonics(sh, x, self.k * int(self.s["harmonics"]), int(self.s["samples"]), bool(symmetric))
         return {"amplitude": amp, "harmonics": H[:, self.k :: self.k], "symmetric": symmetric}
 
     def critical_index(self, spectrum) -> int:

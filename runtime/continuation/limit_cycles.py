@@ -33,6 +33,10 @@ class CycleProblem:
     """Limit cycles of the autonomous `model` along parameter `name`, the others fixed."""
 
     kind = "cycle"
+    # the phase condition's section moves to each accepted cycle (`accept`): consecutive points'
+    # tangents are not those of one curve, so the stepper neither estimates a curvature from them
+    # nor takes their turn for a jump (arclength.py)
+    one_curve = False
 
     def __init__(self, model: Model, name: str, fixed: dict, settings: dict):
         model.parameter(name)

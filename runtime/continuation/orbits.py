@@ -87,7 +87,7 @@ class OrbitProblem:
     def describe(self, x, p) -> dict:
         sh = self.shooter(p)
         symmetric, _ = symmetry_of(sh, x)
-        H, amp = harmonics(sh, x, self.k * int(self.s["harmonics"]), int(self.s["samples"]))
+        H, amp = harmonics(sh, x, self.k * int(self.s["harmonics"]), int(self.s["samples"]), bool(symmetric))
         return {"amplitude": amp, "harmonics": H[:, self.k :: self.k], "symmetric": symmetric}
 
     @staticmethod
