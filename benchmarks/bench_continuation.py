@@ -1,8 +1,9 @@
 """`make bench`: one-parameter continuation of the PD robot's cascade (issue 28 asks 3x): Kv from 4
 to 0.5 at Kp 54, Omega 2, the period-1 branch and the five switched ones (the pitchfork's
 asymmetric branch and the period doublings to period 16), at today's defaults against the
-stepper as issue 28 found it (`predictor="tangent"`, `parameter_derivative="difference"`),
-alternated in this process, best of REPEATS. Both find the same events (printed)."""
+stepper as issue 28 found it (`predictor="tangent"`, `parameter_derivative="difference"`,
+`corrector="python"`), and today's with the corrector in Python, alternated in this process,
+best of REPEATS. All find the same events (printed)."""
 
 from __future__ import annotations
 
@@ -15,8 +16,13 @@ FIXED = {"Kp": 54.0, "Omega": 2.0}
 RANGE = (4.0, 0.5)
 REPEATS = 3
 RUNS = {
-    "before (tangent predictor, G_p by a second flow)": {"predictor": "tangent", "parameter_derivative": "difference"},
-    "today's defaults": {},
+    "before (tangent predictor, G_p by a second flow, Newton in Python)": {
+        "predictor": "tangent",
+        "parameter_derivative": "difference",
+        "corrector": "python",
+    },
+    "today's defaults, Newton in Python": {"corrector": "python"},
+    "today's defaults (Newton compiled)": {},
 }
 
 
@@ -39,8 +45,8 @@ def main():
         per_k = ", ".join(f"k{b.period_multiple} {len(b.values)}/{sum(b.iterations)}" for b in branches)
         print(f"  {name}: {min(times[name]):.2f} s, {points} points, {newton} Newton iterations ({per_k})")
         print("    events: " + ", ".join(f"{e.kind} {e.value:.6f}" for b in branches for e in b.events))
-    before, today = (min(times[name]) for name in RUNS)
-    print(f"  ratio: {before / today:.2f}x faster (issue 28 asks 3x)")
+    before, python, today = (min(times[name]) for name in RUNS)
+    print(f"  ratio: {before / today:.2f}x faster (issue 28 asks 3x); the compiled corrector {python / today:.2f}x")
 
 
 if __name__ == "__main__":

@@ -251,6 +251,69 @@ def test_the_parameter_derivative_from_one_flow_holds_on_a_strongly_unstable_orb
     assert errors["flow"] < 1e-6 and errors["difference"] > 1e-2, errors
 
 
+@pytest.mark.parametrize("parameter, span", [("Kv", (4.0, 2.0)), ("Omega", (2.0, 2.6))])
+def test_the_compiled_corrector_continues_the_branch_the_python_one_does(pd, parameter, span):
+    """The corrector's Newton in the engine (`corrector` "compiled", the default) against the same
+    iterations in Python over the flows: the same points, iterations and events on the PD robot in
+    Kv (through its pitchfork) and in Omega (the period moving with the parameter); LAPACK's solve
+    and the engine's LU differ in the last bits only."""
+    fixed = {"Kp": 54.0, "Kv": 4.0, "Omega": 2.0}
+    fixed.pop(parameter)
+    runs = [
+        robochaos.continuation(pd, parameter, span, fixed, corrector=how, max_branches=1, max_points=100)[0]
+        for how in ("compiled", "python")
+    ]
+    compiled, python = runs
+    assert len(compiled.values) == len(python.values) > 10 and compiled.iterations == python.iterations
+    np.testing.assert_allclose(compiled.values, python.values, rtol=1e-9)
+    np.testing.assert_allclose(np.array(compiled.states), np.array(python.states), atol=1e-8)
+    assert [e.kind for e in compiled.events] == [e.kind for e in python.events]
+    for a, b in zip(compiled.events, python.events):
+        assert a.value == pytest.approx(b.value, rel=1e-8)
+    if parameter == "Kv":
+        assert [e.kind for e in compiled.events] == ["pitchfork"]
+
+
+def test_the_compiled_corrector_releases_the_gil(pd):
+    """While the engine's corrector runs in one thread, another runs Python: with a switch interval
+    of 5 s, a call that held the GIL would leave the main thread nothing until it returned, as a
+    builtin's long C loop (sum over a range) does."""
+    c = pd.constants({"Kp": 54.0, "Kv": 4.0})
+    orbit = robochaos.orbit(pd, {"Kp": 54.0, "Kv": 4.0})
+    z, v = np.append(orbit.state, 4.0), np.append(np.zeros(4), 1.0)
+    kw = dict(rtol=1e-10, atol=1e-12, tol=1e-9, noise_share=100.0, max_iter=8, fd_step=1e-7)
+    corrector = lambda: pd.kernels.arclength_correct(c, pd.parameter_names.index("Kv"), 0.0, 0.0, 40, z, v, **kw)  # noqa: E731
+    assert _main_thread_count_while(corrector) > 1000
+    assert _main_thread_count_while(lambda: sum(range(10**7))) < 100
+
+
+def _main_thread_count_while(work) -> int:
+    """How often the main thread went round a loop while `work` ran in another thread (the switch
+    interval 5 s: a thread holding the GIL keeps it that long)."""
+    import sys
+    import threading
+
+    entered = threading.Event()
+
+    def run():
+        entered.set()
+        work()
+
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(5.0)
+    try:
+        worker = threading.Thread(target=run)
+        worker.start()
+        entered.wait()
+        count = 0
+        while worker.is_alive():
+            count += 1
+        worker.join()
+    finally:
+        sys.setswitchinterval(interval)
+    return count
+
+
 def test_the_parameter_derivative_counts_a_period_that_moves_with_the_parameter(user_model):
     """The forced Van der Pol oscillator's period 2 pi / Omega moves with Omega: G_p in Omega is the
     flow's derivative plus f times k dT/dOmega, against central differences of G, each at its own

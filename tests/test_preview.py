@@ -107,6 +107,27 @@ def test_continuation_along_a_line_and_fixed_points():
         np.testing.assert_array_equal(x, z)
 
 
+@pytest.mark.parametrize(
+    "name, parameter, value, fixed", [("pd", "Kv", 4.0, {"Kp": 54.0}), ("duffing", "Omega", 0.9, {"F": 0.3})]
+)
+def test_the_arclength_corrector(user_model, name, parameter, value, fixed):
+    """Pseudo-arclength's corrector from a point off the branch, on the PD robot in Kv and on
+    Duffing's oscillator in Omega (the period moving with the parameter)."""
+    model = load_model(name) if name == "pd" else user_model(name)
+    compiled, python = both(model)
+    orbit = robochaos.orbit(model, {**fixed, parameter: value})
+    c = model.constants({**fixed, parameter: value})
+    z = np.append(orbit.state * 1.001, value + 0.01)
+    v = np.append(np.zeros(model.n), 1.0)
+    kw = dict(rtol=1e-9, atol=1e-12, tol=1e-9, noise_share=100.0, max_iter=8, fd_step=1e-7)
+    ip = model.parameter_names.index(parameter)
+    a = compiled.arclength_correct(c, ip, 0.0, 0.0, 1, z, v, **kw)
+    b = python.arclength_correct(c, ip, 0.0, 0.0, 1, z, v, **kw)
+    assert a[5] and a[4] >= 1 and a[0][-1] == pytest.approx(value + 0.01, abs=1e-12)  # converged, on v's plane
+    for x, y in zip(a, b):
+        np.testing.assert_array_equal(x, y)
+
+
 MINE = """
 import sympy as sp
 from robochaos.derive.system import Parameter, System

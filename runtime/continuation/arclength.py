@@ -56,6 +56,12 @@ class ContinuationSettings(Settings):
         "(third-order accurate: fewer Newton iterations); tangent: z + ds v (Keller's)",
         choices=("curvature", "tangent"),
     )
+    corrector: str = setting(
+        "compiled",
+        "compiled: Newton's iterations in the engine, without the GIL, where the problem has them (periodic "
+        "orbits of an unsampled forced system, with parameter_derivative flow); python: in Python over the flows",
+        choices=("compiled", "python"),
+    )
     parameter_derivative: str = setting(
         "flow",
         "flow: G_p integrated with the variational equations in the same flow as G and G_x (df/dp by "
@@ -129,7 +135,16 @@ class PseudoArclength:
         a period-16 orbit with multipliers of 5000 computes G to about 1e-8, the tolerance, and
         Newton would bounce there until it gave up). None at once where the residual grows after
         the first iteration (Newton diverging: the step is then halved without spending
-        corrector_iter flows on it)."""
+        corrector_iter flows on it). Where the problem has it (`corrector` "compiled"), the same
+        iterations run in the engine without the GIL (OrbitProblem.arclength_correct)."""
+        compiled = getattr(self.pb, "arclength_correct", None)  # OrbitProblem's (not part of BranchProblem)
+        if (
+            compiled is not None
+            and self.s["corrector"] == "compiled"
+            and self.s["parameter_derivative"] == "flow"
+            and getattr(self.pb, "parameter_flow", False)
+        ):
+            return compiled(z_pred, v, self.s["corrector_iter"], self.s["fd_step"], NOISE_SHARE)
         z = z_pred.copy()
         n = len(z) - 1
         last = step = math.inf

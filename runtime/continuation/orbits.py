@@ -76,6 +76,33 @@ class OrbitProblem:
             w = w + np.asarray(self.model.kernels.rhs(end, y, sh.c)) * self.k * (period_h - sh.T) / h
         return y - x, np.column_stack([Phi - np.eye(len(x)), w]), sorted_eigvals(Phi)
 
+    def arclength_correct(self, z_pred, v, max_iter: int, fd_step: float, noise_share: float):
+        """The pseudo-arclength corrector compiled, without the GIL (engine `arclength_correct`, the
+        stepper's Newton in C): (z, [G_x | G_p], spectrum, iterations, G), or None where it does not
+        converge. Not for a sampled system (`parameter_flow` False)."""
+        try:
+            c = self.model.constants({**self.fixed, self.name: float(z_pred[-1])})
+        except ParameterError:  # the predictor left the parameter's range: the step is shortened
+            return None
+        bound = self.model.parameter(self.name)["greater_than"]
+        z, G, Phi, w, iterations, converged, _, _ = self.model.kernels.arclength_correct(
+            c,
+            self.model.parameter_names.index(self.name),
+            -math.inf if bound is None else float(bound),
+            0.0,
+            self.k,
+            z_pred,
+            v,
+            tol=float(self.s["tol"]),
+            noise_share=noise_share,
+            max_iter=max_iter,
+            fd_step=fd_step,
+            **limits(self.s),
+        )
+        if not converged:
+            return None
+        return z, np.column_stack([Phi - np.eye(len(G)), w]), sorted_eigvals(Phi), iterations, G
+
     def g_only(self, x, p):
         sh = self.shooter(p)
         Y, code, _ = sh.states(x, [sh.t0, sh.t0 + self.k * sh.T])

@@ -144,6 +144,33 @@ def flow_p(c, cp, double dp, y0, double t0, double t1, *, double rtol, double at
     return y1, Phi, dydp, status, t_stop, nsteps
 
 
+def arclength_correct(c, int ip, double p_above, double t0, int k, z_pred, v, *, double rtol, double atol,
+                      double tol, double noise_share, int max_iter, double fd_step, double max_norm=MAX_NORM,
+                      long max_steps=MAX_STEPS):
+    """Pseudo-arclength continuation's corrector for a period-k orbit from t0 (`_arclength_correct`),
+    from z_pred = (x, p) with the tangent v, p the parameter in slot ip of the constants c, greater
+    than p_above: (z, G, Phi, G_p, iterations, converged, status, nsteps), z the last iterate and
+    G, Phi, G_p its (G_p with the period's motion in p), status the last flow's."""
+    if SAMPLED:
+        raise ValueError("arclength_correct: a sampled system's derivative in a parameter needs its samples' too")
+    if not 0 <= ip < NP:
+        raise ValueError(f"`ip` must be a parameter's slot, 0 to {NP - 1}, got {ip}")
+    cdef double[::1] cv = np.array(_vec(c, NC, "c")), zv = np.array(_vec(z_pred, N + 1, "z_pred"))
+    cdef double[::1] zpv = _vec(z_pred, N + 1, "z_pred"), vv = _vec(v, N + 1, "v")
+    cp, G, w = np.empty(NC), np.full(N, np.nan), np.full(N, np.nan)
+    Phi = np.full((N, N), np.nan)
+    cdef double[::1] cpv = cp, Gv = G, wv = w
+    cdef double[:, ::1] Pv = Phi
+    cdef int iterations = 0, status = ST_OK
+    cdef long nsteps = 0
+    cdef bint converged
+    with nogil:
+        converged = _arclength_correct(&cv[0], &cpv[0], ip, p_above, t0, k, &zv[0], &zpv[0], &vv[0], rtol, atol,
+                                       max_norm, max_steps, tol, noise_share, max_iter, fd_step, &Gv[0],
+                                       &Pv[0, 0], &wv[0], &iterations, &status, &nsteps)
+    return np.asarray(zv), G, Phi, w, iterations, bool(converged), status, nsteps
+
+
 def shoot(c, x0, double t0, double duration, signs, *, double rtol, double atol, double tol, int max_iter,
           double max_start, double max_norm=MAX_NORM, long max_steps=MAX_STEPS):
     """Damped Newton on P(x) - x for a periodic orbit, P the flow map from t0 over `duration`, or

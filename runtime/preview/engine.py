@@ -507,6 +507,82 @@ class Engine:
             hist, hpar = [x, *hist][:HISTORY], [float(pv[j]), *hpar][:HISTORY]
         return out
 
+    @_quiet
+    def arclength_correct(
+        self,
+        c,
+        ip,
+        p_above,
+        t0,
+        k,
+        z_pred,
+        v,
+        *,
+        rtol,
+        atol,
+        tol,
+        noise_share,
+        max_iter,
+        fd_step,
+        max_norm=MAX_NORM,
+        max_steps=MAX_STEPS,
+    ):
+        """As the compiled `arclength_correct` (continuation.pxi's _arclength_correct): (z, G, Phi,
+        G_p, iterations, converged, status, nsteps)."""
+        if self.eq.SAMPLED:
+            raise ValueError("arclength_correct: a sampled system's derivative in a parameter needs its samples' too")
+        if not 0 <= ip < self.NP:
+            raise ValueError(f"`ip` must be a parameter's slot, 0 to {self.NP - 1}, got {ip}")
+        n = self.N
+        c, z, zp, v = (
+            _vec(c, self.NC, "c"),
+            _vec(z_pred, n + 1, "z_pred"),
+            _vec(z_pred, n + 1, "z_pred"),
+            _vec(v, n + 1, "v"),
+        )
+        G, Phi, w = np.full(n, np.nan), np.full((n, n), np.nan), np.full(n, np.nan)
+        last = step = math.inf
+        status, nsteps, it = OK, 0, 0
+        for it in range(max_iter + 1):
+            p = float(z[n])
+            if not (math.isfinite(p) and p > p_above):
+                break
+            h = fd_step * max(1.0, abs(p))
+            c[ip] = p
+            c = self.derived_of(c[: self.NP])
+            cp = c[: self.NP].copy()
+            cp[ip] = p + h
+            cp = self.derived_of(cp)
+            T, Th = float(c[self.NC - 1]), float(cp[self.NC - 1])  # the period slot
+            status, y, P, _, steps, _, dydp = self._tangent_flow(
+                c, z[:n], t0, t0 + k * T, rtol, atol, max_norm, max_steps, None, 0, cp, h
+            )
+            nsteps += steps
+            if status != OK:
+                break
+            Phi, w = P, dydp
+            if Th != T:  # the span moves with p: d/dp phi(t0 + kT(p)) adds f k dT/dp
+                w = w + self.rhs(t0 + k * T, y, c) * k * (Th - T) / h
+            G = y - z[:n]
+            size, tl = _maxabs(G), tol * _scale(z[:n])
+            if size <= tl or (step <= tl and size <= noise_share * tl):
+                return z, G, Phi, w, it, True, status, nsteps
+            if it == max_iter or (it >= 2 and size > last):
+                break
+            last = size
+            d = 0.0
+            for j in range(n + 1):
+                d += v[j] * (z[j] - zp[j])
+            M = np.vstack([np.column_stack([Phi - np.eye(n), w]), v])
+            dz = _solve(M, np.append(-G, -d))
+            if dz is None:
+                break
+            z = z + dz
+            if not np.all(np.isfinite(z)):
+                break
+            step = _maxabs(dz)
+        return z, G, Phi, w, it, False, status, nsteps
+
     # -- the tangent space (tangent.pxi) --
 
     @_quiet
