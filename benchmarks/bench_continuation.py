@@ -2,8 +2,8 @@
 to 0.5 at Kp 54, Omega 2, the period-1 branch and the five switched ones (the pitchfork's
 asymmetric branch and the period doublings to period 16), at today's defaults against the
 stepper as issue 28 found it (`predictor="tangent"`, `parameter_derivative="difference"`,
-`corrector="python"`), and today's with the corrector in Python, alternated in this process,
-best of REPEATS. All find the same events (printed)."""
+`corrector="python"`), and today's with the corrector in Python (single shooting), alternated in
+this process, best of REPEATS. All find the same events (printed)."""
 
 from __future__ import annotations
 
@@ -22,7 +22,7 @@ RUNS = {
         "corrector": "python",
     },
     "today's defaults, Newton in Python": {"corrector": "python"},
-    "today's defaults (Newton compiled)": {},
+    "today's defaults (Newton compiled, period-k branches by multiple shooting)": {},
 }
 
 

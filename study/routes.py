@@ -114,7 +114,7 @@ CURVE_COLOURS = {
 # (the quick job: the first alone). The model-based e = -0.9 panel's Floquet map loses its
 # orbit through +1 at Kv 3 to 7.5 (Kp 60: the outer pitchfork arch), at the inner +1 islands
 # (Kp 30: two folds and a pitchfork; Kp 44: a fold) and to a complex pair at Kp 92 to 100
-# (Kp 97: a Neimark-Sacker point at Kv = 2.23); with all four, 56 of the boundary's 76 segments
+# (Kp 97: a Neimark-Sacker point at Kv = 2.23); with all four, 62 of the boundary's 76 segments
 # lie within a grid step of a curve, against 24 with the first (about 10 s more on one thread)
 CURVE_STARTS = {
     "model": (

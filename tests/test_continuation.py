@@ -274,6 +274,29 @@ def test_the_compiled_corrector_continues_the_branch_the_python_one_does(pd, par
         assert [e.kind for e in compiled.events] == ["pitchfork"]
 
 
+def test_period_k_branches_are_shot_in_k_segments_and_find_single_shootings_events(user_model):
+    """The driven pendulum's cascade (Baker and Gollub's, as in tests/test_orbits.py): the compiled
+    corrector shoots its period-2, -4 and -8 branches in one segment a forcing period, the
+    segments' starts predicted along the branch's tangent; the events are single shooting's
+    (`corrector` "python") to 1e-7, in fewer Newton iterations, and a point of each branch is the
+    orbit plain shooting finds from it."""
+    pendulum = user_model("pendulum")
+    runs = {
+        how: robochaos.continuation(pendulum, "g", (0.9, 1.09), start=[0.1, 0.0], max_branches=5, corrector=how)
+        for how in ("compiled", "python")
+    }
+    segmented, single = runs["compiled"], runs["python"]
+    assert [b.period_multiple for b in segmented] == [b.period_multiple for b in single] == [1, 1, 2, 4, 8]
+    for a, b in zip(segmented, single):
+        assert [e.kind for e in a.events] == [e.kind for e in b.events]
+        np.testing.assert_allclose([e.value for e in a.events], [e.value for e in b.events], atol=1e-7)
+    assert sum(sum(b.iterations) for b in segmented[2:]) < 0.85 * sum(sum(b.iterations) for b in single[2:])
+    for b in segmented[2:]:
+        i, k = len(b.values) // 2, b.period_multiple
+        orbit = robochaos.orbit(pendulum, {"g": b.values[i]}, b.states[i], period_multiple=k, transient_periods=0)
+        assert orbit.ok and np.max(np.abs(orbit.state - b.states[i])) < 1e-7
+
+
 def test_the_compiled_corrector_releases_the_gil(pd):
     """While the engine's corrector runs in one thread, another runs Python: with a switch interval
     of 5 s, a call that held the GIL would leave the main thread nothing until it returned, as a
@@ -281,7 +304,7 @@ def test_the_compiled_corrector_releases_the_gil(pd):
     c = pd.constants({"Kp": 54.0, "Kv": 4.0})
     orbit = robochaos.orbit(pd, {"Kp": 54.0, "Kv": 4.0})
     z, v = np.append(orbit.state, 4.0), np.append(np.zeros(4), 1.0)
-    kw = dict(rtol=1e-10, atol=1e-12, tol=1e-9, noise_share=100.0, max_iter=8, fd_step=1e-7)
+    kw = dict(rtol=1e-10, atol=1e-12, tol=1e-9, noise_share=100.0, max_iter=8, fd_step=1e-7, segments=1)
     corrector = lambda: pd.kernels.arclength_correct(c, pd.parameter_names.index("Kv"), 0.0, 0.0, 40, z, v, **kw)  # noqa: E731
     assert _main_thread_count_while(corrector) > 1000
     assert _main_thread_count_while(lambda: sum(range(10**7))) < 100

@@ -394,9 +394,11 @@ def test_the_driven_pendulum_cascade_against_baker_gollub_and_feigenbaum(user_mo
 def test_the_pd_cascade_s_switched_branches_stay_on_their_own_sheets(monkeypatch):
     """The PD robot's cascade at Kp = 54 to period 16: every period-doubled branch leaves its
     supercritical birth downwards in Kv and stays below it, its points orbits of their period
-    (plain shooting from a point finds it again), the doublings' gaps shrinking near
-    Feigenbaum's delta. Without the jump guard the curvature predictor's step of ds_max on the
-    period-16 branch lands on a stable orbit at Kv 2.49, above the branch's birth."""
+    (`orbit` from a point finds it again, by multiple shooting as continuation shoots them: the
+    period-16 branch's multipliers reach millions, past single shooting's noise floor), the
+    doublings' gaps shrinking near
+    Feigenbaum's delta. Without the jump guard, single shooting's (`corrector` "python") step of
+    ds_max on the period-16 branch lands on a stable orbit at Kv 2.49, above the branch's birth."""
     fixed = {"Kp": 54.0, "Omega": 2.0}
     branches = robochaos.continuation("pd", "Kv", (4.0, 0.5), fixed, max_branches=6)
     assert [b.period_multiple for b in branches] == [1, 1, 2, 4, 8, 16]
@@ -404,7 +406,9 @@ def test_the_pd_cascade_s_switched_branches_stay_on_their_own_sheets(monkeypatch
         assert max(b.values) <= b.values[0] + 1e-9, (b.period_multiple, max(b.values), b.values[0])
         i = len(b.values) // 2
         k = b.period_multiple
-        orb = robochaos.orbit("pd", {**fixed, "Kv": b.values[i]}, b.states[i], period_multiple=k, transient_periods=0)
+        orb = robochaos.orbit(
+            "pd", {**fixed, "Kv": b.values[i]}, b.states[i], period_multiple=k, transient_periods=0, segments=k
+        )
         assert orb.ok and np.max(np.abs(orb.state - b.states[i])) < 1e-6 * max(1.0, np.max(np.abs(b.states[i])))
     pds = sorted((e.value for b in branches for e in b.events if e.kind == "period_doubling"), reverse=True)
     assert len(pds) == 5
@@ -412,7 +416,7 @@ def test_the_pd_cascade_s_switched_branches_stay_on_their_own_sheets(monkeypatch
         assert 3 < (a - b) / (b - c) < 7, pds
     monkeypatch.setattr(arclength, "MAX_TURN", math.pi)
     monkeypatch.setattr(arclength, "JUMP_SHARE", math.inf)
-    unguarded = robochaos.continuation("pd", "Kv", (4.0, 0.5), fixed, max_branches=6)
+    unguarded = robochaos.continuation("pd", "Kv", (4.0, 0.5), fixed, max_branches=6, corrector="python")
     assert max(unguarded[5].values) > unguarded[5].values[0] + 0.01
 
 

@@ -119,13 +119,24 @@ def test_the_arclength_corrector(user_model, name, parameter, value, fixed):
     c = model.constants({**fixed, parameter: value})
     z = np.append(orbit.state * 1.001, value + 0.01)
     v = np.append(np.zeros(model.n), 1.0)
-    kw = dict(rtol=1e-9, atol=1e-12, tol=1e-9, noise_share=100.0, max_iter=8, fd_step=1e-7)
+    kw = dict(rtol=1e-9, atol=1e-12, tol=1e-9, noise_share=100.0, max_iter=8, fd_step=1e-7, segments=1)
     ip = model.parameter_names.index(parameter)
     a = compiled.arclength_correct(c, ip, 0.0, 0.0, 1, z, v, **kw)
     b = python.arclength_correct(c, ip, 0.0, 0.0, 1, z, v, **kw)
     assert a[5] and a[4] >= 1 and a[0][-1] == pytest.approx(value + 0.01, abs=1e-12)  # converged, on v's plane
     for x, y in zip(a, b):
         np.testing.assert_array_equal(x, y)
+    # multiple shooting over three spans of the period, from one run and from given starts
+    starts = None
+    for _ in range(2):
+        kw3 = dict(kw, segments=3, starts=starts)
+        a3 = compiled.arclength_correct(c, ip, 0.0, 0.0, 1, z, v, **kw3)
+        b3 = python.arclength_correct(c, ip, 0.0, 0.0, 1, z, v, **kw3)
+        assert a3[5] and a3[1].shape == (3, model.n) and a3[9].shape == (3, model.n, model.n)
+        for x, y in zip(a3, b3):
+            np.testing.assert_array_equal(x, y)
+        np.testing.assert_allclose(a3[0], a[0], atol=1e-7)  # the same orbit as single shooting's
+        starts = a3[8] + [[0.0], [1e-3], [-1e-3]]  # the segments' starts found, moved
 
 
 MINE = """

@@ -25,6 +25,9 @@ from ..orbit import (
 from .normal_form import normal_form
 from .problem import is_complex
 
+# period-k orbits from this k on are corrected by multiple shooting, one segment a forcing period
+SEGMENTS_FROM = 2
+
 
 class OrbitProblem:
     """Period-k orbits of `model` along parameter `name`, the others fixed."""
@@ -35,6 +38,11 @@ class OrbitProblem:
         model.parameter(name)
         self.model, self.name, self.fixed, self.k = model, name, dict(fixed), k
         self.parameter_flow = model.sampling is None  # `augmented` (a sampled system's jumps are not in it)
+        # (z, the segments' starts, their P and W) of the last corrected and the last accepted point,
+        # and (the accepted z, its segments' tangents, their curvature)
+        self._converged: tuple | None = None
+        self._accepted: tuple | None = None
+        self._tangents: tuple | None = None
         self.s = check_settings(settings)
         if model.period(model.constants(fixed)) is None:
             raise ParameterError(
@@ -78,14 +86,18 @@ class OrbitProblem:
 
     def arclength_correct(self, z_pred, v, max_iter: int, fd_step: float, noise_share: float):
         """The pseudo-arclength corrector compiled, without the GIL (engine `arclength_correct`, the
-        stepper's Newton in C): (z, [G_x | G_p], spectrum, iterations, G), or None where it does not
-        converge. Not for a sampled system (`parameter_flow` False)."""
+        stepper's Newton in C): (z, [G_x | G_p], spectrum, iterations, the residuals), or None where
+        it does not converge. A period-k orbit with k >= SEGMENTS_FROM is shot in k segments of one
+        forcing period (multiple shooting: Newton converges where the k-period map's multipliers of
+        thousands defeat it), the segments' starts predicted along the branch's tangent
+        (`segment_starts`). Not for a sampled system (`parameter_flow` False)."""
         try:
             c = self.model.constants({**self.fixed, self.name: float(z_pred[-1])})
         except ParameterError:  # the predictor left the parameter's range: the step is shortened
             return None
         bound = self.model.parameter(self.name)["greater_than"]
-        z, G, Phi, w, iterations, converged, _, _ = self.model.kernels.arclength_correct(
+        segments = self.k if self.k >= SEGMENTS_FROM else 1
+        z, R, Phi, w, iterations, converged, _, _, X, P, W = self.model.kernels.arclength_correct(
             c,
             self.model.parameter_names.index(self.name),
             -math.inf if bound is None else float(bound),
@@ -97,11 +109,41 @@ class OrbitProblem:
             noise_share=noise_share,
             max_iter=max_iter,
             fd_step=fd_step,
+            segments=segments,
+            starts=self.segment_starts(z_pred, v) if segments > 1 else None,
             **limits(self.s),
         )
         if not converged:
             return None
-        return z, np.column_stack([Phi - np.eye(len(G)), w]), sorted_eigvals(Phi), iterations, G
+        self._converged = (z, X, P, W)
+        return z, np.column_stack([Phi - np.eye(len(w)), w]), sorted_eigvals(Phi), iterations, R
+
+    def segment_starts(self, z_pred, v):
+        """The segments' starts for a correction from z_pred along the tangent v: the last accepted
+        point's (z, X, P, W) moved by t = (z_pred - z).v along the segments' tangents T_i = D_i v,
+        D_0 = [I | 0], D_{i+1} = P_i D_i + [0 | W_i] (the starts' derivatives along the segments'
+        flows), + t^2/2 their curvature from the last step's turn of T_i, as the stepper's
+        predictor does for x (`predictor`); None before any point (one run from x then). Along the
+        branch's tangent the starts move by the step's size; along any other direction, as x's own
+        curvature term, D_i grows with the multipliers."""
+        if self._accepted is None:
+            return None
+        z, X, P, W = self._accepted
+        n = len(z) - 1
+        D = np.hstack([np.eye(n), np.zeros((n, 1))])
+        T = np.empty_like(X)
+        for i in range(len(X)):
+            T[i] = D @ v
+            D = P[i] @ D
+            D[:, n] += W[i]
+        if self._tangents is None or not np.array_equal(self._tangents[0], z):  # a new accepted point
+            last = self._tangents
+            curvature = (
+                np.zeros_like(T) if last is None else (T - last[1]) / max(float(np.linalg.norm(z - last[0])), 1e-300)
+            )
+            self._tangents = (z, T, curvature)
+        t = float((np.asarray(z_pred, dtype=float) - z) @ v)
+        return X + t * T + 0.5 * t * t * self._tangents[2]
 
     def g_only(self, x, p):
         sh = self.shooter(p)
@@ -156,7 +198,9 @@ class OrbitProblem:
         return float(abs(mu - 1) if kind == "fold" else abs(mu + 1) if kind == "period_doubling" else abs(abs(mu) - 1))
 
     def accept(self, x, p) -> None:
-        """Nothing to renew at an accepted point."""
+        """The accepted point's segments (multiple shooting) predict the next correction's."""
+        last = self._converged
+        self._accepted = last if last is not None and last[0][-1] == p and np.array_equal(last[0][:-1], x) else None
 
     @staticmethod
     def degeneracies(x, p, steps=(1,)) -> dict:

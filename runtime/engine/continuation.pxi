@@ -1,6 +1,8 @@
 # The numerical engine, part 5 of 6: a periodic orbit continued along a line of parameter
 # points with a polynomial predictor (`_continue_line`, the Floquet map's), and the corrector of
-# pseudo-arclength continuation (`_arclength_correct`, runtime/continuation/arclength.py's).
+# pseudo-arclength continuation (`_arclength_correct`, runtime/continuation/arclength.py's), by
+# single or multiple shooting.
+from libc.stdlib cimport malloc, free
 
 cdef enum:
     HISTORY = 3   # the predictor's orbits: quadratic extrapolation from the last three
@@ -92,29 +94,59 @@ cdef int _continue_line(const double *C, const double *pv, int nrows, double *hi
 
 
 
-cdef bint _arclength_correct(double *c, double *cp, int ip, double p_above, double t0, int k, double *z,
-                             const double *zp, const double *v, double rtol, double atol, double max_norm,
-                             long max_steps, double tol, double noise_share, int max_iter, double fd_step,
-                             double *G, double *Phi, double *w, int *iterations, int *status,
-                             long *nsteps) noexcept nogil:
+cdef bint _arclength_correct(double *c, double *cp, int ip, double p_above, double t0, int k, int segments,
+                             double *z, const double *zp, const double *v, const double *starts, double rtol,
+                             double atol, double max_norm, long max_steps, double tol, double noise_share,
+                             int max_iter, double fd_step, double *R, double *Phi, double *w, double *X,
+                             double *P, double *W, int *iterations, int *status, long *nsteps) noexcept nogil:
     """Newton on (G(x; p), v.(z - zp)) = 0 for z = (x, p) (N + 1, from z: overwritten with the last
     iterate), G = phi(t0 + kT(p); t0, x) - x a period-k orbit's residual, p the parameter in slot ip
-    of the constants c (which it sets, with the derived constants; cp: room for those at p + h).
-    Each iterate's flow gives G, Phi and G_p = w (engine `_tangent_flow` with the parameter's
-    tangent, h = fd_step max(1, |p|), plus f k dT/dp where the period moves with p). Converged
-    where max|G| <= tol max(1, max|x|), or where the last step moved z by less than that and max|G|
-    is within noise_share of it; given up where p is not above p_above (the parameter's bound),
-    a flow fails (its status), the residual grows after the second iteration, the bordered
-    matrix [Phi - I, w; v] is singular, or after max_iter iterations. Returns whether it
-    converged; G, Phi and w are the last iterate's."""
-    cdef double y[N]
-    cdef double f[N]
-    cdef double M[(N + 1) * (N + 1)]
-    cdef double b[N + 1]
-    cdef int piv[N + 1]
-    cdef double p, h, T, Th, size, tl, d, t_stop, last = INFINITY, step = INFINITY
-    cdef int it, i, j
+    of the constants c (which it sets, with the derived constants; cp: room for those at p + h),
+    by multiple shooting over `segments` equal spans of kT (`_segments_correct`; 1: single
+    shooting). Into R the segments' residuals (segments x N), into Phi and w the monodromy matrix
+    and G_p of the whole span at the last iterate. Returns whether it converged."""
+    cdef int n1 = segments * N + 1
+    cdef double *work = <double *> malloc(sizeof(double) * (segments * N + n1 * n1 + n1))
+    cdef int *piv = <int *> malloc(sizeof(int) * n1)
+    cdef bint ok = False
     status[0] = ST_OK
+    if work != NULL and piv != NULL:
+        ok = _segments_correct(c, cp, ip, p_above, t0, k, segments, z, zp, v, starts, rtol, atol, max_norm,
+                               max_steps, tol, noise_share, max_iter, fd_step, R, Phi, w, X, P, W, iterations,
+                               status, nsteps, work, piv)
+    free(work)
+    free(piv)
+    return ok
+
+
+cdef bint _segments_correct(double *c, double *cp, int ip, double p_above, double t0, int k, int s,
+                            double *z, const double *zp, const double *v, const double *starts, double rtol,
+                            double atol, double max_norm, long max_steps, double tol, double noise_share,
+                            int max_iter, double fd_step, double *R, double *Phi, double *w, double *X,
+                            double *P, double *W, int *iterations, int *status, long *nsteps, double *work,
+                            int *piv) noexcept nogil:
+    """`_arclength_correct`'s Newton: the unknowns the segments' starts X_0 = x, X_1, ..., X_{s-1}
+    (X_i at t0 + i kT/s; the first iterate's from one run from x) and p; the equations
+    R_i = phi_i(X_i) - X_{i+1} = 0 (X_s = X_0) and v.(z - zp) = 0, each segment's flow with its
+    Phi_i and its derivative in p W_i (plus the moving span's f terms where the period moves
+    with p). Converged where max|R| <= tol max(1, max|X|), or where the last step moved the
+    unknowns by less than that and max|R| is within noise_share of it; given up where p is not
+    above p_above (the parameter's bound), a flow fails (its status), the residual grows after
+    the second iteration, the bordered matrix is singular, or after max_iter iterations."""
+    cdef int ns = s * N, n1 = s * N + 1
+    cdef double *Y = work
+    cdef double *M = work + ns
+    cdef double *b = M + n1 * n1
+    cdef double f[N]
+    cdef double acc[N * N]
+    cdef double accw[N]
+    cdef double p, h, T, Th, dt, ts, size, tl, d, t_stop, e, last = INFINITY, step = INFINITY
+    cdef int it, i, j, r, q, nx
+    for j in range(N):
+        X[j] = z[j]
+    if starts != NULL:
+        for j in range(N, ns):
+            X[j] = starts[j]
     for it in range(max_iter + 1):
         iterations[0] = it
         p = z[N]
@@ -123,25 +155,44 @@ cdef bint _arclength_correct(double *c, double *cp, int ip, double p_above, doub
         h = fd_step * fmax(1.0, fabs(p))
         c[ip] = p
         _derived(c)
-        for i in range(NP):
-            cp[i] = c[i]
+        for j in range(NP):
+            cp[j] = c[j]
         cp[ip] = p + h
         _derived(cp)
         T = c[PERIOD_SLOT]
         Th = cp[PERIOD_SLOT]
-        status[0] = _tangent_flow(c, z, t0, t0 + k * T, rtol, atol, max_norm, max_steps, NULL, y, Phi, &t_stop,
-                                  nsteps, 0, NULL, cp, h, w)
-        if status[0] != ST_OK:
-            return False
-        if Th != T:   # the span moves with p: d/dp phi(t0 + kT(p)) adds f k dT/dp
-            _rhs(t0 + k * T, y, c, f)
-            for i in range(N):
-                w[i] = w[i] + f[i] * k * (Th - T) / h
-        for i in range(N):
-            G[i] = y[i] - z[i]
-        size = _maxabs(G)
-        tl = tol * _scale(z)
+        dt = k * T / s
+        for i in range(s):
+            ts = t0 + i * dt
+            if it == 0 and i > 0 and starts == NULL:   # the first iterate's segments: one run from x
+                for j in range(N):
+                    X[i * N + j] = Y[(i - 1) * N + j]
+            status[0] = _tangent_flow(c, X + i * N, ts, ts + dt, rtol, atol, max_norm, max_steps, NULL, Y + i * N,
+                                      P + i * N * N, &t_stop, nsteps, 0, NULL, cp, h, W + i * N)
+            if status[0] != ST_OK:
+                return False
+            if Th != T:   # the span moves with p: its end adds f (i + 1) k dT/dp / s, its start -Phi f i k dT/dp / s
+                _rhs(ts + dt, Y + i * N, c, f)
+                for j in range(N):
+                    W[i * N + j] = W[i * N + j] + f[j] * (i + 1) * k * (Th - T) / (s * h)
+                if i > 0:
+                    _rhs(ts, X + i * N, c, f)
+                    for r in range(N):
+                        e = 0.0
+                        for j in range(N):
+                            e += P[i * N * N + r * N + j] * f[j]
+                        W[i * N + r] = W[i * N + r] - e * i * k * (Th - T) / (s * h)
+        size = 0.0
+        tl = 1.0
+        for i in range(s):
+            nx = ((i + 1) % s) * N
+            for j in range(N):
+                R[i * N + j] = Y[i * N + j] - X[nx + j]
+            size = fmax(size, _maxabs(R + i * N))
+            tl = fmax(tl, _scale(X + i * N))
+        tl = tol * tl
         if size <= tl or (step <= tl and size <= noise_share * tl):
+            _condense(s, P, W, Phi, w, acc, accw)
             return True
         if it == max_iter or (it >= 2 and size > last):
             return False
@@ -149,21 +200,60 @@ cdef bint _arclength_correct(double *c, double *cp, int ip, double p_above, doub
         d = 0.0
         for j in range(N + 1):
             d += v[j] * (z[j] - zp[j])
-        for i in range(N):
-            for j in range(N):
-                M[i * (N + 1) + j] = Phi[i * N + j] - (1.0 if i == j else 0.0)
-            M[i * (N + 1) + N] = w[i]
-            b[i] = -G[i]
-        for j in range(N + 1):
-            M[N * (N + 1) + j] = v[j]
-        b[N] = -d
-        if _mass_factor(M, N + 1, piv):
+        for j in range(n1 * n1):
+            M[j] = 0.0
+        for i in range(s):
+            nx = ((i + 1) % s) * N
+            for r in range(N):
+                q = (i * N + r) * n1
+                for j in range(N):
+                    M[q + i * N + j] = P[i * N * N + r * N + j]
+                M[q + nx + r] = M[q + nx + r] - 1.0
+                M[q + ns] = W[i * N + r]
+                b[i * N + r] = -R[i * N + r]
+        for j in range(N):
+            M[ns * n1 + j] = v[j]
+        M[ns * n1 + ns] = v[N]
+        b[ns] = -d
+        if _mass_factor(M, n1, piv):
             return False
-        _mass_apply(M, N + 1, piv, b, 1)
+        _mass_apply(M, n1, piv, b, 1)
         step = 0.0
-        for j in range(N + 1):
-            z[j] = z[j] + b[j]
-            if not isfinite(z[j]):
-                return False
+        for j in range(ns):
+            X[j] = X[j] + b[j]
             step = fmax(step, fabs(b[j]))
+        z[N] = z[N] + b[ns]
+        step = fmax(step, fabs(b[ns]))
+        for j in range(N):
+            z[j] = X[j]
+        for j in range(ns + 1):
+            if not isfinite(b[j]):
+                return False
     return False
+
+
+cdef void _condense(int s, const double *P, const double *W, double *Phi, double *w, double *acc,
+                    double *accw) noexcept nogil:
+    """The whole span's monodromy matrix Phi = P_{s-1} ... P_0 and G_p w = sum_i P_{s-1} ... P_{i+1} W_i
+    from the segments' (single shooting: P_0 and W_0 themselves)."""
+    cdef int i, r, j, q
+    cdef double e
+    for j in range(N * N):
+        Phi[j] = P[j]
+    for j in range(N):
+        w[j] = W[j]
+    for i in range(1, s):
+        for r in range(N):
+            for j in range(N):
+                e = 0.0
+                for q in range(N):
+                    e += P[i * N * N + r * N + q] * Phi[q * N + j]
+                acc[r * N + j] = e
+            e = 0.0
+            for q in range(N):
+                e += P[i * N * N + r * N + q] * w[q]
+            accw[r] = e + W[i * N + r]
+        for j in range(N * N):
+            Phi[j] = acc[j]
+        for j in range(N):
+            w[j] = accw[j]

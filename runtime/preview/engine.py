@@ -524,25 +524,35 @@ class Engine:
         noise_share,
         max_iter,
         fd_step,
+        segments,
+        starts=None,
         max_norm=MAX_NORM,
         max_steps=MAX_STEPS,
     ):
-        """As the compiled `arclength_correct` (continuation.pxi's _arclength_correct): (z, G, Phi,
-        G_p, iterations, converged, status, nsteps)."""
-        if self.eq.SAMPLED:
-            raise ValueError("arclength_correct: a sampled system's derivative in a parameter needs its samples' too")
-        if not 0 <= ip < self.NP:
-            raise ValueError(f"`ip` must be a parameter's slot, 0 to {self.NP - 1}, got {ip}")
-        n = self.N
+        """As the compiled `arclength_correct` (continuation.pxi's _arclength_correct and
+        _segments_correct): (z, R, Phi, G_p, iterations, converged, status, nsteps, X, P, W)."""
+        if self.eq.SAMPLED or not 0 <= ip < self.NP or segments < 1:
+            raise ValueError(
+                f"arclength_correct: not for a sampled system (SAMPLED {self.eq.SAMPLED}); `ip` a parameter's slot, "
+                f"0 to {self.NP - 1}, got {ip}; `segments` at least 1, got {segments}"
+            )
+        n, s = self.N, segments
         c, z, zp, v = (
             _vec(c, self.NC, "c"),
             _vec(z_pred, n + 1, "z_pred"),
             _vec(z_pred, n + 1, "z_pred"),
             _vec(v, n + 1, "v"),
         )
-        G, Phi, w = np.full(n, np.nan), np.full((n, n), np.nan), np.full(n, np.nan)
+        if starts is not None:
+            starts = _vec(np.ravel(starts), s * n, "starts (segments x N)").reshape(s, n)
+        X, Y, W = np.full((s, n), np.nan), np.zeros((s, n)), np.full((s, n), np.nan)
+        P = np.full((s, n, n), np.nan)
+        R, Phi, w = np.full((s, n), np.nan), np.full((n, n), np.nan), np.full(n, np.nan)
+        X[0] = z[:n]
+        if starts is not None:
+            X[1:] = starts[1:]
         last = step = math.inf
-        status, nsteps, it = OK, 0, 0
+        status, nsteps, it, converged = OK, 0, 0, False
         for it in range(max_iter + 1):
             p = float(z[n])
             if not (math.isfinite(p) and p > p_above):
@@ -554,34 +564,66 @@ class Engine:
             cp[ip] = p + h
             cp = self.derived_of(cp)
             T, Th = float(c[self.NC - 1]), float(cp[self.NC - 1])  # the period slot
-            status, y, P, _, steps, _, dydp = self._tangent_flow(
-                c, z[:n], t0, t0 + k * T, rtol, atol, max_norm, max_steps, None, 0, cp, h
-            )
-            nsteps += steps
+            dt = k * T / s
+            for i in range(s):
+                ts = t0 + i * dt
+                if it == 0 and i > 0 and starts is None:  # the first iterate's segments: one run from x
+                    X[i] = Y[i - 1]
+                status, y, Pi, _, steps, _, dydp = self._tangent_flow(
+                    c, X[i], ts, ts + dt, rtol, atol, max_norm, max_steps, None, 0, cp, h
+                )
+                nsteps += steps
+                if status != OK:
+                    break
+                Y[i], P[i], W[i] = y, Pi, dydp
+                if Th != T:  # the span moves with p (continuation.pxi's terms, in its order)
+                    W[i] = W[i] + self.rhs(ts + dt, Y[i], c) * (i + 1) * k * (Th - T) / (s * h)
+                    if i > 0:
+                        f = self.rhs(ts, X[i], c)
+                        for r in range(n):
+                            e = 0.0
+                            for j in range(n):
+                                e += P[i, r, j] * f[j]
+                            W[i, r] = W[i, r] - e * i * k * (Th - T) / (s * h)
             if status != OK:
                 break
-            Phi, w = P, dydp
-            if Th != T:  # the span moves with p: d/dp phi(t0 + kT(p)) adds f k dT/dp
-                w = w + self.rhs(t0 + k * T, y, c) * k * (Th - T) / h
-            G = y - z[:n]
-            size, tl = _maxabs(G), tol * _scale(z[:n])
+            size, tl = 0.0, 1.0
+            for i in range(s):
+                R[i] = Y[i] - X[(i + 1) % s]
+                size = max(size, _maxabs(R[i]))
+                tl = max(tl, _scale(X[i]))
+            tl = tol * tl
             if size <= tl or (step <= tl and size <= noise_share * tl):
-                return z, G, Phi, w, it, True, status, nsteps
+                Phi, w = _condense(P, W)
+                converged = True
+                break
             if it == max_iter or (it >= 2 and size > last):
                 break
             last = size
             d = 0.0
             for j in range(n + 1):
                 d += v[j] * (z[j] - zp[j])
-            M = np.vstack([np.column_stack([Phi - np.eye(n), w]), v])
-            dz = _solve(M, np.append(-G, -d))
+            ns = s * n
+            M = np.zeros((ns + 1, ns + 1))
+            for i in range(s):
+                nx = ((i + 1) % s) * n
+                for r in range(n):
+                    q = i * n + r
+                    M[q, i * n : i * n + n] = P[i, r]
+                    M[q, nx + r] = M[q, nx + r] - 1.0
+                    M[q, ns] = W[i, r]
+            M[ns, :n] = v[:n]
+            M[ns, ns] = v[n]
+            dz = _solve(M, np.append(-R.ravel(), -d))
             if dz is None:
                 break
-            z = z + dz
-            if not np.all(np.isfinite(z)):
+            X = X + dz[:ns].reshape(s, n)
+            z[n] = z[n] + dz[ns]
+            step = _maxabs(dz) if np.all(np.isfinite(dz)) else math.inf
+            z[:n] = X[0]
+            if not np.all(np.isfinite(dz)):
                 break
-            step = _maxabs(dz)
-        return z, G, Phi, w, it, False, status, nsteps
+        return z, R, Phi, w, it, converged, status, nsteps, X, P, W
 
     # -- the tangent space (tangent.pxi) --
 
@@ -710,6 +752,26 @@ class Engine:
                 r, y, f = rn, yn, fn
             Y[k], res[k], ok[k] = y, r, r < tol
         return Y, res, ok
+
+
+def _condense(P, W):
+    """continuation.pxi's _condense: the whole span's Phi = P_{s-1} ... P_0 and G_p from the segments'."""
+    Phi, w = P[0].copy(), W[0].copy()
+    n = len(w)
+    for i in range(1, len(P)):
+        acc, accw = np.zeros((n, n)), np.zeros(n)
+        for r in range(n):
+            for j in range(n):
+                e = 0.0
+                for q in range(n):
+                    e += P[i, r, q] * Phi[q, j]
+                acc[r, j] = e
+            e = 0.0
+            for q in range(n):
+                e += P[i, r, q] * w[q]
+            accw[r] = e + W[i, r]
+        Phi, w = acc, accw
+    return Phi, w
 
 
 def _predict(hist, hp, p):
