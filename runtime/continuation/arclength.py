@@ -59,7 +59,8 @@ class ContinuationSettings(Settings):
     corrector: str = setting(
         "compiled",
         "compiled: Newton's iterations in the engine, without the GIL, where the problem has them (periodic "
-        "orbits of an unsampled forced system, with parameter_derivative flow); python: in Python over the flows",
+        "orbits of an unsampled forced system, with parameter_derivative flow; period-k ones by multiple "
+        "shooting from k = 2); python: single shooting's iterations in Python over the flows",
         choices=("compiled", "python"),
     )
     parameter_derivative: str = setting(
