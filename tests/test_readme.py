@@ -20,6 +20,7 @@ SLOW = (
     "robot3r",
     "arm3r_dh",
     "elbow3",
+    "puma560",
     "--curve",
     "--branches",
     " audit ",

@@ -67,7 +67,8 @@ class BranchProblem(Protocol):
         """The linearisation whose eigenvector at an event is the critical direction."""
 
     def accept(self, x, p) -> None:
-        """A point was accepted (an augmented problem renews its borders there)."""
+        """A point was accepted (an augmented problem renews its borders there; a period-k orbit's
+        keeps its segments to predict the next point's)."""
 
     def normal_form(self, kind: str, x, p) -> tuple[float, float, str]:
         """(the event's normal-form coefficient, its accuracy, its criticality); (nan, nan, "")
