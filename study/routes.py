@@ -6,6 +6,7 @@ period doublings and pitchforks, their bifurcation points named. On the public A
 
 from __future__ import annotations
 
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -55,9 +56,10 @@ def criticality(event) -> str:
     return f"{event.criticality} ({event.coefficient:.3g} ± {event.coefficient_accuracy:.1g})"
 
 
-def run_route(out: Path, controller, name, span, fixed, quick: bool, threads=None):
-    stem = f"route_{controller}_{name}"
-    branches = robochaos.continuation(
+def continue_route(out: Path, controller, name, span, fixed, quick: bool):
+    """The route's continued branches (one thread; the routes run at once, their correctors
+    without the GIL)."""
+    return robochaos.continuation(
         controller,
         name,
         span,
@@ -65,8 +67,13 @@ def run_route(out: Path, controller, name, span, fixed, quick: bool, threads=Non
         max_branches=3 if quick else 6,
         max_points=150 if quick else 400,
         max_unstable=ROUTE_UNSTABLE,
-        out=out / f"{stem}_branches.nc",
+        out=out / f"route_{controller}_{name}_branches.nc",
     )
+
+
+def run_route(out: Path, controller, name, span, fixed, quick: bool, branches, threads=None):
+    """The route's bifurcation diagram over its continued `branches`."""
+    stem = f"route_{controller}_{name}"
     n = COUNTS["quick" if quick else "default"]
     ds = robochaos.bifurcation_diagram(
         controller,
@@ -359,9 +366,14 @@ def main(out, quick: bool = False, threads=None) -> list[str]:
         "",
     ]
     route_branches = {}
-    for controller, name, span, fixed, paper in ROUTES:
+    clock.stage(
+        "routes: " + ", ".join(f"{c}, {n} from {s[0]:g} to {s[1]:g}" for c, n, s, _, _ in ROUTES) + ", continued"
+    )
+    with ThreadPoolExecutor(min(len(ROUTES), robochaos.thread_count(threads))) as pool:
+        continued = list(pool.map(lambda r: continue_route(out, *r[:4], quick), ROUTES))
+    for (controller, name, span, fixed, paper), branches in zip(ROUTES, continued):
         clock.stage(f"route: {controller}, {name} from {span[0]:g} to {span[1]:g}")
-        stem, branches, ds = run_route(out, controller, name, span, fixed, quick, threads)
+        stem, branches, ds = run_route(out, controller, name, span, fixed, quick, branches, threads)
         if name == "Kv":  # its events start curves in the (Kp, Kv) plane of the Floquet map
             route_branches[controller] = branches
         where = ", ".join(f"{k} = {v:g}" for k, v in fixed.items())
