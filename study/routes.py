@@ -56,6 +56,10 @@ def criticality(event) -> str:
     return f"{event.criticality} ({event.coefficient:.3g} ± {event.coefficient_accuracy:.1g})"
 
 
+def route_stem(controller, name) -> str:
+    return f"route_{controller}_{name}"
+
+
 def continue_route(out: Path, controller, name, span, fixed, quick: bool):
     """The route's continued branches (one thread; the routes run at once, their correctors
     without the GIL)."""
@@ -67,13 +71,13 @@ def continue_route(out: Path, controller, name, span, fixed, quick: bool):
         max_branches=3 if quick else 6,
         max_points=150 if quick else 400,
         max_unstable=ROUTE_UNSTABLE,
-        out=out / f"route_{controller}_{name}_branches.nc",
+        out=out / f"{route_stem(controller, name)}_branches.nc",
     )
 
 
 def run_route(out: Path, controller, name, span, fixed, quick: bool, branches, threads=None):
-    """The route's bifurcation diagram over its continued `branches`."""
-    stem = f"route_{controller}_{name}"
+    """The route's bifurcation diagram over its continued `branches`: (its files' stem, the diagram)."""
+    stem = route_stem(controller, name)
     n = COUNTS["quick" if quick else "default"]
     ds = robochaos.bifurcation_diagram(
         controller,
@@ -86,7 +90,7 @@ def run_route(out: Path, controller, name, span, fixed, quick: bool, branches, t
         replace_stale=True,
         threads=threads,
     )
-    return stem, branches, ds
+    return stem, ds
 
 
 # The Floquet map's boundary on the Lyapunov map: (Lyapunov map file, its panel, the Floquet map's params)
@@ -373,7 +377,7 @@ def main(out, quick: bool = False, threads=None) -> list[str]:
         continued = list(pool.map(lambda r: continue_route(out, *r[:4], quick), ROUTES))
     for (controller, name, span, fixed, paper), branches in zip(ROUTES, continued):
         clock.stage(f"route: {controller}, {name} from {span[0]:g} to {span[1]:g}")
-        stem, branches, ds = run_route(out, controller, name, span, fixed, quick, branches, threads)
+        stem, ds = run_route(out, controller, name, span, fixed, quick, branches, threads)
         if name == "Kv":  # its events start curves in the (Kp, Kv) plane of the Floquet map
             route_branches[controller] = branches
         where = ", ".join(f"{k} = {v:g}" for k, v in fixed.items())

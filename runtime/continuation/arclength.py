@@ -28,10 +28,10 @@ SWITCHED_SLACK = 0.05
 # predictor with the tangent turned 40 degrees, on a stable orbit at Kv 2.49 (the branch's own
 # neighbours turn by 13 degrees at most and move 0.03 ds)
 JUMP_SHARE = 0.5
+MAX_TURN = math.radians(30)
 # the corrector accepts a point whose last Newton step was below the tolerance where max|G| is
 # within this many tolerances (the flow's noise in G, multiplied by the orbit's multipliers)
 NOISE_SHARE = 100.0
-MAX_TURN = math.radians(30)
 
 
 # unstable points in a row (past its own next bifurcation it is of little use and, with
@@ -100,6 +100,9 @@ class PseudoArclength:
 
     def __init__(self, problem: BranchProblem, settings: dict) -> None:
         self.pb, self.s = problem, _check(settings)
+        # G_p from the flow of G and G_x: OrbitProblem's `augmented` and `arclength_correct` (not
+        # part of BranchProblem), not for a sampled system (its `parameter_flow` False)
+        self.flow_p = self.s["parameter_derivative"] == "flow" and getattr(problem, "parameter_flow", False)
 
     def jacobian(self, x, p):
         """(G, [G_x | G_p], spectrum): G_p from the same flow as G (`parameter_derivative` "flow",
@@ -109,9 +112,8 @@ class PseudoArclength:
         leaves the parameter's allowed range (the step is then shortened)."""
         h = self.s["fd_step"] * max(1.0, abs(p))
         try:
-            augmented = getattr(self.pb, "augmented", None)  # OrbitProblem's (not part of BranchProblem)
-            if self.s["parameter_derivative"] == "flow" and augmented and getattr(self.pb, "parameter_flow", False):
-                return augmented(x, p, h)
+            if self.flow_p:
+                return self.pb.augmented(x, p, h)  # type: ignore[attr-defined]
             r = self.pb.residual(x, p)
             if r is None:
                 return None
@@ -138,14 +140,10 @@ class PseudoArclength:
         the first iteration (Newton diverging: the step is then halved without spending
         corrector_iter flows on it). Where the problem has it (`corrector` "compiled"), the same
         iterations run in the engine without the GIL (OrbitProblem.arclength_correct)."""
-        compiled = getattr(self.pb, "arclength_correct", None)  # OrbitProblem's (not part of BranchProblem)
-        if (
-            compiled is not None
-            and self.s["corrector"] == "compiled"
-            and self.s["parameter_derivative"] == "flow"
-            and getattr(self.pb, "parameter_flow", False)
-        ):
-            return compiled(z_pred, v, self.s["corrector_iter"], self.s["fd_step"], NOISE_SHARE)
+        if self.flow_p and self.s["corrector"] == "compiled":
+            return self.pb.arclength_correct(  # type: ignore[attr-defined]
+                z_pred, v, self.s["corrector_iter"], self.s["fd_step"], NOISE_SHARE
+            )
         z = z_pred.copy()
         n = len(z) - 1
         last = step = math.inf
@@ -212,7 +210,8 @@ class PseudoArclength:
         while len(branch.values) < self.s["max_points"]:
             predicted = predict(z, v, kappa if self.s["predictor"] == "curvature" else None, ds)
             out = self.correct(predicted, v)
-            if out is not None and compared() and jumped(out[0], self.tangent(out[1], v), predicted, v, ds):
+            v1 = None if out is None else self.tangent(out[1], v)
+            if v1 is not None and compared() and jumped(out[0], v1, predicted, v, ds):
                 out = None
             if out is None:
                 ds /= 2
@@ -231,8 +230,8 @@ class PseudoArclength:
                 landed = None if target is None else self.correct(*target)
                 if landed is not None:
                     z1, A1, spec1, iters, G1 = landed
+                    v1 = self.tangent(A1, v)
             detect(self, branch, z, v, ds, spec, spec1, z1)
-            v1 = self.tangent(A1, v)
             if compared():
                 kappa = (v1 - v) / max(float(np.linalg.norm(z1 - z)), 1e-300)
             z, v, spec = z1, v1, spec1
