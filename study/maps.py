@@ -146,6 +146,8 @@ def observations(sources: list[tuple], zoomed: dict | None = None) -> list[dict]
         by_om = {om: _chaotic_gains(kp, kv, _plane(d2, key, Omega=om)) for om in d2.Omega.values.tolist()}
         z = (zoomed or {}).get(method) or {}
         low = [om for om in by_om if om <= 2.0]
+        # a low Omega without its own zoom window has the reference window's by eq. 9 (study/zoom.py)
+        zoom_at = {om: (z[om], "zoom") if om in z else (z[zoom.REFERENCE], "eq. 9: the Ω = 2 zoom's") for om in low if z}
         # the box at Omega = 2 scaled as the equations scale the gains (Kpn ~ Kp / Omega^2, Kvn ~ Kv / Omega)
         box = {om: (MID_KP[0] * (om / 2) ** 2, MID_KP[1] * (om / 2) ** 2, LOW_KV * om / 2) for om in low}
         n_low = {om: by_om[om][0].size for om in low}
@@ -153,7 +155,7 @@ def observations(sources: list[tuple], zoomed: dict | None = None) -> list[dict]
             om: int(((by_om[om][1] <= box[om][2]) & (by_om[om][0] >= box[om][0]) & (by_om[om][0] <= box[om][1])).sum())
             for om in low
         }
-        found = {om: n_low[om] > 0 or z.get(om, (0,))[0] > 0 for om in low}  # the zoom window lies in the box
+        found = {om: n_low[om] > 0 or (om in zoom_at and zoom_at[om][0][0] > 0) for om in low}  # a zoom lies in the box
         ok = bool(low) and all(found.values()) and all(in_box[om] >= 0.9 * n_low[om] for om in low)
         rows.append(
             dict(
@@ -165,7 +167,11 @@ def observations(sources: list[tuple], zoomed: dict | None = None) -> list[dict]
                 evidence="; ".join(
                     f"Ω={om:g} (Kp {box[om][0]:.3g}-{box[om][1]:.3g}, Kv <= {box[om][2]:.3g}): Fig. 2 grid "
                     f"{n_low[om]} chaotic, {in_box[om]} in the box"
-                    + (f", zoom {z[om][0]} chaotic of {z[om][3]}" if om in z else ", no zoom")
+                    + (
+                        f", {zoom_at[om][1]} {zoom_at[om][0][0]} chaotic of {zoom_at[om][0][3]}"
+                        if om in zoom_at
+                        else ", no zoom"
+                    )
                     for om in low
                 ),
             )
@@ -506,7 +512,9 @@ def main(out: Path, quick: bool = False, threads: int | None = None, readings=No
         f"`{folder.name}/*.csv`, `maps_agreement.csv`, `paper_observations.csv`; `zoom_pd.png` and "
         f"`{folder.name}/zoom_pd_omega*.nc`: the Ω = 2 chaotic band followed to lower Ω on windows scaled to the "
         "same nondimensional gains (Kp by (Ω/2)², Kv by Ω/2; the PD equations in τ depend on the gains only "
-        "through Kpn, Kvn of eq. 9), where the grid's first step (Kp 2, Kv 1) is coarser than the band.",
+        "through Kpn, Kvn of eq. 9), where the grid's first step (Kp 2, Kv 1) is coarser than the band; run at "
+        f"the lowest Ω and at Ω = {zoom.REFERENCE:g}, the check that the equations scale so (between them, by eq. 9, "
+        f"the Ω = {zoom.REFERENCE:g} window's).",
         "",
         "### The paper's observations (section 5)",
         "",

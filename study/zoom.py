@@ -3,7 +3,10 @@ equations in tau depend on the gains only through Kpn = Kp/(Omega^2 (m2 r2^2 + I
 Kvn = Kv/(Omega (m2 r2^2 + I2)) (eq. 9), so the chaotic band at Omega = 2 (Kp near 54, Kv <= 2)
 sits at Kp (Omega/2)^2, Kv (Omega/2) at a lower Omega: at Omega = 0.2 near Kp = 0.5, Kv <= 0.2,
 below the Fig. 2 grid's first step (Kp 2, Kv 1). Each zoom is the Omega = 2 window scaled so; the
-maps there say whether the band is found, and the scaling says it must be the same band."""
+maps there say whether the band is found, and the scaling says it must be the same band. Two
+windows are run: the reference and the lowest Omega's, the check that the kernels' equations do
+scale so (point by point the same classes); by eq. 9 the windows in between are the reference's
+(the report says so where it uses them)."""
 
 from __future__ import annotations
 
@@ -34,9 +37,10 @@ def window(omega: float, resolution: str) -> tuple[np.ndarray, np.ndarray]:
 
 
 def run(folder: Path, omegas, settings: dict, resolution: str, threads=None) -> dict:
-    """method -> {Omega: (Kp, Kv, class array)} over the zoom windows at each Omega <= REFERENCE."""
+    """method -> {Omega: (Kp, Kv, class array)} over the zoom windows at REFERENCE and the lowest of
+    `omegas` below it."""
     out = {name: {} for name, _, _ in SOURCES}
-    for om in (o for o in omegas if o <= REFERENCE):
+    for om in sorted({min(omegas), REFERENCE}):
         kp, kv = window(om, resolution)
         maps = {}
         for tag, spec in MAPS.items():

@@ -85,22 +85,26 @@ def test_the_routes_to_chaos_follow_from_their_files(quick_out):
 
 def test_the_band_followed_to_lower_omega_is_read_from_the_zoom_maps(quick_out):
     """The 'moves to lower Kp' row counts the zoom windows' chaotic points (their NetCDF files), and
-    the full equations find the band at every Omega, its mean Kp scaling as Omega^2: the same
+    the full equations find the band at both zoomed Omega, its mean Kp scaling as Omega^2: the same
     equations in (Kpn, Kvn), up to rounding, which can flip a point at the band's edge (1.2 % in
-    the mean at Omega = 0.2 on the quick grid)."""
+    the mean at Omega = 0.2 on the quick grid); the Omega between them are not run, and the
+    band's row says they are the reference's by eq. 9."""
     import xarray as xr
 
     rows = list(csv.DictReader(open(quick_out / "paper_observations.csv")))
     (row,) = [r for r in rows if "lower Kp" in r["observation"] and r["method"] == "full equations"]
     means = []
-    for om in (0.2, 0.5, 1.0, 2.0):
+    assert not list((quick_out / "maps_quick").glob("zoom_pd_omega0.5_*.nc"))
+    (band,) = [r for r in rows if "chaos for low Kv" in r["observation"] and r["method"] == "full equations"]
+    assert "Ω=0.5 " in band["evidence"] and "eq. 9: the Ω = 2 zoom's" in band["evidence"].split("Ω=0.5 ")[1]
+    for om in (0.2, 2.0):
         with xr.open_dataset(quick_out / "maps_quick" / f"zoom_pd_omega{om:g}_paper.nc", engine="scipy") as ds:
             hit = ds.full_class.values == robochaos.CLASSES.index("chaotic")
             kp = np.broadcast_to(ds.Kp.values[:, None] if ds.full_class.dims[0] == "Kp" else ds.Kp.values, hit.shape)
             assert f"Ω={om:g}: {int(hit.sum())} chaotic" in row["evidence"]
             means.append(float(kp[hit].mean()))
     assert row["reproduced"] == "yes"
-    np.testing.assert_allclose(np.array(means) / np.array([0.01, 0.0625, 0.25, 1.0]), means[-1], rtol=0.02)
+    np.testing.assert_allclose(means[0] / 0.01, means[-1], rtol=0.02)
 
 
 def test_the_class_counts_follow_from_the_map_files_and_the_docs_table_is_compared(quick_out):

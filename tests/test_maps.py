@@ -78,7 +78,8 @@ def test_the_low_omega_band_is_judged_at_every_omega_on_the_scaled_gains():
     """The claim of chaos at low Kv, mid-range Kp, Omega <= 2 holds only where every Omega <= 2 of the grids
     has chaos in the box scaled as the equations scale the gains (Kp (Omega/2)^2, Kv Omega/2): the
     Fig. 2 grid's chaos at Omega = 2 alone does not decide it (the report said yes on it); the zoom
-    windows, which follow the band to each Omega, do."""
+    windows, which follow the band to each Omega, do (an Omega between two windows by eq. 9 the
+    reference window's)."""
     d2 = np.full((6, 3, 2), RH)
     d2[list(maps.FIG2_OMEGAS).index(2.0), 1, 0] = CH  # (50, 1) at Omega = 2 only
     d4 = np.full((4, 3, 2), RH)
@@ -92,3 +93,6 @@ def test_the_low_omega_band_is_judged_at_every_omega_on_the_scaled_gains():
     assert got(None) == ["no"]
     assert got({"full equations": {om: (3, 50.0 * (om / 2) ** 2, 12, 12) for om in low}}) == ["yes"]
     assert got({"full equations": {om: (0 if om == 0.5 else 3, None, 0, 12) for om in low}}) == ["no"]
+    # the job zooms at the lowest Omega and 2 only: in between the reference window's, by eq. 9
+    assert got({"full equations": {om: (3, None, 12, 12) for om in (0.2, 2.0)}}) == ["yes"]
+    assert got({"full equations": {0.2: (3, None, 0, 12), 2.0: (0, None, 0, 12)}}) == ["no"]

@@ -231,7 +231,7 @@ class PseudoArclength:
                 if landed is not None:
                     z1, A1, spec1, iters, G1 = landed
                     v1 = self.tangent(A1, v)
-            detect(self, branch, z, v, ds, spec, spec1, z1)
+            detect(self, branch, z, v, spec, spec1, z1)
             if compared():
                 kappa = (v1 - v) / max(float(np.linalg.norm(z1 - z)), 1e-300)
             z, v, spec = z1, v1, spec1

@@ -32,12 +32,15 @@ def spectral(pb, kind):
     return measure
 
 
-def locate(stepper, za, va, ds_b, measure, tol):
-    """The point between za (sigma = 0) and za + ds_b va where the event's test function crosses
-    zero: secant-bisection (Illinois) in sigma, until measure's distance is within tol.
-    (z, spectrum, that distance). Where the corrector fails at a trial (near a branch
-    point, where the augmented Jacobian is singular) the bracket is bisected instead, and if that
-    fails too the best trial so far is the event: an event is never dropped once bracketed."""
+def locate(stepper, za, va, ends, measure, tol):
+    """The point between the accepted points where the event's test function crosses zero:
+    secant-bisection (Illinois) in sigma, the arclength along va from za (trial points on the
+    hyperplanes va.(z - za) = sigma, corrected), until measure's distance is within tol. `ends`:
+    (sigma, z, spectrum, test, distance) of the two accepted points, whose hyperplanes they lie on
+    (not corrected again). (z, spectrum, that distance). Where the corrector fails at a trial
+    (near a branch point, where the augmented Jacobian is singular) the bracket is bisected
+    instead, and if that fails too the best trial so far is the event: an event is never dropped
+    once bracketed."""
 
     def g(sigma):
         out = stepper.correct(za + sigma * va, va)
@@ -47,15 +50,15 @@ def locate(stepper, za, va, ds_b, measure, tol):
         test, distance = measure(z, spec)
         return test, z, spec, distance
 
-    lo, hi = 0.0, ds_b
-    ga, gb = g(lo), g(hi)
-    if ga is None or gb is None or not ga[0] * gb[0] <= 0:
+    (lo, *a), (hi, *b) = ends
+    ga, gb = (a[2], a[0], a[1], a[3]), (b[2], b[0], b[1], b[3])
+    if not ga[0] * gb[0] <= 0:
         return None  # no crossing of this test (e.g. a complex pair outside the circle turned real)
     best = min((ga, gb), key=lambda r: r[3])
     fa, fb = ga[0], gb[0]
     side = 0
     for _ in range(60):
-        if best[3] <= tol or abs(hi - lo) < 1e-15 * max(1.0, abs(ds_b)):
+        if best[3] <= tol or abs(hi - lo) < 1e-15 * max(1.0, abs(ends[1][0])):
             break
         mid = hi - fb * (hi - lo) / (fb - fa) if fb != fa and fa * fb < 0 else (lo + hi) / 2
         if not min(lo, hi) < mid < max(lo, hi):
@@ -78,17 +81,19 @@ def locate(stepper, za, va, ds_b, measure, tol):
     return best[1], best[2], best[3]
 
 
-def detect(stepper, branch, za, va, ds, spec_a, spec_b, zb):
-    """Every event between the accepted points za and zb (the step from za along va by ds),
-    located and appended to the branch."""
+def detect(stepper, branch, za, va, spec_a, spec_b, zb):
+    """Every event between the accepted points za and zb (the step from za along va), located and
+    appended to the branch."""
     pb = stepper.pb
     n = len(za) - 1
     ta, tb = pb.tests(spec_a), pb.tests(spec_b)
+    sigma_b = float(va @ (zb - za))  # zb's hyperplane along va (the predictor's, to O(ds^3))
     found = []
     for kind in ta:
         a, b = ta[kind], tb[kind]
         if (a != b) if isinstance(a, int) else (a * b < 0):
-            found.append((kind, spectral(pb, kind), stepper.s["locate_tol"], False))
+            measure = spectral(pb, kind)
+            found.append((kind, measure, measure(za, spec_a), measure(zb, spec_b), stepper.s["locate_tol"], False))
     da, db = pb.degeneracies(za[:n], za[n]), pb.degeneracies(zb[:n], zb[n])
     for kind in da:
         if da[kind][0] * db[kind][0] < 0:
@@ -98,9 +103,11 @@ def detect(stepper, branch, za, va, ds, spec_a, spec_b, zb):
                 c = pb.degeneracies(z[:n], z[n])[kind][0]
                 return c, abs(c) / scale if c == c else math.inf
 
-            found.append((kind, measure, DEGENERACY_TOL, True))
-    for kind, measure, tol, degeneracy in found:
-        located = locate(stepper, za, va, ds, measure, tol)
+            ends = [(d[kind][0], abs(d[kind][0]) / scale) for d in (da, db)]
+            found.append((kind, measure, *ends, DEGENERACY_TOL, True))
+    for kind, measure, at_a, at_b, tol, degeneracy in found:
+        ends = ((0.0, za, spec_a, *at_a), (sigma_b, zb, spec_b, *at_b))
+        located = locate(stepper, za, va, ends, measure, tol)
         if located is None:
             continue
         z, spec, accuracy = located
