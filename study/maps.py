@@ -147,7 +147,9 @@ def observations(sources: list[tuple], zoomed: dict | None = None) -> list[dict]
         z = (zoomed or {}).get(method) or {}
         low = [om for om in by_om if om <= 2.0]
         # a low Omega without its own zoom window has the reference window's by eq. 9 (study/zoom.py)
-        zoom_at = {om: (z[om], "zoom") if om in z else (z[zoom.REFERENCE], "eq. 9: the Ω = 2 zoom's") for om in low if z}
+        zoom_at = {
+            om: (z[om], "zoom") if om in z else (z[zoom.REFERENCE], "eq. 9: the Ω = 2 zoom's") for om in low if z
+        }
         # the box at Omega = 2 scaled as the equations scale the gains (Kpn ~ Kp / Omega^2, Kvn ~ Kv / Omega)
         box = {om: (MID_KP[0] * (om / 2) ** 2, MID_KP[1] * (om / 2) ** 2, LOW_KV * om / 2) for om in low}
         n_low = {om: by_om[om][0].size for om in low}
