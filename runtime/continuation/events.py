@@ -103,8 +103,8 @@ def detect(stepper, branch, za, va, spec_a, spec_b, zb):
                 c = pb.degeneracies(z[:n], z[n])[kind][0]
                 return c, abs(c) / scale if c == c else math.inf
 
-            ends = [(d[kind][0], abs(d[kind][0]) / scale) for d in (da, db)]
-            found.append((kind, measure, *ends, DEGENERACY_TOL, True))
+            at = [(d[kind][0], abs(d[kind][0]) / scale) for d in (da, db)]
+            found.append((kind, measure, *at, DEGENERACY_TOL, True))
     for kind, measure, at_a, at_b, tol, degeneracy in found:
         ends = ((0.0, za, spec_a, *at_a), (sigma_b, zb, spec_b, *at_b))
         located = locate(stepper, za, va, ends, measure, tol)
