@@ -640,6 +640,7 @@ def continuation(
     out: str | Path | None = None,
     command: str = "",
     progress: bool = False,
+    threads: int | None = None,
     **settings: Any,
 ) -> Branches:
     """Pseudo-arclength continuation in one parameter, with bifurcations detected and located.
@@ -667,6 +668,9 @@ def continuation(
         Write out (.nc), out.csv, out.events.csv and out.png.
     progress : bool
         A line on stderr as each branch of orbits is done (the switched ones too).
+    threads : int, optional
+        Orbits: the switched branches on a thread pool of this many (default: every core), each
+        started as soon as its event is located; the same branches, bit for bit, on one thread.
     **settings
         ORBIT_DEFAULTS and continuation.CONTINUATION_DEFAULTS (ds, ds_min, ds_max, max_points,
         corrector_iter, locate_tol, fd_step).
@@ -695,6 +699,7 @@ def continuation(
                 period_multiple=period_multiple,
                 switch=switch,
                 progress=progress,
+                threads=threads,
                 **settings,
             )
         elif kind == "cycle":

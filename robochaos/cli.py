@@ -758,6 +758,7 @@ def cmd_continue(args) -> int:
         out=out,
         command=" ".join(["robochaos", *args.argv]),
         progress=True,
+        threads=args.threads,
         **settings,
     )
     if args.json:
@@ -871,7 +872,13 @@ def cmd_diagram(args) -> int:
         a, b, _ = text.split(":")
         api.grid({name: f"{min(a, b, key=float)}:{max(a, b, key=float)}:{_}" if _numeric(a, b) else text})
         branches = api.continuation(
-            system, name, (float(a), float(b)), fixed, start=args.start, out=out.with_name(out.stem + "_branches.nc")
+            system,
+            name,
+            (float(a), float(b)),
+            fixed,
+            start=args.start,
+            out=out.with_name(out.stem + "_branches.nc"),
+            threads=args.threads,
         )
     ds = api.bifurcation_diagram(
         system,
@@ -1334,7 +1341,7 @@ def parser() -> argparse.ArgumentParser:
         "NAME from its value towards both ends of FROM:TO, each way until NAME or the continued parameter leaves "
         "its span (robochaos.bifurcation_curves); files <out>_curves_NAME.*",
     )
-    _add_threads(ct, "curves followed at once (--curve)")
+    _add_threads(ct, "switched branches (and curves, --curve) continued at once")
     _add_scheduler(ct, "follow the curves (--curve) on Dask")
     ct.set_defaults(func=cmd_continue)
 

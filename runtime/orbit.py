@@ -429,6 +429,26 @@ def harmonics(sh: Shooter, x, n_harmonics: int, samples: int, symmetric: bool = 
     return F, amp
 
 
+def sampled_harmonics(Y, n_harmonics: int):
+    """`harmonics` from the orbit's m samples over its period (Y, m x N, equally spaced from its
+    start; engine `_dft`'s sums by numpy's FFT): (N x (n_harmonics + 1) amplitudes, max |x_i|)."""
+    m = len(Y)
+    F = np.abs(np.fft.fft(Y, axis=0))[np.arange(n_harmonics + 1) % m].T / m
+    F[:, 1:] *= 2.0
+    return F, np.max(np.abs(Y), axis=0)
+
+
+def sampled_symmetry(sh: Shooter, x, Y) -> bool | None:
+    """`symmetry_of`'s verdict from the orbit's samples Y over its period (its state at half the
+    period the middle sample, m even): no flow, and no half-period multipliers."""
+    sym = sh.model.symmetry
+    if sym is not None and sym["shift"] == 0:
+        return symmetry_of(sh, x)[0]
+    if not halves(sh) or len(Y) % 2:
+        return None if not halves(sh) else symmetry_of(sh, x)[0]
+    return bool(np.max(np.abs(sh.signs() * Y[len(Y) // 2] - x)) <= SYMMETRY_TOL * state_scale(x))
+
+
 def check_declarations(model: Model, c, seed: int = SEED):
     """The declared period and symmetry hold at seeded random points (a wrong declaration would give
     orbits of the wrong system): a ParameterError naming the mismatch otherwise."""

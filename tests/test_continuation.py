@@ -256,7 +256,9 @@ def test_the_compiled_corrector_continues_the_branch_the_python_one_does(pd, par
     """The corrector's Newton in the engine (`corrector` "compiled", the default) against the same
     iterations in Python over the flows: the same points, iterations and events on the PD robot in
     Kv (through its pitchfork) and in Omega (the period moving with the parameter); LAPACK's solve
-    and the engine's LU differ in the last bits only."""
+    and the engine's LU differ in the last bits only. The compiled corrector's points are described
+    from the samples of its last flow, the Python one's by their own flows: the same harmonics,
+    amplitudes and symmetry."""
     fixed = {"Kp": 54.0, "Kv": 4.0, "Omega": 2.0}
     fixed.pop(parameter)
     runs = [
@@ -272,6 +274,9 @@ def test_the_compiled_corrector_continues_the_branch_the_python_one_does(pd, par
         assert a.value == pytest.approx(b.value, rel=1e-8)
     if parameter == "Kv":
         assert [e.kind for e in compiled.events] == ["pitchfork"]
+    assert compiled.symmetric == python.symmetric and all(compiled.symmetric)
+    np.testing.assert_allclose(np.array(compiled.harmonics), np.array(python.harmonics), atol=1e-8)
+    np.testing.assert_allclose(np.array(compiled.amplitude), np.array(python.amplitude), atol=1e-8)
 
 
 def test_period_k_branches_are_shot_in_k_segments_and_find_single_shootings_events(user_model):
@@ -279,7 +284,8 @@ def test_period_k_branches_are_shot_in_k_segments_and_find_single_shootings_even
     corrector shoots its period-2, -4 and -8 branches in one segment a forcing period, the
     segments' starts predicted along the branch's tangent; the events are single shooting's
     (`corrector` "python") to 1e-7, in fewer Newton iterations, and a point of each branch is the
-    orbit plain shooting finds from it."""
+    orbit plain shooting finds from it, its harmonics (from the segments' samples) those of its
+    own flow."""
     pendulum = user_model("pendulum")
     runs = {
         how: robochaos.continuation(pendulum, "g", (0.9, 1.09), start=[0.1, 0.0], max_branches=5, corrector=how)
@@ -295,6 +301,10 @@ def test_period_k_branches_are_shot_in_k_segments_and_find_single_shootings_even
         i, k = len(b.values) // 2, b.period_multiple
         orbit = robochaos.orbit(pendulum, {"g": b.values[i]}, b.states[i], period_multiple=k, transient_periods=0)
         assert orbit.ok and np.max(np.abs(orbit.state - b.states[i])) < 1e-7
+        own = OrbitProblem(pendulum, "g", {}, k, {}).describe(b.states[i], b.values[i])  # by its own flows
+        np.testing.assert_allclose(own["harmonics"], b.harmonics[i], atol=1e-8)
+        np.testing.assert_allclose(own["amplitude"], b.amplitude[i], atol=1e-8)
+        assert own["symmetric"] == b.symmetric[i]
 
 
 def test_the_compiled_corrector_releases_the_gil(pd):
@@ -364,3 +374,23 @@ def test_the_parameter_derivative_counts_a_period_that_moves_with_the_parameter(
     args = (c, cp, h, x, 0.0, 4 * np.pi)
     for a, b in zip(model.kernels.flow_p(*args, rtol=1e-10, atol=1e-12), python.flow_p(*args, rtol=1e-10, atol=1e-12)):
         np.testing.assert_array_equal(a, b)
+
+
+def test_switched_branches_on_threads_are_the_ones_on_one_thread(user_model):
+    """The driven pendulum's cascade with each switched branch started as soon as its event is
+    located, on two threads: the same branches in the same order, bit for bit, as one thread's
+    breadth-first run (each branch's continuation depends only on its event), and a cap of three
+    branches takes the first three of that order."""
+    pendulum = user_model("pendulum")
+    runs = {
+        threads: robochaos.continuation(pendulum, "g", (0.9, 1.09), start=[0.1, 0.0], max_branches=5, threads=threads)
+        for threads in (1, 2)
+    }
+    one, two = runs[1], runs[2]
+    assert [b.period_multiple for b in one] == [b.period_multiple for b in two] == [1, 1, 2, 4, 8]
+    for a, b in zip(one, two):
+        assert a.values == b.values and a.iterations == b.iterations
+        np.testing.assert_array_equal(np.array(a.states), np.array(b.states))
+        assert [(e.kind, e.value) for e in a.events] == [(e.kind, e.value) for e in b.events]
+    capped = robochaos.continuation(pendulum, "g", (0.9, 1.09), start=[0.1, 0.0], max_branches=3, threads=2)
+    assert [b.values for b in capped] == [b.values for b in one[:3]]

@@ -126,16 +126,19 @@ def test_the_arclength_corrector(user_model, name, parameter, value, fixed):
     assert a[5] and a[4] >= 1 and a[0][-1] == pytest.approx(value + 0.01, abs=1e-12)  # converged, on v's plane
     for x, y in zip(a, b):
         np.testing.assert_array_equal(x, y)
-    # multiple shooting over three spans of the period, from one run and from given starts
+    # multiple shooting over three spans of the period, from one run and from given starts, the
+    # orbit sampled 8 times a segment
     starts = None
     for _ in range(2):
-        kw3 = dict(kw, segments=3, starts=starts)
+        kw3 = dict(kw, segments=3, starts=starts, samples=8)
         a3 = compiled.arclength_correct(c, ip, 0.0, 0.0, 1, z, v, **kw3)
         b3 = python.arclength_correct(c, ip, 0.0, 0.0, 1, z, v, **kw3)
         assert a3[5] and a3[1].shape == (3, model.n) and a3[9].shape == (3, model.n, model.n)
+        assert a3[11].shape == (24, model.n) and b[11] is None
         for x, y in zip(a3, b3):
             np.testing.assert_array_equal(x, y)
         np.testing.assert_allclose(a3[0], a[0], atol=1e-7)  # the same orbit as single shooting's
+        np.testing.assert_array_equal(a3[11][::8], a3[8])  # each segment's samples begin at its start
         starts = a3[8] + [[0.0], [1e-3], [-1e-3]]  # the segments' starts found, moved
 
 

@@ -26,8 +26,9 @@ from __future__ import annotations
 
 import dataclasses
 import sys
+import threading
 import time
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import Future, ThreadPoolExecutor
 
 import numpy as np
 
@@ -52,14 +53,23 @@ STEPPERS: dict[str, type[Stepper]] = {stepper.name: stepper for stepper in (Pseu
 
 
 def continue_branch(
-    problem: BranchProblem, start_state, start_value: float, end_value: float, stepper: str = "arclength", **settings
+    problem: BranchProblem,
+    start_state,
+    start_value: float,
+    end_value: float,
+    stepper: str = "arclength",
+    on_event=None,
+    **settings,
 ) -> Branch:
     """Continue `problem`'s branch from a solution at start_value towards end_value with the stepper
-    of that name (its settings)."""
+    of that name (its settings); `on_event` the arclength stepper's hook (PseudoArclength.on_event)."""
     if stepper not in STEPPERS:
         raise ParameterError(f"unknown stepper {stepper!r}; allowed: {', '.join(STEPPERS)}")
     start = Known(np.asarray(start_state, dtype=float), float(start_value))
-    return STEPPERS[stepper](problem, settings).run([start], [float(end_value)])
+    walker = STEPPERS[stepper](problem, settings)
+    if on_event is not None:
+        walker.on_event = on_event  # type: ignore[attr-defined]
+    return walker.run([start], [float(end_value)])
 
 
 def split_settings(settings: dict, kind: str = "orbit") -> tuple[dict, dict]:
@@ -120,12 +130,16 @@ def continue_orbits(
     switch: bool = True,
     max_branches: int = 6,
     progress: bool = False,
+    threads: int | None = None,
     **settings,
 ) -> list[Branch]:
     """The branch of period-k orbits through the one reached from `start` at name = start_value,
     continued to end_value; with `switch`, the branches born at its period doublings and pitchforks
-    too (and theirs), up to max_branches in all. Branch 0 is the first. `progress`: a line on
-    stderr as each branch is done."""
+    too (and theirs), up to max_branches in all, in breadth-first order (a branch's in the order of
+    its events, before the next branch's). Branch 0 is the first. `progress`: a line on stderr as
+    each branch is done. With `threads` above 1 (None: every core) a branch born at an event
+    starts as soon as the event is located, on a thread pool, while its parent goes on (the
+    compiled corrector releases the GIL): the same branches, bit for bit, as on one thread."""
     check(settings, "orbit")
     orbit_s, cont_s = split_settings(settings)
     model.parameter(name)
@@ -165,16 +179,81 @@ def continue_orbits(
         return branch
 
     branches: list[Branch] = []
-    branches.append(done(continue_branch(factory(period_multiple), orb.state, start_value, end_value, **cont_s)))
-    todo = list(branches) if switch else []
-    while todo and len(branches) < max_branches:
-        branch = todo.pop(0)
-        for event in branch.events:
-            if event.kind in ("period_doubling", "pitchfork") and len(branches) < max_branches:
-                new = done(switch_branch(factory, branch, event, end_value, **cont_s))
-                branches.append(new)
-                todo.append(new)
+    workers = Threads(threads).workers if switch and max_branches > 1 else 1
+    with BranchPool(workers, max_branches, factory, end_value, cont_s) as pool:
+        branches.append(
+            done(
+                pool.first(
+                    lambda hook: continue_branch(
+                        factory(period_multiple), orb.state, start_value, end_value, on_event=hook, **cont_s
+                    )
+                )
+            )
+        )
+        todo: list[tuple[Branch, tuple]] = [(branches[0], ())] if switch else []
+        while todo and len(branches) < max_branches:
+            branch, key = todo.pop(0)
+            for i, event in enumerate(branch.events):
+                if switchable(event) and len(branches) < max_branches:
+                    new = done(pool.switched(key + (i,), branch, event))
+                    branches.append(new)
+                    todo.append((new, key + (i,)))
     return branches
+
+
+def switchable(event: Event) -> bool:
+    """Whether a branch is born at `event` (a period doubling or a pitchfork)."""
+    return event.kind in ("period_doubling", "pitchfork")
+
+
+class BranchPool:
+    """The switched branches of one continuation on `workers` threads, each started as soon as its
+    event is located (at most max_branches - 1 of them at once: a breadth-first order that takes
+    fewer leaves the rest unused), keyed by their path of event indices from the first branch;
+    on one worker none are started ahead and `switched` continues each when it is asked for."""
+
+    def __init__(self, workers: int, max_branches: int, factory, end_value: float, settings: dict):
+        self.workers, self.room = workers, max_branches - 1
+        self.factory, self.end_value, self.settings = factory, end_value, settings
+        self.futures: dict[tuple, Future] = {}
+        self.lock = threading.Lock()
+        self.pool = ThreadPoolExecutor(workers) if workers > 1 else None
+
+    def __enter__(self) -> BranchPool:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        if self.pool is not None:
+            self.pool.shutdown(wait=True, cancel_futures=True)
+
+    def hook(self, key: tuple):
+        """The stepper's on_event for the branch at `key`: a switched branch started at each
+        switchable event (None on one worker)."""
+        if self.pool is None:
+            return None
+
+        def on_event(branch: Branch, i: int, event: Event) -> None:
+            if not switchable(event):
+                return
+            with self.lock:
+                if len(self.futures) >= self.room:
+                    return
+                self.futures[key + (i,)] = self.pool.submit(self._continue, key + (i,), branch, event)  # type: ignore[union-attr]
+
+        return on_event
+
+    def _continue(self, key: tuple, branch: Branch, event: Event) -> Branch:
+        return switch_branch(self.factory, branch, event, self.end_value, on_event=self.hook(key), **self.settings)
+
+    def first(self, run) -> Branch:
+        """The first branch: run(its hook), on the pool where there is one (its born branches beside it)."""
+        return run(None) if self.pool is None else self.pool.submit(run, self.hook(())).result()
+
+    def switched(self, key: tuple, branch: Branch, event: Event) -> Branch:
+        """The branch born at `event` of `branch` (the one at key[:-1]): started ahead, or now."""
+        with self.lock:
+            future = self.futures.get(key)
+        return future.result() if future is not None else self._continue(key, branch, event)
 
 
 def continue_fixed_points(

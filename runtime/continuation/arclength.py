@@ -8,7 +8,7 @@ corrected point looks like another branch's, and grows by 1.5 after an easy step
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import ClassVar
 
@@ -100,6 +100,9 @@ class PseudoArclength:
 
     def __init__(self, problem: BranchProblem, settings: dict) -> None:
         self.pb, self.s = problem, _check(settings)
+        # called as on_event(branch, index, event) as each event is located, before its normal form
+        # (events.detect: a switched branch born there may start at once, continue_orbits on threads)
+        self.on_event: Callable | None = None
         # G_p from the flow of G and G_x: OrbitProblem's `augmented` and `arclength_correct` (not
         # part of BranchProblem), not for a sampled system (its `parameter_flow` False)
         self.flow_p = self.s["parameter_derivative"] == "flow" and getattr(problem, "parameter_flow", False)

@@ -10,6 +10,7 @@ kept only where it is a zero at two difference steps (`confirmed`)."""
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -17,6 +18,7 @@ import numpy as np
 from .problem import Event
 
 DEGENERACY_TOL = 1e-4
+NORMAL_FORM = ("coefficient", "coefficient_accuracy", "criticality")  # Event's fields from BranchProblem.normal_form
 CONFIRM = 0.05  # a located zero is kept where the coefficient at h and 2h is below this share of its size at the ends
 AGREE = 0.25  # ... and where at both ends the coefficients at h and 2h agree to this share
 
@@ -83,7 +85,7 @@ def locate(stepper, za, va, ends, measure, tol):
 
 def detect(stepper, branch, za, va, spec_a, spec_b, zb):
     """Every event between the accepted points za and zb (the step from za along va), located and
-    appended to the branch."""
+    appended to the branch; the stepper's on_event told of each (without its normal form) first."""
     pb = stepper.pb
     n = len(za) - 1
     ta, tb = pb.tests(spec_a), pb.tests(spec_b)
@@ -120,9 +122,10 @@ def detect(stepper, branch, za, va, spec_a, spec_b, zb):
         vec = V[:, j]
         vec = (vec / np.linalg.norm(vec)).real if abs(spec[i].imag) < 1e-12 else vec / np.linalg.norm(vec)
         name = pb.classify(kind, x, p, branch.symmetric[-1])
-        branch.events.append(
-            Event(name, float(p), x.copy(), spec, vec, accuracy, len(branch.values) - 1, *pb.normal_form(name, x, p))
-        )
+        event = Event(name, float(p), x.copy(), spec, vec, accuracy, len(branch.values) - 1)
+        if stepper.on_event is not None:  # a branch born there may start now, before the normal form
+            stepper.on_event(branch, len(branch.events), event)
+        branch.events.append(dataclasses.replace(event, **dict(zip(NORMAL_FORM, pb.normal_form(name, x, p)))))
 
 
 def confirmed(pb, kind, za, zb, z) -> bool:

@@ -18,6 +18,8 @@ from ..orbit import (
     halves,
     harmonics,
     limits,
+    sampled_harmonics,
+    sampled_symmetry,
     sorted_eigvals,
     state_scale,
     symmetry_of,
@@ -90,14 +92,15 @@ class OrbitProblem:
         it does not converge. A period-k orbit with k >= SEGMENTS_FROM is shot in k segments of one
         forcing period (multiple shooting: Newton converges where the k-period map's multipliers of
         thousands defeat it), the segments' starts predicted along the branch's tangent
-        (`segment_starts`). Not for a sampled system (`parameter_flow` False)."""
+        (`segment_starts`); the last flow samples the orbit for `describe`. Not for a sampled system
+        (`parameter_flow` False)."""
         try:
             c = self.model.constants({**self.fixed, self.name: float(z_pred[-1])})
         except ParameterError:  # the predictor left the parameter's range: the step is shortened
             return None
         bound = self.model.parameter(self.name)["greater_than"]
         segments = self.k if self.k >= SEGMENTS_FROM else 1
-        z, R, Phi, w, iterations, converged, _, _, X, P, W = self.model.kernels.arclength_correct(
+        z, R, Phi, w, iterations, converged, _, _, X, P, W, S = self.model.kernels.arclength_correct(
             c,
             self.model.parameter_names.index(self.name),
             -math.inf if bound is None else float(bound),
@@ -111,11 +114,12 @@ class OrbitProblem:
             fd_step=fd_step,
             segments=segments,
             starts=self.segment_starts(z_pred, v) if segments > 1 else None,
+            samples=int(self.s["samples"]) * self.k // segments,
             **limits(self.s),
         )
         if not converged:
             return None
-        self._converged = (z, X, P, W)
+        self._converged = (z, X, P, W, S)
         return z, np.column_stack([Phi - np.eye(len(w)), w]), sorted_eigvals(Phi), iterations, R
 
     def segment_starts(self, z_pred, v):
@@ -128,7 +132,7 @@ class OrbitProblem:
         curvature term, D_i grows with the multipliers."""
         if self._accepted is None:
             return None
-        z, X, P, W = self._accepted
+        z, X, P, W, _ = self._accepted
         n = len(z) - 1
         D = np.hstack([np.eye(n), np.zeros((n, 1))])
         T = np.empty_like(X)
@@ -154,9 +158,16 @@ class OrbitProblem:
         return float(self.s["tol"]) * state_scale(x)
 
     def describe(self, x, p) -> dict:
-        sh = self.shooter(p)
-        symmetric, _ = symmetry_of(sh, x)
-        H, amp = harmonics(sh, x, self.k * int(self.s["harmonics"]), int(self.s["samples"]), bool(symmetric))
+        """The orbit's harmonics, amplitude and symmetry: from the samples of the compiled
+        corrector's last flow where x is the point it accepted (no flow), else by their own flows."""
+        sh, nh = self.shooter(p), self.k * int(self.s["harmonics"])
+        got = self._accepted if self._is_accepted(x, p) else None
+        if got is not None and got[4] is not None:
+            symmetric = sampled_symmetry(sh, x, got[4])
+            H, amp = sampled_harmonics(got[4], nh)
+        else:
+            symmetric, _ = symmetry_of(sh, x)
+            H, amp = harmonics(sh, x, nh, int(self.s["samples"]), bool(symmetric))
         return {"amplitude": amp, "harmonics": H[:, self.k :: self.k], "symmetric": symmetric}
 
     @staticmethod
@@ -198,9 +209,14 @@ class OrbitProblem:
         return float(abs(mu - 1) if kind == "fold" else abs(mu + 1) if kind == "period_doubling" else abs(abs(mu) - 1))
 
     def accept(self, x, p) -> None:
-        """The accepted point's segments (multiple shooting) predict the next correction's."""
+        """The accepted point's segments (multiple shooting) predict the next correction's; its
+        samples give its description."""
         last = self._converged
         self._accepted = last if last is not None and last[0][-1] == p and np.array_equal(last[0][:-1], x) else None
+
+    def _is_accepted(self, x, p) -> bool:
+        got = self._accepted
+        return got is not None and got[0][-1] == p and np.array_equal(got[0][:-1], x)
 
     @staticmethod
     def degeneracies(x, p, steps=(1,)) -> dict:

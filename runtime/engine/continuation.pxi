@@ -97,14 +97,19 @@ cdef int _continue_line(const double *C, const double *pv, int nrows, double *hi
 cdef bint _arclength_correct(double *c, double *cp, int ip, double p_above, double t0, int k, int segments,
                              double *z, const double *zp, const double *v, const double *starts, double rtol,
                              double atol, double max_norm, long max_steps, double tol, double noise_share,
-                             int max_iter, double fd_step, double *R, double *Phi, double *w, double *X,
-                             double *P, double *W, int *iterations, int *status, long *nsteps) noexcept nogil:
+                             int max_iter, double fd_step, int ns, double *R, double *Phi, double *w, double *X,
+                             double *P, double *W, double *S, int *iterations, int *status,
+                             long *nsteps) noexcept nogil:
     """Newton on (G(x; p), v.(z - zp)) = 0 for z = (x, p) (N + 1, from z: overwritten with the last
     iterate), G = phi(t0 + kT(p); t0, x) - x a period-k orbit's residual, p the parameter in slot ip
     of the constants c (which it sets, with the derived constants; cp: room for those at p + h),
     by multiple shooting over `segments` equal spans of kT (`_segments_correct`; 1: single
-    shooting). Into R the segments' residuals (segments x N), into Phi and w the monodromy matrix
-    and G_p of the whole span at the last iterate. Returns whether it converged."""
+    shooting) from `starts` (segments x N, the first row unused; NULL: one run from x). Into R
+    the segments' residuals (segments x N), into Phi and w the monodromy matrix and G_p of the
+    whole span at the last iterate, into X, P, W the segments' starts, flow maps' derivatives and
+    derivatives in p, and with ns > 0 into S the orbit at ns equally spaced times of each segment
+    (segments * ns x N, from its start: the orbit's samples for its harmonics). Returns whether
+    it converged."""
     cdef int n1 = segments * N + 1
     cdef double *work = <double *> malloc(sizeof(double) * (segments * N + n1 * n1 + n1))
     cdef int *piv = <int *> malloc(sizeof(int) * n1)
@@ -112,8 +117,8 @@ cdef bint _arclength_correct(double *c, double *cp, int ip, double p_above, doub
     status[0] = ST_OK
     if work != NULL and piv != NULL:
         ok = _segments_correct(c, cp, ip, p_above, t0, k, segments, z, zp, v, starts, rtol, atol, max_norm,
-                               max_steps, tol, noise_share, max_iter, fd_step, R, Phi, w, X, P, W, iterations,
-                               status, nsteps, work, piv)
+                               max_steps, tol, noise_share, max_iter, fd_step, ns, R, Phi, w, X, P, W, S,
+                               iterations, status, nsteps, work, piv)
     free(work)
     free(piv)
     return ok
@@ -122,9 +127,9 @@ cdef bint _arclength_correct(double *c, double *cp, int ip, double p_above, doub
 cdef bint _segments_correct(double *c, double *cp, int ip, double p_above, double t0, int k, int s,
                             double *z, const double *zp, const double *v, const double *starts, double rtol,
                             double atol, double max_norm, long max_steps, double tol, double noise_share,
-                            int max_iter, double fd_step, double *R, double *Phi, double *w, double *X,
-                            double *P, double *W, int *iterations, int *status, long *nsteps, double *work,
-                            int *piv) noexcept nogil:
+                            int max_iter, double fd_step, int ns, double *R, double *Phi, double *w, double *X,
+                            double *P, double *W, double *S, int *iterations, int *status, long *nsteps,
+                            double *work, int *piv) noexcept nogil:
     """`_arclength_correct`'s Newton: the unknowns the segments' starts X_0 = x, X_1, ..., X_{s-1}
     (X_i at t0 + i kT/s; the first iterate's from one run from x) and p; the equations
     R_i = phi_i(X_i) - X_{i+1} = 0 (X_s = X_0) and v.(z - zp) = 0, each segment's flow with its
@@ -132,20 +137,19 @@ cdef bint _segments_correct(double *c, double *cp, int ip, double p_above, doubl
     with p). Converged where max|R| <= tol max(1, max|X|), or where the last step moved the
     unknowns by less than that and max|R| is within noise_share of it; given up where p is not
     above p_above (the parameter's bound), a flow fails (its status), the residual grows after
-    the second iteration, the bordered matrix is singular, or after max_iter iterations."""
-    cdef int ns = s * N, n1 = s * N + 1
+    the second iteration, the bordered matrix is singular, or after max_iter iterations. Each
+    flow samples its segment ns times into S (ns > 0): the last iterate's are the orbit's."""
+    cdef int nx_all = s * N, n1 = s * N + 1
     cdef double *Y = work
-    cdef double *M = work + ns
+    cdef double *M = work + nx_all
     cdef double *b = M + n1 * n1
     cdef double f[N]
-    cdef double acc[N * N]
-    cdef double accw[N]
     cdef double p, h, T, Th, dt, ts, size, tl, d, t_stop, e, last = INFINITY, step = INFINITY
     cdef int it, i, j, r, q, nx
     for j in range(N):
         X[j] = z[j]
     if starts != NULL:
-        for j in range(N, ns):
+        for j in range(N, nx_all):
             X[j] = starts[j]
     for it in range(max_iter + 1):
         iterations[0] = it
@@ -168,7 +172,8 @@ cdef bint _segments_correct(double *c, double *cp, int ip, double p_above, doubl
                 for j in range(N):
                     X[i * N + j] = Y[(i - 1) * N + j]
             status[0] = _tangent_flow(c, X + i * N, ts, ts + dt, rtol, atol, max_norm, max_steps, NULL, Y + i * N,
-                                      P + i * N * N, &t_stop, nsteps, 0, NULL, cp, h, W + i * N)
+                                      P + i * N * N, &t_stop, nsteps, ns, (S + i * ns * N) if ns > 0 else NULL,
+                                      cp, h, W + i * N)
             if status[0] != ST_OK:
                 return False
             if Th != T:   # the span moves with p: its end adds f (i + 1) k dT/dp / s, its start -Phi f i k dT/dp / s
@@ -192,7 +197,7 @@ cdef bint _segments_correct(double *c, double *cp, int ip, double p_above, doubl
             tl = fmax(tl, _scale(X + i * N))
         tl = tol * tl
         if size <= tl or (step <= tl and size <= noise_share * tl):
-            _condense(s, P, W, Phi, w, acc, accw)
+            _condense(s, P, W, Phi, w)
             return True
         if it == max_iter or (it >= 2 and size > last):
             return False
@@ -209,33 +214,34 @@ cdef bint _segments_correct(double *c, double *cp, int ip, double p_above, doubl
                 for j in range(N):
                     M[q + i * N + j] = P[i * N * N + r * N + j]
                 M[q + nx + r] = M[q + nx + r] - 1.0
-                M[q + ns] = W[i * N + r]
+                M[q + nx_all] = W[i * N + r]
                 b[i * N + r] = -R[i * N + r]
         for j in range(N):
-            M[ns * n1 + j] = v[j]
-        M[ns * n1 + ns] = v[N]
-        b[ns] = -d
+            M[nx_all * n1 + j] = v[j]
+        M[nx_all * n1 + nx_all] = v[N]
+        b[nx_all] = -d
         if _mass_factor(M, n1, piv):
             return False
         _mass_apply(M, n1, piv, b, 1)
         step = 0.0
-        for j in range(ns):
+        for j in range(nx_all):
             X[j] = X[j] + b[j]
             step = fmax(step, fabs(b[j]))
-        z[N] = z[N] + b[ns]
-        step = fmax(step, fabs(b[ns]))
+        z[N] = z[N] + b[nx_all]
+        step = fmax(step, fabs(b[nx_all]))
         for j in range(N):
             z[j] = X[j]
-        for j in range(ns + 1):
+        for j in range(nx_all + 1):
             if not isfinite(b[j]):
                 return False
     return False
 
 
-cdef void _condense(int s, const double *P, const double *W, double *Phi, double *w, double *acc,
-                    double *accw) noexcept nogil:
+cdef void _condense(int s, const double *P, const double *W, double *Phi, double *w) noexcept nogil:
     """The whole span's monodromy matrix Phi = P_{s-1} ... P_0 and G_p w = sum_i P_{s-1} ... P_{i+1} W_i
     from the segments' (single shooting: P_0 and W_0 themselves)."""
+    cdef double acc[N * N]
+    cdef double accw[N]
     cdef int i, r, j, q
     cdef double e
     for j in range(N * N):

@@ -146,23 +146,24 @@ def flow_p(c, cp, double dp, y0, double t0, double t1, *, double rtol, double at
 
 def arclength_correct(c, int ip, double p_above, double t0, int k, z_pred, v, *, double rtol, double atol,
                       double tol, double noise_share, int max_iter, double fd_step, int segments, starts=None,
-                      double max_norm=MAX_NORM, long max_steps=MAX_STEPS):
+                      int samples=0, double max_norm=MAX_NORM, long max_steps=MAX_STEPS):
     """Pseudo-arclength's corrector for a period-k orbit from t0 (`_arclength_correct`) from z_pred =
     (x, p) along v, p in slot ip of the constants c (> p_above), shot over `segments` spans of kT
     (1: single shooting) from `starts` (segments x N; None: one run from x): (z, R, Phi, G_p,
-    iterations, converged, status, nsteps, X, P, W): the last iterate, its segments' residuals,
+    iterations, converged, status, nsteps, X, P, W, S): the last iterate, its segments' residuals,
     the whole span's Phi and G_p (with the period's motion), the last flow's status, the segments'
-    starts, flow maps' derivatives and derivatives in p."""
-    if SAMPLED or not 0 <= ip < NP or segments < 1:
+    starts, flow maps' derivatives and derivatives in p, and the orbit sampled `samples` times a
+    segment (segments * samples x N, equally spaced from t0; None for 0)."""
+    if SAMPLED or not 0 <= ip < NP or segments < 1 or samples < 0:
         raise ValueError(f"arclength_correct: not for a sampled system (SAMPLED {SAMPLED}); `ip` a parameter's slot, "
-                         f"0 to {NP - 1}, got {ip}; `segments` at least 1, got {segments}")
+                         f"0 to {NP - 1}, got {ip}; `segments` at least 1, got {segments}; `samples` >= 0, got {samples}")
     cdef double[::1] cv = np.array(_vec(c, NC, "c")), zv = np.array(_vec(z_pred, N + 1, "z_pred"))
     cdef double[::1] zpv = _vec(z_pred, N + 1, "z_pred"), vv = _vec(v, N + 1, "v")
     cp, R, w = np.empty(NC), np.full((segments, N), np.nan), np.full(N, np.nan)
     Phi, X, W = np.full((N, N), np.nan), np.full((segments, N), np.nan), np.full((segments, N), np.nan)
-    P = np.full((segments, N, N), np.nan)
+    P, S = np.full((segments, N, N), np.nan), np.full((max(segments * samples, 1), N), np.nan)
     cdef double[::1] cpv = cp, wv = w
-    cdef double[:, ::1] Pv = Phi, Rv = R, Xv = X, Wv = W
+    cdef double[:, ::1] Pv = Phi, Rv = R, Xv = X, Wv = W, Sv = S
     cdef double[:, :, ::1] PSv = P
     cdef double[::1] sv = None if starts is None else _vec(np.ravel(starts), segments * N, "starts (segments x N)")
     cdef const double *sp = NULL if starts is None else &sv[0]
@@ -171,10 +172,10 @@ def arclength_correct(c, int ip, double p_above, double t0, int k, z_pred, v, *,
     cdef bint converged
     with nogil:
         converged = _arclength_correct(&cv[0], &cpv[0], ip, p_above, t0, k, segments, &zv[0], &zpv[0], &vv[0], sp,
-                                       rtol, atol, max_norm, max_steps, tol, noise_share, max_iter, fd_step,
-                                       &Rv[0, 0], &Pv[0, 0], &wv[0], &Xv[0, 0], &PSv[0, 0, 0], &Wv[0, 0],
+                                       rtol, atol, max_norm, max_steps, tol, noise_share, max_iter, fd_step, samples,
+                                       &Rv[0, 0], &Pv[0, 0], &wv[0], &Xv[0, 0], &PSv[0, 0, 0], &Wv[0, 0], &Sv[0, 0],
                                        &iterations, &status, &nsteps)
-    return np.asarray(zv), R, Phi, w, iterations, bool(converged), status, nsteps, X, P, W
+    return np.asarray(zv), R, Phi, w, iterations, bool(converged), status, nsteps, X, P, W, S if samples else None
 
 
 def shoot(c, x0, double t0, double duration, signs, *, double rtol, double atol, double tol, int max_iter,

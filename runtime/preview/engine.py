@@ -526,15 +526,16 @@ class Engine:
         fd_step,
         segments,
         starts=None,
+        samples=0,
         max_norm=MAX_NORM,
         max_steps=MAX_STEPS,
     ):
         """As the compiled `arclength_correct` (continuation.pxi's _arclength_correct and
-        _segments_correct): (z, R, Phi, G_p, iterations, converged, status, nsteps, X, P, W)."""
-        if self.eq.SAMPLED or not 0 <= ip < self.NP or segments < 1:
+        _segments_correct): (z, R, Phi, G_p, iterations, converged, status, nsteps, X, P, W, S)."""
+        if self.eq.SAMPLED or not 0 <= ip < self.NP or segments < 1 or samples < 0:
             raise ValueError(
                 f"arclength_correct: not for a sampled system (SAMPLED {self.eq.SAMPLED}); `ip` a parameter's slot, "
-                f"0 to {self.NP - 1}, got {ip}; `segments` at least 1, got {segments}"
+                f"0 to {self.NP - 1}, got {ip}; `segments` at least 1, got {segments}; `samples` >= 0, got {samples}"
             )
         n, s = self.N, segments
         c, z, zp, v = (
@@ -546,7 +547,7 @@ class Engine:
         if starts is not None:
             starts = _vec(np.ravel(starts), s * n, "starts (segments x N)").reshape(s, n)
         X, Y, W = np.full((s, n), np.nan), np.zeros((s, n)), np.full((s, n), np.nan)
-        P = np.full((s, n, n), np.nan)
+        P, S = np.full((s, n, n), np.nan), np.full((max(s * samples, 1), n), np.nan)
         R, Phi, w = np.full((s, n), np.nan), np.full((n, n), np.nan), np.full(n, np.nan)
         X[0] = z[:n]
         if starts is not None:
@@ -569,13 +570,15 @@ class Engine:
                 ts = t0 + i * dt
                 if it == 0 and i > 0 and starts is None:  # the first iterate's segments: one run from x
                     X[i] = Y[i - 1]
-                status, y, Pi, _, steps, _, dydp = self._tangent_flow(
-                    c, X[i], ts, ts + dt, rtol, atol, max_norm, max_steps, None, 0, cp, h
+                status, y, Pi, _, steps, Ys, dydp = self._tangent_flow(
+                    c, X[i], ts, ts + dt, rtol, atol, max_norm, max_steps, None, samples, cp, h
                 )
                 nsteps += steps
                 if status != OK:
                     break
                 Y[i], P[i], W[i] = y, Pi, dydp
+                if Ys is not None:
+                    S[i * samples : (i + 1) * samples] = Ys
                 if Th != T:  # the span moves with p (continuation.pxi's terms, in its order)
                     W[i] = W[i] + self.rhs(ts + dt, Y[i], c) * (i + 1) * k * (Th - T) / (s * h)
                     if i > 0:
@@ -623,7 +626,7 @@ class Engine:
             z[:n] = X[0]
             if not np.all(np.isfinite(dz)):
                 break
-        return z, R, Phi, w, it, converged, status, nsteps, X, P, W
+        return z, R, Phi, w, it, converged, status, nsteps, X, P, W, S if samples else None
 
     # -- the tangent space (tangent.pxi) --
 
