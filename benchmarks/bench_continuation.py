@@ -47,7 +47,9 @@ def main():
         newton = sum(sum(b.iterations) for b in branches)
         per_k = ", ".join(f"k{b.period_multiple} {len(b.values)}/{sum(b.iterations)}" for b in branches)
         runs = ", ".join(f"{t:.2f}" for t in times[name])
-        print(f"  {name}: {min(times[name]):.2f} s (runs {runs}), {points} points, {newton} Newton iterations ({per_k})")
+        print(
+            f"  {name}: {min(times[name]):.2f} s (runs {runs}), {points} points, {newton} Newton iterations ({per_k})"
+        )
         print("    events: " + ", ".join(f"{e.kind} {e.value:.6f}" for b in branches for e in b.events))
     before, python, one, today = (min(times[name]) for name in RUNS)
     print(
