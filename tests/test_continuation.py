@@ -378,9 +378,10 @@ def test_the_parameter_derivative_counts_a_period_that_moves_with_the_parameter(
 
 def test_switched_branches_on_threads_are_the_ones_on_one_thread(user_model):
     """The driven pendulum's cascade with each switched branch started as soon as its event is
-    located, on two threads: the same branches in the same order, bit for bit, as one thread's
-    breadth-first run (each branch's continuation depends only on its event), and a cap of three
-    branches takes the first three of that order."""
+    located, and the events' normal forms beside them, on two threads: the same branches in the
+    same order with the same normal forms, bit for bit, as one thread's breadth-first run (each
+    branch's continuation depends only on its event), and a cap of three branches takes the first
+    three of that order."""
     pendulum = user_model("pendulum")
     runs = {
         threads: robochaos.continuation(pendulum, "g", (0.9, 1.09), start=[0.1, 0.0], max_branches=5, threads=threads)
@@ -391,6 +392,9 @@ def test_switched_branches_on_threads_are_the_ones_on_one_thread(user_model):
     for a, b in zip(one, two):
         assert a.values == b.values and a.iterations == b.iterations
         np.testing.assert_array_equal(np.array(a.states), np.array(b.states))
-        assert [(e.kind, e.value) for e in a.events] == [(e.kind, e.value) for e in b.events]
+        assert [(e.kind, e.value, e.coefficient, e.criticality) for e in a.events] == [
+            (e.kind, e.value, e.coefficient, e.criticality) for e in b.events
+        ]
+        assert all(e.criticality for e in b.events)  # the normal forms computed beside the branches, filled in
     capped = robochaos.continuation(pendulum, "g", (0.9, 1.09), start=[0.1, 0.0], max_branches=3, threads=2)
     assert [b.values for b in capped] == [b.values for b in one[:3]]

@@ -41,6 +41,7 @@ from .arclength import CONTINUATION_DEFAULTS, ContinuationSettings, PseudoArclen
 from .curve import CURVES, Curve, CurveProblem, continue_curve
 from .equilibrium_curve import CURVES as EQUILIBRIUM_CURVES
 from .equilibrium_curve import EquilibriumCurveProblem
+from .events import with_normal_form
 from .fixed_points import FixedPointProblem
 from .limit_cycles import CycleProblem, hopf_start
 from .line import LineStepper
@@ -209,13 +210,16 @@ def switchable(event: Event) -> bool:
 class BranchPool:
     """The switched branches of one continuation on `workers` threads, each started as soon as its
     event is located (at most max_branches - 1 of them at once: a breadth-first order that takes
-    fewer leaves the rest unused), keyed by their path of event indices from the first branch;
-    on one worker none are started ahead and `switched` continues each when it is asked for."""
+    fewer leaves the rest unused), keyed by their path of event indices from the first branch,
+    and the events' normal forms beside them (filled in as each branch is handed out, in the
+    calling thread: the workers never wait); on one worker none are started ahead and
+    `switched` continues each when it is asked for."""
 
     def __init__(self, workers: int, max_branches: int, factory, end_value: float, settings: dict):
         self.workers, self.room = workers, max_branches - 1
         self.factory, self.end_value, self.settings = factory, end_value, settings
         self.futures: dict[tuple, Future] = {}
+        self.forms: dict[tuple, list] = {}
         self.lock = threading.Lock()
         self.pool = ThreadPoolExecutor(workers) if workers > 1 else None
 
@@ -228,32 +232,40 @@ class BranchPool:
 
     def hook(self, key: tuple):
         """The stepper's on_event for the branch at `key`: a switched branch started at each
-        switchable event (None on one worker)."""
+        switchable event, its normal form computed on the pool (None on one worker)."""
         if self.pool is None:
             return None
+        pool = self.pool
 
-        def on_event(branch: Branch, i: int, event: Event) -> None:
-            if not switchable(event):
-                return
-            with self.lock:
-                if len(self.futures) >= self.room:
-                    return
-                self.futures[key + (i,)] = self.pool.submit(self._continue, key + (i,), branch, event)  # type: ignore[union-attr]
+        def on_event(branch: Branch, i: int, event: Event, forms) -> bool:
+            with self.lock:  # the born branch queued before the normal form: it is the longer way
+                if switchable(event) and len(self.futures) < self.room:
+                    self.futures[key + (i,)] = pool.submit(self._continue, key + (i,), branch, event)
+                self.forms.setdefault(key, []).append((i, pool.submit(forms)))
+            return True
 
         return on_event
 
     def _continue(self, key: tuple, branch: Branch, event: Event) -> Branch:
         return switch_branch(self.factory, branch, event, self.end_value, on_event=self.hook(key), **self.settings)
 
+    def _handed(self, key: tuple, branch: Branch) -> Branch:
+        """`branch` (at key) with its events' normal forms filled in."""
+        with self.lock:
+            forms = self.forms.pop(key, [])
+        for i, future in forms:
+            branch.events[i] = with_normal_form(branch.events[i], future.result())
+        return branch
+
     def first(self, run) -> Branch:
         """The first branch: run(its hook), on the pool where there is one (its born branches beside it)."""
-        return run(None) if self.pool is None else self.pool.submit(run, self.hook(())).result()
+        return run(None) if self.pool is None else self._handed((), self.pool.submit(run, self.hook(())).result())
 
     def switched(self, key: tuple, branch: Branch, event: Event) -> Branch:
         """The branch born at `event` of `branch` (the one at key[:-1]): started ahead, or now."""
         with self.lock:
             future = self.futures.get(key)
-        return future.result() if future is not None else self._continue(key, branch, event)
+        return self._handed(key, future.result() if future is not None else self._continue(key, branch, event))
 
 
 def continue_fixed_points(

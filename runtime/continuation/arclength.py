@@ -100,8 +100,9 @@ class PseudoArclength:
 
     def __init__(self, problem: BranchProblem, settings: dict) -> None:
         self.pb, self.s = problem, _check(settings)
-        # called as on_event(branch, index, event) as each event is located, before its normal form
-        # (events.detect: a switched branch born there may start at once, continue_orbits on threads)
+        # on_event(branch, index, event, forms) as each event is located, before its normal form
+        # (events.detect): a switched branch born there may start at once, and the hook may take
+        # forms() (the normal form) to compute elsewhere, returning True (continue_orbits on threads)
         self.on_event: Callable | None = None
         # G_p from the flow of G and G_x: OrbitProblem's `augmented` and `arclength_correct` (not
         # part of BranchProblem), not for a sampled system (its `parameter_flow` False)

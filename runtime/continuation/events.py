@@ -85,7 +85,8 @@ def locate(stepper, za, va, ends, measure, tol):
 
 def detect(stepper, branch, za, va, spec_a, spec_b, zb):
     """Every event between the accepted points za and zb (the step from za along va), located and
-    appended to the branch; the stepper's on_event told of each (without its normal form) first."""
+    appended to the branch; the stepper's on_event told of each first (without its normal form,
+    which it may take to compute elsewhere: PseudoArclength.on_event)."""
     pb = stepper.pb
     n = len(za) - 1
     ta, tb = pb.tests(spec_a), pb.tests(spec_b)
@@ -123,9 +124,15 @@ def detect(stepper, branch, za, va, spec_a, spec_b, zb):
         vec = (vec / np.linalg.norm(vec)).real if abs(spec[i].imag) < 1e-12 else vec / np.linalg.norm(vec)
         name = pb.classify(kind, x, p, branch.symmetric[-1])
         event = Event(name, float(p), x.copy(), spec, vec, accuracy, len(branch.values) - 1)
-        if stepper.on_event is not None:  # a branch born there may start now, before the normal form
-            stepper.on_event(branch, len(branch.events), event)
-        branch.events.append(dataclasses.replace(event, **dict(zip(NORMAL_FORM, pb.normal_form(name, x, p)))))
+        forms = lambda name=name, x=x, p=p: pb.normal_form(name, x, p)  # noqa: E731
+        # a branch born there may start now, before the normal form, which the hook may take too
+        later = stepper.on_event is not None and stepper.on_event(branch, len(branch.events), event, forms)
+        branch.events.append(event if later else with_normal_form(event, forms()))
+
+
+def with_normal_form(event: Event, form: tuple) -> Event:
+    """The event with its (coefficient, accuracy, criticality) from BranchProblem.normal_form."""
+    return dataclasses.replace(event, **dict(zip(NORMAL_FORM, form)))
 
 
 def confirmed(pb, kind, za, zb, z) -> bool:
