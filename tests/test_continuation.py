@@ -398,3 +398,36 @@ def test_switched_branches_on_threads_are_the_ones_on_one_thread(user_model):
         assert all(e.criticality for e in b.events)  # the normal forms computed beside the branches, filled in
     capped = robochaos.continuation(pendulum, "g", (0.9, 1.09), start=[0.1, 0.0], max_branches=3, threads=2)
     assert [b.values for b in capped] == [b.values for b in one[:3]]
+
+
+def test_the_gate_hands_its_slots_to_the_deepest_waiter_first():
+    """pool.Gate: with one slot held, callers of priority 0, 2, 1 (queued in that order) get their
+    turns 2, 1, 0; equal priorities keep their order."""
+    import threading
+    import time
+
+    from robochaos.runtime.continuation.pool import Gate
+
+    gate, order = Gate(1), []
+    release = threading.Event()
+
+    def holder():
+        with gate.turn(0):
+            release.wait(5)
+
+    def waiter(priority, name):
+        with gate.turn(priority):
+            order.append(name)
+
+    first = threading.Thread(target=holder)
+    first.start()
+    time.sleep(0.05)
+    threads = []
+    for priority, name in ((0, "a"), (2, "b"), (1, "c"), (2, "d")):
+        threads.append(threading.Thread(target=waiter, args=(priority, name)))
+        threads[-1].start()
+        time.sleep(0.05)  # queued in this order
+    release.set()
+    for t in [first, *threads]:
+        t.join(5)
+    assert order == ["b", "d", "c", "a"]

@@ -10,7 +10,8 @@ and located, for any problem that meets one contract.
   (arclength.py, pseudo-arclength with events located by events.py: `continue`, `diagram`) and
   `line` (line.py, natural-parameter continuation along given parameter values with a polynomial
   predictor, compiled for orbits: the Floquet map's lines).
-- switching.py: the branches born at period doublings and pitchforks.
+- switching.py: the branches born at period doublings and pitchforks; pool.py: those branches at
+  once on threads, each started as its event is located (`threads`).
 - limit_cycles.py: an autonomous system's limit cycles (the period among the unknowns, a phase
   condition), and the switch at a Hopf point onto the born cycle.
 - curve.py: bifurcation curves in two parameters (folds, period doublings and pitchforks of
@@ -26,9 +27,8 @@ from __future__ import annotations
 
 import dataclasses
 import sys
-import threading
 import time
-from concurrent.futures import Future, ThreadPoolExecutor
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
@@ -41,11 +41,11 @@ from .arclength import CONTINUATION_DEFAULTS, ContinuationSettings, PseudoArclen
 from .curve import CURVES, Curve, CurveProblem, continue_curve
 from .equilibrium_curve import CURVES as EQUILIBRIUM_CURVES
 from .equilibrium_curve import EquilibriumCurveProblem
-from .events import with_normal_form
 from .fixed_points import FixedPointProblem
 from .limit_cycles import CycleProblem, hopf_start
 from .line import LineStepper
 from .orbits import OrbitProblem
+from .pool import BranchPool, switchable
 from .problem import EVENTS, Branch, BranchProblem, Event, Known, Stepper
 from .switching import switch_branch
 from .torus_curve import NeimarkSackerCurveProblem
@@ -59,17 +59,17 @@ def continue_branch(
     start_value: float,
     end_value: float,
     stepper: str = "arclength",
-    on_event=None,
+    watch=None,
     **settings,
 ) -> Branch:
     """Continue `problem`'s branch from a solution at start_value towards end_value with the stepper
-    of that name (its settings); `on_event` the arclength stepper's hook (PseudoArclength.on_event)."""
+    of that name (its settings); `watch` the arclength stepper's (PseudoArclength.watch)."""
     if stepper not in STEPPERS:
         raise ParameterError(f"unknown stepper {stepper!r}; allowed: {', '.join(STEPPERS)}")
     start = Known(np.asarray(start_state, dtype=float), float(start_value))
     walker = STEPPERS[stepper](problem, settings)
-    if on_event is not None:
-        walker.on_event = on_event  # type: ignore[attr-defined]
+    if watch is not None:
+        walker.watch = watch  # type: ignore[attr-defined]
     return walker.run([start], [float(end_value)])
 
 
@@ -185,8 +185,8 @@ def continue_orbits(
         branches.append(
             done(
                 pool.first(
-                    lambda hook: continue_branch(
-                        factory(period_multiple), orb.state, start_value, end_value, on_event=hook, **cont_s
+                    lambda watch: continue_branch(
+                        factory(period_multiple), orb.state, start_value, end_value, watch=watch, **cont_s
                     )
                 )
             )
@@ -200,72 +200,6 @@ def continue_orbits(
                     branches.append(new)
                     todo.append((new, key + (i,)))
     return branches
-
-
-def switchable(event: Event) -> bool:
-    """Whether a branch is born at `event` (a period doubling or a pitchfork)."""
-    return event.kind in ("period_doubling", "pitchfork")
-
-
-class BranchPool:
-    """The switched branches of one continuation on `workers` threads, each started as soon as its
-    event is located (at most max_branches - 1 of them at once: a breadth-first order that takes
-    fewer leaves the rest unused), keyed by their path of event indices from the first branch,
-    and the events' normal forms beside them (filled in as each branch is handed out, in the
-    calling thread: the workers never wait); on one worker none are started ahead and
-    `switched` continues each when it is asked for."""
-
-    def __init__(self, workers: int, max_branches: int, factory, end_value: float, settings: dict):
-        self.workers, self.room = workers, max_branches - 1
-        self.factory, self.end_value, self.settings = factory, end_value, settings
-        self.futures: dict[tuple, Future] = {}
-        self.forms: dict[tuple, list] = {}
-        self.lock = threading.Lock()
-        self.pool = ThreadPoolExecutor(workers) if workers > 1 else None
-
-    def __enter__(self) -> BranchPool:
-        return self
-
-    def __exit__(self, *exc) -> None:
-        if self.pool is not None:
-            self.pool.shutdown(wait=True, cancel_futures=True)
-
-    def hook(self, key: tuple):
-        """The stepper's on_event for the branch at `key`: a switched branch started at each
-        switchable event, its normal form computed on the pool (None on one worker)."""
-        if self.pool is None:
-            return None
-        pool = self.pool
-
-        def on_event(branch: Branch, i: int, event: Event, forms) -> bool:
-            with self.lock:  # the born branch queued before the normal form: it is the longer way
-                if switchable(event) and len(self.futures) < self.room:
-                    self.futures[key + (i,)] = pool.submit(self._continue, key + (i,), branch, event)
-                self.forms.setdefault(key, []).append((i, pool.submit(forms)))
-            return True
-
-        return on_event
-
-    def _continue(self, key: tuple, branch: Branch, event: Event) -> Branch:
-        return switch_branch(self.factory, branch, event, self.end_value, on_event=self.hook(key), **self.settings)
-
-    def _handed(self, key: tuple, branch: Branch) -> Branch:
-        """`branch` (at key) with its events' normal forms filled in."""
-        with self.lock:
-            forms = self.forms.pop(key, [])
-        for i, future in forms:
-            branch.events[i] = with_normal_form(branch.events[i], future.result())
-        return branch
-
-    def first(self, run) -> Branch:
-        """The first branch: run(its hook), on the pool where there is one (its born branches beside it)."""
-        return run(None) if self.pool is None else self._handed((), self.pool.submit(run, self.hook(())).result())
-
-    def switched(self, key: tuple, branch: Branch, event: Event) -> Branch:
-        """The branch born at `event` of `branch` (the one at key[:-1]): started ahead, or now."""
-        with self.lock:
-            future = self.futures.get(key)
-        return self._handed(key, future.result() if future is not None else self._continue(key, branch, event))
 
 
 def continue_fixed_points(

@@ -7,8 +7,9 @@ corrected point looks like another branch's, and grows by 1.5 after an easy step
 
 from __future__ import annotations
 
+import contextlib
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import ClassVar
 
@@ -100,10 +101,10 @@ class PseudoArclength:
 
     def __init__(self, problem: BranchProblem, settings: dict) -> None:
         self.pb, self.s = problem, _check(settings)
-        # on_event(branch, index, event, forms) as each event is located, before its normal form
-        # (events.detect): a switched branch born there may start at once, and the hook may take
-        # forms() (the normal form) to compute elsewhere, returning True (continue_orbits on threads)
-        self.on_event: Callable | None = None
+        # continue_orbits on threads (pool.py Watch): watch.located(branch, index, event, forms) as
+        # each event is found, before its normal form (events.detect: a branch born there may start
+        # at once, and forms() may be computed elsewhere: True), watch.turn() around each correction
+        self.watch = None
         # G_p from the flow of G and G_x: OrbitProblem's `augmented` and `arclength_correct` (not
         # part of BranchProblem), not for a sampled system (its `parameter_flow` False)
         self.flow_p = self.s["parameter_derivative"] == "flow" and getattr(problem, "parameter_flow", False)
@@ -144,6 +145,10 @@ class PseudoArclength:
         the first iteration (Newton diverging: the step is then halved without spending
         corrector_iter flows on it). Where the problem has it (`corrector` "compiled"), the same
         iterations run in the engine without the GIL (OrbitProblem.arclength_correct)."""
+        with self.watch.turn() if self.watch is not None else contextlib.nullcontext():
+            return self._correct(z_pred, v)
+
+    def _correct(self, z_pred, v):
         if self.flow_p and self.s["corrector"] == "compiled":
             return self.pb.arclength_correct(  # type: ignore[attr-defined]
                 z_pred, v, self.s["corrector_iter"], self.s["fd_step"], NOISE_SHARE

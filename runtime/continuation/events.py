@@ -85,8 +85,8 @@ def locate(stepper, za, va, ends, measure, tol):
 
 def detect(stepper, branch, za, va, spec_a, spec_b, zb):
     """Every event between the accepted points za and zb (the step from za along va), located and
-    appended to the branch; the stepper's on_event told of each first (without its normal form,
-    which it may take to compute elsewhere: PseudoArclength.on_event)."""
+    appended to the branch; the stepper's watch told of each first (without its normal form,
+    which it may take to compute elsewhere: PseudoArclength.watch)."""
     pb = stepper.pb
     n = len(za) - 1
     ta, tb = pb.tests(spec_a), pb.tests(spec_b)
@@ -125,8 +125,8 @@ def detect(stepper, branch, za, va, spec_a, spec_b, zb):
         name = pb.classify(kind, x, p, branch.symmetric[-1])
         event = Event(name, float(p), x.copy(), spec, vec, accuracy, len(branch.values) - 1)
         forms = lambda name=name, x=x, p=p: pb.normal_form(name, x, p)  # noqa: E731
-        # a branch born there may start now, before the normal form, which the hook may take too
-        later = stepper.on_event is not None and stepper.on_event(branch, len(branch.events), event, forms)
+        # a branch born there may start now, before the normal form, which the watch may take too
+        later = stepper.watch is not None and stepper.watch.located(branch, len(branch.events), event, forms)
         branch.events.append(event if later else with_normal_form(event, forms()))
 
 

@@ -29,17 +29,17 @@ def _is_new(kind, base, x, p) -> bool:
 SWITCH_FIRST, SWITCH_TRIES = 1e-4, 14
 
 
-def switch_branch(problem_factory, branch: Branch, event: Event, end_value: float, on_event=None, **settings) -> Branch:
+def switch_branch(problem_factory, branch: Branch, event: Event, end_value: float, watch=None, **settings) -> Branch:
     """Continue the branch born at a period doubling (period 2k) or a pitchfork (the asymmetric
     branch) from `event`: the new branch leaves the event point along the critical eigenvector.
     Of `branch` only its period multiple and parameter are read (it may still be continued).
-    `on_event`: the stepper's hook (PseudoArclength.on_event)."""
+    `watch`: the stepper's (PseudoArclength.watch)."""
     if event.kind not in ("period_doubling", "pitchfork"):
         raise ParameterError(f"branch switching needs a period_doubling or pitchfork event, got {event.kind!r}")
     k = branch.period_multiple * (2 if event.kind == "period_doubling" else 1)
     problem = problem_factory(k)
     cont = PseudoArclength(problem, settings)
-    cont.on_event = on_event
+    cont.watch = watch
     n = len(event.state)
     v = np.append(np.real(event.vector), 0.0)
     v /= np.linalg.norm(v)
