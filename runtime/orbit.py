@@ -444,8 +444,10 @@ def sampled_symmetry(sh: Shooter, x, Y) -> bool | None:
     sym = sh.model.symmetry
     if sym is not None and sym["shift"] == 0:
         return symmetry_of(sh, x)[0]
-    if not halves(sh) or len(Y) % 2:
-        return None if not halves(sh) else symmetry_of(sh, x)[0]
+    if not halves(sh):
+        return None
+    if len(Y) % 2:  # no sample at half the period
+        return symmetry_of(sh, x)[0]
     return bool(np.max(np.abs(sh.signs() * Y[len(Y) // 2] - x)) <= SYMMETRY_TOL * state_scale(x))
 
 

@@ -161,7 +161,7 @@ class OrbitProblem:
         """The orbit's harmonics, amplitude and symmetry: from the samples of the compiled
         corrector's last flow where x is the point it accepted (no flow), else by their own flows."""
         sh, nh = self.shooter(p), self.k * int(self.s["harmonics"])
-        got = self._accepted if self._is_accepted(x, p) else None
+        got = self._accepted if _holds(self._accepted, x, p) else None
         if got is not None and got[4] is not None:
             symmetric = sampled_symmetry(sh, x, got[4])
             H, amp = sampled_harmonics(got[4], nh)
@@ -211,12 +211,7 @@ class OrbitProblem:
     def accept(self, x, p) -> None:
         """The accepted point's segments (multiple shooting) predict the next correction's; its
         samples give its description."""
-        last = self._converged
-        self._accepted = last if last is not None and last[0][-1] == p and np.array_equal(last[0][:-1], x) else None
-
-    def _is_accepted(self, x, p) -> bool:
-        got = self._accepted
-        return got is not None and got[0][-1] == p and np.array_equal(got[0][:-1], x)
+        self._accepted = self._converged if _holds(self._converged, x, p) else None
 
     @staticmethod
     def degeneracies(x, p, steps=(1,)) -> dict:
@@ -254,3 +249,8 @@ class OrbitProblem:
         """The linearisation whose eigenvector at an event is the critical direction."""
         r = self.residual(x, p)
         return r[1] + np.eye(len(x))
+
+
+def _holds(kept: tuple | None, x, p) -> bool:
+    """Whether a kept correction (z, ...) is the point (x, p)."""
+    return kept is not None and kept[0][-1] == p and np.array_equal(kept[0][:-1], x)
