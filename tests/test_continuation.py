@@ -431,3 +431,48 @@ def test_the_gate_hands_its_slots_to_the_deepest_waiter_first():
     for t in [first, *threads]:
         t.join(5)
     assert order == ["b", "d", "c", "a"]
+
+
+def test_an_interrupted_continuation_stops_its_branches_on_threads(user_model, monkeypatch):
+    """An interrupt while the switched branches run on the pool (here as the first branch is
+    handed out) closes the gate: the branches still running stop at their next correction
+    (Stopped) rather than running to their ends, the interrupt reaches the caller, and a closed
+    gate refuses a waiting turn too."""
+    import threading
+
+    from robochaos.runtime.continuation import pool
+
+    gates = []
+    handed = pool.BranchPool._handed
+
+    def interrupted(self, key, branch):
+        gates.append(self.gate)
+        if key == ():
+            raise KeyboardInterrupt
+        return handed(self, key, branch)
+
+    monkeypatch.setattr(pool.BranchPool, "_handed", interrupted)
+    pendulum = user_model("pendulum")
+    with pytest.raises(KeyboardInterrupt):
+        robochaos.continuation(pendulum, "g", (0.9, 1.09), start=[0.1, 0.0], max_branches=5, threads=2)
+    (gate,) = gates
+    assert gate.closed
+    with pytest.raises(pool.Stopped):
+        with gate.turn(0):
+            pass
+    g = pool.Gate(1)
+    outcome = []
+
+    def wait():
+        try:
+            with g.turn(0):
+                outcome.append("turn")
+        except pool.Stopped:
+            outcome.append("stopped")
+
+    with g.turn(0):
+        waiter = threading.Thread(target=wait)
+        waiter.start()
+        g.close()
+        waiter.join(5)
+    assert outcome == ["stopped"]

@@ -22,6 +22,10 @@ from .switching import switch_branch
 FORMS = -1  # the normal forms' priority in the gate: after every branch's corrections
 
 
+class Stopped(Exception):
+    """The continuation was given up (an interrupt, an error): a branch on the pool stops at its next correction."""
+
+
 def switchable(event: Event) -> bool:
     """Whether a branch is born at `event` (a period doubling or a pitchfork)."""
     return event.kind in ("period_doubling", "pitchfork")
@@ -29,21 +33,31 @@ def switchable(event: Event) -> bool:
 
 class Gate:
     """`slots` turns at a time, handed to the waiting caller of highest priority (the earliest
-    among equals)."""
+    among equals); once closed, every turn asked for or waited on raises Stopped."""
 
     def __init__(self, slots: int):
         self.free = slots
+        self.closed = False
         self.waiting: list[tuple[int, int]] = []
         self.order = itertools.count()
         self.cv = threading.Condition()
+
+    def close(self) -> None:
+        with self.cv:
+            self.closed = True
+            self.cv.notify_all()
 
     @contextlib.contextmanager
     def turn(self, priority: int):
         with self.cv:
             ticket = (-priority, next(self.order))
             heapq.heappush(self.waiting, ticket)
-            while not (self.free > 0 and self.waiting[0] == ticket):
+            while not self.closed and not (self.free > 0 and self.waiting[0] == ticket):
                 self.cv.wait()
+            if self.closed:
+                self.waiting.remove(ticket)
+                heapq.heapify(self.waiting)
+                raise Stopped("the continuation was given up")
             heapq.heappop(self.waiting)
             self.free -= 1
             self.cv.notify_all()  # the next waiter may have a slot too
@@ -92,7 +106,9 @@ class BranchPool:
     def __enter__(self) -> BranchPool:
         return self
 
-    def __exit__(self, *exc) -> None:
+    def __exit__(self, kind, *exc) -> None:
+        if kind is not None:  # an interrupt or an error here: the branches on the pool stop at their next correction
+            self.gate.close()
         if self.pool is not None:
             self.pool.shutdown(wait=True, cancel_futures=True)
 
