@@ -441,12 +441,7 @@ def sampled_harmonics(Y, n_harmonics: int):
 def sampled_symmetry(sh: Shooter, x, Y) -> bool | None:
     """`symmetry_of`'s verdict from the orbit's samples Y over its period (its state at half the
     period the middle sample, m even): no flow, and no half-period multipliers."""
-    sym = sh.model.symmetry
-    if sym is not None and sym["shift"] == 0:
-        return symmetry_of(sh, x)[0]
-    if not halves(sh):
-        return None
-    if len(Y) % 2:  # no sample at half the period
+    if not halves(sh) or len(Y) % 2:  # a spatial symmetry, none, or no sample at half the period
         return symmetry_of(sh, x)[0]
     return bool(np.max(np.abs(sh.signs() * Y[len(Y) // 2] - x)) <= SYMMETRY_TOL * state_scale(x))
 

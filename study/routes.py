@@ -60,9 +60,9 @@ def route_stem(controller, name) -> str:
     return f"route_{controller}_{name}"
 
 
-def continue_route(out: Path, controller, name, span, fixed, quick: bool):
-    """The route's continued branches (one thread; the routes run at once, their correctors
-    without the GIL)."""
+def continue_route(out: Path, controller, name, span, fixed, quick: bool, threads=None):
+    """The route's continued branches (the routes run at once, each one's switched branches on
+    `threads`: the correctors release the GIL)."""
     return robochaos.continuation(
         controller,
         name,
@@ -72,6 +72,7 @@ def continue_route(out: Path, controller, name, span, fixed, quick: bool):
         max_points=150 if quick else 400,
         max_unstable=ROUTE_UNSTABLE,
         out=out / f"{route_stem(controller, name)}_branches.nc",
+        threads=threads,
     )
 
 
@@ -374,7 +375,7 @@ def main(out, quick: bool = False, threads=None) -> list[str]:
         "routes: " + ", ".join(f"{c}, {n} from {s[0]:g} to {s[1]:g}" for c, n, s, _, _ in ROUTES) + ", continued"
     )
     with ThreadPoolExecutor(min(len(ROUTES), robochaos.thread_count(threads))) as pool:
-        continued = list(pool.map(lambda r: continue_route(out, *r[:4], quick), ROUTES))
+        continued = list(pool.map(lambda r: continue_route(out, *r[:4], quick, threads), ROUTES))
     for (controller, name, span, fixed, paper), branches in zip(ROUTES, continued):
         clock.stage(f"route: {controller}, {name} from {span[0]:g} to {span[1]:g}")
         stem, ds = run_route(out, controller, name, span, fixed, quick, branches, threads)

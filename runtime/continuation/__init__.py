@@ -45,9 +45,9 @@ from .fixed_points import FixedPointProblem
 from .limit_cycles import CycleProblem, hopf_start
 from .line import LineStepper
 from .orbits import OrbitProblem
-from .pool import BranchPool, switchable
+from .pool import BranchPool
 from .problem import EVENTS, Branch, BranchProblem, Event, Known, Stepper
-from .switching import switch_branch
+from .switching import switch_branch, switchable
 from .torus_curve import NeimarkSackerCurveProblem
 
 STEPPERS: dict[str, type[Stepper]] = {stepper.name: stepper for stepper in (PseudoArclength, LineStepper)}
@@ -179,18 +179,13 @@ def continue_orbits(
             )
         return branch
 
+    def continue_first(watch) -> Branch:
+        return continue_branch(factory(period_multiple), orb.state, start_value, end_value, watch=watch, **cont_s)
+
     branches: list[Branch] = []
     workers = Threads(threads).workers if switch and max_branches > 1 else 1
     with BranchPool(workers, max_branches, factory, end_value, cont_s) as pool:
-        branches.append(
-            done(
-                pool.first(
-                    lambda watch: continue_branch(
-                        factory(period_multiple), orb.state, start_value, end_value, watch=watch, **cont_s
-                    )
-                )
-            )
-        )
+        branches.append(done(pool.first(continue_first)))
         todo: list[tuple[Branch, tuple]] = [(branches[0], ())] if switch else []
         while todo and len(branches) < max_branches:
             branch, key = todo.pop(0)

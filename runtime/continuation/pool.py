@@ -17,18 +17,13 @@ from concurrent.futures import Future, ThreadPoolExecutor
 
 from .events import with_normal_form
 from .problem import Branch, Event
-from .switching import switch_branch
+from .switching import switch_branch, switchable
 
 FORMS = -1  # the normal forms' priority in the gate: after every branch's corrections
 
 
 class Stopped(Exception):
     """The continuation was given up (an interrupt, an error): a branch on the pool stops at its next correction."""
-
-
-def switchable(event: Event) -> bool:
-    """Whether a branch is born at `event` (a period doubling or a pitchfork)."""
-    return event.kind in ("period_doubling", "pitchfork")
 
 
 class Gate:

@@ -29,12 +29,17 @@ def _is_new(kind, base, x, p) -> bool:
 SWITCH_FIRST, SWITCH_TRIES = 1e-4, 14
 
 
+def switchable(event: Event) -> bool:
+    """Whether a branch is born at `event` (a period doubling or a pitchfork)."""
+    return event.kind in ("period_doubling", "pitchfork")
+
+
 def switch_branch(problem_factory, branch: Branch, event: Event, end_value: float, watch=None, **settings) -> Branch:
     """Continue the branch born at a period doubling (period 2k) or a pitchfork (the asymmetric
     branch) from `event`: the new branch leaves the event point along the critical eigenvector.
     Of `branch` only its period multiple and parameter are read (it may still be continued).
     `watch`: the stepper's (PseudoArclength.watch)."""
-    if event.kind not in ("period_doubling", "pitchfork"):
+    if not switchable(event):
         raise ParameterError(f"branch switching needs a period_doubling or pitchfork event, got {event.kind!r}")
     k = branch.period_multiple * (2 if event.kind == "period_doubling" else 1)
     problem = problem_factory(k)
