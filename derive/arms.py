@@ -366,7 +366,8 @@ def arm_system(
     q, dq = sp.Matrix(arm.q), sp.Matrix(arm.dq)
     qd = sp.Matrix([a * sp.sin(Omega * t) for a in A])
     e, de, dd = qd - q, qd.diff(t) - dq, qd.diff(t, 2)
-    M = _compact(arm.mass_matrix())
+    inertia = arm.mass_matrix()
+    M = _compact(inertia)
     bias = _compact(arm.inverse_dynamics([0] * n))  # c + g, by Newton-Euler: compact where Christoffel sums are not
     own = [
         *(Parameter(kp[i], float(gains[0]), f"proportional gain of {whose(i)}") for i in joints),
@@ -429,11 +430,14 @@ def arm_system(
     states = (*arm.q, *arm.dq, *(z if integral else ()), *held)
     zero = [sp.Integer(0)] * len(held)
     rates = [sp.Integer(0)] * n if integral and sampling else list(e) if integral else []
-    mass = ()
+    mass, residual = (), ()
     if solve == "numeric":  # diag(I, M, I): the rates, the accelerations, the integrals, the held torques
         full = sp.eye(len(states))
         full[n : 2 * n, n : 2 * n] = M
         mass = full
+    if solve == "numeric" and M is inertia:  # a large arm (M not expanded): the Jacobian from one recursion
+        ddq = [sp.Symbol(f"d{v}", real=True) for v in arm.dq]
+        residual = tuple(zip(ddq, tau - resist - arm.inverse_dynamics(ddq)))
     fastest = max(1.0, max(abs(float(a)) for a in defaults) * frequency)
     rate_bound = 1000 * fastest if escape_rate is None else escape_rate
     if not rate_bound > 0:
@@ -451,6 +455,7 @@ def arm_system(
         symmetry=Symmetry((-1,) * len(states), 0.5) if symmetric else None,
         units=tuple(units.items()),
         mass=mass,
+        residual=residual,
         sampling=Sampling(h, update) if sampling else None,
         escape=escape,
     )

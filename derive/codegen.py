@@ -9,14 +9,16 @@ Everything here is deterministic (canonical CSE order, names sorted where order 
 
 from __future__ import annotations
 
+import cmath
 import hashlib
+import random
 import re
 from dataclasses import dataclass
 
 import sympy as sp
 
 from .printer import KernelPrinter, PythonPrinter
-from .system import System
+from .system import System, SystemDefinitionError
 
 
 @dataclass(frozen=True)
@@ -105,6 +107,7 @@ def input_hash(system: System) -> str:
     parts += [repr(system.escape)] if system.escape else []  # the hashes of systems without it unchanged
     parts += [repr(system.amplitudes)] if system.amplitudes else []
     parts += [dag_text(system.mass)] if system.mass else []
+    parts += [dag_text(system.residual)] if system.residual else []
     parts += [_sampling_text(system)]
     return hashlib.sha256("\n".join(parts).encode()).hexdigest()
 
@@ -128,6 +131,7 @@ def kernel_hash(system: System) -> str:
     parts += [sp.srepr(system.period), " ".join(p.name for p in system.parameters)]
     parts += [dag_text(system.derived), dag_text(system.rhs), dag_text(system.errors), sp.__version__]
     parts += [dag_text(system.mass)] if system.mass else []
+    parts += [dag_text(system.residual)] if system.residual else []
     parts += [_sampling_text(system)]
     return hashlib.sha256("\n".join(parts).encode()).hexdigest()
 
@@ -289,7 +293,7 @@ def derive_kernels(system: System, stage=None, equations: dict | None = None) ->
     stage("derived constants")
     python = PythonPrinter(dyn_slots, constants)
     both = [printer, python]
-    dynamics = (_mass_dynamics if _solved_rows(system) else _explicit_dynamics)(system, both, avoid, stage)
+    dynamics = (_mass_dynamics if system.solved_rows() else _explicit_dynamics)(system, both, avoid, stage)
     errors, errors_python = _cse_block(
         both, [e for _, e in system.errors], [f"err[{i}]" for i in range(len(system.errors))], avoid
     )
@@ -429,15 +433,22 @@ def _explicit_dynamics(system: System, printers, avoid, stage) -> dict:
     )
 
 
-def _forward(exprs, variables, avoid):
+def _forward(exprs, variables, avoid, differentiated=None):
     """CSE `exprs` (temporaries v0, v1, ...), then differentiate through the temporaries in
     forward mode: each temporary's derivative by each variable from its own small expression,
     the chain rule over the temporaries it reads (nonzero ones named d0, d1, ...). sympy's `diff`
     of the whole expressions walks them as trees (a six-joint arm's torques: 25 s a variable);
-    through the DAG the Jacobian stays as compact as the expressions. Returns (statements,
-    reduced, jacobian): (symbol, expression) pairs in order, the reduced expressions, and their
-    Jacobian over those symbols."""
+    through the DAG the Jacobian stays as compact as the expressions. `differentiated`: the
+    indices of the expressions whose Jacobian is wanted (default all; the others are values
+    only, and only the temporaries those read are differentiated). Returns (statements, reduced,
+    jacobian): (symbol, expression) pairs in order, the reduced expressions, and the Jacobian of
+    the `differentiated` ones over the variables."""
     temps, reduced = sp.cse(list(exprs), symbols=sp.numbered_symbols("v", exclude=avoid), order="canonical")
+    rows = range(len(reduced)) if differentiated is None else differentiated
+    read = {s for i in rows for s in reduced[i].free_symbols}
+    for s, e in reversed(temps):  # the temporaries the differentiated expressions read, at any depth
+        if s in read:
+            read |= e.free_symbols
     names = sp.numbered_symbols("d", exclude=avoid)
     grad: dict = {}  # temporary -> {variable index: its derivative (a symbol or an atom)}
 
@@ -451,6 +462,8 @@ def _forward(exprs, variables, avoid):
     statements = []
     for s, e in temps:
         statements.append((s, e))
+        if s not in read:
+            continue
         grad[s] = {}
         for j in range(len(variables)):
             d = derivative(e, j)
@@ -460,16 +473,8 @@ def _forward(exprs, variables, avoid):
                     statements.append((name, d))
                     d = name
                 grad[s][j] = d
-    jacobian = sp.Matrix(len(reduced), len(variables), lambda i, j: derivative(reduced[i], j))
+    jacobian = sp.Matrix(len(rows), len(variables), lambda i, j: derivative(reduced[rows[i]], j))
     return statements, reduced, jacobian
-
-
-def _solved_rows(system: System) -> list[int]:
-    """The rows of the mass matrix that are not the identity's (none: an explicit system, as a
-    mass matrix equal to the identity is)."""
-    eye = sp.eye(len(system.states))
-    M = sp.Matrix(system.mass) if system.mass else eye
-    return [i for i in range(eye.rows) if M.row(i) != eye.row(i)]
 
 
 def _mass_dynamics(system: System, printers, avoid, stage) -> dict:
@@ -477,12 +482,13 @@ def _mass_dynamics(system: System, printers, avoid, stage) -> dict:
     the identity's, and E the others: y'_E = f_E, and M_RR a = h = f_R - M_RE f_E for a = y'_R,
     by runtime/solve.pxi's LU (_mass_factor, _mass_apply; the preview's twin in Python). The
     Jacobian's rows R solve M_RR X = B, B_rj = dh_r/dy_j - sum_s dM_rs/dy_j a_s (the derivative of
-    M a = h at the solved a), and the tangent product's rows R solve M_RR (J V)_R = B V with the
-    same factors, so that no symbolic inverse is formed. The derivatives are taken through the
-    common subexpressions in forward mode (`_forward`), of M_RR a with a as symbols."""
+    the residual h - M_RR a at the solved a: the system's `residual` where it has one), and the
+    tangent product's rows R solve M_RR (J V)_R = B V with the same factors, so that no symbolic
+    inverse is formed. The derivatives are taken through the common subexpressions in forward
+    mode (`_forward`), with a as symbols."""
     n = len(system.states)
     M, f = sp.Matrix(system.mass), sp.Matrix(system.rhs)
-    R = _solved_rows(system)
+    R = system.solved_rows()
     E = [i for i in range(n) if i not in R]
     nr = len(R)
     h = sp.Matrix([f[i] - sum((M[i, j] * f[j] for j in E), sp.Integer(0)) for i in R])
@@ -513,12 +519,20 @@ def _mass_dynamics(system: System, printers, avoid, stage) -> dict:
     rhs = [Block((*d, *b.lines, *solved(p, True), *copied)) for d, b, p in zip(declared(base), first, printers)]
     stage("right-hand side (mass matrix: solved in the kernels)")
 
-    # the Jacobian and the variational equations: f_E, h, M_RR and M_RR a (a the solved
-    # accelerations, as symbols) through one CSE, differentiated through it in forward mode
-    exprs = [f[i] for i in E] + list(h) + list(Mrr) + list(Mrr * sp.Matrix(acc))
-    statements, reduced, D = _forward(exprs, list(system.states), avoid)
+    # the Jacobian and the variational equations: f_E, h, M_RR and the residual h - M_RR a (a the
+    # solved accelerations, as symbols; or the system's own) through one CSE, f_E and the residual
+    # differentiated through it in forward mode
+    if system.residual:
+        residual = [e.xreplace(dict(zip((r for r, _ in system.residual), acc))) for _, e in system.residual]
+    else:
+        residual = list(h - Mrr * sp.Matrix(acc))
     ne, nm = len(E), nr * nr
-    JE, B = D[:ne, :], D[ne : ne + nr, :] - D[ne + nr + nm :, :]
+    exprs = [f[i] for i in E] + list(h) + list(Mrr) + residual
+    differentiated = [*range(ne), *range(ne + nr + nm, ne + 2 * nr + nm)]
+    statements, reduced, D = _forward(exprs, list(system.states), avoid, differentiated)
+    if system.residual:
+        _check_residual(system, statements, reduced[ne:], acc)
+    JE, B = D[:ne, :], D[ne:, :]
     values = [f"dy[{i}]" for i in E] + [f"_b[{r}]" for r in range(nr)] + [f"_m[{k}]" for k in range(nm)]
     later: set = set()  # the statements that read the solved accelerations: after the solve
     for s, e in statements:
@@ -573,6 +587,40 @@ def _mass_dynamics(system: System, printers, avoid, stage) -> dict:
         var_after=Block(tuple(after)),
         var_div=Block(tuple(var_div)),
     )
+
+
+def _check_residual(system: System, statements, values, acc) -> None:
+    """The system's residual against h - M_RR a (`values`: h, M_RR and the residual, reduced) at
+    one state and a (the parameters at their defaults): a residual that is not the mass form's
+    would make a wrong Jacobian, and wrong exponents, without a sign. Where the point does not
+    evaluate to finite numbers (a logarithm's domain, say) nothing is told apart."""
+    rng = random.Random(0)
+    point = {p.symbol: sp.Float(p.default) for p in system.parameters}
+    for symbol, e in system.derived:
+        point[symbol] = e.xreplace(point)
+    point[system.time] = sp.Float(rng.uniform(0.1, 0.9))
+    point.update({x: sp.Float(rng.uniform(0.1, 0.9)) for x in [*system.states, *acc]})
+    read = set().union(*(e.free_symbols for e in values))
+    for symbol, e in reversed(statements):
+        if symbol in read:
+            read |= e.free_symbols
+    for symbol, e in statements:
+        if symbol in read:
+            point[symbol] = e.xreplace(point)
+    nr = len(acc)
+    try:
+        h, m, r = ([complex(e.xreplace(point)) for e in part] for part in (values[:nr], values[nr:-nr], values[-nr:]))
+    except (TypeError, ValueError):
+        return
+    a = [complex(point[x]) for x in acc]
+    for i in range(nr):
+        expected = h[i] - sum(m[i * nr + j] * a[j] for j in range(nr))
+        scale = 1 + abs(h[i]) + sum(abs(m[i * nr + j] * a[j]) for j in range(nr))
+        if cmath.isfinite(expected) and cmath.isfinite(r[i]) and abs(r[i] - expected) > 1e-9 * scale:
+            raise SystemDefinitionError(
+                f"residual row {i} is {r[i].real:.12g} at a test point where rhs - M y' is {expected.real:.12g}: each "
+                "residual row must be its solved row's rhs - sum_s M_rs y'_s (y' = rhs on the other rows)"
+            )
 
 
 def _ldl_factor(nr: int, declare) -> list[str]:

@@ -671,6 +671,73 @@ def test_the_kernels_solve_the_mass_matrix_numerically(tmp_path):
         np.testing.assert_array_equal(x, z)
 
 
+def _with_residual(system, arm, extra=0):
+    """`system` (an arm's, in mass form) given the residual tau - friction - ID(q, q', q''), the
+    recursion with q'' as symbols, written as rhs_R + ID(q, q', 0) - ID(q, q', q'') (`extra` added
+    to its first row: a wrong one)."""
+    import dataclasses
+
+    n = arm.n
+    ddq = sp.symbols(f"ddq1:{n + 1}", real=True)
+    rows = sp.Matrix(system.rhs[n : 2 * n]) + arm.inverse_dynamics([0] * n) - arm.inverse_dynamics(ddq)
+    rows[0] += extra
+    return dataclasses.replace(system, residual=tuple(zip(ddq, rows)))
+
+
+def test_a_residual_gives_the_mass_forms_jacobian(tmp_path):
+    """The spatial three-joint arm under PID, its Jacobian from the residual tau - friction -
+    ID(q, q', q'') (System.residual: one recursion's derivatives at the solved q'') and from M and
+    the rhs apart (the default): the same Jacobian, tangent products and divergence to 1e-11 at
+    random states, both against central differences of the rhs, whose kernel the residual leaves
+    as it was (bit for bit). The preview's Python: the same text as the compiled kernels."""
+    from conftest import write_system_dir
+
+    from robochaos.runtime import preview
+
+    rng = np.random.default_rng(41)
+    arm = spatial_arm(spatial_rows(rng), (0.0, 0.0, -9.81))
+    plain = arm_system(arm, "spatial3_residual", controller="pid", gains=(30.0, 3.0, 5.0))
+    assert not plain.residual  # a small arm's M is expanded (derive/arms.py _compact): no residual by default
+    engines = []
+    for k, system in enumerate((plain, _with_residual(plain, arm))):
+        directory = write_system_dir(system, tmp_path / str(k))
+        engines.append(preview.load(directory, len(system.parameters), system.name))
+    a, b = engines
+    c = a.derived(np.array([p.default for p in plain.parameters]))
+    for _ in range(4):
+        t, y = rng.uniform(0, 3), np.concatenate([rng.uniform(-1.5, 1.5, 3), rng.uniform(-2, 2, 3), rng.normal(size=3)])
+        np.testing.assert_array_equal(a.rhs(t, y, c), b.rhs(t, y, c))
+        J = b.jacobian(t, y, c)
+        np.testing.assert_allclose(J, a.jacobian(t, y, c), rtol=1e-11, atol=1e-11)
+        h = 1e-6
+        fd = np.column_stack([(b.rhs(t, y + h * e, c) - b.rhs(t, y - h * e, c)) / (2 * h) for e in np.eye(9)])
+        np.testing.assert_allclose(J, fd, rtol=1e-6, atol=1e-6)
+        V = rng.normal(size=(9, 3))
+        np.testing.assert_allclose(b.variational(t, y, V, c)[1], J @ V, rtol=1e-11, atol=1e-11)
+        assert b.divergence(t, y, c) == pytest.approx(np.trace(J), rel=1e-11, abs=1e-11)
+
+
+def test_a_residual_must_be_the_mass_forms(tmp_path):
+    """A residual that is not rhs - M y' (a stray term), one without a mass matrix, with a row
+    too few or a rate named as a state: each refused, naming what is wrong."""
+    import dataclasses
+
+    from conftest import write_system_dir
+
+    arm = spatial_arm(spatial_rows(np.random.default_rng(43)), (0.0, 0.0, -9.81))
+    plain = arm_system(arm, "spatial3_wrong", gains=(30.0, 3.0))
+    wrong = _with_residual(plain, arm, extra=sp.Rational(1, 10) * arm.dq[1])
+    with pytest.raises(SystemDefinitionError, match="residual row 0 is .* where rhs - M y' is"):
+        write_system_dir(wrong, tmp_path)
+    right = _with_residual(plain, arm).residual
+    with pytest.raises(SystemDefinitionError, match="`residual` needs a mass matrix"):
+        dataclasses.replace(plain, mass=(), residual=right)
+    with pytest.raises(SystemDefinitionError, match="`residual` has 2 rows for the mass matrix's 3 solved rows"):
+        dataclasses.replace(plain, residual=right[:2])
+    with pytest.raises(SystemDefinitionError, match="a residual's rate must be a new sympy Symbol.*q1"):
+        dataclasses.replace(plain, residual=((arm.q[0], right[0][1]), *right[1:]))
+
+
 def test_the_planar_arms_mass_kernels_are_sympys_solve(tmp_path):
     """The DH 2R arm under PD with the paper's feed-forward, in mass-matrix form: the compiled rhs
     and Jacobian against plain sympy evaluation of M^-1 f (System.explicit_rhs) at random points."""
