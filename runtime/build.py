@@ -57,6 +57,12 @@ CFLAGS = ("-O1", "-ffp-contract=off", "-fno-math-errno", "-Wno-unused-function")
 # the PUMA's 12-exponent spectrum 2.47 s against 3.03 s at -O1, its compile 34 s against 19 s).
 LARGE_KERNELS = 100_000  # characters of kernels.pxi
 LARGE_CFLAGS = ("-O3", *CFLAGS[1:])
+# and AVX2 there, where the machine has it (`_wide_vectors`): -O3's vectorised loops (the tangent
+# vectors' products and the integrator's stages) four doubles wide instead of two. -mavx2 enables
+# no FMA (-mfma does), so the numbers keep their bits (tests/test_build.py). Measured at 517a50b,
+# this 2-core machine, best of three, alternated: the PUMA 560's 12 exponents 1.31 and 1.46 s
+# against 1.95 and 1.95 s without.
+WIDE = ("-mavx2",)
 # MSVC (Windows): /O2, its usual optimisation; /fp:precise keeps the IEEE order of operations and
 # contracts nothing into fused multiply-adds (that is /fp:contract, not asked for); C4505 is the
 # unused-function warning Cython's output raises.
@@ -109,7 +115,20 @@ def cflags(kernels_size: int = 0) -> tuple[str, ...]:
     same numbers bit for bit with each, above)."""
     if family() == "msvc":
         return MSVC_FLAGS
-    return LARGE_CFLAGS if kernels_size >= LARGE_KERNELS else CFLAGS
+    return (*LARGE_CFLAGS, *_wide_vectors(tuple(_compiler()))) if kernels_size >= LARGE_KERNELS else CFLAGS
+
+
+@cache
+def _wide_vectors(compiler: tuple) -> tuple[str, ...]:
+    """WIDE where the compiler's native target has AVX2 (gcc and clang check the processor and
+    the operating system's support for it), else (): asked once per process and compiler. A
+    machine without it builds without (its own build key), never a module it cannot run."""
+    command = [*compiler, "-march=native", "-dM", "-E", "-x", "c", "-"]
+    try:
+        out = subprocess.run(command, input="", capture_output=True, text=True, timeout=60)
+    except (OSError, subprocess.SubprocessError):
+        return ()
+    return WIDE if out.returncode == 0 and "#define __AVX2__ 1" in out.stdout else ()
 
 
 def _compiler() -> list[str]:

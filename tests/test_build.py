@@ -4,6 +4,7 @@ import os
 import shutil
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 from conftest import ROOT
@@ -142,6 +143,23 @@ def test_this_machines_compiler_is_gcc_with_the_default_flags():
     assert "-O3" in build.commands("rc_x", ".so", build.LARGE_KERNELS)[0][1]
 
 
+def _has_avx2() -> bool:
+    """Whether this processor has AVX2, by the kernel's word (/proc/cpuinfo), not the compiler's."""
+    cpuinfo = Path("/proc/cpuinfo")
+    return cpuinfo.is_file() and any(
+        line.startswith("flags") and "avx2" in line.split() for line in cpuinfo.read_text().splitlines()
+    )
+
+
+@pytest.mark.skipif(not Path("/proc/cpuinfo").is_file(), reason="no /proc/cpuinfo to ask")
+def test_large_kernels_get_avx2_where_the_processor_has_it():
+    """-mavx2 on the large kernels exactly where /proc/cpuinfo lists avx2 (the compiler is asked);
+    never on the small ones; a compiler that cannot be asked gives none."""
+    assert ("-mavx2" in build.cflags(build.LARGE_KERNELS)) == _has_avx2()
+    assert "-mavx2" not in build.cflags(build.LARGE_KERNELS - 1)
+    assert build._wide_vectors(("/nonexistent/cc",)) == ()
+
+
 @pytest.mark.slow
 def test_another_compiler_command_builds_a_working_module(private_cache, pd):
     """`CC=cc` (another spelling, another key) compiles and links through the same configuration."""
@@ -182,11 +200,15 @@ def test_the_engine_is_in_parts_each_under_400_lines():
     assert all(len((build.ENGINE_DIR / p).read_text().splitlines()) < 400 for p in parts)
 
 
-@pytest.mark.parametrize("flags", ["-O0", pytest.param("-O3", marks=pytest.mark.slow)])
+@pytest.mark.parametrize("flags", ["-O0", pytest.param("-O3", marks=pytest.mark.slow), "-O3 -mavx2"])
 def test_the_numbers_do_not_depend_on_how_the_kernels_were_built(flags, monkeypatch):
-    """A spectrum and an orbit at -O0 and -O3 are the default build's, bit for bit (no contraction
-    into fused multiply-adds, no fast-math). Each build sits in the normal cache under its own key."""
+    """A spectrum and an orbit at -O0, -O3 and -O3 -mavx2 (the large kernels' flags, where the
+    processor has AVX2) are the default build's, bit for bit (no contraction into fused
+    multiply-adds, no fast-math). Each build sits in the normal cache under its own key."""
     import robochaos
+
+    if "-mavx2" in flags and not _has_avx2():
+        pytest.skip("this processor has no AVX2")
 
     def run():
         model = robochaos.Model(robochaos.load("pd").directory)  # a fresh Model: its kernels loaded anew
