@@ -9,7 +9,8 @@
 - The PUMA 560 (examples/puma560.py, 12 states) against that 2R arm, a spectrum over the same
   window in seconds, 100 to 1100 (issue 30 asks within 20x).
 The first compile of each is not timed (the PUMA's: about 8 s of derivation and 22-34 s of
-compile at -O3, its kernels being large, on 2 cores); each spectrum is the best of five."""
+compile at -O3, its kernels being large, on 2 cores); each spectrum is the best of five, the
+runs of each comparison alternated."""
 
 from __future__ import annotations
 
@@ -40,13 +41,16 @@ def dh2r(solve="numeric"):
     return arm_system(arm, f"bench_dh2r_{solve}", parameters, feedforward=True, solve=solve)
 
 
-def best(run, times=5) -> float:
-    out = []
+def best(*runs, times=5) -> list[float]:
+    """The best of `times` of each run, the runs alternated (this machine's speed drifts by a
+    third within a minute: a ratio of two runs timed minutes apart says more of the drift)."""
+    out: list[list[float]] = [[] for _ in runs]
     for _ in range(times):
-        t0 = time.perf_counter()
-        run()
-        out.append(time.perf_counter() - t0)
-    return min(out)
+        for run, spent in zip(runs, out):
+            t0 = time.perf_counter()
+            run()
+            spent.append(time.perf_counter() - t0)
+    return [min(spent) for spent in out]
 
 
 def main():
@@ -59,23 +63,22 @@ def main():
     for model in (arm, symbolic, pd, puma):
         model.kernels.info()  # compiled (or found in the cache) before any timing
     window = {"t_end": 1100.0, "transient": 100.0, "settle_time": 10000.0}  # in s: the pd model's tau = 2 t
-    spectra = {}  # Kv -> the DH 2R's time
     for kv in (4.0, 1.0):
         gains = {"Kp1": 54.0, "Kp2": 54.0, "Kv1": kv, "Kv2": kv}
-        t_pd = best(lambda: robochaos.lyapunov(pd, {"Kp": 54.0, "Kv": kv, "Omega": 2.0}))
-        t_arm = best(lambda: robochaos.lyapunov(arm, gains, **window))
-        t_sym = best(lambda: robochaos.lyapunov(symbolic, gains, **window))
+        t_pd, t_arm, t_sym = best(
+            lambda: robochaos.lyapunov(pd, {"Kp": 54.0, "Kv": kv, "Omega": 2.0}),
+            lambda: robochaos.lyapunov(arm, gains, **window),
+            lambda: robochaos.lyapunov(symbolic, gains, **window),
+        )
         print(
             f"Kv {kv:g}: built-in pd {t_pd:.3f} s; 2R from its DH table, mass-matrix form {t_arm:.3f} s, "
             f"solved in sympy {t_sym:.3f} s"
         )
         print(f"  ratios {t_arm / t_pd:.2f} and {t_sym / t_pd:.2f} (issue 30 asks within 1.2)")
-        spectra[kv] = t_arm
-    t_puma = best(lambda: robochaos.lyapunov(puma, **window))
-    print(f"PUMA 560, 12 states, all 12 exponents: {t_puma:.3f} s")
-    print(
-        f"  ratio to the DH 2R's at Kv 4 (both on a stable orbit) {t_puma / spectra[4.0]:.1f} (issue 30 asks within 20)"
-    )
+    gains = {"Kp1": 54.0, "Kp2": 54.0, "Kv1": 4.0, "Kv2": 4.0}
+    t_arm, t_puma = best(lambda: robochaos.lyapunov(arm, gains, **window), lambda: robochaos.lyapunov(puma, **window))
+    print(f"PUMA 560, 12 states, all 12 exponents: {t_puma:.3f} s; the DH 2R at Kv 4 beside it {t_arm:.3f} s")
+    print(f"  ratio (both on a stable orbit) {t_puma / t_arm:.1f} (issue 30 asks within 20)")
 
 
 if __name__ == "__main__":
