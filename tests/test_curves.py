@@ -72,6 +72,22 @@ def test_mathieu_s_stability_boundaries_are_abramowitz_and_stegun_s(mathieu):
         assert c.events == []  # begun at a double multiplier: no codimension-2 tests (they would flicker)
 
 
+def test_a_conservative_pair_on_the_unit_circle_is_no_neimark_sacker_point(mathieu):
+    """Inside Mathieu's stability zones the zero solution's multipliers are a pair on the unit
+    circle (the flow keeps area), their computed moduli 1 within the flow's error, of either sign:
+    at q = 0.5 the branch meets the five characteristic values (scipy's, to 1e-6) and nothing
+    else, whatever the steps (a count of the pairs with |mu| > 1 had found a Neimark-Sacker point
+    in the first zone, at a = 0.0075 to 0.031 by the step)."""
+    model, _ = mathieu
+    for ds_max in (0.03, 0.1):
+        (branch,) = robochaos.continuation(
+            model, "a", (-1.0, 5.0), {"q": 0.5}, start=[0.0, 0.0], switch=False, ds_max=ds_max
+        )
+        assert [e.kind for e in branch.events] == list(KINDS.values()), ds_max
+        for e, name in zip(branch.events, KINDS):
+            assert abs(e.value - SCIPY[name](0.5)) < 1e-6, (name, e.value)
+
+
 def test_a_curve_stops_where_the_free_parameter_leaves_its_span(mathieu):
     """a_1(q) from q = 1 (a = 1.859) down: with a kept to [1.5, 2] the curve ends where a_1 = 1.5,
     its last point corrected onto that bound."""
