@@ -445,10 +445,7 @@ def _forward(exprs, variables, avoid, differentiated=None):
     the `differentiated` ones over the variables."""
     temps, reduced = sp.cse(list(exprs), symbols=sp.numbered_symbols("v", exclude=avoid), order="canonical")
     rows = range(len(reduced)) if differentiated is None else differentiated
-    read = {s for i in rows for s in reduced[i].free_symbols}
-    for s, e in reversed(temps):  # the temporaries the differentiated expressions read, at any depth
-        if s in read:
-            read |= e.free_symbols
+    read = _read_by(temps, [reduced[i] for i in rows])
     names = sp.numbered_symbols("d", exclude=avoid)
     grad: dict = {}  # temporary -> {variable index: its derivative (a symbol or an atom)}
 
@@ -475,6 +472,16 @@ def _forward(exprs, variables, avoid, differentiated=None):
                 grad[s][j] = d
     jacobian = sp.Matrix(len(rows), len(variables), lambda i, j: derivative(reduced[rows[i]], j))
     return statements, reduced, jacobian
+
+
+def _read_by(statements, exprs) -> set:
+    """The symbols `exprs` read, at any depth through `statements` ((symbol, expression) pairs in
+    order, each reading only earlier ones)."""
+    read = set().union(*(e.free_symbols for e in exprs))
+    for symbol, e in reversed(statements):
+        if symbol in read:
+            read |= e.free_symbols
+    return read
 
 
 def _mass_dynamics(system: System, printers, avoid, stage) -> dict:
@@ -600,10 +607,7 @@ def _check_residual(system: System, statements, values, acc) -> None:
         point[symbol] = e.xreplace(point)
     point[system.time] = sp.Float(rng.uniform(0.1, 0.9))
     point.update({x: sp.Float(rng.uniform(0.1, 0.9)) for x in [*system.states, *acc]})
-    read = set().union(*(e.free_symbols for e in values))
-    for symbol, e in reversed(statements):
-        if symbol in read:
-            read |= e.free_symbols
+    read = _read_by(statements, values)
     for symbol, e in statements:
         if symbol in read:
             point[symbol] = e.xreplace(point)

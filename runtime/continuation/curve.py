@@ -47,7 +47,7 @@ from .. import status as st
 from ..model import Model, ParameterError
 from ..orbit import Shooter, check_settings, harmonics, sorted_eigvals, state_scale, symmetry_of
 from .normal_form import orbit_coefficients
-from .problem import Branch, is_complex
+from .problem import Branch, is_complex, nearest_pair, pairs_outside
 
 CURVES = ("fold", "period_doubling", "pitchfork")
 # the point on each kind of curve where its normal-form coefficient vanishes (the criticality changes)
@@ -282,7 +282,7 @@ class CurveProblem:
             return {}
         others = self.others(spectrum)[1]
         tests: dict = {name: float(np.prod(others - t).real) for name, t in self.crossings().items()}
-        tests[self.pair_crossing] = int(np.sum(is_complex(others) & (np.abs(others) > 1)))
+        tests[self.pair_crossing] = pairs_outside(others)
         return tests
 
     @property
@@ -305,12 +305,11 @@ class CurveProblem:
             c = self.critical_index(spectrum)
             return c, float(abs(spectrum[c]) - 1)
         rest, others = self.others(spectrum)
-        cplx = is_complex(others)
         t = self.crossings().get(kind)
         if t is None:
-            j = int(np.argmin(np.where(cplx, np.abs(np.abs(others) - 1), np.inf)))
-            return rest[j], float(abs(others[j]) - 1)
-        j = int(np.argmin(np.where(cplx, np.inf, np.abs(others.real - t))))
+            j, test = nearest_pair(others)
+            return rest[j], test
+        j = int(np.argmin(np.where(is_complex(others), np.inf, np.abs(others.real - t))))
         return rest[j], float((np.prod(others - t) / np.prod(1 + np.abs(others))).real)
 
     def distance(self, kind, mu) -> float:

@@ -25,17 +25,10 @@ from ..orbit import (
     symmetry_of,
 )
 from .normal_form import normal_form
-from .problem import is_complex
+from .problem import is_complex, nearest_pair, pairs_outside
 
 # period-k orbits from this k on are corrected by multiple shooting, one segment a forcing period
 SEGMENTS_FROM = 2
-# A complex pair counts as outside the unit circle past 1 + NEUTRAL_BAND: a conservative system's
-# pair sits on the circle, and its computed moduli scatter about 1 by the flow's error (Mathieu's
-# zero solution at the shooting's rtol 1e-10: from -4e-11 to +2e-11 with a), which a count at 1
-# itself read as Neimark-Sacker points (at q = 0.5: one in the first stability zone, where by the
-# step; tests/test_curves.py). A crossing is then located where |mu| = 1 + NEUTRAL_BAND, a bias of
-# 1e-9 in the modulus.
-NEUTRAL_BAND = 1e-9
 
 
 class OrbitProblem:
@@ -184,13 +177,12 @@ class OrbitProblem:
     @staticmethod
     def tests(spectrum) -> dict:
         """Test functions whose sign change marks an event: det(Phi - I), det(Phi + I), and the number
-        of complex multipliers outside the unit circle (past NEUTRAL_BAND)."""
+        of complex multipliers outside the unit circle (past problem.py's NEUTRAL_BAND)."""
         mu = spectrum
-        cplx = is_complex(mu)
         return {
             "fold": float(np.prod(mu - 1).real),
             "period_doubling": float(np.prod(mu + 1).real),
-            "neimark_sacker": int(np.sum(cplx & (np.abs(mu) > 1 + NEUTRAL_BAND))),
+            "neimark_sacker": pairs_outside(mu),
         }
 
     @staticmethod
@@ -198,17 +190,15 @@ class OrbitProblem:
         """(index of the critical multiplier, a smooth test that changes sign at the crossing): for a
         fold or a period doubling det(Phi -+ I) / prod(1 + |mu|) and the real multiplier nearest +1
         or -1 (a complex pair can meet on the real axis and split across +1: the determinant sees
-        that, the distance of one multiplier does not); for Neimark-Sacker |mu| - 1 - NEUTRAL_BAND
-        of the complex multiplier nearest the unit circle."""
+        that, the distance of one multiplier does not); for Neimark-Sacker `nearest_pair`'s (the
+        complex multiplier nearest the unit circle)."""
         mu = spectrum
         cplx = is_complex(mu)
         if kind in ("fold", "period_doubling"):
             target = 1.0 if kind == "fold" else -1.0
             d = np.where(cplx, np.inf, np.abs(mu.real - target))
             return int(np.argmin(d)), float((np.prod(mu - target) / np.prod(1 + np.abs(mu))).real)
-        d = np.where(cplx, np.abs(np.abs(mu) - 1), np.inf)
-        i = int(np.argmin(d))
-        return i, (float(abs(mu[i]) - 1 - NEUTRAL_BAND) if np.isfinite(d[i]) else math.nan)
+        return nearest_pair(mu)
 
     @staticmethod
     def distance(kind, mu) -> float:

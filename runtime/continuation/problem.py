@@ -200,3 +200,26 @@ class Branch:
 def is_complex(z) -> np.ndarray:
     """Which of the eigenvalues z are complex (not real to rounding)."""
     return np.abs(z.imag) > 1e-9 * np.maximum(1, np.abs(z))
+
+
+# A complex pair of multipliers counts as outside the unit circle past 1 + NEUTRAL_BAND: a
+# conservative system's pair sits on the circle, and its computed moduli scatter about 1 by the
+# flow's error (Mathieu's zero solution at the shooting's rtol 1e-10: from -4e-11 to +2e-11 with
+# a), which a count at 1 itself read as Neimark-Sacker points (at q = 0.5: one in the first
+# stability zone, where by the step; tests/test_curves.py). A crossing is then located where
+# |mu| = 1 + NEUTRAL_BAND, a bias of 1e-9 in the modulus.
+NEUTRAL_BAND = 1e-9
+
+
+def pairs_outside(mu) -> int:
+    """How many of the multipliers mu are complex and outside the unit circle (past NEUTRAL_BAND):
+    the test function of a complex pair's crossing."""
+    return int(np.sum(is_complex(mu) & (np.abs(mu) > 1 + NEUTRAL_BAND)))
+
+
+def nearest_pair(mu) -> tuple[int, float]:
+    """(index, |mu| - 1 - NEUTRAL_BAND) of the complex multiplier nearest the unit circle, the
+    smooth test that locates pairs_outside's change (NaN where none is complex)."""
+    d = np.where(is_complex(mu), np.abs(np.abs(mu) - 1), np.inf)
+    i = int(np.argmin(d))
+    return i, (float(abs(mu[i]) - 1 - NEUTRAL_BAND) if np.isfinite(d[i]) else math.nan)
